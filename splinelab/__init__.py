@@ -1,0 +1,64 @@
+"""splinelab: interpolating curves for teaching, from lerp to Catmull-Rom.
+
+Every curve follows one convention: points are arrays of shape ``(n, d)``, the parameter
+runs over ``t ∈ [0, 1]``, ``curve(t)`` gives ``(d,)`` or ``(m, d)`` and
+``curve.derivative(t, order)`` its derivatives. The mathematics imports only numpy.
+"""
+
+from .bezier import BezierCurve, bernstein, bernstein_basis, de_casteljau
+from .cardinal import CardinalSpline, cardinal_tangents, catmull_rom
+from .curve import Curve, PiecewisePolynomial
+from .geometry import (
+    Continuity,
+    arc_length,
+    continuity,
+    curvature,
+    parameter_at_length,
+    unit_normal,
+    unit_tangent,
+)
+from .hermite import CubicHermite, hermite_basis
+from .linear import PiecewiseLinear, lerp
+from .polynomial import (
+    BarycentricPolynomial,
+    IllConditionedWarning,
+    PolynomialCurve,
+    chebyshev_nodes,
+    fit_polynomial,
+    interpolate_polynomial,
+    polynomial_from_constraints,
+    vandermonde,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "BarycentricPolynomial",
+    "BezierCurve",
+    "CardinalSpline",
+    "Continuity",
+    "CubicHermite",
+    "Curve",
+    "IllConditionedWarning",
+    "PiecewiseLinear",
+    "PiecewisePolynomial",
+    "PolynomialCurve",
+    "arc_length",
+    "bernstein",
+    "bernstein_basis",
+    "cardinal_tangents",
+    "catmull_rom",
+    "chebyshev_nodes",
+    "continuity",
+    "curvature",
+    "de_casteljau",
+    "fit_polynomial",
+    "hermite_basis",
+    "interpolate_polynomial",
+    "lerp",
+    "parameter_at_length",
+    "polynomial_from_constraints",
+    "unit_normal",
+    "unit_tangent",
+    "vandermonde",
+]

@@ -1,0 +1,278 @@
+"""Differential geometry of any curve: tangent, normal, curvature, length, continuity at joins.
+
+For a curve ``c(t)`` with velocity ``c'`` and acceleration ``c''``::
+
+    T = c' / |c'|                      (unit tangent)
+    N = T rotated by +90°              (unit normal, in 2-D)
+    κ = (x' y'' - y' x'') / |c'|³      (signed curvature, in 2-D; > 0 turning left)
+    L = ∫_{t0}^{t1} |c'(t)| dt         (arc length)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import as_parameter, as_real
+from .curve import Curve
+
+__all__ = [
+    "unit_tangent",
+    "unit_normal",
+    "curvature",
+    "arc_length",
+    "parameter_at_length",
+    "Continuity",
+    "continuity",
+]
+
+_GAUSS_ORDER = 10  # exact for polynomials of degree 19 on each interval
+_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(_GAUSS_ORDER)
+_ARC_RTOL = 1e-13  # per-interval acceptance, relative to the whole length
+_MAX_INTERVALS = 200_000
+
+
+def _check_curve(curve, name: str = "curve") -> None:
+    if not isinstance(curve, Curve):
+        raise TypeError(
+            f"{name} must be a splinelab curve (e.g. BezierCurve, CardinalSpline), "
+            f"got {type(curve).__name__}"
+        )
+
+
+def _velocity(curve, t, what: str):
+    _check_curve(curve)
+    array, scalar = as_parameter(t, extrapolate=curve.extrapolate)
+    velocity = curve._evaluate(array, 1)
+    speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity))
+    if not (speed > 0.0).all():
+        bad = array[~(speed > 0.0)][0]
+        raise ValueError(
+            f"{what} is undefined at t={bad!r}: the derivative c'(t) there is the zero "
+            "vector (e.g. coincident control points or a zero tangent), so the curve has "
+            "no direction at that parameter"
+        )
+    return array, scalar, velocity, speed
+
+
+def unit_tangent(curve, t):
+    """The unit tangent ``T(t) = c'(t) / |c'(t)|``, shaped like ``curve(t)``.
+
+    Raises ``ValueError`` where ``c'(t)`` is the zero vector.
+    """
+    _, scalar, velocity, speed = _velocity(curve, t, "unit_tangent")
+    tangent = velocity / speed[:, None]
+    return tangent[0] if scalar else tangent
+
+
+def unit_normal(curve, t):
+    """The unit normal of a 2-D curve: the unit tangent turned by +90°, ``(-T_y, T_x)``.
+
+    It points to the left of the direction of travel, towards the centre of curvature
+    where the signed curvature is positive.
+    """
+    _check_curve(curve)
+    if curve.dimension != 2:
+        raise ValueError(
+            f"unit_normal needs a 2-D curve, got a curve with {curve.dimension} coordinates"
+        )
+    tangent = np.atleast_2d(unit_tangent(curve, t))
+    normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
+    return normal[0] if np.ndim(t) == 0 else normal
+
+
+def curvature(curve, t):
+    """The curvature at ``t``: signed in 2-D, ``κ = (x' y'' - y' x'') / |c'|³``.
+
+    In other dimensions the unsigned ``κ = sqrt(|c'|² |c''|² - (c'·c'')²) / |c'|³``.
+    A float for a scalar ``t``, shape ``(m,)`` for ``m`` values. Raises ``ValueError``
+    where ``c'(t)`` is the zero vector.
+    """
+    array, scalar, velocity, speed = _velocity(curve, t, "curvature")
+    acceleration = curve._evaluate(array, 2)
+    if curve.dimension == 2:
+        cross = velocity[:, 0] * acceleration[:, 1] - velocity[:, 1] * acceleration[:, 0]
+    else:
+        dot = np.einsum("ij,ij->i", velocity, acceleration)
+        squared = speed**2 * np.einsum("ij,ij->i", acceleration, acceleration) - dot**2
+        cross = np.sqrt(np.maximum(squared, 0.0))
+    kappa = cross / speed**3
+    return float(kappa[0]) if scalar else kappa
+
+
+def _breakpoints(curve) -> np.ndarray:
+    points = getattr(curve, "breakpoints", None)
+    return np.asarray(points, dtype=float) if points is not None else np.array([0.0, 1.0])
+
+
+def _gauss(curve, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Gauss–Legendre estimate of ``∫ |c'|`` over each interval ``[lo_j, hi_j]``."""
+    half = 0.5 * (hi - lo)
+    nodes = (0.5 * (hi + lo))[:, None] + half[:, None] * _GAUSS_X
+    velocity = curve._evaluate(nodes.reshape(-1), 1)
+    speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity)).reshape(nodes.shape)
+    return half * (speed @ _GAUSS_W)
+
+
+def _length_table(curve, t0: float, t1: float) -> tuple[np.ndarray, np.ndarray]:
+    """Adaptive Gauss–Legendre: sorted interval starts ``a`` (ending with ``t1``) and lengths.
+
+    Intervals start at the segment breakpoints (where the curve may be only C^0) and are
+    halved until the two halves agree with the whole to ``_ARC_RTOL`` of the total.
+    """
+    breaks = _breakpoints(curve)
+    inner = breaks[(breaks > t0) & (breaks < t1)]
+    edges = np.concatenate([[t0], inner, [t1]])
+    lo, hi = edges[:-1], edges[1:]
+    whole = _gauss(curve, lo, hi)
+    scale = max(float(whole.sum()), np.finfo(float).tiny)
+    done_lo, done_len = [], []
+    while lo.size:
+        mid = 0.5 * (lo + hi)
+        left, right = _gauss(curve, lo, mid), _gauss(curve, mid, hi)
+        halves = left + right
+        converged = np.abs(halves - whole) <= _ARC_RTOL * scale
+        converged |= (hi - lo) <= 1e-14  # cannot be halved further
+        if sum(a.size for a in done_lo) + 2 * lo.size > _MAX_INTERVALS:
+            converged[:] = True
+        done_lo += [lo[converged], mid[converged]]
+        done_len += [left[converged], right[converged]]
+        keep = ~converged
+        lo = np.concatenate([lo[keep], mid[keep]])
+        hi = np.concatenate([mid[keep], hi[keep]])
+        whole = np.concatenate([left[keep], right[keep]])
+    starts = np.concatenate(done_lo) if done_lo else np.empty(0)
+    lengths = np.concatenate(done_len) if done_len else np.empty(0)
+    order = np.argsort(starts)
+    return np.append(starts[order], t1), lengths[order]
+
+
+def _check_bounds(curve, t0, t1) -> tuple[float, float]:
+    _check_curve(curve)
+    t0, t1 = as_real(t0, "t0"), as_real(t1, "t1")
+    as_parameter(np.array([t0, t1]), extrapolate=curve.extrapolate, name="t0 and t1")
+    if t0 > t1:
+        raise ValueError(f"t0 must not exceed t1, got t0={t0!r} > t1={t1!r}")
+    return t0, t1
+
+
+def arc_length(curve, t0: float = 0.0, t1: float = 1.0) -> float:
+    """The length ``∫_{t0}^{t1} |c'(t)| dt`` of the curve between two parameter values.
+
+    Gauss–Legendre quadrature (10 points) on every segment, halving intervals adaptively
+    until the estimate is converged to about 1e-13 of the length on smooth pieces.
+    """
+    t0, t1 = _check_bounds(curve, t0, t1)
+    if t0 == t1:
+        return 0.0
+    _, lengths = _length_table(curve, t0, t1)
+    return float(np.sum(np.sort(lengths)))
+
+
+def parameter_at_length(curve, s):
+    """The parameter ``t`` at which the length from ``t = 0`` reaches ``s``: the inverse of
+    ``arc_length(curve, 0, t)``, for moving along the curve at constant speed.
+
+    ``s`` is a number or an array in ``[0, L]``, ``L = arc_length(curve)``. A table of
+    cumulative lengths brackets each ``s``; Newton's method on
+    ``arc_length(curve, t_j, t) = s - S_j`` (with bisection as a safeguard) finishes it to
+    about 1e-12 of ``L``. Where the curve stops (``c' = 0`` over an interval) any ``t`` of
+    that interval is a valid answer.
+    """
+    _check_curve(curve)
+    s_array, scalar = as_parameter(s, extrapolate=True, name="s")
+    starts, lengths = _length_table(curve, 0.0, 1.0)
+    cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+    total = cumulative[-1]
+    slack = 1e-12 * max(total, 1.0)
+    if s_array.size and (s_array.min() < -slack or s_array.max() > total + slack):
+        bad = s_array[(s_array < -slack) | (s_array > total + slack)][0]
+        raise ValueError(
+            f"s must lie in [0, L] with L = arc_length(curve) = {total!r}, got {bad!r}"
+        )
+    target = np.clip(s_array, 0.0, total)
+    j = np.clip(np.searchsorted(cumulative, target, side="right") - 1, 0, lengths.size - 1)
+    lo, hi = starts[j].copy(), starts[j + 1].copy()
+    remaining = target - cumulative[j]
+    base = starts[j]
+    share = np.divide(remaining, lengths[j], out=np.zeros_like(remaining), where=lengths[j] > 0)
+    t = lo + np.clip(share, 0.0, 1.0) * (hi - lo)
+    for _ in range(50):
+        error = _gauss(curve, base, t) - remaining
+        active = np.abs(error) > 1e-13 * max(total, 1.0)
+        if not active.any():
+            break
+        # keep the bracket [lo, hi] around the root of the increasing function error(t)
+        hi = np.where(error > 0, t, hi)
+        lo = np.where(error < 0, t, lo)
+        velocity = curve._evaluate(t, 1)
+        speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity))
+        newton = t - np.divide(error, speed, out=np.full_like(t, np.inf), where=speed > 0)
+        inside = (newton > lo) & (newton < hi)
+        t = np.where(active, np.where(inside, newton, 0.5 * (lo + hi)), t)
+    return float(t[0]) if scalar else t
+
+
+@dataclass(frozen=True)
+class Continuity:
+    """How smooth a join is: the highest ``C^n`` and ``G^n`` (``n <= 2``) that hold.
+
+    ``-1`` means the curves do not even meet. ``G^1`` needs a non-zero tangent on both
+    sides, so a join where ``c'`` vanishes is at most ``G^0`` whatever its ``C`` level.
+    """
+
+    parametric: int
+    geometric: int
+
+    def __str__(self) -> str:
+        if self.parametric < 0:
+            return "not continuous (the ends do not meet)"
+        return f"C^{self.parametric}, G^{self.geometric}"
+
+
+def _close(a: np.ndarray, b: np.ndarray, tol: float) -> bool:
+    scale = max(1.0, float(np.linalg.norm(a)), float(np.linalg.norm(b)))
+    return float(np.linalg.norm(a - b)) <= tol * scale
+
+
+def continuity(left, right, tol: float = 1e-9) -> Continuity:
+    """Classify the join of ``left`` at ``t = 1`` with ``right`` at ``t = 0``.
+
+    * ``C^0 = G^0``: the end points coincide;
+    * ``C^1``: equal first derivatives; ``G^1``: equal unit tangents (same direction,
+      any speed);
+    * ``C^2``: also equal second derivatives; ``G^2``: ``G^1`` and equal curvature
+      vectors ``(c'' - (c''·T) T) / |c'|²``.
+
+    Vectors are compared to ``tol`` relative to their size (absolute below 1).
+    """
+    _check_curve(left, "left")
+    _check_curve(right, "right")
+    if left.dimension != right.dimension:
+        raise ValueError(
+            "left and right must have the same dimension, got "
+            f"{left.dimension} and {right.dimension}"
+        )
+    tol = as_real(tol, "tol")
+    one, zero = np.array([1.0]), np.array([0.0])
+    a = [left._evaluate(one, k)[0] for k in range(3)]
+    b = [right._evaluate(zero, k)[0] for k in range(3)]
+    if not _close(a[0], b[0], tol):
+        return Continuity(-1, -1)
+    parametric = 0
+    if _close(a[1], b[1], tol):
+        parametric = 1
+        if _close(a[2], b[2], tol):
+            parametric = 2
+    geometric = 0
+    speed_a, speed_b = np.linalg.norm(a[1]), np.linalg.norm(b[1])
+    if speed_a > 0 and speed_b > 0:
+        ta, tb = a[1] / speed_a, b[1] / speed_b
+        if _close(ta, tb, tol):
+            geometric = 1
+            ka = (a[2] - np.dot(a[2], ta) * ta) / speed_a**2
+            kb = (b[2] - np.dot(b[2], tb) * tb) / speed_b**2
+            if _close(ka, kb, tol):
+                geometric = 2
+    return Continuity(parametric, geometric)

@@ -1,0 +1,399 @@
+"""One polynomial through all the points: Vandermonde systems, constraints, least squares.
+
+A polynomial curve of degree ``N - 1`` in monomial form, one coordinate per column::
+
+    c(t) = a_0 + a_1 t + a_2 t² + … + a_{N-1} t^{N-1}      (a_j ∈ R^d)
+
+Interpolating ``N`` points at nodes ``t_i`` means solving the Vandermonde system
+``A X = P`` with rows ``A_i = [1, t_i, t_i², …]``: solve it, never invert ``A``.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+from ._validation import (
+    _as_float_array,
+    as_choice,
+    as_int,
+    as_nodes,
+    as_parameter,
+    as_points,
+    as_vector,
+)
+from .curve import Curve, _differentiate_coefficients
+
+__all__ = [
+    "IllConditionedWarning",
+    "vandermonde",
+    "chebyshev_nodes",
+    "PolynomialCurve",
+    "BarycentricPolynomial",
+    "interpolate_polynomial",
+    "polynomial_from_constraints",
+    "fit_polynomial",
+]
+
+#: Above this condition number fewer than about 6 of the ~16 digits of the coefficients
+#: can be trusted (relative error ≈ cond · 2.2e-16).
+UNRELIABLE_CONDITION = 1e10
+
+
+class IllConditionedWarning(UserWarning):
+    """The linear system is so ill-conditioned that its solution has lost most digits."""
+
+
+def vandermonde(nodes, degree: int | None = None, derivative: int = 0) -> np.ndarray:
+    """The matrix whose row ``i`` is ``[1, t_i, t_i², …, t_i^degree]`` or its derivative.
+
+    With ``derivative = k`` the row holds ``d^k/dt^k t^j = j!/(j-k)! t^(j-k)`` (zero for
+    ``j < k``); e.g. the cubic's first-derivative row is ``[0, 1, 2t, 3t²]``.
+
+    Parameters
+    ----------
+    nodes : array-like of m parameter values (any finite reals)
+    degree : int, default ``m - 1`` (a square matrix)
+    derivative : int, default 0
+    """
+    t = _as_float_array(nodes, "nodes")
+    if t.ndim == 0:
+        t = t.reshape(1)
+    if t.ndim != 1:
+        raise ValueError(f"nodes must be a 1-D array of parameter values, got shape {t.shape}")
+    if not np.isfinite(t).all():
+        raise ValueError(f"nodes must be finite, got {t[~np.isfinite(t)][0]!r}")
+    if degree is None:
+        if t.size == 0:
+            raise ValueError("nodes must hold at least one value when degree is not given")
+        degree = t.size - 1
+    degree = as_int(degree, "degree", minimum=0)
+    derivative = as_int(derivative, "derivative", minimum=0)
+    matrix = np.zeros((t.size, degree + 1))
+    if derivative > degree:
+        return matrix
+    powers = np.arange(degree + 1 - derivative)
+    factor = np.array(
+        [math.perm(p + derivative, derivative) for p in powers], dtype=float
+    )  # (p + k)! / p!
+    matrix[:, derivative:] = factor * t[:, None] ** powers
+    return matrix
+
+
+def chebyshev_nodes(n: int, kind: int = 2) -> np.ndarray:
+    """``n`` Chebyshev nodes on ``[0, 1]``, ascending.
+
+    ``kind=2`` (default): the Chebyshev–Lobatto points ``(1 - cos(π i/(n-1))) / 2``, which
+    include both ends, so the curve still starts at ``P_0`` and ends at ``P_{n-1}``.
+    ``kind=1``: the roots of ``T_n``, ``(1 - cos(π (2i+1)/(2n))) / 2``, inside ``(0, 1)``.
+    Both cluster towards the ends and tame Runge's phenomenon.
+    """
+    kind = as_int(kind, "kind")
+    as_choice(kind, "kind", (1, 2))
+    n = as_int(n, "n", minimum=2 if kind == 2 else 1)
+    if kind == 2:
+        # sin of a symmetric angle keeps the nodes exactly symmetric about 1/2
+        angle = np.pi * (2 * np.arange(n) - (n - 1)) / (2 * (n - 1))
+    else:
+        angle = np.pi * (2 * np.arange(n) - (n - 1)) / (2 * n)
+    return (1.0 + np.sin(angle)) / 2.0
+
+
+def _condition_number(matrix: np.ndarray) -> float:
+    singular = np.linalg.svd(matrix, compute_uv=False)
+    return float(singular[0] / singular[-1]) if singular[-1] > 0 else math.inf
+
+
+def _warn_if_unreliable(condition: float, what: str) -> None:
+    if condition > UNRELIABLE_CONDITION:
+        digits = max(0, int(16 - math.log10(condition))) if math.isfinite(condition) else 0
+        warnings.warn(
+            f"{what}: the condition number is {condition:.2e}, so only about {digits} "
+            "digits of the coefficients can be trusted; use Chebyshev nodes, fewer points "
+            'or method="barycentric"',
+            IllConditionedWarning,
+            stacklevel=3,
+        )
+
+
+class PolynomialCurve(Curve):
+    """A polynomial curve ``c(t) = Σ_j a_j t^j`` on ``[0, 1]``, evaluated by Horner's rule.
+
+    Parameters
+    ----------
+    coefficients : array, shape ``(degree + 1, d)``
+        Row ``j`` is ``a_j``, the coefficient of ``t^j`` (``a_0 … a_3`` for a cubic).
+    extrapolate : bool
+        Allow ``t`` outside ``[0, 1]`` (the same polynomial continues).
+
+    Attributes set by the functions that build one: ``nodes`` (the interpolation nodes or
+    ``None``) and ``condition_number`` (of the linear system solved, or ``None``).
+    """
+
+    nodes: np.ndarray | None = None
+    condition_number: float | None = None
+
+    def __init__(self, coefficients, *, extrapolate: bool = False):
+        coefficients = _as_float_array(coefficients, "coefficients")
+        if coefficients.ndim != 2 or 0 in coefficients.shape:
+            raise ValueError(
+                "coefficients must have shape (degree + 1, d), one row per power of t, "
+                f"got shape {coefficients.shape}"
+            )
+        if not np.isfinite(coefficients).all():
+            raise ValueError("coefficients must be finite")
+        self.coefficients = coefficients
+        self.degree = coefficients.shape[0] - 1
+        self.dimension = coefficients.shape[1]
+        self.extrapolate = bool(extrapolate)
+        self._derived = {0: coefficients}
+
+    def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
+        coefficients = self._derived.get(order)
+        if coefficients is None:
+            coefficients = _differentiate_coefficients(self.coefficients, order)
+            self._derived[order] = coefficients
+        column = t[:, None]
+        out = np.repeat(coefficients[-1][None, :], t.shape[0], axis=0)
+        for row in coefficients[-2::-1]:  # Horner
+            out *= column
+            out += row
+        return out
+
+    def __repr__(self) -> str:
+        return f"PolynomialCurve(degree={self.degree}, dimension={self.dimension})"
+
+
+def _barycentric_weights(nodes: np.ndarray) -> np.ndarray:
+    """``w_j = 1 / Π_{k≠j} (t_j - t_k)``, scaled by a common factor (it cancels)."""
+    # Differences times 4 (the capacity of an interval of length 1 is 1/4) keep the
+    # products near 1 instead of underflowing for many nodes.
+    difference = 4.0 * (nodes[:, None] - nodes[None, :])
+    np.fill_diagonal(difference, 1.0)
+    sign = np.prod(np.sign(difference), axis=1)
+    log_magnitude = np.log(np.abs(difference)).sum(axis=1)
+    return sign * np.exp(log_magnitude.min() - log_magnitude)  # largest |w_j| is 1
+
+
+class BarycentricPolynomial(Curve):
+    """The interpolating polynomial evaluated in barycentric form (numerically stable).
+
+    The same polynomial as the Vandermonde solution, without its coefficients::
+
+        c(t) = Σ_j (w_j / (t - t_j)) P_j  /  Σ_j w_j / (t - t_j),
+        w_j = 1 / Π_{k≠j} (t_j - t_k)
+
+    Derivatives use the differentiation matrix ``D_ij = (w_j / w_i) / (t_i - t_j)``
+    (``D_ii = -Σ_{j≠i} D_ij``): ``D P`` are the derivative's values at the nodes, and the
+    derivative, a polynomial of lower degree, is their barycentric interpolant.
+    """
+
+    def __init__(self, points, nodes=None, *, extrapolate: bool = False):
+        self.points = as_points(points, minimum=1, needs="BarycentricPolynomial")
+        n = self.points.shape[0]
+        if nodes is None:
+            nodes = np.linspace(0.0, 1.0, n) if n > 1 else np.array([0.0])
+        self.nodes = as_nodes(nodes, count=n)
+        self.weights = _barycentric_weights(self.nodes)
+        self.degree = n - 1
+        self.dimension = self.points.shape[1]
+        self.extrapolate = bool(extrapolate)
+        self._values = {0: self.points}
+        self._condition_number: float | None = None
+
+    @property
+    def condition_number(self) -> float:
+        """Condition number of the Vandermonde matrix of the nodes (which this form avoids)."""
+        if self._condition_number is None:
+            self._condition_number = _condition_number(vandermonde(self.nodes))
+        return self._condition_number
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """Coefficients ``a_0 …`` solved from the Vandermonde system (can be inaccurate)."""
+        return np.linalg.solve(vandermonde(self.nodes), self.points)
+
+    def _node_values(self, order: int) -> np.ndarray:
+        values = self._values.get(order)
+        if values is None:
+            nodes, weights = self.nodes, self.weights
+            difference = nodes[:, None] - nodes[None, :]
+            np.fill_diagonal(difference, 1.0)
+            matrix = (weights[None, :] / weights[:, None]) / difference
+            np.fill_diagonal(matrix, 0.0)
+            np.fill_diagonal(matrix, -matrix.sum(axis=1))
+            values = matrix @ self._node_values(order - 1)
+            self._values[order] = values
+        return values
+
+    def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
+        if order > self.degree:
+            return np.zeros((t.shape[0], self.dimension))
+        values = self._node_values(order)
+        difference = t[:, None] - self.nodes[None, :]
+        exact = difference == 0.0
+        hit_rows = exact.any(axis=1)
+        difference[exact] = 1.0
+        kernel = self.weights / difference
+        out = (kernel @ values) / kernel.sum(axis=1, keepdims=True)
+        if hit_rows.any():  # at a node the formula is 0/0: take the node's value
+            rows, columns = np.nonzero(exact)
+            out[rows] = values[columns]
+        return out
+
+    def __repr__(self) -> str:
+        return f"BarycentricPolynomial(degree={self.degree}, dimension={self.dimension})"
+
+
+def interpolate_polynomial(
+    points, nodes=None, method: str = "vandermonde", *, extrapolate: bool = False
+):
+    """The polynomial of degree ``N - 1`` through ``N`` points, ``c(t_i) = P_i``.
+
+    Default nodes ``t_i = i / (N - 1)`` (the lecture's). ``method="vandermonde"`` solves
+    ``A X = P`` with ``A_i = [1, t_i, …, t_i^{N-1}]`` and returns a :class:`PolynomialCurve`
+    holding ``X`` (its ``condition_number`` is ``cond(A)``; an
+    :class:`IllConditionedWarning` says when it makes the coefficients unreliable).
+    ``method="barycentric"`` returns a :class:`BarycentricPolynomial`: the same polynomial,
+    evaluated stably.
+    """
+    method = as_choice(method, "method", ("vandermonde", "barycentric"))
+    points = as_points(points, minimum=1, needs="interpolate_polynomial")
+    n = points.shape[0]
+    if nodes is None:
+        nodes = np.linspace(0.0, 1.0, n) if n > 1 else np.array([0.0])
+    nodes = as_nodes(nodes, count=n)
+    if method == "barycentric":
+        return BarycentricPolynomial(points, nodes, extrapolate=extrapolate)
+    matrix = vandermonde(nodes)
+    condition = _condition_number(matrix)
+    _warn_if_unreliable(condition, f"interpolating {n} points with a degree-{n - 1} polynomial")
+    curve = PolynomialCurve(np.linalg.solve(matrix, points), extrapolate=extrapolate)
+    curve.nodes = nodes
+    curve.condition_number = condition
+    return curve
+
+
+def _parse_constraint(index: int, constraint, dimension: int | None):
+    name = f"constraints[{index}]"
+    try:
+        t, order, value = constraint
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{name} must be a triple (t, order, value), e.g. (0.5, 1, [1.0, 0.0]), "
+            f"got {constraint!r}"
+        ) from None
+    (t,), _ = as_parameter(t, name=f"{name} t")
+    order = as_int(order, f"{name} order", minimum=0)
+    value = as_vector(value, f"{name} value", dimension)
+    return float(t), order, value
+
+
+def polynomial_from_constraints(constraints, degree: int | None = None, *, extrapolate=False):
+    """The polynomial that meets point and derivative constraints ``c^(k)(t) = v``.
+
+    Each constraint is a triple ``(t, order, value)``: ``order = 0`` fixes the point at
+    ``t``, ``order = 1`` its tangent ``c'(t)``, and so on. The system has one row per
+    constraint, ``vandermonde([t], degree, derivative=order)``, e.g. for a cubic the
+    tangent row ``[0, 1, 2t, 3t²]``. Examples:
+
+    * 2 points + 2 derivatives, ``[(0, 0, P0), (1, 0, P1), (0, 1, M0), (1, 1, M1)]``:
+      the cubic Hermite segment;
+    * 3 points + 1 derivative, ``[(0, 0, P0), (0.5, 0, P1), (1, 0, P2), (0.5, 1, M)]``.
+
+    ``degree`` defaults to ``len(constraints) - 1``. A degree-``n`` polynomial has ``n + 1``
+    coefficients and needs exactly ``n + 1`` independent constraints: fewer leave more
+    unknowns than equations, more over-determine it (see :func:`fit_polynomial`); both
+    raise ``ValueError``, as does a set of constraints that does not pin the curve down.
+    """
+    try:
+        constraints = list(constraints)
+    except TypeError:
+        raise TypeError(
+            f"constraints must be a list of (t, order, value) triples, got {constraints!r}"
+        ) from None
+    if not constraints:
+        raise ValueError("constraints must hold at least one (t, order, value) triple, got none")
+    parsed = []
+    dimension = None
+    for i, constraint in enumerate(constraints):
+        t, order, value = _parse_constraint(i, constraint, dimension)
+        dimension = value.shape[0]
+        parsed.append((t, order, value))
+    count = len(parsed)
+    if degree is None:
+        degree = count - 1
+    degree = as_int(degree, "degree", minimum=0)
+    unknowns = degree + 1
+    if count < unknowns:
+        raise ValueError(
+            f"a degree-{degree} polynomial has {unknowns} coefficients per coordinate but "
+            f"only {count} constraints were given: more unknowns than equations, so there is "
+            f"no unique solution; add {unknowns - count} constraint"
+            f"{'s' if unknowns - count > 1 else ''} or lower the degree"
+        )
+    if count > unknowns:
+        raise ValueError(
+            f"a degree-{degree} polynomial has {unknowns} coefficients per coordinate but "
+            f"{count} constraints were given: the system is over-determined and in general "
+            "no polynomial of this degree meets them all; drop "
+            f"{count - unknowns}, raise the degree, or use fit_polynomial for least squares"
+        )
+    seen: dict[tuple[float, int], int] = {}
+    for i, (t, order, _) in enumerate(parsed):
+        if order > degree:
+            raise ValueError(
+                f"constraints[{i}] fixes derivative order {order}, but every derivative of "
+                f"order above {degree} of a degree-{degree} polynomial is zero"
+            )
+        if (t, order) in seen:
+            raise ValueError(
+                f"constraints[{seen[(t, order)]}] and constraints[{i}] both fix the "
+                f"order-{order} derivative at t={t!r}: the system is singular"
+            )
+        seen[(t, order)] = i
+    matrix = np.vstack([vandermonde([t], degree, derivative=order) for t, order, _ in parsed])
+    values = np.vstack([value for _, _, value in parsed])
+    condition = _condition_number(matrix)
+    if not math.isfinite(condition) or condition > 1e14:
+        raise ValueError(
+            "the constraints do not determine a unique polynomial: the system matrix is "
+            f"singular (condition number {condition:.2e}); e.g. only derivatives leave the "
+            "constant term free, so include at least one point constraint (order 0)"
+        )
+    _warn_if_unreliable(condition, f"solving {count} constraints")
+    curve = PolynomialCurve(np.linalg.solve(matrix, values), extrapolate=extrapolate)
+    curve.condition_number = condition
+    return curve
+
+
+def fit_polynomial(points, degree: int, nodes=None, *, extrapolate: bool = False):
+    """The least-squares polynomial of ``degree`` for more points than coefficients.
+
+    Minimises ``Σ_i |c(t_i) - P_i|²`` over polynomials of the given degree (default nodes
+    ``t_i = i / (N - 1)``). With ``N = degree + 1`` points it interpolates them. The result
+    carries ``nodes``, ``condition_number`` (of the rectangular Vandermonde matrix) and
+    ``residuals`` (``c(t_i) - P_i``, shape ``(N, d)``).
+    """
+    points = as_points(points, minimum=1, needs="fit_polynomial")
+    degree = as_int(degree, "degree", minimum=0)
+    n = points.shape[0]
+    if n < degree + 1:
+        raise ValueError(
+            f"fit_polynomial with degree={degree} needs at least {degree + 1} points, got {n}: "
+            "with fewer there are more unknowns than equations"
+        )
+    if nodes is None:
+        nodes = np.linspace(0.0, 1.0, n) if n > 1 else np.array([0.0])
+    nodes = as_nodes(nodes, count=n)
+    matrix = vandermonde(nodes, degree)
+    condition = _condition_number(matrix)
+    _warn_if_unreliable(condition, f"fitting a degree-{degree} polynomial")
+    coefficients, *_ = np.linalg.lstsq(matrix, points, rcond=None)
+    curve = PolynomialCurve(coefficients, extrapolate=extrapolate)
+    curve.nodes = nodes
+    curve.condition_number = condition
+    curve.residuals = matrix @ coefficients - points
+    return curve
