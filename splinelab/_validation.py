@@ -23,6 +23,9 @@ __all__ = [
 ]
 
 
+_minimum, _maximum = np.minimum.reduce, np.maximum.reduce
+
+
 def _describe(value) -> str:
     """A short description of ``value`` for an error message."""
     if isinstance(value, np.ndarray):
@@ -109,7 +112,9 @@ def as_parameter(t, *, extrapolate: bool = False, name: str = "t") -> tuple[np.n
 
     ``t`` must be finite and, unless ``extrapolate`` is true, lie in the domain ``[0, 1]``.
     """
-    if isinstance(t, float | int) and not isinstance(t, bool):
+    if type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1:
+        array, scalar = t, False  # the common case, kept cheap for slider callbacks
+    elif isinstance(t, float | int) and not isinstance(t, bool):
         array = np.array([t], dtype=float)
         scalar = True
     else:
@@ -124,8 +129,8 @@ def as_parameter(t, *, extrapolate: bool = False, name: str = "t") -> tuple[np.n
     if extrapolate:
         if not np.isfinite(array).all():
             _check_finite(array, name)
-    # One pass for the common case; NaN fails both comparisons and lands here too.
-    elif not ((array >= 0.0) & (array <= 1.0)).all():
+    # min and max propagate NaN, which fails both comparisons and lands here too.
+    elif array.size and not (_minimum(array) >= 0.0 and _maximum(array) <= 1.0):
         _check_finite(array, name)
         bad = array[(array < 0.0) | (array > 1.0)][0]
         raise ValueError(

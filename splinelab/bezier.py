@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from ._validation import as_int, as_parameter, as_points, as_real
-from .curve import Curve
+from .curve import Curve, _monomial_values
 
 __all__ = ["bernstein", "bernstein_basis", "de_casteljau", "BezierCurve"]
 
@@ -132,14 +132,7 @@ class BezierCurve(Curve):
                 return np.zeros((t.shape[0], self.dimension))
             return self._derived(order)._evaluate(t, 0)
         if self._monomial is not None:
-            out = np.empty((t.shape[0], self.dimension))
-            for c, rows in enumerate(self._monomial):  # Horner per coordinate
-                value = np.full(t.shape, rows[-1])
-                for coefficient in rows[-2::-1]:
-                    value *= t
-                    value += coefficient
-                out[:, c] = value
-            return out
+            return _monomial_values(self._monomial, t)
         out = np.empty((t.shape[0], self.dimension))
         for start in range(0, t.shape[0], _CHUNK):
             block = t[start : start + _CHUNK]

@@ -21,12 +21,22 @@ import numpy as np
 
 from ._validation import as_choice, as_points, as_real
 from .curve import PiecewisePolynomial
-from .hermite import HERMITE_MATRIX, CubicHermite
+from .hermite import CubicHermite
 
 __all__ = ["ENDS", "cardinal_tangents", "CardinalSpline", "catmull_rom"]
 
 #: How an open spline treats its first and last points.
 ENDS = ("control", "duplicate", "reflect")
+
+
+def _hermite_rows(p0, p1, m0, m1) -> list[np.ndarray]:
+    """Monomial coefficients ``a_0 … a_3`` of Hermite segments from ``p0`` to ``p1``.
+
+    ``a_0 = p_i``, ``a_1 = m_i``, ``a_2 = 3 (p_{i+1} - p_i) - 2 m_i - m_{i+1}``,
+    ``a_3 = 2 (p_i - p_{i+1}) + m_i + m_{i+1}``: ``HERMITE_MATRIX`` applied to every segment.
+    """
+    chord = p1 - p0
+    return [p0, m0, 3.0 * chord - (2.0 * m0 + m1), (m0 + m1) - 2.0 * chord]
 
 
 def cardinal_tangents(points, k: float = 0.5, *, closed: bool = False) -> np.ndarray:
@@ -101,13 +111,16 @@ class CardinalSpline(PiecewisePolynomial):
                 )
         self.knots = extended[1:-1]
         self.tangents = self.k * (extended[2:] - extended[:-2])
-        # geometry (4, S, d): p_i, p_{i+1}, m_i, m_{i+1} of every segment
-        geometry = np.stack(
-            [self.knots[:-1], self.knots[1:], self.tangents[:-1], self.tangents[1:]]
-        )
-        segments, dimension = geometry.shape[1], geometry.shape[2]
-        coefficients = (HERMITE_MATRIX @ geometry.reshape(4, -1)).reshape(4, segments, dimension)
-        super().__init__(coefficients, extrapolate=extrapolate)
+        self.extrapolate = bool(extrapolate)
+        self._set_shape(self.knots.shape[0] - 1, 3, self.knots.shape[1])
+
+    def _compute_table(self) -> np.ndarray:  # (S, 4, d)
+        p, m = self.knots, self.tangents
+        return np.stack(_hermite_rows(p[:-1], p[1:], m[:-1], m[1:]), axis=1)
+
+    def _compute_by_coordinate(self) -> np.ndarray:  # (d, 4, S), built from transposed inputs
+        p, m = np.ascontiguousarray(self.knots.T), np.ascontiguousarray(self.tangents.T)
+        return np.stack(_hermite_rows(p[:, :-1], p[:, 1:], m[:, :-1], m[:, 1:]), axis=1)
 
     def segment(self, i: int) -> CubicHermite:
         """Segment ``i`` as a :class:`CubicHermite` in its local parameter ``u ∈ [0, 1]``."""

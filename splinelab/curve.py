@@ -15,11 +15,19 @@ segment ``i`` covers ``[i/S, (i+1)/S]`` and has its own local parameter
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
-from ._validation import as_int, as_parameter
+from ._validation import _as_float_array, as_int, as_parameter
 
 __all__ = ["Curve", "PiecewisePolynomial"]
+
+#: Below this many parameter values a polynomial is evaluated as one small matrix product
+#: (fewer numpy calls); above it by Horner's rule per coordinate (less memory traffic).
+_SMALL = 4096
+#: Parameter values per block when evaluating piecewise curves (256 KiB per temporary).
+_CHUNK = 1 << 15
 
 
 class Curve:
@@ -49,16 +57,71 @@ class Curve:
         return out[0] if scalar else out
 
 
-def _differentiate_coefficients(coefficients: np.ndarray, order: int) -> np.ndarray:
-    """Monomial coefficients (ascending powers, axis 0) of the ``order``-th derivative."""
-    degree = coefficients.shape[0] - 1
-    if order > degree:
-        return np.zeros((1, *coefficients.shape[1:]))
+def _derivative_factors(degree: int, order: int) -> np.ndarray:
+    """``p! / (p - order)!`` for the powers ``p = order … degree`` (the falling factorials)."""
     powers = np.arange(order, degree + 1, dtype=float)
     factor = np.ones_like(powers)
-    for j in range(order):  # falling factorial p (p-1) ... (p-order+1)
+    for j in range(order):
         factor *= powers - j
-    return coefficients[order:] * factor.reshape((-1,) + (1,) * (coefficients.ndim - 1))
+    return factor
+
+
+def _differentiate_coefficients(coefficients: np.ndarray, order: int, axis: int = 0):
+    """Monomial coefficients (ascending powers along ``axis``) of the ``order``-th derivative."""
+    coefficients = np.moveaxis(coefficients, axis, 0)
+    degree = coefficients.shape[0] - 1
+    if order > degree:
+        derived = np.zeros((1, *coefficients.shape[1:]))
+    else:
+        factor = _derivative_factors(degree, order)
+        derived = coefficients[order:] * factor.reshape((-1,) + (1,) * (coefficients.ndim - 1))
+    return np.moveaxis(derived, 0, axis)
+
+
+def _monomial_values(by_coordinate: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """``Σ_j a_j t^j`` for coefficients ``by_coordinate`` of shape ``(d, degree + 1)``.
+
+    Returns shape ``(m, d)`` (a transposed view: each coordinate is contiguous).
+    """
+    dimension, count = by_coordinate.shape
+    if count == 1:  # a constant
+        return np.broadcast_to(by_coordinate[:, 0], (t.shape[0], dimension)).copy()
+    if t.shape[0] <= _SMALL:  # rows 1, t, t², … and one small matrix product
+        powers = np.empty((count, t.shape[0]))
+        powers[0] = 1.0
+        powers[1] = t
+        for j in range(2, count):
+            np.multiply(powers[j - 1], t, out=powers[j])
+        return np.dot(by_coordinate, powers).T
+    out = np.empty((dimension, t.shape[0]))
+    for start in range(0, t.shape[0], _CHUNK):  # Horner, in blocks that stay in cache
+        block = t[start : start + _CHUNK]
+        for c in range(dimension):
+            row, value = by_coordinate[c], out[c, start : start + _CHUNK]
+            np.multiply(block, row[-1], out=value)
+            for coefficient in row[-2:0:-1]:
+                value += coefficient
+                value *= block
+            value += row[0]
+    return out.T
+
+
+@lru_cache(maxsize=64)
+def _sample_matrix(degree: int, dimension: int, per_segment: int, order: int) -> np.ndarray:
+    """The matrix ``K`` with ``table (S, (degree+1)·d) @ K = samples (S, per_segment·d)``.
+
+    ``K = kron(B.T, I_d)`` where ``B[j, p] = d^order/du^order u^p`` at ``u = j/per_segment``:
+    one matrix product yields every segment's samples already in curve order.
+    """
+    u = np.arange(per_segment) / per_segment
+    basis = np.zeros((per_segment, degree + 1))
+    if order <= degree:
+        basis[:, order:] = _derivative_factors(degree, order) * u[:, None] ** np.arange(
+            degree + 1 - order
+        )
+    matrix = np.kron(basis.T, np.eye(dimension))
+    matrix.setflags(write=False)
+    return matrix
 
 
 class PiecewisePolynomial(Curve):
@@ -75,7 +138,7 @@ class PiecewisePolynomial(Curve):
     """
 
     def __init__(self, coefficients, *, extrapolate: bool = False):
-        coefficients = np.asarray(coefficients, dtype=float)
+        coefficients = _as_float_array(coefficients, "coefficients")
         if coefficients.ndim != 3 or min(coefficients.shape) < 1:
             raise ValueError(
                 "coefficients must have shape (degree + 1, segments, d), "
@@ -83,16 +146,43 @@ class PiecewisePolynomial(Curve):
             )
         if not np.isfinite(coefficients).all():
             raise ValueError("coefficients must be finite")
-        self._set_coefficients(coefficients)
+        self._set_shape(coefficients.shape[1], coefficients.shape[0] - 1, coefficients.shape[2])
+        self._table_cache = np.ascontiguousarray(coefficients.transpose(1, 0, 2))
         self.extrapolate = bool(extrapolate)
 
-    def _set_coefficients(self, coefficients: np.ndarray) -> None:
-        self.coefficients = coefficients
-        self.degree = coefficients.shape[0] - 1
-        self.n_segments = coefficients.shape[1]
-        self.dimension = coefficients.shape[2]
-        # Per coordinate and power a contiguous 1-D array, for fast gathers with np.take.
-        self._by_coordinate = {0: np.ascontiguousarray(coefficients.transpose(2, 0, 1))}
+    def _set_shape(self, segments: int, degree: int, dimension: int) -> None:
+        """Set the sizes and empty the caches; the coefficients are built on first use.
+
+        Two layouts serve two routes: the table ``(S, degree + 1, d)`` for :meth:`sample`
+        (one matrix product) and one row per coordinate and power ``(d, degree + 1, S)``
+        for ``curve(t)`` (gathers). A subclass that knows its segments' geometry builds
+        either directly (``_compute_table``, ``_compute_by_coordinate``); by default each is
+        the transpose of the other.
+        """
+        self.n_segments, self.degree, self.dimension = segments, degree, dimension
+        self._table_cache: np.ndarray | None = None
+        self._by_coordinate: dict[int, np.ndarray] = {}
+
+    def _compute_table(self) -> np.ndarray:
+        return np.ascontiguousarray(self._coefficients_by_coordinate(0).transpose(2, 1, 0))
+
+    def _compute_by_coordinate(self) -> np.ndarray:
+        return np.ascontiguousarray(self._table.transpose(2, 1, 0))
+
+    @property
+    def _table(self) -> np.ndarray:
+        """The coefficients as a C-contiguous ``(S, degree + 1, d)`` table."""
+        if self._table_cache is None:
+            self._table_cache = self._compute_table()
+        return self._table_cache
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """Monomial coefficients ``a_{j,i}`` in the local parameter.
+
+        Shape ``(degree + 1, S, d)``: ``coefficients[j, i]`` multiplies ``u^j`` in segment ``i``.
+        """
+        return self._table.transpose(1, 0, 2)
 
     @property
     def breakpoints(self) -> np.ndarray:
@@ -100,39 +190,51 @@ class PiecewisePolynomial(Curve):
         return np.linspace(0.0, 1.0, self.n_segments + 1)
 
     def _coefficients_by_coordinate(self, order: int) -> np.ndarray:
-        """Coefficients of the ``order``-th derivative in ``u``, shape ``(d, degree+1, S)``."""
+        """Coefficients of the ``order``-th derivative in ``u``, shape ``(d, degree+1-order, S)``.
+
+        Each coordinate and power is a contiguous row, for fast gathers with ``np.take``.
+        """
         cached = self._by_coordinate.get(order)
         if cached is None:
-            derived = _differentiate_coefficients(self.coefficients, order)
-            cached = np.ascontiguousarray(derived.transpose(2, 0, 1))
+            if order == 0:
+                cached = self._compute_by_coordinate()
+            else:
+                cached = _differentiate_coefficients(self._coefficients_by_coordinate(0), order, 1)
+            cached = np.ascontiguousarray(cached)  # contiguous rows make np.take fast
             self._by_coordinate[order] = cached
         return cached
 
     def _locate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Segment index and local parameter of each ``t``; t = 1 belongs to the last one."""
         scaled = t * self.n_segments
-        index = np.floor(scaled).astype(np.intp)
-        np.clip(index, 0, self.n_segments - 1, out=index)
-        return index, scaled - index
+        index = scaled.astype(np.intp)  # truncation: floor for t >= 0
+        if self.extrapolate:
+            np.clip(index, 0, self.n_segments - 1, out=index)
+        else:
+            np.minimum(index, self.n_segments - 1, out=index)
+        return index, np.subtract(scaled, index, out=scaled)
 
     def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
-        index, u = self._locate(t)
         coefficients = self._coefficients_by_coordinate(order)
-        out = np.empty((t.shape[0], self.dimension))
-        for c in range(self.dimension):
-            rows = coefficients[c]
-            value = np.take(rows[-1], index)
-            for j in range(rows.shape[0] - 2, -1, -1):  # Horner
-                value *= u
-                value += np.take(rows[j], index)
-            out[:, c] = value
+        out = np.empty((self.dimension, t.shape[0]))
+        gathered = np.empty(min(t.shape[0], _CHUNK))
+        # Blocks small enough that every temporary stays in cache: about twice as fast
+        # for a million values as whole-array passes, which are bound by memory traffic.
+        for start in range(0, t.shape[0], _CHUNK):
+            stop = min(start + _CHUNK, t.shape[0])
+            index, u = self._locate(t[start:stop])
+            scratch = gathered[: stop - start]
+            for c in range(self.dimension):  # Horner on gathered coefficients
+                rows, value = coefficients[c], out[c, start:stop]
+                # mode="clip" (the indices are in range already) avoids buffering `out`
+                np.take(rows[-1], index, out=value, mode="clip")
+                for j in range(rows.shape[0] - 2, -1, -1):
+                    value *= u
+                    np.take(rows[j], index, out=scratch, mode="clip")
+                    value += scratch
         if order:
             out *= float(self.n_segments) ** order  # chain rule: d/dt = S d/du
-        return out
-
-    def _local_basis(self, u: np.ndarray) -> np.ndarray:
-        """Rows ``[1, u, u², …]`` for the local parameter values ``u``."""
-        return np.vander(u, self.degree + 1, increasing=True)
+        return out.T
 
     def sample_parameters(self, per_segment: int = 16) -> np.ndarray:
         """The parameter values that :meth:`sample` evaluates, shape ``(S·per_segment + 1,)``."""
@@ -140,22 +242,27 @@ class PiecewisePolynomial(Curve):
         count = self.n_segments * per_segment
         return np.arange(count + 1) / count
 
-    def sample(self, per_segment: int = 16) -> np.ndarray:
+    def sample(self, per_segment: int = 16, order: int = 0) -> np.ndarray:
         """Points at ``per_segment`` equal local steps in every segment, plus the end point.
 
-        Returns shape ``(S·per_segment + 1, d)``: the same points as
-        ``curve(curve.sample_parameters(per_segment))``, computed as one matrix product
-        of the local basis with every segment's coefficients (what a figure draws).
+        Returns shape ``(S·per_segment + 1, d)``: the same values as
+        ``curve(curve.sample_parameters(per_segment))`` (or ``curve.derivative(…, order)``),
+        computed as one matrix product of every segment's coefficients with the local
+        basis (what a figure draws).
         """
         per_segment = as_int(per_segment, "per_segment", minimum=1)
-        u = np.arange(per_segment) / per_segment
-        basis = self._local_basis(u)  # (per_segment, degree + 1)
+        order = as_int(order, "order", minimum=0)
         segments, dimension = self.n_segments, self.dimension
-        flat = self.coefficients.reshape(self.degree + 1, segments * dimension)
-        points = (basis @ flat).reshape(per_segment, segments, dimension)
+        matrix = _sample_matrix(self.degree, dimension, per_segment, order)
         out = np.empty((segments * per_segment + 1, dimension))
-        out[:-1].reshape(segments, per_segment, dimension)[...] = points.transpose(1, 0, 2)
-        out[-1] = self.coefficients[:, -1, :].sum(axis=0)  # the last segment at u = 1
+        flat = self._table.reshape(segments, -1)
+        np.matmul(flat, matrix, out=out[:-1].reshape(segments, per_segment * dimension))
+        if order <= self.degree:  # the last segment at u = 1
+            out[-1] = _derivative_factors(self.degree, order) @ self._table[-1, order:]
+        else:
+            out[-1] = 0.0
+        if order:
+            out *= float(segments) ** order
         return out
 
     def _segment_index(self, i) -> int:
@@ -171,7 +278,7 @@ class PiecewisePolynomial(Curve):
         """Segment ``i`` as a curve of its own local parameter ``u ∈ [0, 1]``."""
         from .polynomial import PolynomialCurve
 
-        return PolynomialCurve(self.coefficients[:, self._segment_index(i), :])
+        return PolynomialCurve(self._table[self._segment_index(i)])
 
     def __repr__(self) -> str:
         return (

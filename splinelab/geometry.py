@@ -185,7 +185,7 @@ def parameter_at_length(curve, s):
     starts, lengths = _length_table(curve, 0.0, 1.0)
     cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
     total = cumulative[-1]
-    slack = 1e-12 * max(total, 1.0)
+    slack = 1e-12 * total
     if s_array.size and (s_array.min() < -slack or s_array.max() > total + slack):
         bad = s_array[(s_array < -slack) | (s_array > total + slack)][0]
         raise ValueError(
@@ -200,7 +200,7 @@ def parameter_at_length(curve, s):
     t = lo + np.clip(share, 0.0, 1.0) * (hi - lo)
     for _ in range(50):
         error = _gauss(curve, base, t) - remaining
-        active = np.abs(error) > 1e-13 * max(total, 1.0)
+        active = np.abs(error) > 1e-13 * total
         if not active.any():
             break
         # keep the bracket [lo, hi] around the root of the increasing function error(t)

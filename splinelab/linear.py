@@ -49,7 +49,9 @@ class PiecewiseLinear(PiecewisePolynomial):
     def __init__(self, points, *, extrapolate: bool = False):
         self.points = as_points(points, minimum=2, needs="PiecewiseLinear")
         start, end = self.points[:-1], self.points[1:]
-        super().__init__(np.stack([start, end - start]), extrapolate=extrapolate)
+        self.extrapolate = bool(extrapolate)
+        self._set_shape(start.shape[0], 1, start.shape[1])
+        self._table_cache = np.stack([start, end - start], axis=1)  # a_0 = P_i, a_1 = P_{i+1}-P_i
 
     @property
     def nodes(self) -> np.ndarray:

@@ -24,7 +24,7 @@ from ._validation import (
     as_points,
     as_vector,
 )
-from .curve import Curve, _differentiate_coefficients
+from .curve import Curve, _differentiate_coefficients, _monomial_values
 
 __all__ = [
     "IllConditionedWarning",
@@ -148,19 +148,15 @@ class PolynomialCurve(Curve):
         self.degree = coefficients.shape[0] - 1
         self.dimension = coefficients.shape[1]
         self.extrapolate = bool(extrapolate)
-        self._derived = {0: coefficients}
+        self._by_coordinate: dict[int, np.ndarray] = {}
 
     def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
-        coefficients = self._derived.get(order)
-        if coefficients is None:
-            coefficients = _differentiate_coefficients(self.coefficients, order)
-            self._derived[order] = coefficients
-        column = t[:, None]
-        out = np.repeat(coefficients[-1][None, :], t.shape[0], axis=0)
-        for row in coefficients[-2::-1]:  # Horner
-            out *= column
-            out += row
-        return out
+        by_coordinate = self._by_coordinate.get(order)
+        if by_coordinate is None:  # (d, degree + 1 - order), one contiguous row per coordinate
+            derived = _differentiate_coefficients(self.coefficients, order)
+            by_coordinate = np.ascontiguousarray(derived.T)
+            self._by_coordinate[order] = by_coordinate
+        return _monomial_values(by_coordinate, t)
 
     def __repr__(self) -> str:
         return f"PolynomialCurve(degree={self.degree}, dimension={self.dimension})"
@@ -236,8 +232,12 @@ class BarycentricPolynomial(Curve):
         exact = difference == 0.0
         hit_rows = exact.any(axis=1)
         difference[exact] = 1.0
-        kernel = self.weights / difference
-        out = (kernel @ values) / kernel.sum(axis=1, keepdims=True)
+        # Scale each row by its smallest |t - t_j| (it cancels): no overflow for t within
+        # a subnormal distance of a node. Rows that hit a node are overwritten below.
+        nearest = np.abs(difference).min(axis=1, keepdims=True)
+        kernel = self.weights * (nearest / difference)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out = (kernel @ values) / kernel.sum(axis=1, keepdims=True)
         if hit_rows.any():  # at a node the formula is 0/0: take the node's value
             rows, columns = np.nonzero(exact)
             out[rows] = values[columns]
@@ -285,7 +285,10 @@ def _parse_constraint(index: int, constraint, dimension: int | None):
             f"{name} must be a triple (t, order, value), e.g. (0.5, 1, [1.0, 0.0]), "
             f"got {constraint!r}"
         ) from None
-    (t,), _ = as_parameter(t, name=f"{name} t")
+    t_array, _ = as_parameter(t, name=f"{name} t")
+    if t_array.size != 1:
+        raise ValueError(f"{name} t must be a single parameter value, got {t_array.size} values")
+    (t,) = t_array
     order = as_int(order, f"{name} order", minimum=0)
     value = as_vector(value, f"{name} value", dimension)
     return float(t), order, value
