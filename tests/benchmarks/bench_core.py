@@ -79,8 +79,10 @@ def bench_bezier(repeat: int, rng: np.random.Generator) -> list[bool]:
         if m == 200:
             met = ours < 20e-6
             results.append(met)
-            print(f"  {'':<34} one evaluation at m = 200: {fmt(ours)}, target < 20 µs: "
-                  f"{'met' if met else 'MISSED'}")
+            print(
+                f"  {'':<34} one evaluation at m = 200: {fmt(ours)}, target < 20 µs: "
+                f"{'met' if met else 'MISSED'}"
+            )
     return results
 
 
@@ -110,10 +112,15 @@ def bench_catmull_rom(repeat: int, rng: np.random.Generator) -> list[bool]:
         assert np.allclose(via_call(), oracle(), rtol=0, atol=1e-9 * np.abs(points).max())
         theirs = median_time(oracle, repeat)
         big = n == 100_000
-        ok1 = row(f"n = {n:>7,}, sample(10)", median_time(via_sample, repeat), theirs,
-                  "<=0.5x" if big else "")
-        ok2 = row(f"n = {n:>7,}, curve(t)", median_time(via_call, repeat), theirs,
-                  "<=1.5x" if big else "")
+        ok1 = row(
+            f"n = {n:>7,}, sample(10)",
+            median_time(via_sample, repeat),
+            theirs,
+            "<=0.5x" if big else "",
+        )
+        ok2 = row(
+            f"n = {n:>7,}, curve(t)", median_time(via_call, repeat), theirs, "<=1.5x" if big else ""
+        )
         results += [ok for ok in (ok1, ok2) if ok is not None]
     return results
 
