@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import as_int, as_parameter, as_vector
-from .polynomial import PolynomialCurve
+from .polynomial import PolynomialCurve, vandermonde
 
 __all__ = ["HERMITE_MATRIX", "hermite_basis", "CubicHermite"]
 
@@ -41,8 +41,6 @@ def hermite_basis(t, derivative: int = 0, *, extrapolate: bool = False) -> np.nd
     """
     derivative = as_int(derivative, "derivative", minimum=0)
     t, scalar = as_parameter(t, extrapolate=extrapolate)
-    from .polynomial import vandermonde
-
     basis = vandermonde(t, 3, derivative=derivative) @ HERMITE_MATRIX
     return basis[0] if scalar else basis
 

@@ -1,0 +1,27 @@
+"""Self-checking exercises: ``check_<name>(your_function)`` tells you whether it is right.
+
+Each check runs your function on fixed and random cases and returns a short verdict:
+"correct", or the first input that failed with the expected and the returned value and a
+hint aimed at the mistake it looks like. Your code's errors are reported in one line.
+"""
+
+from ._checking import Verdict
+from .introduction import check_classify_join, check_moved_fraction, check_polyline_length
+from .linear import check_lerp, check_piecewise_linear, check_polyline_velocity
+from .polynomial import check_cubic_coefficients, check_derivative_row, check_vandermonde_matrix
+
+__all__ = [
+    "Verdict",
+    # lesson 00
+    "check_polyline_length",
+    "check_classify_join",
+    "check_moved_fraction",
+    # lesson 01
+    "check_lerp",
+    "check_piecewise_linear",
+    "check_polyline_velocity",
+    # lesson 02
+    "check_vandermonde_matrix",
+    "check_cubic_coefficients",
+    "check_derivative_row",
+]

@@ -1,0 +1,159 @@
+"""Checks for the exercises of lesson 01, *Linear interpolation*."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._checking import Case, Mistake, run_check
+
+__all__ = ["check_lerp", "check_piecewise_linear", "check_polyline_velocity"]
+
+
+def _lerp(a, b, t):
+    return (1.0 - t) * np.asarray(a, float) + t * np.asarray(b, float)
+
+
+def check_lerp(student):
+    """Check ``lerp(a, b, t) = (1 - t) a + t b`` for numbers and points, any real t."""
+    rng = np.random.default_rng(10)
+    a, b = np.array([0.0, 0.0]), np.array([2.0, 4.0])
+    cases = [
+        Case((a, b, 0.0), _lerp(a, b, 0.0), "t = 0 gives a"),
+        Case((a, b, 1.0), _lerp(a, b, 1.0), "t = 1 gives b"),
+        Case((a, b, 0.25), _lerp(a, b, 0.25)),
+        Case((3.0, 7.0, 0.5), _lerp(3.0, 7.0, 0.5), "numbers"),
+        Case((a, b, 1.5), _lerp(a, b, 1.5), "t > 1 extrapolates"),
+    ]
+    for _ in range(5):
+        p, q, t = rng.normal(size=2), rng.normal(size=2), float(rng.uniform(-0.5, 1.5))
+        cases.append(Case((p, q, t), _lerp(p, q, t)))
+    mistakes = [
+        Mistake(lambda a, b, t: _lerp(b, a, t), "a and b are swapped: at t = 0 lerp must give a."),
+        Mistake(
+            lambda a, b, t: np.asarray(a, float) + t * np.asarray(b, float),
+            "a + t·b moves in the direction of b, not towards b: use a + t·(b - a).",
+        ),
+        Mistake(
+            lambda a, b, t: t * np.asarray(a, float) + (1 - t) * np.asarray(b, float),
+            "the weights are the wrong way round: a gets (1 - t), b gets t.",
+        ),
+        Mistake(
+            lambda a, b, t: (
+                np.clip(t, 0, 1) * np.asarray(b, float)
+                + (1 - np.clip(t, 0, 1)) * np.asarray(a, float)
+            ),
+            "do not clamp t: outside [0, 1] lerp continues along the line (extrapolation).",
+        ),
+    ]
+    return run_check(
+        "lerp",
+        student,
+        cases,
+        mistakes,
+        signature="lerp(a, b, t)",
+        hint="lerp(a, b, t) = (1 - t)·a + t·b works for numbers and numpy arrays alike.",
+    )
+
+
+def _piecewise_linear(points, t):
+    points = np.asarray(points, float)
+    segments = len(points) - 1
+    i = min(int(np.floor(t * segments)), segments - 1)
+    u = t * segments - i
+    return (1 - u) * points[i] + u * points[i + 1]
+
+
+def check_piecewise_linear(student):
+    """Check ``piecewise_linear(points, t)``: the polygon through ``points`` at nodes i/(n-1)."""
+    rng = np.random.default_rng(11)
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    cases = [
+        Case((square, 0.0), _piecewise_linear(square, 0.0), "t = 0, the first point"),
+        Case((square, 1 / 3), _piecewise_linear(square, 1 / 3), "t = 1/3, a node"),
+        Case((square, 0.5), _piecewise_linear(square, 0.5), "half-way along the middle side"),
+        Case((square, 1.0), _piecewise_linear(square, 1.0), "t = 1, the last point"),
+        Case((square, 0.9), _piecewise_linear(square, 0.9)),
+    ]
+    for _ in range(6):
+        points = rng.normal(size=(int(rng.integers(2, 7)), 2))
+        t = float(rng.random())
+        cases.append(Case((points, t), _piecewise_linear(points, t)))
+
+    def nodes_over_n(points, t):  # t_i = i / n instead of i / (n - 1)
+        points = np.asarray(points, float)
+        n = len(points)
+        i = min(int(np.floor(t * n)), n - 2)
+        u = t * n - i
+        return (1 - u) * points[i] + u * points[i + 1]
+
+    def global_t(points, t):  # the right segment, but t used as its local parameter
+        points = np.asarray(points, float)
+        segments = len(points) - 1
+        i = min(int(np.floor(t * segments)), segments - 1)
+        return (1 - t) * points[i] + t * points[i + 1]
+
+    mistakes = [
+        Mistake(
+            nodes_over_n,
+            "with n points there are n - 1 segments: the nodes are t_i = i / (n - 1), not i / n.",
+        ),
+        Mistake(
+            global_t,
+            "inside segment i use the local parameter u = (n - 1)·t - i, not t itself.",
+        ),
+    ]
+    return run_check(
+        "piecewise_linear",
+        student,
+        cases,
+        mistakes,
+        signature="piecewise_linear(points, t)",
+        hint="find the segment i = floor((n - 1)·t) (the last one when t = 1), then "
+        "lerp(P_i, P_{i+1}, u) with u = (n - 1)·t - i.",
+    )
+
+
+def _velocity(points, t):
+    points = np.asarray(points, float)
+    segments = len(points) - 1
+    i = min(int(np.floor(t * segments)), segments - 1)
+    return segments * (points[i + 1] - points[i])
+
+
+def check_polyline_velocity(student):
+    """Check ``polyline_velocity(points, t)``: ``dc/dt = (n - 1)(P_{i+1} - P_i)`` in segment i."""
+    rng = np.random.default_rng(12)
+    points = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
+    cases = [
+        Case((points, 0.25), _velocity(points, 0.25), "inside the first segment"),
+        Case((points, 0.75), _velocity(points, 0.75), "inside the second segment"),
+        Case((points, 1.0), _velocity(points, 1.0), "t = 1 belongs to the last segment"),
+    ]
+    for _ in range(6):
+        p = rng.normal(size=(int(rng.integers(2, 7)), 2))
+        t = float(rng.random())
+        cases.append(Case((p, t), _velocity(p, t)))
+    mistakes = [
+        Mistake(
+            lambda p, t: _velocity(p, t) / (len(p) - 1),
+            "P_{i+1} - P_i is the velocity per unit of the local parameter u; with "
+            "u = (n - 1)·t the chain rule multiplies it by n - 1.",
+        ),
+        Mistake(
+            lambda p, t: -_velocity(p, t),
+            "the velocity points from P_i towards P_{i+1}: P_{i+1} - P_i, not P_i - P_{i+1}.",
+        ),
+        Mistake(
+            lambda p, t: _velocity(p, t) * len(p) / (len(p) - 1),
+            "the factor is the number of segments, n - 1, not the number of points.",
+        ),
+    ]
+    return run_check(
+        "polyline_velocity",
+        student,
+        cases,
+        mistakes,
+        signature="polyline_velocity(points, t)",
+        hint="in segment i = floor((n - 1)·t) the curve is P_i + u (P_{i+1} - P_i) with "
+        "u = (n - 1)·t - i, so dc/dt = (n - 1)(P_{i+1} - P_i).",
+    )
