@@ -1,5 +1,7 @@
 """The self-checking exercises: reference solutions pass, typical mistakes get their hint."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -54,6 +56,42 @@ def derivative_row(t, degree):
     return np.array([j * t ** (j - 1) if j else 0.0 for j in range(degree + 1)])
 
 
+def de_casteljau_step(points, t):
+    return (1 - t) * points[:-1] + t * points[1:]
+
+
+def de_casteljau_point(points, t):
+    while len(points) > 1:
+        points = de_casteljau_step(points, t)
+    return points[0]
+
+
+def bernstein_value(n, i, t):
+    return math.comb(n, i) * (1 - t) ** (n - i) * t**i
+
+
+def bezier_end_tangents(points):
+    n = len(points) - 1
+    return np.array([n * (points[1] - points[0]), n * (points[-1] - points[-2])])
+
+
+def cardinal_tangents(points, k):
+    return k * (points[2:] - points[:-2])
+
+
+def hermite_weights(t):
+    return np.array(
+        [2 * t**3 - 3 * t**2 + 1, -2 * t**3 + 3 * t**2, t**3 - 2 * t**2 + t, t**3 - t**2]
+    )
+
+
+def segment_bezier(points, i, k):
+    p = points
+    q1 = p[i] + k / 3 * (p[i + 1] - p[i - 1])
+    q2 = p[i + 1] - k / 3 * (p[i + 2] - p[i])
+    return np.array([p[i], q1, q2, p[i + 1]])
+
+
 # -- typical wrong answers that need more than a lambda ------------------------------------
 
 
@@ -75,6 +113,12 @@ def no_last_segment(points, t):  # t = 1 runs off the end
     return lerp(points[i], points[i + 1], t * (n - 1) - i)
 
 
+def q2_plus(points, i, k):  # the sign of q_2's offset
+    q = segment_bezier(points, i, k)
+    q[2] = points[i + 1] + k / 3 * (points[i + 2] - points[i])
+    return q
+
+
 REFERENCE = {
     ex.check_polyline_length: polyline_length,
     ex.check_classify_join: classify_join,
@@ -85,6 +129,13 @@ REFERENCE = {
     ex.check_vandermonde_matrix: vandermonde_matrix,
     ex.check_cubic_coefficients: cubic_coefficients,
     ex.check_derivative_row: derivative_row,
+    ex.check_de_casteljau_step: de_casteljau_step,
+    ex.check_de_casteljau_point: de_casteljau_point,
+    ex.check_bernstein_value: bernstein_value,
+    ex.check_bezier_end_tangents: bezier_end_tangents,
+    ex.check_cardinal_tangents: cardinal_tangents,
+    ex.check_hermite_weights: hermite_weights,
+    ex.check_segment_bezier: segment_bezier,
 }
 
 
@@ -224,6 +275,59 @@ WRONG = [
         lambda t, n: np.arange(n + 1) * t ** np.arange(n + 1),
         "drops by one",
     ),
+    # lesson 03
+    (ex.check_de_casteljau_step, lambda p, t: t * p[:-1] + (1 - t) * p[1:], "swapped"),
+    (
+        ex.check_de_casteljau_step,
+        lambda p, t: np.vstack([de_casteljau_step(p, t), p[-1:]]),
+        "one point fewer",
+    ),
+    (ex.check_de_casteljau_step, de_casteljau_point, "whole cascade"),
+    (ex.check_de_casteljau_point, de_casteljau_step, "keep going"),
+    (ex.check_de_casteljau_point, lambda p, t: de_casteljau_point(p, 1 - t), "backwards"),
+    (ex.check_de_casteljau_point, lambda p, t: (1 - t) * p[0] + t * p[-1], "straight line"),
+    (ex.check_de_casteljau_point, lambda p, t: p.mean(axis=0), "ignores t"),
+    (ex.check_bernstein_value, lambda n, i, t: (1 - t) ** (n - i) * t**i, "math.comb"),
+    (
+        ex.check_bernstein_value,
+        lambda n, i, t: math.comb(n, i) * t ** (n - i) * (1 - t) ** i,
+        "powers are swapped",
+    ),
+    (
+        ex.check_bernstein_value,
+        lambda n, i, t: math.comb(n, i) * (1 - t) ** (n - i - 1) * t**i,
+        "add up to n",
+    ),
+    (
+        ex.check_bezier_end_tangents,
+        lambda p: np.array([p[1] - p[0], p[-1] - p[-2]]),
+        "degree N as a factor",
+    ),
+    (
+        ex.check_bezier_end_tangents,
+        lambda p: len(p) * np.array([p[1] - p[0], p[-1] - p[-2]]),
+        "one less than the number",
+    ),
+    (
+        ex.check_bezier_end_tangents,
+        lambda p: (len(p) - 1) * np.array([p[1] - p[0], p[-2] - p[-1]]),
+        "arrives from P_{N-1}",
+    ),
+    # lesson 04
+    (ex.check_cardinal_tangents, lambda p, k: k * (p[2:] - p[1:-1]), "both neighbours"),
+    (ex.check_cardinal_tangents, lambda p, k: 0.5 * (p[2:] - p[:-2]), "strain k"),
+    (ex.check_cardinal_tangents, lambda p, k: 2 * k * np.gradient(p, axis=0), "n - 2 rows"),
+    (ex.check_cardinal_tangents, lambda p, k: k * (p[:-2] - p[2:]), "forwards"),
+    (ex.check_hermite_weights, lambda t: hermite_weights(t)[[0, 2, 1, 3]], "points first"),
+    (
+        ex.check_hermite_weights,
+        lambda t: hermite_weights(t) * np.array([1, 1, 1, -1]),
+        "negative inside",
+    ),
+    (ex.check_hermite_weights, lambda t: np.array([1 - t, t, 0, 0]), "lerp's weights"),
+    (ex.check_segment_bezier, lambda p, i, k: segment_bezier(p, i, 3 * k), "k/3"),
+    (ex.check_segment_bezier, q2_plus, "behind P_{i+1}"),
+    (ex.check_segment_bezier, lambda p, i, k: segment_bezier(p, i, k)[1:3], "all four"),
 ]
 
 

@@ -6,6 +6,13 @@ hint aimed at the mistake it looks like. Your code's errors are reported in one 
 """
 
 from ._checking import Verdict
+from .bezier import (
+    check_bernstein_value,
+    check_bezier_end_tangents,
+    check_de_casteljau_point,
+    check_de_casteljau_step,
+)
+from .cardinal import check_cardinal_tangents, check_hermite_weights, check_segment_bezier
 from .introduction import check_classify_join, check_moved_fraction, check_polyline_length
 from .linear import check_lerp, check_piecewise_linear, check_polyline_velocity
 from .polynomial import check_cubic_coefficients, check_derivative_row, check_vandermonde_matrix
@@ -24,4 +31,13 @@ __all__ = [
     "check_vandermonde_matrix",
     "check_cubic_coefficients",
     "check_derivative_row",
+    # lesson 03
+    "check_de_casteljau_step",
+    "check_de_casteljau_point",
+    "check_bernstein_value",
+    "check_bezier_end_tangents",
+    # lesson 04
+    "check_cardinal_tangents",
+    "check_hermite_weights",
+    "check_segment_bezier",
 ]

@@ -1,0 +1,201 @@
+"""Checks for the exercises of lesson 03, *Bézier curves*."""
+
+from __future__ import annotations
+
+from math import comb
+
+import numpy as np
+
+from ._checking import Case, Mistake, run_check
+
+__all__ = [
+    "check_de_casteljau_step",
+    "check_de_casteljau_point",
+    "check_bernstein_value",
+    "check_bezier_end_tangents",
+]
+
+
+def _step(points, t):
+    points = np.asarray(points, float)
+    return (1 - t) * points[:-1] + t * points[1:]
+
+
+def _point(points, t):
+    level = np.asarray(points, float)
+    while len(level) > 1:
+        level = _step(level, t)
+    return level[0]
+
+
+def _control_polygons(seed: int, count: int = 5):
+    rng = np.random.default_rng(seed)
+    return [rng.normal(size=(int(rng.integers(2, 7)), 2)) for _ in range(count)], rng
+
+
+def check_de_casteljau_step(student):
+    """Check ``de_casteljau_step(points, t)``: one level of the cascade, ``n - 1`` points.
+
+    ``P_i' = (1 - t) P_i + t P_{i+1}`` for ``i = 0 … n - 2``.
+    """
+    quad = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]])
+    cases = [
+        Case((quad, 0.5), _step(quad, 0.5), "three points, t = 1/2"),
+        Case((quad, 0.25), _step(quad, 0.25)),
+        Case((quad[:2], 0.3), _step(quad[:2], 0.3), "two points give one"),
+    ]
+    polygons, rng = _control_polygons(30)
+    cases += [
+        Case((p, float(t)), _step(p, t)) for p, t in zip(polygons, rng.random(5), strict=True)
+    ]
+    mistakes = [
+        Mistake(
+            lambda p, t: t * np.asarray(p)[:-1] + (1 - t) * np.asarray(p)[1:],
+            "the weights are swapped: P_i gets (1 - t) and P_{i+1} gets t, so that t = 0 "
+            "keeps the first point.",
+        ),
+        Mistake(
+            lambda p, t: np.vstack([_step(p, t), np.asarray(p)[-1:]]),
+            "a level has one point fewer than the one before: n points give n - 1.",
+        ),
+        Mistake(
+            lambda p, t: _point(p, t),
+            "that is the end of the whole cascade; one step only lerps each pair of "
+            "neighbours once.",
+        ),
+        Mistake(
+            lambda p, t: _step(p, t).T,
+            "return one row per point: shape (n - 1, 2).",
+        ),
+    ]
+    return run_check(
+        "de_casteljau_step",
+        student,
+        cases,
+        mistakes,
+        signature="de_casteljau_step(points, t)",
+        hint="lerp every pair of neighbours: (1 - t)·points[:-1] + t·points[1:].",
+    )
+
+
+def check_de_casteljau_point(student):
+    """Check ``de_casteljau_point(points, t)``: repeat the step until one point is left."""
+    cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+    cases = [
+        Case((cubic, 0.0), _point(cubic, 0.0), "t = 0 gives P_0"),
+        Case((cubic, 1.0), _point(cubic, 1.0), "t = 1 gives P_N"),
+        Case((cubic, 0.5), _point(cubic, 0.5)),
+        Case((cubic, 0.2), _point(cubic, 0.2), "not symmetric"),
+    ]
+    polygons, rng = _control_polygons(31)
+    cases += [
+        Case((p, float(t)), _point(p, t)) for p, t in zip(polygons, rng.random(5), strict=True)
+    ]
+    mistakes = [
+        Mistake(
+            lambda p, t: _step(p, t),
+            "keep going: repeat the step on each new level until a single point is left.",
+        ),
+        Mistake(
+            lambda p, t: _point(p, 1 - t),
+            "your curve runs backwards: at t = 0 it must start at P_0. Check the weights of "
+            "the lerp.",
+        ),
+        Mistake(
+            lambda p, t: (1 - t) * np.asarray(p)[0] + t * np.asarray(p)[-1],
+            "that is the straight line from P_0 to P_N; the inner points must steer the "
+            "curve through the intermediate levels.",
+        ),
+        Mistake(
+            lambda p, t: _step(_step(p, t), t)[0] if len(p) > 2 else _step(p, t)[0],
+            "two steps only work for three points: loop until one point is left.",
+        ),
+        Mistake(
+            lambda p, t: np.asarray(p, float).mean(axis=0),
+            "the average of the control points ignores t: the weights change along the curve.",
+        ),
+    ]
+    return run_check(
+        "de_casteljau_point",
+        student,
+        cases,
+        mistakes,
+        signature="de_casteljau_point(points, t)",
+        hint="while there is more than one point, replace the points by one "
+        "de_casteljau_step; return the last point (shape (2,)).",
+    )
+
+
+def _bernstein(n, i, t):
+    return comb(n, i) * (1 - t) ** (n - i) * t**i
+
+
+def check_bernstein_value(student):
+    """Check ``bernstein_value(n, i, t) = C(n, i) (1 - t)^(n-i) t^i``."""
+    rng = np.random.default_rng(32)
+    fixed = [(3, 0, 0.0, "B_0^3 at t = 0"), (3, 1, 0.5, "B_1^3 at t = 1/2"), (2, 2, 0.3, "")]
+    fixed += [(5, 2, 0.7, "degree 5"), (1, 0, 0.25, "degree 1 is lerp's weight")]
+    cases = [Case((n, i, t), _bernstein(n, i, t), note) for n, i, t, note in fixed]
+    for _ in range(5):
+        n = int(rng.integers(1, 9))
+        i, t = int(rng.integers(0, n + 1)), float(rng.random())
+        cases.append(Case((n, i, t), _bernstein(n, i, t)))
+    mistakes = [
+        Mistake(
+            lambda n, i, t: (1 - t) ** (n - i) * t**i,
+            "the binomial coefficient C(n, i) is missing (math.comb(n, i)); without it the "
+            "weights do not sum to 1.",
+        ),
+        Mistake(
+            lambda n, i, t: comb(n, i) * t ** (n - i) * (1 - t) ** i,
+            "the powers are swapped: t goes with i, (1 - t) with n - i, so that B_0 is 1 at t = 0.",
+        ),
+        Mistake(
+            lambda n, i, t: comb(n, i) * (1 - t) ** (n - i - 1) * t**i,
+            "the powers of t and (1 - t) must add up to n.",
+        ),
+    ]
+    return run_check(
+        "bernstein_value",
+        student,
+        cases,
+        mistakes,
+        signature="bernstein_value(n, i, t)",
+        hint="B_i^n(t) = C(n, i)·(1 - t)^(n-i)·t^i with C(n, i) = math.comb(n, i).",
+    )
+
+
+def _end_tangents(points):
+    points = np.asarray(points, float)
+    n = len(points) - 1
+    return np.array([n * (points[1] - points[0]), n * (points[-1] - points[-2])])
+
+
+def check_bezier_end_tangents(student):
+    """Check ``bezier_end_tangents(points)``: ``[N (P_1 - P_0), N (P_N - P_{N-1})]``, (2, 2)."""
+    cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+    cases = [Case((cubic,), _end_tangents(cubic), "a cubic: N = 3")]
+    polygons, _ = _control_polygons(33, 6)
+    cases += [Case((p,), _end_tangents(p)) for p in polygons]
+    mistakes = [
+        Mistake(
+            lambda p: _end_tangents(p) / (len(p) - 1),
+            "the derivative carries the degree N as a factor: N (P_1 - P_0).",
+        ),
+        Mistake(
+            lambda p: _end_tangents(p) * len(p) / (len(p) - 1),
+            "N is the degree, one less than the number of control points.",
+        ),
+        Mistake(
+            lambda p: _end_tangents(p) * np.array([[1.0], [-1.0]]),
+            "at the end the curve arrives from P_{N-1}: N (P_N - P_{N-1}), not P_{N-1} - P_N.",
+        ),
+    ]
+    return run_check(
+        "bezier_end_tangents",
+        student,
+        cases,
+        mistakes,
+        signature="bezier_end_tangents(points)",
+        hint="with N = len(points) - 1 return np.array([N (P_1 - P_0), N (P_N - P_{N-1})]).",
+    )
