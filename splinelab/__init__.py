@@ -6,9 +6,10 @@ runs over ``t ∈ [0, 1]``, ``curve(t)`` gives ``(d,)`` or ``(m, d)`` and
 """
 
 from .bezier import BezierCurve, bernstein, bernstein_basis, de_casteljau
-from .cardinal import CardinalSpline, cardinal_tangents, catmull_rom
+from .cardinal import CardinalSpline, CatmullRomSpline, cardinal_tangents, catmull_rom
 from .curve import Curve, PiecewisePolynomial
 from .geometry import (
+    ArcLengthTable,
     Continuity,
     arc_length,
     continuity,
@@ -33,9 +34,11 @@ from .polynomial import (
 __version__ = "0.1.0"
 
 __all__ = [
+    "ArcLengthTable",
     "BarycentricPolynomial",
     "BezierCurve",
     "CardinalSpline",
+    "CatmullRomSpline",
     "Continuity",
     "CubicHermite",
     "Curve",

@@ -23,7 +23,7 @@ from ._validation import as_choice, as_points, as_real
 from .curve import PiecewisePolynomial
 from .hermite import CubicHermite
 
-__all__ = ["ENDS", "cardinal_tangents", "CardinalSpline", "catmull_rom"]
+__all__ = ["ENDS", "cardinal_tangents", "CardinalSpline", "CatmullRomSpline", "catmull_rom"]
 
 #: How an open spline treats its first and last points.
 ENDS = ("control", "duplicate", "reflect")
@@ -51,6 +51,25 @@ def cardinal_tangents(points, k: float = 0.5, *, closed: bool = False) -> np.nda
     if closed:
         return k * (np.roll(points, -1, axis=0) - np.roll(points, 1, axis=0))
     return k * (points[2:] - points[:-2])
+
+
+def _extended_points(points, ends: str, closed: bool, family: str):
+    """The points with the phantom neighbours the end tangents need: ``(points, extended)``.
+
+    The curve runs through ``extended[1:-1]``; the outermost points only set tangents.
+    """
+    if closed:
+        points = as_points(points, minimum=3, needs=f"a closed {family}")
+        return points, np.vstack([points[-1:], points, points[:2]])
+    minimum = 4 if ends == "control" else 2
+    points = as_points(points, minimum=minimum, needs=f"{family} with ends={ends!r}")
+    first, last = points[:1], points[-1:]
+    if ends == "control":
+        return points, points
+    if ends == "duplicate":
+        return points, np.vstack([first, points, last])
+    # reflect: phantom points mirror the neighbour through the end point
+    return points, np.vstack([2 * first - points[1:2], points, 2 * last - points[-2:-1]])
 
 
 class CardinalSpline(PiecewisePolynomial):
@@ -92,42 +111,30 @@ class CardinalSpline(PiecewisePolynomial):
         self.k = as_real(k, "k")
         self.ends = as_choice(ends, "ends", ENDS)
         self.closed = bool(closed)
-        if self.closed:
-            self.points = as_points(points, minimum=3, needs="a closed CardinalSpline")
-            extended = np.vstack([self.points[-1:], self.points, self.points[:2]])
-        else:
-            minimum = 4 if self.ends == "control" else 2
-            self.points = as_points(
-                points, minimum=minimum, needs=f"CardinalSpline with ends={self.ends!r}"
-            )
-            first, last = self.points[:1], self.points[-1:]
-            if self.ends == "control":
-                extended = self.points
-            elif self.ends == "duplicate":
-                extended = np.vstack([first, self.points, last])
-            else:  # reflect: phantom points mirror the neighbour through the end point
-                extended = np.vstack(
-                    [2 * first - self.points[1:2], self.points, 2 * last - self.points[-2:-1]]
-                )
+        self.points, extended = _extended_points(points, self.ends, self.closed, "CardinalSpline")
         self.knots = extended[1:-1]
         self.tangents = self.k * (extended[2:] - extended[:-2])
         self.extrapolate = bool(extrapolate)
         self._set_shape(self.knots.shape[0] - 1, 3, self.knots.shape[1])
 
+    def _segment_tangents(self) -> tuple[np.ndarray, np.ndarray]:
+        """The tangents at the start and at the end of every segment, in its local parameter."""
+        return self.tangents[:-1], self.tangents[1:]
+
     def _compute_table(self) -> np.ndarray:  # (S, 4, d)
-        p, m = self.knots, self.tangents
-        return np.stack(_hermite_rows(p[:-1], p[1:], m[:-1], m[1:]), axis=1)
+        p = self.knots
+        return np.stack(_hermite_rows(p[:-1], p[1:], *self._segment_tangents()), axis=1)
 
     def _compute_by_coordinate(self) -> np.ndarray:  # (d, 4, S), built from transposed inputs
-        p, m = np.ascontiguousarray(self.knots.T), np.ascontiguousarray(self.tangents.T)
-        return np.stack(_hermite_rows(p[:, :-1], p[:, 1:], m[:, :-1], m[:, 1:]), axis=1)
+        p = np.ascontiguousarray(self.knots.T)
+        m0, m1 = (np.ascontiguousarray(m.T) for m in self._segment_tangents())
+        return np.stack(_hermite_rows(p[:, :-1], p[:, 1:], m0, m1), axis=1)
 
     def segment(self, i: int) -> CubicHermite:
         """Segment ``i`` as a :class:`CubicHermite` in its local parameter ``u ∈ [0, 1]``."""
         i = self._segment_index(i)
-        return CubicHermite(
-            self.knots[i], self.knots[i + 1], self.tangents[i], self.tangents[i + 1]
-        )
+        m0, m1 = self._segment_tangents()
+        return CubicHermite(self.knots[i], self.knots[i + 1], m0[i], m1[i])
 
     def to_bezier(self) -> np.ndarray:
         """The Bézier control points of every segment, shape ``(segments, 4, d)``::
@@ -137,25 +144,117 @@ class CardinalSpline(PiecewisePolynomial):
         with ``m_i = k (p_{i+1} - p_{i-1})`` (the Bézier end tangents ``3(q_1 - q_0)`` and
         ``3(q_3 - q_2)`` are the spline's tangents).
         """
-        p, m = self.knots, self.tangents
-        return np.stack([p[:-1], p[:-1] + m[:-1] / 3.0, p[1:] - m[1:] / 3.0, p[1:]], axis=1)
+        p = self.knots
+        m0, m1 = self._segment_tangents()
+        return np.stack([p[:-1], p[:-1] + m0 / 3.0, p[1:] - m1 / 3.0, p[1:]], axis=1)
 
     def __repr__(self) -> str:
         shape = "closed" if self.closed else f"ends={self.ends!r}"
         return (
-            f"CardinalSpline(k={self.k:g}, {shape}, points={self.points.shape[0]}, "
-            f"segments={self.n_segments}, dimension={self.dimension})"
+            f"{type(self).__name__}({self._describe_parameter()}, {shape}, "
+            f"points={self.points.shape[0]}, segments={self.n_segments}, "
+            f"dimension={self.dimension})"
         )
 
+    def _describe_parameter(self) -> str:
+        return f"k={self.k:g}"
 
-def catmull_rom(points, **kwargs) -> CardinalSpline:
-    """The Catmull-Rom spline: a :class:`CardinalSpline` with ``k = 1/2``.
 
-    Takes the same keyword arguments as :class:`CardinalSpline` except ``k``:
-    ``ends``, ``closed``, ``extrapolate``.
+class CatmullRomSpline(CardinalSpline):
+    """A Catmull-Rom spline with knot spacing ``|P_{i+1} - P_i|^alpha`` (Barry-Goldman).
+
+    ``alpha = 0`` is uniform (the cardinal spline with ``k = 1/2``), ``1/2`` centripetal,
+    ``1`` chordal. With knot intervals ``Δ_i = |P_{i+1} - P_i|^alpha`` the tangent at
+    ``P_i`` (per unit of the knot parameter) is Barry and Goldman's::
+
+        m_i = Δ_i / (Δ_{i-1} + Δ_i) · (P_i - P_{i-1}) / Δ_{i-1}
+            + Δ_{i-1} / (Δ_{i-1} + Δ_i) · (P_{i+1} - P_i) / Δ_i
+
+    and segment ``i`` is the cubic Hermite segment with tangents ``Δ_i m_i`` and
+    ``Δ_i m_{i+1}`` in its local parameter ``u ∈ [0, 1]``. As everywhere in splinelab the
+    segments share ``t ∈ [0, 1]`` uniformly; the knots change the curve's shape, not how
+    ``t`` is divided (``knot_values`` holds the cumulative knots). Joins are G^1: the
+    direction is continuous, the speed in ``t`` may jump where ``Δ`` changes.
+
+    Centripetal (``alpha = 1/2``) has no cusp and no self-intersection inside a segment.
+    ``ends`` may be ``"control"`` or ``"reflect"``: ``"duplicate"`` would put two knots
+    on one point. Consecutive points must not coincide unless ``alpha = 0``.
+    """
+
+    def __init__(
+        self,
+        points,
+        alpha: float = 0.5,
+        ends: str = "control",
+        closed: bool = False,
+        *,
+        extrapolate: bool = False,
+    ):
+        self.alpha = as_real(alpha, "alpha")
+        if not 0.0 <= self.alpha <= 1.0:
+            raise ValueError(
+                "alpha must lie in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), "
+                f"got {self.alpha!r}"
+            )
+        self.k = 0.5
+        self.ends = as_choice(ends, "ends", ENDS)
+        self.closed = bool(closed)
+        if self.ends == "duplicate" and not self.closed and self.alpha > 0:
+            raise ValueError(
+                "ends='duplicate' repeats the end points, which gives a zero knot interval "
+                f"|P_1 - P_0|^alpha = 0 for alpha={self.alpha:g}; use ends='reflect' or "
+                "'control'"
+            )
+        self.points, extended = _extended_points(points, self.ends, self.closed, "CatmullRomSpline")
+        chords = np.linalg.norm(np.diff(extended, axis=0), axis=1)
+        intervals = chords**self.alpha
+        if not (intervals > 0).all():
+            j = int(np.flatnonzero(~(intervals > 0))[0])
+            raise ValueError(
+                f"consecutive points must be distinct for alpha={self.alpha:g} (a zero "
+                f"distance gives a zero knot interval), but points {self._describe_pair(j)} "
+                "coincide"
+            )
+        before, after = intervals[:-1], intervals[1:]  # Δ_{i-1} and Δ_i at each knot
+        incoming = np.diff(extended, axis=0)[:-1] / before[:, None]
+        outgoing = np.diff(extended, axis=0)[1:] / after[:, None]
+        total = (before + after)[:, None]
+        self.knots = extended[1:-1]
+        #: tangents per unit of the knot parameter, one per knot
+        self.tangents = (after[:, None] * incoming + before[:, None] * outgoing) / total
+        self.intervals = intervals[1:-1]  # Δ_i of every segment
+        self.knot_values = np.concatenate([[0.0], np.cumsum(self.intervals)])
+        self.extrapolate = bool(extrapolate)
+        self._set_shape(self.knots.shape[0] - 1, 3, self.knots.shape[1])
+
+    def _describe_pair(self, j: int) -> str:
+        n = self.points.shape[0] if hasattr(self, "points") else 0
+        if self.closed:
+            return f"P_{(j - 1) % n} and P_{j % n}"
+        offset = 0 if self.ends == "control" else 1
+        return f"P_{j - offset} and P_{j + 1 - offset}"
+
+    def _segment_tangents(self) -> tuple[np.ndarray, np.ndarray]:
+        scale = self.intervals[:, None]  # d/du = Δ_i d/ds inside segment i
+        return scale * self.tangents[:-1], scale * self.tangents[1:]
+
+    def _describe_parameter(self) -> str:
+        return f"alpha={self.alpha:g}"
+
+
+def catmull_rom(points, *, alpha: float = 0.0, **kwargs) -> CardinalSpline:
+    """The Catmull-Rom spline through ``points``.
+
+    ``alpha = 0`` (default, the lecture's uniform Catmull-Rom) gives the
+    :class:`CardinalSpline` with ``k = 1/2``; ``alpha = 0.5`` (centripetal) or ``1``
+    (chordal) gives a :class:`CatmullRomSpline` with knot spacing ``|P_{i+1} - P_i|^alpha``.
+    Other keyword arguments: ``ends``, ``closed``, ``extrapolate``.
     """
     if "k" in kwargs:
         raise TypeError(
             "catmull_rom fixes k = 0.5; use CardinalSpline(points, k=...) for another k"
         )
-    return CardinalSpline(points, 0.5, **kwargs)
+    alpha = as_real(alpha, "alpha")
+    if alpha == 0.0:
+        return CardinalSpline(points, 0.5, **kwargs)
+    return CatmullRomSpline(points, alpha, **kwargs)

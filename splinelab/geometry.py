@@ -23,6 +23,7 @@ __all__ = [
     "curvature",
     "arc_length",
     "parameter_at_length",
+    "ArcLengthTable",
     "Continuity",
     "continuity",
 ]
@@ -94,9 +95,11 @@ def curvature(curve, t):
     if curve.dimension == 2:
         cross = velocity[:, 0] * acceleration[:, 1] - velocity[:, 1] * acceleration[:, 0]
     else:
-        dot = np.einsum("ij,ij->i", velocity, acceleration)
-        squared = speed**2 * np.einsum("ij,ij->i", acceleration, acceleration) - dot**2
-        cross = np.sqrt(np.maximum(squared, 0.0))
+        # |c'|²|c''|² - (c'·c'')² as the sum of squared 2x2 minors (Lagrange's identity):
+        # no cancellation, so a straight line gets κ ≈ 0 rather than ~sqrt(eps)
+        outer = velocity[:, :, None] * acceleration[:, None, :]
+        minors = outer - outer.transpose(0, 2, 1)
+        cross = np.sqrt(0.5 * np.einsum("ijk,ijk->i", minors, minors))
     kappa = cross / speed**3
     return float(kappa[0]) if scalar else kappa
 
@@ -170,48 +173,82 @@ def arc_length(curve, t0: float = 0.0, t1: float = 1.0) -> float:
     return float(np.sum(np.sort(lengths)))
 
 
+class ArcLengthTable:
+    """Arc length of a curve and its inverse, for moving along it at constant speed.
+
+    Built once per curve (adaptive Gauss–Legendre on every segment, a table of cumulative
+    lengths at the interval ends), it answers many queries cheaply: ``length_at(t)`` is
+    ``arc_length(curve, 0, t)`` and ``parameter(s)`` its inverse, both for numbers or
+    arrays and accurate to about 1e-12 of the length. An animation at constant speed
+    calls ``table.parameter(speed * time)`` once per frame.
+    """
+
+    def __init__(self, curve):
+        _check_curve(curve)
+        self.curve = curve
+        self._starts, lengths = _length_table(curve, 0.0, 1.0)
+        self._lengths = lengths
+        self._cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+        #: the whole length ``L``
+        self.length = float(self._cumulative[-1])
+
+    def length_at(self, t):
+        """``arc_length(curve, 0, t)``: a float for a number, an array for an array."""
+        t, scalar = as_parameter(t, extrapolate=False)
+        j = np.clip(np.searchsorted(self._starts, t, side="right") - 1, 0, self._lengths.size - 1)
+        out = self._cumulative[j] + _gauss(self.curve, self._starts[j], t)
+        return float(out[0]) if scalar else out
+
+    def parameter(self, s):
+        """The parameter ``t`` at which the length from ``t = 0`` reaches ``s ∈ [0, L]``.
+
+        The table brackets each ``s``; Newton's method on ``length_at(t) = s`` (with
+        bisection as a safeguard) finishes it. Where the curve stops (``c' = 0`` over an
+        interval) any ``t`` of that interval is a valid answer.
+        """
+        s_array, scalar = as_parameter(s, extrapolate=True, name="s")
+        total = self.length
+        slack = 1e-12 * total
+        if s_array.size and (s_array.min() < -slack or s_array.max() > total + slack):
+            bad = s_array[(s_array < -slack) | (s_array > total + slack)][0]
+            raise ValueError(
+                f"s must lie in [0, L] with L = arc_length(curve) = {total!r}, got {bad!r}"
+            )
+        starts, lengths, cumulative = self._starts, self._lengths, self._cumulative
+        target = np.clip(s_array, 0.0, total)
+        j = np.clip(np.searchsorted(cumulative, target, side="right") - 1, 0, lengths.size - 1)
+        lo, hi = starts[j].copy(), starts[j + 1].copy()
+        base, remaining = starts[j], target - cumulative[j]
+        share = np.divide(remaining, lengths[j], out=np.zeros_like(remaining), where=lengths[j] > 0)
+        t = lo + np.clip(share, 0.0, 1.0) * (hi - lo)
+        for _ in range(50):
+            error = _gauss(self.curve, base, t) - remaining
+            active = np.abs(error) > 1e-13 * total
+            if not active.any():
+                break
+            # keep the bracket [lo, hi] around the root of the increasing function error(t)
+            hi = np.where(error > 0, t, hi)
+            lo = np.where(error < 0, t, lo)
+            velocity = self.curve._evaluate(t, 1)
+            speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity))
+            newton = t - np.divide(error, speed, out=np.full_like(t, np.inf), where=speed > 0)
+            inside = (newton > lo) & (newton < hi)
+            t = np.where(active, np.where(inside, newton, 0.5 * (lo + hi)), t)
+        return float(t[0]) if scalar else t
+
+    def __repr__(self) -> str:
+        return f"ArcLengthTable(length={self.length:.6g}, intervals={self._lengths.size})"
+
+
 def parameter_at_length(curve, s):
     """The parameter ``t`` at which the length from ``t = 0`` reaches ``s``: the inverse of
     ``arc_length(curve, 0, t)``, for moving along the curve at constant speed.
 
-    ``s`` is a number or an array in ``[0, L]``, ``L = arc_length(curve)``. A table of
-    cumulative lengths brackets each ``s``; Newton's method on
-    ``arc_length(curve, t_j, t) = s - S_j`` (with bisection as a safeguard) finishes it to
-    about 1e-12 of ``L``. Where the curve stops (``c' = 0`` over an interval) any ``t`` of
-    that interval is a valid answer.
+    ``s`` is a number or an array in ``[0, L]``, ``L = arc_length(curve)``, and the answer
+    is accurate to about 1e-12 of ``L``. For many queries on one curve (an animation),
+    build an :class:`ArcLengthTable` once and call its ``parameter`` method.
     """
-    _check_curve(curve)
-    s_array, scalar = as_parameter(s, extrapolate=True, name="s")
-    starts, lengths = _length_table(curve, 0.0, 1.0)
-    cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
-    total = cumulative[-1]
-    slack = 1e-12 * total
-    if s_array.size and (s_array.min() < -slack or s_array.max() > total + slack):
-        bad = s_array[(s_array < -slack) | (s_array > total + slack)][0]
-        raise ValueError(
-            f"s must lie in [0, L] with L = arc_length(curve) = {total!r}, got {bad!r}"
-        )
-    target = np.clip(s_array, 0.0, total)
-    j = np.clip(np.searchsorted(cumulative, target, side="right") - 1, 0, lengths.size - 1)
-    lo, hi = starts[j].copy(), starts[j + 1].copy()
-    remaining = target - cumulative[j]
-    base = starts[j]
-    share = np.divide(remaining, lengths[j], out=np.zeros_like(remaining), where=lengths[j] > 0)
-    t = lo + np.clip(share, 0.0, 1.0) * (hi - lo)
-    for _ in range(50):
-        error = _gauss(curve, base, t) - remaining
-        active = np.abs(error) > 1e-13 * total
-        if not active.any():
-            break
-        # keep the bracket [lo, hi] around the root of the increasing function error(t)
-        hi = np.where(error > 0, t, hi)
-        lo = np.where(error < 0, t, lo)
-        velocity = curve._evaluate(t, 1)
-        speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity))
-        newton = t - np.divide(error, speed, out=np.full_like(t, np.inf), where=speed > 0)
-        inside = (newton > lo) & (newton < hi)
-        t = np.where(active, np.where(inside, newton, 0.5 * (lo + hi)), t)
-    return float(t[0]) if scalar else t
+    return ArcLengthTable(curve).parameter(s)
 
 
 @dataclass(frozen=True)
