@@ -60,7 +60,7 @@ def _check_finite(array: np.ndarray, name: str) -> None:
         bad = np.argwhere(~np.isfinite(array))[0]
         where = tuple(int(i) for i in bad) if array.ndim else ()
         raise ValueError(
-            f"{name} must be finite, got {array[tuple(bad)]!r} at index {where}"
+            f"{name} must be finite, got {float(array[tuple(bad)])!r} at index {where}"
             if array.ndim
             else f"{name} must be finite, got {float(array)!r}"
         )
@@ -134,7 +134,7 @@ def as_parameter(t, *, extrapolate: bool = False, name: str = "t") -> tuple[np.n
         _check_finite(array, name)
         bad = array[(array < 0.0) | (array > 1.0)][0]
         raise ValueError(
-            f"{name} must lie in the curve's domain [0, 1], got {bad!r}; "
+            f"{name} must lie in the curve's domain [0, 1], got {float(bad)!r}; "
             "make the curve with extrapolate=True to continue it past its ends"
         )
     return array, scalar
@@ -153,13 +153,13 @@ def as_nodes(nodes, name: str = "nodes", *, count: int | None = None) -> np.ndar
     _check_finite(array, name)
     if array.size and (array.min() < 0.0 or array.max() > 1.0):
         bad = array[(array < 0.0) | (array > 1.0)][0]
-        raise ValueError(f"{name} must lie in the domain [0, 1], got {bad!r}")
+        raise ValueError(f"{name} must lie in the domain [0, 1], got {float(bad)!r}")
     order = np.argsort(array, kind="stable")
     same = np.flatnonzero(np.diff(array[order]) == 0.0)
     if same.size:
         i, j = sorted((int(order[same[0]]), int(order[same[0] + 1])))
         raise ValueError(
-            f"{name} must be distinct, but {name}[{i}] and {name}[{j}] are both {array[i]!r}"
+            f"{name} must be distinct, but {name}[{i}] and {name}[{j}] are both {float(array[i])!r}"
         )
     return array
 

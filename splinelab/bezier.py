@@ -172,7 +172,10 @@ class BezierCurve(Curve):
         levels = de_casteljau(self.control_points, t)
         left = np.array([level[0] for level in levels])
         right = np.array([level[-1] for level in reversed(levels)])
-        return BezierCurve(left), BezierCurve(right)
+        return (
+            BezierCurve(left, extrapolate=self.extrapolate),
+            BezierCurve(right, extrapolate=self.extrapolate),
+        )
 
     def elevate(self) -> BezierCurve:
         """The same curve with one degree more: ``N + 2`` control points::

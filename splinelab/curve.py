@@ -156,15 +156,15 @@ class PiecewisePolynomial(Curve):
         Two layouts serve two routes: the table ``(S, degree + 1, d)`` for :meth:`sample`
         (one matrix product) and one row per coordinate and power ``(d, degree + 1, S)``
         for ``curve(t)`` (gathers). A subclass that knows its segments' geometry builds
-        either directly (``_compute_table``, ``_compute_by_coordinate``); by default each is
-        the transpose of the other.
+        either directly (``_compute_table``, ``_compute_by_coordinate``); by default the
+        second is the transpose of the first.
         """
         self.n_segments, self.degree, self.dimension = segments, degree, dimension
         self._table_cache: np.ndarray | None = None
         self._by_coordinate: dict[int, np.ndarray] = {}
 
-    def _compute_table(self) -> np.ndarray:
-        return np.ascontiguousarray(self._coefficients_by_coordinate(0).transpose(2, 1, 0))
+    def _compute_table(self) -> np.ndarray:  # pragma: no cover - every subclass sets or builds it
+        raise NotImplementedError("a PiecewisePolynomial subclass must provide its coefficients")
 
     def _compute_by_coordinate(self) -> np.ndarray:
         return np.ascontiguousarray(self._table.transpose(2, 1, 0))
@@ -269,8 +269,9 @@ class PiecewisePolynomial(Curve):
         i = as_int(i, "i")
         if not -self.n_segments <= i < self.n_segments:
             raise ValueError(
-                f"segment index i must be in [0, {self.n_segments - 1}] "
-                f"(this curve has {self.n_segments} segments), got {i}"
+                f"segment index i must be in [0, {self.n_segments - 1}] (or negative from the "
+                f"end, down to {-self.n_segments}), since this curve has {self.n_segments} "
+                f"segment{'s' if self.n_segments != 1 else ''}; got {i}"
             )
         return i % self.n_segments
 

@@ -50,7 +50,7 @@ def _velocity(curve, t, what: str):
     if not (speed > 0.0).all():
         bad = array[~(speed > 0.0)][0]
         raise ValueError(
-            f"{what} is undefined at t={bad!r}: the derivative c'(t) there is the zero "
+            f"{what} is undefined at t={float(bad)!r}: the derivative c'(t) there is the zero "
             "vector (e.g. coincident control points or a zero tangent), so the curve has "
             "no direction at that parameter"
         )
@@ -78,9 +78,9 @@ def unit_normal(curve, t):
         raise ValueError(
             f"unit_normal needs a 2-D curve, got a curve with {curve.dimension} coordinates"
         )
-    tangent = np.atleast_2d(unit_tangent(curve, t))
-    normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
-    return normal[0] if np.ndim(t) == 0 else normal
+    _, scalar, velocity, speed = _velocity(curve, t, "unit_normal")
+    normal = np.column_stack([-velocity[:, 1], velocity[:, 0]]) / speed[:, None]
+    return normal[0] if scalar else normal
 
 
 def curvature(curve, t):
@@ -212,7 +212,7 @@ class ArcLengthTable:
         if s_array.size and (s_array.min() < -slack or s_array.max() > total + slack):
             bad = s_array[(s_array < -slack) | (s_array > total + slack)][0]
             raise ValueError(
-                f"s must lie in [0, L] with L = arc_length(curve) = {total!r}, got {bad!r}"
+                f"s must lie in [0, L] with L = arc_length(curve) = {total!r}, got {float(bad)!r}"
             )
         starts, lengths, cumulative = self._starts, self._lengths, self._cumulative
         target = np.clip(s_array, 0.0, total)

@@ -42,6 +42,11 @@ __all__ = [
 UNRELIABLE_CONDITION = 1e10
 
 
+#: Above this condition number the system is singular to working precision: the solution
+#: would have no correct digit at all (cond · eps ≳ 1).
+_SINGULAR_CONDITION = 1.0 / np.finfo(float).eps
+
+
 class IllConditionedWarning(UserWarning):
     """The linear system is so ill-conditioned that its solution has lost most digits."""
 
@@ -64,7 +69,7 @@ def vandermonde(nodes, degree: int | None = None, derivative: int = 0) -> np.nda
     if t.ndim != 1:
         raise ValueError(f"nodes must be a 1-D array of parameter values, got shape {t.shape}")
     if not np.isfinite(t).all():
-        raise ValueError(f"nodes must be finite, got {t[~np.isfinite(t)][0]!r}")
+        raise ValueError(f"nodes must be finite, got {float(t[~np.isfinite(t)][0])!r}")
     if degree is None:
         if t.size == 0:
             raise ValueError("nodes must hold at least one value when degree is not given")
@@ -333,7 +338,8 @@ def polynomial_from_constraints(constraints, degree: int | None = None, *, extra
     if count < unknowns:
         raise ValueError(
             f"a degree-{degree} polynomial has {unknowns} coefficients per coordinate but "
-            f"only {count} constraints were given: more unknowns than equations, so there is "
+            f"only {count} constraint{'s' if count != 1 else ''} {'were' if count != 1 else 'was'} "
+            "given: more unknowns than equations, so there is "
             f"no unique solution; add {unknowns - count} constraint"
             f"{'s' if unknowns - count > 1 else ''} or lower the degree"
         )
@@ -360,11 +366,20 @@ def polynomial_from_constraints(constraints, degree: int | None = None, *, extra
     matrix = np.vstack([vandermonde([t], degree, derivative=order) for t, order, _ in parsed])
     values = np.vstack([value for _, _, value in parsed])
     condition = _condition_number(matrix)
-    if not math.isfinite(condition) or condition > 1e14:
+    if not math.isfinite(condition) or condition > _SINGULAR_CONDITION:
+        if not any(order == 0 for _, order, _ in parsed):
+            reason = (
+                "the constant term is free without a value: include at least one point "
+                "constraint (order 0)"
+            )
+        else:
+            reason = (
+                "the constraints are dependent to working precision (e.g. a tangent that "
+                "two point constraints already fix, or very many nodes crowded together)"
+            )
         raise ValueError(
             "the constraints do not determine a unique polynomial: the system matrix is "
-            f"singular (condition number {condition:.2e}); e.g. only derivatives leave the "
-            "constant term free, so include at least one point constraint (order 0)"
+            f"singular (condition number {condition:.2e}); {reason}"
         )
     _warn_if_unreliable(condition, f"solving {count} constraints")
     curve = PolynomialCurve(np.linalg.solve(matrix, values), extrapolate=extrapolate)

@@ -1,0 +1,100 @@
+"""Shared hypothesis settings, strategies and numerical helpers for the splinelab tests.
+
+The oracles are independent implementations (scipy.interpolate, numpy.polynomial,
+scipy.integrate); the helpers here only build inputs and compare arrays.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+from hypothesis import HealthCheck, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+# A deadline makes numerical tests flaky on a loaded machine; 60 examples per property keep
+# the whole suite well under a minute on two cores. The default profile is derandomized, so
+# that CI runs the same examples every time; HYPOTHESIS_PROFILE=thorough explores afresh
+# with 1000 examples per property (a few minutes).
+settings.register_profile(
+    "splinelab",
+    deadline=None,
+    max_examples=60,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+settings.register_profile(
+    "thorough",
+    parent=settings.get_profile("splinelab"),
+    max_examples=1000,
+    derandomize=False,
+)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "splinelab"))
+
+#: Coordinates of generated points: moderate magnitudes, so that tolerances relative to
+#: ``max |P|`` are meaningful (subnormal and tiny values are still generated).
+coordinate = st.floats(-10.0, 10.0, allow_nan=False, allow_infinity=False, width=64)
+
+dimensions = st.integers(1, 3)
+
+#: A parameter value in the curve's domain.
+parameter = st.floats(0.0, 1.0, allow_nan=False)
+
+#: A parameter value well inside (0, 1), where central differences fit.
+inner_parameter = st.floats(0.01, 0.99, allow_nan=False)
+
+
+@st.composite
+def point_arrays(draw, min_points: int = 1, max_points: int = 8, dimension=None):
+    """An ``(n, d)`` float array with ``min_points <= n <= max_points``."""
+    n = draw(st.integers(min_points, max_points))
+    d = draw(dimensions) if dimension is None else dimension
+    return draw(arrays(np.float64, (n, d), elements=coordinate))
+
+
+@st.composite
+def affine_maps(draw, dimension: int):
+    """A pair ``(A, b)``: the map ``x ↦ A x + b`` on ``R^dimension`` (A may be singular)."""
+    matrix = draw(arrays(np.float64, (dimension, dimension), elements=st.floats(-3.0, 3.0)))
+    shift = draw(arrays(np.float64, (dimension,), elements=coordinate))
+    return matrix, shift
+
+
+def scale_of(*arrays_) -> float:
+    """``max(1, max |x|)`` over the arrays: the scale that tolerances are relative to."""
+    return max([1.0] + [float(np.max(np.abs(a))) for a in arrays_ if np.size(a)])
+
+
+def assert_close(actual, expected, rtol: float = 1e-12, scale: float | None = None) -> None:
+    """``|actual - expected| <= rtol · scale`` elementwise, ``scale = max(1, |expected|)``."""
+    actual = np.asarray(actual, dtype=float)
+    expected = np.asarray(expected, dtype=float)
+    assert actual.shape == expected.shape, (actual.shape, expected.shape)
+    if scale is None:
+        scale = scale_of(expected)
+    error = float(np.max(np.abs(actual - expected))) if actual.size else 0.0
+    assert error <= rtol * scale, f"max error {error:.3e} > {rtol:.1e} · {scale:.3e}"
+
+
+def central_difference(function, t, h: float):
+    """``(f(t + h) - f(t - h)) / (2h)`` for a vector-valued ``f`` of an array ``t``."""
+    t = np.asarray(t, dtype=float)
+    return (function(t + h) - function(t - h)) / (2.0 * h)
+
+
+def well_spread_nodes(rng: np.random.Generator, n: int) -> np.ndarray:
+    """``n`` distinct sorted nodes in [0, 1]: jittered equispaced points (both ends kept)."""
+    if n == 1:
+        return np.array([rng.uniform(0.0, 1.0)])
+    nodes = np.linspace(0.0, 1.0, n)
+    nodes[1:-1] += rng.uniform(-0.3, 0.3, n - 2) / (n - 1)
+    return nodes
+
+
+def bpoly(control_points, extrapolate: bool = False):
+    """scipy's Bernstein polynomial on the single interval [0, 1]: the Bézier oracle."""
+    from scipy.interpolate import BPoly
+
+    points = np.asarray(control_points, dtype=float)
+    return BPoly(points[:, None, :], [0.0, 1.0], extrapolate=extrapolate)
