@@ -92,6 +92,20 @@ def segment_bezier(points, i, k):
     return np.array([p[i], q1, q2, p[i + 1]])
 
 
+def segment_length(segment):
+    x, w = np.polynomial.legendre.leggauss(5)
+    return np.sum(w / 2 * np.linalg.norm(segment.derivative((x + 1) / 2), axis=1))
+
+
+def constant_speed_parameters(lengths, s):
+    return np.interp(s, lengths, np.linspace(0, 1, len(lengths)))
+
+
+def knot_values(points, alpha):
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1) ** alpha
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
 # -- typical wrong answers that need more than a lambda ------------------------------------
 
 
@@ -119,6 +133,11 @@ def q2_plus(points, i, k):  # the sign of q_2's offset
     return q
 
 
+def sum_not_norm(segment):  # adds the coordinates of the velocity
+    x, w = np.polynomial.legendre.leggauss(5)
+    return np.sum(w / 2 * np.sum(segment.derivative((x + 1) / 2), axis=1))
+
+
 REFERENCE = {
     ex.check_polyline_length: polyline_length,
     ex.check_classify_join: classify_join,
@@ -136,6 +155,9 @@ REFERENCE = {
     ex.check_cardinal_tangents: cardinal_tangents,
     ex.check_hermite_weights: hermite_weights,
     ex.check_segment_bezier: segment_bezier,
+    ex.check_segment_length: segment_length,
+    ex.check_constant_speed_parameters: constant_speed_parameters,
+    ex.check_knot_values: knot_values,
 }
 
 
@@ -328,6 +350,35 @@ WRONG = [
     (ex.check_segment_bezier, lambda p, i, k: segment_bezier(p, i, 3 * k), "k/3"),
     (ex.check_segment_bezier, q2_plus, "behind P_{i+1}"),
     (ex.check_segment_bezier, lambda p, i, k: segment_bezier(p, i, k)[1:3], "all four"),
+    (ex.check_segment_bezier, lambda p, i, k: segment_bezier(p, i - 1, k), "indices"),
+    # lesson 05
+    (ex.check_segment_length, lambda c: 2 * segment_length(c), "w / 2"),
+    (ex.check_segment_length, lambda c: np.linalg.norm(c(1.0) - c(0.0)), "straight distance"),
+    (ex.check_segment_length, sum_not_norm, "length of the velocity"),
+    (
+        ex.check_constant_speed_parameters,
+        lambda lengths, s: np.interp(s, np.linspace(0, 1, len(lengths)), lengths),
+        "looks x up in xp",
+    ),
+    (ex.check_constant_speed_parameters, lambda lengths, s: s / lengths[-1], "naive"),
+    (
+        ex.check_constant_speed_parameters,
+        lambda lengths, s: np.interp(s, lengths, np.arange(len(lengths), dtype=float)),
+        "not the indices",
+    ),
+    (ex.check_knot_values, lambda p, a: knot_values(p, a)[1:], "t_0 = 0"),
+    (
+        ex.check_knot_values,
+        lambda p, a: np.concatenate(
+            [[0.0], np.cumsum(np.sum(np.diff(p, axis=0) ** 2, axis=1) ** a)]
+        ),
+        "square root",
+    ),
+    (
+        ex.check_knot_values,
+        lambda p, a: np.concatenate([[0.0], np.linalg.norm(np.diff(p, axis=0), axis=1) ** a]),
+        "cumsum",
+    ),
 ]
 
 

@@ -6,6 +6,11 @@ hint aimed at the mistake it looks like. Your code's errors are reported in one 
 """
 
 from ._checking import Verdict
+from .applications import (
+    check_constant_speed_parameters,
+    check_knot_values,
+    check_segment_length,
+)
 from .bezier import (
     check_bernstein_value,
     check_bezier_end_tangents,
@@ -40,4 +45,8 @@ __all__ = [
     "check_cardinal_tangents",
     "check_hermite_weights",
     "check_segment_bezier",
+    # lesson 05
+    "check_segment_length",
+    "check_constant_speed_parameters",
+    "check_knot_values",
 ]

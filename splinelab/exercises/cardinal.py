@@ -146,7 +146,7 @@ def check_segment_bezier(student):
             "q_2 lies behind P_{i+1}: subtract (k/3)(P_{i+2} - P_i).",
         ),
         Mistake(
-            lambda p, i, k: _segment(p, i - 1, k) if i >= 2 else _segment(p, i + 1, k),
+            lambda p, i, k: _segment(p, i - 1, k),  # (i = 1 wraps to P_{-1} = the last point)
             "segment i runs from P_i to P_{i+1}; check your indices.",
         ),
         Mistake(
