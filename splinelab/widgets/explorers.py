@@ -1,0 +1,364 @@
+"""The lessons' explorers: one per curve family, all built on :class:`Explorer`.
+
+Each ``explore_*`` function takes the initial points and the family's parameters and
+returns an explorer; put it last in a cell to show it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import plotting
+from ..bezier import BezierCurve, bernstein_basis, de_casteljau
+from ..cardinal import ENDS, CardinalSpline
+from ..geometry import continuity
+from ..linear import PiecewiseLinear
+from ..polynomial import chebyshev_nodes, interpolate_polynomial
+from ._controls import Choice, Slider, Toggle
+from ._explorer import Explorer, Frame
+
+__all__ = [
+    "LinearExplorer",
+    "PolynomialExplorer",
+    "BezierExplorer",
+    "CardinalExplorer",
+    "explore_linear",
+    "explore_polynomial",
+    "explore_bezier",
+    "explore_cardinal",
+]
+
+#: Samples of every drawn curve: smooth on a projector, cheap to recompute.
+SAMPLES = 256
+
+_T = Slider("t", 0.0, 1.0, 0.01, 0.5, "t")
+
+
+def _weakest_join(curve) -> str:
+    """The continuity of the least smooth join between segments, and where it is."""
+    if curve.n_segments < 2:
+        return "one segment: no joins"
+    levels = [
+        continuity(curve.segment(i), curve.segment(i + 1)) for i in range(curve.n_segments - 1)
+    ]
+    if getattr(curve, "closed", False):
+        levels.append(continuity(curve.segment(-1), curve.segment(0)))
+    i = min(range(len(levels)), key=lambda j: (levels[j].parametric, levels[j].geometric))
+    return f"{levels[i]} (weakest, at knot {i + 1})"
+
+
+def _segment_at(curve, t: float) -> tuple[int, float]:
+    scaled = t * curve.n_segments
+    i = min(int(np.floor(scaled)), curve.n_segments - 1)
+    return i, scaled - i
+
+
+def _extent(*arrays) -> np.ndarray:
+    return np.vstack([np.asarray(a, dtype=float).reshape(-1, 2) for a in arrays])
+
+
+def _fit_panel(ax, values: np.ndarray, low: float | None = None) -> None:
+    """y-limits of a secondary panel around ``values`` (finite, checked by the frame)."""
+    top, bottom = float(values.max()), float(values.min())
+    if low is not None:
+        bottom = min(bottom, low)
+    pad = 0.08 * (top - bottom) if top > bottom else max(1.0, abs(top)) * 0.1
+    ax.set_ylim(bottom - pad, top + pad)
+
+
+class LinearExplorer(Explorer):
+    """Lesson 01: the polygon through the points, ``c(t)`` and the jumping derivative."""
+
+    parameters = (_T,)
+    min_points = 2
+    max_points = 16
+
+    def build(self, figure):
+        ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        ax.set_title("piecewise linear: $c(t)$")
+        panel.set_title("$c'(t)$ jumps at every inner point")
+        curve = PiecewiseLinear(self._points)
+        t = self._params["t"]
+        self.drawings = {
+            "curve": plotting.draw_curve(ax, curve, SAMPLES),
+            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
+            "velocity": plotting.draw_vectors(ax, curve(t), curve.derivative(t), scale=0.0),
+            "cursor": plotting.draw_point(ax, curve(t)),
+            "derivative": plotting.draw_derivative_panel(panel, curve, 1, t, SAMPLES),
+        }
+        panel.set_xlim(0.0, 1.0)
+
+    def compute(self, points, params):
+        curve = PiecewiseLinear(points)
+        t = params["t"]
+        grid, samples = plotting.sample_curve(curve, SAMPLES)
+        position, velocity = curve(t), curve.derivative(t)
+        i, u = _segment_at(curve, t)
+        readouts = {
+            "t": t,
+            "segment": f"{i} (P_{i} to P_{i + 1}), u = {u:.3g}",
+            "c(t)": position,
+            "c'(t)": velocity,
+            "continuity": _weakest_join(curve),
+        }
+        data = {
+            "samples": samples,
+            "derivative": curve.derivative(grid),
+            "position": position,
+            "velocity": velocity,
+            "points": points,
+        }
+        return Frame(curve, data, _extent(points, samples), readouts)
+
+    def apply(self, frame):
+        d, n_segments = frame.data, frame.curve.n_segments
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"])
+        self.drawings["cursor"].update(d["position"])
+        self.drawings["velocity"].scale = 1.0 / n_segments  # the arrow spans one segment
+        self.drawings["velocity"].update(d["position"], d["velocity"])
+        panel = self.drawings["derivative"]
+        panel.update(frame.curve, frame.params["t"])
+        _fit_panel(panel.lines[0].axes, d["derivative"])
+
+
+def explore_linear(points, t: float = 0.5, **options) -> LinearExplorer:
+    """Lesson 01: drag the points of a piecewise linear curve; ``t`` moves ``c(t)``.
+
+    The right panel shows ``x'(t)`` and ``y'(t)``: a staircase, because the curve is only
+    C^0. ``options`` are those of :class:`Explorer` (``editable``, ``mode``, ``style``,
+    ``pick_radius``).
+    """
+    return LinearExplorer(points, t=t, **options)
+
+
+class PolynomialExplorer(Explorer):
+    """Lesson 02: one polynomial of degree ``N - 1`` through all ``N`` points."""
+
+    parameters = (
+        _T,
+        Choice("nodes", ("uniform", "chebyshev"), "uniform", "nodes"),
+        Choice("method", ("vandermonde", "barycentric"), "vandermonde", "method"),
+    )
+    min_points = 2
+    max_points = 20
+
+    def build(self, figure):
+        ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        ax.set_title("interpolating polynomial")
+        panel.set_title("$x(t)$, $y(t)$ and the nodes $t_i$")
+        frame = self.compute(self._points, self._params)
+        self.drawings = {
+            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
+            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
+            "cursor": plotting.draw_point(ax, frame.data["position"]),
+            "coordinates": plotting.draw_derivative_panel(
+                panel, frame.curve, 0, self._params["t"], SAMPLES
+            ),
+        }
+        (self._node_x,) = panel.plot([], [], "o", color=plotting.PALETTE["blue"])
+        (self._node_y,) = panel.plot([], [], "o", color=plotting.PALETTE["vermillion"])
+        panel.set_xlim(-0.02, 1.02)
+
+    def compute(self, points, params):
+        n = points.shape[0]
+        nodes = np.linspace(0.0, 1.0, n) if params["nodes"] == "uniform" else chebyshev_nodes(n)
+        curve = interpolate_polynomial(points, nodes, params["method"])
+        t = params["t"]
+        _, samples = plotting.sample_curve(curve, SAMPLES)
+        position = curve(t)
+        readouts = {
+            "degree": n - 1,
+            "t": t,
+            "c(t)": position,
+            "nodes t_i": nodes,
+            "coefficients a_0 … a_N-1": curve.coefficients,
+            "condition number": curve.condition_number,
+        }
+        data = {"samples": samples, "position": position, "points": points, "nodes": nodes}
+        return Frame(curve, data, _extent(points, samples), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"])
+        self.drawings["cursor"].update(d["position"])
+        panel = self.drawings["coordinates"]
+        panel.update(frame.curve, frame.params["t"])
+        self._node_x.set_data(d["nodes"], d["points"][:, 0])
+        self._node_y.set_data(d["nodes"], d["points"][:, 1])
+        _fit_panel(panel.lines[0].axes, np.concatenate([d["samples"].ravel(), d["points"].ravel()]))
+
+
+def explore_polynomial(
+    points, t: float = 0.5, nodes: str = "uniform", method: str = "vandermonde", **options
+) -> PolynomialExplorer:
+    """Lesson 02: drag a point and watch the whole polynomial move (global control).
+
+    Click to add points (the degree rises: Runge's phenomenon), shift-click to remove;
+    ``nodes="chebyshev"`` tames the wiggles; the readouts show the coefficients and the
+    condition number of the Vandermonde matrix.
+    """
+    return PolynomialExplorer(points, t=t, nodes=nodes, method=method, **options)
+
+
+class BezierExplorer(Explorer):
+    """Lesson 03: the Bézier curve, its de Casteljau cascade and the Bernstein weights."""
+
+    parameters = (_T, Toggle("levels", True, "de Casteljau"))
+    min_points = 2
+    max_points = 12
+
+    def build(self, figure):
+        ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        ax.set_title("Bézier curve and de Casteljau")
+        panel.set_title("Bernstein weights $B_i^N(t)$")
+        frame = self.compute(self._points, self._params)
+        self.drawings = {
+            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
+            "points": plotting.draw_control_polygon(ax, self._points),
+            "levels": plotting.draw_de_casteljau(ax, frame.data["levels"]),
+            "velocity": plotting.draw_vectors(
+                ax, frame.data["position"], frame.data["velocity"], scale=0.0
+            ),
+            "bernstein": plotting.draw_bernstein(panel, frame.curve.degree, self._params["t"]),
+        }
+
+    def compute(self, points, params):
+        curve = BezierCurve(points)
+        t, n = params["t"], curve.degree
+        _, samples = plotting.sample_curve(curve, SAMPLES)
+        levels = de_casteljau(points, t)
+        velocity = curve.derivative(t)
+        readouts = {
+            "degree N": n,
+            "t": t,
+            "c(t)": levels[-1][0],
+            "c'(t)": velocity,
+            "c'(0) = N (P_1 - P_0)": n * (points[1] - points[0]),
+            "c'(1) = N (P_N - P_N-1)": n * (points[-1] - points[-2]),
+            "weights B_i^N(t)": bernstein_basis(n, t),
+        }
+        data = {
+            "samples": samples,
+            "levels": levels,
+            "position": levels[-1][0],
+            "velocity": velocity,
+        }
+        return Frame(curve, data, _extent(points, samples), readouts)
+
+    def apply(self, frame):
+        d, t = frame.data, frame.params["t"]
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["levels"][0])
+        levels = self.drawings["levels"]
+        levels.update(d["levels"])
+        for line in levels.lines:
+            line.set_visible(frame.params["levels"])
+        self.drawings["velocity"].scale = 1.0 / frame.curve.degree  # c'(t)/N: a polygon leg
+        self.drawings["velocity"].update(d["position"], d["velocity"])
+        self.drawings["bernstein"].update(frame.curve.degree, t)
+
+
+def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> BezierExplorer:
+    """Lesson 03: drag the control points; ``t`` runs the de Casteljau cascade.
+
+    Click to add a control point (the degree rises), shift-click to remove one.
+    """
+    return BezierExplorer(points, t=t, levels=levels, **options)
+
+
+class CardinalExplorer(Explorer):
+    """Lesson 04: cardinal splines, tangents ``k (P_{i+1} - P_{i-1})``, local control."""
+
+    parameters = (
+        Slider("k", -0.5, 1.5, 0.05, 0.5, "k"),
+        Choice("ends", ENDS, "control", "ends"),
+        Toggle("closed", False, "closed"),
+        _T,
+        Toggle("comb", False, "curvature comb"),
+    )
+    min_points = 2
+    max_points = 24
+
+    def _minimum(self, params):
+        if params["closed"]:
+            return 3
+        return 4 if params["ends"] == "control" else 2
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("cardinal spline")
+        frame = self.compute(self._points, self._params)
+        d = frame.data
+        self.drawings = {
+            "comb": plotting.draw_curvature_comb(ax, frame.curve, 121),
+            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
+            "points": plotting.draw_control_polygon(ax, self._points),
+            "tangents": plotting.draw_vectors(ax, d["knots"], d["tangents"], scale=1.0 / 3.0),
+            "handles": plotting.draw_control_polygon(
+                ax, d["bezier"], polygon=True, color=plotting.COLORS["tangent"]
+            ),
+            "cursor": plotting.draw_point(ax, d["position"]),
+        }
+
+    def compute(self, points, params):
+        curve = CardinalSpline(points, params["k"], params["ends"], params["closed"])
+        t = params["t"]
+        _, samples = plotting.sample_curve(curve, SAMPLES)
+        i, _ = _segment_at(curve, t)
+        bezier = curve.to_bezier()[i]
+        position = curve(t)
+        readouts = {
+            "k": params["k"],
+            "t": t,
+            "c(t)": position,
+            "segment": i,
+            "Bézier q_0 … q_3 of the segment": bezier,
+            "tangents m_i": curve.tangents,
+            "continuity": _weakest_join(curve),
+        }
+        data = {
+            "samples": samples,
+            "knots": curve.knots,
+            "tangents": curve.tangents,
+            "bezier": bezier,
+            "position": position,
+            "points": points,
+        }
+        if params["comb"]:
+            data["comb"] = plotting.curvature_comb(curve, 121)
+        extent = _extent(points, samples, bezier, curve.knots + curve.tangents / 3.0)
+        return Frame(curve, data, extent, readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"], closed=frame.curve.closed)
+        self.drawings["tangents"].update(d["knots"], d["tangents"])
+        self.drawings["handles"].update(d["bezier"])
+        self.drawings["cursor"].update(d["position"])
+        comb = self.drawings["comb"]
+        show = "comb" in d
+        if show:
+            comb.update(frame.curve)
+        for artist in comb.artists:
+            artist.set_visible(show)
+
+
+def explore_cardinal(
+    points,
+    k: float = 0.5,
+    ends: str = "control",
+    closed: bool = False,
+    t: float = 0.5,
+    comb: bool = False,
+    **options,
+) -> CardinalExplorer:
+    """Lesson 04: drag a point and only the nearby segments move (local control).
+
+    ``k`` is the strain (``k = 0.5`` is Catmull-Rom); the green arrows are the tangents
+    ``m_i / 3`` at the knots, i.e. the Bézier handles; the green polygon is the Bézier
+    form ``q_0 … q_3`` of the segment that holds ``c(t)``.
+    """
+    return CardinalExplorer(points, k=k, ends=ends, closed=closed, t=t, comb=comb, **options)
