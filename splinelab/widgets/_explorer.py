@@ -39,6 +39,7 @@ import numpy as np
 from matplotlib.backend_bases import MouseButton
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 from .._validation import as_choice, as_int, as_points, as_real, as_vector
 from ..plotting import COLORS, style_params
@@ -60,6 +61,29 @@ _MAX_COORDINATE = 1e150
 
 _inline_notice_shown = False
 _figure_numbers = itertools.count(1)
+_canvas_class = None
+
+
+def _explorer_canvas():
+    """ipympl's canvas, whose draw (asked for by the front end) blits during a drag."""
+    global _canvas_class
+    if _canvas_class is None:
+        from ipympl.backend_nbagg import Canvas
+
+        class ExplorerCanvas(Canvas):
+            def __init__(self, figure, *, explorer):
+                super().__init__(figure)
+                self._explorer = explorer
+
+            def draw(self):
+                explorer = self._explorer
+                if explorer._background is not None:
+                    explorer._blit()
+                else:
+                    super().draw()
+
+        _canvas_class = ExplorerCanvas
+    return _canvas_class
 
 
 def _ipympl_active() -> bool:
@@ -174,7 +198,8 @@ class Explorer:
         pick_radius: float = 12.0,
         **params,
     ):
-        points = self._validate_points(points, self._minimum(self._defaults_with(params)))
+        defaults = self._defaults_with(params)
+        points = self._validate_points(points, self._minimum(defaults), self._needs(defaults))
         self._initial_points = points.copy()
         self._initial_params = self._defaults_with(params)
         self._points = points
@@ -193,11 +218,15 @@ class Explorer:
         self._redraw_pending = False
         self._pending_since = 0.0
         self._drag_index: int | None = None
+        self._background = None  # the figure without its moving artists, during a drag
         self._hover_index: int | None = None
         self._syncing = False
 
         with mpl.rc_context(style_params(style) if style else {}):
-            self.figure = Figure(figsize=self.figsize)
+            # Laid out by hand (see _relayout): a constrained layout on every draw would
+            # double the cost of each frame for positions that rarely change.
+            self.figure = Figure(figsize=self.figsize, layout="none")
+            self._layout = ConstrainedLayoutEngine()
             self._make_canvas()
             self.build(self.figure)
             ax = self.figure.axes[0]
@@ -206,12 +235,13 @@ class Explorer:
                 mec=COLORS["highlight"], mew=3.0, zorder=7, visible=False,
             )  # fmt: skip
         self._make_widgets()
-        frame = self.compute(self._points, self._params)
-        frame.params = dict(self._params)
+        frame = self._compute(self._points, self._params)
         _check_frame(frame)  # a bad initial configuration is the caller's error: raise
-        self._apply_frame(frame, fit=True)
-        self.figure.draw_without_rendering()  # lay out once, so the fit knows the box
+        self.apply(frame)
         self._fit_view(frame.extent)
+        self._relayout()  # one layout pass, the costly part of making a figure
+        self._fit_view(frame.extent)  # the same view for the box the layout settled on
+        self._readout_html.value = self._readouts_html(frame.readouts)
         self._frame = frame
         self._set_status(" ".join(frame.warnings))
         self.figure.canvas.mpl_connect("draw_event", self._on_draw)
@@ -234,6 +264,10 @@ class Explorer:
         """The fewest points the curve needs with these parameters."""
         return self.min_points
 
+    def _needs(self, params: dict) -> str:
+        """Who needs the minimum, for messages: e.g. "CardinalExplorer with ends='control'"."""
+        return type(self).__name__
+
     # ----------------------------------------------------------------- construction
     def _defaults_with(self, params: dict) -> dict:
         known = {p.name: p for p in self.parameters}
@@ -247,9 +281,9 @@ class Explorer:
         values.update({name: known[name].validate(value) for name, value in params.items()})
         return values
 
-    def _validate_points(self, points, minimum: int) -> np.ndarray:
+    def _validate_points(self, points, minimum: int, needs: str) -> np.ndarray:
         name = type(self).__name__
-        points = as_points(points, minimum=minimum, needs=name)
+        points = as_points(points, minimum=minimum, needs=needs)
         if points.shape[1] != 2:
             raise ValueError(
                 f"points must be 2-D, shape (n, 2), to be drawn and dragged, "
@@ -263,11 +297,11 @@ class Explorer:
 
     def _make_canvas(self) -> None:
         if self.mode == "widget":
-            from ipympl.backend_nbagg import Canvas, FigureManager
+            from ipympl.backend_nbagg import FigureManager
 
             # The canvas is made by hand, not by pyplot: no global figure registry, and
             # nothing for pyplot to show a second time at the end of the cell.
-            canvas = Canvas(self.figure)
+            canvas = _explorer_canvas()(self.figure, explorer=self)
             FigureManager(canvas, next(_figure_numbers))
             canvas.header_visible = False
             canvas.footer_visible = False
@@ -372,7 +406,8 @@ class Explorer:
         minimum = self._minimum(self._params)
         if self._points.shape[0] <= minimum:
             self._set_status(
-                f"Cannot remove a point: {type(self).__name__} needs at least {minimum} here."
+                f"Cannot remove a point: {self._needs(self._params)} needs at least "
+                f"{minimum} points."
             )
             return False
         return self._update(np.delete(self._points, i, axis=0), self._params, fit=True)
@@ -426,10 +461,7 @@ class Explorer:
     def _update(self, points: np.ndarray, params: dict, *, fit: bool) -> bool:
         """Compute, check, then draw; on any failure keep the last good state."""
         try:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
-                frame = self.compute(points, params)
-            frame.params = dict(params)
+            frame = self._compute(points, params)
             _check_frame(frame)
             self._apply_frame(frame, fit=fit)
         except Exception as exc:  # shown in the status line, never lost in a log
@@ -438,16 +470,24 @@ class Explorer:
         self._points, self._params, self._frame = points, params, frame
         self.error = None
         self._place_highlight()
-        messages = [*frame.warnings, *(str(w.message) for w in caught)]
-        self._set_status(" ".join(messages))
+        self._set_status(" ".join(frame.warnings))
         self._request_redraw()
         return True
+
+    def _compute(self, points: np.ndarray, params: dict) -> Frame:
+        """``compute``, with its warnings caught for the status line instead of the log."""
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            frame = self.compute(points, params)
+        frame.params = dict(params)
+        frame.warnings = [*frame.warnings, *(f"Warning: {w.message}" for w in caught)]
+        return frame
 
     def _apply_frame(self, frame: Frame, *, fit: bool) -> None:
         try:
             self.apply(frame)
-            if fit:
-                self._fit_view(frame.extent)
+            if fit and self._fit_view(frame.extent):
+                self._relayout()
         except Exception:
             if getattr(self, "_frame", None) is not None:
                 self.apply(self._frame)  # put the last good state back
@@ -498,7 +538,16 @@ class Explorer:
 
         return observe
 
-    def _fit_view(self, extent: np.ndarray) -> None:
+    @property
+    def dragging(self) -> bool:
+        """Whether a point is being dragged (subclasses keep panel limits fixed then)."""
+        return self._drag_index is not None
+
+    def _relayout(self) -> None:
+        """Place the axes with a constrained layout, once (tick labels may have changed)."""
+        self._layout.execute(self.figure)
+
+    def _fit_view(self, extent: np.ndarray) -> bool:
         """Limits that show ``extent`` with a margin, at equal scale on both axes.
 
         The aspect is matched here rather than by ``set_aspect("equal")``, whose
@@ -518,8 +567,13 @@ class Explorer:
             half[1] = half[0] * ratio
         else:
             half[0] = half[1] / ratio
-        ax.set_xlim(centre[0] - half[0], centre[0] + half[0])
-        ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
+        xlim = (centre[0] - half[0], centre[0] + half[0])
+        ylim = (centre[1] - half[1], centre[1] + half[1])
+        if np.allclose((*ax.get_xlim(), *ax.get_ylim()), (*xlim, *ylim), rtol=1e-9, atol=0):
+            return False
+        ax.set_xlim(*xlim)
+        ax.set_ylim(*ylim)
+        return True
 
     def _insertion_index(self, xy: np.ndarray) -> int:
         """Where ``xy`` lengthens the polygon least: between two points, or at an end."""
@@ -551,8 +605,45 @@ class Explorer:
             self._request_redraw(force=True)
         elif self.mode == "inline":
             self._image.value = self.to_png()
+        elif self._background is not None:
+            self._blit()
         else:
             self.figure.canvas.draw()
+
+    def _moving_artists(self) -> list:
+        """Every artist an update can move, in drawing order."""
+        artists = [self._highlight]
+        for drawing in self.drawings.values():
+            artists.extend(drawing.artists)
+        artists.extend(getattr(self, "extra_artists", ()))
+        return sorted(artists, key=lambda artist: artist.get_zorder())
+
+    def _begin_blit(self) -> None:
+        """Render everything that stays still during a drag once, and keep it."""
+        if self.mode == "inline":
+            return
+        for artist in self._moving_artists():
+            artist.set_animated(True)
+        canvas = self.figure.canvas
+        FigureCanvasAgg.draw(canvas)  # renders only: ipympl sends nothing yet
+        self._background = canvas.copy_from_bbox(self.figure.bbox)
+
+    def _blit(self) -> None:
+        """One drag frame: the kept background plus the moving artists."""
+        canvas = self.figure.canvas
+        canvas.restore_region(self._background)
+        for artist in self._moving_artists():
+            if artist.get_visible():
+                self.figure.draw_artist(artist)
+        canvas.blit(self.figure.bbox)  # ipympl: sends the changed pixels
+        self._on_draw(None)
+
+    def _end_blit(self) -> None:
+        if self._background is None:
+            return
+        self._background = None
+        for artist in self._moving_artists():
+            artist.set_animated(False)
 
     def _on_draw(self, event) -> None:
         self._redraw_pending = False
@@ -609,6 +700,9 @@ class Explorer:
                 self.remove_point(i)
         elif i is not None:
             self._drag_index = i
+            self._hover_index = i
+            self._place_highlight()
+            self._begin_blit()
         elif self.editable:
             self.add_point(self._event_xy(event))
 
@@ -628,12 +722,16 @@ class Explorer:
         if self._drag_index is None:
             return
         self._drag_index = None
+        self._end_blit()
+        self.apply(self._frame)  # panels refit their limits now that the drag is over
         ax = self.figure.axes[0]
         (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
         low, high = self._frame.extent.min(axis=0), self._frame.extent.max(axis=0)
-        if low[0] < x0 or high[0] > x1 or low[1] < y0 or high[1] > y1:
-            self._fit_view(self._frame.extent)
-        self._request_redraw(force=True)  # the final position is always drawn
+        if (low[0] < x0 or high[0] > x1 or low[1] < y0 or high[1] > y1) and self._fit_view(
+            self._frame.extent
+        ):
+            self._relayout()
+        self._request_redraw(force=True)  # the final position is always drawn in full
 
     def _place_highlight(self) -> None:
         i = self._hover_index

@@ -119,7 +119,8 @@ class LinearExplorer(Explorer):
         self.drawings["velocity"].update(d["position"], d["velocity"])
         panel = self.drawings["derivative"]
         panel.update(frame.curve, frame.params["t"])
-        _fit_panel(panel.lines[0].axes, d["derivative"])
+        if not self.dragging:  # fixed limits during a drag keep the blit background valid
+            _fit_panel(panel.lines[0].axes, d["derivative"])
 
 
 def explore_linear(points, t: float = 0.5, **options) -> LinearExplorer:
@@ -147,7 +148,7 @@ class PolynomialExplorer(Explorer):
         ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
         ax.set_title("interpolating polynomial")
         panel.set_title("$x(t)$, $y(t)$ and the nodes $t_i$")
-        frame = self.compute(self._points, self._params)
+        frame = self._compute(self._points, self._params)
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
@@ -158,6 +159,7 @@ class PolynomialExplorer(Explorer):
         }
         (self._node_x,) = panel.plot([], [], "o", color=plotting.PALETTE["blue"])
         (self._node_y,) = panel.plot([], [], "o", color=plotting.PALETTE["vermillion"])
+        self.extra_artists = (self._node_x, self._node_y)
         panel.set_xlim(-0.02, 1.02)
 
     def compute(self, points, params):
@@ -187,7 +189,10 @@ class PolynomialExplorer(Explorer):
         panel.update(frame.curve, frame.params["t"])
         self._node_x.set_data(d["nodes"], d["points"][:, 0])
         self._node_y.set_data(d["nodes"], d["points"][:, 1])
-        _fit_panel(panel.lines[0].axes, np.concatenate([d["samples"].ravel(), d["points"].ravel()]))
+        if not self.dragging:  # fixed limits during a drag keep the blit background valid
+            _fit_panel(
+                panel.lines[0].axes, np.concatenate([d["samples"].ravel(), d["points"].ravel()])
+            )
 
 
 def explore_polynomial(
@@ -213,7 +218,7 @@ class BezierExplorer(Explorer):
         ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
         ax.set_title("Bézier curve and de Casteljau")
         panel.set_title("Bernstein weights $B_i^N(t)$")
-        frame = self.compute(self._points, self._params)
+        frame = self._compute(self._points, self._params)
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points),
@@ -286,10 +291,15 @@ class CardinalExplorer(Explorer):
             return 3
         return 4 if params["ends"] == "control" else 2
 
+    def _needs(self, params):
+        if params["closed"]:
+            return "a closed CardinalExplorer"
+        return f"CardinalExplorer with ends={params['ends']!r}"
+
     def build(self, figure):
         ax = figure.subplots()
         ax.set_title("cardinal spline")
-        frame = self.compute(self._points, self._params)
+        frame = self._compute(self._points, self._params)
         d = frame.data
         self.drawings = {
             "comb": plotting.draw_curvature_comb(ax, frame.curve, 121),
@@ -328,7 +338,8 @@ class CardinalExplorer(Explorer):
         }
         if params["comb"]:
             data["comb"] = plotting.curvature_comb(curve, 121)
-        extent = _extent(points, samples, bezier, curve.knots + curve.tangents / 3.0)
+        # every segment's handles, not only this one's: the view must not follow t
+        extent = _extent(points, samples, curve.to_bezier(), curve.knots + curve.tangents / 3.0)
         return Frame(curve, data, extent, readouts)
 
     def apply(self, frame):

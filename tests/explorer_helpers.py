@@ -1,0 +1,64 @@
+"""Helpers for the plotting and widget tests: headless matplotlib, synthesized mouse
+events, every artist's data. (A plain module, not a conftest, to keep out of main's way.)"""
+
+import matplotlib
+
+matplotlib.use("agg")
+
+import numpy as np  # noqa: E402
+from matplotlib.backend_bases import MouseButton, MouseEvent  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.quiver import Quiver  # noqa: E402
+
+
+def send_mouse(explorer, name, xy, *, button=MouseButton.LEFT, shift=False, pixels=False):
+    """Process one synthesized mouse event through the canvas callbacks.
+
+    ``xy`` is in data coordinates of ``figure.axes[0]`` unless ``pixels``.
+    """
+    canvas = explorer.figure.canvas
+    x, y = xy if pixels else explorer.figure.axes[0].transData.transform(xy)
+    event = MouseEvent(
+        name,
+        canvas,
+        x,
+        y,
+        button=button if name != "motion_notify_event" else None,
+        key="shift" if shift else None,
+        modifiers={"shift"} if shift else None,
+    )
+    canvas.callbacks.process(name, event)
+    return event
+
+
+def drag(explorer, i, target, steps=5):
+    """Press on point ``i``, move in ``steps`` to ``target`` (data), release."""
+    start = explorer.points[i]
+    send_mouse(explorer, "button_press_event", start)
+    for s in range(1, steps + 1):
+        send_mouse(explorer, "motion_notify_event", start + (np.asarray(target) - start) * s / steps)
+    send_mouse(explorer, "button_release_event", target)
+
+
+def artist_arrays(figure):
+    """Every array of coordinates that any artist of ``figure`` holds."""
+    for ax in figure.axes:
+        yield np.array(ax.get_xlim() + ax.get_ylim())
+        for line in ax.lines:
+            yield np.asarray(line.get_xydata(), dtype=float)
+        for collection in ax.collections:
+            if isinstance(collection, Quiver):
+                yield np.asarray(collection.get_offsets(), dtype=float)
+                yield np.asarray(collection.U, dtype=float)
+                yield np.asarray(collection.V, dtype=float)
+            elif isinstance(collection, LineCollection):
+                for segment in collection.get_segments():
+                    yield np.asarray(segment, dtype=float)
+
+
+def assert_artists_finite(figure):
+    for array in artist_arrays(figure):
+        assert np.isfinite(array).all(), f"non-finite data reached an artist: {array}"
+
+
+POINTS5 = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0]])
