@@ -444,7 +444,7 @@ def curvature_comb(curve, samples: int = 101, scale: float | None = None):
     # below this speed the direction is lost in rounding: treat as a stop, no tooth
     moving = speed > 1e-12 * max(1.0, float(np.abs(base).max()))
     safe = np.where(moving, speed, 1.0)
-    kappa = np.where(moving, cross / safe**3, 0.0)
+    kappa = np.where(moving, cross / safe / safe / safe, 0.0)  # safe**3 could overflow
     normal = np.where(moving[:, None], np.column_stack([-velocity[:, 1], velocity[:, 0]]), 0.0)
     normal /= safe[:, None]
     if scale is None:

@@ -5,10 +5,10 @@ import matplotlib
 
 matplotlib.use("agg")
 
-import numpy as np  # noqa: E402
-from matplotlib.backend_bases import MouseButton, MouseEvent  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
-from matplotlib.quiver import Quiver  # noqa: E402
+import numpy as np
+from matplotlib.backend_bases import MouseButton, MouseEvent
+from matplotlib.collections import LineCollection
+from matplotlib.quiver import Quiver
 
 
 def send_mouse(explorer, name, xy, *, button=MouseButton.LEFT, shift=False, pixels=False):
@@ -36,7 +36,9 @@ def drag(explorer, i, target, steps=5):
     start = explorer.points[i]
     send_mouse(explorer, "button_press_event", start)
     for s in range(1, steps + 1):
-        send_mouse(explorer, "motion_notify_event", start + (np.asarray(target) - start) * s / steps)
+        send_mouse(
+            explorer, "motion_notify_event", start + (np.asarray(target) - start) * s / steps
+        )
     send_mouse(explorer, "button_release_event", target)
 
 

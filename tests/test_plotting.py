@@ -58,7 +58,7 @@ def test_sample_curve_of_bezier_is_uniform():
 
 
 def test_sample_curve_rejects_a_non_curve():
-    with pytest.raises(TypeError, match="curve must be a splinelab curve.*got ndarray"):
+    with pytest.raises(TypeError, match=r"curve must be a splinelab curve.*got ndarray"):
         plotting.sample_curve(POINTS5)
 
 

@@ -255,7 +255,8 @@ def test_overflow_is_shown_and_the_last_good_state_kept(explorer):
     assert "splinelab-status" in explorer._status_html._dom_classes
     assert "last valid state" in explorer._status_html.value
     explorer.move_point(1, (1.0, 2.0))  # a good move clears the status
-    assert explorer.status == "" and explorer.error is None
+    assert explorer.status == ""
+    assert explorer.error is None
 
 
 def test_failing_configuration_reverts_the_control():
@@ -367,11 +368,12 @@ def test_cardinal_readouts_tangents_and_handles():
 def test_cardinal_closed_and_comb():
     explorer = explore_cardinal(POINTS5, mode="agg")
     explorer.set(closed=True, comb=True)
-    assert explorer.curve.closed and explorer.curve.n_segments == 5
+    assert explorer.curve.closed
+    assert explorer.curve.n_segments == 5
     np.testing.assert_array_equal(explorer.drawings["points"].polygon.get_xydata()[-1], POINTS5[0])
     comb = explorer.drawings["comb"]
     assert comb.envelope.get_visible()
-    base, tips = plotting.curvature_comb(explorer.curve, 121)
+    _, tips = plotting.curvature_comb(explorer.curve, 121)
     np.testing.assert_allclose(comb.envelope.get_xydata(), tips)
     assert_draws_core(explorer)
     explorer.set(comb=False)
@@ -382,7 +384,8 @@ def test_cardinal_minimum_depends_on_ends():
     explorer = explore_cardinal(POINTS5[:4], mode="agg")
     assert not explorer.remove_point(0)
     explorer.set(ends="reflect")
-    assert explorer.remove_point(0) and explorer.remove_point(0)
+    assert explorer.remove_point(0)
+    assert explorer.remove_point(0)
     assert explorer.points.shape == (2, 2)
 
 
@@ -481,15 +484,15 @@ def test_a_burst_of_motion_queues_one_redraw(widget_explorer):
     start = explorer.points[1]
     send_mouse(explorer, "button_press_event", start)
     for s in range(1, 51):
-        send_mouse(explorer, "motion_notify_event", start + (0.02 * s, 0.01 * s))
+        send_mouse(explorer, "motion_notify_event", start + np.array([0.02, 0.01]) * s)
     assert len(sent) == 1  # one draw request for 50 motion events
     assert explorer.redraws_coalesced == 49
-    np.testing.assert_allclose(explorer.points[1], start + (1.0, 0.5), atol=1e-9)
+    np.testing.assert_allclose(explorer.points[1], start + np.array([1.0, 0.5]), atol=1e-9)
     explorer.figure.canvas.draw()  # the front end answers: the latest state is rendered
     assert_draws_core(explorer)
-    send_mouse(explorer, "motion_notify_event", start + (1.1, 0.6))
+    send_mouse(explorer, "motion_notify_event", start + np.array([1.1, 0.6]))
     assert len(sent) == 2  # after the draw, the next change asks again
-    send_mouse(explorer, "button_release_event", start + (1.1, 0.6))
+    send_mouse(explorer, "button_release_event", start + np.array([1.1, 0.6]))
     assert len(sent) == 3  # release always asks for the final frame
 
 

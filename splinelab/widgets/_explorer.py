@@ -56,8 +56,9 @@ DRAG_NOTICE = (
 #: A pending redraw older than this is assumed lost (e.g. the view was closed) and is
 #: requested again, so a figure can never freeze waiting for a draw that never comes.
 _STALE_REDRAW_SECONDS = 0.5
-#: Coordinates beyond this magnitude are refused: Agg's transforms square distances.
-_MAX_COORDINATE = 1e150
+#: Coordinates beyond this magnitude are refused: curvature needs |c'|³ and matplotlib's
+#: transforms multiply coordinates, which must not overflow.
+_MAX_COORDINATE = 1e100
 
 _inline_notice_shown = False
 _figure_numbers = itertools.count(1)
@@ -108,23 +109,23 @@ class Frame:
     params: dict = field(default_factory=dict)  # set by Explorer: the state being drawn
 
 
-def _iter_arrays(value):
+def _iter_arrays(name: str, value):
     if isinstance(value, dict):
-        for item in value.values():
-            yield from _iter_arrays(item)
+        for key, item in value.items():
+            yield from _iter_arrays(key, item)
     elif isinstance(value, list | tuple):
         for item in value:
-            yield from _iter_arrays(item)
+            yield from _iter_arrays(name, item)
     elif value is not None:
-        yield np.asarray(value, dtype=float)
+        yield name, np.asarray(value, dtype=float)
 
 
 def _check_frame(frame: Frame) -> None:
-    for array in _iter_arrays(frame.data):
+    for name, array in _iter_arrays("data", frame.data):
         if not np.isfinite(array).all():
             raise ValueError(
-                "the curve for these points is not finite (an overflow: the coordinates are "
-                "too large); move the points closer to the origin"
+                f"the figure's {name} came out not finite (an overflow or a division by "
+                "almost zero while evaluating the curve); try other points or parameters"
             )
     largest = float(np.abs(frame.extent).max())
     if largest > _MAX_COORDINATE:
@@ -158,7 +159,7 @@ class Explorer:
     :class:`Toggle`) and implement three hooks:
 
     * ``build(figure)``: make the axes (the draggable points live in ``figure.axes[0]``)
-      and the drawings, from ``self.points`` and ``self.params``;
+      and the drawings (a dict ``self.drawings``) for the first frame, ``self._frame``;
     * ``compute(points, params) -> Frame``: the new state with the core, touching no
       artist (an exception here leaves the figure as it was);
     * ``apply(frame)``: move the artists to the frame.
@@ -222,6 +223,9 @@ class Explorer:
         self._hover_index: int | None = None
         self._syncing = False
 
+        frame = self._compute(self._points, self._params)
+        _check_frame(frame)  # a bad initial configuration is the caller's error: raise
+        self._frame = frame  # what build() draws first
         with mpl.rc_context(style_params(style) if style else {}):
             # Laid out by hand (see _relayout): a constrained layout on every draw would
             # double the cost of each frame for positions that rarely change.
@@ -235,8 +239,6 @@ class Explorer:
                 mec=COLORS["highlight"], mew=3.0, zorder=7, visible=False,
             )  # fmt: skip
         self._make_widgets()
-        frame = self._compute(self._points, self._params)
-        _check_frame(frame)  # a bad initial configuration is the caller's error: raise
         self.apply(frame)
         self._fit_view(frame.extent)
         self._relayout()  # one layout pass, the costly part of making a figure
@@ -461,12 +463,15 @@ class Explorer:
     def _update(self, points: np.ndarray, params: dict, *, fit: bool) -> bool:
         """Compute, check, then draw; on any failure keep the last good state."""
         try:
-            frame = self._compute(points, params)
-            _check_frame(frame)
-            self._apply_frame(frame, fit=fit)
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                frame = self._compute(points, params)
+                _check_frame(frame)
+                self._apply_frame(frame, fit=fit)
         except Exception as exc:  # shown in the status line, never lost in a log
             self._report(exc)
             return False
+        frame.warnings.extend(f"Warning: {w.message}" for w in caught)
         self._points, self._params, self._frame = points, params, frame
         self.error = None
         self._place_highlight()
@@ -557,8 +562,9 @@ class Explorer:
         low, high = extent.min(axis=0), extent.max(axis=0)
         centre, half = (low + high) / 2.0, (high - low) / 2.0
         size = float(half.max())
-        if not size > 0.0:  # every point in one place
-            size = max(1.0, float(np.abs(centre).max()) * 0.1)
+        scale = max(1.0, float(np.abs(centre).max()))
+        if not size > 1e-9 * scale:  # every point in one place, to the screen's precision
+            size = 0.1 * scale
         half = np.maximum(half, 0.05 * size) * 1.1 + 0.03 * size
         box = ax.get_position()
         width, height = self.figure.get_size_inches()

@@ -77,8 +77,7 @@ class LinearExplorer(Explorer):
         ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
         ax.set_title("piecewise linear: $c(t)$")
         panel.set_title("$c'(t)$ jumps at every inner point")
-        curve = PiecewiseLinear(self._points)
-        t = self._params["t"]
+        curve, t = self._frame.curve, self._params["t"]
         self.drawings = {
             "curve": plotting.draw_curve(ax, curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
@@ -148,7 +147,7 @@ class PolynomialExplorer(Explorer):
         ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
         ax.set_title("interpolating polynomial")
         panel.set_title("$x(t)$, $y(t)$ and the nodes $t_i$")
-        frame = self._compute(self._points, self._params)
+        frame = self._frame
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
@@ -218,7 +217,7 @@ class BezierExplorer(Explorer):
         ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
         ax.set_title("Bézier curve and de Casteljau")
         panel.set_title("Bernstein weights $B_i^N(t)$")
-        frame = self._compute(self._points, self._params)
+        frame = self._frame
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points),
@@ -299,7 +298,7 @@ class CardinalExplorer(Explorer):
     def build(self, figure):
         ax = figure.subplots()
         ax.set_title("cardinal spline")
-        frame = self._compute(self._points, self._params)
+        frame = self._frame
         d = frame.data
         self.drawings = {
             "comb": plotting.draw_curvature_comb(ax, frame.curve, 121),
