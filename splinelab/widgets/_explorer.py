@@ -180,6 +180,9 @@ class Explorer:
         The figure's style (default "notebook"); None keeps the current rcParams.
     pick_radius : float
         How close (in screen pixels) the mouse must come to a point to grab it.
+    blit : bool
+        During a drag, redraw only the moving artists over a saved background (axes,
+        ticks and labels stay still) instead of the whole figure.
     **params
         Initial values of the explorer's parameters.
     """
@@ -197,6 +200,7 @@ class Explorer:
         mode: str = "auto",
         style: str | None = "notebook",
         pick_radius: float = 12.0,
+        blit: bool = True,
         **params,
     ):
         defaults = self._defaults_with(params)
@@ -207,6 +211,7 @@ class Explorer:
         self._params = dict(self._initial_params)
         self.editable = bool(editable)
         self.pick_radius = as_real(pick_radius, "pick_radius")
+        self.blit = bool(blit)
         mode = as_choice(mode, "mode", MODES)
         if mode == "auto":
             mode = "widget" if _ipympl_active() else "inline"
@@ -626,7 +631,7 @@ class Explorer:
 
     def _begin_blit(self) -> None:
         """Render everything that stays still during a drag once, and keep it."""
-        if self.mode == "inline":
+        if self.mode == "inline" or not self.blit:
             return
         for artist in self._moving_artists():
             artist.set_animated(True)
