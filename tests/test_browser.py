@@ -232,6 +232,8 @@ def test_slider_and_drag_in_jupyterlab(tmp_path):
             canvas.wait_for(state="visible")
             _wait_for_readout(page, "k", "0.5")
             _wait_idle(page)
+            # one persistent figure: no second canvas below the first, no pyplot copy
+            assert page.locator(".jupyter-matplotlib-figure").count() == 1
             kernel = Kernel(base, token, runtime)
             page.wait_for_timeout(500)  # let the first image arrive
             before = _pixels(canvas)
@@ -270,6 +272,7 @@ def test_slider_and_drag_in_jupyterlab(tmp_path):
             _wait_for_readout(page, "c(t)", expected)
             after_drag = _pixels(canvas)
             assert (after_drag != after_slider).any(axis=2).sum() > 100
+            assert page.locator(".jupyter-matplotlib-figure").count() == 1
             assert kernel.value("ex.status") == ""
             ARTIFACTS.mkdir(exist_ok=True)
             page.screenshot(path=str(ARTIFACTS / "browser-final.png"))
