@@ -234,6 +234,19 @@ def test_set_rejects_unknown_names_and_bad_values(explorer):
     assert explorer.params["t"] == 0.5
 
 
+def test_choice_and_toggle_values_are_checked():
+    explorer = explore_cardinal(POINTS5, mode="agg")
+    with pytest.raises(ValueError, match="ends must be one of 'control', 'duplicate', 'reflect'"):
+        explorer.set(ends="clamped")
+    with pytest.raises(TypeError, match="closed must be True or False, got 1"):
+        explorer.set(closed=1)
+    explorer.set(closed=np.True_)
+    assert explorer.params["closed"] is True
+    with pytest.raises(TypeError, match="t must be a real number"):
+        explorer.set(t=None)
+    assert explorer.controls["k"].description == "k"
+
+
 def test_move_point_rejects_a_bad_index(explorer):
     with pytest.raises(IndexError, match=r"point index i must be in \[0, 4\], got 5"):
         explorer.move_point(5, (0, 0))

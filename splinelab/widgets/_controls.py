@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import ipywidgets
+import numpy as np
 
 from .._validation import as_int, as_real
 
@@ -73,9 +74,9 @@ class Toggle:
     label: str = ""
 
     def validate(self, value):
-        if not isinstance(value, bool):
+        if not isinstance(value, bool | np.bool_):
             raise TypeError(f"{self.name} must be True or False, got {value!r}")
-        return value
+        return bool(value)
 
     def make_widget(self, value) -> ipywidgets.Widget:
         return ipywidgets.Checkbox(value=value, description=self.label or self.name, indent=False)

@@ -206,7 +206,7 @@ class Explorer:
         defaults = self._defaults_with(params)
         points = self._validate_points(points, self._minimum(defaults), self._needs(defaults))
         self._initial_points = points.copy()
-        self._initial_params = self._defaults_with(params)
+        self._initial_params = defaults
         self._points = points
         self._params = dict(self._initial_params)
         self.editable = bool(editable)
@@ -249,7 +249,6 @@ class Explorer:
         self._relayout()  # one layout pass, the costly part of making a figure
         self._fit_view(frame.extent)  # the same view for the box the layout settled on
         self._readout_html.value = self._readouts_html(frame.readouts)
-        self._frame = frame
         self._set_status(" ".join(frame.warnings))
         self.figure.canvas.mpl_connect("draw_event", self._on_draw)
         for name in ("button_press_event", "motion_notify_event", "button_release_event"):

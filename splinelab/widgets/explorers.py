@@ -44,7 +44,7 @@ def _weakest_join(curve) -> str:
     if getattr(curve, "closed", False):
         levels.append(continuity(curve.segment(-1), curve.segment(0)))
     i = min(range(len(levels)), key=lambda j: (levels[j].parametric, levels[j].geometric))
-    return f"{levels[i]} (weakest, at knot {i + 1})"
+    return f"{levels[i]} (the weakest join, at t = {(i + 1) / curve.n_segments:.3g})"
 
 
 def _segment_at(curve, t: float) -> tuple[int, float]:
@@ -57,11 +57,9 @@ def _extent(*arrays) -> np.ndarray:
     return np.vstack([np.asarray(a, dtype=float).reshape(-1, 2) for a in arrays])
 
 
-def _fit_panel(ax, values: np.ndarray, low: float | None = None) -> None:
+def _fit_panel(ax, values: np.ndarray) -> None:
     """y-limits of a secondary panel around ``values`` (finite, checked by the frame)."""
     top, bottom = float(values.max()), float(values.min())
-    if low is not None:
-        bottom = min(bottom, low)
     pad = 0.08 * (top - bottom) if top > bottom else max(1.0, abs(top)) * 0.1
     ax.set_ylim(bottom - pad, top + pad)
 
