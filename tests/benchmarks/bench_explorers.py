@@ -17,7 +17,8 @@ cursor (6 visible artists), rendered with Agg. Measured in one run:
 
 It also counts the redraws queued for a burst of motion events in widget mode. Targets:
 update <= 1.2x floor and <= 0.4x re-plot; at most one redraw queued; stretch: a blitted
-drag step <= 0.5x floor. Medians over ``--repeat`` runs; the machine is shared, so read
+drag step <= 0.5x floor. Medians over ``--repeat`` rounds in which every variant runs once
+(round-robin, so that a change of load on a shared machine hits all of them alike): read
 the ratios rather than the milliseconds.
 """
 
@@ -47,15 +48,21 @@ from splinelab.widgets import explore_cardinal
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0], [7.0, 2.5]])
 
 
-def median_ms(run, repeat: int, setup=None) -> float:
-    times = []
+def interleaved_ms(variants: dict, repeat: int) -> dict:
+    """Median milliseconds of each variant, run round-robin so that all see the same load.
+
+    ``variants`` maps a name to ``(run, setup)``; ``run(i)`` is timed, ``setup(i)`` (or
+    None) prepares repetition ``i`` outside the timing.
+    """
+    times = {name: [] for name in variants}
     for i in range(repeat):
-        if setup is not None:
-            setup(i)
-        start = time.perf_counter()
-        run(i)
-        times.append(time.perf_counter() - start)
-    return 1e3 * statistics.median(times)
+        for name, (run, setup) in variants.items():
+            if setup is not None:
+                setup(i)
+            start = time.perf_counter()
+            run(i)
+            times[name].append(time.perf_counter() - start)
+    return {name: 1e3 * statistics.median(values) for name, values in times.items()}
 
 
 def mouse(explorer, name, xy):
@@ -91,15 +98,14 @@ def replot(points, t, *, png: bool) -> None:
         figure.canvas.draw()
 
 
-def bench(repeat: int) -> dict:
+def floor_variant(repeat: int):
+    """set_data on an explorer's own artists with precomputed data, then one draw."""
     ex = explore_cardinal(POINTS, mode="agg")
     canvas, d = ex.figure.canvas, ex.drawings
     ts = np.linspace(0.05, 0.95, repeat)
-
-    # the floor: the same artists, data computed beforehand, one draw
     frames = [ex._compute(POINTS, {**ex.params, "t": t}) for t in ts]
 
-    def floor(i):
+    def run(i):
         f = frames[i]
         d["curve"].line.set_data(*f.data["samples"].T)
         d["points"].markers.set_data(*f.data["points"].T)
@@ -111,45 +117,48 @@ def bench(repeat: int) -> dict:
         d["cursor"].marker.set_data(*f.data["position"][:, None])
         canvas.draw()
 
-    results = {"floor": median_ms(floor, repeat)}
-    results["slider"] = median_ms(lambda i: ex.set(t=float(ts[i])), repeat)
+    return run, None
 
+
+def dragging(explorer, targets):
+    """A drag in progress on P_2: each run is one motion event towards the next target."""
+    mouse(explorer, "button_press_event", explorer.points[2])
+    return (lambda i: mouse(explorer, "motion_notify_event", targets[i])), None
+
+
+def bench(repeat: int) -> dict:
+    ts = np.linspace(0.05, 0.95, repeat)
     targets = drag_targets(repeat)
-    for blit in (True, False):
-        ex.blit = blit
-        mouse(ex, "button_press_event", ex.points[2])
-        key = "drag (blit)" if blit else "drag (full redraw)"
-        results[key] = median_ms(lambda i: mouse(ex, "motion_notify_event", targets[i]), repeat)
-        mouse(ex, "button_release_event", ex.points[2])
-        ex.reset()
-
-    results["re-plot (draw)"] = median_ms(lambda i: replot(POINTS, ts[i], png=False), repeat)
-    results["re-plot (draw + PNG)"] = median_ms(lambda i: replot(POINTS, ts[i], png=True), repeat)
-
+    slider = explore_cardinal(POINTS, mode="agg")
     inline = explore_cardinal(POINTS, mode="inline")
-    results["inline slider (draw + PNG)"] = median_ms(lambda i: inline.set(t=float(ts[i])), repeat)
-
-    # widget mode: a motion event only updates artists and queues (at most) one redraw;
-    # the render happens when the front end asks (canvas.draw, here a blit + diff PNG)
     widget = explore_cardinal(POINTS, mode="widget")
-    widget.figure.canvas.draw()
+    widget.figure.canvas.draw()  # the front end's first draw
+    widget_drag, _ = dragging(explore_cardinal(POINTS, mode="widget"), targets)
     mouse(widget, "button_press_event", widget.points[2])
-    results["widget: motion event"] = median_ms(
-        lambda i: mouse(widget, "motion_notify_event", targets[i]), repeat
-    )
-    results["widget: render on request (blit + PNG)"] = median_ms(
-        lambda i: widget.figure.canvas.draw(),
-        repeat,
-        setup=lambda i: mouse(widget, "motion_notify_event", targets[i]),
-    )
-    mouse(widget, "button_release_event", widget.points[2])
-    widget.figure.canvas.draw()
+    variants = {
+        "floor": floor_variant(repeat),
+        "slider": (lambda i: slider.set(t=float(ts[i])), None),
+        "drag (blit)": dragging(explore_cardinal(POINTS, mode="agg"), targets),
+        "drag (full redraw)": dragging(explore_cardinal(POINTS, mode="agg", blit=False), targets),
+        "re-plot (draw)": (lambda i: replot(POINTS, ts[i], png=False), None),
+        "re-plot (draw + PNG)": (lambda i: replot(POINTS, ts[i], png=True), None),
+        "inline slider (draw + PNG)": (lambda i: inline.set(t=float(ts[i])), None),
+        "widget: motion event": (widget_drag, None),
+        # the render the front end asks for after an event: a blit plus ipympl's diff PNG
+        "widget: render on request (blit + PNG)": (
+            lambda i: widget.figure.canvas.draw(),
+            lambda i: mouse(widget, "motion_notify_event", targets[i]),
+        ),
+    }
+    results = interleaved_ms(variants, repeat)
 
+    burst = explore_cardinal(POINTS, mode="widget")
+    burst.figure.canvas.draw()
     sent = []
-    widget.figure.canvas.draw_idle = lambda: sent.append(1)
-    mouse(widget, "button_press_event", widget.points[2])
+    burst.figure.canvas.draw_idle = lambda: sent.append(1)
+    mouse(burst, "button_press_event", burst.points[2])
     for target in drag_targets(50):
-        mouse(widget, "motion_notify_event", target)
+        mouse(burst, "motion_notify_event", target)
     results["burst: motion events"] = 50
     results["burst: redraws queued"] = len(sent)
     return results
@@ -161,7 +170,7 @@ def main() -> None:
     repeat = parser.parse_args().repeat
     r = bench(repeat)
     floor, replot = r["floor"], r["re-plot (draw + PNG)"]
-    print(f"explorer benchmark: lesson-sized cardinal figure, Agg, median of {repeat}\n")
+    print(f"explorer benchmark: lesson-sized cardinal figure, Agg, median of {repeat} rounds\n")
     for name, value in r.items():
         if name.startswith("burst"):
             continue
