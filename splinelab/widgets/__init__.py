@@ -17,6 +17,18 @@ from .explorers import (
     explore_linear,
     explore_polynomial,
 )
+from .lessons_intro import (
+    ContinuityExplorer,
+    ControlExplorer,
+    ExtrapolationExplorer,
+    FitExplorer,
+    ShapeExplorer,
+    explore_continuity,
+    explore_control,
+    explore_extrapolation,
+    explore_fit,
+    explore_shape,
+)
 
 __all__ = [
     "Explorer",
@@ -35,4 +47,15 @@ __all__ = [
     "PolynomialExplorer",
     "BezierExplorer",
     "CardinalExplorer",
+    # lesson 00
+    "explore_fit",
+    "explore_extrapolation",
+    "explore_shape",
+    "explore_control",
+    "explore_continuity",
+    "FitExplorer",
+    "ExtrapolationExplorer",
+    "ShapeExplorer",
+    "ControlExplorer",
+    "ContinuityExplorer",
 ]

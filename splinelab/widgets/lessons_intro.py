@@ -1,0 +1,636 @@
+"""Lesson 00's explorers: interpolation vs approximation, extrapolation, global shape,
+local vs global control, continuity at a join.
+
+Each ``explore_*`` function returns an :class:`~splinelab.widgets.Explorer`; put it last
+in a cell to show it. The draggable points live in the first (left or top) axes; other
+panels mirror them.
+"""
+
+from __future__ import annotations
+
+import matplotlib as mpl
+import numpy as np
+
+from .. import plotting
+from ..bezier import BezierCurve
+from ..cardinal import catmull_rom
+from ..curve import PiecewisePolynomial
+from ..geometry import arc_length, continuity
+from ..plotting import COLORS, PALETTE
+from ..polynomial import interpolate_polynomial
+from ._controls import Choice, Slider, Toggle
+from ._lessons_base import (
+    SAMPLES,
+    LessonExplorer,
+    PointLabels,
+    distance_to_polyline,
+    draw_line,
+    extent_of,
+    fit_panel,
+    line_width,
+    moved_mask,
+    moved_segments,
+    self_intersections,
+)
+from ._explorer import Frame
+
+__all__ = [
+    "FitExplorer",
+    "ExtrapolationExplorer",
+    "ShapeExplorer",
+    "ControlExplorer",
+    "ContinuityExplorer",
+    "explore_fit",
+    "explore_extrapolation",
+    "explore_shape",
+    "explore_control",
+    "explore_continuity",
+    "FAMILIES",
+    "CONTINUITY_MODES",
+]
+
+#: The curve families :func:`explore_control` can compare.
+FAMILIES = ("polynomial", "cardinal")
+#: The joins :func:`explore_continuity` can enforce.
+CONTINUITY_MODES = ("C0", "G1", "C1", "C2")
+#: A sample "moved" when it moved by more than this share of the drawing's diagonal.
+MOVED_TOLERANCE = 1e-3
+
+
+def _diagonal(extent: np.ndarray) -> float:
+    return float(np.hypot(*np.ptp(extent, axis=0)))
+
+
+def _faint_segments(ax, color, **style):
+    from matplotlib.collections import LineCollection
+
+    collection = LineCollection([], colors=color, **style)
+    ax.add_collection(collection, autolim=False)
+    return collection
+
+
+# ====================================================================== explore_fit
+class FitExplorer(LessonExplorer):
+    """Interpolation (Catmull-Rom) and approximation (Bézier) of the same points."""
+
+    min_points = 2
+    max_points = 12
+    figsize = (10.0, 4.6)
+
+    def build(self, figure):
+        left, right = figure.subplots(1, 2, sharex=True, sharey=True)
+        left.set_title("interpolation: Catmull-Rom\npasses through every point")
+        right.set_title("approximation: Bézier\npasses through the end points only")
+        frame = self._compute(self._points, self._params)
+        curves = frame.curve
+        self.drawings = {
+            "interpolating": plotting.draw_curve(
+                left, curves["catmull-rom"], SAMPLES, label="Catmull-Rom curve"
+            ),
+            "points": plotting.draw_control_polygon(left, self._points, polygon=False),
+            "approximating": plotting.draw_curve(
+                right, curves["bezier"], SAMPLES, label="Bézier curve"
+            ),
+            "control": plotting.draw_control_polygon(right, self._points),
+        }
+        self.drawings["points"].markers.set_label("points $P_i$ (drag)")
+        self.drawings["control"].markers.set_label("the same points")
+        self._gaps = _faint_segments(right, PALETTE["vermillion"], linewidths=1.5, linestyles=":")
+        (self._worst,) = right.plot(
+            [], [], "o", mfc="none", mec=PALETTE["vermillion"], ms=14, mew=2, zorder=6,
+            label="largest distance",
+        )  # fmt: skip
+        self.extra_artists = [self._gaps, self._worst]
+        for ax in (left, right):
+            ax.set_xlabel("$x$")
+            ax.legend(loc="upper left", fontsize="small")
+        left.set_ylabel("$y$")
+
+    def compute(self, points, params):
+        interpolating = catmull_rom(points, ends="duplicate")
+        approximating = BezierCurve(points)
+        _, inner = plotting.sample_curve(interpolating, SAMPLES)
+        _, outer = plotting.sample_curve(approximating, SAMPLES)
+        gap_in, _ = distance_to_polyline(points, inner)
+        gap_out, nearest = distance_to_polyline(points, outer)
+        worst = int(np.argmax(gap_out))
+        readouts = {
+            "max distance, Catmull-Rom": float(gap_in.max()),
+            "max distance, Bézier": float(gap_out.max()),
+            "point farthest from the Bézier curve": f"P_{worst}",
+        }
+        data = {
+            "points": points,
+            "catmull-rom": inner,
+            "bezier": outer,
+            "gaps": np.stack([points, nearest], axis=1),
+            "worst": np.stack([points[worst], nearest[worst]]),
+        }
+        curves = {"catmull-rom": interpolating, "bezier": approximating}
+        return Frame(curves, data, extent_of(points, inner, outer), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        self.drawings["interpolating"].update(frame.curve["catmull-rom"])
+        self.drawings["approximating"].update(frame.curve["bezier"])
+        self.drawings["points"].update(d["points"])
+        self.drawings["control"].update(d["points"])
+        self._gaps.set_segments(d["gaps"])
+        self._worst.set_data(d["worst"][1:, 0], d["worst"][1:, 1])
+
+
+def explore_fit(points, **options) -> FitExplorer:
+    """Lesson 00: the same points, interpolated (left) and approximated (right).
+
+    Left: the Catmull-Rom spline with ``ends="duplicate"`` passes through every point.
+    Right: the Bézier curve with the points as control points passes only through the
+    first and the last; dotted lines join each point to the nearest point of the curve.
+    Drag the points in the left panel (click to add one, shift-click to remove one).
+
+    Readouts: ``"max distance, Catmull-Rom"`` and ``"max distance, Bézier"``, the largest
+    distance of a point from the sampled curve (0 for an interpolating curve).
+    """
+    return FitExplorer(points, **options)
+
+
+# ====================================================================== extrapolation
+class ExtrapolationExplorer(LessonExplorer):
+    """The cubic through 4 points, continued past ``[0, 1]``."""
+
+    parameters = (Slider("t", -0.5, 1.5, 0.01, 1.2, "t"),)
+    min_points = 4
+    max_points = 4
+    figsize = (8.0, 5.0)
+    domain = (-0.5, 1.5)
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("extrapolation: the cubic continued past its data")
+        frame = self._compute(self._points, self._params)
+        d = frame.data
+        self.drawings = {
+            "curve": plotting.draw_curve(
+                ax, frame.curve, SAMPLES, label="interpolated, $0 \\leq t \\leq 1$"
+            ),
+            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
+            "cursor": plotting.draw_point(ax, d["position"]),
+            "labels": PointLabels(ax, 2),
+        }
+        style = {"color": COLORS["curve"], "lw": line_width(), "ls": "--"}
+        (self._before,) = ax.plot([], [], **style, label="extrapolated, $t < 0$ or $t > 1$")
+        (self._after,) = ax.plot([], [], **style)
+        (self._ends,) = ax.plot(
+            [], [], "s", ms=12, mfc="none", mec="black", mew=1.5, zorder=6,
+            label="where the data ends",
+        )  # fmt: skip
+        self.drawings["points"].markers.set_label("points $P_i$ at $t_i = i/3$")
+        self.drawings["cursor"].marker.set_label("$c(t)$")
+        self.extra_artists = [self._before, self._after, self._ends]
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        ax.legend(loc="upper left", fontsize="small")
+
+    def compute(self, points, params):
+        curve = interpolate_polynomial(points, extrapolate=True)
+        t = params["t"]
+        low, high = self.domain
+        before = curve(np.linspace(low, 0.0, SAMPLES // 2))
+        after = curve(np.linspace(1.0, high, SAMPLES // 2))
+        _, inside = plotting.sample_curve(curve, SAMPLES)
+        position = curve(t)
+        interpolating = 0.0 <= t <= 1.0
+        readouts = {
+            "t": t,
+            "c(t)": position,
+            "region": "interpolating" if interpolating else "extrapolating",
+            "data range": "t in [0, 1]",
+        }
+        data = {
+            "points": points,
+            "inside": inside,
+            "before": before,
+            "after": after,
+            "ends": curve(np.array([0.0, 1.0])),
+            "position": position,
+        }
+        return Frame(curve, data, extent_of(points, inside, before, after), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"])
+        self.drawings["cursor"].update(d["position"])
+        inside = frame.readouts["region"] == "interpolating"
+        self.drawings["cursor"].marker.set_color(
+            COLORS["cursor"] if inside else PALETTE["vermillion"]
+        )
+        self.drawings["labels"].update(d["ends"], ["$t = 0$", "$t = 1$"])
+        self._before.set_data(d["before"][:, 0], d["before"][:, 1])
+        self._after.set_data(d["after"][:, 0], d["after"][:, 1])
+        self._ends.set_data(d["ends"][:, 0], d["ends"][:, 1])
+
+
+def explore_extrapolation(points, t: float = 1.2, **options) -> ExtrapolationExplorer:
+    """Lesson 00: the cubic through 4 points, drawn over ``t ∈ [-0.5, 1.5]``.
+
+    Solid over the data's range ``[0, 1]``, dashed outside (extrapolated with the same
+    polynomial); squares mark ``c(0)`` and ``c(1)``, where the data ends. The slider moves
+    the dot ``c(t)``, orange while interpolating, vermillion while extrapolating.
+
+    Readouts: ``"t"``, ``"c(t)"``, ``"region"`` (``"interpolating"`` for ``0 ≤ t ≤ 1``,
+    else ``"extrapolating"``).
+    """
+    options.setdefault("editable", False)
+    return ExtrapolationExplorer(points, t=t, **options)
+
+
+# ====================================================================== explore_shape
+class ShapeExplorer(LessonExplorer):
+    """Global properties of a Catmull-Rom curve: open or closed, crossings, length."""
+
+    parameters = (Toggle("closed", False, "closed"),)
+    min_points = 2
+    max_points = 16
+    figsize = (8.0, 5.0)
+
+    def _minimum(self, params):
+        return 3 if params["closed"] else 2
+
+    def _needs(self, params):
+        return "a closed ShapeExplorer" if params["closed"] else "ShapeExplorer"
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("global properties: open or closed, self-intersections, length")
+        frame = self._compute(self._points, self._params)
+        self.drawings = {
+            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES, label="Catmull-Rom curve"),
+            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
+        }
+        self.drawings["points"].markers.set_label("points $P_i$ (drag)")
+        (self._crossings,) = ax.plot(
+            [], [], "X", color=PALETTE["reddish_purple"], ms=13, mec="black", mew=0.8, zorder=6,
+            label="self-intersection",
+        )  # fmt: skip
+        (self._start,) = ax.plot(
+            [], [], ">", color="black", ms=10, zorder=6, label="start, $t = 0$"
+        )
+        self.extra_artists = [self._crossings, self._start]
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        ax.legend(loc="upper left", fontsize="small")
+
+    def compute(self, points, params):
+        closed = params["closed"]
+        curve = catmull_rom(points, ends="duplicate", closed=closed)
+        _, samples = plotting.sample_curve(curve, SAMPLES)
+        crossings = self_intersections(samples, closed=closed)
+        readouts = {
+            "shape": "closed" if closed else "open",
+            "self-intersections": int(crossings.shape[0]),
+            "length": arc_length(curve),
+        }
+        data = {"points": points, "samples": samples, "crossings": crossings}
+        return Frame(curve, data, extent_of(points, samples), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"])
+        self._crossings.set_data(d["crossings"][:, 0], d["crossings"][:, 1])
+        self._start.set_data(d["samples"][:1, 0], d["samples"][:1, 1])
+
+
+def explore_shape(points, closed: bool = False, **options) -> ShapeExplorer:
+    """Lesson 00: Catmull-Rom through the points (``ends="duplicate"``); ``closed`` wraps.
+
+    Drag a point across the curve to make it cross itself: every crossing is marked with
+    an X. Click to add a point, shift-click to remove one.
+
+    Readouts: ``"shape"`` (``"open"`` / ``"closed"``), ``"self-intersections"`` (the
+    crossings of non-neighbouring legs of the drawn polyline), ``"length"`` (``arc_length``).
+    """
+    return ShapeExplorer(points, closed=closed, **options)
+
+
+# ====================================================================== explore_control
+def _family_curve(family: str, points: np.ndarray):
+    if family == "polynomial":
+        return interpolate_polynomial(points)
+    return catmull_rom(points, ends="duplicate")
+
+
+_FAMILY_TITLES = {
+    "polynomial": "one polynomial through all points",
+    "cardinal": "Catmull-Rom spline",
+}
+
+
+class ControlExplorer(LessonExplorer):
+    """Local vs global control: what part of each curve moves when one point moves.
+
+    The shading compares each curve with the curve *before the current drag began* (for
+    ``move_point``: before that move). It stays after the release, until the next drag;
+    ``reset()`` clears it. A sample counts as moved when it moved by more than
+    :data:`MOVED_TOLERANCE` of the drawing's diagonal.
+    """
+
+    min_points = 2
+    max_points = 12
+    figsize = (10.0, 4.6)
+
+    def __init__(self, points, families=FAMILIES, **options):
+        self.families = families
+        self._reference = None
+        self._in_drag = False
+        self._forget = False
+        super().__init__(points, **options)
+
+    def build(self, figure):
+        axes = np.atleast_1d(figure.subplots(1, len(self.families), sharex=True, sharey=True))
+        frame = self._compute(self._points, self._params)
+        self.drawings = {}
+        self.extra_artists = []
+        self._shades, self._ghosts = {}, {}
+        for i, (ax, family) in enumerate(zip(axes, self.families, strict=True)):
+            ax.set_title(_FAMILY_TITLES[family])
+            (ghost,) = ax.plot(
+                [], [], "--", color=COLORS["polygon"], lw=line_width(0.7), zorder=2,
+                label="before the drag",
+            )  # fmt: skip
+            shade = _faint_segments(
+                ax, PALETTE["orange"], linewidths=line_width(4.0), alpha=0.45, zorder=2,
+                capstyle="round", joinstyle="round", label="moved",
+            )  # fmt: skip
+            self.drawings[family] = plotting.draw_curve(
+                ax, frame.curve[family], SAMPLES, label="curve"
+            )
+            self.drawings[f"points {i}"] = plotting.draw_control_polygon(
+                ax, self._points, polygon=False
+            )
+            self._shades[family], self._ghosts[family] = shade, ghost
+            self.extra_artists += [ghost, shade]
+            ax.set_xlabel("$x$")
+            ax.legend(loc="upper left", fontsize="small")
+        axes[0].set_ylabel("$y$")
+        self.drawings["points"] = self.drawings.pop("points 0")
+        self.drawings["points"].markers.set_label("points (drag here)")
+        axes[0].legend(loc="upper left", fontsize="small")
+
+    def _current_samples(self):
+        frame = getattr(self, "_frame", None)
+        return None if frame is None else {f: frame.data[f] for f in self.families}
+
+    def _update(self, points, params, *, fit):
+        if self._forget:
+            self._forget = False
+            self._reference = None
+        elif self.dragging:
+            if not self._in_drag:  # the first motion of a drag: remember where it began
+                self._in_drag = True
+                self._reference = self._current_samples()
+        else:
+            self._in_drag = False
+            same = points.shape == self._points.shape
+            self._reference = self._current_samples() if same else None
+        return super()._update(points, params, fit=fit)
+
+    def reset(self):
+        self._forget = True
+        super().reset()
+
+    def compute(self, points, params):
+        curves, samples = {}, {}
+        for family in self.families:
+            curves[family] = _family_curve(family, points)
+            samples[family] = plotting.sample_curve(curves[family], SAMPLES)[1]
+        extent = extent_of(points, *samples.values())
+        tolerance = MOVED_TOLERANCE * _diagonal(extent)
+        data, readouts = {"points": points}, {}
+        for family in self.families:
+            before = samples[family]
+            if self._reference is not None and self._reference[family].shape == before.shape:
+                before = self._reference[family]
+            mask = moved_mask(samples[family], before, tolerance)
+            data[family] = samples[family]
+            data[f"{family} before"] = before
+            data[f"{family} moved"] = moved_segments(samples[family], mask)
+            readouts[f"share moved, {family}"] = float(mask.mean())
+        return Frame(curves, data, extent, readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        for i, family in enumerate(self.families):
+            self.drawings[family].update(frame.curve[family])
+            key = "points" if i == 0 else f"points {i}"
+            self.drawings[key].update(d["points"])
+            self._shades[family].set_segments(d[f"{family} moved"])
+            moved = len(d[f"{family} moved"]) > 0
+            ghost = self._ghosts[family]
+            ghost.set_data(d[f"{family} before"][:, 0], d[f"{family} before"][:, 1])
+            ghost.set_visible(moved)
+
+
+def explore_control(points, families=FAMILIES, **options) -> ControlExplorer:
+    """Lesson 00 (and 02): drag one point and see which part of each curve moves.
+
+    One panel per family, side by side, with the same points: ``"polynomial"`` is
+    ``interpolate_polynomial(points)`` (global control: every sample moves),
+    ``"cardinal"`` is ``catmull_rom(points, ends="duplicate")`` (local control: only the
+    segments near the point). Drag in the first panel. The orange band is the part of the
+    curve that moved compared with the curve before the drag began (dashed grey); it stays
+    after the release until the next drag, and ``reset()`` clears it.
+
+    Readouts: ``"share moved, <family>"``, the fraction of the curve's samples that moved
+    by more than 0.1 % of the drawing's diagonal. Points cannot be added unless
+    ``editable=True``.
+    """
+    try:
+        families = tuple(families)
+    except TypeError:
+        raise TypeError(f"families must be a tuple of names, got {families!r}") from None
+    if not families or len(set(families)) != len(families) or set(families) - set(FAMILIES):
+        raise ValueError(
+            f"families must be distinct names among {FAMILIES}, e.g. ('polynomial',), "
+            f"got {families!r}"
+        )
+    options.setdefault("editable", False)
+    return ControlExplorer(points, families, **options)
+
+
+# ====================================================================== continuity
+#: Default control points: p_0 … p_3 of the left piece, then q_1, q_2, q_3 of the right.
+CONTINUITY_POINTS = np.array(
+    [[0.0, 0.0], [0.8, 1.6], [2.2, 2.0], [3.0, 1.2], [3.9, 0.3], [5.2, 0.2], [6.0, 1.4]]
+)
+_PIECE_COLORS = (PALETTE["blue"], PALETTE["reddish_purple"])
+
+
+def constrain_join(points: np.ndarray, mode: str) -> tuple[np.ndarray, list]:
+    """The 7 control points with the right piece's constrained ones set for ``mode``.
+
+    ``points`` is ``p_0 … p_3, q_1, q_2, q_3`` (``q_0 = p_3`` is shared):
+
+    * C0: the shared point only;
+    * G1: ``q_1`` on the ray from ``p_2`` through ``p_3``, at its own distance from ``p_3``;
+    * C1: ``q_1 = 2 p_3 - p_2`` (equal velocities ``3 (p_3 - p_2) = 3 (q_1 - q_0)``);
+    * C2: also ``q_2 = p_1 - 4 p_2 + 4 p_3`` (equal ``c'' = 6 (p_3 - 2 p_2 + p_1)``).
+
+    Returns the points and the warnings (a direction that cannot be defined).
+    """
+    p = points.copy()
+    p1, p2, p3 = p[1], p[2], p[3]
+    notes = []
+    if mode in ("C1", "C2"):
+        p[4] = 2.0 * p3 - p2
+    elif mode == "G1":
+        leg = p3 - p2
+        length = float(np.hypot(*leg))
+        if length > 1e-12 * max(1.0, float(np.abs(p).max())):
+            p[4] = p3 + float(np.hypot(*(p[4] - p3))) * leg / length
+        else:
+            notes.append(
+                "p_2 = p_3: the left tangent at the join has no direction, G^1 is undefined."
+            )
+    if mode == "C2":
+        p[5] = p1 - 4.0 * p2 + 4.0 * p3
+    return p, notes
+
+
+class ContinuityExplorer(LessonExplorer):
+    """Two cubic Bézier pieces joined at ``p_3 = q_0`` with a chosen continuity."""
+
+    parameters = (Choice("mode", CONTINUITY_MODES, "G1", "join"),)
+    min_points = 7
+    max_points = 7
+    figsize = (10.0, 7.5)
+
+    def prepare(self, points, params):
+        return constrain_join(points, params["mode"])[0]
+
+    def fixed_indices(self, params):
+        return {"C1": (4,), "C2": (4, 5)}.get(params["mode"], ())
+
+    def build(self, figure):
+        grid = figure.add_gridspec(2, 2, height_ratios=(3, 2))
+        ax = figure.add_subplot(grid[0, :])
+        speed = figure.add_subplot(grid[1, 0])
+        angle = figure.add_subplot(grid[1, 1], sharex=speed)
+        ax.set_title("two cubic Bézier pieces joined at $p_3 = q_0$")
+        speed.set_title("speed $|c'(t)|$")
+        angle.set_title("direction of travel")
+        frame = self._compute(self._points, self._params)
+        d = frame.data
+        self.drawings = {}
+        for name, color in zip(("left", "right"), _PIECE_COLORS, strict=True):
+            self.drawings[name] = plotting.draw_curve(
+                ax, frame.curve[name], SAMPLES // 2, color=color, label=f"{name} piece"
+            )
+            polygon = plotting.draw_control_polygon(ax, d[f"{name} control"])
+            polygon.markers.set_visible(False)  # markers: free and fixed points, below
+            self.drawings[f"{name} polygon"] = polygon
+            self.drawings[f"{name} velocity"] = plotting.draw_vectors(
+                ax, d["join"], d[f"{name} velocity"], scale=1.0 / 6.0, color=color
+            )
+            self.drawings[f"{name} speed"] = draw_line(speed, color=color, lw=line_width(0.8))
+            self.drawings[f"{name} angle"] = draw_line(angle, color=color, lw=line_width(0.8))
+        size = float(mpl.rcParams["lines.markersize"])
+        self.drawings["points"] = draw_line(
+            ax, "o", color=COLORS["points"], ms=size, mec="white", zorder=5,
+            label="control points (drag)",
+        )  # fmt: skip
+        self.drawings["fixed"] = draw_line(
+            ax, "s", mfc="white", mec=COLORS["points"], mew=2.0, ms=size, zorder=5,
+            label="set by the join condition",
+        )  # fmt: skip
+        self.drawings["labels"] = PointLabels(ax, 7)
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        ax.legend(loc="upper left", fontsize="small")
+        for panel in (speed, angle):
+            panel.axvline(0.5, color=COLORS["polygon"], lw=1.0, ls=":", zorder=1)
+            panel.set_xlabel("$t$ (the join at $t = 0.5$)")
+            panel.set_xlim(0.0, 1.0)
+        angle.set_ylabel("angle of $T(t)$ (degrees)")
+
+    def compute(self, points, params):
+        p, notes = constrain_join(points, params["mode"])
+        left_control = p[:4]
+        right_control = np.vstack([p[3:4], p[4:]])
+        left, right = BezierCurve(left_control), BezierCurve(right_control)
+        whole = PiecewisePolynomial(np.stack([left.coefficients, right.coefficients], axis=1))
+        u = np.linspace(0.0, 1.0, SAMPLES // 2 + 1)
+        t = {"left": 0.5 * u, "right": 0.5 + 0.5 * u}
+        velocity = {"left": 2.0 * left.derivative(u), "right": 2.0 * right.derivative(u)}  # dc/dt
+        heading = np.degrees(
+            np.unwrap(np.arctan2(*np.vstack([velocity["left"], velocity["right"]])[:, ::-1].T))
+        )
+        half = u.shape[0]
+        join_left, join_right = velocity["left"][-1], velocity["right"][0]
+        readouts = {
+            "mode": params["mode"],
+            "measured continuity": str(continuity(left, right)),
+            "c'(0.5-), left": join_left,
+            "c'(0.5+), right": join_right,
+            "speeds |c'(0.5-)|, |c'(0.5+)|": np.hypot(*np.stack([join_left, join_right]).T),
+        }
+        data = {
+            "points": p,
+            "left control": left_control,
+            "right control": right_control,
+            "join": p[3],
+            "left velocity": join_left,
+            "right velocity": join_right,
+        }
+        for side in ("left", "right"):
+            data[f"{side} speed"] = np.column_stack([t[side], np.hypot(*velocity[side].T)])
+        data["left angle"] = np.column_stack([t["left"], heading[:half]])
+        data["right angle"] = np.column_stack([t["right"], heading[half:]])
+        curves = {"left": left, "right": right, "whole": whole}
+        extent = extent_of(p, left(u), right(u))
+        return Frame(curves, data, extent, readouts, warnings=notes)
+
+    def apply(self, frame):
+        d, mode = frame.data, frame.params["mode"]
+        fixed = list(self.fixed_indices(frame.params))
+        free = [i for i in range(7) if i not in fixed]
+        for side in ("left", "right"):
+            self.drawings[side].update(frame.curve[side])
+            self.drawings[f"{side} velocity"].update(d["join"], d[f"{side} velocity"])
+            self.drawings[f"{side} polygon"].update(d[f"{side} control"])
+            for panel in ("speed", "angle"):
+                self.drawings[f"{side} {panel}"].update(d[f"{side} {panel}"])
+        self.drawings["points"].update(d["points"][free])
+        self.drawings["fixed"].update(d["points"][fixed])
+        names = ["$p_0$", "$p_1$", "$p_2$", "$p_3 = q_0$", "$q_1$", "$q_2$", "$q_3$"]
+        self.drawings["labels"].update(d["points"], names)
+        self.figure.axes[0].set_title(
+            f"two cubic Bézier pieces joined with {mode[0]}$^{mode[1]}$ continuity"
+        )
+        if not self.dragging:  # fixed limits during a drag keep the blit background valid
+            speeds = np.concatenate([d["left speed"][:, 1], d["right speed"][:, 1]])
+            angles = np.concatenate([d["left angle"][:, 1], d["right angle"][:, 1]])
+            fit_panel(self.figure.axes[1], speeds, low=0.0)
+            fit_panel(self.figure.axes[2], angles)
+
+
+def explore_continuity(mode: str = "G1", points=None, **options) -> ContinuityExplorer:
+    """Lesson 00: two cubic Bézier pieces and the continuity of their join.
+
+    The left piece has control points ``p_0 … p_3``, the right ``q_0 = p_3, q_1, q_2, q_3``.
+    ``mode`` ("C0", "G1", "C1", "C2") sets the right piece's constrained points from the
+    left piece (white squares; see :func:`constrain_join`); the others can be dragged. In G1
+    mode ``q_1`` can be dragged too: it slides along the tangent line, keeping its distance
+    from the join. The arrows at the join are the one-sided velocities ``c'(0.5∓)`` / 6
+    (i.e. the legs ``p_3 - p_2`` and ``q_1 - q_0``). Lower panels: the speed ``|c'(t)|`` and
+    the direction of travel (the angle of the unit tangent, unwrapped) against the global
+    parameter ``t``, each piece on half of ``[0, 1]``.
+
+    ``points``: the 7 points ``p_0 … p_3, q_1, q_2, q_3`` (default
+    :data:`CONTINUITY_POINTS`). Readouts: ``"mode"``, ``"measured continuity"``
+    (``str(splinelab.continuity(left, right))``, e.g. ``"C^1, G^1"``), ``"c'(0.5-), left"``,
+    ``"c'(0.5+), right"`` (velocities in the global ``t``) and the two speeds.
+    """
+    options.setdefault("editable", False)
+    points = CONTINUITY_POINTS if points is None else points
+    return ContinuityExplorer(points, mode=mode, **options)
