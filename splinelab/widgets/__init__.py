@@ -29,6 +29,16 @@ from .lessons_intro import (
     explore_fit,
     explore_shape,
 )
+from .lessons_polynomial import (
+    CubicSystemExplorer,
+    PointCountExplorer,
+    RungeExplorer,
+    TangentsExplorer,
+    explore_cubic_system,
+    explore_point_count,
+    explore_runge,
+    explore_tangents,
+)
 
 __all__ = [
     "Explorer",
@@ -58,4 +68,13 @@ __all__ = [
     "ShapeExplorer",
     "ControlExplorer",
     "ContinuityExplorer",
+    # lesson 02
+    "explore_cubic_system",
+    "explore_point_count",
+    "explore_tangents",
+    "explore_runge",
+    "CubicSystemExplorer",
+    "PointCountExplorer",
+    "TangentsExplorer",
+    "RungeExplorer",
 ]

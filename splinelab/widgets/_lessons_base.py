@@ -219,7 +219,7 @@ class PointLabels:
                 color=color,
                 fontsize="small",
                 zorder=8,
-            )  # fmt: skip
+            )
             for _ in range(count)
         ]
 

@@ -19,6 +19,7 @@ from ..geometry import arc_length, continuity
 from ..plotting import COLORS, PALETTE
 from ..polynomial import interpolate_polynomial
 from ._controls import Choice, Slider, Toggle
+from ._explorer import Frame
 from ._lessons_base import (
     SAMPLES,
     LessonExplorer,
@@ -32,7 +33,6 @@ from ._lessons_base import (
     moved_segments,
     self_intersections,
 )
-from ._explorer import Frame
 
 __all__ = [
     "FitExplorer",
@@ -500,10 +500,16 @@ def constrain_join(points: np.ndarray, mode: str) -> tuple[np.ndarray, list]:
 class ContinuityExplorer(LessonExplorer):
     """Two cubic Bézier pieces joined at ``p_3 = q_0`` with a chosen continuity."""
 
-    parameters = (Choice("mode", CONTINUITY_MODES, "G1", "join"),)
     min_points = 7
     max_points = 7
     figsize = (10.0, 7.5)
+
+    def __init__(self, points, join: str = "G1", **options):
+        # The lesson calls this choice "mode", like Explorer's display mode (the keyword
+        # ``mode`` of the constructor), so its initial value goes in through the defaults.
+        join = Choice("mode", CONTINUITY_MODES, "G1").validate(join)
+        self.parameters = (Choice("mode", CONTINUITY_MODES, join, "join"),)
+        super().__init__(points, **options)
 
     def prepare(self, points, params):
         return constrain_join(points, params["mode"])[0]
@@ -614,7 +620,9 @@ class ContinuityExplorer(LessonExplorer):
             fit_panel(self.figure.axes[2], angles)
 
 
-def explore_continuity(mode: str = "G1", points=None, **options) -> ContinuityExplorer:
+def explore_continuity(
+    mode: str = "G1", points=None, *, display: str = "auto", **options
+) -> ContinuityExplorer:
     """Lesson 00: two cubic Bézier pieces and the continuity of their join.
 
     The left piece has control points ``p_0 … p_3``, the right ``q_0 = p_3, q_1, q_2, q_3``.
@@ -630,7 +638,11 @@ def explore_continuity(mode: str = "G1", points=None, **options) -> ContinuityEx
     :data:`CONTINUITY_POINTS`). Readouts: ``"mode"``, ``"measured continuity"``
     (``str(splinelab.continuity(left, right))``, e.g. ``"C^1, G^1"``), ``"c'(0.5-), left"``,
     ``"c'(0.5+), right"`` (velocities in the global ``t``) and the two speeds.
+
+    ``mode`` is the lesson's join mode (``explorer.set(mode="C1")``); the display mode of
+    the other explorers (``"auto"``, ``"widget"``, ``"inline"``, ``"agg"``) is ``display``
+    here.
     """
     options.setdefault("editable", False)
     points = CONTINUITY_POINTS if points is None else points
-    return ContinuityExplorer(points, mode=mode, **options)
+    return ContinuityExplorer(points, join=mode, mode=display, **options)
