@@ -251,8 +251,9 @@ class PointCountExplorer(LessonExplorer):
         family = []
         if n == 3:
             curve = _cubic_through_three(used, a3)
+            grid = np.linspace(0.0, 1.0, SAMPLES + 1)  # t = 1/2 is a sample
             family = [
-                plotting.sample_curve(_cubic_through_three(used, value), SAMPLES)[1]
+                _cubic_through_three(used, value)(grid)
                 for value in FAMILY_A3
                 if not np.isclose(value, a3)
             ]

@@ -1,0 +1,571 @@
+"""splinelab.widgets lesson explorers (lessons 00 and 02): every figure draws what the core
+computes, after .set, .move_point and synthesized mouse drags; degenerate inputs end in
+the status line, never in an exception or a NaN on an artist."""
+
+import warnings
+from contextlib import contextmanager
+
+import numpy as np
+import pytest
+from explorer_helpers import POINTS5, assert_artists_finite, drag, send_mouse
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import splinelab as sl
+from splinelab import plotting
+from splinelab.widgets import (
+    explore_continuity,
+    explore_control,
+    explore_cubic_system,
+    explore_extrapolation,
+    explore_fit,
+    explore_point_count,
+    explore_runge,
+    explore_shape,
+    explore_tangents,
+)
+from splinelab.widgets._lessons_base import (
+    distance_to_polyline,
+    moved_segments,
+    self_intersections,
+)
+from splinelab.widgets.lessons_intro import MOVED_TOLERANCE, constrain_join
+from splinelab.widgets.lessons_polynomial import FAMILY_A3, runge_function, runge_points
+
+SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
+FIVE = np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5], [4, 0]], float)
+
+
+def drawn(line):
+    return np.asarray(line.get_xydata(), dtype=float)
+
+
+def samples_of(curve):
+    return plotting.sample_curve(curve, 256)[1]
+
+
+# ====================================================================== polyline tools
+def test_self_intersections_of_simple_polylines():
+    cross = np.array([[0, 0], [1, 1], [1, 0], [0, 1]], float)  # a Z folded into an X
+    np.testing.assert_allclose(self_intersections(cross), [[0.5, 0.5]])
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], float)
+    assert self_intersections(square, closed=True).shape == (0, 2)  # the join is no crossing
+    assert self_intersections(square[:2]).shape == (0, 2)
+    # a crossing exactly at a sample is shared by two legs and counted once
+    through = np.array([[0, 0], [1, 1], [2, 2], [2, 0], [1, 1.0000001], [0, 2]], float)
+    through[4] = [1, 1]
+    assert self_intersections(through).shape[0] == 1
+
+
+def test_distance_to_polyline_measures_to_the_legs():
+    gap, nearest = distance_to_polyline([[0.5, 1.0], [3.0, 0.0]], [[0, 0], [1, 0], [2, 0]])
+    np.testing.assert_allclose(gap, [1.0, 1.0])
+    np.testing.assert_allclose(nearest, [[0.5, 0.0], [2.0, 0.0]])
+    gap, _ = distance_to_polyline([[1.0, 1.0]], [[0.0, 0.0]])
+    assert gap[0] == pytest.approx(np.sqrt(2))
+
+
+def test_moved_segments_are_the_runs_of_moved_samples():
+    samples = np.c_[np.arange(6.0), np.zeros(6)]
+    runs = moved_segments(samples, np.array([0, 1, 1, 0, 1, 0], bool))
+    assert [run[:, 0].tolist() for run in runs] == [[1.0, 2.0], [4.0]]
+
+
+# ====================================================================== explore_fit
+def test_fit_draws_both_curves_of_the_same_points():
+    explorer = explore_fit(POINTS5, mode="agg")
+    drag(explorer, 2, (3.0, 4.0))
+    points = explorer.points
+    np.testing.assert_allclose(points[2], (3.0, 4.0), atol=1e-9)
+    spline, bezier = sl.catmull_rom(points, ends="duplicate"), sl.BezierCurve(points)
+    d = explorer.drawings
+    np.testing.assert_allclose(drawn(d["interpolating"].line), samples_of(spline), atol=1e-12)
+    np.testing.assert_allclose(drawn(d["approximating"].line), samples_of(bezier), atol=1e-12)
+    np.testing.assert_array_equal(drawn(d["control"].markers), points)  # the right panel
+    assert d["control"].markers.axes is explorer.figure.axes[1]
+    assert explorer.readouts["max distance, Catmull-Rom"] == pytest.approx(0.0, abs=1e-12)
+    dense = bezier(np.linspace(0, 1, 20001))
+    largest = max(np.hypot(*(dense - p).T).min() for p in points)
+    assert explorer.readouts["max distance, Bézier"] == pytest.approx(largest, rel=1e-3)
+    assert explorer.readouts["max distance, Bézier"] > 0.5
+
+
+def test_fit_ignores_presses_in_the_mirror_panel():
+    explorer = explore_fit(POINTS5, mode="agg")
+    ax = explorer.figure.axes[1]
+    x, y = ax.transData.transform(POINTS5[1])
+    send_mouse(explorer, "button_press_event", (x, y), pixels=True)
+    send_mouse(explorer, "motion_notify_event", (x + 30, y), pixels=True)
+    send_mouse(explorer, "button_release_event", (x + 30, y), pixels=True)
+    np.testing.assert_array_equal(explorer.points, POINTS5)
+
+
+# ====================================================================== extrapolation
+def test_extrapolation_draws_solid_inside_dashed_outside():
+    explorer = explore_extrapolation(POINTS5[:4], mode="agg")
+    explorer.move_point(3, (4.5, 1.0))
+    curve = sl.interpolate_polynomial(explorer.points, extrapolate=True)
+    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(curve))
+    np.testing.assert_allclose(drawn(explorer._before), curve(np.linspace(-0.5, 0, 128)))
+    np.testing.assert_allclose(drawn(explorer._after), curve(np.linspace(1, 1.5, 128)))
+    assert explorer._after.get_linestyle() == "--"
+    np.testing.assert_allclose(drawn(explorer._ends), explorer.points[[0, 3]], atol=1e-12)
+    np.testing.assert_allclose(drawn(explorer.drawings["cursor"].marker), [curve(1.2)])
+    np.testing.assert_allclose(explorer.readouts["c(t)"], curve(1.2))
+
+
+def test_extrapolation_readout_flips_at_the_ends():
+    explorer = explore_extrapolation(POINTS5[:4], t=0.5, mode="agg")
+    assert explorer.readouts["region"] == "interpolating"
+    explorer.set(t=1.0)
+    assert explorer.readouts["region"] == "interpolating"
+    explorer.set(t=1.01)
+    assert explorer.readouts["region"] == "extrapolating"
+    explorer.controls["t"].value = -0.01
+    assert explorer.readouts["region"] == "extrapolating"
+    with pytest.raises(ValueError, match=r"t must lie in \[-0.5, 1.5\]"):
+        explorer.set(t=2.0)
+    assert not explorer.add_point((1, 1))  # a cubic takes exactly 4 points
+
+
+# ====================================================================== explore_shape
+def figure_eight(n=8):
+    theta = np.pi / n + 2 * np.pi * np.arange(n) / n  # no point on the crossing itself
+    return np.c_[2 * np.cos(theta), np.sin(2 * theta)]
+
+
+def test_shape_counts_the_crossing_of_a_figure_eight():
+    explorer = explore_shape(figure_eight(), closed=True, mode="agg")
+    r = explorer.readouts
+    assert r["shape"] == "closed"
+    assert r["self-intersections"] == 1
+    np.testing.assert_allclose(drawn(explorer._crossings), [[0.0, 0.0]], atol=1e-6)
+    curve = sl.catmull_rom(figure_eight(), ends="duplicate", closed=True)
+    assert r["length"] == pytest.approx(sl.arc_length(curve))
+    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(curve))
+
+
+def test_shape_of_a_convex_closed_curve_and_open_curves():
+    theta = 2 * np.pi * np.arange(6) / 6
+    explorer = explore_shape(np.c_[np.cos(theta), np.sin(theta)], closed=True, mode="agg")
+    assert explorer.readouts["self-intersections"] == 0
+    assert drawn(explorer._crossings).shape == (0, 2)
+    explorer.set(closed=False)
+    assert explorer.readouts["shape"] == "open"
+    assert explorer.readouts["self-intersections"] == 0
+    open_curve = sl.catmull_rom(explorer.points, ends="duplicate")
+    assert explorer.readouts["length"] == pytest.approx(sl.arc_length(open_curve))
+    # drag the last point across the first leg: the open curve crosses itself
+    drag(explorer, 5, (1.5, 0.5))
+    assert explorer.readouts["self-intersections"] == 1
+    assert drawn(explorer._crossings).shape == (1, 2)
+
+
+def test_shape_closed_needs_three_points():
+    explorer = explore_shape(POINTS5[:2], mode="agg")
+    explorer.set(closed=True)
+    assert "needs at least 3 points" in explorer.status
+    assert explorer.params["closed"] is False
+
+
+# ====================================================================== explore_control
+def assert_shading_matches(explorer, before):
+    """The orange runs are exactly the samples that moved compared with ``before``."""
+    for family in explorer.families:
+        now = drawn(explorer.drawings[family].line)
+        extent = np.vstack(
+            [explorer.points, *(drawn(explorer.drawings[f].line) for f in explorer.families)]
+        )
+        tolerance = MOVED_TOLERANCE * np.hypot(*np.ptp(extent, axis=0))
+        mask = np.hypot(*(now - before[family]).T) > tolerance
+        shaded = explorer._shades[family].get_segments()
+        joined = np.vstack(shaded) if len(shaded) else np.empty((0, 2))
+        np.testing.assert_allclose(joined, now[mask])
+        assert explorer.readouts[f"share moved, {family}"] == pytest.approx(mask.mean())
+
+
+def test_control_shades_what_moved_since_the_drag_began():
+    explorer = explore_control(SEVEN, mode="agg")
+    before = {f: drawn(explorer.drawings[f].line).copy() for f in explorer.families}
+    assert explorer.readouts == {"share moved, polynomial": 0.0, "share moved, cardinal": 0.0}
+    send_mouse(explorer, "button_press_event", SEVEN[0])
+    for target in ((0.2, 0.5), (0.4, 1.0), (0.5, 1.2)):
+        send_mouse(explorer, "motion_notify_event", target)
+    assert_shading_matches(explorer, before)  # against the start, not the last motion
+    send_mouse(explorer, "button_release_event", (0.5, 1.2))
+    assert_shading_matches(explorer, before)  # it stays after the release
+    r = explorer.readouts
+    assert 0.0 < r["share moved, cardinal"] < 0.4  # local control: the first segments only
+    assert r["share moved, polynomial"] > 1.4 * r["share moved, cardinal"]
+    far = explorer._shades["polynomial"].get_segments()[-1]  # global control: the far end
+    assert far[:, 0].max() > 5.0
+    assert explorer._shades["cardinal"].get_segments()[-1][:, 0].max() < 3.0
+    cardinal = sl.catmull_rom(explorer.points, ends="duplicate")
+    np.testing.assert_allclose(drawn(explorer.drawings["cardinal"].line), samples_of(cardinal))
+    polynomial = sl.interpolate_polynomial(explorer.points)
+    np.testing.assert_allclose(drawn(explorer.drawings["polynomial"].line), samples_of(polynomial))
+    np.testing.assert_array_equal(drawn(explorer.drawings["points 1"].markers), explorer.points)
+    assert explorer._ghosts["cardinal"].get_visible()
+    # the next change starts from here
+    before = {f: drawn(explorer.drawings[f].line).copy() for f in explorer.families}
+    explorer.move_point(6, (6.0, 2.0))
+    assert_shading_matches(explorer, before)
+    explorer.reset()
+    assert explorer.readouts["share moved, cardinal"] == 0.0
+    assert not explorer._ghosts["cardinal"].get_visible()
+
+
+def test_control_with_one_family_and_bad_families():
+    explorer = explore_control(SEVEN, families=("polynomial",), mode="agg")
+    assert len(explorer.figure.axes) == 1
+    assert list(explorer.readouts) == ["share moved, polynomial"]
+    explorer.move_point(3, (3.0, 3.0))
+    assert explorer.readouts["share moved, polynomial"] > 0.7
+    with pytest.raises(ValueError, match="families must be distinct names among"):
+        explore_control(SEVEN, families=("bezier",), mode="agg")
+    with pytest.raises(ValueError, match="families must be distinct"):
+        explore_control(SEVEN, families=(), mode="agg")
+    with pytest.raises(TypeError, match="families must be a tuple"):
+        explore_control(SEVEN, families=3, mode="agg")
+
+
+def test_control_editable_add_point_restarts_the_shading():
+    explorer = explore_control(SEVEN, mode="agg", editable=True)
+    assert explorer.add_point((6.5, 0.0))
+    assert explorer.readouts["share moved, cardinal"] == 0.0
+
+
+# ====================================================================== continuity
+def pieces(explorer):
+    p = explorer.points
+    return sl.BezierCurve(p[:4]), sl.BezierCurve(np.vstack([p[3], p[4:]]))
+
+
+REQUIRED = {"C0": (0, 0), "G1": (0, 1), "C1": (1, 1), "C2": (2, 2)}
+
+
+@pytest.mark.parametrize("mode", ["C0", "G1", "C1", "C2"])
+def test_continuity_modes_hold_after_drags(mode):
+    explorer = explore_continuity(mode=mode, display="agg")
+    drag(explorer, 2, (2.0, 2.6))
+    drag(explorer, 1, (1.2, 1.0))
+    explorer.move_point(3, (3.2, 1.0))
+    left, right = pieces(explorer)
+    measured = sl.continuity(left, right)
+    parametric, geometric = REQUIRED[mode]
+    assert measured.parametric >= parametric
+    assert measured.geometric >= geometric
+    assert explorer.readouts["measured continuity"] == str(measured)
+    np.testing.assert_allclose(explorer.readouts["c'(0.5-), left"], 2 * left.derivative(1.0))
+    np.testing.assert_allclose(explorer.readouts["c'(0.5+), right"], 2 * right.derivative(0.0))
+    d = explorer.drawings
+    np.testing.assert_allclose(drawn(d["left"].line), plotting.sample_curve(left, 128)[1])
+    np.testing.assert_allclose(drawn(d["right"].line), plotting.sample_curve(right, 128)[1])
+    quiver = d["right velocity"].quiver
+    np.testing.assert_allclose([quiver.U[0], quiver.V[0]], 2 * right.derivative(0.0) / 6)
+    u = np.linspace(0, 1, 129)
+    speed = drawn(d["left speed"].line)
+    np.testing.assert_allclose(speed, np.c_[u / 2, np.hypot(*(2 * left.derivative(u)).T)])
+    heading = drawn(d["right angle"].line)[:, 1]
+    direction = sl.unit_tangent(right, u[1:-1])
+    np.testing.assert_allclose(
+        np.cos(np.radians(heading[1:-1])), direction[:, 0], atol=1e-9
+    )  # the unwrapped angle is the unit tangent's
+
+
+def test_continuity_g1_slides_q1_along_the_tangent():
+    explorer = explore_continuity(display="agg")
+    p = explorer.points
+    drag(explorer, 4, p[4] + (0.0, 0.8))  # off the line: projected back onto it
+    p = explorer.points
+    direction = (p[3] - p[2]) / np.hypot(*(p[3] - p[2]))
+    offset = p[4] - p[3]
+    cross = direction[0] * offset[1] - direction[1] * offset[0]
+    assert cross == pytest.approx(0.0, abs=1e-12)
+    assert np.dot(direction, offset) > 0
+    assert explorer.readouts["measured continuity"].endswith("G^1")
+    explorer.set(mode="C1")
+    assert explorer.readouts["measured continuity"] == "C^1, G^1"
+    np.testing.assert_allclose(explorer.points[4], 2 * p[3] - p[2])
+
+
+def test_continuity_constrained_points_cannot_be_grabbed():
+    explorer = explore_continuity(mode="C2", display="agg")
+    before = explorer.points
+    drag(explorer, 5, before[5] + (0.5, 0.5))  # q2 is set by the C2 condition
+    np.testing.assert_array_equal(explorer.points, before)
+    np.testing.assert_array_equal(drawn(explorer.drawings["fixed"].line), before[[4, 5]])
+    drag(explorer, 6, before[6] + (0.5, 0.5))  # q3 is free
+    np.testing.assert_allclose(explorer.points[6], before[6] + 0.5, atol=1e-9)
+    p = explorer.points
+    np.testing.assert_allclose(p[5], p[1] - 4 * p[2] + 4 * p[3])
+
+
+def test_continuity_degenerate_tangent_says_so():
+    explorer = explore_continuity(display="agg")
+    explorer.move_point(2, explorer.points[3])
+    assert "no direction" in explorer.status
+    assert explorer.error is None
+    assert_artists_finite(explorer.figure)
+    with pytest.raises(ValueError, match="mode must be one of"):
+        explore_continuity(mode="G2", display="agg")
+    p, _ = constrain_join(np.arange(14.0).reshape(7, 2), "C0")
+    np.testing.assert_array_equal(p, np.arange(14.0).reshape(7, 2))
+
+
+# ====================================================================== cubic system
+def test_cubic_system_shows_the_live_solution():
+    explorer = explore_cubic_system(FIVE[:4], mode="agg")
+    drag(explorer, 0, (0.0, 1.0))
+    points = explorer.points
+    matrix = sl.vandermonde(np.arange(4) / 3)
+    solution = np.linalg.solve(matrix, points)
+    np.testing.assert_allclose(explorer.readouts["coefficients X = [a_j, b_j]"], solution)
+    np.testing.assert_allclose(
+        drawn(explorer.drawings["curve"].line), samples_of(sl.interpolate_polynomial(points))
+    )
+    html = explorer.system_html.value
+    assert "a_j (x)" in html
+    assert "t³" in html
+    for value in (*solution.ravel(), *matrix.ravel()):
+        assert sl.widgets.format_value(float(value)) in html
+    assert explorer.system_html in explorer.widget.children[1].children  # beside the figure
+    assert [t.get_text() for t in explorer.drawings["labels"].texts][1] == "$P_1$, $t = 1/3$"
+
+
+# ====================================================================== point count
+def test_point_count_three_points_give_a_family():
+    explorer = explore_point_count(FIVE, mode="agg")
+    explorer.set(a3=6.0)
+    used = FIVE[:3]
+    assert explorer.readouts["case"].startswith("more unknowns than equations")
+    curve = explorer.curve
+    np.testing.assert_allclose(curve.coefficients[3], [6.0, 6.0])
+    np.testing.assert_allclose(curve(np.array([0, 0.5, 1])), used, atol=1e-12)
+    members = explorer._family.get_segments()
+    assert len(members) == len(FAMILY_A3)  # the selected one is not among them
+    for member in members:  # sampled at 257 equal steps: 0, 1/2 and 1 are samples
+        np.testing.assert_allclose(member[[0, 128, 256]], used, atol=1e-9)
+    assert explorer.readouts["residual norm"] == pytest.approx(0.0, abs=1e-12)
+    assert explorer.controls["a3"].layout.display is None
+    np.testing.assert_array_equal(drawn(explorer.drawings["unused"].line), FIVE[3:])
+
+
+def test_point_count_four_and_five_points():
+    explorer = explore_point_count(FIVE, count=4, mode="agg")
+    assert explorer.readouts["case"].startswith("as many equations as unknowns")
+    cubic = sl.interpolate_polynomial(FIVE[:4])
+    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(cubic))
+    assert explorer.controls["a3"].layout.display == "none"
+    explorer.set(points=5)
+    explorer.move_point(2, (2.0, 0.5))
+    points = explorer.points
+    fit = sl.fit_polynomial(points, 3)
+    assert explorer.readouts["case"].startswith("over-determined")
+    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(fit))
+    quartic = sl.interpolate_polynomial(points)
+    np.testing.assert_allclose(drawn(explorer.drawings["quartic"].line), samples_of(quartic))
+    segments = np.array(explorer._residuals.get_segments())
+    np.testing.assert_allclose(segments[:, 0], points)
+    np.testing.assert_allclose(segments[:, 1], points + fit.residuals)
+    assert explorer.readouts["residual norm"] == pytest.approx(np.linalg.norm(fit.residuals))
+    with pytest.raises(ValueError, match="points must be one of 3, 4, 5; got 6"):
+        explorer.set(points=6)
+    with pytest.raises(ValueError, match="points must be one of"):
+        explore_point_count(FIVE, count=2, mode="agg")
+    explorer.reset()
+    assert explorer.params["points"] == 4
+
+
+# ====================================================================== tangents
+def test_tangents_hermite_handles_set_the_derivatives():
+    explorer = explore_tangents(display="agg")
+    drag(explorer, 2, (1.5, 2.5))  # the tip of M_0's handle
+    p = explorer.points
+    m0, m1 = 3 * (p[2] - p[0]), 3 * (p[3] - p[1])
+    curve = sl.polynomial_from_constraints([(0, 0, p[0]), (1, 0, p[1]), (0, 1, m0), (1, 1, m1)])
+    np.testing.assert_allclose(explorer.readouts["coefficients [a_j, b_j]"], curve.coefficients)
+    np.testing.assert_allclose(curve.derivative(0.0), m0)
+    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(curve))
+    quiver = explorer.drawings["tangents"].quiver
+    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [m0 / 3, m1 / 3])
+    np.testing.assert_allclose(
+        explorer.readouts["system rows"], [[1, 0, 0, 0], [1, 1, 1, 1], [0, 1, 0, 0], [0, 1, 2, 3]]
+    )
+
+
+def test_tangents_three_points_and_one_derivative():
+    explorer = explore_tangents(mode="hermite", display="agg")
+    explorer.move_point(1, (4.0, 1.0))
+    hermite = explorer.points
+    explorer.set(mode="3 points + 1 derivative")
+    np.testing.assert_allclose(explorer.readouts["system rows"][3], [0, 1, 1, 0.75])
+    p = explorer.points
+    m = 3 * (p[3] - p[1])
+    curve = sl.polynomial_from_constraints(
+        [(0, 0, p[0]), (0.5, 0, p[1]), (1, 0, p[2]), (0.5, 1, m)]
+    )
+    np.testing.assert_allclose(explorer.readouts["coefficients [a_j, b_j]"], curve.coefficients)
+    np.testing.assert_allclose(curve(0.5), p[1])
+    assert explorer.drawings["tangents"].quiver.N == 1
+    explorer.set(mode="hermite")  # each mode keeps its points
+    np.testing.assert_array_equal(explorer.points, hermite)
+    explorer.reset()
+    np.testing.assert_array_equal(explorer.points[1], [4.0, 0.0])
+    explorer = explore_tangents(mode="3 points + 1 derivative", points=FIVE[:4], display="agg")
+    np.testing.assert_array_equal(explorer.points, FIVE[:4])
+    assert repr(explorer).startswith("TangentsExplorer(4 points, mode='3 points + 1 derivative'")
+
+
+# ====================================================================== runge
+def test_runge_draws_the_interpolant_and_the_errors():
+    explorer = explore_runge(n=11, mode="agg")
+    grid = np.linspace(0, 1, 513)
+    points = runge_points(11)
+    np.testing.assert_allclose(explorer.points, points)
+    curve = sl.interpolate_polynomial(points, points[:, 0])
+    y = curve(grid)[:, 1]
+    np.testing.assert_allclose(drawn(explorer.drawings["interpolant"].line), np.c_[grid, y])
+    r = explorer.readouts
+    assert r["max error"] == pytest.approx(np.abs(y - runge_function(grid)).max())
+    assert r["cond(A)"] == pytest.approx(np.linalg.cond(sl.vandermonde(points[:, 0])))
+    assert r["max |vandermonde - barycentric|"] < 1e-6
+    np.testing.assert_allclose(drawn(explorer.drawings["current"].line), [[11, r["max error"]]])
+    errors = drawn(explorer.drawings["error barycentric"].line)
+    assert errors.shape == (29, 2)
+    assert errors[9, 0] == 11
+    assert errors[9, 1] == pytest.approx(r["max error"], rel=1e-6)
+    assert explorer.figure.axes[1].get_yscale() == "log"
+    drag(explorer, 3, (0.5, 0.5))  # the nodes are samples of f: they do not move
+    np.testing.assert_allclose(explorer.points, points)
+
+
+def test_runge_chebyshev_tames_the_error():
+    explorer = explore_runge(n=21, nodes="uniform", method="barycentric", mode="agg")
+    uniform = explorer.readouts["max error"]
+    explorer.set(nodes="chebyshev")
+    np.testing.assert_allclose(explorer.points[:, 0], sl.chebyshev_nodes(21))
+    assert explorer.readouts["max error"] < uniform / 100
+    explorer.set(n=5)
+    assert explorer.points.shape == (5, 2)
+
+
+def test_runge_ill_conditioning_goes_to_the_status_line():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # nothing may reach the notebook output
+        explorer = explore_runge(n=30, mode="agg")
+        assert explorer.status.startswith("Warning:")
+        assert "condition number" in explorer.status
+        assert explorer.error is None
+        explorer.set(method="barycentric")
+        assert explorer.status.startswith("(The Vandermonde comparison")
+        explorer.set(n=5)
+        assert explorer.status == ""
+    assert_artists_finite(explorer.figure)
+
+
+# ====================================================================== degenerate input
+@contextmanager
+def one_draw(explorer):
+    """Updates without rendering (and without the costly relayout), then one full draw."""
+    render, relayout = explorer._render_now, explorer._relayout
+    explorer._render_now = explorer._relayout = lambda: None
+    try:
+        yield
+    finally:
+        explorer._render_now, explorer._relayout = render, relayout
+    explorer.figure.canvas.draw()
+
+
+def degenerate(n):
+    """Point sets that break naive code: coincident, collinear, tiny, huge, random."""
+    coordinate = st.floats(-1e3, 1e3, allow_nan=False)
+    base = st.lists(st.tuples(coordinate, coordinate), min_size=n, max_size=n).map(np.array)
+    kind = st.sampled_from(["as is", "coincident", "collinear", "pair", "tiny", "huge", "overflow"])
+
+    def shape(args):
+        points, how = args
+        points = points.astype(float)
+        if how == "coincident":
+            points[:] = points[0]
+        elif how == "collinear":
+            points[:, 1] = 2.0 * points[:, 0] + 1.0
+        elif how == "pair":
+            points[1] = points[0]
+        elif how == "tiny":
+            points *= 1e-12
+        elif how == "huge":
+            points *= 1e9
+        elif how == "overflow":
+            points *= 1e200
+        return points
+
+    return st.tuples(base, kind).map(shape)
+
+
+FACTORIES = {
+    "fit": (lambda: explore_fit(POINTS5, mode="agg"), 5, {}),
+    "extrapolation": (lambda: explore_extrapolation(POINTS5[:4], mode="agg"), 4, {}),
+    "shape": (lambda: explore_shape(POINTS5, mode="agg"), 5, {"closed": [False, True]}),
+    "control": (lambda: explore_control(SEVEN, mode="agg"), 7, {}),
+    "continuity": (
+        lambda: explore_continuity(display="agg"),
+        7,
+        {"mode": ["C0", "G1", "C1", "C2"]},
+    ),
+    "cubic system": (lambda: explore_cubic_system(FIVE[:4], mode="agg"), 4, {}),
+    "point count": (lambda: explore_point_count(FIVE, mode="agg"), 5, {"points": [3, 4, 5]}),
+    "tangents": (
+        lambda: explore_tangents(display="agg"),
+        4,
+        {"mode": ["hermite", "3 points + 1 derivative"]},
+    ),
+}
+_made = {}
+
+
+@pytest.mark.parametrize("name", list(FACTORIES))
+@settings(
+    max_examples=8,
+    deadline=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(data=st.data())
+def test_degenerate_points_never_escape(name, data):
+    factory, n, choices = FACTORIES[name]
+    explorer = _made.get(name) or _made.setdefault(name, factory())
+    points = data.draw(degenerate(n))
+    params = {key: data.draw(st.sampled_from(values)) for key, values in choices.items()}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # and nothing printed to the notebook either
+        with one_draw(explorer):
+            explorer.set(**params)
+            for i in range(n):
+                explorer.move_point(i, points[i])
+            send_mouse(explorer, "button_press_event", explorer.points[0])
+            send_mouse(explorer, "motion_notify_event", explorer.points[-1])
+            send_mouse(explorer, "button_release_event", explorer.points[-1])
+    assert explorer.error is None or explorer.status.endswith("the last valid state.")
+    assert_artists_finite(explorer.figure)
+    for value in explorer.readouts.values():
+        if not isinstance(value, str):
+            assert np.isfinite(np.asarray(value, dtype=float)).all()
+
+
+def test_runge_every_n_and_choice_is_finite():
+    explorer = explore_runge(mode="agg")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for kind in ("uniform", "chebyshev"):
+            for method in ("vandermonde", "barycentric"):
+                for n in range(2, 31):
+                    frame = explorer._compute(
+                        runge_points(n, kind), {"n": n, "nodes": kind, "method": method}
+                    )
+                    for array in frame.data.values():
+                        arrays = array.values() if isinstance(array, dict) else [array]
+                        assert all(np.isfinite(a).all() for a in arrays)
+        explorer.set(n=2, nodes="chebyshev")
+    assert explorer.error is None
+    assert_artists_finite(explorer.figure)
