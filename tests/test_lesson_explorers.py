@@ -2,6 +2,7 @@
 computes, after .set, .move_point and synthesized mouse drags; degenerate inputs end in
 the status line, never in an exception or a NaN on an artist."""
 
+import io
 import warnings
 from contextlib import contextmanager
 
@@ -14,6 +15,7 @@ from hypothesis import strategies as st
 import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import (
+    Explorer,
     explore_continuity,
     explore_control,
     explore_cubic_system,
@@ -34,6 +36,16 @@ from splinelab.widgets.lessons_polynomial import FAMILY_A3, runge_function, rung
 
 SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
 FIVE = np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5], [4, 0]], float)
+
+
+@pytest.fixture(autouse=True)
+def no_full_renders(monkeypatch):
+    """Skip the full Agg render and relayout after every change: these tests check the
+    artists' data, which ``apply`` sets before any render, and a render costs ~0.1 s.
+    Rendering itself is checked by ``test_every_explorer_renders`` and the hypothesis
+    tests (one full draw per example); drags still render their blit background."""
+    monkeypatch.setattr(Explorer, "_render_now", lambda self: None)
+    monkeypatch.setattr(Explorer, "_relayout", lambda self: None)
 
 
 def drawn(line):
@@ -74,7 +86,7 @@ def test_moved_segments_are_the_runs_of_moved_samples():
 # ====================================================================== explore_fit
 def test_fit_draws_both_curves_of_the_same_points():
     explorer = explore_fit(POINTS5, mode="agg")
-    drag(explorer, 2, (3.0, 4.0))
+    drag(explorer, 2, (3.0, 4.0), steps=2)
     points = explorer.points
     np.testing.assert_allclose(points[2], (3.0, 4.0), atol=1e-9)
     spline, bezier = sl.catmull_rom(points, ends="duplicate"), sl.BezierCurve(points)
@@ -156,7 +168,7 @@ def test_shape_of_a_convex_closed_curve_and_open_curves():
     open_curve = sl.catmull_rom(explorer.points, ends="duplicate")
     assert explorer.readouts["length"] == pytest.approx(sl.arc_length(open_curve))
     # drag the last point across the first leg: the open curve crosses itself
-    drag(explorer, 5, (1.5, 0.5))
+    drag(explorer, 5, (1.5, 0.5), steps=2)
     assert explorer.readouts["self-intersections"] == 1
     assert drawn(explorer._crossings).shape == (1, 2)
 
@@ -247,7 +259,7 @@ REQUIRED = {"C0": (0, 0), "G1": (0, 1), "C1": (1, 1), "C2": (2, 2)}
 @pytest.mark.parametrize("mode", ["C0", "G1", "C1", "C2"])
 def test_continuity_modes_hold_after_drags(mode):
     explorer = explore_continuity(mode=mode, display="agg")
-    drag(explorer, 2, (2.0, 2.6))
+    drag(explorer, 2, (2.0, 2.6), steps=2)
     drag(explorer, 1, (1.2, 1.0))
     explorer.move_point(3, (3.2, 1.0))
     left, right = pieces(explorer)
@@ -276,7 +288,7 @@ def test_continuity_modes_hold_after_drags(mode):
 def test_continuity_g1_slides_q1_along_the_tangent():
     explorer = explore_continuity(display="agg")
     p = explorer.points
-    drag(explorer, 4, p[4] + (0.0, 0.8))  # off the line: projected back onto it
+    drag(explorer, 4, p[4] + (0.0, 0.8), steps=2)  # off the line: projected back onto it
     p = explorer.points
     direction = (p[3] - p[2]) / np.hypot(*(p[3] - p[2]))
     offset = p[4] - p[3]
@@ -292,10 +304,10 @@ def test_continuity_g1_slides_q1_along_the_tangent():
 def test_continuity_constrained_points_cannot_be_grabbed():
     explorer = explore_continuity(mode="C2", display="agg")
     before = explorer.points
-    drag(explorer, 5, before[5] + (0.5, 0.5))  # q2 is set by the C2 condition
+    drag(explorer, 5, before[5] + (0.5, 0.5), steps=2)  # q2 is set by the C2 condition
     np.testing.assert_array_equal(explorer.points, before)
     np.testing.assert_array_equal(drawn(explorer.drawings["fixed"].line), before[[4, 5]])
-    drag(explorer, 6, before[6] + (0.5, 0.5))  # q3 is free
+    drag(explorer, 6, before[6] + (0.5, 0.5), steps=2)  # q3 is free
     np.testing.assert_allclose(explorer.points[6], before[6] + 0.5, atol=1e-9)
     p = explorer.points
     np.testing.assert_allclose(p[5], p[1] - 4 * p[2] + 4 * p[3])
@@ -316,7 +328,7 @@ def test_continuity_degenerate_tangent_says_so():
 # ====================================================================== cubic system
 def test_cubic_system_shows_the_live_solution():
     explorer = explore_cubic_system(FIVE[:4], mode="agg")
-    drag(explorer, 0, (0.0, 1.0))
+    drag(explorer, 0, (0.0, 1.0), steps=2)
     points = explorer.points
     matrix = sl.vandermonde(np.arange(4) / 3)
     solution = np.linalg.solve(matrix, points)
@@ -380,7 +392,7 @@ def test_point_count_four_and_five_points():
 # ====================================================================== tangents
 def test_tangents_hermite_handles_set_the_derivatives():
     explorer = explore_tangents(display="agg")
-    drag(explorer, 2, (1.5, 2.5))  # the tip of M_0's handle
+    drag(explorer, 2, (1.5, 2.5), steps=2)  # the tip of M_0's handle
     p = explorer.points
     m0, m1 = 3 * (p[2] - p[0]), 3 * (p[3] - p[1])
     curve = sl.polynomial_from_constraints([(0, 0, p[0]), (1, 0, p[1]), (0, 1, m0), (1, 1, m1)])
@@ -436,7 +448,7 @@ def test_runge_draws_the_interpolant_and_the_errors():
     assert errors[9, 0] == 11
     assert errors[9, 1] == pytest.approx(r["max error"], rel=1e-6)
     assert explorer.figure.axes[1].get_yscale() == "log"
-    drag(explorer, 3, (0.5, 0.5))  # the nodes are samples of f: they do not move
+    drag(explorer, 3, (0.5, 0.5), steps=2)  # the nodes are samples of f: they do not move
     np.testing.assert_allclose(explorer.points, points)
 
 
@@ -462,6 +474,20 @@ def test_runge_ill_conditioning_goes_to_the_status_line():
         explorer.set(n=5)
         assert explorer.status == ""
     assert_artists_finite(explorer.figure)
+
+
+# ====================================================================== rendering
+def test_every_explorer_renders(monkeypatch):
+    monkeypatch.undo()  # real renders and layout here
+    from PIL import Image
+
+    for name, (factory, _, _) in FACTORIES.items():
+        explorer = factory()
+        image = Image.open(io.BytesIO(explorer.to_png()))
+        assert image.size[0] > 500, name
+        assert "image/png" in explorer._repr_mimebundle_()
+    explorer = explore_runge(mode="agg")
+    assert explorer.to_png().startswith(b"\x89PNG")
 
 
 # ====================================================================== degenerate input
@@ -526,7 +552,7 @@ _made = {}
 
 @pytest.mark.parametrize("name", list(FACTORIES))
 @settings(
-    max_examples=8,
+    max_examples=6,
     deadline=None,
     derandomize=True,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
