@@ -595,3 +595,26 @@ def test_runge_every_n_and_choice_is_finite():
         explorer.set(n=2, nodes="chebyshev")
     assert explorer.error is None
     assert_artists_finite(explorer.figure)
+
+
+def test_a_failing_prepare_goes_to_the_status_line(monkeypatch):
+    explorer = explore_continuity(display="agg")
+    before = explorer.points
+
+    def broken(points, params):
+        raise RuntimeError("no constraint")
+
+    monkeypatch.setattr(explorer, "prepare", broken)
+    explorer.move_point(0, (1.0, 1.0))
+    assert explorer.status.startswith("RuntimeError: no constraint")
+    np.testing.assert_array_equal(explorer.points, before)
+
+
+def test_widget_mode_puts_the_system_beside_the_canvas():
+    from ipympl.backend_nbagg import Canvas
+
+    explorer = explore_cubic_system(FIVE[:4], mode="widget")
+    row = explorer.widget.children[1]
+    assert isinstance(row.children[0], Canvas)
+    assert row.children[1] is explorer.system_html
+    explorer.close()
