@@ -6,6 +6,7 @@ import io
 import warnings
 from contextlib import contextmanager
 
+import matplotlib
 import numpy as np
 import pytest
 from explorer_helpers import POINTS5, assert_artists_finite, drag, send_mouse
@@ -611,10 +612,14 @@ def test_a_failing_prepare_goes_to_the_status_line(monkeypatch):
 
 
 def test_widget_mode_puts_the_system_beside_the_canvas():
-    from ipympl.backend_nbagg import Canvas
+    backend = matplotlib.get_backend()
+    try:
+        from ipympl.backend_nbagg import Canvas  # importing it switches the backend
 
-    explorer = explore_cubic_system(FIVE[:4], mode="widget")
-    row = explorer.widget.children[1]
-    assert isinstance(row.children[0], Canvas)
-    assert row.children[1] is explorer.system_html
-    explorer.close()
+        explorer = explore_cubic_system(FIVE[:4], mode="widget")
+        row = explorer.widget.children[1]
+        assert isinstance(row.children[0], Canvas)
+        assert row.children[1] is explorer.system_html
+        explorer.close()
+    finally:
+        matplotlib.use(backend)  # the other test modules expect Agg
