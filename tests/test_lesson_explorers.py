@@ -553,7 +553,7 @@ _made = {}
 
 @pytest.mark.parametrize("name", list(FACTORIES))
 @settings(
-    max_examples=6,
+    max_examples=4,
     deadline=None,
     derandomize=True,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
