@@ -17,6 +17,28 @@ from .explorers import (
     explore_linear,
     explore_polynomial,
 )
+from .lessons_intro import (
+    ContinuityExplorer,
+    ControlExplorer,
+    ExtrapolationExplorer,
+    FitExplorer,
+    ShapeExplorer,
+    explore_continuity,
+    explore_control,
+    explore_extrapolation,
+    explore_fit,
+    explore_shape,
+)
+from .lessons_polynomial import (
+    CubicSystemExplorer,
+    PointCountExplorer,
+    RungeExplorer,
+    TangentsExplorer,
+    explore_cubic_system,
+    explore_point_count,
+    explore_runge,
+    explore_tangents,
+)
 
 __all__ = [
     "Explorer",
@@ -35,4 +57,24 @@ __all__ = [
     "PolynomialExplorer",
     "BezierExplorer",
     "CardinalExplorer",
+    # lesson 00
+    "explore_fit",
+    "explore_extrapolation",
+    "explore_shape",
+    "explore_control",
+    "explore_continuity",
+    "FitExplorer",
+    "ExtrapolationExplorer",
+    "ShapeExplorer",
+    "ControlExplorer",
+    "ContinuityExplorer",
+    # lesson 02
+    "explore_cubic_system",
+    "explore_point_count",
+    "explore_tangents",
+    "explore_runge",
+    "CubicSystemExplorer",
+    "PointCountExplorer",
+    "TangentsExplorer",
+    "RungeExplorer",
 ]
