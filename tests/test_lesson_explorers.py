@@ -445,7 +445,7 @@ def test_runge_draws_the_interpolant_and_the_errors():
     assert r["max |vandermonde - barycentric|"] < 1e-6
     np.testing.assert_allclose(drawn(explorer.drawings["current"].line), [[11, r["max error"]]])
     errors = drawn(explorer.drawings["error barycentric"].line)
-    assert errors.shape == (29, 2)
+    assert errors.shape == (59, 2)  # n = 2 … 60
     assert errors[9, 0] == 11
     assert errors[9, 1] == pytest.approx(r["max error"], rel=1e-6)
     assert explorer.figure.axes[1].get_yscale() == "log"

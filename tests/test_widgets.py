@@ -490,8 +490,10 @@ def widget_explorer():
     explorer.close()
 
 
-def test_a_burst_of_motion_queues_one_redraw(widget_explorer):
+def test_a_burst_of_motion_queues_one_redraw(widget_explorer, monkeypatch):
     explorer = widget_explorer
+    # a frozen clock: on a loaded machine 50 events can outlast the stale-redraw timeout
+    monkeypatch.setattr("splinelab.widgets._explorer.time.perf_counter", lambda: 100.0)
     sent = []
     explorer.figure.canvas.draw_idle = lambda: sent.append(1)
     start = explorer.points[1]

@@ -504,7 +504,7 @@ def runge_points(n: int, kind: str = "uniform") -> np.ndarray:
     return np.column_stack([t, runge_function(t)])
 
 
-_N = Slider("n", 2, 30, 1, 11, "n", integer=True)
+_N = Slider("n", 2, 60, 1, 11, "n", integer=True)
 _GRID = np.linspace(0.0, 1.0, 2 * SAMPLES + 1)
 _F = runge_function(_GRID)
 METHODS = ("vandermonde", "barycentric")
@@ -545,7 +545,7 @@ class RungeExplorer(LessonExplorer):
         Choice("method", METHODS, "vandermonde", "method"),
     )
     min_points = 2
-    max_points = 30
+    max_points = 60  # Chebyshev + barycentric keeps converging long after Vandermonde stalls
     figsize = (9.0, 7.0)
     #: The main panel's y-range is clipped to this, so that f stays readable.
     y_range = (-1.0, 2.0)
