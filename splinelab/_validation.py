@@ -23,6 +23,9 @@ __all__ = [
 ]
 
 
+_minimum, _maximum = np.minimum.reduce, np.maximum.reduce
+
+
 def _describe(value) -> str:
     """A short description of ``value`` for an error message."""
     if isinstance(value, np.ndarray):
@@ -57,7 +60,7 @@ def _check_finite(array: np.ndarray, name: str) -> None:
         bad = np.argwhere(~np.isfinite(array))[0]
         where = tuple(int(i) for i in bad) if array.ndim else ()
         raise ValueError(
-            f"{name} must be finite, got {array[tuple(bad)]!r} at index {where}"
+            f"{name} must be finite, got {float(array[tuple(bad)])!r} at index {where}"
             if array.ndim
             else f"{name} must be finite, got {float(array)!r}"
         )
@@ -109,7 +112,9 @@ def as_parameter(t, *, extrapolate: bool = False, name: str = "t") -> tuple[np.n
 
     ``t`` must be finite and, unless ``extrapolate`` is true, lie in the domain ``[0, 1]``.
     """
-    if isinstance(t, float | int) and not isinstance(t, bool):
+    if type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1:
+        array, scalar = t, False  # the common case, kept cheap for slider callbacks
+    elif isinstance(t, float | int) and not isinstance(t, bool):
         array = np.array([t], dtype=float)
         scalar = True
     else:
@@ -124,12 +129,12 @@ def as_parameter(t, *, extrapolate: bool = False, name: str = "t") -> tuple[np.n
     if extrapolate:
         if not np.isfinite(array).all():
             _check_finite(array, name)
-    # One pass for the common case; NaN fails both comparisons and lands here too.
-    elif not ((array >= 0.0) & (array <= 1.0)).all():
+    # min and max propagate NaN, which fails both comparisons and lands here too.
+    elif array.size and not (_minimum(array) >= 0.0 and _maximum(array) <= 1.0):
         _check_finite(array, name)
         bad = array[(array < 0.0) | (array > 1.0)][0]
         raise ValueError(
-            f"{name} must lie in the curve's domain [0, 1], got {bad!r}; "
+            f"{name} must lie in the curve's domain [0, 1], got {float(bad)!r}; "
             "make the curve with extrapolate=True to continue it past its ends"
         )
     return array, scalar
@@ -148,13 +153,13 @@ def as_nodes(nodes, name: str = "nodes", *, count: int | None = None) -> np.ndar
     _check_finite(array, name)
     if array.size and (array.min() < 0.0 or array.max() > 1.0):
         bad = array[(array < 0.0) | (array > 1.0)][0]
-        raise ValueError(f"{name} must lie in the domain [0, 1], got {bad!r}")
+        raise ValueError(f"{name} must lie in the domain [0, 1], got {float(bad)!r}")
     order = np.argsort(array, kind="stable")
     same = np.flatnonzero(np.diff(array[order]) == 0.0)
     if same.size:
         i, j = sorted((int(order[same[0]]), int(order[same[0] + 1])))
         raise ValueError(
-            f"{name} must be distinct, but {name}[{i}] and {name}[{j}] are both {array[i]!r}"
+            f"{name} must be distinct, but {name}[{i}] and {name}[{j}] are both {float(array[i])!r}"
         )
     return array
 

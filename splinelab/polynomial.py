@@ -24,7 +24,7 @@ from ._validation import (
     as_points,
     as_vector,
 )
-from .curve import Curve, _differentiate_coefficients
+from .curve import Curve, _differentiate_coefficients, _monomial_values
 
 __all__ = [
     "IllConditionedWarning",
@@ -40,6 +40,11 @@ __all__ = [
 #: Above this condition number fewer than about 6 of the ~16 digits of the coefficients
 #: can be trusted (relative error ≈ cond · 2.2e-16).
 UNRELIABLE_CONDITION = 1e10
+
+
+#: Above this condition number the system is singular to working precision: the solution
+#: would have no correct digit at all (cond · eps ≳ 1).
+_SINGULAR_CONDITION = 1.0 / np.finfo(float).eps
 
 
 class IllConditionedWarning(UserWarning):
@@ -64,7 +69,7 @@ def vandermonde(nodes, degree: int | None = None, derivative: int = 0) -> np.nda
     if t.ndim != 1:
         raise ValueError(f"nodes must be a 1-D array of parameter values, got shape {t.shape}")
     if not np.isfinite(t).all():
-        raise ValueError(f"nodes must be finite, got {t[~np.isfinite(t)][0]!r}")
+        raise ValueError(f"nodes must be finite, got {float(t[~np.isfinite(t)][0])!r}")
     if degree is None:
         if t.size == 0:
             raise ValueError("nodes must hold at least one value when degree is not given")
@@ -148,19 +153,15 @@ class PolynomialCurve(Curve):
         self.degree = coefficients.shape[0] - 1
         self.dimension = coefficients.shape[1]
         self.extrapolate = bool(extrapolate)
-        self._derived = {0: coefficients}
+        self._by_coordinate: dict[int, np.ndarray] = {}
 
     def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
-        coefficients = self._derived.get(order)
-        if coefficients is None:
-            coefficients = _differentiate_coefficients(self.coefficients, order)
-            self._derived[order] = coefficients
-        column = t[:, None]
-        out = np.repeat(coefficients[-1][None, :], t.shape[0], axis=0)
-        for row in coefficients[-2::-1]:  # Horner
-            out *= column
-            out += row
-        return out
+        by_coordinate = self._by_coordinate.get(order)
+        if by_coordinate is None:  # (d, degree + 1 - order), one contiguous row per coordinate
+            derived = _differentiate_coefficients(self.coefficients, order)
+            by_coordinate = np.ascontiguousarray(derived.T)
+            self._by_coordinate[order] = by_coordinate
+        return _monomial_values(by_coordinate, t)
 
     def __repr__(self) -> str:
         return f"PolynomialCurve(degree={self.degree}, dimension={self.dimension})"
@@ -236,8 +237,12 @@ class BarycentricPolynomial(Curve):
         exact = difference == 0.0
         hit_rows = exact.any(axis=1)
         difference[exact] = 1.0
-        kernel = self.weights / difference
-        out = (kernel @ values) / kernel.sum(axis=1, keepdims=True)
+        # Scale each row by its smallest |t - t_j| (it cancels): no overflow for t within
+        # a subnormal distance of a node. Rows that hit a node are overwritten below.
+        nearest = np.abs(difference).min(axis=1, keepdims=True)
+        kernel = self.weights * (nearest / difference)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out = (kernel @ values) / kernel.sum(axis=1, keepdims=True)
         if hit_rows.any():  # at a node the formula is 0/0: take the node's value
             rows, columns = np.nonzero(exact)
             out[rows] = values[columns]
@@ -285,7 +290,10 @@ def _parse_constraint(index: int, constraint, dimension: int | None):
             f"{name} must be a triple (t, order, value), e.g. (0.5, 1, [1.0, 0.0]), "
             f"got {constraint!r}"
         ) from None
-    (t,), _ = as_parameter(t, name=f"{name} t")
+    t_array, _ = as_parameter(t, name=f"{name} t")
+    if t_array.size != 1:
+        raise ValueError(f"{name} t must be a single parameter value, got {t_array.size} values")
+    (t,) = t_array
     order = as_int(order, f"{name} order", minimum=0)
     value = as_vector(value, f"{name} value", dimension)
     return float(t), order, value
@@ -330,7 +338,8 @@ def polynomial_from_constraints(constraints, degree: int | None = None, *, extra
     if count < unknowns:
         raise ValueError(
             f"a degree-{degree} polynomial has {unknowns} coefficients per coordinate but "
-            f"only {count} constraints were given: more unknowns than equations, so there is "
+            f"only {count} constraint{'s' if count != 1 else ''} {'were' if count != 1 else 'was'} "
+            "given: more unknowns than equations, so there is "
             f"no unique solution; add {unknowns - count} constraint"
             f"{'s' if unknowns - count > 1 else ''} or lower the degree"
         )
@@ -357,11 +366,20 @@ def polynomial_from_constraints(constraints, degree: int | None = None, *, extra
     matrix = np.vstack([vandermonde([t], degree, derivative=order) for t, order, _ in parsed])
     values = np.vstack([value for _, _, value in parsed])
     condition = _condition_number(matrix)
-    if not math.isfinite(condition) or condition > 1e14:
+    if not math.isfinite(condition) or condition > _SINGULAR_CONDITION:
+        if not any(order == 0 for _, order, _ in parsed):
+            reason = (
+                "the constant term is free without a value: include at least one point "
+                "constraint (order 0)"
+            )
+        else:
+            reason = (
+                "the constraints are dependent to working precision (e.g. a tangent that "
+                "two point constraints already fix, or very many nodes crowded together)"
+            )
         raise ValueError(
             "the constraints do not determine a unique polynomial: the system matrix is "
-            f"singular (condition number {condition:.2e}); e.g. only derivatives leave the "
-            "constant term free, so include at least one point constraint (order 0)"
+            f"singular (condition number {condition:.2e}); {reason}"
         )
     _warn_if_unreliable(condition, f"solving {count} constraints")
     curve = PolynomialCurve(np.linalg.solve(matrix, values), extrapolate=extrapolate)
