@@ -17,6 +17,16 @@ from .explorers import (
     explore_linear,
     explore_polynomial,
 )
+from .lessons_applications import (
+    CameraExplorer,
+    JoinsExplorer,
+    ParametrizationExplorer,
+    RollercoasterExplorer,
+    explore_camera,
+    explore_joins,
+    explore_parametrization,
+    explore_rollercoaster,
+)
 
 __all__ = [
     "Explorer",
@@ -35,4 +45,12 @@ __all__ = [
     "PolynomialExplorer",
     "BezierExplorer",
     "CardinalExplorer",
+    "explore_rollercoaster",
+    "explore_joins",
+    "explore_camera",
+    "explore_parametrization",
+    "RollercoasterExplorer",
+    "JoinsExplorer",
+    "CameraExplorer",
+    "ParametrizationExplorer",
 ]

@@ -1,0 +1,957 @@
+"""Lesson 05 explorers: rollercoaster, joins, camera path and Catmull-Rom parametrizations.
+
+All four build on :class:`~splinelab.widgets.Explorer` and draw what the core computes
+(``catmull_rom``, ``ArcLengthTable``, ``continuity``, ``curvature``); they add no maths of
+their own beyond reading values off the core's curves (one-sided curvatures at the joins,
+minimum speeds and crossings of sampled segments, angles seen by a camera).
+
+The two explorers that move something along the track (:func:`explore_rollercoaster`,
+:func:`explore_camera`) put an ``ipywidgets.Play`` button in front of their slider. Work
+that only depends on the points (the spline, its :class:`ArcLengthTable`, the samples, the
+comb, the joins) is cached and redone only when the points change, so one step of the
+animation costs one ``table.parameter`` query, a few evaluations and ``set_data`` calls.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import ipywidgets
+import numpy as np
+
+from .. import plotting
+from ..cardinal import CardinalSpline, catmull_rom
+from ..geometry import ArcLengthTable, continuity
+from ..linear import PiecewiseLinear
+from ._controls import Choice, Slider, Toggle
+from ._explorer import Explorer, Frame
+
+__all__ = [
+    "RollercoasterExplorer",
+    "JoinsExplorer",
+    "CameraExplorer",
+    "ParametrizationExplorer",
+    "explore_rollercoaster",
+    "explore_joins",
+    "explore_camera",
+    "explore_parametrization",
+    "one_sided_curvatures",
+    "segment_defects",
+]
+
+#: Samples per segment of every drawn curve (a closed track of 50 points gets 400).
+PER_SEGMENT = 8
+#: Samples per segment when looking for cusps and loops inside segments.
+DEFECT_SAMPLES = 160
+#: A cusp: inside a segment the speed falls below this fraction of the segment's mean speed.
+CUSP_FRACTION = 0.01
+#: One-sided curvatures at a join differ (G^2 breaks) beyond this relative tolerance.
+CURVATURE_RTOL = 1e-6
+
+NAMED_ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
+_ALPHA_NAMES = {value: name for name, value in NAMED_ALPHAS.items()}
+_OVERLAY_COLORS = {
+    "uniform": plotting.PALETTE["vermillion"],
+    "centripetal": plotting.PALETTE["bluish_green"],
+    "chordal": plotting.PALETTE["orange"],
+}
+NAIVE_COLOR = plotting.PALETTE["orange"]
+CONSTANT_COLOR = plotting.PALETTE["bluish_green"]
+
+
+# ---------------------------------------------------------------------- small helpers
+def _extent(*arrays) -> np.ndarray:
+    return np.vstack([np.asarray(a, dtype=float).reshape(-1, 2) for a in arrays])
+
+
+def _diagonal(points: np.ndarray) -> float:
+    """The bounding-box diagonal: the length scale of arrows, teeth and tolerances."""
+    with np.errstate(over="ignore"):
+        size = float(np.hypot(*np.ptp(points, axis=0)))
+    if not math.isfinite(size) or size <= 0.0:
+        size = max(1.0, float(np.abs(points).max()))
+    return size
+
+
+def _norms(vectors: np.ndarray) -> np.ndarray:
+    return np.hypot(vectors[..., 0], vectors[..., 1])  # hypot: no overflow of the squares
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def _rotate(vectors: np.ndarray, angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.stack(
+        [c * vectors[..., 0] - s * vectors[..., 1], s * vectors[..., 0] + c * vectors[..., 1]], -1
+    )
+
+
+def _fit_panel(ax, top: float, bottom: float = 0.0) -> None:
+    if not top > bottom:
+        top = bottom + 1.0
+    ax.set_ylim(bottom, bottom + 1.1 * (top - bottom))
+
+
+def _closed_insertion(points: np.ndarray, xy: np.ndarray) -> int:
+    """Where ``xy`` lengthens the closed polygon least (the closing leg included)."""
+    following = np.roll(points, -1, axis=0)
+    legs = _norms(following - points)
+    detour = _norms(points - xy) + _norms(following - xy)
+    return int(np.argmin(detour - legs)) + 1
+
+
+def one_sided_curvatures(curve) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Signed curvature on both sides of every join of a closed 2-D piecewise curve.
+
+    Join ``j`` (at the start of segment ``j``, i.e. at ``t = j / S``) has ``left[j]``, the
+    curvature of segment ``j - 1`` at ``u = 1``, and ``right[j]``, that of segment ``j`` at
+    ``u = 0``: ``κ = (x' y'' - y' x'') / |c'|³`` in each segment's local parameter (the
+    curvature does not depend on the parametrization). ``defined[j]`` is False where a
+    side has no direction (``c' = 0``); its curvature is then reported as 0.
+    """
+    a = curve.coefficients  # (degree + 1, S, 2), ascending powers of u
+    a = np.concatenate([a, np.zeros((max(0, 4 - a.shape[0]), *a.shape[1:]))])
+    start_v, start_a = a[1], 2.0 * a[2]
+    end_v, end_a = a[1] + 2.0 * a[2] + 3.0 * a[3], 2.0 * a[2] + 6.0 * a[3]
+    end_v, end_a = np.roll(end_v, 1, axis=0), np.roll(end_a, 1, axis=0)  # segment j - 1
+
+    def kappa(v, acc):
+        speed = _norms(v)
+        scale = max(float(np.abs(curve.coefficients[0]).max()), np.finfo(float).tiny)
+        moving = speed > 1e-12 * scale
+        safe = np.where(moving, speed, 1.0)
+        with np.errstate(over="ignore", invalid="ignore"):
+            value = _cross(v, acc) / safe / safe / safe
+        return np.where(moving & np.isfinite(value), value, 0.0), moving
+
+    left, left_ok = kappa(end_v, end_a)
+    right, right_ok = kappa(start_v, start_a)
+    return left, right, left_ok & right_ok
+
+
+def g2_breaks(left, right, defined, size: float, rtol: float = CURVATURE_RTOL) -> np.ndarray:
+    """Joins whose curvature jumps: ``|κ_l - κ_r| > rtol · max(|κ_l|, |κ_r|) + 1e-9 / size``.
+
+    A join without a direction on one side (``defined`` False) breaks G^2 as well (it is
+    not even G^1).
+    """
+    tolerance = rtol * np.maximum(np.abs(left), np.abs(right)) + 1e-9 / size
+    return ~defined | (np.abs(left - right) > tolerance)
+
+
+@dataclass
+class Defects:
+    """Cusps and loops found inside the segments of one curve."""
+
+    cusps: np.ndarray  # (k, 2) where the speed nearly vanishes
+    loops: np.ndarray  # (m, 2) where a segment crosses itself
+    min_speed: float  # the smallest |c'(t)| strictly inside a segment
+    speed_t: np.ndarray  # parameter values and speeds |c'(t)| of the samples
+    speed: np.ndarray
+
+    def describe(self) -> str:
+        def count(n, word):
+            return f"{n} {word}{'' if n == 1 else 's'}"
+
+        return (
+            f"{count(len(self.cusps), 'cusp')}, {count(len(self.loops), 'loop')}, "
+            f"smallest speed {self.min_speed:.3g}"
+        )
+
+
+def _crossings(polyline: np.ndarray) -> np.ndarray:
+    """Points where a polyline crosses itself (non-adjacent edges), at most one per edge."""
+    start, edge = polyline[:-1], np.diff(polyline, axis=0)
+    a, d = start[:, None], edge[:, None]
+    b, e = start[None], edge[None]
+    with np.errstate(all="ignore"):
+        denominator = _cross(d, e)
+        s = _cross(b - a, e) / denominator
+        r = _cross(b - a, d) / denominator
+    m = len(start)
+    index = np.arange(m)
+    apart = index[None] > index[:, None] + 1
+    hit = apart & (denominator != 0) & (s >= 0) & (s < 1) & (r >= 0) & (r < 1)
+    i, j = np.nonzero(hit)
+    return start[i] + s[i, j, None] * edge[i]
+
+
+def segment_defects(curve, samples: int = DEFECT_SAMPLES) -> Defects:
+    """Cusps (speed below ``CUSP_FRACTION`` of the segment's mean) and self-intersections
+    inside each segment of a 2-D piecewise curve, from ``samples`` samples per segment.
+
+    A segment can only cross itself or form a cusp if its tangent turns by about half a
+    turn or more (a loop closes with turning ``> π``), so only such segments are searched
+    for crossings.
+    """
+    points = curve.sample(samples)
+    velocity = curve.sample(samples, order=1)
+    t = curve.sample_parameters(samples)
+    speed = _norms(velocity)
+    cusps, loops, inner_min = [], [], math.inf
+    for i in range(curve.n_segments):
+        lo, hi = i * samples, (i + 1) * samples
+        inner = speed[lo + 1 : hi]
+        inner_min = min(inner_min, float(inner.min()))
+        mean = float(speed[lo : hi + 1].mean())
+        if mean > 0 and math.isfinite(mean):
+            local = (inner[1:-1] <= inner[:-2]) & (inner[1:-1] < inner[2:])
+            low = local & (inner[1:-1] < CUSP_FRACTION * mean)
+            cusps.extend(points[lo + 2 + np.flatnonzero(low)])
+        angles = np.unwrap(np.arctan2(velocity[lo : hi + 1, 1], velocity[lo : hi + 1, 0]))
+        if np.ptp(angles) > 0.9 * math.pi:
+            loops.extend(_crossings(points[lo : hi + 1]))
+    return Defects(
+        np.reshape(np.asarray(cusps, dtype=float), (-1, 2)),
+        np.reshape(np.asarray(loops, dtype=float), (-1, 2)),
+        inner_min,
+        t,
+        speed,
+    )
+
+
+def _set_points(line, xy) -> None:
+    xy = np.reshape(np.asarray(xy, dtype=float), (-1, 2))
+    line.set_data(xy[:, 0], xy[:, 1])
+
+
+class _PlayMixin:
+    """An ``ipywidgets.Play`` button in front of the controls, driving one slider.
+
+    The button counts ``0 … play_steps`` in strides of ``play_stride`` every
+    ``play_interval`` ms and sets the slider to ``value / play_steps``; moving the slider
+    by hand moves the button's position too.
+    """
+
+    play_parameter = "time"
+    play_steps = 1000
+    play_stride = 4  # 250 frames per lap
+    play_interval = 40  # ms: a lap in 10 s
+
+    def _make_widgets(self) -> None:
+        super()._make_widgets()
+        steps = self.play_steps
+        control = self.controls[self.play_parameter]
+        self.play = ipywidgets.Play(
+            value=round(self._params[self.play_parameter] * steps),
+            min=0,
+            max=steps,
+            step=self.play_stride,
+            interval=self.play_interval,
+            repeat=True,
+            description="play",
+        )
+        self._play_syncing = False
+
+        def from_play(change):
+            if not self._play_syncing:
+                control.value = change.new / steps
+
+        def to_play(change):
+            self._play_syncing = True
+            try:
+                self.play.value = round(change.new * steps)
+            finally:
+                self._play_syncing = False
+
+        self.play.observe(from_play, names="value")
+        control.observe(to_play, names="value")
+        bar = self.widget.children[0]
+        bar.children = (self.play, *bar.children)
+
+    def close(self) -> None:
+        self.play.close()
+        super().close()
+
+
+class _ClosedTrackMixin:
+    """A closed polygon of draggable points: a click inserts on the nearest leg."""
+
+    def _insertion_index(self, xy):
+        return _closed_insertion(self._track_points(self._points), xy)
+
+    def _track_points(self, points):
+        return points
+
+
+# ---------------------------------------------------------------------- rollercoaster
+@dataclass
+class _Track:
+    """Everything that depends on the points only: rebuilt when they change."""
+
+    key: tuple
+    curve: object
+    table: ArcLengthTable
+    samples: np.ndarray
+    speed_time: np.ndarray
+    speed: np.ndarray
+    comb: tuple
+    knots: np.ndarray
+    breaks: np.ndarray
+    curvatures: tuple
+    extent: np.ndarray
+    extent_comb: np.ndarray
+
+
+class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
+    """Lesson 05: two carts on a closed track, at parameter speed and at constant speed."""
+
+    parameters = (
+        Slider("time", 0.0, 1.0, 0.001, 0.0, "time"),
+        Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
+        Toggle("comb", False, "curvature comb"),
+    )
+    min_points = 3
+    max_points = 64
+    figsize = (9.0, 7.0)
+
+    def _needs(self, params):
+        return "a closed track"
+
+    def _track(self, points, alpha) -> _Track:
+        key = (points.tobytes(), points.shape, alpha)
+        cached = getattr(self, "_cache", None)
+        if cached is not None and cached.key == key:
+            return cached
+        curve = catmull_rom(points, alpha=alpha, closed=True)
+        table = ArcLengthTable(curve)
+        samples = curve.sample(PER_SEGMENT)
+        speed_time = curve.sample_parameters(2 * PER_SEGMENT)
+        speed = _norms(curve.sample(2 * PER_SEGMENT, order=1))
+        comb = plotting.curvature_comb(curve, 2 * PER_SEGMENT * curve.n_segments + 1)
+        left, right, defined = one_sided_curvatures(curve)
+        breaks = g2_breaks(left, right, defined, _diagonal(points))
+        extent = _extent(points, samples)
+        self._cache = _Track(
+            key, curve, table, samples, speed_time, speed, comb, curve.knots[:-1], breaks,
+            (left, right), extent, _extent(extent, comb[1]),
+        )  # fmt: skip
+        return self._cache
+
+    def build(self, figure):
+        ax, panel = figure.subplots(2, 1, height_ratios=(3, 1.3))
+        ax.set_title("rollercoaster: drag the track points, press play")
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        panel.set_title("speed $|dc/d\\,\\mathrm{time}|$")
+        panel.set_xlabel("time (one lap = 1)")
+        panel.set_ylabel("speed")
+        panel.set_xlim(0.0, 1.0)
+        frame = self._frame
+        self.drawings = {
+            "comb": plotting.draw_curvature_comb(ax, frame.curve, 3),
+            "curve": plotting.draw_curve(ax, frame.curve, 3, label="track"),
+            "points": plotting.draw_control_polygon(ax, self._points, closed=True),
+            "naive": plotting.draw_point(ax, frame.data["carts"][0], color=NAIVE_COLOR, size=1.6),
+            "constant": plotting.draw_point(
+                ax, frame.data["carts"][1], color=CONSTANT_COLOR, size=1.6, marker="s"
+            ),
+        }
+        self.drawings["points"].polygon.set_visible(False)
+        self.drawings["naive"].marker.set_label("cart at $t$ = time")
+        self.drawings["constant"].marker.set_label("cart at constant speed")
+        (self._breaks,) = ax.plot(
+            [], [], "D", ms=16, mfc="none", mec="black", mew=2.0, zorder=4,
+            label="curvature jumps ($G^2$ breaks)",
+        )  # fmt: skip
+        (self._naive_speed,) = panel.plot([], [], color=NAIVE_COLOR, label="$t$ = time: $|c'(t)|$")
+        (self._constant_speed,) = panel.plot(
+            [0.0, 1.0], [0.0, 0.0], color=CONSTANT_COLOR, label="constant speed: $L$"
+        )
+        (self._cursor,) = panel.plot([], [], color="black", lw=1.0, zorder=4)
+        (self._speed_dots,) = panel.plot([], [], "o", color="black", ms=6, zorder=5)
+        self.extra_artists = (
+            self._breaks, self._naive_speed, self._constant_speed, self._cursor, self._speed_dots,
+        )  # fmt: skip
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
+        panel.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
+        self._drawn = None
+
+    def compute(self, points, params):
+        track = self._track(points, params["alpha"])
+        curve, length, time = track.curve, track.table.length, params["time"]
+        t = np.array([time, track.table.parameter(min(time * length, length))])
+        carts = curve(t)
+        naive_speed = float(_norms(curve.derivative(t[0])))
+        n_breaks = int(track.breaks.sum())
+        where = ", ".join(f"P_{j}" for j in np.flatnonzero(track.breaks)) or "none"
+        readouts = {
+            "track length L": length,
+            "time": time,
+            "t of the cart at t = time": t[0],
+            "t of the constant-speed cart": t[1],
+            "speed at t = time, |c'(t)|": naive_speed,
+            "speed at constant speed, L": length,
+            "G^2 breaks": f"{n_breaks} of {curve.n_segments} joins ({where})",
+        }
+        data = {
+            "samples": track.samples,
+            "points": points,
+            "carts": carts,
+            "speeds": np.array([naive_speed, length]),
+            "speed curve": track.speed,
+            "comb": track.comb,
+            "breaks": track.knots[track.breaks],
+        }
+        frame = Frame(curve, data, track.extent_comb if params["comb"] else track.extent, readouts)
+        frame.track = track
+        return frame
+
+    def apply(self, frame):
+        d, track = frame.data, frame.track
+        comb = self.drawings["comb"]
+        for artist in comb.artists:
+            artist.set_visible(frame.params["comb"])
+        if self._drawn is not track or (self._stale_limits and not self.dragging):
+            self._drawn = None  # a failure half-way must not leave a stale cache mark
+            _set_points(self.drawings["curve"].line, d["samples"])
+            self.drawings["points"].update(d["points"])
+            base, tips = d["comb"]
+            comb.teeth.set_segments(np.stack([base, tips], axis=1))
+            _set_points(comb.envelope, tips)
+            _set_points(self._breaks, d["breaks"])
+            self._naive_speed.set_data(track.speed_time, d["speed curve"])
+            self._constant_speed.set_ydata([track.table.length] * 2)
+            top = max(float(d["speed curve"].max()), track.table.length)
+            self._stale_limits = self.dragging  # a drag keeps the blit background's limits
+            if not self.dragging:
+                _fit_panel(self._naive_speed.axes, top)
+            self._drawn = track
+        time = frame.params["time"]
+        self.drawings["naive"].update(d["carts"][0])
+        self.drawings["constant"].update(d["carts"][1])
+        low, high = self._naive_speed.axes.get_ylim()
+        self._cursor.set_data([time, time], [low, high])
+        self._speed_dots.set_data([time, time], d["speeds"])
+
+    _stale_limits = False
+
+
+def explore_rollercoaster(
+    track_points, time: float = 0.0, alpha: float = 0.0, comb: bool = False, **options
+) -> RollercoasterExplorer:
+    """Lesson 05: a closed Catmull-Rom track through draggable points and two carts.
+
+    The orange cart sits at ``t = time`` (parameter speed: each segment takes the same
+    time, however long), the green one at ``t = table.parameter(time · L)`` (constant
+    speed). The lower panel shows both speeds ``|dc/dtime|`` against time: ``|c'(t)|``
+    and ``L``. Black diamonds mark the joins where the curvature jumps (G^2 breaks);
+    ``comb=True`` draws the curvature comb. ``alpha`` is the knot spacing (0 uniform, the
+    lesson's track; 0.5 centripetal; 1 chordal). ``options`` are those of
+    :class:`Explorer` (``editable``, ``mode``, ``style``, ``pick_radius``, ``blit``).
+    """
+    return RollercoasterExplorer(track_points, time=time, alpha=alpha, comb=comb, **options)
+
+
+# ---------------------------------------------------------------------- joins
+FAMILIES = ("Catmull-Rom (uniform)", "centripetal", "piecewise linear", "cardinal k = 0")
+
+#: Marker groups of the joins: (label, colour, test on (parametric, geometric)).
+_JOIN_GROUPS = (
+    ("$C^2$ or $G^2$", plotting.PALETTE["bluish_green"], lambda p, g: p >= 2 or g >= 2),
+    ("$C^1$ and $G^1$", plotting.PALETTE["blue"], lambda p, g: p == 1 and g == 1),
+    ("$G^1$ only ($C^0$)", plotting.PALETTE["orange"], lambda p, g: p == 0 and g == 1),
+    (
+        "$C^1$, not $G^1$ (stops)",
+        plotting.PALETTE["reddish_purple"],
+        lambda p, g: p == 1 and g == 0,
+    ),
+    ("$C^0$ only (a corner)", plotting.PALETTE["vermillion"], lambda p, g: p <= 0 and g <= 0),
+)
+
+
+def closed_curve(points, family: str):
+    """The closed curve of one of :data:`FAMILIES` through ``points``."""
+    if family == "Catmull-Rom (uniform)":
+        return catmull_rom(points, closed=True)
+    if family == "centripetal":
+        return catmull_rom(points, alpha=0.5, closed=True)
+    if family == "piecewise linear":
+        return PiecewiseLinear(np.vstack([points, points[:1]]))
+    return CardinalSpline(points, 0.0, closed=True)
+
+
+def _join_label(level) -> str:
+    if level.parametric < 0:
+        return "gap"
+    return f"$C^{level.parametric}\\,G^{level.geometric}$"
+
+
+class JoinsExplorer(_ClosedTrackMixin, Explorer):
+    """Lesson 05: the continuity class of every join of a closed curve, live."""
+
+    parameters = (
+        Choice("family", FAMILIES, FAMILIES[0], "curve"),
+        Toggle("comb", True, "curvature comb"),
+    )
+    min_points = 3
+    max_points = 24
+    figsize = (9.0, 5.5)
+
+    def _needs(self, params):
+        return "a closed curve"
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("continuity at the joins")
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        frame = self._frame
+        self.drawings = {
+            "comb": plotting.draw_curvature_comb(ax, frame.curve, 3),
+            "curve": plotting.draw_curve(ax, frame.curve, 3),
+            "points": plotting.draw_control_polygon(ax, self._points, closed=True, polygon=False),
+        }
+        self._groups = [
+            ax.plot([], [], "o", ms=20, color=color, alpha=0.8, zorder=4, label=label)[0]
+            for label, color, _ in _JOIN_GROUPS
+        ]
+        self._labels = []
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), title="joins")
+
+    @property
+    def extra_artists(self):
+        return (*self._groups, *self._labels)
+
+    def compute(self, points, params):
+        curve = closed_curve(points, params["family"])
+        n = curve.n_segments
+        levels = [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(n)]
+        where = curve(np.arange(n) / n)
+        samples = curve.sample(PER_SEGMENT)
+        comb = plotting.curvature_comb(curve, 2 * PER_SEGMENT * n + 1)
+        classes = {}
+        for j, level in enumerate(levels):
+            classes.setdefault(str(level), []).append(f"P_{j}")
+        weakest = min(range(n), key=lambda j: (levels[j].parametric, levels[j].geometric))
+        readouts = {
+            "curve": params["family"],
+            "joins": n,
+            "classes": "; ".join(f"{name}: {', '.join(at)}" for name, at in classes.items()),
+            "weakest join": f"{levels[weakest]} at P_{weakest}",
+        }
+        centre = points.mean(axis=0)
+        outward = where - centre
+        length = _norms(outward)[:, None]
+        outward = np.divide(outward, length, out=np.zeros_like(outward), where=length > 0)
+        data = {"samples": samples, "points": points, "joins": where, "comb": comb}
+        data["offsets"] = outward
+        extent = _extent(points, samples, comb[1]) if params["comb"] else _extent(points, samples)
+        frame = Frame(curve, data, extent, readouts)
+        frame.levels = levels
+        return frame
+
+    def apply(self, frame):
+        d, ax = frame.data, self.figure.axes[0]
+        _set_points(self.drawings["curve"].line, d["samples"])
+        self.drawings["points"].update(d["points"])
+        comb = self.drawings["comb"]
+        base, tips = d["comb"]
+        comb.teeth.set_segments(np.stack([base, tips], axis=1))
+        _set_points(comb.envelope, tips)
+        for artist in comb.artists:
+            artist.set_visible(frame.params["comb"])
+        levels = frame.levels
+        for line, (_, _, member) in zip(self._groups, _JOIN_GROUPS, strict=True):
+            chosen = [j for j, c in enumerate(levels) if member(c.parametric, c.geometric)]
+            _set_points(line, d["joins"][chosen])
+        while len(self._labels) > len(levels):
+            self._labels.pop().remove()
+        while len(self._labels) < len(levels):
+            label = ax.annotate(
+                "", (0.0, 0.0), xytext=(0.0, 0.0), textcoords="offset points", ha="center",
+                va="center", zorder=8, fontsize="small",
+                bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.8},
+            )  # fmt: skip
+            label.set_animated(self._background is not None)
+            self._labels.append(label)
+        for label, level, xy, offset in zip(
+            self._labels, levels, d["joins"], d["offsets"], strict=True
+        ):
+            label.set_text(_join_label(level))
+            label.xy = tuple(xy)
+            label.xyann = tuple(28.0 * offset)
+
+
+def explore_joins(track_points, family: str = FAMILIES[0], comb: bool = True, **options):
+    """Lesson 05: drag the points of a closed curve; every join shows its continuity.
+
+    Each join ``P_j`` (segment ``j - 1`` meets segment ``j``) is classified by
+    ``splinelab.continuity`` and labelled ``C^p G^g``; the marker's colour groups the
+    classes (legend). ``family``: ``"Catmull-Rom (uniform)"`` (C^1, G^1; G^2 only by
+    symmetry), ``"centripetal"`` (G^1 but C^0: the speed jumps), ``"piecewise linear"``
+    (C^0: corners), ``"cardinal k = 0"`` (C^1 with zero velocity at every join: not G^1).
+    """
+    return JoinsExplorer(track_points, family=family, comb=comb, **options)
+
+
+# ---------------------------------------------------------------------- camera
+LOOKS = ("along the path", "at the target")
+
+
+@dataclass
+class _CameraTrack:
+    key: tuple
+    curve: object
+    table: ArcLengthTable
+    samples: np.ndarray
+    size: float
+    extent: np.ndarray
+
+
+class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
+    """Lesson 05: a camera flies along a closed track with its frame (T, N).
+
+    ``points`` are the track's points followed by the target: the last draggable point
+    (a star) is what the camera looks at when ``look="at the target"``.
+    """
+
+    parameters = (
+        Slider("t", 0.0, 1.0, 0.001, 0.0, "t"),
+        Choice("look", LOOKS, LOOKS[0], "look"),
+        Slider("fov", 20.0, 160.0, 5.0, 70.0, "view angle °"),
+        Toggle("constant_speed", True, "constant speed"),
+    )
+    play_parameter = "t"
+    min_points = 4
+    max_points = 65
+    figsize = (11.0, 5.5)
+
+    def __init__(self, points, *, camera_view: bool = True, **options):
+        self.camera_view = bool(camera_view)
+        super().__init__(points, **options)
+
+    def _needs(self, params):
+        return "a camera path (3 track points and the target)"
+
+    def _track_points(self, points):
+        return points[:-1]
+
+    def _insertion_index(self, xy):
+        return min(super()._insertion_index(xy), self._points.shape[0] - 1)
+
+    def remove_point(self, i):
+        if self._point_index(i) == self._points.shape[0] - 1:
+            self._set_status("The target (the star) cannot be removed; drag it instead.")
+            return False
+        return super().remove_point(i)
+
+    def _track(self, track) -> _CameraTrack:
+        key = (track.tobytes(), track.shape)
+        cached = getattr(self, "_cache", None)
+        if cached is not None and cached.key == key:
+            return cached
+        curve = catmull_rom(track, closed=True)
+        samples = curve.sample(PER_SEGMENT)
+        extent = _extent(track, samples)
+        self._cache = _CameraTrack(
+            key, curve, ArcLengthTable(curve), samples, _diagonal(extent), extent
+        )
+        return self._cache
+
+    def build(self, figure):
+        if self.camera_view:
+            ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        else:
+            ax, panel = figure.subplots(), None
+        ax.set_title("camera path")
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        frame = self._frame
+        d = frame.data
+        self.drawings = {
+            "curve": plotting.draw_curve(ax, frame.curve, 3, label="path"),
+            "points": plotting.draw_control_polygon(ax, d["track"], closed=True, polygon=False),
+            "target": plotting.draw_point(
+                ax, d["target"], color=plotting.PALETTE["yellow"], size=2.0, marker="*"
+            ),
+            "view": plotting.draw_vectors(
+                ax, d["position"], d["view"], scale=0.0, color=plotting.COLORS["cursor"]
+            ),
+            "tangent": plotting.draw_vectors(ax, d["position"], d["tangent"], scale=0.0),
+            "normal": plotting.draw_vectors(
+                ax, d["position"], d["normal"], scale=0.0, color=plotting.PALETTE["blue"]
+            ),
+        }
+        self.drawings["target"].marker.set_label("target")
+        (self._frustum,) = ax.plot([], [], color="black", lw=2.0, zorder=6, label="camera")
+        (self._rays,) = ax.plot([], [], color="black", lw=0.8, ls=":", zorder=2)
+        (self._sight,) = ax.plot([], [], color=plotting.COLORS["cursor"], lw=1.0, ls="--")
+        ax.plot([], [], color=plotting.COLORS["tangent"], label="$T$ (tangent)")
+        ax.plot([], [], color=plotting.PALETTE["blue"], label="$N$ (normal)")
+        ax.plot([], [], color=plotting.COLORS["cursor"], label="view direction")
+        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.15), fontsize="small", ncols=3)
+        self.extra_artists = [self._frustum, self._rays, self._sight]
+        if panel is not None:
+            panel.set_title("what the camera sees")
+            panel.set_xlabel("image position (−1 left edge … 1 right edge)")
+            panel.set_ylabel("distance")
+            panel.set_xlim(-1.05, 1.05)
+            panel.set_xticks([-1.0, -0.5, 0.0, 0.5, 1.0])
+            (self._seen_track,) = panel.plot(
+                [], [], ".", color=plotting.COLORS["curve"], ms=3, label="path"
+            )
+            (self._seen_points,) = panel.plot(
+                [], [], "o", color=plotting.COLORS["points"], mec="white", label="track points"
+            )
+            (self._seen_target,) = panel.plot(
+                [], [], "*", color=plotting.PALETTE["yellow"], mec="black", ms=16, label="target"
+            )
+            panel.legend(loc="upper right", fontsize="small")
+            self.extra_artists += [self._seen_track, self._seen_points, self._seen_target]
+        self._panel = panel
+        self._drawn = None
+
+    def _seen(self, scene, position, view, half):
+        """Image position ``-tan(angle)/tan(fov/2)`` and distance of the points in view."""
+        relative = scene - position
+        depth = relative @ view
+        lateral = _cross(view, relative)  # > 0: to the left of the view direction
+        angle = np.arctan2(lateral, depth)
+        inside = np.abs(angle) <= half
+        image = -np.tan(angle[inside]) / math.tan(half)
+        return np.column_stack([image, _norms(relative[inside])])
+
+    def compute(self, points, params):
+        track_points, target = points[:-1], points[-1]
+        track = self._track(track_points)
+        curve, table = track.curve, track.table
+        t = params["t"]
+        u = table.parameter(t * table.length) if params["constant_speed"] else t
+        position = curve(u)
+        velocity, acceleration = curve.derivative(u), curve.derivative(u, 2)
+        speed = float(_norms(velocity))
+        notes = []
+        scale = max(1.0, float(np.abs(position).max()))
+        if speed > 1e-12 * scale:
+            tangent, kappa = velocity / speed, float(_cross(velocity, acceleration)) / speed**3
+        else:  # the path stops here: its direction is that of c'' (a cusp), if any
+            size = float(_norms(acceleration))
+            tangent = acceleration / size if size > 0 else np.array([1.0, 0.0])
+            kappa = math.nan
+            notes.append("The path stops at this t (c' = 0): T and N are those of c''.")
+        normal = np.array([-tangent[1], tangent[0]])
+        view = tangent
+        if params["look"] == "at the target":
+            sight = target - position
+            distance = float(_norms(sight))
+            if distance > 1e-12 * scale:
+                view = sight / distance
+            else:
+                notes.append("The camera is at the target: it looks along the path.")
+        half = math.radians(params["fov"]) / 2.0
+        size = 0.1 * track.size
+        corners = position + size * np.stack([_rotate(view, half), _rotate(view, -half)])
+        far = position + 0.6 * track.size * np.stack([_rotate(view, half), _rotate(view, -half)])
+        readouts = {
+            "t": t,
+            "curve parameter": u,
+            "arc length s": table.length_at(u),
+            "position c": position,
+            "T": tangent,
+            "N": normal,
+            "curvature κ": kappa if math.isfinite(kappa) else "undefined (c' = 0)",
+            "looking": params["look"],
+        }
+        data = {
+            "samples": track.samples,
+            "track": track_points,
+            "target": target,
+            "position": position,
+            "tangent": tangent,
+            "normal": normal,
+            "view": view,
+            "frustum": np.vstack([position, corners, position]),
+            "rays": np.vstack([far[0], position, far[1]]),
+        }
+        if self.camera_view:
+            data["seen track"] = self._seen(track.samples, position, view, half)
+            data["seen points"] = self._seen(track_points, position, view, half)
+            data["seen target"] = self._seen(target[None], position, view, half)
+            readouts["track points in view"] = len(data["seen points"])
+        frame = Frame(curve, data, _extent(track.extent, target), readouts, notes)
+        frame.track = track
+        return frame
+
+    def apply(self, frame):
+        d, track = frame.data, frame.track
+        arrow = 0.15 * track.size
+        if self._drawn is not track:
+            self._drawn = None
+            _set_points(self.drawings["curve"].line, d["samples"])
+            self.drawings["points"].update(d["track"])
+            if self._panel is not None:
+                _fit_panel(self._panel, 1.05 * _diagonal(_extent(track.extent, d["target"])))
+            self._drawn = track
+        at_target = frame.params["look"] == "at the target"
+        self.drawings["target"].update(d["target"])
+        self.drawings["target"].marker.set_alpha(1.0 if at_target else 0.4)
+        for name, scale in (("tangent", arrow), ("normal", arrow), ("view", 1.6 * arrow)):
+            self.drawings[name].scale = scale
+            self.drawings[name].update(d["position"], d[name])
+        _set_points(self._frustum, d["frustum"])
+        _set_points(self._rays, d["rays"])
+        _set_points(self._sight, np.stack([d["position"], d["target"]]))
+        self._sight.set_visible(at_target)
+        if self._panel is not None:
+            _set_points(self._seen_track, d["seen track"])
+            _set_points(self._seen_points, d["seen points"])
+            _set_points(self._seen_target, d["seen target"])
+
+
+def explore_camera(
+    track_points,
+    target=None,
+    t: float = 0.0,
+    look: str = LOOKS[0],
+    fov: float = 70.0,
+    constant_speed: bool = True,
+    camera_view: bool = True,
+    **options,
+) -> CameraExplorer:
+    """Lesson 05: a camera on a closed Catmull-Rom path, with its frame ``T``, ``N``.
+
+    ``t`` (slider and play button) is the fraction of the lap: with ``constant_speed``
+    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)``. The green arrow
+    is the unit tangent ``T``, the blue one the unit normal ``N``, the orange one where
+    the camera looks: along ``T`` or, with ``look="at the target"``, at the star. The
+    target (default: the centre of the track points) is the *last* draggable point of
+    ``explorer.points``: ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds
+    the panel of what the camera sees: every point within the view angle ``fov`` at its
+    image position ``-tan(angle) / tan(fov / 2)`` and its distance.
+    """
+    track_points = np.asarray(track_points, dtype=float)
+    if target is None:
+        target = track_points.mean(axis=0) if track_points.ndim == 2 else [0.0, 0.0]
+    target = np.reshape(np.asarray(target, dtype=float), (1, -1))
+    if track_points.ndim != 2 or track_points.shape[1] != target.shape[1]:
+        raise ValueError(
+            "track_points must have shape (n, 2) and target shape (2,), got "
+            f"{track_points.shape} and {target.shape[1:]}"
+        )
+    points = np.vstack([track_points, target])
+    return CameraExplorer(
+        points, t=t, look=look, fov=fov, constant_speed=constant_speed,
+        camera_view=camera_view, **options,
+    )  # fmt: skip
+
+
+# ---------------------------------------------------------------------- parametrization
+def alpha_name(alpha: float) -> str:
+    """``"0.5 (centripetal)"`` for a named alpha, else the number."""
+    name = _ALPHA_NAMES.get(float(alpha))
+    return f"{alpha:g} ({name})" if name else f"{alpha:g}"
+
+
+class ParametrizationExplorer(Explorer):
+    """Lesson 05: uniform, centripetal and chordal Catmull-Rom; cusps and loops."""
+
+    parameters = (
+        Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
+        Choice("ends", ("control", "reflect"), "control", "ends"),
+    )
+    min_points = 2
+    max_points = 16
+    figsize = (10.0, 5.0)
+
+    def _minimum(self, params):
+        return 4 if params["ends"] == "control" else 2
+
+    def _needs(self, params):
+        return f"ParametrizationExplorer with ends={params['ends']!r}"
+
+    def build(self, figure):
+        ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        ax.set_title("Catmull-Rom: knot spacing $|P_{i+1} - P_i|^{\\alpha}$")
+        ax.set_xlabel("$x$")
+        ax.set_ylabel("$y$")
+        panel.set_title("speed $|c'(t)|$")
+        panel.set_xlabel("$t$")
+        panel.set_xlim(0.0, 1.0)
+        frame = self._frame
+        self._overlays, self._overlay_speeds = {}, {}
+        for name, alpha in NAMED_ALPHAS.items():
+            style = {"color": _OVERLAY_COLORS[name], "lw": 1.5, "ls": "--", "alpha": 0.7}
+            label = f"{name} α = {alpha:g}"
+            (self._overlays[name],) = ax.plot([], [], zorder=2, label=label, **style)
+            (self._overlay_speeds[name],) = panel.plot([], [], label=label, **style)
+        self.drawings = {
+            "curve": plotting.draw_curve(ax, frame.curve, 3, lw=4.0, label="current α"),
+            "points": plotting.draw_control_polygon(ax, self._points),
+        }
+        (self._speed,) = panel.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
+        (self._cusps,) = ax.plot(
+            [], [], "v", color="black", ms=12, zorder=6, label="cusp (speed ≈ 0)"
+        )
+        (self._loops,) = ax.plot(
+            [], [], "o", ms=18, mfc="none", mec=plotting.PALETTE["reddish_purple"], mew=3.0,
+            zorder=6, label="loop (self-crossing)",
+        )  # fmt: skip
+        self.extra_artists = (
+            *self._overlays.values(), *self._overlay_speeds.values(), self._speed, self._cusps,
+            self._loops,
+        )  # fmt: skip
+        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.15), ncols=3, fontsize="small")
+
+    def compute(self, points, params):
+        alpha, ends = params["alpha"], params["ends"]
+        curve = catmull_rom(points, alpha=alpha, ends=ends)
+        found = segment_defects(curve)
+        readouts = {"alpha": alpha_name(alpha), "current α": found.describe()}
+        data = {
+            "samples": curve.sample(2 * PER_SEGMENT),
+            "points": points,
+            "cusps": found.cusps,
+            "loops": found.loops,
+            "speed": np.column_stack([found.speed_t, found.speed]),
+        }
+        notes, drawn = [], [data["samples"]]
+        for name, named in NAMED_ALPHAS.items():
+            try:
+                other = curve if named == alpha else catmull_rom(points, alpha=named, ends=ends)
+            except ValueError as exc:
+                notes.append(f"The {name} curve is not drawn: {exc}.")
+                readouts[f"{name} (α = {named:g})"] = "not defined (coincident points)"
+                continue
+            defects = found if other is curve else segment_defects(other)
+            readouts[f"{name} (α = {named:g})"] = defects.describe()
+            data[name] = other.sample(2 * PER_SEGMENT)
+            data[f"{name} speed"] = np.column_stack([defects.speed_t, defects.speed])
+            drawn.append(data[name])
+        return Frame(curve, data, _extent(points, *drawn), readouts, notes)
+
+    def apply(self, frame):
+        d = frame.data
+        _set_points(self.drawings["curve"].line, d["samples"])
+        self.drawings["points"].update(d["points"])
+        _set_points(self._cusps, d["cusps"])
+        _set_points(self._loops, d["loops"])
+        _set_points(self._speed, d["speed"])
+        top = float(d["speed"][:, 1].max())
+        for name in NAMED_ALPHAS:
+            shown = name in d
+            _set_points(self._overlays[name], d[name] if shown else np.empty((0, 2)))
+            speed = d[f"{name} speed"] if shown else np.empty((0, 2))
+            _set_points(self._overlay_speeds[name], speed)
+            if shown:
+                top = max(top, float(speed[:, 1].max()))
+        if not self.dragging:
+            _fit_panel(self._speed.axes, top)
+
+
+def explore_parametrization(
+    points, alpha: float = 0.0, ends: str = "control", **options
+) -> ParametrizationExplorer:
+    """Lesson 05: move ``alpha`` from uniform (0) to centripetal (0.5) and chordal (1).
+
+    The bold curve is the Catmull-Rom spline with the slider's ``alpha``, the dashed ones
+    the three named parametrizations; the right panel shows their speeds ``|c'(t)|``.
+    Black triangles mark cusps (inside a segment the speed falls below 1 % of the
+    segment's mean), purple rings loops (a segment crossing itself), for the bold curve;
+    the readouts count both for every parametrization. Consecutive points must be
+    distinct for ``alpha > 0`` (the status line says so otherwise).
+    """
+    return ParametrizationExplorer(points, alpha=alpha, ends=ends, **options)
