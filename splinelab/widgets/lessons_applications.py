@@ -103,6 +103,17 @@ def _closed_insertion(points: np.ndarray, xy: np.ndarray) -> int:
     return int(np.argmin(detour - legs)) + 1
 
 
+def _measured(curve) -> ArcLengthTable:
+    """The arc-length table of a track, refusing one whose length overflows."""
+    table = ArcLengthTable(curve)
+    if not math.isfinite(table.length):
+        raise ValueError(
+            "the track's coordinates are too large to measure its length (it overflows); "
+            "move the points closer to the origin"
+        )
+    return table
+
+
 def one_sided_curvatures(curve) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Signed curvature on both sides of every join of a closed 2-D piecewise curve.
 
@@ -317,7 +328,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         if cached is not None and cached.key == key:
             return cached
         curve = catmull_rom(points, alpha=alpha, closed=True)
-        table = ArcLengthTable(curve)
+        table = _measured(curve)
         samples = curve.sample(PER_SEGMENT)
         speed_time = curve.sample_parameters(2 * PER_SEGMENT)
         speed = _norms(curve.sample(2 * PER_SEGMENT, order=1))
@@ -647,9 +658,7 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         curve = catmull_rom(track, closed=True)
         samples = curve.sample(PER_SEGMENT)
         extent = _extent(track, samples)
-        self._cache = _CameraTrack(
-            key, curve, ArcLengthTable(curve), samples, _diagonal(extent), extent
-        )
+        self._cache = _CameraTrack(key, curve, _measured(curve), samples, _diagonal(extent), extent)
         return self._cache
 
     def build(self, figure):
