@@ -17,6 +17,16 @@ from .explorers import (
     explore_linear,
     explore_polynomial,
 )
+from .lessons_applications import (
+    CameraExplorer,
+    JoinsExplorer,
+    ParametrizationExplorer,
+    RollercoasterExplorer,
+    explore_camera,
+    explore_joins,
+    explore_parametrization,
+    explore_rollercoaster,
+)
 from .lessons_intro import (
     ContinuityExplorer,
     ControlExplorer,
@@ -77,4 +87,13 @@ __all__ = [
     "PointCountExplorer",
     "TangentsExplorer",
     "RungeExplorer",
+    # lesson 05
+    "explore_rollercoaster",
+    "explore_joins",
+    "explore_camera",
+    "explore_parametrization",
+    "RollercoasterExplorer",
+    "JoinsExplorer",
+    "CameraExplorer",
+    "ParametrizationExplorer",
 ]
