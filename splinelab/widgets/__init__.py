@@ -18,6 +18,27 @@ from .explorers import (
     explore_polynomial,
 )
 
+# Lessons 03 and 04. Imported after .explorers on purpose: their explore_bezier and
+# explore_cardinal (the generic explorers plus the lessons' extras) replace the generic ones.
+from .lessons_bezier import (  # noqa: F811
+    AffineExplorer,
+    BernsteinExplorer,
+    DeCasteljauExplorer,
+    HodographExplorer,
+    HullExplorer,
+    QuadraticExplorer,
+    SubdivisionExplorer,
+    VariationExplorer,
+    explore_affine,
+    explore_bernstein,
+    explore_bezier,
+    explore_hodograph,
+    explore_hull,
+    explore_quadratic,
+    explore_subdivision,
+    explore_variation,
+)
+
 __all__ = [
     "Explorer",
     "Frame",
@@ -35,4 +56,20 @@ __all__ = [
     "PolynomialExplorer",
     "BezierExplorer",
     "CardinalExplorer",
+    # lesson 03
+    "explore_quadratic",
+    "explore_bernstein",
+    "explore_hodograph",
+    "explore_affine",
+    "explore_variation",
+    "explore_hull",
+    "explore_subdivision",
+    "DeCasteljauExplorer",
+    "QuadraticExplorer",
+    "BernsteinExplorer",
+    "HodographExplorer",
+    "AffineExplorer",
+    "VariationExplorer",
+    "HullExplorer",
+    "SubdivisionExplorer",
 ]
