@@ -28,7 +28,8 @@ from splinelab.widgets import _explorer as explorer_module
 def core_curve(explorer):
     """The curve the core gives for the explorer's state, built independently."""
     p, params = explorer.points, explorer.params
-    name = type(explorer).__name__
+    # the generic explorer a lesson's explorer extends (e.g. DeCasteljauExplorer)
+    name = next(c.__name__ for c in type(explorer).__mro__ if c.__module__.endswith(".explorers"))
     if name == "LinearExplorer":
         return sl.PiecewiseLinear(p)
     if name == "PolynomialExplorer":

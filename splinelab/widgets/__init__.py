@@ -38,6 +38,18 @@ from .lessons_bezier import (  # noqa: F811
     explore_subdivision,
     explore_variation,
 )
+from .lessons_cardinal import (  # noqa: F811
+    BezierEquivalenceExplorer,
+    CatmullRomExplorer,
+    EndsExplorer,
+    LocalControlExplorer,
+    SegmentExplorer,
+    explore_bezier_equivalence,
+    explore_cardinal,
+    explore_ends,
+    explore_local_control,
+    explore_segment,
+)
 
 __all__ = [
     "Explorer",
@@ -72,4 +84,14 @@ __all__ = [
     "VariationExplorer",
     "HullExplorer",
     "SubdivisionExplorer",
+    # lesson 04
+    "explore_segment",
+    "explore_local_control",
+    "explore_bezier_equivalence",
+    "explore_ends",
+    "CatmullRomExplorer",
+    "SegmentExplorer",
+    "LocalControlExplorer",
+    "BezierEquivalenceExplorer",
+    "EndsExplorer",
 ]

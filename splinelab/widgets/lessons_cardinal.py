@@ -1,0 +1,508 @@
+"""Lesson 04's explorers: the strain k (k = 1/2 is Catmull-Rom), one segment's Hermite
+system solved in the open, local control, the Bézier form of every segment, and the
+choices at the ends.
+
+:func:`explore_cardinal` here replaces the generic one of :mod:`.explorers` in
+``splinelab.widgets``: the same explorer with k = 1/2 marked as Catmull-Rom.
+"""
+
+from __future__ import annotations
+
+from html import escape
+
+import ipywidgets
+import numpy as np
+from matplotlib.collections import LineCollection
+
+from .. import plotting
+from ..bezier import BezierCurve
+from ..cardinal import ENDS, CardinalSpline
+from ..polynomial import polynomial_from_constraints, vandermonde
+from ._controls import Choice, Slider
+from ._explorer import Explorer, Frame
+from .explorers import SAMPLES, CardinalExplorer, _extent
+from .lessons_bezier import _Artists, _Labels, _line, _place_beside, _scale, _set_line
+
+__all__ = [
+    "CatmullRomExplorer",
+    "SegmentExplorer",
+    "LocalControlExplorer",
+    "BezierEquivalenceExplorer",
+    "EndsExplorer",
+    "explore_cardinal",
+    "explore_segment",
+    "explore_local_control",
+    "explore_bezier_equivalence",
+    "explore_ends",
+    "changed_segments",
+]
+
+CATMULL_ROM_K = 0.5
+
+
+def _k_slider(label: str = "k (½: Catmull-Rom)") -> Slider:
+    return Slider("k", -0.5, 1.5, 0.05, CATMULL_ROM_K, label)
+
+
+def spline_name(k: float) -> str:
+    """ "Catmull-Rom (k = 1/2)" at k = 1/2, else "cardinal, k = …"."""
+    if abs(k - CATMULL_ROM_K) < 1e-12:
+        return "Catmull-Rom (k = 1/2)"
+    return f"cardinal, k = {k:.3g} (k = 1/2 is Catmull-Rom)"
+
+
+# --------------------------------------------------------------------------- 9. k and Catmull-Rom
+class CatmullRomExplorer(CardinalExplorer):
+    """Lesson 04 §1: the generic :class:`CardinalExplorer` with k = 1/2 marked: the slider
+    says so, a button sets it, and the title and the ``spline`` readout name the curve."""
+
+    parameters = (_k_slider(), *CardinalExplorer.parameters[1:])
+
+    def __init__(self, points, **kwargs):
+        super().__init__(points, **kwargs)
+        self.catmull_rom_button = ipywidgets.Button(
+            description="k = ½: Catmull-Rom", tooltip="set the strain k to 1/2"
+        )
+        self.catmull_rom_button.on_click(lambda _: self.set(k=CATMULL_ROM_K))
+        row = self.widget.children[0]
+        row.children = (*row.children, self.catmull_rom_button)
+
+    def compute(self, points, params):
+        frame = super().compute(points, params)
+        frame.readouts = {"spline": spline_name(params["k"]), **frame.readouts}
+        return frame
+
+    def apply(self, frame):
+        super().apply(frame)
+        self.figure.axes[0].set_title(spline_name(frame.params["k"]).split(" (k = 1/2 is")[0])
+
+
+def explore_cardinal(
+    points,
+    k: float = 0.5,
+    ends: str = "control",
+    closed: bool = False,
+    t: float = 0.5,
+    comb: bool = False,
+    **options,
+) -> CatmullRomExplorer:
+    """Lesson 04: drag a point and only the nearby segments move (local control).
+
+    ``k`` is the strain (``k = 1/2``, the button, is Catmull-Rom); the green arrows are
+    the tangents ``m_i / 3`` at the knots, i.e. the Bézier handles; the green polygon is
+    the Bézier form ``q_0 … q_3`` of the segment that holds ``c(t)``.
+    """
+    return CatmullRomExplorer(points, k=k, ends=ends, closed=closed, t=t, comb=comb, **options)
+
+
+# --------------------------------------------------------------------------- 10. one segment
+_ROW_NAMES = ("c(0) = P₁", "c(1) = P₂", "c′(0) = k(P₂ − P₀)", "c′(1) = k(P₃ − P₁)")
+_CONSTRAINTS = ((0.0, 0), (1.0, 0), (0.0, 1), (1.0, 1))  # (t, order) of each row
+
+
+def _number(x: float) -> str:
+    return f"{x:.4g}"
+
+
+class SegmentExplorer(Explorer):
+    """Lesson 04 §2: four points, one segment from ``P_1`` to ``P_2`` (bold); ``P_0`` and
+    ``P_3`` only steer, through the tangents ``k (P_2 - P_0)`` at ``P_1`` and
+    ``k (P_3 - P_1)`` at ``P_2`` (arrows at full length).
+
+    Beside the figure the segment's Hermite system, solved in the open with
+    ``polynomial_from_constraints``, and its coefficients against the spline's.
+    """
+
+    parameters = (_k_slider(),)
+    min_points = 4
+    max_points = 4
+    figsize = (6.5, 4.5)
+
+    def __init__(self, points, **kwargs):
+        self.system = ipywidgets.HTML()  # apply() fills it, from the first frame on
+        self.system.add_class("splinelab-hermite-system")
+        super().__init__(points, **kwargs)
+        _place_beside(self, self.system)
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("one segment: $P_1 \\to P_2$; $P_0$, $P_3$ steer")
+        d = self._frame.data
+        grey = plotting.COLORS["polygon"]
+        self.drawings = {
+            "chords": _Artists(
+                _line(ax, ":", color=grey, lw=1.0, zorder=1),
+                _line(ax, ":", color=grey, lw=1.0, zorder=1),
+            ),
+            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES, lw=4.0),
+            "ends": plotting.draw_control_polygon(ax, d["points"][1:3], polygon=False),
+            "steering": _Artists(
+                _line(
+                    ax, "D", color=plotting.COLORS["points"], mfc="white", mew=2.0, ms=8, zorder=5
+                )
+            ),
+            "tangents": plotting.draw_vectors(ax, d["knots"], d["tangents"]),
+            "labels": _Labels(ax),
+        }
+
+    def compute(self, points, params):
+        k = params["k"]
+        spline = CardinalSpline(points, k)
+        p0, p1, p2, p3 = points
+        values = (p1, p2, k * (p2 - p0), k * (p3 - p1))
+        constraints = [(t, order, v) for (t, order), v in zip(_CONSTRAINTS, values, strict=True)]
+        by_hand = polynomial_from_constraints(constraints)
+        matrix = np.vstack([vandermonde([t], 3, derivative=order) for t, order in _CONSTRAINTS])
+        ours = spline.segment(0).coefficients
+        difference = float(np.abs(by_hand.coefficients - ours).max())
+        _, samples = plotting.sample_curve(spline, SAMPLES)
+        readouts = {
+            "k": k,
+            "coefficients a_0 … a_3 (solved)": by_hand.coefficients,
+            "coefficients a_0 … a_3 (spline.segment(0))": ours,
+            "max |difference|": difference,
+            "relative difference": difference / _scale(ours),
+            "condition number": by_hand.condition_number,
+        }
+        data = {
+            "samples": samples,
+            "points": points,
+            "knots": points[1:3],
+            "tangents": np.array(values[2:]),
+            "matrix": matrix,
+            "rhs": np.array(values),
+            "solved": by_hand.coefficients,
+            "spline": ours,
+        }
+        tips = points[1:3] + data["tangents"]
+        return Frame(spline, data, _extent(points, samples, tips), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        p = d["points"]
+        first, second = self.drawings["chords"].items
+        _set_line(first, p[[0, 2]])
+        _set_line(second, p[[1, 3]])
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["ends"].update(p[1:3])
+        _set_line(self.drawings["steering"].items[0], p[[0, 3]])
+        self.drawings["tangents"].update(d["knots"], d["tangents"])
+        tips = d["knots"] + d["tangents"]
+        self.drawings["labels"].update(
+            np.vstack([p, tips]),
+            ["$P_0$", "$P_1$", "$P_2$", "$P_3$", "$k(P_2 - P_0)$", "$k(P_3 - P_1)$"],
+        )
+        self.system.value = self._system_html(frame)
+
+    @staticmethod
+    def _system_html(frame) -> str:
+        d = frame.data
+        head = "<tr><th>condition</th><th colspan=4>row of the matrix</th><th>x</th><th>y</th></tr>"
+        rows = "".join(
+            f"<tr><td>{escape(name)}</td>"
+            + "".join(f"<td>{_number(x)}</td>" for x in row)
+            + "".join(f"<td>{_number(x)}</td>" for x in rhs)
+            + "</tr>"
+            for name, row, rhs in zip(_ROW_NAMES, d["matrix"], d["rhs"], strict=True)
+        )
+        coefficients = "".join(
+            f"<tr><td>a<sub>{j}</sub></td>"
+            f"<td>({_number(a[0])}, {_number(a[1])})</td>"
+            f"<td>({_number(b[0])}, {_number(b[1])})</td></tr>"
+            for j, (a, b) in enumerate(zip(d["solved"], d["spline"], strict=True))
+        )
+        difference = frame.readouts["max |difference|"]
+        return (
+            f"<p>k = {_number(frame.params['k'])}: the Hermite system "
+            "[1, t, t², t³] · a = point, [0, 1, 2t, 3t²] · a = tangent</p>"
+            f'<table class="splinelab-system">{head}{rows}</table>'
+            "<p>solved coefficients against the spline's segment</p>"
+            "<table><tr><th></th><th>solved</th><th>spline.segment(0)</th></tr>"
+            f"{coefficients}</table>"
+            f"<p>max |difference| = {difference:.3g}</p>"
+        )
+
+
+def explore_segment(points, k: float = 0.5, **options) -> SegmentExplorer:
+    """Lesson 04 §2: drag ``P_0`` and ``P_3`` and watch the segment ``P_1 → P_2`` bend."""
+    options.setdefault("editable", False)  # exactly four points
+    return SegmentExplorer(points, k=k, **options)
+
+
+# --------------------------------------------------------------------------- 11. local control
+def changed_segments(before: CardinalSpline, after: CardinalSpline, rtol: float = 1e-12):
+    """Indices of the segments of ``after`` that differ from ``before``.
+
+    With as many segments, segment ``i`` is compared with segment ``i``; otherwise (a point
+    was added or removed) a segment counts as changed if no segment of ``before`` has its
+    coefficients. The tolerance is relative to the size of the coefficients.
+    """
+    a, b = before.coefficients, after.coefficients  # (4, S, d)
+    tol = rtol * _scale(a, b)
+    if a.shape == b.shape:
+        differs = np.abs(a - b).max(axis=(0, 2)) > tol
+        return [int(i) for i in np.flatnonzero(differs)]
+    # (S_after, S_before): is segment i of after segment j of before?
+    same = (np.abs(b[:, :, None, :] - a[:, None, :, :]) <= tol).all(axis=(0, 3))
+    return [int(i) for i in np.flatnonzero(~same.any(axis=1))]
+
+
+def _listing(indices) -> str:
+    return ", ".join(str(i) for i in indices) if indices else "none"
+
+
+class LocalControlExplorer(Explorer):
+    """Lesson 04 §3: local control, seen. During a drag, the segments that changed since it
+    began are highlighted; the readout names them (segment ``i`` runs from ``P_i`` to
+    ``P_{i+1}``, as in the lesson) and counts them (at most 4). Click adds a point,
+    shift-click removes one; a changed count of points compares the segments by shape.
+    """
+
+    parameters = (_k_slider(), Choice("ends", ENDS, "control", "ends"))
+    min_points = 2
+    max_points = 24
+
+    def __init__(self, points, **kwargs):
+        self._drag_baseline = None  # the spline when the current drag began
+        super().__init__(points, **kwargs)
+
+    def _minimum(self, params):
+        return 4 if params["ends"] == "control" else 2
+
+    def _needs(self, params):
+        return f"LocalControlExplorer with ends={params['ends']!r}"
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("local control: the highlighted segments moved")
+        highlight = LineCollection(
+            [], colors=plotting.COLORS["highlight"], linewidths=9.0, alpha=0.45, zorder=2
+        )
+        ax.add_collection(highlight, autolim=False)
+        self.drawings = {
+            "changed": _Artists(highlight),
+            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
+            "points": plotting.draw_control_polygon(ax, self._points),
+            "labels": _Labels(ax, offset=(0, 8), ha="center"),
+        }
+
+    def compute(self, points, params):
+        curve = CardinalSpline(points, params["k"], params["ends"])
+        previous = getattr(self, "_frame", None)
+        if self.dragging:
+            if self._drag_baseline is None:
+                self._drag_baseline = previous.curve
+            baseline = self._drag_baseline
+        else:
+            baseline = previous.curve if previous is not None else curve
+        changed = changed_segments(baseline, curve)
+        first = 1 if params["ends"] == "control" else 0  # segment s starts at P_(s + first)
+        per_segment = max(1, -(-SAMPLES // curve.n_segments))
+        _, samples = plotting.sample_curve(curve, SAMPLES)
+        u = np.linspace(0.0, 1.0, per_segment + 1)
+        pieces = np.array([curve.segment(s)(u) for s in changed]).reshape(-1, u.size, 2)
+        readouts = {
+            "changed segments (P_i to P_i+1), i =": _listing([s + first for s in changed]),
+            "how many changed": len(changed),
+            "spline.segment(s) indices, s =": _listing(changed),
+            "segments": curve.n_segments,
+        }
+        middles = np.array([curve.segment(s)(0.5) for s in range(curve.n_segments)])
+        data = {
+            "samples": samples,
+            "points": points,
+            "pieces": pieces,
+            "middles": middles,
+            "changed": np.array(changed, dtype=int) + first,
+        }
+        return Frame(curve, data, _extent(points, samples), readouts)
+
+    def apply(self, frame):
+        if not self.dragging:
+            self._drag_baseline = None  # the next drag starts afresh
+        d = frame.data
+        self.drawings["changed"].items[0].set_segments(list(d["pieces"]))
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"])
+        first = 1 if frame.params["ends"] == "control" else 0
+        self.drawings["labels"].update(
+            d["middles"], [str(s + first) for s in range(frame.curve.n_segments)]
+        )
+
+    @property
+    def changed(self) -> list:
+        """Segments (named by their first point ``P_i``) that changed, as the readout says."""
+        return [int(i) for i in self._frame.data["changed"]]
+
+
+def explore_local_control(
+    points, k: float = 0.5, ends: str = "control", **options
+) -> LocalControlExplorer:
+    """Lesson 04 §3: drag a point; the segments that moved light up (at most four)."""
+    return LocalControlExplorer(points, k=k, ends=ends, **options)
+
+
+# --------------------------------------------------------------------------- 12. Bézier form
+class BezierEquivalenceExplorer(Explorer):
+    """Lesson 04 §4: the cardinal spline and, overlaid, every segment's Bézier control
+    polygon ``q_0 … q_3`` (``to_bezier``). The ``segment`` slider picks the segment whose
+    ``q_0 … q_3`` are labelled (a cubic's last control point is ``q_3``)."""
+
+    parameters = (_k_slider(), Slider("segment", 0, 22, 1, 0, "segment", integer=True))
+    min_points = 4
+    max_points = 24
+
+    def build(self, figure):
+        ax = figure.subplots()
+        ax.set_title("every segment is a cubic Bézier curve")
+        polygons = LineCollection(
+            [], colors=plotting.COLORS["tangent"], linewidths=1.2, linestyles="--", zorder=3
+        )
+        ax.add_collection(polygons, autolim=False)
+        self.drawings = {
+            "polygons": _Artists(
+                polygons,
+                _line(ax, "s", color=plotting.COLORS["tangent"], ms=6, mec="white", zorder=4),
+                _line(ax, "-", color=plotting.COLORS["cursor"], lw=6.0, alpha=0.5, zorder=2),
+            ),
+            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
+            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
+            "labels": _Labels(ax, offset=(6, -14)),
+        }
+
+    def compute(self, points, params):
+        curve = CardinalSpline(points, params["k"])
+        q = curve.to_bezier()
+        chosen = min(params["segment"], curve.n_segments - 1)
+        u = np.linspace(0.0, 1.0, 33)
+        difference = max(
+            float(np.abs(BezierCurve(q[s])(u) - curve.segment(s)(u)).max())
+            for s in range(curve.n_segments)
+        )
+        _, samples = plotting.sample_curve(curve, SAMPLES)
+        readouts = {
+            "k": params["k"],
+            "segments": curve.n_segments,
+            "labelled segment": chosen,
+            "q_0 … q_3 of the segment": q[chosen],
+            "max |spline - Bézier segments|": difference,
+        }
+        data = {
+            "samples": samples,
+            "points": points,
+            "bezier": q,
+            "chosen": curve.segment(chosen)(u),
+        }
+        return Frame(curve, data, _extent(points, samples, q), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        polygons, handles, chosen = self.drawings["polygons"].items
+        polygons.set_segments(list(d["bezier"]))
+        _set_line(handles, d["bezier"][:, 1:3])
+        _set_line(chosen, d["chosen"])
+        self.drawings["curve"].update(frame.curve)
+        self.drawings["points"].update(d["points"])
+        i = frame.readouts["labelled segment"]
+        self.drawings["labels"].update(d["bezier"][i], [f"$q_{j}$" for j in range(4)])
+        control = self.controls["segment"]
+        if control.max != frame.curve.n_segments - 1:  # the slider offers the segments there are
+            self._syncing = True
+            try:
+                control.max = frame.curve.n_segments - 1
+            finally:
+                self._syncing = False
+
+
+def explore_bezier_equivalence(
+    points, k: float = 0.5, segment: int = 0, **options
+) -> BezierEquivalenceExplorer:
+    """Lesson 04 §4: drag the points; every segment's Bézier polygon follows."""
+    return BezierEquivalenceExplorer(points, k=k, segment=segment, **options)
+
+
+# --------------------------------------------------------------------------- 13. ends
+#: The panels of :class:`EndsExplorer`: (title, ends, closed).
+PANELS = (
+    ("ends='control'", "control", False),
+    ("ends='duplicate'", "duplicate", False),
+    ("ends='reflect'", "reflect", False),
+    ("closed=True", "control", True),
+)
+
+
+def phantom_points(points: np.ndarray, ends: str) -> np.ndarray:
+    """The points an open spline adds beyond its ends: none, the repeated ends, or the
+    mirrored neighbours ``2 P_0 - P_1`` and ``2 P_N-1 - P_N-2``."""
+    if ends == "duplicate":
+        return points[[0, -1]]
+    if ends == "reflect":
+        return np.array([2 * points[0] - points[1], 2 * points[-1] - points[-2]])
+    return np.zeros((0, 2))
+
+
+class EndsExplorer(Explorer):
+    """Lesson 04 §5: the same points (drag them in the first panel) with each end
+    convention, and closed. Phantom points are hollow; the readouts give each curve's
+    number of segments and where it starts."""
+
+    parameters = (_k_slider(),)
+    min_points = 4
+    max_points = 24
+    figsize = (10.0, 7.0)
+
+    def build(self, figure):
+        axes = figure.subplots(2, 2, sharex=True, sharey=True).ravel()
+        self.drawings = {}
+        for i, (ax, (title, ends, closed)) in enumerate(zip(axes, PANELS, strict=True)):
+            ax.set_title(title)
+            curve = CardinalSpline(self._points, self._params["k"], ends, closed)
+            self.drawings[f"curve {i}"] = plotting.draw_curve(ax, curve, SAMPLES)
+            self.drawings[f"points {i}"] = plotting.draw_control_polygon(
+                ax, self._points, closed=closed
+            )
+            self.drawings[f"phantoms {i}"] = _Artists(
+                _line(ax, "o", mfc="none", mec=plotting.COLORS["points"], mew=2.0, ms=11, zorder=6),
+                _line(ax, "o", color=plotting.COLORS["cursor"], mec="black", ms=9, zorder=7),
+            )
+
+    def compute(self, points, params):
+        curves = [CardinalSpline(points, params["k"], ends, closed) for _, ends, closed in PANELS]
+        phantoms = [
+            np.zeros((0, 2)) if closed else phantom_points(points, ends)
+            for _, ends, closed in PANELS
+        ]
+        samples = [plotting.sample_curve(c, SAMPLES)[1] for c in curves]
+        starts = np.array([c(0.0) for c in curves])
+        readouts = {}
+        for (title, _, _), c, start in zip(PANELS, curves, starts, strict=True):
+            readouts[f"{title}: segments"] = c.n_segments
+            readouts[f"{title}: starts at"] = start
+        data = {"points": points, "samples": samples, "phantoms": phantoms, "starts": starts}
+        return Frame(curves[0], data, _extent(points, *samples, *phantoms), readouts)
+
+    def apply(self, frame):
+        d = frame.data
+        curves = [
+            CardinalSpline(d["points"], frame.params["k"], ends, closed)
+            for _, ends, closed in PANELS
+        ]
+        for i, curve in enumerate(curves):
+            self.drawings[f"curve {i}"].update(curve)
+            self.drawings[f"points {i}"].update(d["points"])
+            phantoms, start = self.drawings[f"phantoms {i}"].items
+            _set_line(phantoms, d["phantoms"][i])
+            _set_line(start, d["starts"][i])
+
+    @property
+    def curves(self) -> list:
+        """The four splines drawn, in the order of :data:`PANELS`."""
+        return [
+            CardinalSpline(self._points, self._params["k"], ends, closed)
+            for _, ends, closed in PANELS
+        ]
+
+
+def explore_ends(points, k: float = 0.5, **options) -> EndsExplorer:
+    """Lesson 04 §5: ends='control', 'duplicate', 'reflect' and closed, side by side."""
+    return EndsExplorer(points, k=k, **options)
