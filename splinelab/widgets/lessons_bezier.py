@@ -155,10 +155,10 @@ class DeCasteljauExplorer(BezierExplorer):
     """Lesson 03 §1: the generic :class:`BezierExplorer` plus a play button for ``t`` and
     a label on every point of every de Casteljau level (``P_i^(r)``).
 
-    Degrees 1 … 8: click adds a control point, shift-click removes one.
+    Degrees 1 … 11 (``max_points`` of the generic explorer, 12): click adds a control
+    point, shift-click removes one.
     """
 
-    max_points = MAX_DEGREE + 1
     #: Above this many labelled points (degree 4), each level gets one label, not one a point.
     max_point_labels = 15
 
@@ -217,7 +217,7 @@ def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> De
     """Lesson 03: drag the control points; ``t`` (or the play button) runs the cascade.
 
     Every level of de Casteljau's cascade is drawn and labelled ``P_i^(r)``; click adds a
-    control point (up to degree 8), shift-click removes one.
+    control point (up to degree 11), shift-click removes one.
     """
     return DeCasteljauExplorer(points, t=t, levels=levels, **options)
 
