@@ -435,7 +435,7 @@ def test_mimebundle_leaves_a_png_and_no_html(explorer):
 def test_repr_names_the_state():
     explorer = explore_cardinal(POINTS5, k=0.3, mode="agg")
     assert repr(explorer) == (
-        "CardinalExplorer(5 points, k=0.3, ends='control', closed=False, t=0.5, comb=False)"
+        "CatmullRomExplorer(5 points, k=0.3, ends='control', closed=False, t=0.5, comb=False)"
     )
 
 

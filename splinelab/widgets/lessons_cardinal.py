@@ -40,7 +40,7 @@ __all__ = [
 CATMULL_ROM_K = 0.5
 
 
-def _k_slider(label: str = "k (½: Catmull-Rom)") -> Slider:
+def _k_slider(label: str = "k") -> Slider:
     return Slider("k", -0.5, 1.5, 0.05, CATMULL_ROM_K, label)
 
 
@@ -53,10 +53,9 @@ def spline_name(k: float) -> str:
 
 # --------------------------------------------------------------------------- 9. k and Catmull-Rom
 class CatmullRomExplorer(CardinalExplorer):
-    """Lesson 04 §1: the generic :class:`CardinalExplorer` with k = 1/2 marked: the slider
-    says so, a button sets it, and the title and the ``spline`` readout name the curve."""
-
-    parameters = (_k_slider(), *CardinalExplorer.parameters[1:])
+    """Lesson 04 §1: the generic :class:`CardinalExplorer` with k = 1/2 marked: a button
+    beside the k slider sets it, and the title and the ``spline`` readout name the curve
+    ("Catmull-Rom (k = 1/2)" or "cardinal, k = …")."""
 
     def __init__(self, points, **kwargs):
         super().__init__(points, **kwargs)
