@@ -1,0 +1,373 @@
+"""Lesson 03's explorers draw what the core computes, after .set, .move_point and
+synthesized drags; degenerate inputs end in the status line, never in an artist."""
+
+from unittest import mock
+
+import numpy as np
+import pytest
+from explorer_helpers import assert_artists_finite, drag, send_mouse
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+from test_widgets_properties import point_sets
+
+import splinelab as sl
+from splinelab import plotting
+from splinelab.widgets import (
+    DeCasteljauExplorer,
+    Explorer,
+    explore_affine,
+    explore_bernstein,
+    explore_bezier,
+    explore_hodograph,
+    explore_hull,
+    explore_quadratic,
+    explore_subdivision,
+    explore_variation,
+)
+from splinelab.widgets.lessons_bezier import convex_hull, distance_outside, line_crossings
+
+P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+Q = np.array([[0.0, 0.0], [2.0, 3.0], [4.0, 0.0]])
+ZIGZAG = np.array([[0, 0], [1, 3], [2, -2], [3, 3], [4, 0]], float)
+
+
+def samples_of(curve):
+    return plotting.sample_curve(curve, 256)[1]
+
+
+def assert_all_finite(explorer):
+    """Lines, quivers, collections, patches, labels: nothing non-finite anywhere."""
+    assert_artists_finite(explorer.figure)
+    for ax in explorer.figure.axes:
+        for patch in ax.patches:
+            xy = patch.get_xy() if hasattr(patch, "get_xy") else np.zeros(2)
+            assert np.isfinite(xy).all()
+            if hasattr(patch, "get_height"):
+                assert np.isfinite(patch.get_height())
+        for text in ax.texts:
+            assert np.isfinite(getattr(text, "xy", text.get_position())).all()
+        for collection in ax.collections:
+            assert np.isfinite(collection.get_offsets()).all()
+
+
+# ----------------------------------------------------------------------- de Casteljau
+def test_explore_bezier_is_the_lessons_explorer_with_play_and_labels():
+    e = explore_bezier(P, t=0.25, mode="agg")
+    assert isinstance(e, DeCasteljauExplorer)
+    assert e.play in e.widget.children[0].children
+    levels = sl.de_casteljau(P, 0.25)
+    for line, level in zip(e.drawings["levels"].lines, levels[1:-1], strict=True):
+        np.testing.assert_allclose(line.get_xydata(), level)
+    np.testing.assert_allclose(e.drawings["levels"].point.get_xydata(), levels[-1])
+    texts = [t for t in e.drawings["labels"].texts if t.get_visible()]
+    assert [t.get_text() for t in texts][:5] == ["$P_{0}$", "$P_{1}$", "$P_{2}$", "$P_{3}$",
+                                                 "$P_{0}^{(1)}$"]  # fmt: skip
+    assert len(texts) == 4 + 3 + 2 + 1
+    np.testing.assert_allclose(texts[-1].xy, levels[-1][0])
+    e.play.value = 60  # the play button drives t
+    assert e.params["t"] == pytest.approx(0.6)
+    assert e.controls["t"].value == pytest.approx(0.6)
+    e.set(t=0.3)
+    assert e.play.value == 30
+    np.testing.assert_allclose(e.drawings["levels"].point.get_xydata(), [sl.BezierCurve(P)(0.3)])
+
+
+def test_explore_bezier_reaches_degree_8_by_clicks_and_labels_levels():
+    e = explore_bezier(P, mode="agg")
+    for xy in ((0.5, 0.2), (1.5, 0.4), (2.5, 0.6), (3.5, 0.2), (2.0, 1.0)):
+        send_mouse(e, "button_press_event", xy)
+        send_mouse(e, "button_release_event", xy)
+    assert e.points.shape == (9, 2)
+    levels = sl.de_casteljau(e.points, e.params["t"])
+    assert len(e.drawings["levels"].lines) == 7
+    for line, level in zip(e.drawings["levels"].lines, levels[1:-1], strict=True):
+        np.testing.assert_allclose(line.get_xydata(), level)
+    visible = [t.get_text() for t in e.drawings["labels"].texts if t.get_visible()]
+    assert visible[1:3] == ["level 1", "level 2"]  # one label a level at high degree
+    e.set(levels=False)
+    visible = [t.get_text() for t in e.drawings["labels"].texts if t.get_visible()]
+    assert visible == ["$P_i$", "$c(t)$"]
+    send_mouse(e, "button_press_event", e.points[4], shift=True)
+    assert e.points.shape == (8, 2)
+
+
+# ----------------------------------------------------------------------- quadratic
+def test_quadratic_expansion_follows_t_and_drags():
+    e = explore_quadratic(Q, t=0.3, mode="agg")
+    assert "0.49·(0, 0) + 0.42·(2, 3) + 0.09·(4, 0)" in e.expansion.value
+    assert "(1.2, 1.26)" in e.expansion.value
+    drag(e, 1, (2.0, 4.0))
+    p = e.points
+    np.testing.assert_allclose(p[1], [2.0, 4.0], atol=1e-9)
+    e.set(t=0.6)
+    w = np.array([0.16, 0.48, 0.36])
+    np.testing.assert_allclose(e.readouts["weights (1-t)², 2t(1-t), t²"], w)
+    np.testing.assert_allclose(e.readouts["c(t)"], w @ p)
+    np.testing.assert_allclose(e.drawings["cursor"].marker.get_xydata(), [sl.BezierCurve(p)(0.6)])
+    np.testing.assert_allclose(
+        e.drawings["level"].items[0].get_xydata(), sl.de_casteljau(p, 0.6)[1]
+    )
+    quiver = e.drawings["tangents"].quiver
+    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [2 * (p[1] - p[0]), 2 * (p[2] - p[1])])
+    np.testing.assert_allclose(quiver.get_offsets(), p[[0, 2]])
+    assert e.widget.children[1].children[1] is e.expansion
+    assert not e.add_point((1.0, 1.0))  # three points, always
+
+
+# ----------------------------------------------------------------------- Bernstein
+def test_bernstein_bars_are_the_basis_and_sum_to_one():
+    e = explore_bernstein(degree=3, t=0.3, mode="agg")
+    np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(3, 0.3))
+    assert e.readout_text("sum of weights") == "1"
+    for degree in (1, 5, 8):
+        e.set(degree=degree, t=0.7)
+        assert e.points.shape == (degree + 1, 2)
+        np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(degree, 0.7))
+        assert e.bar_heights.sum() == pytest.approx(1.0)
+        np.testing.assert_allclose(
+            e.drawings["cursor"].marker.get_xydata(), [sl.BezierCurve(e.points)(0.7)]
+        )
+        assert len(e.drawings["bernstein"].lines) == degree + 1
+    text = e.drawings["bars"].items[-1].get_text()
+    assert text == "sum = 1"
+
+
+def test_bernstein_keeps_each_degrees_polygon_and_clicks_change_the_degree():
+    e = explore_bernstein(degree=3, mode="agg")
+    drag(e, 1, (1.0, 4.0))
+    dragged = e.points
+    e.set(degree=5)
+    e.set(degree=3)
+    np.testing.assert_array_equal(e.points, dragged)
+    assert e.add_point((2.0, 0.5))
+    assert e.params["degree"] == 4
+    assert e.controls["degree"].value == 4
+    np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(4, e.params["t"]))
+    assert e.remove_point(0)
+    assert e.params["degree"] == 3
+    halo = e.drawings["halo"].items[0]
+    np.testing.assert_allclose(halo.get_offsets(), e.points)
+    with pytest.raises(ValueError, match="degree"):
+        explore_bernstein(degree=9)
+    with pytest.raises(ValueError, match="degree \\+ 1 = 4"):
+        explore_bernstein(degree=3, points=P[:3])
+
+
+# ----------------------------------------------------------------------- hodograph
+def test_hodograph_panel_is_the_derivative_curve():
+    e = explore_hodograph(P, t=0.5, mode="agg")
+    drag(e, 2, (3.5, 3.0))
+    e.set(t=0.2)
+    curve = sl.BezierCurve(e.points)
+    hodograph = curve.hodograph()
+    np.testing.assert_allclose(e.drawings["hodograph"].line.get_xydata(), samples_of(hodograph))
+    np.testing.assert_allclose(
+        e.drawings["hodograph points"].markers.get_xydata(), 3 * np.diff(e.points, axis=0)
+    )
+    np.testing.assert_allclose(
+        e.drawings["derivative"].marker.get_xydata(), [curve.derivative(0.2)]
+    )
+    ends = e.drawings["ends"]
+    np.testing.assert_allclose(
+        np.c_[ends.quiver.U, ends.quiver.V] * 3, [curve.derivative(0.0), curve.derivative(1.0)]
+    )
+    e.remove_point(1)
+    e.remove_point(1)  # a line: the hodograph is one point
+    np.testing.assert_allclose(
+        e.drawings["derivative"].marker.get_xydata(), [e.points[1] - e.points[0]]
+    )
+
+
+# ----------------------------------------------------------------------- affine
+@pytest.mark.parametrize(
+    "params",
+    [{}, {"angle": -135.0, "scale_x": 2.5, "scale_y": 0.25, "shear": -1.0, "tx": -8, "ty": 3}],
+)
+def test_affine_invariance_to_rounding(params):
+    e = explore_affine(P, mode="agg", **params)
+    drag(e, 1, (0.5, 3.0))
+    assert e.readouts["max |curve(AP + b) - (A c + b)|"] <= 1e-12
+    a, b = e.readouts["A"], e.readouts["b"]
+    moved = sl.BezierCurve(e.points @ a.T + b)
+    np.testing.assert_allclose(e.drawings["curve"].line.get_xydata(), samples_of(moved))
+    dots = e.drawings["dots"].items[0].get_xydata()
+    np.testing.assert_allclose(dots, samples_of(sl.BezierCurve(e.points))[::8] @ a.T + b)
+    np.testing.assert_allclose(dots, moved(np.linspace(0, 1, 256))[::8], atol=1e-12)
+
+
+# ----------------------------------------------------------------------- variation
+def test_line_crossings_counts():
+    zig = np.array([[0, 0], [1, 2], [2, 0], [3, 2], [4, 0]], float)
+    assert line_crossings(zig, (0, 1), (4, 1))[0] == 4
+    assert line_crossings(zig, (0, 2), (4, 2))[0] == 0  # touches the peaks only
+    count, where = line_crossings(zig, (1, -1), (1, 5))  # through the vertex (1, 2): once
+    assert count == 1
+    np.testing.assert_allclose(where, [[1, 2]])
+    assert line_crossings(zig, (1, 1), (1, 1))[0] == 0  # no line
+
+
+def test_variation_known_configuration():
+    e = explore_variation(ZIGZAG, line=[[0, 0.3], [4, 0.3]], mode="agg")
+    assert e.readouts["crossings: control polygon"] == 4
+    assert e.readouts["crossings: curve"] == 2
+    assert e.readouts["curve ≤ polygon"] is True
+    line = e.drawings["line"].items[0].get_xydata()
+    xlim = e.figure.axes[0].get_xlim()
+    assert line[:, 0].min() < xlim[0]
+    assert line[:, 0].max() > xlim[1]
+    np.testing.assert_allclose(line[:, 1], 0.3)
+    drag(e, 6, (4.0, -1.0))  # the second handle: a sloping line
+    np.testing.assert_allclose(e.handles[1], [4.0, -1.0], atol=1e-9)
+    dense = sl.BezierCurve(ZIGZAG)(np.linspace(0, 1, 1024))
+    assert e.readouts["crossings: curve"] == line_crossings(dense, *e.handles)[0]
+    assert not e.remove_point(5)
+    assert "handles" in e.status
+    assert e.add_point((5.0, 1.0))
+    assert e.control_points.shape == (6, 2)
+    assert e.handles.shape == (2, 2)
+    e.move_point(7, e.points[6])
+    assert "coincide" in e.status
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(
+    line=st.lists(st.floats(-4, 6, allow_nan=False), min_size=4, max_size=4),
+    wiggle=st.lists(st.floats(-3, 3, allow_nan=False), min_size=5, max_size=5),
+)
+def test_variation_diminishing_under_any_line(line, wiggle):
+    control = np.c_[np.arange(5.0), wiggle]
+    a, b = np.reshape(line, (2, 2))
+    dense = sl.BezierCurve(control)(np.linspace(0, 1, 1024))
+    assert line_crossings(dense, a, b)[0] <= line_crossings(control, a, b)[0]
+
+
+# ----------------------------------------------------------------------- hull
+def test_convex_hull_monotone_chain():
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5], [0.5, 0]])
+    np.testing.assert_allclose(convex_hull(square), [[0, 0], [1, 0], [1, 1], [0, 1]])
+    np.testing.assert_allclose(convex_hull([[0, 0], [1, 1], [2, 2]]), [[0, 0], [2, 2]])
+    np.testing.assert_allclose(convex_hull([[3, 3], [3, 3]]), [[3, 3]])
+    assert distance_outside([[2.0, 0.5]], square[:4]) == pytest.approx(1.0)
+    assert distance_outside([[3.0, 4.0]], [[0.0, 0.0]]) == pytest.approx(5.0)
+    assert distance_outside([[1.0, 1.0]], [[0.0, 0.0], [2.0, 0.0]]) == pytest.approx(1.0)
+
+
+def test_hull_holds_the_curve_and_collinear_gives_constant_speed():
+    e = explore_hull(P, mode="agg")
+    assert e.readouts["curve inside the hull"] is True
+    hull = e.drawings["hull"].items[0].get_xy()
+    assert distance_outside(samples_of(sl.BezierCurve(P)), hull) <= 1e-12
+    drag(e, 1, (-1.0, 3.0))
+    assert e.readouts["curve inside the hull"] is True
+    moved = e.points
+    e.set(collinear=True)
+    expected = P[0] + np.linspace(0, 1, 4)[:, None] * (P[-1] - P[0])
+    np.testing.assert_allclose(e.points, expected)
+    assert e.readouts["evenly spaced on a line"] is True
+    speed = np.linalg.norm(P[-1] - P[0])
+    assert e.readouts["speed |c'(t)|: min"] == pytest.approx(speed)
+    assert e.readouts["speed |c'(t)|: max"] == pytest.approx(speed)
+    ticks = e.drawings["ticks"].items[0].get_xydata()
+    np.testing.assert_allclose(np.diff(ticks, axis=0), (P[-1] - P[0]) / 20 + 0 * ticks[1:])
+    e.set(collinear=False)
+    np.testing.assert_array_equal(e.points, moved)
+    snapped = explore_hull(P, collinear=True, mode="agg")
+    np.testing.assert_allclose(snapped.points, expected)
+    snapped.reset()
+    np.testing.assert_allclose(snapped.points, expected)
+
+
+# ----------------------------------------------------------------------- subdivision
+def test_subdivision_halves_trace_the_curve_and_elevation_changes_nothing():
+    e = explore_subdivision(P, t=0.3, mode="agg")
+    left, right = sl.BezierCurve(P).split(0.3)
+    segments = e.drawings["pieces"].items[0].get_segments()
+    np.testing.assert_allclose(segments[0], left.control_points)
+    np.testing.assert_allclose(segments[1], right.control_points)
+    for line, level in zip(e.drawings["levels"].lines, sl.de_casteljau(P, 0.3)[1:-1], strict=True):
+        np.testing.assert_allclose(line.get_xydata(), level)
+    assert e.readouts["max distance pieces ↔ curve"] <= 1e-12
+    e.set(depth=3, elevate=4)
+    assert e.readouts["pieces"] == 16
+    assert len(e.drawings["pieces"].items[0].get_segments()) == 16
+    assert e.readouts["control points of the pieces"] == 64
+    assert e.readouts["max distance pieces ↔ curve"] <= 1e-12
+    assert e.readouts["max distance elevated ↔ curve"] <= 1e-12
+    elevated = sl.BezierCurve(P).elevate().elevate().elevate().elevate()
+    np.testing.assert_allclose(
+        e.drawings["elevated"].items[0].get_xydata(), elevated.control_points
+    )
+    assert e.readouts["control points after elevation"] == 8
+    e.set(elevate=0)
+    assert not e.drawings["elevated"].items[0].get_visible()
+
+
+# ----------------------------------------------------------------------- degenerate inputs
+FACTORIES = {
+    "bezier": (lambda p, **o: explore_bezier(p, **o), 2, 12),
+    "quadratic": (explore_quadratic, 3, 3),
+    "bernstein": (lambda p, **o: explore_bernstein(len(p) - 1, points=p, **o), 2, 9),
+    "hodograph": (explore_hodograph, 2, 9),
+    "affine": (explore_affine, 2, 9),
+    "variation": (explore_variation, 2, 9),
+    "hull": (explore_hull, 2, 9),
+    "subdivision": (explore_subdivision, 2, 9),
+}
+CHANGES = {
+    "bezier": {"t": st.floats(0, 1)},
+    "quadratic": {"t": st.floats(0, 1)},
+    "bernstein": {"t": st.floats(0, 1), "degree": st.integers(1, 8)},
+    "hodograph": {"t": st.floats(0, 1)},
+    "affine": {"angle": st.floats(-180, 180), "scale_x": st.floats(0.25, 2.5)},
+    "variation": {},
+    "hull": {"collinear": st.booleans()},
+    "subdivision": {"t": st.floats(0, 1), "depth": st.integers(0, 5), "elevate": st.integers(0, 5)},
+}
+
+
+def check(e):
+    assert_all_finite(e)
+    if e.error is not None:
+        assert "last valid state" in e.status
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+@settings(
+    max_examples=4,
+    deadline=None,
+    derandomize=True,
+    phases=[Phase.explicit, Phase.reuse, Phase.generate],
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+@given(data=st.data())
+def test_degenerate_points_never_escape_or_draw_nan(name, data):
+    factory, low, high = FACTORIES[name]
+    points = data.draw(point_sets(low, min(high, 6)), label="points")
+    with mock.patch.object(Explorer, "_render_now"):  # render once, at the end: fast
+        try:
+            e = factory(points, mode="agg")
+        except ValueError as exc:
+            message = str(exc)
+            assert "too large" in message or "not finite" in message, message
+            return
+        exercise(e, name, data)
+    try:
+        e.figure.canvas.draw()  # the last state renders
+    finally:
+        e.close()
+
+
+def exercise(e, name, data):
+    check(e)
+    drag(e, 0, e.points[1], steps=2)  # onto the neighbour
+    check(e)
+    e.move_point(-1, data.draw(point_sets(1, 1), label="target")[0])
+    check(e)
+    e.set(**data.draw(st.fixed_dictionaries(CHANGES[name]), label="params"))
+    check(e)
+    send_mouse(e, "button_press_event", e.points[0], shift=True)
+    check(e)
+    e.add_point(e.points.mean(axis=0) + 1e-3)
+    check(e)
+    e.reset()
+    check(e)
