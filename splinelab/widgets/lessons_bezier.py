@@ -906,10 +906,7 @@ def distance_outside(samples, hull) -> float:
     samples = np.asarray(samples, dtype=float).reshape(-1, 2)
     hull = np.asarray(hull, dtype=float).reshape(-1, 2)
     repeated = np.all(hull == np.roll(hull, 1, axis=0), axis=1)  # e.g. a closed patch's
-    if repeated.all():
-        hull = hull[:1]
-    else:
-        hull = hull[~repeated]
+    hull = hull[:1] if repeated.all() else hull[~repeated]
     centre = hull.mean(axis=0)
     size = _scale(samples - centre, hull - centre)
     s, h = (samples - centre) / size, (hull - centre) / size
