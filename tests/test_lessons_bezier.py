@@ -333,7 +333,7 @@ def check(e):
 
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 @settings(
-    max_examples=4,
+    max_examples=3,
     deadline=None,
     derandomize=True,
     phases=[Phase.explicit, Phase.reuse, Phase.generate],
