@@ -1,0 +1,189 @@
+"""Lesson 04's explorers draw what the core computes; local control is seen exactly."""
+
+from unittest import mock
+
+import numpy as np
+import pytest
+from explorer_helpers import drag, send_mouse
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+from test_lessons_bezier import check
+from test_widgets_properties import point_sets
+
+import splinelab as sl
+from splinelab import plotting
+from splinelab.widgets import (
+    CatmullRomExplorer,
+    Explorer,
+    explore_bezier_equivalence,
+    explore_cardinal,
+    explore_ends,
+    explore_local_control,
+    explore_segment,
+)
+
+POINTS = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1.5], [7, 0]], float)
+MANY = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1], [7, 2]], float)
+
+
+def samples_of(curve):
+    return plotting.sample_curve(curve, 256)[1]
+
+
+def test_explore_cardinal_marks_catmull_rom():
+    e = explore_cardinal(POINTS, k=0.3, mode="agg")
+    assert isinstance(e, CatmullRomExplorer)
+    assert e.readouts["spline"].startswith("cardinal, k = 0.3")
+    e.catmull_rom_button.click()
+    assert e.params["k"] == 0.5
+    assert e.controls["k"].value == 0.5
+    assert e.readouts["spline"] == "Catmull-Rom (k = 1/2)"
+    assert e.figure.axes[0].get_title() == "Catmull-Rom (k = 1/2)"
+    tangents = e.drawings["tangents"].quiver
+    np.testing.assert_allclose(
+        np.c_[tangents.U, tangents.V] * 3, sl.catmull_rom(POINTS).tangents, atol=1e-12
+    )
+
+
+def test_segment_solves_the_hermite_system_in_the_open():
+    e = explore_segment(POINTS[:4], k=0.5, mode="agg")
+    assert e.readouts["max |difference|"] <= 1e-14
+    drag(e, 0, (-1.0, 1.0))
+    e.set(k=0.8)
+    p, k = e.points, 0.8
+    spline = sl.CardinalSpline(p, k)
+    np.testing.assert_allclose(e.drawings["curve"].line.get_xydata(), samples_of(spline))
+    assert e.readouts["max |difference|"] <= 1e-14
+    np.testing.assert_allclose(
+        e.readouts["coefficients a_0 … a_3 (solved)"], spline.segment(0).coefficients, atol=1e-12
+    )
+    quiver = e.drawings["tangents"].quiver
+    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [k * (p[2] - p[0]), k * (p[3] - p[1])])
+    np.testing.assert_allclose(quiver.get_offsets(), p[1:3])
+    np.testing.assert_array_equal(e.drawings["steering"].items[0].get_xydata(), p[[0, 3]])
+    html = e.system.value
+    assert "<td>0</td><td>1</td><td>2</td><td>3</td>" in html  # the derivative row at t = 1
+    assert "c′(1) = k(P₃ − P₁)" in html
+    assert e.widget.children[1].children[1] is e.system
+
+
+@pytest.mark.parametrize("ends", ["control", "duplicate", "reflect"])
+@pytest.mark.parametrize("j", [0, 1, 4, 7])
+def test_local_control_highlights_exactly_the_changed_segments(ends, j):
+    e = explore_local_control(MANY, ends=ends, mode="agg")
+    drag(e, j, MANY[j] + [0.3, 1.0])
+    first, last = (1, len(MANY) - 3) if ends == "control" else (0, len(MANY) - 2)
+    expected = [i for i in range(j - 2, j + 2) if first <= i <= last]
+    assert e.changed == expected
+    assert e.readouts["how many changed"] == len(expected) <= 4
+    highlighted = e.drawings["changed"].items[0].get_segments()
+    spline = sl.CardinalSpline(e.points, 0.5, ends)
+    u = np.linspace(0, 1, len(highlighted[0]))
+    for piece, i in zip(highlighted, expected, strict=True):
+        np.testing.assert_allclose(piece, spline.segment(i - first)(u), atol=1e-12)
+
+
+def test_local_control_baseline_is_the_start_of_the_drag():
+    e = explore_local_control(MANY, mode="agg")
+    send_mouse(e, "button_press_event", MANY[4])
+    send_mouse(e, "motion_notify_event", MANY[4] + [0, 0.2])
+    send_mouse(e, "motion_notify_event", MANY[4] + [0, 0.4])
+    assert e.changed == [2, 3, 4, 5]  # against the start of the drag
+    send_mouse(e, "motion_notify_event", MANY[4])
+    assert e.changed == []  # back where it started: nothing changed
+    send_mouse(e, "button_release_event", MANY[4])
+    e.move_point(4, MANY[4] + [0, 1])
+    assert e.changed == [2, 3, 4, 5]
+    assert e.readouts["spline.segment(s) indices, s ="] == "1, 2, 3, 4"
+    e.set(k=0.5)
+    assert e.changed == []
+    assert e.readouts["changed segments (P_i to P_i+1), i ="] == "none"
+    n = e.curve.n_segments
+    assert e.add_point((7.5, 3.0))  # after P_7: one segment more
+    assert e.curve.n_segments == n + 1
+    assert len(e.changed) <= 3
+
+
+def test_bezier_equivalence_overlays_to_bezier():
+    e = explore_bezier_equivalence(POINTS, k=0.5, mode="agg")
+    drag(e, 2, (3.0, 3.5))
+    e.set(k=0.7, segment=2)
+    spline = sl.CardinalSpline(e.points, 0.7)
+    q = spline.to_bezier()
+    polygons = e.drawings["polygons"].items[0].get_segments()
+    np.testing.assert_allclose(np.array(polygons), q)
+    assert e.readouts["max |spline - Bézier segments|"] <= 1e-12
+    labels = [t for t in e.drawings["labels"].texts if t.get_visible()]
+    assert [t.get_text() for t in labels] == ["$q_0$", "$q_1$", "$q_2$", "$q_3$"]
+    np.testing.assert_allclose([t.xy for t in labels], q[2])
+    assert e.controls["segment"].max == 2
+    e.remove_point(0)
+    assert e.readouts["labelled segment"] == 1  # clipped to the segments there are
+    assert e.controls["segment"].max == 1
+
+
+def test_ends_side_by_side():
+    e = explore_ends(POINTS, mode="agg")
+    drag(e, 0, (-0.5, 0.5))
+    p = e.points
+    for i, (ends, closed) in enumerate(
+        [("control", False), ("duplicate", False), ("reflect", False), ("control", True)]
+    ):
+        spline = sl.CardinalSpline(p, 0.5, ends, closed)
+        np.testing.assert_allclose(e.drawings[f"curve {i}"].line.get_xydata(), samples_of(spline))
+        np.testing.assert_array_equal(e.drawings[f"points {i}"].markers.get_xydata(), p)
+        np.testing.assert_allclose(e.drawings[f"phantoms {i}"].items[1].get_xydata(), [spline(0.0)])
+    assert e.readouts["ends='control': segments"] == 3
+    assert e.readouts["ends='reflect': segments"] == 5
+    assert e.readouts["closed=True: segments"] == 6
+    np.testing.assert_allclose(e.readouts["ends='control': starts at"], p[1])
+    phantoms = e.drawings["phantoms 2"].items[0]
+    np.testing.assert_allclose(phantoms.get_xydata(), [2 * p[0] - p[1], 2 * p[-1] - p[-2]])
+    assert phantoms.get_markerfacecolor() == "none"  # hollow
+    axes = e.figure.axes
+    assert axes[3].get_xlim() == axes[0].get_xlim()
+
+
+FACTORIES = {
+    "cardinal": (explore_cardinal, {"k": st.floats(-0.5, 1.5)}),
+    "segment": (explore_segment, {"k": st.floats(-0.5, 1.5)}),
+    "local": (explore_local_control, {"k": st.floats(-0.5, 1.5)}),
+    "equivalence": (explore_bezier_equivalence, {"segment": st.integers(0, 5)}),
+    "ends": (explore_ends, {"k": st.floats(-0.5, 1.5)}),
+}
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+@settings(
+    max_examples=4,
+    deadline=None,
+    derandomize=True,
+    phases=[Phase.explicit, Phase.reuse, Phase.generate],
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+@given(data=st.data())
+def test_degenerate_points_never_escape_or_draw_nan(name, data):
+    factory, changes = FACTORIES[name]
+    points = data.draw(point_sets(4, 4 if name == "segment" else 6), label="points")
+    with mock.patch.object(Explorer, "_render_now"):
+        try:
+            e = factory(points, mode="agg")
+        except ValueError as exc:
+            message = str(exc)
+            assert "too large" in message or "not finite" in message, message
+            return
+        check(e)
+        drag(e, 0, e.points[1], steps=2)
+        check(e)
+        e.move_point(-1, data.draw(point_sets(1, 1), label="target")[0])
+        check(e)
+        e.set(**data.draw(st.fixed_dictionaries(changes), label="params"))
+        check(e)
+        send_mouse(e, "button_press_event", e.points[0], shift=True)
+        check(e)
+        e.reset()
+        check(e)
+    try:
+        e.figure.canvas.draw()
+    finally:
+        e.close()
