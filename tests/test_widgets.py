@@ -28,7 +28,8 @@ from splinelab.widgets import _explorer as explorer_module
 def core_curve(explorer):
     """The curve the core gives for the explorer's state, built independently."""
     p, params = explorer.points, explorer.params
-    name = type(explorer).__name__
+    # the generic explorer a lesson's explorer extends (e.g. DeCasteljauExplorer)
+    name = next(c.__name__ for c in type(explorer).__mro__ if c.__module__.endswith(".explorers"))
     if name == "LinearExplorer":
         return sl.PiecewiseLinear(p)
     if name == "PolynomialExplorer":
@@ -434,7 +435,7 @@ def test_mimebundle_leaves_a_png_and_no_html(explorer):
 def test_repr_names_the_state():
     explorer = explore_cardinal(POINTS5, k=0.3, mode="agg")
     assert repr(explorer) == (
-        "CardinalExplorer(5 points, k=0.3, ends='control', closed=False, t=0.5, comb=False)"
+        "CatmullRomExplorer(5 points, k=0.3, ends='control', closed=False, t=0.5, comb=False)"
     )
 
 

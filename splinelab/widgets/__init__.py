@@ -3,6 +3,11 @@
 The interactive layer: it wires :mod:`splinelab.plotting` to ipywidgets controls and owns
 all event handling. Use ``%matplotlib widget`` (ipympl) to drag points; under any other
 backend the explorers still work with their sliders and re-rendered images.
+
+``explorers`` holds the generic explorer of each curve family; the ``lessons_*`` modules
+hold the figures of each lesson, built on the same :class:`Explorer`. The lessons'
+``explore_bezier`` and ``explore_cardinal`` are the generic ones with the lessons' extras
+(a play button, Catmull-Rom marked).
 """
 
 from ._controls import Choice, Slider, Toggle
@@ -12,8 +17,6 @@ from .explorers import (
     CardinalExplorer,
     LinearExplorer,
     PolynomialExplorer,
-    explore_bezier,
-    explore_cardinal,
     explore_linear,
     explore_polynomial,
 )
@@ -26,6 +29,36 @@ from .lessons_applications import (
     explore_joins,
     explore_parametrization,
     explore_rollercoaster,
+)
+from .lessons_bezier import (
+    AffineExplorer,
+    BernsteinExplorer,
+    DeCasteljauExplorer,
+    HodographExplorer,
+    HullExplorer,
+    QuadraticExplorer,
+    SubdivisionExplorer,
+    VariationExplorer,
+    explore_affine,
+    explore_bernstein,
+    explore_bezier,
+    explore_hodograph,
+    explore_hull,
+    explore_quadratic,
+    explore_subdivision,
+    explore_variation,
+)
+from .lessons_cardinal import (
+    BezierEquivalenceExplorer,
+    CatmullRomExplorer,
+    EndsExplorer,
+    LocalControlExplorer,
+    SegmentExplorer,
+    explore_bezier_equivalence,
+    explore_cardinal,
+    explore_ends,
+    explore_local_control,
+    explore_segment,
 )
 from .lessons_intro import (
     ContinuityExplorer,
@@ -59,6 +92,7 @@ __all__ = [
     "MODES",
     "DRAG_NOTICE",
     "format_value",
+    # the generic explorers
     "explore_linear",
     "explore_polynomial",
     "explore_bezier",
@@ -87,6 +121,32 @@ __all__ = [
     "PointCountExplorer",
     "TangentsExplorer",
     "RungeExplorer",
+    # lesson 03
+    "explore_quadratic",
+    "explore_bernstein",
+    "explore_hodograph",
+    "explore_affine",
+    "explore_variation",
+    "explore_hull",
+    "explore_subdivision",
+    "DeCasteljauExplorer",
+    "QuadraticExplorer",
+    "BernsteinExplorer",
+    "HodographExplorer",
+    "AffineExplorer",
+    "VariationExplorer",
+    "HullExplorer",
+    "SubdivisionExplorer",
+    # lesson 04
+    "explore_segment",
+    "explore_local_control",
+    "explore_bezier_equivalence",
+    "explore_ends",
+    "CatmullRomExplorer",
+    "SegmentExplorer",
+    "LocalControlExplorer",
+    "BezierEquivalenceExplorer",
+    "EndsExplorer",
     # lesson 05
     "explore_rollercoaster",
     "explore_joins",
