@@ -235,7 +235,7 @@ def test_control_with_one_family_and_bad_families():
     explorer.move_point(3, (3.0, 3.0))
     assert explorer.readouts["share moved, polynomial"] > 0.7
     with pytest.raises(ValueError, match="families must be distinct names among"):
-        explore_control(SEVEN, families=("bezier",), mode="agg")
+        explore_control(SEVEN, families=("hermite",), mode="agg")
     with pytest.raises(ValueError, match="families must be distinct"):
         explore_control(SEVEN, families=(), mode="agg")
     with pytest.raises(TypeError, match="families must be a tuple"):
@@ -623,3 +623,16 @@ def test_widget_mode_puts_the_system_beside_the_canvas():
         explorer.close()
     finally:
         matplotlib.use(backend)  # the other test modules expect Agg
+
+
+def test_control_of_a_bezier_curve_is_global_except_at_its_ends():
+    points = np.array([[0, 0], [1, 2], [2, 0], [3, 2], [4, 0], [5, 2]], float)
+    explorer = explore_control(points, families=("bezier",), mode="agg")
+    explorer.move_point(2, (2.0, 1.0))
+    share = explorer.readouts["share moved, bezier"]
+    before, after = sl.BezierCurve(points), sl.BezierCurve(explorer.points)
+    t = np.linspace(0, 1, 257)
+    moved = np.linalg.norm(after(t) - before(t), axis=1)
+    assert moved[0] == 0
+    assert moved[-1] == 0
+    assert share > 0.8  # all but the samples near the two ends

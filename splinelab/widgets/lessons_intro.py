@@ -50,7 +50,9 @@ __all__ = [
 ]
 
 #: The curve families :func:`explore_control` can compare.
-FAMILIES = ("polynomial", "cardinal")
+FAMILIES = ("polynomial", "cardinal", "bezier")
+#: The families compared by default: global against local control.
+DEFAULT_FAMILIES = ("polynomial", "cardinal")
 #: The joins :func:`explore_continuity` can enforce.
 CONTINUITY_MODES = ("C0", "G1", "C1", "C2")
 #: A sample "moved" when it moved by more than this share of the drawing's diagonal.
@@ -317,12 +319,15 @@ def explore_shape(points, closed: bool = False, **options) -> ShapeExplorer:
 def _family_curve(family: str, points: np.ndarray):
     if family == "polynomial":
         return interpolate_polynomial(points)
+    if family == "bezier":
+        return BezierCurve(points)
     return catmull_rom(points, ends="duplicate")
 
 
 _FAMILY_TITLES = {
     "polynomial": "one polynomial through all points",
     "cardinal": "Catmull-Rom spline",
+    "bezier": "Bézier curve of the points",
 }
 
 
@@ -339,7 +344,7 @@ class ControlExplorer(LessonExplorer):
     max_points = 12
     figsize = (10.0, 4.6)
 
-    def __init__(self, points, families=FAMILIES, **options):
+    def __init__(self, points, families=DEFAULT_FAMILIES, **options):
         self.families = families
         self._reference = None
         self._in_drag = False
@@ -431,13 +436,14 @@ class ControlExplorer(LessonExplorer):
             ghost.set_visible(moved)
 
 
-def explore_control(points, families=FAMILIES, **options) -> ControlExplorer:
+def explore_control(points, families=DEFAULT_FAMILIES, **options) -> ControlExplorer:
     """Lesson 00 (and 02): drag one point and see which part of each curve moves.
 
     One panel per family, side by side, with the same points: ``"polynomial"`` is
     ``interpolate_polynomial(points)`` (global control: every sample moves),
     ``"cardinal"`` is ``catmull_rom(points, ends="duplicate")`` (local control: only the
-    segments near the point). Drag in the first panel. The orange band is the part of the
+    segments near the point), ``"bezier"`` is ``BezierCurve(points)`` (global control:
+    everything but the two ends moves). Drag in the first panel. The orange band is the part of the
     curve that moved compared with the curve before the drag began (dashed grey); it stays
     after the release until the next drag, and ``reset()`` clears it.
 
