@@ -18,14 +18,18 @@ def send_mouse(explorer, name, xy, *, button=MouseButton.LEFT, shift=False, pixe
     """
     canvas = explorer.figure.canvas
     x, y = xy if pixels else explorer.figure.axes[0].transData.transform(xy)
+    motion = name == "motion_notify_event"
+    # like a browser, a motion event reports the buttons held: the left one while dragging
+    held = {button} if motion and getattr(explorer, "_drag_index", None) is not None else set()
     event = MouseEvent(
         name,
         canvas,
         x,
         y,
-        button=button if name != "motion_notify_event" else None,
+        button=None if motion else button,
         key="shift" if shift else None,
         modifiers={"shift"} if shift else None,
+        buttons=held if motion else None,
     )
     canvas.callbacks.process(name, event)
     return event

@@ -9,7 +9,7 @@ import matplotlib as mpl
 import numpy as np
 import pytest
 from explorer_helpers import POINTS5, assert_artists_finite, drag, send_mouse
-from matplotlib.backend_bases import MouseButton
+from matplotlib.backend_bases import MouseButton, MouseEvent
 from PIL import Image
 
 import splinelab as sl
@@ -545,3 +545,21 @@ def test_handler_errors_go_to_the_status_line(explorer, monkeypatch):
     monkeypatch.setattr(explorer, "_on_press", broken)
     send_mouse(explorer, "button_press_event", explorer.points[0])
     assert explorer.status.startswith("RuntimeError: boom")
+
+
+def test_a_release_outside_the_figure_ends_the_drag():
+    # ipympl reports the pressed buttons with every motion; a release outside the canvas
+    # sends no release event, so the next motion without the button must end the drag
+    explorer = explore_linear(POINTS5, mode="agg")
+    start = explorer.points[1].copy()
+    send_mouse(explorer, "button_press_event", start)
+    canvas = explorer.figure.canvas
+    x, y = explorer.figure.axes[0].transData.transform(start + 0.5)
+    held = MouseEvent("motion_notify_event", canvas, x, y, buttons={MouseButton.LEFT})
+    canvas.callbacks.process("motion_notify_event", held)
+    np.testing.assert_allclose(explorer.points[1], start + 0.5)
+    x, y = explorer.figure.axes[0].transData.transform(start + 1.0)
+    free = MouseEvent("motion_notify_event", canvas, x, y, buttons=set())
+    canvas.callbacks.process("motion_notify_event", free)
+    np.testing.assert_allclose(explorer.points[1], start + 0.5)  # no longer glued to the mouse
+    assert explorer._drag_index is None

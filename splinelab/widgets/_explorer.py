@@ -717,6 +717,11 @@ class Explorer:
             self.add_point(self._event_xy(event))
 
     def _on_motion(self, event) -> None:
+        buttons = getattr(event, "buttons", None)  # pressed buttons, where the backend says
+        if self._drag_index is not None and buttons is not None and MouseButton.LEFT not in buttons:
+            # the button was released outside the figure, where no release event reached us
+            self._end_drag()
+            return
         if self._drag_index is not None:
             self._hover_index = self._drag_index
             self._move(self._drag_index, self._event_xy(event), fit=False)
