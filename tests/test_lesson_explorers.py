@@ -636,3 +636,22 @@ def test_control_of_a_bezier_curve_is_global_except_at_its_ends():
     assert moved[0] == 0
     assert moved[-1] == 0
     assert share > 0.8  # all but the samples near the two ends
+
+
+def test_control_compares_each_drag_with_the_curve_when_it_began():
+    explorer = explore_control(SEVEN, mode="agg")
+    drag(explorer, 0, (0.0, 1.0))
+    first = explorer.readouts["share moved, cardinal"]
+    drag(explorer, 3, (3.0, 3.0))
+    second = explorer.readouts["share moved, cardinal"]
+    # moving P_3 of 7 touches the four segments around it; the first drag is not counted
+    spline = sl.catmull_rom
+    t = np.linspace(0, 1, 600)
+    before = explorer.points.copy()
+    before[3] = SEVEN[3]
+    moved = np.linalg.norm(
+        spline(explorer.points, ends="duplicate")(t) - spline(before, ends="duplicate")(t), axis=1
+    )
+    assert second == pytest.approx(np.mean(moved > 1e-9), abs=0.08)  # (a tolerance of 0.1 %)
+    assert second < 0.75
+    assert first < 0.5

@@ -400,6 +400,10 @@ class ControlExplorer(LessonExplorer):
             self._reference = self._current_samples() if same else None
         return super()._update(points, params, fit=fit)
 
+    def _end_drag(self):
+        self._in_drag = False  # the next drag compares with the curve as it is then
+        super()._end_drag()
+
     def reset(self):
         self._forget = True
         super().reset()
