@@ -34,6 +34,7 @@ __all__ = [
     "STYLES",
     "style_params",
     "use_style",
+    "current_style",
     "sample_curve",
     "draw_curve",
     "draw_control_polygon",
@@ -118,13 +119,24 @@ def style_params(name: str = "notebook") -> dict:
     return dict(STYLES[as_choice(name, "name", tuple(STYLES))])
 
 
+_current_style = "notebook"
+
+
+def current_style() -> str:
+    """The name of the style chosen by :func:`use_style` (``"notebook"`` until then)."""
+    return _current_style
+
+
 def use_style(name: str = "notebook") -> dict:
     """Switch every figure made from now on to one of the :data:`STYLES`.
 
-    Returns the rcParams that were set. Figures already made keep their style.
+    Explorers made afterwards use it too (unless given ``style=`` themselves). Returns the
+    rcParams that were set. Figures already made keep their style.
     """
+    global _current_style
     params = style_params(name)
     mpl.rcParams.update(params)
+    _current_style = name
     return params
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -98,3 +99,13 @@ def bpoly(control_points, extrapolate: bool = False):
 
     points = np.asarray(control_points, dtype=float)
     return BPoly(points[:, None, :], [0.0, 1.0], extrapolate=extrapolate)
+
+
+@pytest.fixture(autouse=True)
+def _notebook_style_after_each_test():
+    """A test that switches to the projector style must not restyle later tests' figures."""
+    yield
+    from splinelab import plotting
+
+    if plotting.current_style() != "notebook":
+        plotting.use_style("notebook")

@@ -340,8 +340,10 @@ def test_cubic_system_shows_the_live_solution():
     html = explorer.system_html.value
     assert "a_j (x)" in html
     assert "t³" in html
-    for value in (*solution.ravel(), *matrix.ravel()):
-        assert sl.widgets.format_value(float(value)) in html
+    for table in (solution, matrix):  # rounding noise next to the entries shows as 0
+        shown = np.where(np.abs(table) <= 1e-12 * np.abs(table).max(), 0.0, table)
+        for value in shown.ravel():
+            assert sl.widgets.format_value(float(value)) in html
     assert explorer.system_html in explorer.widget.children[1].children  # beside the figure
     assert [t.get_text() for t in explorer.drawings["labels"].texts][1] == "$P_1$, $t = 1/3$"
 

@@ -186,3 +186,20 @@ def test_derivative_panel_of_a_polygon_is_a_staircase(ax):
 def test_derivative_panel_labels_high_orders(ax):
     drawing = plotting.draw_derivative_panel(ax, sl.BezierCurve(POINTS5), 4)
     assert drawing.lines[0].get_label() == "$x^{(4)}(t)$"
+
+
+def test_use_style_switches_the_explorers_made_afterwards():
+    from splinelab.widgets import explore_linear
+
+    points = [[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]]
+    try:
+        plotting.use_style("notebook")
+        notebook = explore_linear(points, mode="agg").figure.axes[0].title.get_fontsize()
+        plotting.use_style("projector")
+        assert plotting.current_style() == "projector"
+        projector = explore_linear(points, mode="agg").figure.axes[0].title.get_fontsize()
+        explicit = explore_linear(points, mode="agg", style="notebook")
+    finally:
+        plotting.use_style("notebook")
+    assert projector > notebook
+    assert explicit.figure.axes[0].title.get_fontsize() == notebook

@@ -42,7 +42,7 @@ from matplotlib.figure import Figure
 from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 from .._validation import as_choice, as_int, as_points, as_real, as_vector
-from ..plotting import COLORS, style_params
+from ..plotting import COLORS, current_style, style_params
 
 __all__ = ["Explorer", "Frame", "MODES", "DRAG_NOTICE"]
 
@@ -145,8 +145,11 @@ def format_value(value) -> str:
         return str(int(value))
     array = np.asarray(value, dtype=float)
     if array.ndim == 0:
-        number = float(array)
+        number = float(array) + 0.0  # + 0.0 turns -0.0 into 0.0
         return f"{number:.4g}" if math.isfinite(number) else str(number)
+    finite = np.abs(array[np.isfinite(array)])
+    if finite.size:  # rounding noise (1e-15 next to 5.3) reads as 0, as it is
+        array = np.where(np.abs(array) <= 1e-12 * finite.max(), 0.0, array)
     if array.ndim == 1:
         return "(" + ", ".join(format_value(x) for x in array) + ")"
     return "[" + ", ".join(format_value(row) for row in array) + "]"
@@ -176,8 +179,10 @@ class Explorer:
         removes it (within ``min_points`` … ``max_points``).
     mode : {"auto", "widget", "inline", "agg"}
         See the module docstring; "auto" picks "widget" under ipympl, else "inline".
-    style : {"notebook", "projector"} or None
-        The figure's style (default "notebook"); None keeps the current rcParams.
+    style : {"notebook", "projector"}, "current" or None
+        The figure's style; the default "current" is the one chosen with
+        ``splinelab.plotting.use_style`` ("notebook" until then); None keeps the current
+        rcParams as they are.
     pick_radius : float
         How close (in screen pixels) the mouse must come to a point to grab it.
     blit : bool
@@ -198,7 +203,7 @@ class Explorer:
         *,
         editable: bool = True,
         mode: str = "auto",
-        style: str | None = "notebook",
+        style: str | None = "current",
         pick_radius: float = 12.0,
         blit: bool = True,
         **params,
@@ -231,6 +236,8 @@ class Explorer:
         frame = self._compute(self._points, self._params)
         _check_frame(frame)  # a bad initial configuration is the caller's error: raise
         self._frame = frame  # what build() draws first
+        if style == "current":
+            style = current_style()
         with mpl.rc_context(style_params(style) if style else {}):
             # Laid out by hand (see _relayout): a constrained layout on every draw would
             # double the cost of each frame for positions that rarely change.

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from html import escape
 
+import ipywidgets
 import matplotlib as mpl
 import numpy as np
 
@@ -182,10 +183,30 @@ def self_intersections(polyline, closed: bool = False) -> np.ndarray:
     return a[i][hit] + s[hit, None] * di[hit]
 
 
+def place_beside(explorer, side) -> None:
+    """Put ``side`` (an HTML table or derivation) to the right of the figure.
+
+    The row wraps: where the window is too narrow for both (a laptop with the file
+    browser open), ``side`` moves below the figure instead of being cut off.
+    """
+    children = list(explorer.widget.children)
+    children[1] = ipywidgets.HBox(
+        [children[1], side],
+        layout={"align_items": "flex-start", "flex_flow": "row wrap", "width": "100%"},
+    )
+    explorer.widget.children = tuple(children)
+
+
 def html_matrix(matrix, *, columns=None, rows=None, caption: str = "") -> str:
     """A small matrix as an HTML table, with optional column and row headers."""
     matrix = np.atleast_2d(np.asarray(matrix, dtype=float))
-    cell = 'style="padding: 0.15em 0.6em; text-align: right; font-family: monospace"'
+    finite = np.abs(matrix[np.isfinite(matrix)])
+    if finite.size:  # rounding noise next to the entries' size shows as 0
+        matrix = np.where(np.abs(matrix) <= 1e-12 * finite.max(), 0.0, matrix)
+    cell = (
+        'style="padding: 0.15em 0.6em; text-align: right; font-family: monospace; '
+        'white-space: nowrap"'
+    )
     head = ""
     if columns is not None:
         corner = "<th></th>" if rows is not None else ""

@@ -25,6 +25,7 @@ from .._validation import as_int, as_vector
 from ..bezier import BezierCurve, bernstein_basis, de_casteljau
 from ._controls import Slider, Toggle
 from ._explorer import Explorer, Frame, format_value
+from ._lessons_base import place_beside
 from .explorers import SAMPLES, BezierExplorer, _extent
 
 __all__ = [
@@ -113,13 +114,6 @@ def _line(ax, style="-", **kwargs):
 def _set_line(line, points) -> None:
     points = np.asarray(points, dtype=float).reshape(-1, 2)
     line.set_data(points[:, 0], points[:, 1])
-
-
-def _place_beside(explorer, side: ipywidgets.Widget) -> None:
-    """Put ``side`` (e.g. an HTML derivation) to the right of the figure."""
-    children = list(explorer.widget.children)
-    children[1] = ipywidgets.HBox([children[1], side], layout={"align_items": "flex-start"})
-    explorer.widget.children = tuple(children)
 
 
 def _add_controls(explorer, *widgets) -> None:
@@ -240,7 +234,7 @@ class QuadraticExplorer(Explorer):
         self.expansion = ipywidgets.HTML()  # apply() fills it, from the first frame on
         self.expansion.add_class("splinelab-expansion")
         super().__init__(points, **kwargs)
-        _place_beside(self, self.expansion)
+        place_beside(self, self.expansion)
 
     def build(self, figure):
         ax = figure.subplots()

@@ -20,8 +20,9 @@ from ..cardinal import ENDS, CardinalSpline
 from ..polynomial import polynomial_from_constraints, vandermonde
 from ._controls import Choice, Slider
 from ._explorer import Explorer, Frame
+from ._lessons_base import place_beside
 from .explorers import SAMPLES, CardinalExplorer, _extent
-from .lessons_bezier import _Artists, _Labels, _line, _place_beside, _scale, _set_line
+from .lessons_bezier import _Artists, _Labels, _line, _scale, _set_line
 
 __all__ = [
     "CatmullRomExplorer",
@@ -121,7 +122,7 @@ class SegmentExplorer(Explorer):
         self.system = ipywidgets.HTML()  # apply() fills it, from the first frame on
         self.system.add_class("splinelab-hermite-system")
         super().__init__(points, **kwargs)
-        _place_beside(self, self.system)
+        place_beside(self, self.system)
 
     def build(self, figure):
         ax = figure.subplots()

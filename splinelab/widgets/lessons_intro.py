@@ -159,7 +159,7 @@ def explore_fit(points, **options) -> FitExplorer:
 class ExtrapolationExplorer(LessonExplorer):
     """The cubic through 4 points, continued past ``[0, 1]``."""
 
-    parameters = (Slider("t", -0.5, 1.5, 0.01, 1.2, "t"),)
+    parameters = (Slider("t", -0.5, 1.5, 0.05, 1.2, "t"),)
     min_points = 4
     max_points = 4
     figsize = (8.0, 5.0)

@@ -34,6 +34,7 @@ from ._lessons_base import (
     fit_panel,
     html_matrix,
     line_width,
+    place_beside,
 )
 
 __all__ = [
@@ -86,12 +87,7 @@ class CubicSystemExplorer(LessonExplorer):
 
     def __init__(self, points, **options):
         super().__init__(points, **options)
-        controls, view, *rest = self.widget.children
-        self.widget.children = (
-            controls,
-            ipywidgets.HBox([view, self.system_html], layout={"align_items": "center"}),
-            *rest,
-        )
+        place_beside(self, self.system_html)
 
     def compute(self, points, params):
         nodes = np.linspace(0.0, 1.0, 4)
