@@ -406,7 +406,10 @@ class Explorer:
         xy = as_vector(xy, "xy", 2)
         n = self._points.shape[0]
         if n >= self.max_points:
-            self._set_status(f"{type(self).__name__} takes at most {self.max_points} points.")
+            self._set_status(
+                f"This figure takes at most {self.max_points} points: shift-click a point to "
+                "remove it first."
+            )
             return False
         index = self._insertion_index(xy) if index is None else as_int(index, "index")
         if not 0 <= index <= n:
@@ -419,8 +422,7 @@ class Explorer:
         minimum = self._minimum(self._params)
         if self._points.shape[0] <= minimum:
             self._set_status(
-                f"Cannot remove a point: {self._needs(self._params)} needs at least "
-                f"{minimum} points."
+                f"Cannot remove a point: this figure needs at least {minimum} points."
             )
             return False
         return self._update(np.delete(self._points, i, axis=0), self._params, fit=True)
