@@ -421,9 +421,7 @@ class Explorer:
         i = self._point_index(i)
         minimum = self._minimum(self._params)
         if self._points.shape[0] <= minimum:
-            self._set_status(
-                f"Cannot remove a point: this figure needs at least {minimum} points."
-            )
+            self._set_status(f"Cannot remove a point: this figure needs at least {minimum} points.")
             return False
         return self._update(np.delete(self._points, i, axis=0), self._params, fit=True)
 

@@ -183,6 +183,15 @@ def self_intersections(polyline, closed: bool = False) -> np.ndarray:
     return a[i][hit] + s[hit, None] * di[hit]
 
 
+def draw_segments(ax, color, **style):
+    """An empty ``LineCollection`` (shaded or residual segments), filled in place later."""
+    from matplotlib.collections import LineCollection
+
+    collection = LineCollection([], colors=color, **style)
+    ax.add_collection(collection, autolim=False)
+    return collection
+
+
 def place_beside(explorer, side) -> None:
     """Put ``side`` (an HTML table or derivation) to the right of the figure.
 

@@ -26,6 +26,7 @@ from ._lessons_base import (
     PointLabels,
     distance_to_polyline,
     draw_line,
+    draw_segments,
     extent_of,
     fit_panel,
     line_width,
@@ -63,14 +64,6 @@ def _diagonal(extent: np.ndarray) -> float:
     return float(np.hypot(*np.ptp(extent, axis=0)))
 
 
-def _faint_segments(ax, color, **style):
-    from matplotlib.collections import LineCollection
-
-    collection = LineCollection([], colors=color, **style)
-    ax.add_collection(collection, autolim=False)
-    return collection
-
-
 # ====================================================================== explore_fit
 class FitExplorer(LessonExplorer):
     """Interpolation (Catmull-Rom) and approximation (Bézier) of the same points."""
@@ -97,7 +90,7 @@ class FitExplorer(LessonExplorer):
         }
         self.drawings["points"].markers.set_label("points $P_i$ (drag)")
         self.drawings["control"].markers.set_label("the same points")
-        self._gaps = _faint_segments(right, PALETTE["vermillion"], linewidths=1.5, linestyles=":")
+        self._gaps = draw_segments(right, PALETTE["vermillion"], linewidths=1.5, linestyles=":")
         (self._worst,) = right.plot(
             [], [], "o", mfc="none", mec=PALETTE["vermillion"], ms=14, mew=2, zorder=6,
             label="largest distance",
@@ -363,7 +356,7 @@ class ControlExplorer(LessonExplorer):
                 [], [], "--", color=COLORS["polygon"], lw=line_width(0.7), zorder=2,
                 label="before the drag",
             )  # fmt: skip
-            shade = _faint_segments(
+            shade = draw_segments(
                 ax, PALETTE["orange"], linewidths=line_width(4.0), alpha=0.45, zorder=2,
                 capstyle="round", joinstyle="round", label="moved",
             )  # fmt: skip

@@ -30,6 +30,7 @@ from ._lessons_base import (
     LessonExplorer,
     PointLabels,
     draw_line,
+    draw_segments,
     extent_of,
     fit_panel,
     html_matrix,
@@ -51,14 +52,6 @@ __all__ = [
 ]
 
 _T_NAMES = ("0", "1/3", "2/3", "1")
-
-
-def _segments(ax, color, **style):
-    from matplotlib.collections import LineCollection
-
-    collection = LineCollection([], colors=color, **style)
-    ax.add_collection(collection, autolim=False)
-    return collection
 
 
 # ====================================================================== cubic system
@@ -201,7 +194,7 @@ class PointCountExplorer(LessonExplorer):
     def build(self, figure):
         ax = figure.subplots()
         frame = self._compute(self._points, self._params)
-        self._family = _segments(ax, COLORS["curve"], linewidths=line_width(0.5), alpha=0.3)
+        self._family = draw_segments(ax, COLORS["curve"], linewidths=line_width(0.8), alpha=0.45)
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, SAMPLES, label="cubic"),
             "quartic": draw_line(
@@ -222,7 +215,7 @@ class PointCountExplorer(LessonExplorer):
             ),
             "labels": PointLabels(ax, 5),
         }
-        self._residuals = _segments(ax, PALETTE["vermillion"], linewidths=line_width(0.8))
+        self._residuals = draw_segments(ax, PALETTE["vermillion"], linewidths=line_width(0.8))
         self._family.set_label("other cubics of the family")
         self._residuals.set_label("residuals $c(t_i) - P_i$")
         self.extra_artists = [self._family, self._residuals]
