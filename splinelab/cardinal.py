@@ -17,11 +17,13 @@ Its Bézier control points are::
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from ._validation import as_choice, as_points, as_real
-from .curve import PiecewisePolynomial
-from .hermite import CubicHermite
+from .curve import PiecewisePolynomial, power_basis, sample_matrix
+from .hermite import HERMITE_MATRIX, CubicHermite
 
 __all__ = ["ENDS", "cardinal_tangents", "CardinalSpline", "CatmullRomSpline", "catmull_rom"]
 
@@ -29,14 +31,39 @@ __all__ = ["ENDS", "cardinal_tangents", "CardinalSpline", "CatmullRomSpline", "c
 ENDS = ("control", "duplicate", "reflect")
 
 
-def _hermite_rows(p0, p1, m0, m1) -> list[np.ndarray]:
+def _hermite_coefficients(p0, p1, m0, m1, axis: int) -> np.ndarray:
     """Monomial coefficients ``a_0 … a_3`` of Hermite segments from ``p0`` to ``p1``.
 
     ``a_0 = p_i``, ``a_1 = m_i``, ``a_2 = 3 (p_{i+1} - p_i) - 2 m_i - m_{i+1}``,
-    ``a_3 = 2 (p_i - p_{i+1}) + m_i + m_{i+1}``: ``HERMITE_MATRIX`` applied to every segment.
+    ``a_3 = 2 (p_i - p_{i+1}) + m_i + m_{i+1}``: ``HERMITE_MATRIX`` applied to every
+    segment. The powers go on ``axis`` of the result. Filled in place with one temporary:
+    for 1e5 segments the temporaries of plain expressions cost more than the arithmetic.
     """
-    chord = p1 - p0
-    return [p0, m0, 3.0 * chord - (2.0 * m0 + m1), (m0 + m1) - 2.0 * chord]
+    shape = list(p0.shape)
+    shape.insert(axis, 4)
+    out = np.empty(shape)
+    a0, a1, a2, a3 = (out[(slice(None),) * axis + (k,)] for k in range(4))  # views
+    a0[...] = p0
+    a1[...] = m0
+    chord = np.subtract(p1, p0)
+    np.multiply(chord, 3.0, out=a2)
+    a2 -= m0
+    a2 -= m0
+    a2 -= m1
+    np.add(m0, m1, out=a3)
+    a3 -= chord
+    a3 -= chord
+    return out
+
+
+def hermite_weights(u: np.ndarray, order: int = 0) -> np.ndarray:
+    """Weights of ``[p_i, p_{i+1}, m_i, m_{i+1}]`` at ``u`` (or of their derivatives)."""
+    return power_basis(3, u, order) @ HERMITE_MATRIX
+
+
+@lru_cache(maxsize=64)
+def _hermite_sample_matrix(dimension: int, per_segment: int, order: int) -> np.ndarray:
+    return sample_matrix(hermite_weights(np.arange(per_segment) / per_segment, order), dimension)
 
 
 def cardinal_tangents(points, k: float = 0.5, *, closed: bool = False) -> np.ndarray:
@@ -121,14 +148,24 @@ class CardinalSpline(PiecewisePolynomial):
         """The tangents at the start and at the end of every segment, in its local parameter."""
         return self.tangents[:-1], self.tangents[1:]
 
+    def _sample_parts(self, per_segment: int, order: int):
+        # From the Hermite geometry [p_i, p_{i+1}, m_i, m_{i+1}] of every segment: a copy of
+        # the data, without the arithmetic and temporaries of the monomial coefficients.
+        p = self.knots
+        m0, m1 = self._segment_tangents()
+        geometry = np.hstack([p[:-1], p[1:], m0, m1])
+        matrix = _hermite_sample_matrix(self.dimension, per_segment, order)
+        end = hermite_weights(np.ones(1), order)[0] @ geometry[-1].reshape(4, -1)
+        return geometry, matrix, end
+
     def _compute_table(self) -> np.ndarray:  # (S, 4, d)
         p = self.knots
-        return np.stack(_hermite_rows(p[:-1], p[1:], *self._segment_tangents()), axis=1)
+        return _hermite_coefficients(p[:-1], p[1:], *self._segment_tangents(), axis=1)
 
     def _compute_by_coordinate(self) -> np.ndarray:  # (d, 4, S), built from transposed inputs
         p = np.ascontiguousarray(self.knots.T)
         m0, m1 = (np.ascontiguousarray(m.T) for m in self._segment_tangents())
-        return np.stack(_hermite_rows(p[:, :-1], p[:, 1:], m0, m1), axis=1)
+        return _hermite_coefficients(p[:, :-1], p[:, 1:], m0, m1, axis=1)
 
     def segment(self, i: int) -> CubicHermite:
         """Segment ``i`` as a :class:`CubicHermite` in its local parameter ``u ∈ [0, 1]``."""

@@ -106,22 +106,31 @@ def _monomial_values(by_coordinate: np.ndarray, t: np.ndarray) -> np.ndarray:
     return out.T
 
 
-@lru_cache(maxsize=64)
-def _sample_matrix(degree: int, dimension: int, per_segment: int, order: int) -> np.ndarray:
-    """The matrix ``K`` with ``table (S, (degree+1)·d) @ K = samples (S, per_segment·d)``.
-
-    ``K = kron(B.T, I_d)`` where ``B[j, p] = d^order/du^order u^p`` at ``u = j/per_segment``:
-    one matrix product yields every segment's samples already in curve order.
-    """
-    u = np.arange(per_segment) / per_segment
-    basis = np.zeros((per_segment, degree + 1))
+def power_basis(degree: int, u: np.ndarray, order: int = 0) -> np.ndarray:
+    """Rows ``d^order/du^order [1, u, u², …, u^degree]`` at the values ``u``."""
+    basis = np.zeros((u.shape[0], degree + 1))
     if order <= degree:
-        basis[:, order:] = _derivative_factors(degree, order) * u[:, None] ** np.arange(
-            degree + 1 - order
-        )
+        powers = np.arange(degree + 1 - order)
+        basis[:, order:] = _derivative_factors(degree, order) * u[:, None] ** powers
+    return basis
+
+
+def sample_matrix(basis: np.ndarray, dimension: int) -> np.ndarray:
+    """The matrix ``K`` with ``geometry (S, m·d) @ K = samples (S, per_segment·d)``.
+
+    ``basis[j, k]`` is the weight of the segment's ``k``-th geometry row (a coefficient, a
+    point, a tangent) at its ``j``-th sample; ``K = kron(basis.T, I_d)`` applies it to every
+    coordinate, so that one matrix product yields all samples already in curve order.
+    """
     matrix = np.kron(basis.T, np.eye(dimension))
     matrix.setflags(write=False)
     return matrix
+
+
+@lru_cache(maxsize=64)
+def _monomial_sample_matrix(degree: int, dimension: int, per_segment: int, order: int):
+    u = np.arange(per_segment) / per_segment
+    return sample_matrix(power_basis(degree, u, order), dimension)
 
 
 class PiecewisePolynomial(Curve):
@@ -253,17 +262,20 @@ class PiecewisePolynomial(Curve):
         per_segment = as_int(per_segment, "per_segment", minimum=1)
         order = as_int(order, "order", minimum=0)
         segments, dimension = self.n_segments, self.dimension
-        matrix = _sample_matrix(self.degree, dimension, per_segment, order)
+        geometry, matrix, end = self._sample_parts(per_segment, order)
         out = np.empty((segments * per_segment + 1, dimension))
-        flat = self._table.reshape(segments, -1)
-        np.matmul(flat, matrix, out=out[:-1].reshape(segments, per_segment * dimension))
-        if order <= self.degree:  # the last segment at u = 1
-            out[-1] = _derivative_factors(self.degree, order) @ self._table[-1, order:]
-        else:
-            out[-1] = 0.0
+        np.matmul(geometry, matrix, out=out[:-1].reshape(segments, per_segment * dimension))
+        out[-1] = end
         if order:
-            out *= float(segments) ** order
+            out *= float(segments) ** order  # chain rule: d/dt = S d/du
         return out
+
+    def _sample_parts(self, per_segment: int, order: int):
+        """``geometry (S, m·d)``, its sample matrix and the ``order``-th derivative in ``u``
+        of the last segment at ``u = 1``, for :meth:`sample`; here from the coefficients."""
+        matrix = _monomial_sample_matrix(self.degree, self.dimension, per_segment, order)
+        end = power_basis(self.degree, np.ones(1), order)[0] @ self._table[-1]
+        return self._table.reshape(self.n_segments, -1), matrix, end
 
     def _segment_index(self, i) -> int:
         i = as_int(i, "i")
