@@ -563,3 +563,16 @@ def test_a_release_outside_the_figure_ends_the_drag():
     canvas.callbacks.process("motion_notify_event", free)
     np.testing.assert_allclose(explorer.points[1], start + 0.5)  # no longer glued to the mouse
     assert explorer._drag_index is None
+
+
+def test_a_resize_lays_the_figure_out_again(monkeypatch):
+    from matplotlib.backend_bases import ResizeEvent
+
+    explorer = explore_linear(POINTS5, mode="agg")
+    figure = explorer.figure
+    layouts = []
+    monkeypatch.setattr(explorer._layout, "execute", lambda fig: layouts.append(fig))
+    figure.set_size_inches(4.0, 3.0)  # what ipympl does when the notebook is narrower
+    figure.canvas.callbacks.process("resize_event", ResizeEvent("resize_event", figure.canvas))
+    assert layouts == [figure]  # laid out again, for the new size
+    assert explorer.status == ""

@@ -254,10 +254,15 @@ class Explorer:
         self.apply(frame)
         self._fit_view(frame.extent)
         self._relayout()  # one layout pass, the costly part of making a figure
-        self._fit_view(frame.extent)  # the same view for the box the layout settled on
+        if self._fit_view(frame.extent):  # the same view for the box the layout settled on
+            self._relayout()  # new limits, new tick labels (e.g. a minus sign): room for them
+            self._fit_view(frame.extent)
         self._readout_html.value = self._readouts_html(frame.readouts)
         self._set_status(" ".join(frame.warnings))
         self.figure.canvas.mpl_connect("draw_event", self._on_draw)
+        # ipympl resizes the figure to the width of the notebook: lay it out again then,
+        # or tick labels laid out for the first size are cut off at the edges
+        self.figure.canvas.mpl_connect("resize_event", self._on_resize)
         for name in ("button_press_event", "motion_notify_event", "button_release_event"):
             self.figure.canvas.mpl_connect(name, self._on_mouse)
         self.figure.canvas.mpl_connect("figure_leave_event", self._on_leave)
@@ -736,6 +741,14 @@ class Explorer:
             self._set_hover(self._hit(event))
         else:
             self._set_hover(None)
+
+    def _on_resize(self, event) -> None:
+        try:
+            self._relayout()
+            self._fit_view(self._frame.extent)
+            self._request_redraw(force=True)
+        except Exception as exc:  # a failing handler must not go silent in the log
+            self._report(exc)
 
     def _on_leave(self, event) -> None:
         self._set_hover(None)

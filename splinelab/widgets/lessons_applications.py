@@ -311,7 +311,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     """Lesson 05: two carts on a closed track, at parameter speed and at constant speed."""
 
     parameters = (
-        Slider("time", 0.0, 1.0, 0.001, 0.0, "time"),
+        Slider("time", 0.0, 1.0, 0.01, 0.0, "time"),  # keyboard steps of 1 % of a lap
         Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
         Toggle("comb", False, "curvature comb"),
     )
@@ -365,7 +365,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         self.drawings["naive"].marker.set_label("cart at $t$ = time")
         self.drawings["constant"].marker.set_label("cart at constant speed")
         (self._breaks,) = ax.plot(
-            [], [], "D", ms=16, mfc="none", mec="black", mew=2.0, zorder=4,
+            [], [], "D", ms=11, mfc="none", mec="#555555", mew=1.5, zorder=2,
             label="curvature jumps ($G^2$ breaks)",
         )  # fmt: skip
         (self._naive_speed,) = panel.plot([], [], color=NAIVE_COLOR, label="$t$ = time: $|c'(t)|$")
@@ -621,7 +621,7 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     """
 
     parameters = (
-        Slider("t", 0.0, 1.0, 0.001, 0.0, "t"),
+        Slider("t", 0.0, 1.0, 0.01, 0.0, "t"),
         Choice("look", LOOKS, LOOKS[0], "look"),
         Slider("fov", 20.0, 160.0, 5.0, 70.0, "view angle °"),
         Toggle("constant_speed", True, "constant speed"),
