@@ -19,6 +19,9 @@ def _readme_commands() -> list[str]:
 
 
 def test_readme_opens_with_exactly_two_commands():
+    lines = (ROOT / "README.md").read_text().splitlines()
+    assert lines[0].startswith("# ")
+    assert next(line for line in lines[1:] if line.strip()) == "```bash"  # first, after the title
     commands = _readme_commands()
     assert len(commands) == 2
     assert "jupyter lab" in commands[0]
