@@ -1,7 +1,10 @@
-"""The lessons' explorers: one per curve family, all built on :class:`Explorer`.
+"""The generic explorer of each curve family, all built on :class:`Explorer`.
 
-Each ``explore_*`` function takes the initial points and the family's parameters and
-returns an explorer; put it last in a cell to show it.
+``explore_linear`` and ``explore_polynomial`` are here; ``explore_bezier`` and
+``explore_cardinal`` live in ``lessons_bezier`` and ``lessons_cardinal``, which add the
+lessons' extras (a play button, Catmull-Rom marked) to the classes defined here. Each
+``explore_*`` function takes the initial points and the family's parameters and returns an
+explorer; put it last in a cell to show it.
 """
 
 from __future__ import annotations
@@ -24,8 +27,6 @@ __all__ = [
     "CardinalExplorer",
     "explore_linear",
     "explore_polynomial",
-    "explore_bezier",
-    "explore_cardinal",
 ]
 
 #: Samples of every drawn curve: smooth on a projector, cheap to recompute.
@@ -262,14 +263,6 @@ class BezierExplorer(Explorer):
         self.drawings["bernstein"].update(frame.curve.degree, t)
 
 
-def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> BezierExplorer:
-    """Lesson 03: drag the control points; ``t`` runs the de Casteljau cascade.
-
-    Click to add a control point (the degree rises), shift-click to remove one.
-    """
-    return BezierExplorer(points, t=t, levels=levels, **options)
-
-
 class CardinalExplorer(Explorer):
     """Lesson 04: cardinal splines, tangents ``k (P_{i+1} - P_{i-1})``, local control."""
 
@@ -352,21 +345,3 @@ class CardinalExplorer(Explorer):
             comb.update(frame.curve)
         for artist in comb.artists:
             artist.set_visible(show)
-
-
-def explore_cardinal(
-    points,
-    k: float = 0.5,
-    ends: str = "control",
-    closed: bool = False,
-    t: float = 0.5,
-    comb: bool = False,
-    **options,
-) -> CardinalExplorer:
-    """Lesson 04: drag a point and only the nearby segments move (local control).
-
-    ``k`` is the strain (``k = 0.5`` is Catmull-Rom); the green arrows are the tangents
-    ``m_i / 3`` at the knots, i.e. the Bézier handles; the green polygon is the Bézier
-    form ``q_0 … q_3`` of the segment that holds ``c(t)``.
-    """
-    return CardinalExplorer(points, k=k, ends=ends, closed=closed, t=t, comb=comb, **options)
