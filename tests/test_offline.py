@@ -1,0 +1,86 @@
+"""The offline classroom: with splinelab installed, the lessons need no network.
+
+Every lesson runs top to bottom in a fresh kernel inside a network namespace of its own
+(``unshare --net``), where only the loopback device exists: every outbound connection is
+refused, and the runner first checks that it is. Needs util-linux's unshare and iproute2's
+ip (Debian has both) and the right to make the namespace (root, or unprivileged user
+namespaces); without them the test is skipped, except in CI, where it fails.
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
+
+
+def _missing(reason: str):
+    if os.environ.get("CI"):
+        pytest.fail(f"{reason} (CI is set: the offline test must run here)")
+    pytest.skip(reason)
+
+
+def _offline_shell() -> list[str]:
+    unshare, ip = shutil.which("unshare"), shutil.which("ip") or "/usr/sbin/ip"
+    if unshare is None or not Path(ip).exists():
+        _missing("needs unshare (util-linux) and ip (iproute2)")
+    probe = subprocess.run(
+        [unshare, "--net", "--map-root-user", "true"], capture_output=True, check=False
+    )
+    if probe.returncode != 0:
+        _missing(f"cannot make a network namespace here: {probe.stderr.decode().strip()}")
+    return [
+        unshare,
+        "--net",
+        "--map-root-user",
+        "sh",
+        "-c",
+        f'{ip} link set lo up && exec "$@"',
+        "sh",
+    ]
+
+
+def test_every_lesson_runs_with_outbound_connections_refused():
+    command = [
+        *_offline_shell(),
+        sys.executable,
+        str(ROOT / "tests" / "lesson_runner.py"),
+        "--offline",
+        *map(str, LESSONS),
+    ]
+    result = subprocess.run(
+        command, cwd=ROOT, capture_output=True, text=True, check=False, timeout=1800
+    )
+    report = f"$ {shlex.join(command)}\n{result.stdout}\n{result.stderr[-5000:]}"
+    assert result.returncode == 0, report
+    assert "offline: connections to" in result.stdout, report
+    for lesson in LESSONS:
+        assert f"ran {lesson.name}" in result.stdout, report
+
+
+def test_the_runner_notices_a_network_that_answers(monkeypatch):
+    # The check above is only worth something if the runner would notice a live network.
+    sys.path.insert(0, str(ROOT / "tests"))
+    try:
+        import lesson_runner
+    finally:
+        sys.path.remove(str(ROOT / "tests"))
+
+    class Connection:
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+    monkeypatch.setattr(lesson_runner.socket, "create_connection", lambda *a, **k: Connection())
+    with pytest.raises(SystemExit, match="not offline"):
+        lesson_runner.assert_offline()
