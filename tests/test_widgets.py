@@ -576,3 +576,16 @@ def test_a_resize_lays_the_figure_out_again(monkeypatch):
     figure.canvas.callbacks.process("resize_event", ResizeEvent("resize_event", figure.canvas))
     assert layouts == [figure]  # laid out again, for the new size
     assert explorer.status == ""
+
+
+def test_widget_mode_saves_the_figure_image_for_pages_without_a_kernel(widget_explorer):
+    # The saved widget state (the offline HTML edition) draws the canvas from _data_url.
+    widget_explorer.move_point(1, (1.5, 2.5))
+    bundle = widget_explorer._repr_mimebundle_()
+    canvas = widget_explorer.figure.canvas
+    prefix = "data:image/png;base64,"
+    assert canvas._data_url == prefix + bundle["image/png"]
+    image = Image.open(io.BytesIO(base64.b64decode(canvas._data_url[len(prefix) :])))
+    assert np.allclose(canvas._size, image.size)
+    state = canvas.get_state()
+    assert state["_data_url"] == canvas._data_url

@@ -454,7 +454,16 @@ class Explorer:
         bundle = self.widget._repr_mimebundle_(include=include, exclude=exclude)
         # The PNG stays in the saved notebook: GitHub, nbviewer and HTML exports show it
         # where there is no widget front end. No text/html: nbval would compare it.
-        bundle["image/png"] = base64.b64encode(self.to_png()).decode("ascii")
+        png = base64.b64encode(self.to_png()).decode("ascii")
+        bundle["image/png"] = png
+        if self.mode == "widget":
+            # A page that shows the saved widget state without a kernel (the offline HTML
+            # edition) draws the canvas from its saved image, as ipympl's own display does.
+            canvas = self.figure.canvas
+            ratio = getattr(canvas, "device_pixel_ratio", 1.0) or 1.0
+            width, height = self.figure.bbox.size
+            canvas._size = (width / ratio, height / ratio)
+            canvas._data_url = f"data:image/png;base64,{png}"
         bundle["text/plain"] = repr(self)
         return bundle
 

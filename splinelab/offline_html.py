@@ -1,0 +1,297 @@
+"""The offline HTML edition: every lesson as a web page that needs neither kernel nor network.
+
+    python -m splinelab.offline_html [OUTPUT] [--lessons DIR]
+
+runs each lesson top to bottom in a fresh kernel, saves the widgets' state with it, and
+writes ``OUTPUT/<lesson>.html`` (default ``build/offline-html``) with an ``index.html``.
+The pages show every figure and every control as the lesson left them; sliders can be moved
+but nothing recomputes, since there is no kernel. The JavaScript the pages need (the widget
+renderer, ipympl's canvas, RequireJS and MathJax) is copied beside them into ``_static/``,
+so the folder can be zipped, copied to a USB stick or put on any static web server, and
+opened with no network at all.
+
+Those files come from the npm registry, fetched once at pinned versions, checked against the
+registry's sha512 and kept in a cache (``--cache``, default ``~/.cache/splinelab/npm``).
+On a machine without the registry, fill the cache elsewhere with ``--fetch-only``
+and copy it over.
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import hashlib
+import html
+import os
+import re
+import sys
+import tarfile
+import time
+import urllib.request
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["ASSETS", "Asset", "build", "fetch_assets", "main"]
+
+REGISTRY = "https://registry.npmjs.org"
+
+
+@dataclass(frozen=True)
+class Asset:
+    """One npm package the pages need, and the files taken from it."""
+
+    name: str
+    version: str
+    integrity: str  # the registry's dist.integrity
+    licence: str
+    files: tuple[tuple[str, str], ...]  # (glob inside the package, folder under _static)
+
+    @property
+    def tarball(self) -> str:
+        base = self.name.rsplit("/", 1)[-1]
+        return f"{self.name}/-/{base}-{self.version}.tgz"
+
+
+ASSETS = (
+    Asset(
+        "requirejs",
+        "2.3.8",
+        "sha512-7/cTSLOdYkNBNJcDMWf+luFvMriVm7eYxp4BcFCsAX0wF421Vyce5SXP17c+Jd5otXKGNehIonFlyQXSowL6Mw==",
+        "MIT",
+        (("require.js", "."),),
+    ),
+    Asset(
+        # The widget renderer of ipywidgets 8 (widget protocol 2), with its fonts.
+        "@jupyter-widgets/html-manager",
+        "1.0.15",
+        "sha512-5thBIV6ymNgmPVOHvzx+gGy8ZSKmSazhtGw4/c4xJDVzRhG9PTeQsRjF3FUTopvFi//SABeNz1yp47bCrJ3CQA==",
+        "BSD-3-Clause",
+        # Its modules are named @jupyter-widgets/...: RequireJS maps that prefix to
+        # _static/widgets/, and the bundled fonts are looked up beside the module that
+        # asks for them (@jupyter-widgets/ and @jupyter-widgets/html-manager/dist/).
+        (
+            ("dist/embed-amd.js", "widgets/html-manager/dist"),
+            ("dist/embed.js.LICENSE.txt", "widgets/html-manager/dist"),
+            ("dist/*.woff2", "widgets/html-manager/dist"),
+            ("dist/*.woff", "widgets/html-manager/dist"),
+            ("dist/*.woff2", "widgets"),
+            ("dist/*.woff", "widgets"),
+        ),
+    ),
+    Asset(
+        # ipympl's front end: ipympl 0.10 asks for jupyter-matplotlib ^0.12.
+        "jupyter-matplotlib",
+        "0.12.0",
+        "sha512-0t1KY7psLrHVjIYnHmfzA5GZ1H7mBrLwTwEuTntsJlTSISvXkAAILC6zCZXcnAYqVzffiOIynB/P0dAWinoTfw==",
+        "BSD-3-Clause",
+        (("dist/index.js", "jupyter-matplotlib"), ("LICENSE", "jupyter-matplotlib")),
+    ),
+    Asset(
+        # One file with every TeX extension and SVG output: no fonts to fetch.
+        "mathjax",
+        "3.2.2",
+        "sha512-Bt+SSVU8eBG27zChVewOicYs7Xsdt40qm4+UpHyX7k0/O9NliPc+x77k1/FEsPsjKPZGJvtRZM1vO+geW0OhGw==",
+        "Apache-2.0",
+        (("es5/tex-svg-full.js", "mathjax"), ("LICENSE", "mathjax")),
+    ),
+)
+
+TEMPLATE = Path(__file__).with_name("_offline_html")
+LESSON = re.compile(r"^\d\d_[\w-]+\.ipynb$")
+BANNER = (
+    "Offline edition: every figure and control shows the state the lesson left it in. "
+    "Nothing recomputes here (there is no Python kernel); to drag points and move sliders, "
+    "open the lesson in JupyterLab or on Binder."
+)
+
+
+def _default_cache() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "splinelab" / "npm"
+
+
+def _check_integrity(data: bytes, asset: Asset) -> None:
+    algorithm, _, expected = asset.integrity.partition("-")
+    digest = base64.b64encode(hashlib.new(algorithm, data).digest()).decode()
+    if digest != expected:
+        raise ValueError(
+            f"{asset.name}@{asset.version}: the tarball's {algorithm} is {digest}, "
+            f"the pinned integrity is {expected}"
+        )
+
+
+def fetch_assets(cache: Path | None = None, registry: str = REGISTRY) -> dict[Asset, Path]:
+    """The pinned npm tarballs, downloaded once into ``cache`` and checked."""
+    cache = Path(cache) if cache is not None else _default_cache()
+    cache.mkdir(parents=True, exist_ok=True)
+    found = {}
+    for asset in ASSETS:
+        path = cache / asset.tarball.replace("/", "__")
+        if path.exists():
+            _check_integrity(path.read_bytes(), asset)
+        else:
+            url = f"{registry.rstrip('/')}/{asset.tarball}"
+            try:
+                with urllib.request.urlopen(url, timeout=120) as response:
+                    data = response.read()
+            except OSError as error:
+                raise OSError(
+                    f"cannot fetch {url} ({error}); fill the cache {cache} on a machine "
+                    "that reaches the npm registry (--fetch-only) and copy it here"
+                ) from error
+            _check_integrity(data, asset)
+            partial = path.with_suffix(".part")
+            partial.write_bytes(data)
+            partial.replace(path)
+        found[asset] = path
+    return found
+
+
+def _install_assets(tarballs: dict[Asset, Path], static: Path) -> None:
+    static.mkdir(parents=True, exist_ok=True)
+    notices = ["# Third-party files in this folder", ""]
+    for asset, tarball in tarballs.items():
+        with tarfile.open(tarball, "r:gz") as archive:
+            members = [m for m in archive.getmembers() if m.isfile()]
+            for pattern, folder in asset.files:
+                matched = [
+                    m
+                    for m in members
+                    if Path(m.name).relative_to("package").match(pattern)
+                    and Path(m.name).parent.relative_to("package") == Path(pattern).parent
+                ]
+                if not matched:
+                    raise FileNotFoundError(f"{asset.name}@{asset.version} has no {pattern}")
+                for member in matched:
+                    target = static / folder / Path(member.name).name
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    with archive.extractfile(member) as source:
+                        target.write_bytes(source.read())
+        notices.append(
+            f"- `{asset.name}` {asset.version} ({asset.licence}), "
+            f"https://www.npmjs.com/package/{asset.name}"
+        )
+    (static / "THIRD-PARTY.md").write_text("\n".join(notices) + "\n")
+
+
+def _execute(path: Path, timeout: int):
+    import nbformat
+    from nbclient import NotebookClient
+
+    notebook = nbformat.read(path, as_version=4)
+    client = NotebookClient(
+        notebook,
+        timeout=timeout,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(path.parent)}},
+        store_widget_state=True,
+    )
+    client.execute()
+    return notebook
+
+
+def _title(notebook, fallback: str) -> str:
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            match = re.search(r"^#\s+(.+)$", cell.source, re.M)
+            if match:
+                return re.sub(r"[*_`$]", "", match.group(1)).strip()
+    return fallback
+
+
+def _relink(page: str) -> str:
+    """Links between lessons point at the pages; the lessons' index at index.html."""
+    page = re.sub(r'href="(\d\d_[\w-]+)\.ipynb(#[^"]*)?"', r'href="\1.html\2"', page)
+    return re.sub(r'href="(?:\./)?README\.md(#[^"]*)?"', r'href="index.html\1"', page)
+
+
+def _index(titles: list[tuple[str, str]]) -> str:
+    items = "\n".join(
+        f'<li><a href="{html.escape(name)}">{html.escape(title)}</a></li>' for name, title in titles
+    )
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>splinelab: the lessons (offline edition)</title>
+<style>
+body {{ font-family: system-ui, sans-serif; max-width: 48rem; margin: 2rem auto;
+       padding: 0 1rem; line-height: 1.5; color: #222; }}
+li {{ margin: 0.4rem 0; }}
+.note {{ background: #f4f1e8; border-left: 4px solid #e69f00; padding: 0.6rem 1rem; }}
+</style></head>
+<body>
+<h1>splinelab: interpolating curves</h1>
+<p class="note">{html.escape(BANNER)}</p>
+<ol>
+{items}
+</ol>
+</body></html>
+"""
+
+
+def build(
+    output: Path | str = "build/offline-html",
+    lessons: Path | str | None = None,
+    cache: Path | None = None,
+    registry: str = REGISTRY,
+    timeout: int = 600,
+    log=print,
+) -> list[Path]:
+    """Write the offline edition into ``output``; return the pages written (index last)."""
+    from nbconvert import HTMLExporter
+
+    lessons = Path(lessons) if lessons is not None else Path.cwd() / "lessons"
+    paths = sorted(p for p in lessons.glob("*.ipynb") if LESSON.match(p.name))
+    if not paths:
+        raise ValueError(f"lessons must be a folder of lesson notebooks, found none in {lessons}")
+    output = Path(output)
+    output.mkdir(parents=True, exist_ok=True)
+    _install_assets(fetch_assets(cache, registry), output / "_static")
+
+    exporter = HTMLExporter(
+        template_name="splinelab-offline",
+        extra_template_basedirs=[str(TEMPLATE)],
+    )
+    written, titles = [], []
+    for path in paths:
+        start = time.perf_counter()
+        notebook = _execute(path, timeout)
+        page, _ = exporter.from_notebook_node(
+            notebook, resources={"splinelab_banner": BANNER, "static": "_static"}
+        )
+        target = output / path.with_suffix(".html").name
+        target.write_text(_relink(page), encoding="utf-8")
+        written.append(target)
+        titles.append((target.name, _title(notebook, path.stem)))
+        seconds = time.perf_counter() - start
+        log(f"wrote {target} ({target.stat().st_size // 1024} KiB, {seconds:.1f} s)")
+    index = output / "index.html"
+    index.write_text(_index(titles), encoding="utf-8")
+    written.append(index)
+    log(f"wrote {index}; open it in a browser, no server or network needed")
+    return written
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m splinelab.offline_html",
+        description="Export every lesson to HTML that needs neither kernel nor network.",
+    )
+    parser.add_argument("output", nargs="?", default="build/offline-html", type=Path)
+    parser.add_argument("--lessons", type=Path, default=Path("lessons"), help="lesson folder")
+    parser.add_argument("--cache", type=Path, default=None, help="npm tarball cache")
+    parser.add_argument("--registry", default=REGISTRY, help="npm registry to fetch from")
+    parser.add_argument(
+        "--fetch-only", action="store_true", help="only fill the cache, export nothing"
+    )
+    args = parser.parse_args(argv)
+    if args.fetch_only:
+        for asset, path in fetch_assets(args.cache, args.registry).items():
+            print(f"{asset.name}@{asset.version}: {path}")
+        return 0
+    build(args.output, args.lessons, args.cache, args.registry)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

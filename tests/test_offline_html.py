@@ -1,0 +1,199 @@
+"""The offline HTML edition: built with one command, opened with the network blocked.
+
+The build runs every lesson with its widget state and fetches the pinned npm files once
+(from the registry, checked against their sha512). Each page is then opened from disk in
+headless Chromium with every request that is not a local file aborted and recorded: no
+request may leave the machine, no local file may be missing, and every figure, control and
+formula must be drawn.
+"""
+
+from __future__ import annotations
+
+import base64
+import hashlib
+import json
+import re
+import tempfile
+from pathlib import Path
+
+import nbformat
+import pytest
+from test_browser import CHROMIUM, FLAGS, _requirements
+
+from splinelab import offline_html
+
+ROOT = Path(__file__).resolve().parents[1]
+LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+@pytest.fixture(scope="module")
+def edition(tmp_path_factory):
+    output = tmp_path_factory.mktemp("offline-html")
+    cache = tmp_path_factory.mktemp("npm-cache")
+    messages = []
+    pages = offline_html.build(output, ROOT / "lessons", cache=cache, log=messages.append)
+    return output, pages, messages
+
+
+def _explorer_outputs(lesson: Path) -> int:
+    """How many outputs of the stored lesson are explorers (a widget view with a PNG)."""
+    notebook = nbformat.read(lesson, as_version=4)
+    return sum(
+        1
+        for cell in notebook.cells
+        for output in cell.get("outputs", [])
+        if WIDGET_VIEW in output.get("data", {}) and "image/png" in output.get("data", {})
+    )
+
+
+# ------------------------------------------------------------------------ the build
+def test_build_writes_a_page_per_lesson_and_an_index(edition):
+    output, pages, messages = edition
+    assert [p.name for p in pages] == [p.with_suffix(".html").name for p in LESSONS] + [
+        "index.html"
+    ]
+    index = (output / "index.html").read_text()
+    for lesson in LESSONS:
+        assert f'href="{lesson.with_suffix(".html").name}"' in index
+    assert len(messages) == len(pages)
+
+
+def test_pages_keep_the_widget_state_and_load_scripts_only_from_beside_them(edition):
+    output, pages, _ = edition
+    for page in pages[:-1]:
+        text = page.read_text()
+        assert 'type="application/vnd.jupyter.widget-state+json"' in text, page.name
+        sources = re.findall(r"<script[^>]*\ssrc=\"([^\"]+)\"", text)
+        sources += re.findall(r"\.src\s*=\s*\"([^\"]+)\"", text)
+        sources += re.findall(r"<link[^>]*\shref=\"([^\"]+)\"", text)
+        assert sources, page.name
+        for source in sources:
+            assert not re.match(r"[a-z]+:", source), f"{page.name} loads {source}"
+            assert (output / source).is_file(), f"{page.name} loads {source}: missing"
+        assert "cdn" not in " ".join(sources).lower()
+
+
+def test_links_between_lessons_point_at_the_pages(edition):
+    _, pages, _ = edition
+    for page in pages[:-1]:
+        text = page.read_text()
+        assert not re.search(r'href="[^"]*\.ipynb', text), page.name
+        for target in re.findall(r'href="(\d\d_[\w-]+\.html)', text):
+            assert (page.parent / target).exists(), f"{page.name} links {target}"
+
+
+def test_the_pinned_canvas_front_end_is_the_one_ipympl_asks_for():
+    from ipympl._version import js_semver
+
+    (asset,) = [a for a in offline_html.ASSETS if a.name == "jupyter-matplotlib"]
+    major, minor, _ = asset.version.split(".")
+    assert js_semver.startswith("^")
+    wanted = js_semver[1:].split(".")
+    assert [major, minor] == wanted[:2], f"ipympl asks for {js_semver}, pinned {asset.version}"
+
+
+def test_widget_state_is_protocol_2_which_the_pinned_renderer_reads(edition):
+    _, pages, _ = edition
+    (renderer,) = [a for a in offline_html.ASSETS if a.name == "@jupyter-widgets/html-manager"]
+    assert renderer.version.startswith("1.")  # html-manager 1.x renders widget protocol 2
+    text = pages[0].read_text()
+    state = re.search(
+        r'<script type="application/vnd.jupyter.widget-state\+json">\s*(\{.*?\})\s*</script>',
+        text,
+        re.S,
+    )
+    assert json.loads(state.group(1))["version_major"] == 2
+
+
+def test_a_tarball_that_does_not_match_its_pin_is_refused(tmp_path):
+    asset = offline_html.ASSETS[0]
+    (tmp_path / asset.tarball.replace("/", "__")).write_bytes(b"not the package")
+    with pytest.raises(ValueError, match=rf"{asset.name}@{asset.version}: the tarball's sha512"):
+        offline_html.fetch_assets(tmp_path, registry="http://127.0.0.1:9/")
+
+
+def test_an_unreachable_registry_says_how_to_fill_the_cache(tmp_path):
+    with pytest.raises(OSError, match=r"cannot fetch .* fill the cache .*\(--fetch-only\)"):
+        offline_html.fetch_assets(tmp_path, registry="http://127.0.0.1:9/")
+
+
+def test_integrity_is_checked_with_the_registry_format():
+    data = b"splinelab"
+    digest = base64.b64encode(hashlib.sha512(data).digest()).decode()
+    asset = offline_html.Asset("x", "1.0.0", f"sha512-{digest}", "MIT", ())
+    offline_html._check_integrity(data, asset)  # no error
+    with pytest.raises(ValueError, match=r"x@1\.0\.0"):
+        offline_html._check_integrity(data + b"!", asset)
+
+
+def test_no_lessons_is_a_clear_error(tmp_path):
+    with pytest.raises(ValueError, match="lessons must be a folder of lesson notebooks"):
+        offline_html.build(tmp_path / "out", tmp_path, cache=tmp_path)
+
+
+# ------------------------------------------------------------- in the browser, offline
+FIGURES = """() => [...document.querySelectorAll('.jupyter-matplotlib-canvas-div')]
+    .map(div => div.querySelector('canvas'))  // the figure; the second canvas is for zooming
+    .map(c => {
+        const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let ink = 0;
+        for (let i = 0; i < data.length; i += 4) {
+            if (data[i + 3] > 0 && (data[i] < 200 || data[i + 1] < 200 || data[i + 2] < 200)) ink++;
+        }
+        return ink / (c.width * c.height);
+    })"""
+
+
+@pytest.mark.browser
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_page_shows_every_figure_with_the_network_blocked(edition, lesson):
+    sync_playwright = _requirements()
+    output, _, _ = edition
+    page_path = output / lesson.with_suffix(".html").name
+    explorers = _explorer_outputs(lesson)
+    left, failed, errors = [], [], []
+
+    def only_local_files(route):
+        if route.request.url.startswith("file://"):
+            route.continue_()
+        else:
+            left.append(route.request.url)
+            route.abort()
+
+    with sync_playwright() as playwright:
+        context = playwright.chromium.launch_persistent_context(
+            tempfile.mkdtemp(prefix="splinelab-chromium-"),
+            executable_path=str(CHROMIUM),
+            headless=True,
+            args=[*FLAGS, "--host-resolver-rules=MAP * ~NOTFOUND"],
+            viewport={"width": 1200, "height": 900},
+        )
+        try:
+            context.route("**/*", only_local_files)
+            page = context.new_page()
+            page.on("requestfailed", lambda request: failed.append(request.url))
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda error: errors.append(str(error)))
+            page.goto(page_path.as_uri())
+            page.wait_for_function(
+                f"document.querySelectorAll('.jupyter-matplotlib').length >= {explorers}"
+                " && document.querySelectorAll('mjx-container').length > 0",
+                timeout=60_000,
+            )
+            page.wait_for_timeout(500)  # the saved images decode
+            ink = page.evaluate(FIGURES)
+            formulas = page.locator("mjx-container").count()
+            math_errors = page.locator("mjx-merror").count()
+            sliders = page.locator(".widget-slider, .widget-hslider").count()
+        finally:
+            context.close()
+    assert left == [], f"requests left the machine: {left}"
+    assert failed == [], f"local files missing: {failed}"
+    assert errors == [], errors
+    assert len(ink) == explorers, f"{len(ink)} canvases drawn, {explorers} explorers saved"
+    assert all(share > 0.005 for share in ink), f"blank figures: {ink}"
+    assert formulas > 0
+    assert math_errors == 0
+    if explorers:
+        assert sliders > 0
