@@ -33,7 +33,7 @@ def edition(tmp_path_factory):
     cache = tmp_path_factory.mktemp("npm-cache")
     messages = []
     pages = offline_html.build(output, ROOT / "lessons", cache=cache, log=messages.append)
-    return output, pages, messages
+    return output, pages, messages, cache
 
 
 def _explorer_outputs(lesson: Path) -> int:
@@ -49,7 +49,7 @@ def _explorer_outputs(lesson: Path) -> int:
 
 # ------------------------------------------------------------------------ the build
 def test_build_writes_a_page_per_lesson_and_an_index(edition):
-    output, pages, messages = edition
+    output, pages, messages, _ = edition
     assert [p.name for p in pages] == [p.with_suffix(".html").name for p in LESSONS] + [
         "index.html"
     ]
@@ -60,7 +60,7 @@ def test_build_writes_a_page_per_lesson_and_an_index(edition):
 
 
 def test_pages_keep_the_widget_state_and_load_scripts_only_from_beside_them(edition):
-    output, pages, _ = edition
+    output, pages, _, _ = edition
     for page in pages[:-1]:
         text = page.read_text()
         assert 'type="application/vnd.jupyter.widget-state+json"' in text, page.name
@@ -75,7 +75,7 @@ def test_pages_keep_the_widget_state_and_load_scripts_only_from_beside_them(edit
 
 
 def test_links_between_lessons_point_at_the_pages(edition):
-    _, pages, _ = edition
+    _, pages, _, _ = edition
     for page in pages[:-1]:
         text = page.read_text()
         assert not re.search(r'href="[^"]*\.ipynb', text), page.name
@@ -94,7 +94,7 @@ def test_the_pinned_canvas_front_end_is_the_one_ipympl_asks_for():
 
 
 def test_widget_state_is_protocol_2_which_the_pinned_renderer_reads(edition):
-    _, pages, _ = edition
+    _, pages, _, _ = edition
     (renderer,) = [a for a in offline_html.ASSETS if a.name == "@jupyter-widgets/html-manager"]
     assert renderer.version.startswith("1.")  # html-manager 1.x renders widget protocol 2
     text = pages[0].read_text()
@@ -149,7 +149,7 @@ FIGURES = """() => [...document.querySelectorAll('.jupyter-matplotlib-canvas-div
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
 def test_page_shows_every_figure_with_the_network_blocked(edition, lesson):
     sync_playwright = _requirements()
-    output, _, _ = edition
+    output, _, _, _ = edition
     page_path = output / lesson.with_suffix(".html").name
     explorers = _explorer_outputs(lesson)
     left, failed, errors = [], [], []
@@ -197,3 +197,18 @@ def test_page_shows_every_figure_with_the_network_blocked(edition, lesson):
     assert math_errors == 0
     if explorers:
         assert sliders > 0
+
+
+def test_fetch_only_fills_the_cache_and_names_every_file(edition, tmp_path, capsys):
+    *_, source = edition
+    cache = tmp_path / "cache"
+    # the cache the edition was built from holds every tarball: copy it, no network needed
+    cache.mkdir()
+    for tarball in source.iterdir():
+        (cache / tarball.name).write_bytes(tarball.read_bytes())
+    registry = "http://127.0.0.1:9/"  # would refuse: everything must come from the cache
+    assert offline_html.main(["--fetch-only", "--cache", str(cache), "--registry", registry]) == 0
+    printed = capsys.readouterr().out.splitlines()
+    assert [line.split(":")[0] for line in printed] == [
+        f"{a.name}@{a.version}" for a in offline_html.ASSETS
+    ]
