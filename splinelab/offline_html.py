@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import base64
 import hashlib
-import html
 import os
 import re
 import sys
@@ -199,34 +198,48 @@ def _title(notebook, fallback: str) -> str:
     return fallback
 
 
-def _relink(page: str) -> str:
-    """Links between lessons point at the pages; the lessons' index at index.html."""
+def _relink(page: str, repository: str | None = None) -> str:
+    """Links between lessons point at the pages; the lessons' index at index.html.
+
+    Links that leave the lessons' folder (``../``) point at the repository online, when
+    its address is known: they are links to follow, never loaded by the page itself.
+    """
     page = re.sub(r'href="(\d\d_[\w-]+)\.ipynb(#[^"]*)?"', r'href="\1.html\2"', page)
-    return re.sub(r'href="(?:\./)?README\.md(#[^"]*)?"', r'href="index.html\1"', page)
+    page = re.sub(r'href="(?:\./)?README\.md(#[^"]*)?"', r'href="index.html\1"', page)
+    if repository:
+        page = re.sub(r'href="\.\./([^"]+)"', rf'href="{repository}/blob/HEAD/\1"', page)
+    return page
 
 
-def _index(titles: list[tuple[str, str]]) -> str:
-    items = "\n".join(
-        f'<li><a href="{html.escape(name)}">{html.escape(title)}</a></li>' for name, title in titles
-    )
-    return f"""<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<title>splinelab: the lessons (offline edition)</title>
-<style>
-body {{ font-family: system-ui, sans-serif; max-width: 48rem; margin: 2rem auto;
-       padding: 0 1rem; line-height: 1.5; color: #222; }}
-li {{ margin: 0.4rem 0; }}
-.note {{ background: #f4f1e8; border-left: 4px solid #e69f00; padding: 0.6rem 1rem; }}
-</style></head>
-<body>
-<h1>splinelab: interpolating curves</h1>
-<p class="note">{html.escape(BANNER)}</p>
-<ol>
-{items}
-</ol>
-</body></html>
-"""
+def _repository() -> str | None:
+    """The repository's address, from the installed package's metadata."""
+    from importlib.metadata import PackageNotFoundError, metadata
+
+    try:
+        entries = metadata("splinelab").get_all("Project-URL") or []
+    except PackageNotFoundError:  # pragma: no cover - a checkout that is not installed
+        return None
+    for entry in entries:
+        label, _, url = entry.partition(",")
+        if label.strip().lower() == "repository":
+            return url.strip()
+    return None  # pragma: no cover
+
+
+def _index_notebook(lessons: Path, titles: list[tuple[str, str]]):
+    """The lessons' README (or else a list of the lessons) as a notebook of one cell."""
+    import nbformat
+
+    readme = lessons / "README.md"
+    if readme.exists():
+        text = readme.read_text(encoding="utf-8")
+    else:
+        text = "# splinelab lessons\n\n" + "".join(
+            f"1. [{title}]({name})\n" for name, title in titles
+        )
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(text)])
+    notebook.metadata["title"] = "splinelab lessons (offline edition)"
+    return notebook
 
 
 def build(
@@ -252,21 +265,24 @@ def build(
         template_name="splinelab-offline",
         extra_template_basedirs=[str(TEMPLATE)],
     )
+    resources = {"splinelab_banner": BANNER, "static": "_static"}
+    repository = _repository()
     written, titles = [], []
     for path in paths:
         start = time.perf_counter()
         notebook = _execute(path, timeout)
-        page, _ = exporter.from_notebook_node(
-            notebook, resources={"splinelab_banner": BANNER, "static": "_static"}
-        )
+        page, _ = exporter.from_notebook_node(notebook, resources=dict(resources))
         target = output / path.with_suffix(".html").name
-        target.write_text(_relink(page), encoding="utf-8")
+        target.write_text(_relink(page, repository), encoding="utf-8")
         written.append(target)
         titles.append((target.name, _title(notebook, path.stem)))
         seconds = time.perf_counter() - start
         log(f"wrote {target} ({target.stat().st_size // 1024} KiB, {seconds:.1f} s)")
     index = output / "index.html"
-    index.write_text(_index(titles), encoding="utf-8")
+    page, _ = exporter.from_notebook_node(
+        _index_notebook(lessons, titles), resources=dict(resources)
+    )
+    index.write_text(_relink(page, repository), encoding="utf-8")
     written.append(index)
     log(f"wrote {index}; open it in a browser, no server or network needed")
     return written

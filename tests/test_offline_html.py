@@ -145,13 +145,9 @@ FIGURES = """() => [...document.querySelectorAll('.jupyter-matplotlib-canvas-div
     })"""
 
 
-@pytest.mark.browser
-@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_page_shows_every_figure_with_the_network_blocked(edition, lesson):
+def _open_offline(page_path: Path, explorers: int) -> dict:
+    """Open a page from disk with every non-file request aborted; what it drew."""
     sync_playwright = _requirements()
-    output, _, _, _ = edition
-    page_path = output / lesson.with_suffix(".html").name
-    explorers = _explorer_outputs(lesson)
     left, failed, errors = [], [], []
 
     def only_local_files(route):
@@ -182,21 +178,49 @@ def test_page_shows_every_figure_with_the_network_blocked(edition, lesson):
                 timeout=60_000,
             )
             page.wait_for_timeout(500)  # the saved images decode
-            ink = page.evaluate(FIGURES)
-            formulas = page.locator("mjx-container").count()
-            math_errors = page.locator("mjx-merror").count()
-            sliders = page.locator(".widget-slider, .widget-hslider").count()
+            return {
+                "left": left,
+                "failed": failed,
+                "errors": errors,
+                "ink": page.evaluate(FIGURES),
+                "formulas": page.locator("mjx-container").count(),
+                "math_errors": page.locator("mjx-merror").count(),
+                "sliders": page.locator(".widget-slider, .widget-hslider").count(),
+                "links": page.eval_on_selector_all("a[href]", "a => a.map(e => e.href)"),
+            }
         finally:
             context.close()
-    assert left == [], f"requests left the machine: {left}"
-    assert failed == [], f"local files missing: {failed}"
-    assert errors == [], errors
+
+
+def _assert_nothing_left_the_machine(seen: dict) -> None:
+    assert seen["left"] == [], f"requests left the machine: {seen['left']}"
+    assert seen["failed"] == [], f"local files missing: {seen['failed']}"
+    assert seen["errors"] == [], seen["errors"]
+    assert seen["formulas"] > 0
+    assert seen["math_errors"] == 0
+
+
+@pytest.mark.browser
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_page_shows_every_figure_with_the_network_blocked(edition, lesson):
+    output, *_ = edition
+    explorers = _explorer_outputs(lesson)
+    seen = _open_offline(output / lesson.with_suffix(".html").name, explorers)
+    _assert_nothing_left_the_machine(seen)
+    ink = seen["ink"]
     assert len(ink) == explorers, f"{len(ink)} canvases drawn, {explorers} explorers saved"
     assert all(share > 0.005 for share in ink), f"blank figures: {ink}"
-    assert formulas > 0
-    assert math_errors == 0
     if explorers:
-        assert sliders > 0
+        assert seen["sliders"] > 0
+
+
+@pytest.mark.browser
+def test_index_page_links_every_lesson_with_the_network_blocked(edition):
+    output, *_ = edition
+    seen = _open_offline(output / "index.html", explorers=0)
+    _assert_nothing_left_the_machine(seen)
+    local = {link.rsplit("/", 1)[-1] for link in seen["links"] if link.startswith("file://")}
+    assert {lesson.with_suffix(".html").name for lesson in LESSONS} <= local
 
 
 def test_fetch_only_fills_the_cache_and_names_every_file(edition, tmp_path, capsys):
