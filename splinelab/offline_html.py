@@ -30,7 +30,7 @@ import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["ASSETS", "Asset", "build", "fetch_assets", "main"]
+__all__ = ["ASSETS", "Asset", "build", "execute_lesson", "fetch_assets", "main"]
 
 REGISTRY = "https://registry.npmjs.org"
 
@@ -173,17 +173,24 @@ def _install_assets(tarballs: dict[Asset, Path], static: Path) -> None:
     (static / "THIRD-PARTY.md").write_text("\n".join(notices) + "\n")
 
 
-def _execute(path: Path, timeout: int):
+def execute_lesson(path: Path | str, timeout: int = 600, widget_state: bool = False):
+    """Run a lesson top to bottom in a fresh kernel, in its own folder; the executed notebook.
+
+    What "Restart kernel and run all" does, with the widgets' state saved into the
+    notebook's metadata when ``widget_state`` is true. An error in a cell raises nbclient's
+    ``CellExecutionError``, naming the cell.
+    """
     import nbformat
     from nbclient import NotebookClient
 
+    path = Path(path)
     notebook = nbformat.read(path, as_version=4)
     client = NotebookClient(
         notebook,
         timeout=timeout,
         kernel_name="python3",
         resources={"metadata": {"path": str(path.parent)}},
-        store_widget_state=True,
+        store_widget_state=widget_state,
     )
     client.execute()
     return notebook
@@ -270,7 +277,7 @@ def build(
     written, titles = [], []
     for path in paths:
         start = time.perf_counter()
-        notebook = _execute(path, timeout)
+        notebook = execute_lesson(path, timeout, widget_state=True)
         page, _ = exporter.from_notebook_node(notebook, resources=dict(resources))
         target = output / path.with_suffix(".html").name
         target.write_text(_relink(page, repository), encoding="utf-8")

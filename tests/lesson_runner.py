@@ -5,8 +5,8 @@
 Used where the test suite itself cannot run: CI runs it in a virtual environment made
 from binder/requirements.txt alone (no test extras), and tests/test_offline.py runs it with
 every outbound connection refused (``--offline`` first checks that they are). A lesson
-fails on an error in any cell or on anything written to stderr. Needs only what the lessons
-need, plus nbclient (which JupyterLab brings).
+fails on an error in any cell or on anything written to stderr. Needs only splinelab and
+what it depends on (nbclient comes with JupyterLab).
 """
 
 from __future__ import annotations
@@ -17,9 +17,9 @@ import sys
 import time
 from pathlib import Path
 
-import nbformat
-from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError
+
+from splinelab.offline_html import execute_lesson
 
 # Addresses outside this machine that answer on any normal network.
 PROBES = [("1.1.1.1", 443), ("8.8.8.8", 53), ("pypi.org", 443)]
@@ -38,16 +38,9 @@ def assert_offline() -> None:
 
 
 def run(path: Path, timeout: int = 600) -> float:
-    """Execute one lesson in place in memory; return the seconds it took."""
-    notebook = nbformat.read(path, as_version=4)
-    client = NotebookClient(
-        notebook,
-        timeout=timeout,
-        kernel_name="python3",
-        resources={"metadata": {"path": str(path.parent)}},
-    )
+    """Execute one lesson (in memory: the file is not touched); return the seconds it took."""
     start = time.perf_counter()
-    client.execute()
+    notebook = execute_lesson(path, timeout)
     seconds = time.perf_counter() - start
     for index, cell in enumerate(notebook.cells):
         for output in cell.get("outputs", []):
