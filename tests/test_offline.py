@@ -84,3 +84,53 @@ def test_the_runner_notices_a_network_that_answers(monkeypatch):
     monkeypatch.setattr(lesson_runner.socket, "create_connection", lambda *a, **k: Connection())
     with pytest.raises(SystemExit, match="not offline"):
         lesson_runner.assert_offline()
+
+
+@pytest.mark.browser
+def test_jupyterlab_runs_a_lesson_without_asking_the_network(tmp_path):
+    # The browser side of the classroom: JupyterLab, the widgets and ipympl come from the
+    # local server; every request to another host is recorded and refused.
+    from test_browser import CHROMIUM, FLAGS, TIMEOUT_MS, _requirements, _wait_idle, jupyter_lab
+
+    sync_playwright = _requirements()
+    lesson = ROOT / "lessons" / "03_bezier.ipynb"
+    shutil.copy(lesson, tmp_path / lesson.name)
+    explorers = lesson.read_text().count('"application/vnd.jupyter.widget-view+json"')
+    refused = []
+
+    def only_this_machine(route):
+        host = route.request.url.split("/")[2].split(":")[0]
+        if host in {"127.0.0.1", "localhost"}:
+            route.continue_()
+        else:
+            refused.append(route.request.url)
+            route.abort()
+
+    with jupyter_lab(tmp_path) as (base, token, _), sync_playwright() as playwright:
+        context = playwright.chromium.launch_persistent_context(
+            str(tmp_path / "chromium-profile"),
+            executable_path=str(CHROMIUM),
+            headless=True,
+            args=FLAGS,
+            viewport={"width": 1400, "height": 1000},
+        )
+        try:
+            context.route("**/*", only_this_machine)
+            page = context.new_page()
+            page.set_default_timeout(TIMEOUT_MS)
+            page.goto(f"{base}/lab/tree/{lesson.name}?token={token}")
+            page.wait_for_selector(".jp-Notebook")
+            _wait_idle(page)
+            page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
+            page.wait_for_function(
+                f"document.querySelectorAll('.splinelab-explorer canvas').length >= {explorers}",
+                timeout=TIMEOUT_MS,
+            )
+            _wait_idle(page)
+            drawn = page.locator(".splinelab-explorer .jupyter-matplotlib-figure").count()
+            formulas = page.locator("mjx-container").count()
+        finally:
+            context.close()
+    assert refused == [], f"JupyterLab asked the network for {refused}"
+    assert drawn == explorers
+    assert formulas > 0
