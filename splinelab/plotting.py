@@ -7,7 +7,9 @@ interactive figure never re-plots. This module draws; it knows nothing of widget
 mouse events (that is :mod:`splinelab.widgets`).
 
 One style serves all lessons: ``use_style("projector")`` for the lecture hall (thick
-lines, large fonts), ``use_style("notebook")`` for a laptop. Colours come from the
+lines, large fonts), ``use_style("notebook")`` for a laptop; the environment variable
+``SPLINELAB_STYLE`` (e.g. ``SPLINELAB_STYLE=projector``) chooses the style at import, so
+that a lecturer restyles every lesson without editing one. Colours come from the
 Okabe-Ito palette, which stays distinguishable for the common colour-vision
 deficiencies and in greyscale.
 """
@@ -15,6 +17,7 @@ deficiencies and in greyscale.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 
 import matplotlib as mpl
@@ -35,6 +38,7 @@ __all__ = [
     "style_params",
     "use_style",
     "current_style",
+    "style_from_environment",
     "sample_curve",
     "draw_curve",
     "draw_control_polygon",
@@ -138,6 +142,21 @@ def use_style(name: str = "notebook") -> dict:
     mpl.rcParams.update(params)
     _current_style = name
     return params
+
+
+def style_from_environment() -> str | None:
+    """Apply the style named by the environment variable ``SPLINELAB_STYLE``, if set.
+
+    Runs once when the module is imported; returns the style applied, or None.
+    """
+    name = os.environ.get("SPLINELAB_STYLE", "").strip()
+    if not name:
+        return None
+    use_style(as_choice(name, "the environment variable SPLINELAB_STYLE", tuple(STYLES)))
+    return name
+
+
+style_from_environment()
 
 
 def _line_width(scale: float = 1.0) -> float:

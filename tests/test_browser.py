@@ -285,3 +285,105 @@ def test_slider_and_drag_in_jupyterlab(tmp_path):
             if kernel is not None:
                 kernel.close()
             context.close()
+
+
+#: the indices of the cells on screen (a slideshow hides the others)
+VISIBLE_CELLS = """[...document.querySelectorAll('.jp-Notebook .jp-Cell')]
+    .map((cell, i) => [i, cell.offsetParent !== null
+        && getComputedStyle(cell).visibility !== 'hidden'])
+    .filter(([, shown]) => shown).map(([i]) => i)"""
+
+
+def _visible_cells(page) -> list[int]:
+    return page.evaluate(f"() => {VISIBLE_CELLS}")
+
+
+def test_a_lesson_as_slides_keeps_its_figures_live(tmp_path):
+    """Lecture mode: lesson 04's first section, presented with jupyterlab-slideshow."""
+    sync_playwright = _requirements()
+    lesson = nbformat.read(ROOT / "lessons" / "04_cardinal.ipynb", as_version=4)
+    starts = [i for i, c in enumerate(lesson.cells) if c.source.startswith("## ")]
+    lesson.cells = lesson.cells[: starts[1]]  # title, setup and section 1
+    notes = [i for i, c in enumerate(lesson.cells) if c.source.startswith("**Lecturer's notes")]
+    assert notes, "the lesson carries lecturer's notes"
+    nbformat.write(lesson, tmp_path / "lecture.ipynb")
+    with jupyter_lab(tmp_path) as (base, token, runtime), sync_playwright() as playwright:
+        context = playwright.chromium.launch_persistent_context(
+            str(tmp_path / "chromium-profile"),
+            executable_path=str(CHROMIUM),
+            headless=True,
+            chromium_sandbox=False,
+            args=FLAGS,
+            viewport={"width": 1400, "height": 1000},
+        )
+        page = context.new_page()
+        page.set_default_timeout(TIMEOUT_MS)
+        kernel = None
+        try:
+            page.goto(f"{base}/lab/tree/lecture.ipynb?token={token}")
+            page.wait_for_selector(".jp-Notebook")
+            _wait_idle(page)
+            if not page.evaluate("window.jupyterapp.commands.hasCommand('deck:start')"):
+                _missing('jupyterlab-slideshow is not installed; `pip install -e ".[lecture]"`')
+            # in the notebook the notes are folded away: a placeholder, not their text
+            folded = page.evaluate(
+                """(i) => {
+                    const cell = document.querySelectorAll('.jp-Notebook .jp-Cell')[i];
+                    const text = cell.querySelector('.jp-RenderedMarkdown');
+                    return cell.querySelector('.jp-InputPlaceholder') !== null
+                        && (text === null || text.offsetParent === null);
+                }""",
+                notes[0],
+            )
+            assert folded, "the lecturer's notes are open in the students' notebook"
+            page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
+            canvas = page.locator(".splinelab-explorer canvas").last
+            canvas.wait_for(state="visible")
+            _wait_for_readout(page, "k", "0.5")
+            _wait_idle(page)
+            kernel = Kernel(base, token, runtime)
+
+            # present from the first cell: the title alone, no figure
+            page.evaluate("window.jupyterapp.shell.currentWidget.content.activeCellIndex = 0")
+            page.evaluate("window.jupyterapp.commands.execute('deck:start')")
+            page.wait_for_selector(".jp-Deck")
+            page.wait_for_function(f"() => {VISIBLE_CELLS}.join() === '0'")
+            assert not canvas.is_visible()
+            shown = set()
+            for _ in range(6):  # Space: to the next fragment, subslide or slide
+                page.evaluate(
+                    "window.jupyterapp.commands.execute('deck:go',"
+                    " {direction: 'down', alternate: 'forward'})"
+                )
+                page.wait_for_timeout(700)
+                shown.update(_visible_cells(page))
+                if canvas.is_visible():
+                    break
+            assert canvas.is_visible(), "no slide showed the explorer"
+            assert 0 not in _visible_cells(page), "the title is still on screen"
+            assert not shown & set(notes), "a lecturer's note reached the slides"
+            page.wait_for_timeout(500)
+            before = _pixels(canvas)
+
+            # on the slide, the keyboard moves the k slider and the figure follows
+            handle = page.locator(".splinelab-explorer .noUi-handle").first
+            handle.focus()
+            page.keyboard.press("ArrowRight")
+            _wait_for_readout(page, "k", "0.55")
+            explorer = "[v for v in Out.values() if hasattr(v, 'params')][-1]"
+            assert kernel.value(f"float({explorer}.params['k'])") == pytest.approx(0.55)
+            page.wait_for_timeout(500)
+            after = _pixels(canvas)
+            assert (after != before).any(axis=2).sum() > 100, "the figure did not change"
+            assert page.locator(".jp-Deck").count() >= 1, "the slideshow ended"
+            ARTIFACTS.mkdir(exist_ok=True)
+            page.screenshot(path=str(ARTIFACTS / "browser-lecture.png"))
+        except Exception:
+            ARTIFACTS.mkdir(exist_ok=True)
+            page.screenshot(path=str(ARTIFACTS / "browser-lecture-failure.png"), full_page=True)
+            shutil.copy(tmp_path / "jupyter.log", ARTIFACTS / "browser-lecture-failure-jupyter.log")
+            raise
+        finally:
+            if kernel is not None:
+                kernel.close()
+            context.close()

@@ -1,0 +1,166 @@
+"""Lecture mode: every lesson can be presented as slides, a section at a time, with the
+lecturer's notes kept off the slides; the projector style can be chosen without editing
+a lesson.
+
+(The real-browser test that presents a lesson with live figures is in test_browser.py.)
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+LESSONS = ROOT / "lessons"
+NOTEBOOKS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
+SLIDE_TYPES = {"slide", "subslide", "fragment", "-", "skip", "notes"}
+MARKER = "**Lecturer's notes.**"
+
+
+def text(cell) -> str:
+    return "".join(cell["source"])
+
+
+def slide_type(cell):
+    return cell["metadata"].get("slideshow", {}).get("slide_type")
+
+
+def is_notes(cell) -> bool:
+    return cell["cell_type"] == "markdown" and text(cell).startswith(MARKER)
+
+
+@pytest.fixture(params=NOTEBOOKS, ids=lambda p: p.stem)
+def cells(request):
+    return json.loads(request.param.read_text())["cells"]
+
+
+def test_every_cell_has_a_slide_type_and_the_first_opens_a_slide(cells):
+    kinds = [slide_type(c) for c in cells]
+    assert set(kinds) <= SLIDE_TYPES, set(kinds) - SLIDE_TYPES
+    assert kinds[0] == "slide"
+
+
+def test_every_section_heading_starts_a_slide_and_subheadings_a_subslide(cells):
+    for cell in cells:
+        if cell["cell_type"] != "markdown":
+            continue
+        if re.match(r"#{1,2} ", text(cell)):
+            assert slide_type(cell) == "slide", text(cell)[:60]
+        elif text(cell).startswith("### "):
+            assert slide_type(cell) == "subslide", text(cell)[:60]
+        else:
+            assert slide_type(cell) != "slide", f"a slide without a heading: {text(cell)[:60]}"
+
+
+def test_every_section_has_hidden_notes_with_something_to_do_and_to_ask(cells):
+    starts = [i for i, c in enumerate(cells) if slide_type(c) == "slide"]
+    assert len(starts) >= 5
+    for start, end in zip(starts, starts[1:] + [len(cells)]):
+        heading = text(cells[start]).split("\n", 1)[0]
+        notes = [c for c in cells[start:end] if is_notes(c)]
+        assert len(notes) == 1, f"{heading}: {len(notes)} notes cells"
+        (note,) = notes
+        assert cells[start + 1] is note, f"{heading}: the notes come right after the heading"
+        assert slide_type(note) == "notes"
+        assert note["metadata"].get("jupyter", {}).get("source_hidden") is True
+        assert re.search(r"\*\*(Drag|Show):\*\* \S", text(note)), heading
+        assert "**Ask the room:**" in text(note), heading
+        assert "?" in text(note), f"{heading}: no question for the room"
+        assert "**Land:**" in text(note), heading
+    notes = [c for c in cells if slide_type(c) == "notes"]
+    assert all(is_notes(c) for c in notes), "a notes cell without the marker"
+
+
+def test_notes_differ_from_section_to_section(cells):
+    notes = [text(c) for c in cells if is_notes(c)]
+    assert len(set(notes)) == len(notes)
+
+
+def test_setup_and_solutions_are_off_the_slides_and_every_figure_is_on_them(cells):
+    code = [c for c in cells if c["cell_type"] == "code"]
+    assert slide_type(code[0]) == "skip", "the setup cell is not a slide"
+    for cell in code:
+        if "solution" in cell["metadata"].get("tags", []):
+            assert slide_type(cell) == "skip", text(cell)[:60]
+        if "sw.explore_" in text(cell):
+            assert slide_type(cell) in {"subslide", "-", "fragment"}, text(cell)[:60]
+
+
+def test_every_figure_has_a_subslide_of_its_own(cells):
+    """Two live figures never share a (sub)slide: one fills a projector screen."""
+    on_this_slide = 0
+    for cell in cells:
+        if slide_type(cell) in {"slide", "subslide"}:
+            on_this_slide = 0
+        if cell["cell_type"] == "code" and "sw.explore_" in text(cell):
+            on_this_slide += 1
+            assert on_this_slide == 1, text(cell)[:60]
+
+
+def test_the_lecture_extra_brings_the_presenter_and_the_tests_use_it():
+    extras = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"
+    ]
+    (presenter,) = extras["lecture"]
+    assert presenter.startswith("jupyterlab-slideshow")
+    assert presenter in extras["test"]
+
+
+def test_the_lecturers_guide_covers_every_lesson():
+    guide = (LESSONS / "README.md").read_text()
+    assert 'pip install -e ".[lecture]"' in guide
+    assert "SPLINELAB_STYLE=projector" in guide
+    section = guide[guide.index("## For the lecturer") :]
+    for path in NOTEBOOKS:
+        assert f"]({path.name})" in section, path.name
+
+
+def _style_at_import(value):
+    env = {k: v for k, v in os.environ.items() if k != "SPLINELAB_STYLE"}
+    if value is not None:
+        env["SPLINELAB_STYLE"] = value
+    env["MPLBACKEND"] = "agg"
+    return subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import matplotlib as mpl; from splinelab import plotting; "
+            "print(plotting.current_style(), mpl.rcParams['lines.linewidth'])",
+        ],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+def test_the_environment_chooses_the_projector_style_at_import():
+    projector = _style_at_import("projector")
+    assert projector.returncode == 0, projector.stderr
+    assert projector.stdout.split() == ["projector", "3.0"]
+    default = _style_at_import(None)
+    style, width = default.stdout.split()
+    assert style == "notebook"
+    assert float(width) != 3.0, "without the variable nothing changes"
+
+
+def test_an_unknown_style_in_the_environment_is_a_clear_error():
+    result = _style_at_import("poster")
+    assert result.returncode != 0
+    assert "SPLINELAB_STYLE must be one of 'notebook', 'projector'; got 'poster'" in (result.stderr)
+
+
+def test_style_from_environment_applies_and_reports(monkeypatch):
+    from splinelab import plotting
+
+    monkeypatch.setenv("SPLINELAB_STYLE", " projector ")
+    assert plotting.style_from_environment() == "projector"
+    assert plotting.current_style() == "projector"
+    monkeypatch.setenv("SPLINELAB_STYLE", "")
+    assert plotting.style_from_environment() is None
+    assert plotting.current_style() == "projector"  # unset leaves the style alone
