@@ -349,7 +349,7 @@ def test_a_lesson_as_slides_keeps_its_figures_live(tmp_path):
             page.wait_for_selector(".jp-Deck")
             page.wait_for_function(f"() => {VISIBLE_CELLS}.join() === '0'")
             assert not canvas.is_visible()
-            shown = set()
+            shown = set(_visible_cells(page))
             for _ in range(6):  # Space: to the next fragment, subslide or slide
                 page.evaluate(
                     "window.jupyterapp.commands.execute('deck:go',"
@@ -376,6 +376,21 @@ def test_a_lesson_as_slides_keeps_its_figures_live(tmp_path):
             after = _pixels(canvas)
             assert (after != before).any(axis=2).sum() > 100, "the figure did not change"
             assert page.locator(".jp-Deck").count() >= 1, "the slideshow ended"
+            for _ in range(3):  # the rest of the section: every cell meant for the room
+                page.evaluate(
+                    "window.jupyterapp.commands.execute('deck:go',"
+                    " {direction: 'down', alternate: 'forward'})"
+                )
+                page.wait_for_timeout(700)
+                shown.update(_visible_cells(page))
+            hidden = {"skip", "notes"}
+            meant = {
+                i
+                for i, c in enumerate(lesson.cells)
+                if c.metadata.get("slideshow", {}).get("slide_type") not in hidden
+            }
+            assert meant <= shown, f"cells never on a slide: {sorted(meant - shown)}"
+            assert not shown & set(notes)
             ARTIFACTS.mkdir(exist_ok=True)
             page.screenshot(path=str(ARTIFACTS / "browser-lecture.png"))
         except Exception:

@@ -18,7 +18,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = ROOT / "lessons"
 NOTEBOOKS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
-SLIDE_TYPES = {"slide", "subslide", "fragment", "-", "skip", "notes"}
+#: None continues the current slide: nbconvert and RISE read it as "-", and
+#: jupyterlab-slideshow reads only that form (it hides a cell whose slide_type is "-")
+SLIDE_TYPES = {"slide", "subslide", "fragment", "skip", "notes", None}
 MARKER = "**Lecturer's notes.**"
 
 
@@ -41,7 +43,10 @@ def cells(request):
 
 def test_every_cell_has_a_slide_type_and_the_first_opens_a_slide(cells):
     kinds = [slide_type(c) for c in cells]
+    assert "-" not in kinds, "the slideshow would hide these cells: leave slide_type unset"
     assert set(kinds) <= SLIDE_TYPES, set(kinds) - SLIDE_TYPES
+    for cell in cells:
+        assert "slideshow" not in cell["metadata"] or slide_type(cell) is not None
     assert kinds[0] == "slide"
 
 
@@ -88,7 +93,7 @@ def test_setup_and_solutions_are_off_the_slides_and_every_figure_is_on_them(cell
         if "solution" in cell["metadata"].get("tags", []):
             assert slide_type(cell) == "skip", text(cell)[:60]
         if "sw.explore_" in text(cell):
-            assert slide_type(cell) in {"subslide", "-", "fragment"}, text(cell)[:60]
+            assert slide_type(cell) in {"subslide", None, "fragment"}, text(cell)[:60]
 
 
 def test_every_figure_has_a_subslide_of_its_own(cells):
