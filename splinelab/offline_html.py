@@ -259,6 +259,7 @@ def build(
 ) -> list[Path]:
     """Write the offline edition into ``output``; return the pages written (index last)."""
     from nbconvert import HTMLExporter
+    from nbconvert.preprocessors import TagRemovePreprocessor
 
     lessons = Path(lessons) if lessons is not None else Path.cwd() / "lessons"
     paths = sorted(p for p in lessons.glob("*.ipynb") if LESSON.match(p.name))
@@ -271,6 +272,11 @@ def build(
     exporter = HTMLExporter(
         template_name="splinelab-offline",
         extra_template_basedirs=[str(TEMPLATE)],
+    )
+    # The lecturer's notes (folded in the notebooks, never on a slide) stay out of the
+    # students' pages.
+    exporter.register_preprocessor(
+        TagRemovePreprocessor(remove_cell_tags={"lecture-notes"}), enabled=True
     )
     resources = {"splinelab_banner": BANNER, "static": "_static"}
     repository = _repository()

@@ -74,6 +74,20 @@ def test_pages_keep_the_widget_state_and_load_scripts_only_from_beside_them(edit
         assert "cdn" not in " ".join(sources).lower()
 
 
+def test_lecturers_notes_stay_out_of_the_students_pages(edition):
+    _, pages, _, _ = edition
+    for page, lesson in zip(pages, LESSONS, strict=False):
+        notes = [
+            cell
+            for cell in nbformat.read(lesson, as_version=4).cells
+            if "lecture-notes" in cell.metadata.get("tags", [])
+        ]
+        assert notes, f"{lesson.name} has no lecturer's notes to leave out"
+        text = page.read_text()
+        assert "Lecturer&#39;s notes" not in text
+        assert "Lecturer's notes" not in text
+
+
 def test_links_between_lessons_point_at_the_pages(edition):
     _, pages, _, _ = edition
     for page in pages[:-1]:
