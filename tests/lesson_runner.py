@@ -1,9 +1,13 @@
 """Run lessons top to bottom in a fresh kernel, as "Restart kernel and run all" does.
 
-    python tests/lesson_runner.py lessons/*.ipynb [--offline]
+    python tests/lesson_runner.py lessons/*.ipynb [--offline] [--write]
 
-Used where the test suite itself cannot run: CI runs it in a virtual environment made
-from binder/requirements.txt alone (no test extras), and tests/test_offline.py runs it with
+With ``--write`` it saves each executed lesson back in place (sources, cell metadata and
+slideshow settings kept; outputs replaced; no widget state): the way to store a lesson
+after editing it, the same as "Restart kernel and run all" and save in JupyterLab.
+
+It also runs the lessons where the test suite cannot: CI runs it in a virtual environment
+made from binder/requirements.txt alone (no test extras), and tests/test_offline.py with
 every outbound connection refused (``--offline`` first checks that they are). A lesson
 fails on an error in any cell or on anything written to stderr. Needs only splinelab and
 what it depends on (nbclient comes with JupyterLab).
@@ -17,6 +21,7 @@ import sys
 import time
 from pathlib import Path
 
+import nbformat
 from nbclient.exceptions import CellExecutionError
 
 from splinelab.offline_html import execute_lesson
@@ -37,8 +42,8 @@ def assert_offline() -> None:
     print(f"offline: connections to {', '.join(f'{h}:{p}' for h, p in PROBES)} refused")
 
 
-def run(path: Path, timeout: int = 600) -> float:
-    """Execute one lesson (in memory: the file is not touched); return the seconds it took."""
+def run(path: Path, timeout: int = 600, write: bool = False) -> float:
+    """Execute one lesson (in memory, unless ``write``); return the seconds it took."""
     start = time.perf_counter()
     notebook = execute_lesson(path, timeout)
     seconds = time.perf_counter() - start
@@ -46,6 +51,9 @@ def run(path: Path, timeout: int = 600) -> float:
         for output in cell.get("outputs", []):
             if output.get("output_type") == "stream" and output.get("name") == "stderr":
                 raise SystemExit(f"{path.name}, cell {index}: wrote to stderr: {output['text']}")
+    if write:
+        notebook.metadata.pop("widgets", None)
+        nbformat.write(notebook, path)
     return seconds
 
 
@@ -55,13 +63,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--offline", action="store_true", help="first check that the network is unreachable"
     )
+    parser.add_argument(
+        "--write", action="store_true", help="save the executed lessons back in place"
+    )
     args = parser.parse_args(argv)
     if args.offline:
         assert_offline()
     failures = 0
     for path in args.lessons:
         try:
-            seconds = run(path)
+            seconds = run(path, write=args.write)
         except CellExecutionError as error:
             failures += 1
             print(f"FAILED {path.name}:\n{error}", file=sys.stderr)
