@@ -9,6 +9,7 @@ import numpy as np
 from matplotlib.backend_bases import MouseButton, MouseEvent
 from matplotlib.collections import LineCollection
 from matplotlib.quiver import Quiver
+from matplotlib.text import Text
 
 
 def send_mouse(explorer, name, xy, *, button=MouseButton.LEFT, shift=False, pixels=False):
@@ -68,3 +69,33 @@ def assert_artists_finite(figure):
 
 
 POINTS5 = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0]])
+
+
+def drawn_texts(figure):
+    """Every text a draw shows: titles, labels, legends, marks and the tick labels in view
+    (an axis keeps tick labels beyond its limits, which a draw leaves out)."""
+    figure.canvas.draw()
+    ticks, shown = set(), set()
+    for ax in figure.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                ticks.update((tick.label1, tick.label2))
+            for tick in axis._update_ticks():  # the ones a draw draws
+                shown.update((tick.label1, tick.label2))
+    return [
+        text
+        for text in figure.findobj(Text)
+        if text.get_visible() and text.get_text() and (text not in ticks or text in shown)
+    ]
+
+
+def texts_cut_off(figure):
+    """The texts of ``figure`` whose window extent is not inside the figure."""
+    renderer = figure.canvas.get_renderer()
+    box = figure.bbox
+    cut = []
+    for text in drawn_texts(figure):
+        e = text.get_window_extent(renderer)
+        if not (box.x0 <= e.x0 and e.x1 <= box.x1 and box.y0 <= e.y0 and e.y1 <= box.y1):
+            cut.append(text.get_text())
+    return cut

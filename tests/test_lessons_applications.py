@@ -3,9 +3,10 @@ every drawn value is checked against the core computed independently here."""
 
 import math
 
+import matplotlib.colors
 import numpy as np
 import pytest
-from explorer_helpers import assert_artists_finite, drag, send_mouse
+from explorer_helpers import assert_artists_finite, drag, drawn_texts, send_mouse, texts_cut_off
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from test_widgets_properties import point_sets
@@ -167,6 +168,90 @@ def test_play_button_drives_the_time_slider(coaster):
     assert coaster.params["time"] == 0.1234
     assert coaster.play.value == 123
     assert coaster.play in coaster.widget.children[0].children
+
+
+def count_renders(explorer, monkeypatch):
+    """Count full renders (``Figure.draw``) and blitted frames of ``explorer``."""
+    counts = {"full": 0}
+    full_draw = explorer.figure.draw
+
+    def draw(renderer):
+        counts["full"] += 1
+        full_draw(renderer)
+
+    monkeypatch.setattr(explorer.figure, "draw", draw)
+    return counts
+
+
+def rgba(explorer):
+    return np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
+
+
+def test_play_frames_blit_over_one_background_and_put_carts_on_the_table(monkeypatch):
+    points = np.column_stack([4 * np.cos(ANGLE), 2.5 * np.sin(ANGLE) + 0.6 * np.sin(3 * ANGLE)])
+    ex = explore_rollercoaster(points, mode="agg")
+    counts = count_renders(ex, monkeypatch)
+    curve = sl.catmull_rom(points, closed=True)
+    table = sl.ArcLengthTable(curve)
+    frames = 25
+    for k in range(1, frames + 1):
+        ex.play.value = k * ex.play.step
+    assert counts["full"] == 1  # the background, rendered once for the whole run
+    assert ex.blits == frames
+    assert ex.blit_backgrounds == 1
+    time = frames * ex.play.step / ex.play_steps
+    assert ex.params["time"] == time
+    np.testing.assert_allclose(xy(ex.drawings["naive"].marker), [curve(time)], atol=1e-12)
+    constant = table.parameter(time * table.length)
+    np.testing.assert_allclose(xy(ex.drawings["constant"].marker), [curve(constant)], atol=1e-9)
+    assert sl.arc_length(curve, 0.0, float(constant)) == pytest.approx(
+        time * table.length, rel=1e-9
+    )
+    np.testing.assert_allclose(xy(ex._cursor)[:, 0], [time, time])
+    # the blitted frame is the picture a full redraw makes
+    blitted = rgba(ex)
+    ex._end_blit()
+    ex.figure.canvas.draw()
+    differ = np.any(blitted != rgba(ex), axis=-1).mean()
+    assert differ < 2e-3, f"{differ:.2%} of the pixels differ from a full redraw"
+
+
+def test_any_change_but_the_time_ends_the_play_blit(monkeypatch):
+    ex = explore_rollercoaster(TRACK, mode="agg")
+    counts = count_renders(ex, monkeypatch)
+    ex.play.value = 10
+    ex.play.value = 20
+    assert counts["full"] == 1
+    assert ex._background is not None
+    ex.set(comb=True)  # the comb is in the background: drawn in full
+    assert ex._background is None
+    assert counts["full"] == 2
+    assert not ex.drawings["naive"].marker.get_animated()
+    ex.play.value = 30  # a new background, then blits again
+    ex.play.value = 40
+    assert counts["full"] == 3
+    assert ex.blits == 4
+    ex.move_point(0, TRACK[0] + 0.2)  # a new track: drawn in full, with its limits
+    assert ex._background is None
+    assert counts["full"] == 4
+    ex.play.value = 50
+    ex.figure.axes[1].set_ylim(0.0, 99.0)  # new limits (the toolbar's zoom): no stale background
+    assert ex._background is None
+
+
+def test_blit_false_redraws_every_play_frame_in_full(monkeypatch):
+    ex = explore_rollercoaster(TRACK, mode="agg", blit=False)
+    counts = count_renders(ex, monkeypatch)
+    for k in range(1, 6):
+        ex.play.value = 2 * k
+    assert counts["full"] == 5
+    assert ex.blits == 0
+
+
+def test_play_interval_and_stride_make_60_frames_per_second(coaster):
+    assert 1000.0 / coaster.play.interval >= 60.0
+    lap = coaster.play_steps / coaster.play.step * coaster.play.interval / 1000.0
+    assert 5.0 <= lap <= 15.0  # seconds per lap: slow enough to follow the carts
 
 
 def test_centripetal_track_refuses_coincident_points_in_the_status_line(coaster):
@@ -346,10 +431,21 @@ def test_camera_at_a_stop_uses_the_acceleration():
     assert_artists_finite(still.figure)
 
 
-def test_play_drives_the_camera():
+def test_play_drives_the_camera(monkeypatch):
     ex = explore_camera(LOPSIDED, mode="agg")
-    ex.play.value = 300
+    counts = count_renders(ex, monkeypatch)
+    ylim = ex._panel.get_ylim()
+    for value in (100, 200, 300):
+        ex.play.value = value
     assert ex.params["t"] == 0.3
+    assert counts["full"] == 1
+    assert ex.blits == 3
+    assert ex._panel.get_ylim() == ylim  # the view panel's range holds for the whole lap
+    check_camera(ex, 0.3, True)
+    blitted = rgba(ex)
+    ex._end_blit()
+    ex.figure.canvas.draw()
+    assert np.any(blitted != rgba(ex), axis=-1).mean() < 2e-3
 
 
 # ---------------------------------------------------------------------- parametrization
@@ -485,3 +581,27 @@ def test_degenerate_inputs_never_raise_nor_draw_nan(name, data):
         draw()
     finally:
         explorer.close()
+
+
+# ---------------------------------------------------------------------- camera layout
+@pytest.mark.parametrize("style", ["notebook", "projector"])
+def test_camera_figure_cuts_no_text_and_marks_its_frame(style):
+    ex = explore_camera(TRACK, mode="agg", style=style)
+    figure = ex.figure
+    assert len(drawn_texts(figure)) > 20  # titles, labels, ticks, legend entries, T and N
+    assert texts_cut_off(figure) == []
+    # N has a colour of its own (not the path's), and both arrows carry their letter
+    normal = ex.drawings["normal"].quiver.get_facecolor()[0]
+    path = matplotlib.colors.to_rgba(ex.drawings["curve"].line.get_color())
+    assert not np.allclose(normal, path)
+    labels = {t.get_text(): t for t in ex._frame_labels.values()}
+    assert set(labels) == {"$T$", "$N$"}
+    np.testing.assert_allclose(matplotlib.colors.to_rgba(labels["$N$"].get_color()), normal)
+    legend = figure.legends[0]
+    assert "$N$ (unit normal)" in [t.get_text() for t in legend.get_texts()]
+    # the view panel's range is what the camera sees on the lap, not the whole map
+    seen = []
+    for t in np.linspace(0.0, 1.0, la.REACH_SAMPLES, endpoint=False):
+        ex.set(t=float(t))
+        seen.append(xy(ex._seen_track)[:, 1].max(initial=0.0))
+    assert max(seen) <= ex._panel.get_ylim()[1] <= 1.15 * max(seen)

@@ -226,10 +226,13 @@ class Explorer:
         self.redraw_requests = 0
         self.redraws_coalesced = 0
         self.draws = 0
+        self.blits = 0  # frames drawn over a kept background
+        self.blit_backgrounds = 0  # backgrounds rendered for them
         self._redraw_pending = False
         self._pending_since = 0.0
         self._drag_index: int | None = None
-        self._background = None  # the figure without its moving artists, during a drag
+        self._background = None  # the figure without its moving artists (a drag, a Play)
+        self._blit_set = None  # None: every moving artist (a drag); else a callable of them
         self._hover_index: int | None = None
         self._syncing = False
 
@@ -266,6 +269,9 @@ class Explorer:
         for name in ("button_press_event", "motion_notify_event", "button_release_event"):
             self.figure.canvas.mpl_connect(name, self._on_mouse)
         self.figure.canvas.mpl_connect("figure_leave_event", self._on_leave)
+        for axes in self.figure.axes:  # new limits (a refit, the toolbar's zoom): new background
+            axes.callbacks.connect("xlim_changed", self._on_limits)
+            axes.callbacks.connect("ylim_changed", self._on_limits)
         self._render_now()
 
     # ----------------------------------------------------------------- subclass hooks
@@ -640,32 +646,57 @@ class Explorer:
         artists.extend(getattr(self, "extra_artists", ()))
         return sorted(artists, key=lambda artist: artist.get_zorder())
 
-    def _begin_blit(self) -> None:
-        """Render everything that stays still during a drag once, and keep it."""
+    def _blitted_artists(self) -> list:
+        """The artists drawn over the background: all moving ones, or the chosen few."""
+        if self._blit_set is None:
+            return self._moving_artists()
+        return sorted(self._blit_set(), key=lambda artist: artist.get_zorder())
+
+    def _begin_blit(self, artists=None) -> bool:
+        """Render everything but ``artists()`` (default: every moving artist) once, keep it.
+
+        From then on a redraw restores this background and draws only those artists,
+        until :meth:`_end_blit` (the end of a drag, any change beyond them, new limits).
+        """
         if self.mode == "inline" or not self.blit:
-            return
-        for artist in self._moving_artists():
+            return False
+        self._end_blit()
+        self._blit_set = artists
+        for artist in self._blitted_artists():
             artist.set_animated(True)
         canvas = self.figure.canvas
         FigureCanvasAgg.draw(canvas)  # renders only: ipympl sends nothing yet
         self._background = canvas.copy_from_bbox(self.figure.bbox)
+        self._background_limits = self._limits()
+        self.blit_backgrounds += 1
+        return True
 
     def _blit(self) -> None:
-        """One drag frame: the kept background plus the moving artists."""
+        """One drag or Play frame: the kept background plus the moving artists."""
         canvas = self.figure.canvas
         canvas.restore_region(self._background)
-        for artist in self._moving_artists():
+        for artist in self._blitted_artists():
             if artist.get_visible():
                 self.figure.draw_artist(artist)
         canvas.blit(self.figure.bbox)  # ipympl: sends the changed pixels
+        self.blits += 1
         self._on_draw(None)
 
     def _end_blit(self) -> None:
         if self._background is None:
             return
         self._background = None
-        for artist in self._moving_artists():
+        for artist in self._blitted_artists():
             artist.set_animated(False)
+        self._blit_set = None
+
+    def _limits(self) -> list:
+        return [(*axes.get_xlim(), *axes.get_ylim()) for axes in self.figure.axes]
+
+    def _on_limits(self, axes) -> None:
+        """Limits changed: the kept background shows the old ones, drop it."""
+        if self._background is not None and self._limits() != self._background_limits:
+            self._end_blit()
 
     def _on_draw(self, event) -> None:
         self._redraw_pending = False
@@ -744,6 +775,7 @@ class Explorer:
 
     def _on_resize(self, event) -> None:
         try:
+            self._end_blit()  # the background has the old size
             self._relayout()
             self._fit_view(self._frame.extent)
             self._request_redraw(force=True)

@@ -58,6 +58,12 @@ _OVERLAY_COLORS = {
 }
 NAIVE_COLOR = plotting.PALETTE["orange"]
 CONSTANT_COLOR = plotting.PALETTE["bluish_green"]
+#: The camera's frame: T in the tangent colour, N in one no other artist there uses.
+TANGENT_COLOR = plotting.COLORS["tangent"]
+NORMAL_COLOR = plotting.PALETTE["reddish_purple"]
+VIEW_COLOR = plotting.COLORS["cursor"]
+#: Lap positions at which the camera's view is sampled to fix the view panel's range.
+REACH_SAMPLES = 64
 
 
 # ---------------------------------------------------------------------- small helpers
@@ -235,12 +241,36 @@ class _PlayMixin:
     The button counts ``0 … play_steps`` in strides of ``play_stride`` every
     ``play_interval`` ms and sets the slider to ``value / play_steps``; moving the slider
     by hand moves the button's position too.
+
+    A change of that slider alone moves only :meth:`play_artists` (the carts, the
+    cursor, the camera): the rest of the figure is rendered once and kept, and every
+    frame after that restores it and draws those few artists over it (blitting). Any
+    other change (a point, another control, new limits) ends that and redraws in full.
     """
 
     play_parameter = "time"
     play_steps = 1000
-    play_stride = 4  # 250 frames per lap
-    play_interval = 40  # ms: a lap in 10 s
+    play_stride = 2  # 500 frames per lap
+    play_interval = 16  # ms: 60 frames per second, a lap in 8 s
+
+    def play_artists(self) -> list:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _update(self, points, params, *, fit):
+        if self._drag_index is None:  # a drag blits every moving artist already
+            playing = points is self._points and all(
+                value == self._params[name]
+                for name, value in params.items()
+                if name != self.play_parameter
+            )
+            if not playing:
+                self._end_blit()
+            elif self._background is None:
+                self._begin_blit(self._played_artists)
+        return super()._update(points, params, fit=fit)
+
+    def _played_artists(self) -> list:
+        return [self._highlight, *self.play_artists()]
 
     def _make_widgets(self) -> None:
         super()._make_widgets()
@@ -438,6 +468,13 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         self._cursor.set_data([time, time], [low, high])
         self._speed_dots.set_data([time, time], d["speeds"])
 
+    def play_artists(self):
+        """What moves with ``time``: the carts, the cursor and the dots on the speeds."""
+        return [
+            *self.drawings["naive"].artists, *self.drawings["constant"].artists,
+            self._cursor, self._speed_dots,
+        ]  # fmt: skip
+
     _stale_limits = False
 
 
@@ -611,6 +648,7 @@ class _CameraTrack:
     samples: np.ndarray
     size: float
     extent: np.ndarray
+    reach: dict  # view settings -> the farthest distance seen in one lap
 
 
 class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
@@ -629,7 +667,7 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     play_parameter = "t"
     min_points = 4
     max_points = 65
-    figsize = (11.0, 5.5)
+    figsize = (11.0, 5.0)
 
     def __init__(self, points, *, camera_view: bool = True, **options):
         self.camera_view = bool(camera_view)
@@ -658,12 +696,39 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         curve = catmull_rom(track, closed=True)
         samples = curve.sample(PER_SEGMENT)
         extent = _extent(track, samples)
-        self._cache = _CameraTrack(key, curve, _measured(curve), samples, _diagonal(extent), extent)
+        self._cache = _CameraTrack(
+            key, curve, _measured(curve), samples, _diagonal(extent), extent, {}
+        )
         return self._cache
+
+    def _reach(self, track, target, params) -> float:
+        """The farthest distance the camera sees at ``REACH_SAMPLES`` places of the lap.
+
+        The view panel's height: fixed for a track and view settings, so that a Play
+        moves the dots in a still panel, and filled by what the camera sees on the lap.
+        """
+        key = (target.tobytes(), params["look"], params["fov"], params["constant_speed"])
+        if key not in track.reach:
+            t = np.linspace(0.0, 1.0, REACH_SAMPLES, endpoint=False)
+            u = track.table.parameter(t * track.table.length) if params["constant_speed"] else t
+            half = math.radians(params["fov"]) / 2.0
+            scene = np.vstack([track.samples, target])
+            farthest = 0.0
+            for position, velocity in zip(track.curve(u), track.curve.derivative(u), strict=True):
+                view, sight = velocity, target - position
+                if params["look"] == "at the target" and float(_norms(sight)) > 0:
+                    view = sight
+                length = float(_norms(view))
+                view = view / length if length > 0 else np.array([1.0, 0.0])
+                seen = self._seen(scene, position, view, half)
+                if len(seen):
+                    farthest = max(farthest, float(seen[:, 1].max()))
+            track.reach[key] = farthest if farthest > 0 else track.size
+        return track.reach[key]
 
     def build(self, figure):
         if self.camera_view:
-            ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+            ax, panel = figure.subplots(1, 2, width_ratios=(4, 3))
         else:
             ax, panel = figure.subplots(), None
         ax.set_title("camera path")
@@ -678,38 +743,51 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
                 ax, d["target"], color=plotting.PALETTE["yellow"], size=2.0, marker="*"
             ),
             "view": plotting.draw_vectors(
-                ax, d["position"], d["view"], scale=0.0, color=plotting.COLORS["cursor"]
+                ax, d["position"], d["view"], scale=0.0, color=VIEW_COLOR
             ),
-            "tangent": plotting.draw_vectors(ax, d["position"], d["tangent"], scale=0.0),
+            "tangent": plotting.draw_vectors(
+                ax, d["position"], d["tangent"], scale=0.0, color=TANGENT_COLOR
+            ),
             "normal": plotting.draw_vectors(
-                ax, d["position"], d["normal"], scale=0.0, color=plotting.PALETTE["blue"]
+                ax, d["position"], d["normal"], scale=0.0, color=NORMAL_COLOR
             ),
+        }
+        mark = {"ha": "center", "va": "center", "zorder": 7, "clip_on": True, "in_layout": False}
+        self._frame_labels = {
+            "tangent": ax.text(0.0, 0.0, "$T$", color=TANGENT_COLOR, **mark),
+            "normal": ax.text(0.0, 0.0, "$N$", color=NORMAL_COLOR, **mark),
         }
         self.drawings["target"].marker.set_label("target")
         (self._frustum,) = ax.plot([], [], color="black", lw=2.0, zorder=6, label="camera")
         (self._rays,) = ax.plot([], [], color="black", lw=0.8, ls=":", zorder=2)
         (self._sight,) = ax.plot([], [], color=plotting.COLORS["cursor"], lw=1.0, ls="--")
-        ax.plot([], [], color=plotting.COLORS["tangent"], label="$T$ (tangent)")
-        ax.plot([], [], color=plotting.PALETTE["blue"], label="$N$ (normal)")
-        ax.plot([], [], color=plotting.COLORS["cursor"], label="view direction")
-        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.15), fontsize="small", ncols=3)
-        self.extra_artists = [self._frustum, self._rays, self._sight]
+        ax.plot([], [], color=TANGENT_COLOR, label="$T$ (unit tangent)")
+        ax.plot([], [], color=NORMAL_COLOR, label="$N$ (unit normal)")
+        ax.plot([], [], color=VIEW_COLOR, label="view direction")
+        self.drawings["points"].markers.set_label("track points")
+        # one legend for both panels (the view panel draws with the same markers), below
+        # them: it covers nothing, and the layout keeps it inside the figure in any style
+        figure.legend(
+            handles=[
+                self.drawings["curve"].line, self.drawings["points"].markers,
+                self.drawings["target"].marker, self._frustum, *ax.lines[-3:],
+            ],
+            loc="outside lower center", ncols=4, fontsize="small",
+        )  # fmt: skip
+        self.extra_artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
         if panel is not None:
             panel.set_title("what the camera sees")
-            panel.set_xlabel("image position (−1 left edge … 1 right edge)")
+            panel.set_xlabel("image position (−1 left, 1 right)")
             panel.set_ylabel("distance")
             panel.set_xlim(-1.05, 1.05)
-            panel.set_xticks([-1.0, -0.5, 0.0, 0.5, 1.0])
-            (self._seen_track,) = panel.plot(
-                [], [], ".", color=plotting.COLORS["curve"], ms=3, label="path"
-            )
+            panel.set_xticks([-1.0, -0.5, 0.0, 0.5, 1.0], ["−1", "−0.5", "0", "0.5", "1"])
+            (self._seen_track,) = panel.plot([], [], ".", color=plotting.COLORS["curve"], ms=3)
             (self._seen_points,) = panel.plot(
-                [], [], "o", color=plotting.COLORS["points"], mec="white", label="track points"
+                [], [], "o", color=plotting.COLORS["points"], mec="white"
             )
             (self._seen_target,) = panel.plot(
-                [], [], "*", color=plotting.PALETTE["yellow"], mec="black", ms=16, label="target"
+                [], [], "*", color=plotting.PALETTE["yellow"], mec="black", ms=16
             )
-            panel.legend(loc="upper right", fontsize="small")
             self.extra_artists += [self._seen_track, self._seen_points, self._seen_target]
         self._panel = panel
         self._drawn = None
@@ -783,6 +861,8 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             readouts["track points in view"] = len(data["seen points"])
         frame = Frame(curve, data, _extent(track.extent, target), readouts, notes)
         frame.track = track
+        if self.camera_view:
+            frame.reach = self._reach(track, target, params)
         return frame
 
     def apply(self, frame):
@@ -792,15 +872,21 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             self._drawn = None
             _set_points(self.drawings["curve"].line, d["samples"])
             self.drawings["points"].update(d["track"])
-            if self._panel is not None:
-                _fit_panel(self._panel, 1.05 * _diagonal(_extent(track.extent, d["target"])))
             self._drawn = track
+        if self._panel is not None and self._panel.get_ylim()[1] != 1.1 * frame.reach:
+            _fit_panel(self._panel, frame.reach)
         at_target = frame.params["look"] == "at the target"
         self.drawings["target"].update(d["target"])
         self.drawings["target"].marker.set_alpha(1.0 if at_target else 0.4)
         for name, scale in (("tangent", arrow), ("normal", arrow), ("view", 1.6 * arrow)):
             self.drawings[name].scale = scale
             self.drawings[name].update(d["position"], d[name])
+        # N beyond its tip; T beside its tip, away from N (the view arrow may run along T)
+        tangent, normal = d["tangent"], d["normal"]
+        self._frame_labels["tangent"].set_position(
+            d["position"] + arrow * (tangent - 0.35 * normal)
+        )
+        self._frame_labels["normal"].set_position(d["position"] + 1.3 * arrow * normal)
         _set_points(self._frustum, d["frustum"])
         _set_points(self._rays, d["rays"])
         _set_points(self._sight, np.stack([d["position"], d["target"]]))
@@ -809,6 +895,15 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             _set_points(self._seen_track, d["seen track"])
             _set_points(self._seen_points, d["seen points"])
             _set_points(self._seen_target, d["seen target"])
+
+    def play_artists(self):
+        """What moves with ``t``: the camera, its frame and what it sees."""
+        artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
+        for name in ("view", "tangent", "normal"):
+            artists.extend(self.drawings[name].artists)
+        if self._panel is not None:
+            artists += [self._seen_track, self._seen_points, self._seen_target]
+        return artists
 
 
 def explore_camera(

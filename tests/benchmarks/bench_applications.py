@@ -5,17 +5,23 @@
 For closed tracks of 12 and 50 points, medians over ``--repeat`` runs of:
 
 * floor: ``set_data`` on the two carts, the cursor and the speed dots with precomputed
-  data, plus one ``canvas.draw()``: what any frame of this figure costs at least;
+  data, plus one ``canvas.draw()``: what any fully redrawn frame of this figure costs at
+  least (a blitted one draws only those artists, over a kept background);
 * time step: ``.set(time=...)`` (one ``table.parameter`` query, two evaluations,
-  ``set_data``, one ``canvas.draw()``), and the same without the render (``compute`` +
+  ``set_data``, and the render: blitted, as a change of the time alone is), and the same
+  without the render (``compute`` +
   ``apply``: what the kernel does per Play tick in widget mode before the front end asks
   for a draw);
 * drag step: a synthesized motion event during a drag (a new spline, a new
-  ``ArcLengthTable``, samples, comb and joins), blitted, and its share without rendering.
+  ``ArcLengthTable``, samples, comb and joins), blitted, and its share without rendering;
+* Play frame: one step of the Play button (``play.value += stride``: the slider, one
+  ``table.parameter`` query, ``set_data`` on the moving artists and the render), blitted
+  over the kept background, against the same frames with ``blit=False`` (a full Agg
+  redraw each) measured in the same run, and their ratio.
 
-Target: a time step without rendering well under 16 ms (60 frames per second) for 50
-points; a time step with the render close to the floor. The machine may be shared: read
-the ratios rather than the milliseconds.
+Target: a Play frame at most 16.7 ms (60 frames per second) on Agg for 50 points; a time
+step without rendering well under that. The machine may be shared: read the ratios
+rather than the milliseconds.
 """
 
 from __future__ import annotations
@@ -31,7 +37,7 @@ import matplotlib
 matplotlib.use("agg")
 
 import numpy as np
-from matplotlib.backend_bases import MouseEvent
+from matplotlib.backend_bases import MouseButton, MouseEvent
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from splinelab.widgets import explore_rollercoaster
@@ -54,7 +60,11 @@ def median_ms(run, repeat: int) -> float:
 def mouse(explorer, name, xy):
     canvas = explorer.figure.canvas
     x, y = explorer.figure.axes[0].transData.transform(xy)
-    event = MouseEvent(name, canvas, x, y, button=1 if name != "motion_notify_event" else None)
+    motion = name == "motion_notify_event"  # during a drag: with the left button held
+    event = MouseEvent(
+        name, canvas, x, y, button=None if motion else MouseButton.LEFT,
+        buttons={MouseButton.LEFT} if motion else None,
+    )  # fmt: skip
     canvas.callbacks.process(name, event)
 
 
@@ -74,7 +84,7 @@ def bench(n: int, repeat: int) -> dict:
         canvas.draw()
 
     r = {"floor (set_data + draw)": median_ms(floor, repeat)}
-    r["time step (.set, with draw)"] = median_ms(lambda i: ex.set(time=float(times[i])), repeat)
+    r["time step (.set, blitted)"] = median_ms(lambda i: ex.set(time=float(times[i])), repeat)
 
     def no_render(i):
         frame = ex._compute(ex._points, {**ex.params, "time": float(times[i])})
@@ -89,6 +99,7 @@ def bench(n: int, repeat: int) -> dict:
     r["drag step (motion event, blit)"] = median_ms(
         lambda i: mouse(ex, "motion_notify_event", targets[i]), repeat
     )
+    assert np.allclose(ex.points[1], targets[-1]), "the drag did not move the point"
     mouse(ex, "button_release_event", targets[-1])
 
     def drag_no_render(i):
@@ -99,7 +110,22 @@ def bench(n: int, repeat: int) -> dict:
 
     r["drag step (compute + apply, no draw)"] = median_ms(drag_no_render, repeat)
     ex.close()
+    for blit in (True, False):
+        name = "Play frame (blit)" if blit else "Play frame (full redraw, blit=False)"
+        r[name] = play_frame_ms(points, repeat, blit=blit)
     return r
+
+
+def play_frame_ms(points: np.ndarray, repeat: int, *, blit: bool) -> float:
+    """Median time of one Play step, as the button's ticks drive it (after a first one)."""
+    ex = explore_rollercoaster(points, mode="agg", blit=blit)
+    play = ex.play
+    play.value = play.step  # the first frame renders the background
+    result = median_ms(lambda i: setattr(play, "value", (i + 2) * play.step), repeat)
+    assert ex.blits >= (repeat if blit else 0)
+    assert ex.blit_backgrounds == int(blit)
+    ex.close()
+    return result
 
 
 def main() -> None:
@@ -115,7 +141,11 @@ def main() -> None:
             print(f"    {name:40s} {value:8.2f} ms   {value / floor:5.2f}x floor")
         step = r["time step (compute + apply, no draw)"]
         verdict = "ok" if step < 16.0 / 4 else "MISSED"
-        print(f"    {'time step without draw < 4 ms (≪ 16 ms)':40s} {verdict}\n")
+        print(f"    {'time step without draw < 4 ms (≪ 16 ms)':40s} {verdict}")
+        blit, full = r["Play frame (blit)"], r["Play frame (full redraw, blit=False)"]
+        verdict = "ok" if blit <= 16.7 else "MISSED"
+        print(f"    {'Play frame blit / full redraw':40s} {blit / full:8.3f}")
+        print(f"    {'Play frame (blit) <= 16.7 ms (60 fps)':40s} {verdict}\n")
 
 
 if __name__ == "__main__":
