@@ -151,8 +151,9 @@ def test_comb_toggle_and_extent(coaster):
     assert not comb.teeth.get_visible()
     coaster.set(comb=True)
     assert comb.teeth.get_visible()
-    _, tips = sl.plotting.curvature_comb(coaster.curve, 2 * la.PER_SEGMENT * 6 + 1)
+    _, tips, note = la.readable_comb(coaster.curve, 2 * la.PER_SEGMENT * 6 + 1)
     np.testing.assert_allclose(xy(comb.envelope), tips, atol=1e-12)
+    assert coaster.status == note
     x0, x1 = coaster.figure.axes[0].get_xlim()
     assert x0 <= tips[:, 0].min()
     assert tips[:, 0].max() <= x1
@@ -605,3 +606,99 @@ def test_camera_figure_cuts_no_text_and_marks_its_frame(style):
         ex.set(t=float(t))
         seen.append(xy(ex._seen_track)[:, 1].max(initial=0.0))
     assert max(seen) <= ex._panel.get_ylim()[1] <= 1.15 * max(seen)
+
+
+# ---------------------------------------------------------------------- readable combs
+def tooth_lengths(comb):
+    return np.array([np.linalg.norm(b - a) for a, b in comb.teeth.get_segments()])
+
+
+def test_straight_segments_comb_flat_and_say_so():
+    ex = explore_joins(TRACK, family="cardinal k = 0", mode="agg")
+    # the segments are straight: the curvature is rounding noise, drawn as 0, not as spikes
+    np.testing.assert_array_equal(tooth_lengths(ex.drawings["comb"]), 0.0)
+    assert "κ = 0" in ex.status
+    assert ex._comb_note.get_text() == ex.status
+    ex.set(comb=False)
+    assert ex.status == ""
+    assert ex._comb_note.get_text() == ""
+
+
+def test_spiky_curvature_is_clipped_at_a_quantile_and_said_so():
+    # uniform Catmull-Rom through a sharp turn nearly stops there: κ spikes
+    points = np.array([[0, 0], [3, 0], [3.05, 0.1], [3, 0.2], [0, 1.2]], float)
+    curve = sl.catmull_rom(points, closed=True)
+    samples = 2 * la.PER_SEGMENT * curve.n_segments + 1
+    base, tips, note = la.readable_comb(curve, samples)
+    t = np.linspace(0.0, 1.0, samples)
+    kappa = np.abs(sl.curvature(curve, t))
+    typical = np.quantile(kappa[kappa > 0], la.COMB_QUANTILE)
+    assert kappa.max() > la.COMB_CLIP * typical  # the case this is for
+    length = np.linalg.norm(tips - base, axis=1)
+    size = np.hypot(*np.ptp(base, axis=0))
+    assert length.max() == pytest.approx(0.2 * size)
+    clipped = kappa > la.COMB_CLIP * typical
+    np.testing.assert_allclose(length[clipped], 0.2 * size)
+    # the others to one scale: the quantile's curvature gets a third of the longest tooth
+    np.testing.assert_allclose(
+        length[~clipped], kappa[~clipped] * 0.2 * size / (la.COMB_CLIP * typical), rtol=1e-6
+    )
+    assert f"{clipped.sum()} of {samples} teeth clipped" in note
+    # a tooth still stands on the outside of the bend: along -κ N
+    normal = sl.unit_normal(curve, t[~clipped])
+    signed = sl.curvature(curve, t[~clipped])
+    outward = -np.sign(signed)[:, None] * normal
+    np.testing.assert_allclose(
+        (tips - base)[~clipped], outward * length[~clipped, None], atol=1e-9 * size
+    )
+    coaster = explore_rollercoaster(points, comb=True, mode="agg")
+    assert "clipped" in coaster.status
+    assert coaster._comb_note.get_text() == note
+
+
+def test_smooth_comb_is_unclipped_and_says_nothing():
+    coaster = explore_rollercoaster(TRACK, comb=True, mode="agg")
+    assert coaster.status == ""
+    assert coaster._comb_note.get_text() == ""
+    _, tips = sl.plotting.curvature_comb(coaster.curve, 2 * la.PER_SEGMENT * 12 + 1)
+    np.testing.assert_allclose(xy(coaster.drawings["comb"].envelope), tips, atol=1e-12)
+
+
+# ---------------------------------------------------------------------- parametrization zoom
+LESSON_SHARP = np.array([[2.4, -1.0], [2.7, 2.4], [2.9, 2.8], [-1.1, 2.1]])
+
+
+@pytest.mark.parametrize(("alpha", "mark"), [(0.0, "_loops"), (0.1, "_cusps")])
+def test_the_zoom_magnifies_the_loop_and_the_cusp(alpha, mark):
+    ex = explore_parametrization(LESSON_SHARP, alpha=alpha, mode="agg")
+    found = la.segment_defects(sl.catmull_rom(LESSON_SHARP, alpha=alpha))
+    assert len(getattr(found, mark[1:])) == 1  # the lesson's points: a loop at 0, a cusp at 0.1
+    zoom = ex._zoom
+    (x0, x1), (y0, y1) = zoom.get_xlim(), zoom.get_ylim()
+    where = xy(getattr(ex, "_zoom" + mark))[0]
+    assert x0 < where[0] < x1
+    assert y0 < where[1] < y1
+    # the zoom shows the whole short segment P_1 P_2, magnified several times
+    curve = sl.catmull_rom(LESSON_SHARP, alpha=alpha)
+    np.testing.assert_allclose(xy(ex._zoom_curve), curve(np.linspace(0, 1, la.DEFECT_SAMPLES + 1)))
+    main = ex.figure.axes[0].get_xlim()
+    assert (main[1] - main[0]) / (x1 - x0) > 4
+    np.testing.assert_allclose(xy(ex._zoom_box)[[0, 2]], [[x0, y0], [x1, y1]])
+    # at equal scale, as the main view
+    box = zoom.get_window_extent()
+    assert (x1 - x0) / box.width == pytest.approx((y1 - y0) / box.height, rel=1e-6)
+    assert "$P_{1}$ to $P_{2}$" in zoom.get_title()
+
+
+@pytest.mark.parametrize("style", ["notebook", "projector"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda style: explore_rollercoaster(TRACK, comb=True, mode="agg", style=style),
+        lambda style: explore_joins(TRACK, mode="agg", style=style),
+        lambda style: explore_parametrization(LESSON_SHARP, mode="agg", style=style),
+    ],
+    ids=["rollercoaster", "joins", "parametrization"],
+)
+def test_lesson_05_figures_cut_no_text(make, style):
+    assert texts_cut_off(make(style).figure) == []

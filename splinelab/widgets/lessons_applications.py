@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import ipywidgets
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from .. import plotting
 from ..cardinal import CardinalSpline, catmull_rom
@@ -48,6 +49,13 @@ DEFECT_SAMPLES = 160
 CUSP_FRACTION = 0.01
 #: One-sided curvatures at a join differ (G^2 breaks) beyond this relative tolerance.
 CURVATURE_RTOL = 1e-6
+#: The comb's teeth: the longest a fifth of the curve's size, unless a few curvatures
+#: exceed ``COMB_CLIP`` times the ``COMB_QUANTILE`` quantile of them (near a stop, e.g.):
+#: then teeth are scaled by that and those few clipped, so the rest stays readable.
+COMB_QUANTILE = 0.9
+COMB_CLIP = 3.0
+#: A curvature below this over the curve's size is rounding noise: the comb shows 0.
+COMB_NOISE = 1e-9
 
 NAMED_ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
 _ALPHA_NAMES = {value: name for name, value in NAMED_ALPHAS.items()}
@@ -230,6 +238,46 @@ def segment_defects(curve, samples: int = DEFECT_SAMPLES) -> Defects:
     )
 
 
+def readable_comb(curve, samples: int) -> tuple[np.ndarray, np.ndarray, str]:
+    """The curvature comb's bases and tips, robust to spikes, and a note saying how.
+
+    The teeth are those of :func:`splinelab.plotting.curvature_comb` (``κ`` along the
+    normal), scaled so that the longest is a fifth of the curve's size. Where ``κ`` spikes
+    (near a point where the curve stops, ``c' → 0``), the scale is set by the
+    ``COMB_QUANTILE`` quantile of ``κ`` instead and the few teeth beyond ``COMB_CLIP``
+    times it are clipped; curvatures at rounding level (a straight segment) are 0.
+    """
+    base, unit = plotting.curvature_comb(curve, samples, scale=1.0)
+    bent = base - unit  # κ N
+    kappa = _norms(bent)
+    size = _diagonal(base)
+    kappa = np.where(kappa * size > COMB_NOISE, kappa, 0.0)
+    if not kappa.any():
+        return base, base.copy(), "Curvature comb: κ = 0 wherever the curve moves (it is straight)."
+    direction = np.divide(bent, kappa[:, None], out=np.zeros_like(bent), where=kappa[:, None] > 0)
+    largest = float(kappa.max())
+    typical = float(np.quantile(kappa[kappa > 0], COMB_QUANTILE))
+    if largest <= COMB_CLIP * typical:
+        return base, base - direction * (0.2 * size / largest * kappa)[:, None], ""
+    longest = 0.2 * size
+    length = np.minimum(kappa * longest / (COMB_CLIP * typical), longest)
+    clipped = int(np.count_nonzero(kappa > COMB_CLIP * typical))
+    note = (
+        f"Curvature comb: {clipped} of {len(kappa)} teeth clipped (κ up to {largest:.3g}, "
+        f"{largest / typical:.3g}× its {COMB_QUANTILE:.0%} quantile {typical:.3g}); "
+        "the others to scale."
+    )
+    return base, base - direction * length[:, None], note
+
+
+def _comb_note(ax):
+    """A line of small text in the axes' lower left corner, for the comb's note."""
+    return ax.text(
+        0.01, 0.01, "", transform=ax.transAxes, fontsize="x-small", color="#555555",
+        ha="left", va="bottom", zorder=8, in_layout=False,
+    )  # fmt: skip
+
+
 def _set_points(line, xy) -> None:
     xy = np.reshape(np.asarray(xy, dtype=float), (-1, 2))
     line.set_data(xy[:, 0], xy[:, 1])
@@ -330,6 +378,7 @@ class _Track:
     speed_time: np.ndarray
     speed: np.ndarray
     comb: tuple
+    comb_note: str
     knots: np.ndarray
     breaks: np.ndarray
     curvatures: tuple
@@ -362,19 +411,19 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         samples = curve.sample(PER_SEGMENT)
         speed_time = curve.sample_parameters(2 * PER_SEGMENT)
         speed = _norms(curve.sample(2 * PER_SEGMENT, order=1))
-        comb = plotting.curvature_comb(curve, 2 * PER_SEGMENT * curve.n_segments + 1)
+        *comb, comb_note = readable_comb(curve, 2 * PER_SEGMENT * curve.n_segments + 1)
         left, right, defined = one_sided_curvatures(curve)
         breaks = g2_breaks(left, right, defined, _diagonal(points))
         extent = _extent(points, samples)
         self._cache = _Track(
-            key, curve, table, samples, speed_time, speed, comb, curve.knots[:-1], breaks,
-            (left, right), extent, _extent(extent, comb[1]),
+            key, curve, table, samples, speed_time, speed, comb, comb_note, curve.knots[:-1],
+            breaks, (left, right), extent, _extent(extent, comb[1]),
         )  # fmt: skip
         return self._cache
 
     def build(self, figure):
         ax, panel = figure.subplots(2, 1, height_ratios=(3, 1.3))
-        ax.set_title("rollercoaster: drag the track points, press play")
+        ax.set_title("rollercoaster: drag the points")
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
         panel.set_title("speed $|dc/d\\,\\mathrm{time}|$")
@@ -404,8 +453,10 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         )
         (self._cursor,) = panel.plot([], [], color="black", lw=1.0, zorder=4)
         (self._speed_dots,) = panel.plot([], [], "o", color="black", ms=6, zorder=5)
+        self._comb_note = _comb_note(ax)
         self.extra_artists = (
             self._breaks, self._naive_speed, self._constant_speed, self._cursor, self._speed_dots,
+            self._comb_note,
         )  # fmt: skip
         ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
         panel.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
@@ -437,7 +488,9 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             "comb": track.comb,
             "breaks": track.knots[track.breaks],
         }
-        frame = Frame(curve, data, track.extent_comb if params["comb"] else track.extent, readouts)
+        notes = [track.comb_note] if params["comb"] and track.comb_note else []
+        extent = track.extent_comb if params["comb"] else track.extent
+        frame = Frame(curve, data, extent, readouts, notes)
         frame.track = track
         return frame
 
@@ -446,6 +499,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         comb = self.drawings["comb"]
         for artist in comb.artists:
             artist.set_visible(frame.params["comb"])
+        self._comb_note.set_text(track.comb_note if frame.params["comb"] else "")
         if self._drawn is not track or (self._stale_limits and not self.dragging):
             self._drawn = None  # a failure half-way must not leave a stale cache mark
             _set_points(self.drawings["curve"].line, d["samples"])
@@ -558,11 +612,12 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
             for label, color, _ in _JOIN_GROUPS
         ]
         self._labels = []
+        self._comb_note = _comb_note(ax)
         ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), title="joins")
 
     @property
     def extra_artists(self):
-        return (*self._groups, *self._labels)
+        return (*self._groups, *self._labels, self._comb_note)
 
     def compute(self, points, params):
         curve = closed_curve(points, params["family"])
@@ -570,7 +625,7 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
         levels = [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(n)]
         where = curve(np.arange(n) / n)
         samples = curve.sample(PER_SEGMENT)
-        comb = plotting.curvature_comb(curve, 2 * PER_SEGMENT * n + 1)
+        *comb, comb_note = readable_comb(curve, 2 * PER_SEGMENT * n + 1)
         classes = {}
         for j, level in enumerate(levels):
             classes.setdefault(str(level), []).append(f"P_{j}")
@@ -587,9 +642,12 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
         outward = np.divide(outward, length, out=np.zeros_like(outward), where=length > 0)
         data = {"samples": samples, "points": points, "joins": where, "comb": comb}
         data["offsets"] = outward
-        extent = _extent(points, samples, comb[1]) if params["comb"] else _extent(points, samples)
-        frame = Frame(curve, data, extent, readouts)
+        labels = where + 0.1 * _diagonal(points) * outward  # room for the join labels
+        extent = _extent(points, samples, labels, *([comb[1]] if params["comb"] else []))
+        notes = [comb_note] if params["comb"] and comb_note else []
+        frame = Frame(curve, data, extent, readouts, notes)
         frame.levels = levels
+        frame.comb_note = comb_note if params["comb"] else ""
         return frame
 
     def apply(self, frame):
@@ -602,6 +660,7 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
         _set_points(comb.envelope, tips)
         for artist in comb.artists:
             artist.set_visible(frame.params["comb"])
+        self._comb_note.set_text(frame.comb_note)
         levels = frame.levels
         for line, (_, _, member) in zip(self._groups, _JOIN_GROUPS, strict=True):
             chosen = [j for j, c in enumerate(levels) if member(c.parametric, c.geometric)]
@@ -959,7 +1018,7 @@ class ParametrizationExplorer(Explorer):
     )
     min_points = 2
     max_points = 16
-    figsize = (10.0, 5.0)
+    figsize = (10.0, 5.5)
 
     def _minimum(self, params):
         return 4 if params["ends"] == "control" else 2
@@ -968,37 +1027,60 @@ class ParametrizationExplorer(Explorer):
         return f"ParametrizationExplorer with ends={params['ends']!r}"
 
     def build(self, figure):
-        ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        grid = figure.add_gridspec(2, 2, width_ratios=(3, 2), height_ratios=(3, 2))
+        ax = figure.add_subplot(grid[:, 0])
+        zoom = figure.add_subplot(grid[0, 1])
+        panel = figure.add_subplot(grid[1, 1])
         ax.set_title("Catmull-Rom: knot spacing $|P_{i+1} - P_i|^{\\alpha}$")
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
+        zoom.tick_params(labelsize="small")
+        zoom.xaxis.set_major_locator(MaxNLocator(4))
+        zoom.yaxis.set_major_locator(MaxNLocator(4))
         panel.set_title("speed $|c'(t)|$")
         panel.set_xlabel("$t$")
         panel.set_xlim(0.0, 1.0)
         frame = self._frame
-        self._overlays, self._overlay_speeds = {}, {}
+        self._overlays, self._overlay_speeds, self._zoomed = {}, {}, {}
         for name, alpha in NAMED_ALPHAS.items():
             style = {"color": _OVERLAY_COLORS[name], "lw": 1.5, "ls": "--", "alpha": 0.7}
             label = f"{name} α = {alpha:g}"
             (self._overlays[name],) = ax.plot([], [], zorder=2, label=label, **style)
             (self._overlay_speeds[name],) = panel.plot([], [], label=label, **style)
+            (self._zoomed[name],) = zoom.plot([], [], zorder=2, **style)
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, 3, lw=4.0, label="current α"),
             "points": plotting.draw_control_polygon(ax, self._points),
         }
         (self._speed,) = panel.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
-        (self._cusps,) = ax.plot(
-            [], [], "v", color="black", ms=12, zorder=6, label="cusp (speed ≈ 0)"
+        marks = {
+            "cusps": {"marker": "v", "ls": "none", "color": "black", "ms": 12, "zorder": 6},
+            "loops": {
+                "marker": "o", "ls": "none", "ms": 18, "mfc": "none", "zorder": 6,
+                "mec": plotting.PALETTE["reddish_purple"], "mew": 3.0,
+            },
+        }  # fmt: skip
+        (self._cusps,) = ax.plot([], [], label="cusp (speed ≈ 0)", **marks["cusps"])
+        (self._loops,) = ax.plot([], [], label="loop (self-crossing)", **marks["loops"])
+        # the segment where the bold curve slows down most, magnified: a loop there is
+        # a small fraction of the whole view, as its size follows the short segment
+        (self._zoom_curve,) = zoom.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
+        (self._zoom_points,) = zoom.plot(
+            [], [], "o", color=plotting.COLORS["points"], mec="white", zorder=5
         )
-        (self._loops,) = ax.plot(
-            [], [], "o", ms=18, mfc="none", mec=plotting.PALETTE["reddish_purple"], mew=3.0,
-            zorder=6, label="loop (self-crossing)",
-        )  # fmt: skip
+        (self._zoom_cusps,) = zoom.plot([], [], **marks["cusps"])
+        (self._zoom_loops,) = zoom.plot([], [], **marks["loops"])
+        (self._zoom_box,) = ax.plot([], [], color="black", lw=1.0, zorder=1)
+        self._zoom = zoom
         self.extra_artists = (
             *self._overlays.values(), *self._overlay_speeds.values(), self._speed, self._cusps,
-            self._loops,
+            self._loops, *self._zoomed.values(), self._zoom_curve, self._zoom_points,
+            self._zoom_cusps, self._zoom_loops, self._zoom_box,
         )  # fmt: skip
-        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.15), ncols=3, fontsize="small")
+        figure.legend(
+            handles=ax.get_legend_handles_labels()[0], loc="outside lower center", ncols=3,
+            fontsize="small",
+        )  # fmt: skip
 
     def compute(self, points, params):
         alpha, ends = params["alpha"], params["ends"]
@@ -1012,6 +1094,9 @@ class ParametrizationExplorer(Explorer):
             "loops": found.loops,
             "speed": np.column_stack([found.speed_t, found.speed]),
         }
+        segment = _slowest_segment(found, curve.n_segments)
+        inside = (segment + np.linspace(0.0, 1.0, DEFECT_SAMPLES + 1)) / curve.n_segments
+        data["zoomed"] = curve(inside)
         notes, drawn = [], [data["samples"]]
         for name, named in NAMED_ALPHAS.items():
             try:
@@ -1024,26 +1109,75 @@ class ParametrizationExplorer(Explorer):
             readouts[f"{name} (α = {named:g})"] = defects.describe()
             data[name] = other.sample(2 * PER_SEGMENT)
             data[f"{name} speed"] = np.column_stack([defects.speed_t, defects.speed])
+            data[f"{name} zoomed"] = other(inside)
             drawn.append(data[name])
-        return Frame(curve, data, _extent(points, *drawn), readouts, notes)
+        frame = Frame(curve, data, _extent(points, *drawn), readouts, notes)
+        frame.segment = segment
+        return frame
 
     def apply(self, frame):
         d = frame.data
         _set_points(self.drawings["curve"].line, d["samples"])
         self.drawings["points"].update(d["points"])
-        _set_points(self._cusps, d["cusps"])
-        _set_points(self._loops, d["loops"])
+        for line, zoomed in ((self._cusps, self._zoom_cusps), (self._loops, self._zoom_loops)):
+            name = "cusps" if line is self._cusps else "loops"
+            _set_points(line, d[name])
+            _set_points(zoomed, d[name])
         _set_points(self._speed, d["speed"])
+        _set_points(self._zoom_curve, d["zoomed"])
+        _set_points(self._zoom_points, d["points"])
         top = float(d["speed"][:, 1].max())
         for name in NAMED_ALPHAS:
             shown = name in d
-            _set_points(self._overlays[name], d[name] if shown else np.empty((0, 2)))
-            speed = d[f"{name} speed"] if shown else np.empty((0, 2))
+            empty = np.empty((0, 2))
+            _set_points(self._overlays[name], d[name] if shown else empty)
+            _set_points(self._zoomed[name], d[f"{name} zoomed"] if shown else empty)
+            speed = d[f"{name} speed"] if shown else empty
             _set_points(self._overlay_speeds[name], speed)
             if shown:
                 top = max(top, float(speed[:, 1].max()))
+        self._zoom_frame = frame
         if not self.dragging:
             _fit_panel(self._speed.axes, top)
+            self._fit_zoom()
+
+    def _fit_view(self, extent):
+        changed = super()._fit_view(extent)
+        if not self.dragging:  # the magnification follows the main view
+            self._fit_zoom()
+        return changed
+
+    def _fit_zoom(self) -> None:
+        """The magnified view: the slowest segment of every curve, at equal scale."""
+        frame, zoom = self._zoom_frame, self._zoom
+        d = frame.data
+        shown = [d["zoomed"]] + [d[f"{n} zoomed"] for n in NAMED_ALPHAS if n in d]
+        box = _extent(*shown)
+        low, high = box.min(axis=0), box.max(axis=0)
+        centre = (low + high) / 2.0
+        half = np.maximum((high - low) / 2.0, 1e-6 * _diagonal(d["points"])) * 1.15
+        position = zoom.get_position()
+        width, height = self.figure.get_size_inches()
+        ratio = (position.height * height) / max(position.width * width, 1e-9)
+        half = np.maximum(half, [half[1] / ratio, half[0] * ratio])
+        zoom.set_xlim(centre[0] - half[0], centre[0] + half[0])
+        zoom.set_ylim(centre[1] - half[1], centre[1] + half[1])
+        (x0, x1), (y0, y1) = zoom.get_xlim(), zoom.get_ylim()
+        self._zoom_box.set_data([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0])
+        main = self.figure.axes[0].get_xlim()
+        factor = (main[1] - main[0]) / (x1 - x0)
+        first = frame.segment + (frame.params["ends"] == "control")  # the segment's start
+        zoom.set_title(
+            f"$P_{{{first}}}$ to $P_{{{first + 1}}}$ magnified ×{factor:.2g}", fontsize="medium"
+        )
+
+
+def _slowest_segment(found: Defects, n_segments: int) -> int:
+    """The segment whose smallest speed is the smallest fraction of its mean speed."""
+    speed = found.speed.reshape(-1)[:-1].reshape(n_segments, -1)
+    mean = speed.mean(axis=1)
+    ratio = np.divide(speed.min(axis=1), mean, out=np.ones(n_segments), where=mean > 0)
+    return int(np.argmin(ratio))
 
 
 def explore_parametrization(
