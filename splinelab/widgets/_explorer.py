@@ -257,9 +257,10 @@ class Explorer:
         self.apply(frame)
         self._fit_view(frame.extent)
         self._relayout()  # one layout pass, the costly part of making a figure
-        if self._fit_view(frame.extent):  # the same view for the box the layout settled on
+        for _ in range(3):  # the same view for the box the layout settled on, until stable:
+            if not self._fit_view(frame.extent):
+                break
             self._relayout()  # new limits, new tick labels (e.g. a minus sign): room for them
-            self._fit_view(frame.extent)
         self._readout_html.value = self._readouts_html(frame.readouts)
         self._set_status(" ".join(frame.warnings))
         self.figure.canvas.mpl_connect("draw_event", self._on_draw)
@@ -326,12 +327,16 @@ class Explorer:
             # The canvas is made by hand, not by pyplot: no global figure registry, and
             # nothing for pyplot to show a second time at the end of the cell.
             canvas = _explorer_canvas()(self.figure, explorer=self)
-            FigureManager(canvas, next(_figure_numbers))
-            canvas.header_visible = False
+            manager = FigureManager(canvas, next(_figure_numbers))
             canvas.footer_visible = False
             canvas.resizable = False
-            canvas.toolbar_visible = "fade-in-fade-out"
-            canvas.toolbar_position = "right"
+            # ipympl draws its toolbar over the canvas (absolutely positioned, 3 px in from
+            # the edge it is put on): at the top, in the strip of the header above the
+            # figure, it covers nothing of it; always shown, so that nothing fades in
+            canvas.header_visible = True
+            manager.set_window_title("\u00a0")  # the header strip, empty: no "Figure 3"
+            canvas.toolbar_position = "top"
+            canvas.toolbar_visible = "visible"
         else:
             FigureCanvasAgg(self.figure)
 

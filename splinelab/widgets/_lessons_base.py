@@ -50,6 +50,32 @@ def extent_of(*arrays) -> np.ndarray:
     return np.vstack([np.asarray(a, dtype=float).reshape(-1, 2) for a in arrays])
 
 
+def legend_beside(ax, **options):
+    """The legend of ``ax`` to its right, outside it: no dragged point can go under it
+    (the layout makes room for it)."""
+    options = {"fontsize": "small", **options}
+    return ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, **options)
+
+
+def legend_below(figure, handles=None, ncols: int | None = None, **options):
+    """One legend for the whole figure, under all its axes (outside them).
+
+    ``handles`` default to every labelled artist of every axes, once per label; at most
+    four entries go in one row, more in two.
+    """
+    if handles is None:
+        handles, labels = [], set()
+        for ax in figure.axes:
+            for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+                if label not in labels:
+                    labels.add(label)
+                    handles.append(handle)
+    if ncols is None:
+        ncols = len(handles) if len(handles) <= 4 else -(-len(handles) // 2)
+    options = {"fontsize": "small", **options}
+    return figure.legend(handles=handles, loc="outside lower center", ncols=ncols, **options)
+
+
 def fit_panel(ax, values, low: float | None = None, log: bool = False) -> None:
     """y-limits of a secondary panel around ``values`` (finite, checked by the frame)."""
     values = np.asarray(values, dtype=float).ravel()
@@ -88,6 +114,10 @@ class LessonExplorer(Explorer):
         """Indices of points the mouse cannot grab."""
         return ()
 
+    def locked_message(self, i: int, params: dict) -> str:
+        """What the status line says when point ``i``, a fixed one, is clicked."""
+        return "This point is set by the figure and cannot be dragged."
+
     # ---------------------------------------------------------------- wrapped internals
     def _update(self, points, params, *, fit):
         try:
@@ -96,6 +126,25 @@ class LessonExplorer(Explorer):
             self._report(exc)
             return False
         return super()._update(points, params, fit=fit)
+
+    def _on_press(self, event):
+        locked = self._locked_hit(event)
+        if locked is not None:  # a click on a fixed point: say why nothing moves
+            self._set_status(self.locked_message(locked, self._params))
+            return
+        super()._on_press(event)
+
+    def _locked_hit(self, event):
+        """The fixed point a left click lands on (no free point as close), or None."""
+        fixed = self.fixed_indices(self._params)
+        if not fixed or event.inaxes is not self.figure.axes[0] or event.x is None:
+            return None
+        if event.button != 1 or self._navigating() or self._hit(event) is not None:
+            return None
+        screen = self.figure.axes[0].transData.transform(self._points[list(fixed)])
+        distance = np.hypot(screen[:, 0] - event.x, screen[:, 1] - event.y)
+        i = int(np.argmin(distance))
+        return int(fixed[i]) if distance[i] <= self._pixel_radius() else None
 
     def _hit(self, event):
         fixed = self.fixed_indices(self._params)

@@ -29,6 +29,8 @@ from ._lessons_base import (
     draw_segments,
     extent_of,
     fit_panel,
+    legend_below,
+    legend_beside,
     line_width,
     moved_mask,
     moved_segments,
@@ -98,7 +100,7 @@ class FitExplorer(LessonExplorer):
         self.extra_artists = [self._gaps, self._worst]
         for ax in (left, right):
             ax.set_xlabel("$x$")
-            ax.legend(loc="upper left", fontsize="small")
+        legend_below(figure)  # outside the panels: it covers no point, however dragged
         left.set_ylabel("$y$")
 
     def compute(self, points, params):
@@ -183,7 +185,7 @@ class ExtrapolationExplorer(LessonExplorer):
         self.extra_artists = [self._before, self._after, self._ends]
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        ax.legend(loc="upper left", fontsize="small")
+        legend_beside(ax)
 
     def compute(self, points, params):
         curve = interpolate_polynomial(points, extrapolate=True)
@@ -273,7 +275,7 @@ class ShapeExplorer(LessonExplorer):
         self.extra_artists = [self._crossings, self._start]
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        ax.legend(loc="upper left", fontsize="small")
+        legend_beside(ax)
 
     def compute(self, points, params):
         closed = params["closed"]
@@ -369,11 +371,10 @@ class ControlExplorer(LessonExplorer):
             self._shades[family], self._ghosts[family] = shade, ghost
             self.extra_artists += [ghost, shade]
             ax.set_xlabel("$x$")
-            ax.legend(loc="upper left", fontsize="small")
         axes[0].set_ylabel("$y$")
         self.drawings["points"] = self.drawings.pop("points 0")
         self.drawings["points"].markers.set_label("points (drag here)")
-        axes[0].legend(loc="upper left", fontsize="small")
+        legend_below(figure)  # the panels share their entries
 
     def _current_samples(self):
         frame = getattr(self, "_frame", None)
@@ -505,7 +506,7 @@ class ContinuityExplorer(LessonExplorer):
 
     min_points = 7
     max_points = 7
-    figsize = (10.0, 7.5)
+    figsize = (10.0, 6.2)
 
     def __init__(self, points, join: str = "G1", **options):
         # The lesson calls this choice "mode", like Explorer's display mode (the keyword
@@ -519,6 +520,16 @@ class ContinuityExplorer(LessonExplorer):
 
     def fixed_indices(self, params):
         return {"C1": (4,), "C2": (4, 5)}.get(params["mode"], ())
+
+    def locked_message(self, i, params):
+        if i == 4:
+            rule, inputs = "q_1 = 2 p_3 - p_2 (equal velocities at the join)", "p_2 or p_3"
+        else:
+            rule, inputs = "q_2 = p_1 - 4 p_2 + 4 p_3 (equal c'' at the join)", "p_1, p_2 or p_3"
+        return (
+            f"{'q_1' if i == 4 else 'q_2'} is locked in {params['mode']} mode: {rule}. "
+            f"Drag {inputs} to move it, or choose the join G1 or C0 to drag it yourself."
+        )
 
     def build(self, figure):
         grid = figure.add_gridspec(2, 2, height_ratios=(3, 2))
@@ -555,7 +566,7 @@ class ContinuityExplorer(LessonExplorer):
         self.drawings["labels"] = PointLabels(ax, 7)
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        ax.legend(loc="upper left", fontsize="small")
+        legend_beside(ax)
         for panel in (speed, angle):
             panel.axvline(0.5, color=COLORS["polygon"], lw=1.0, ls=":", zorder=1)
             panel.set_xlabel("$t$ (the join at $t = 0.5$)")

@@ -34,6 +34,8 @@ from ._lessons_base import (
     extent_of,
     fit_panel,
     html_matrix,
+    legend_below,
+    legend_beside,
     line_width,
     place_beside,
 )
@@ -74,7 +76,7 @@ class CubicSystemExplorer(LessonExplorer):
         self.drawings["points"].markers.set_label("$P_i = c(t_i)$ (drag)")
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        ax.legend(loc="upper left", fontsize="small")
+        legend_below(figure)
         self.system_html = ipywidgets.HTML()
         self.system_html.add_class("splinelab-system")
 
@@ -228,6 +230,7 @@ class PointCountExplorer(LessonExplorer):
             **{name: self.drawings[name].line for name in ("quartic", "unused", "fitted")},
         }
         self._legend_case = None
+        self._legend = None
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
 
@@ -292,8 +295,11 @@ class PointCountExplorer(LessonExplorer):
             self._legend_case = n
             shown = {3: ("family", "curve", "points", "unused"), 4: ("curve", "points", "unused")}
             names = shown.get(n, ("curve", "quartic", "points", "fitted", "residuals"))
-            ax.legend(handles=[self._handles[name] for name in names], loc="upper left",
-                      fontsize="small")  # fmt: skip
+            if self._legend is not None:
+                self._legend.remove()
+            # one row below the axes whatever the case: the layout's room for it holds
+            handles = [self._handles[name] for name in names]
+            self._legend = legend_below(self.figure, handles, ncols=len(handles))
         control = getattr(self, "controls", {}).get("a3")
         if control is not None:  # the slider only means something with 3 points
             control.layout.display = None if n == 3 else "none"
@@ -409,7 +415,7 @@ class TangentsExplorer(LessonExplorer):
         }
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        ax.legend(loc="upper left", fontsize="small")
+        legend_beside(ax)
 
     def compute(self, points, params):
         mode = params["mode"]
@@ -535,7 +541,7 @@ class RungeExplorer(LessonExplorer):
     )
     min_points = 2
     max_points = 60  # Chebyshev + barycentric keeps converging long after Vandermonde stalls
-    figsize = (9.0, 7.0)
+    figsize = (9.0, 6.0)
     #: The main panel's y-range is clipped to this, so that f stays readable.
     y_range = (-1.0, 2.0)
 
@@ -549,6 +555,12 @@ class RungeExplorer(LessonExplorer):
 
     def fixed_indices(self, params):
         return tuple(range(int(params["n"])))  # the points are f's samples: not draggable
+
+    def locked_message(self, i, params):
+        return (
+            "The nodes are samples of f and cannot be dragged: change n or the node "
+            "placement instead."
+        )
 
     def error_table(self, kind: str) -> dict:
         """Max error against ``n`` for both methods, computed once per node choice."""
@@ -584,11 +596,11 @@ class RungeExplorer(LessonExplorer):
         )  # fmt: skip
         ax.set_xlabel("$t$")
         ax.set_ylabel("$y$")
-        ax.legend(loc="upper right", fontsize="small")
+        legend_beside(ax)
         panel.set_yscale("log")
         panel.set_xlabel("$n$ (number of nodes)")
         panel.set_xlim(_N.low - 0.5, _N.high + 0.5)
-        panel.legend(loc="upper left", fontsize="small")
+        legend_beside(panel)
         self._panel_kind = None
 
     def compute(self, points, params):
