@@ -396,7 +396,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     )
     min_points = 3
     max_points = 64
-    figsize = (9.0, 7.0)
+    figsize = (9.0, 6.3)
 
     def _needs(self, params):
         return "a closed track"
@@ -726,7 +726,7 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     play_parameter = "t"
     min_points = 4
     max_points = 65
-    figsize = (11.0, 5.0)
+    figsize = (9.4, 4.6)
 
     def __init__(self, points, *, camera_view: bool = True, **options):
         self.camera_view = bool(camera_view)
@@ -836,10 +836,12 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         self.extra_artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
         if panel is not None:
             panel.set_title("what the camera sees")
-            panel.set_xlabel("image position (−1 left, 1 right)")
+            panel.set_xlabel("image position")
             panel.set_ylabel("distance")
             panel.set_xlim(-1.05, 1.05)
-            panel.set_xticks([-1.0, -0.5, 0.0, 0.5, 1.0], ["−1", "−0.5", "0", "0.5", "1"])
+            panel.set_xticks(
+                [-1.0, -0.5, 0.0, 0.5, 1.0], ["−1\nleft", "−0.5", "0", "0.5", "1\nright"]
+            )
             (self._seen_track,) = panel.plot([], [], ".", color=plotting.COLORS["curve"], ms=3)
             (self._seen_points,) = panel.plot(
                 [], [], "o", color=plotting.COLORS["points"], mec="white"
@@ -1018,7 +1020,7 @@ class ParametrizationExplorer(Explorer):
     )
     min_points = 2
     max_points = 16
-    figsize = (10.0, 5.5)
+    figsize = (9.4, 5.2)
 
     def _minimum(self, params):
         return 4 if params["ends"] == "control" else 2

@@ -72,7 +72,7 @@ class FitExplorer(LessonExplorer):
 
     min_points = 2
     max_points = 12
-    figsize = (10.0, 4.6)
+    figsize = (9.4, 4.4)
 
     def build(self, figure):
         left, right = figure.subplots(1, 2, sharex=True, sharey=True)
@@ -337,7 +337,7 @@ class ControlExplorer(LessonExplorer):
 
     min_points = 2
     max_points = 12
-    figsize = (10.0, 4.6)
+    figsize = (9.4, 4.4)
 
     def __init__(self, points, families=DEFAULT_FAMILIES, **options):
         self.families = families
@@ -506,7 +506,7 @@ class ContinuityExplorer(LessonExplorer):
 
     min_points = 7
     max_points = 7
-    figsize = (10.0, 6.2)
+    figsize = (9.4, 6.0)
 
     def __init__(self, points, join: str = "G1", **options):
         # The lesson calls this choice "mode", like Explorer's display mode (the keyword

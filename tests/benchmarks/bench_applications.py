@@ -17,7 +17,10 @@ For closed tracks of 12 and 50 points, medians over ``--repeat`` runs of:
 * Play frame: one step of the Play button (``play.value += stride``: the slider, one
   ``table.parameter`` query, ``set_data`` on the moving artists and the render), blitted
   over the kept background, against the same frames with ``blit=False`` (a full Agg
-  redraw each) measured in the same run, and their ratio.
+  redraw each) measured in the same run, and their ratio;
+* widget Play frame: the same on ipympl's canvas, kernel side, with what the front end's
+  draw request runs after it (the blit or full render, and the PNG of the changed pixels
+  that ipympl sends): the kernel's share of a frame in the notebook.
 
 Target: a Play frame at most 16.7 ms (60 frames per second) on Agg for 50 points; a time
 step without rendering well under that. The machine may be shared: read the ratios
@@ -113,7 +116,31 @@ def bench(n: int, repeat: int) -> dict:
     for blit in (True, False):
         name = "Play frame (blit)" if blit else "Play frame (full redraw, blit=False)"
         r[name] = play_frame_ms(points, repeat, blit=blit)
+    for blit in (True, False):
+        name = (
+            "widget Play frame (blit, PNG diff)" if blit else "widget Play frame (full, PNG diff)"
+        )
+        r[name] = widget_frame_ms(points, repeat, blit=blit)
     return r
+
+
+def widget_frame_ms(points: np.ndarray, repeat: int, *, blit: bool) -> float:
+    """One Play step on ipympl's canvas, kernel side: the tick, then what the front end's
+    draw request runs (the blit or the full render, the PNG of the changed pixels)."""
+    ex = explore_rollercoaster(points, mode="widget", blit=blit)
+    canvas = ex.figure.canvas
+    canvas._closed = False
+    canvas.syncing_data_url = False  # as once a front end is there: only diffs are sent
+    play = ex.play
+
+    def frame(i):
+        play.value = (i + 2) * play.step
+        canvas.draw()
+
+    frame(-1)
+    result = median_ms(frame, repeat)
+    ex.close()
+    return result
 
 
 def play_frame_ms(points: np.ndarray, repeat: int, *, blit: bool) -> float:
