@@ -186,8 +186,9 @@ class Explorer:
     pick_radius : float
         How close (in screen pixels) the mouse must come to a point to grab it.
     blit : bool
-        During a drag, redraw only the moving artists over a saved background (axes,
-        ticks and labels stay still) instead of the whole figure.
+        During a drag (and a Play, in the explorers that have one), redraw only the moving
+        artists over a saved background (axes, ticks and labels stay still) instead of
+        the whole figure.
     **params
         Initial values of the explorer's parameters.
     """

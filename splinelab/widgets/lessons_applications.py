@@ -9,7 +9,8 @@ The two explorers that move something along the track (:func:`explore_rollercoas
 :func:`explore_camera`) put an ``ipywidgets.Play`` button in front of their slider. Work
 that only depends on the points (the spline, its :class:`ArcLengthTable`, the samples, the
 comb, the joins) is cached and redone only when the points change, so one step of the
-animation costs one ``table.parameter`` query, a few evaluations and ``set_data`` calls.
+animation costs one ``table.parameter`` query, a few evaluations, ``set_data`` calls and
+a blit of the moving artists over the kept rest of the figure.
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ __all__ = [
     "explore_parametrization",
     "one_sided_curvatures",
     "segment_defects",
+    "readable_comb",
 ]
 
 #: Samples per segment of every drawn curve (a closed track of 50 points gets 400).
@@ -541,9 +543,9 @@ def explore_rollercoaster(
     time, however long), the green one at ``t = table.parameter(time · L)`` (constant
     speed). The lower panel shows both speeds ``|dc/dtime|`` against time: ``|c'(t)|``
     and ``L``. Black diamonds mark the joins where the curvature jumps (G^2 breaks);
-    ``comb=True`` draws the curvature comb. ``alpha`` is the knot spacing (0 uniform, the
-    lesson's track; 0.5 centripetal; 1 chordal). ``options`` are those of
-    :class:`Explorer` (``editable``, ``mode``, ``style``, ``pick_radius``, ``blit``).
+    ``comb=True`` draws the curvature comb (see :func:`readable_comb`). ``alpha`` is the
+    knot spacing (0 uniform, the lesson's track; 0.5 centripetal; 1 chordal). ``options``
+    are those of :class:`Explorer` (``editable``, ``mode``, ``style``, ``pick_radius``, ``blit``).
     """
     return RollercoasterExplorer(track_points, time=time, alpha=alpha, comb=comb, **options)
 
@@ -980,13 +982,15 @@ def explore_camera(
     """Lesson 05: a camera on a closed Catmull-Rom path, with its frame ``T``, ``N``.
 
     ``t`` (slider and play button) is the fraction of the lap: with ``constant_speed``
-    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)``. The green arrow
-    is the unit tangent ``T``, the blue one the unit normal ``N``, the orange one where
-    the camera looks: along ``T`` or, with ``look="at the target"``, at the star. The
-    target (default: the centre of the track points) is the *last* draggable point of
-    ``explorer.points``: ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds
-    the panel of what the camera sees: every point within the view angle ``fov`` at its
-    image position ``-tan(angle) / tan(fov / 2)`` and its distance.
+    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)``. The green
+    arrow is the unit tangent ``T``, the purple one the unit normal ``N`` (each with its
+    letter), the orange one where the camera looks: along ``T`` or, with
+    ``look="at the target"``, at the star. The target (default: the centre of the track
+    points) is the *last* draggable point of ``explorer.points``:
+    ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds the panel of what the
+    camera sees: every point within the view angle ``fov`` at its image position
+    ``-tan(angle) / tan(fov / 2)`` and its distance, up to the farthest distance it sees
+    on the lap (so the panel holds still during a Play).
     """
     track_points = np.asarray(track_points, dtype=float)
     if target is None:
@@ -1191,7 +1195,9 @@ def explore_parametrization(
     the three named parametrizations; the right panel shows their speeds ``|c'(t)|``.
     Black triangles mark cusps (inside a segment the speed falls below 1 % of the
     segment's mean), purple rings loops (a segment crossing itself), for the bold curve;
-    the readouts count both for every parametrization. Consecutive points must be
+    the readouts count both for every parametrization. The upper right panel magnifies
+    the segment where the bold curve slows down most (the black box on the left), where
+    a loop or a cusp, small next to the whole figure, shows. Consecutive points must be
     distinct for ``alpha > 0`` (the status line says so otherwise).
     """
     return ParametrizationExplorer(points, alpha=alpha, ends=ends, **options)
