@@ -2,6 +2,7 @@
 way, a word when a locked point is clicked, figures that fit a laptop's window, the
 toolbar off the figure. Headless (Agg), with the lessons' own default arguments."""
 
+import matplotlib
 import numpy as np
 import pytest
 from explorer_helpers import drag, send_mouse, texts_cut_off
@@ -120,14 +121,20 @@ def test_tall_figures_fit_a_laptop_window(name):
 
 
 def test_the_toolbar_sits_above_the_figure_on_every_explorer():
-    for make in (
-        lambda: explore_linear(POINTS, mode="widget"),
-        lambda: explore_continuity(display="widget"),
-        lambda: explore_runge(mode="widget"),
-    ):
-        canvas = make().figure.canvas
-        assert canvas.toolbar_position == "top"
-        assert canvas.toolbar_visible == "visible"
-        assert canvas.header_visible  # the strip the toolbar sits in, above the figure
-        assert canvas._figure_label.strip() == ""
-        assert not canvas.footer_visible
+    backend = matplotlib.get_backend()
+    try:  # importing ipympl's backend switches to it
+        for make in (
+            lambda: explore_linear(POINTS, mode="widget"),
+            lambda: explore_continuity(display="widget"),
+            lambda: explore_runge(mode="widget"),
+        ):
+            explorer = make()
+            canvas = explorer.figure.canvas
+            assert canvas.toolbar_position == "top"
+            assert canvas.toolbar_visible == "visible"
+            assert canvas.header_visible  # the strip the toolbar sits in, above the figure
+            assert canvas._figure_label.strip() == ""
+            assert not canvas.footer_visible
+            explorer.close()
+    finally:
+        matplotlib.use(backend)  # the other test modules expect Agg
