@@ -3,9 +3,10 @@ every drawn value is checked against the core computed independently here."""
 
 import math
 
+import matplotlib.colors
 import numpy as np
 import pytest
-from explorer_helpers import assert_artists_finite, drag, send_mouse
+from explorer_helpers import assert_artists_finite, drag, drawn_texts, send_mouse, texts_cut_off
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from test_widgets_properties import point_sets
@@ -150,8 +151,9 @@ def test_comb_toggle_and_extent(coaster):
     assert not comb.teeth.get_visible()
     coaster.set(comb=True)
     assert comb.teeth.get_visible()
-    _, tips = sl.plotting.curvature_comb(coaster.curve, 2 * la.PER_SEGMENT * 6 + 1)
+    _, tips, note = la.readable_comb(coaster.curve, 2 * la.PER_SEGMENT * 6 + 1)
     np.testing.assert_allclose(xy(comb.envelope), tips, atol=1e-12)
+    assert coaster.status == note
     x0, x1 = coaster.figure.axes[0].get_xlim()
     assert x0 <= tips[:, 0].min()
     assert tips[:, 0].max() <= x1
@@ -167,6 +169,90 @@ def test_play_button_drives_the_time_slider(coaster):
     assert coaster.params["time"] == 0.1234
     assert coaster.play.value == 123
     assert coaster.play in coaster.widget.children[0].children
+
+
+def count_renders(explorer, monkeypatch):
+    """Count full renders (``Figure.draw``) and blitted frames of ``explorer``."""
+    counts = {"full": 0}
+    full_draw = explorer.figure.draw
+
+    def draw(renderer):
+        counts["full"] += 1
+        full_draw(renderer)
+
+    monkeypatch.setattr(explorer.figure, "draw", draw)
+    return counts
+
+
+def rgba(explorer):
+    return np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
+
+
+def test_play_frames_blit_over_one_background_and_put_carts_on_the_table(monkeypatch):
+    points = np.column_stack([4 * np.cos(ANGLE), 2.5 * np.sin(ANGLE) + 0.6 * np.sin(3 * ANGLE)])
+    ex = explore_rollercoaster(points, mode="agg")
+    counts = count_renders(ex, monkeypatch)
+    curve = sl.catmull_rom(points, closed=True)
+    table = sl.ArcLengthTable(curve)
+    frames = 25
+    for k in range(1, frames + 1):
+        ex.play.value = k * ex.play.step
+    assert counts["full"] == 1  # the background, rendered once for the whole run
+    assert ex.blits == frames
+    assert ex.blit_backgrounds == 1
+    time = frames * ex.play.step / ex.play_steps
+    assert ex.params["time"] == time
+    np.testing.assert_allclose(xy(ex.drawings["naive"].marker), [curve(time)], atol=1e-12)
+    constant = table.parameter(time * table.length)
+    np.testing.assert_allclose(xy(ex.drawings["constant"].marker), [curve(constant)], atol=1e-9)
+    assert sl.arc_length(curve, 0.0, float(constant)) == pytest.approx(
+        time * table.length, rel=1e-9
+    )
+    np.testing.assert_allclose(xy(ex._cursor)[:, 0], [time, time])
+    # the blitted frame is the picture a full redraw makes
+    blitted = rgba(ex)
+    ex._end_blit()
+    ex.figure.canvas.draw()
+    differ = np.any(blitted != rgba(ex), axis=-1).mean()
+    assert differ < 2e-3, f"{differ:.2%} of the pixels differ from a full redraw"
+
+
+def test_any_change_but_the_time_ends_the_play_blit(monkeypatch):
+    ex = explore_rollercoaster(TRACK, mode="agg")
+    counts = count_renders(ex, monkeypatch)
+    ex.play.value = 10
+    ex.play.value = 20
+    assert counts["full"] == 1
+    assert ex._background is not None
+    ex.set(comb=True)  # the comb is in the background: drawn in full
+    assert ex._background is None
+    assert counts["full"] == 2
+    assert not ex.drawings["naive"].marker.get_animated()
+    ex.play.value = 30  # a new background, then blits again
+    ex.play.value = 40
+    assert counts["full"] == 3
+    assert ex.blits == 4
+    ex.move_point(0, TRACK[0] + 0.2)  # a new track: drawn in full, with its limits
+    assert ex._background is None
+    assert counts["full"] == 4
+    ex.play.value = 50
+    ex.figure.axes[1].set_ylim(0.0, 99.0)  # new limits (the toolbar's zoom): no stale background
+    assert ex._background is None
+
+
+def test_blit_false_redraws_every_play_frame_in_full(monkeypatch):
+    ex = explore_rollercoaster(TRACK, mode="agg", blit=False)
+    counts = count_renders(ex, monkeypatch)
+    for k in range(1, 6):
+        ex.play.value = 2 * k
+    assert counts["full"] == 5
+    assert ex.blits == 0
+
+
+def test_play_interval_and_stride_make_60_frames_per_second(coaster):
+    assert 1000.0 / coaster.play.interval >= 60.0
+    lap = coaster.play_steps / coaster.play.step * coaster.play.interval / 1000.0
+    assert 5.0 <= lap <= 15.0  # seconds per lap: slow enough to follow the carts
 
 
 def test_centripetal_track_refuses_coincident_points_in_the_status_line(coaster):
@@ -346,10 +432,21 @@ def test_camera_at_a_stop_uses_the_acceleration():
     assert_artists_finite(still.figure)
 
 
-def test_play_drives_the_camera():
+def test_play_drives_the_camera(monkeypatch):
     ex = explore_camera(LOPSIDED, mode="agg")
-    ex.play.value = 300
+    counts = count_renders(ex, monkeypatch)
+    ylim = ex._panel.get_ylim()
+    for value in (100, 200, 300):
+        ex.play.value = value
     assert ex.params["t"] == 0.3
+    assert counts["full"] == 1
+    assert ex.blits == 3
+    assert ex._panel.get_ylim() == ylim  # the view panel's range holds for the whole lap
+    check_camera(ex, 0.3, True)
+    blitted = rgba(ex)
+    ex._end_blit()
+    ex.figure.canvas.draw()
+    assert np.any(blitted != rgba(ex), axis=-1).mean() < 2e-3
 
 
 # ---------------------------------------------------------------------- parametrization
@@ -485,3 +582,123 @@ def test_degenerate_inputs_never_raise_nor_draw_nan(name, data):
         draw()
     finally:
         explorer.close()
+
+
+# ---------------------------------------------------------------------- camera layout
+@pytest.mark.parametrize("style", ["notebook", "projector"])
+def test_camera_figure_cuts_no_text_and_marks_its_frame(style):
+    ex = explore_camera(TRACK, mode="agg", style=style)
+    figure = ex.figure
+    assert len(drawn_texts(figure)) > 20  # titles, labels, ticks, legend entries, T and N
+    assert texts_cut_off(figure) == []
+    # N has a colour of its own (not the path's), and both arrows carry their letter
+    normal = ex.drawings["normal"].quiver.get_facecolor()[0]
+    path = matplotlib.colors.to_rgba(ex.drawings["curve"].line.get_color())
+    assert not np.allclose(normal, path)
+    labels = {t.get_text(): t for t in ex._frame_labels.values()}
+    assert set(labels) == {"$T$", "$N$"}
+    np.testing.assert_allclose(matplotlib.colors.to_rgba(labels["$N$"].get_color()), normal)
+    legend = figure.legends[0]
+    assert "$N$ (unit normal)" in [t.get_text() for t in legend.get_texts()]
+    # the view panel's range is what the camera sees on the lap, not the whole map
+    seen = []
+    for t in np.linspace(0.0, 1.0, la.REACH_SAMPLES, endpoint=False):
+        ex.set(t=float(t))
+        seen.append(xy(ex._seen_track)[:, 1].max(initial=0.0))
+    assert max(seen) <= ex._panel.get_ylim()[1] <= 1.15 * max(seen)
+
+
+# ---------------------------------------------------------------------- readable combs
+def tooth_lengths(comb):
+    return np.array([np.linalg.norm(b - a) for a, b in comb.teeth.get_segments()])
+
+
+def test_straight_segments_comb_flat_and_say_so():
+    ex = explore_joins(TRACK, family="cardinal k = 0", mode="agg")
+    # the segments are straight: the curvature is rounding noise, drawn as 0, not as spikes
+    np.testing.assert_array_equal(tooth_lengths(ex.drawings["comb"]), 0.0)
+    assert "κ = 0" in ex.status
+    assert ex._comb_note.get_text() == ex.status
+    ex.set(comb=False)
+    assert ex.status == ""
+    assert ex._comb_note.get_text() == ""
+
+
+def test_spiky_curvature_is_clipped_at_a_quantile_and_said_so():
+    # uniform Catmull-Rom through a sharp turn nearly stops there: κ spikes
+    points = np.array([[0, 0], [3, 0], [3.05, 0.1], [3, 0.2], [0, 1.2]], float)
+    curve = sl.catmull_rom(points, closed=True)
+    samples = 2 * la.PER_SEGMENT * curve.n_segments + 1
+    base, tips, note = la.readable_comb(curve, samples)
+    t = np.linspace(0.0, 1.0, samples)
+    kappa = np.abs(sl.curvature(curve, t))
+    typical = np.quantile(kappa[kappa > 0], la.COMB_QUANTILE)
+    assert kappa.max() > la.COMB_CLIP * typical  # the case this is for
+    length = np.linalg.norm(tips - base, axis=1)
+    size = np.hypot(*np.ptp(base, axis=0))
+    assert length.max() == pytest.approx(0.2 * size)
+    clipped = kappa > la.COMB_CLIP * typical
+    np.testing.assert_allclose(length[clipped], 0.2 * size)
+    # the others to one scale: the quantile's curvature gets a third of the longest tooth
+    np.testing.assert_allclose(
+        length[~clipped], kappa[~clipped] * 0.2 * size / (la.COMB_CLIP * typical), rtol=1e-6
+    )
+    assert f"{clipped.sum()} of {samples} teeth clipped" in note
+    # a tooth still stands on the outside of the bend: along -κ N
+    normal = sl.unit_normal(curve, t[~clipped])
+    signed = sl.curvature(curve, t[~clipped])
+    outward = -np.sign(signed)[:, None] * normal
+    np.testing.assert_allclose(
+        (tips - base)[~clipped], outward * length[~clipped, None], atol=1e-9 * size
+    )
+    coaster = explore_rollercoaster(points, comb=True, mode="agg")
+    assert "clipped" in coaster.status
+    assert coaster._comb_note.get_text() == note
+
+
+def test_smooth_comb_is_unclipped_and_says_nothing():
+    coaster = explore_rollercoaster(TRACK, comb=True, mode="agg")
+    assert coaster.status == ""
+    assert coaster._comb_note.get_text() == ""
+    _, tips = sl.plotting.curvature_comb(coaster.curve, 2 * la.PER_SEGMENT * 12 + 1)
+    np.testing.assert_allclose(xy(coaster.drawings["comb"].envelope), tips, atol=1e-12)
+
+
+# ---------------------------------------------------------------------- parametrization zoom
+LESSON_SHARP = np.array([[2.4, -1.0], [2.7, 2.4], [2.9, 2.8], [-1.1, 2.1]])
+
+
+@pytest.mark.parametrize(("alpha", "mark"), [(0.0, "_loops"), (0.1, "_cusps")])
+def test_the_zoom_magnifies_the_loop_and_the_cusp(alpha, mark):
+    ex = explore_parametrization(LESSON_SHARP, alpha=alpha, mode="agg")
+    found = la.segment_defects(sl.catmull_rom(LESSON_SHARP, alpha=alpha))
+    assert len(getattr(found, mark[1:])) == 1  # the lesson's points: a loop at 0, a cusp at 0.1
+    zoom = ex._zoom
+    (x0, x1), (y0, y1) = zoom.get_xlim(), zoom.get_ylim()
+    where = xy(getattr(ex, "_zoom" + mark))[0]
+    assert x0 < where[0] < x1
+    assert y0 < where[1] < y1
+    # the zoom shows the whole short segment P_1 P_2, magnified several times
+    curve = sl.catmull_rom(LESSON_SHARP, alpha=alpha)
+    np.testing.assert_allclose(xy(ex._zoom_curve), curve(np.linspace(0, 1, la.DEFECT_SAMPLES + 1)))
+    main = ex.figure.axes[0].get_xlim()
+    assert (main[1] - main[0]) / (x1 - x0) > 4
+    np.testing.assert_allclose(xy(ex._zoom_box)[[0, 2]], [[x0, y0], [x1, y1]])
+    # at equal scale, as the main view
+    box = zoom.get_window_extent()
+    assert (x1 - x0) / box.width == pytest.approx((y1 - y0) / box.height, rel=1e-6)
+    assert "$P_{1}$ to $P_{2}$" in zoom.get_title()
+
+
+@pytest.mark.parametrize("style", ["notebook", "projector"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda style: explore_rollercoaster(TRACK, comb=True, mode="agg", style=style),
+        lambda style: explore_joins(TRACK, mode="agg", style=style),
+        lambda style: explore_parametrization(LESSON_SHARP, mode="agg", style=style),
+    ],
+    ids=["rollercoaster", "joins", "parametrization"],
+)
+def test_lesson_05_figures_cut_no_text(make, style):
+    assert texts_cut_off(make(style).figure) == []

@@ -9,7 +9,8 @@ The two explorers that move something along the track (:func:`explore_rollercoas
 :func:`explore_camera`) put an ``ipywidgets.Play`` button in front of their slider. Work
 that only depends on the points (the spline, its :class:`ArcLengthTable`, the samples, the
 comb, the joins) is cached and redone only when the points change, so one step of the
-animation costs one ``table.parameter`` query, a few evaluations and ``set_data`` calls.
+animation costs one ``table.parameter`` query, a few evaluations, ``set_data`` calls and
+a blit of the moving artists over the kept rest of the figure.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from dataclasses import dataclass
 
 import ipywidgets
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from .. import plotting
 from ..cardinal import CardinalSpline, catmull_rom
@@ -38,6 +40,7 @@ __all__ = [
     "explore_parametrization",
     "one_sided_curvatures",
     "segment_defects",
+    "readable_comb",
 ]
 
 #: Samples per segment of every drawn curve (a closed track of 50 points gets 400).
@@ -48,6 +51,13 @@ DEFECT_SAMPLES = 160
 CUSP_FRACTION = 0.01
 #: One-sided curvatures at a join differ (G^2 breaks) beyond this relative tolerance.
 CURVATURE_RTOL = 1e-6
+#: The comb's teeth: the longest a fifth of the curve's size, unless a few curvatures
+#: exceed ``COMB_CLIP`` times the ``COMB_QUANTILE`` quantile of them (near a stop, e.g.):
+#: then teeth are scaled by that and those few clipped, so the rest stays readable.
+COMB_QUANTILE = 0.9
+COMB_CLIP = 3.0
+#: A curvature below this over the curve's size is rounding noise: the comb shows 0.
+COMB_NOISE = 1e-9
 
 NAMED_ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
 _ALPHA_NAMES = {value: name for name, value in NAMED_ALPHAS.items()}
@@ -58,6 +68,12 @@ _OVERLAY_COLORS = {
 }
 NAIVE_COLOR = plotting.PALETTE["orange"]
 CONSTANT_COLOR = plotting.PALETTE["bluish_green"]
+#: The camera's frame: T in the tangent colour, N in one no other artist there uses.
+TANGENT_COLOR = plotting.COLORS["tangent"]
+NORMAL_COLOR = plotting.PALETTE["reddish_purple"]
+VIEW_COLOR = plotting.COLORS["cursor"]
+#: Lap positions at which the camera's view is sampled to fix the view panel's range.
+REACH_SAMPLES = 64
 
 
 # ---------------------------------------------------------------------- small helpers
@@ -224,6 +240,46 @@ def segment_defects(curve, samples: int = DEFECT_SAMPLES) -> Defects:
     )
 
 
+def readable_comb(curve, samples: int) -> tuple[np.ndarray, np.ndarray, str]:
+    """The curvature comb's bases and tips, robust to spikes, and a note saying how.
+
+    The teeth are those of :func:`splinelab.plotting.curvature_comb` (``κ`` along the
+    normal), scaled so that the longest is a fifth of the curve's size. Where ``κ`` spikes
+    (near a point where the curve stops, ``c' → 0``), the scale is set by the
+    ``COMB_QUANTILE`` quantile of ``κ`` instead and the few teeth beyond ``COMB_CLIP``
+    times it are clipped; curvatures at rounding level (a straight segment) are 0.
+    """
+    base, unit = plotting.curvature_comb(curve, samples, scale=1.0)
+    bent = base - unit  # κ N
+    kappa = _norms(bent)
+    size = _diagonal(base)
+    kappa = np.where(kappa * size > COMB_NOISE, kappa, 0.0)
+    if not kappa.any():
+        return base, base.copy(), "Curvature comb: κ = 0 wherever the curve moves (it is straight)."
+    direction = np.divide(bent, kappa[:, None], out=np.zeros_like(bent), where=kappa[:, None] > 0)
+    largest = float(kappa.max())
+    typical = float(np.quantile(kappa[kappa > 0], COMB_QUANTILE))
+    if largest <= COMB_CLIP * typical:
+        return base, base - direction * (0.2 * size / largest * kappa)[:, None], ""
+    longest = 0.2 * size
+    length = np.minimum(kappa * longest / (COMB_CLIP * typical), longest)
+    clipped = int(np.count_nonzero(kappa > COMB_CLIP * typical))
+    note = (
+        f"Curvature comb: {clipped} of {len(kappa)} teeth clipped (κ up to {largest:.3g}, "
+        f"{largest / typical:.3g}× its {COMB_QUANTILE:.0%} quantile {typical:.3g}); "
+        "the others to scale."
+    )
+    return base, base - direction * length[:, None], note
+
+
+def _comb_note(ax):
+    """A line of small text in the axes' lower left corner, for the comb's note."""
+    return ax.text(
+        0.01, 0.01, "", transform=ax.transAxes, fontsize="x-small", color="#555555",
+        ha="left", va="bottom", zorder=8, in_layout=False,
+    )  # fmt: skip
+
+
 def _set_points(line, xy) -> None:
     xy = np.reshape(np.asarray(xy, dtype=float), (-1, 2))
     line.set_data(xy[:, 0], xy[:, 1])
@@ -235,12 +291,36 @@ class _PlayMixin:
     The button counts ``0 … play_steps`` in strides of ``play_stride`` every
     ``play_interval`` ms and sets the slider to ``value / play_steps``; moving the slider
     by hand moves the button's position too.
+
+    A change of that slider alone moves only :meth:`play_artists` (the carts, the
+    cursor, the camera): the rest of the figure is rendered once and kept, and every
+    frame after that restores it and draws those few artists over it (blitting). Any
+    other change (a point, another control, new limits) ends that and redraws in full.
     """
 
     play_parameter = "time"
     play_steps = 1000
-    play_stride = 4  # 250 frames per lap
-    play_interval = 40  # ms: a lap in 10 s
+    play_stride = 2  # 500 frames per lap
+    play_interval = 16  # ms: 60 frames per second, a lap in 8 s
+
+    def play_artists(self) -> list:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _update(self, points, params, *, fit):
+        if self._drag_index is None:  # a drag blits every moving artist already
+            playing = points is self._points and all(
+                value == self._params[name]
+                for name, value in params.items()
+                if name != self.play_parameter
+            )
+            if not playing:
+                self._end_blit()
+            elif self._background is None:
+                self._begin_blit(self._played_artists)
+        return super()._update(points, params, fit=fit)
+
+    def _played_artists(self) -> list:
+        return [self._highlight, *self.play_artists()]
 
     def _make_widgets(self) -> None:
         super()._make_widgets()
@@ -300,6 +380,7 @@ class _Track:
     speed_time: np.ndarray
     speed: np.ndarray
     comb: tuple
+    comb_note: str
     knots: np.ndarray
     breaks: np.ndarray
     curvatures: tuple
@@ -317,7 +398,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     )
     min_points = 3
     max_points = 64
-    figsize = (9.0, 7.0)
+    figsize = (9.0, 6.3)
 
     def _needs(self, params):
         return "a closed track"
@@ -332,19 +413,19 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         samples = curve.sample(PER_SEGMENT)
         speed_time = curve.sample_parameters(2 * PER_SEGMENT)
         speed = _norms(curve.sample(2 * PER_SEGMENT, order=1))
-        comb = plotting.curvature_comb(curve, 2 * PER_SEGMENT * curve.n_segments + 1)
+        *comb, comb_note = readable_comb(curve, 2 * PER_SEGMENT * curve.n_segments + 1)
         left, right, defined = one_sided_curvatures(curve)
         breaks = g2_breaks(left, right, defined, _diagonal(points))
         extent = _extent(points, samples)
         self._cache = _Track(
-            key, curve, table, samples, speed_time, speed, comb, curve.knots[:-1], breaks,
-            (left, right), extent, _extent(extent, comb[1]),
+            key, curve, table, samples, speed_time, speed, comb, comb_note, curve.knots[:-1],
+            breaks, (left, right), extent, _extent(extent, comb[1]),
         )  # fmt: skip
         return self._cache
 
     def build(self, figure):
         ax, panel = figure.subplots(2, 1, height_ratios=(3, 1.3))
-        ax.set_title("rollercoaster: drag the track points, press play")
+        ax.set_title("rollercoaster: drag the points")
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
         panel.set_title("speed $|dc/d\\,\\mathrm{time}|$")
@@ -374,8 +455,10 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         )
         (self._cursor,) = panel.plot([], [], color="black", lw=1.0, zorder=4)
         (self._speed_dots,) = panel.plot([], [], "o", color="black", ms=6, zorder=5)
+        self._comb_note = _comb_note(ax)
         self.extra_artists = (
             self._breaks, self._naive_speed, self._constant_speed, self._cursor, self._speed_dots,
+            self._comb_note,
         )  # fmt: skip
         ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
         panel.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
@@ -407,7 +490,9 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             "comb": track.comb,
             "breaks": track.knots[track.breaks],
         }
-        frame = Frame(curve, data, track.extent_comb if params["comb"] else track.extent, readouts)
+        notes = [track.comb_note] if params["comb"] and track.comb_note else []
+        extent = track.extent_comb if params["comb"] else track.extent
+        frame = Frame(curve, data, extent, readouts, notes)
         frame.track = track
         return frame
 
@@ -416,6 +501,7 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         comb = self.drawings["comb"]
         for artist in comb.artists:
             artist.set_visible(frame.params["comb"])
+        self._comb_note.set_text(track.comb_note if frame.params["comb"] else "")
         if self._drawn is not track or (self._stale_limits and not self.dragging):
             self._drawn = None  # a failure half-way must not leave a stale cache mark
             _set_points(self.drawings["curve"].line, d["samples"])
@@ -438,6 +524,13 @@ class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         self._cursor.set_data([time, time], [low, high])
         self._speed_dots.set_data([time, time], d["speeds"])
 
+    def play_artists(self):
+        """What moves with ``time``: the carts, the cursor and the dots on the speeds."""
+        return [
+            *self.drawings["naive"].artists, *self.drawings["constant"].artists,
+            self._cursor, self._speed_dots,
+        ]  # fmt: skip
+
     _stale_limits = False
 
 
@@ -450,9 +543,9 @@ def explore_rollercoaster(
     time, however long), the green one at ``t = table.parameter(time · L)`` (constant
     speed). The lower panel shows both speeds ``|dc/dtime|`` against time: ``|c'(t)|``
     and ``L``. Black diamonds mark the joins where the curvature jumps (G^2 breaks);
-    ``comb=True`` draws the curvature comb. ``alpha`` is the knot spacing (0 uniform, the
-    lesson's track; 0.5 centripetal; 1 chordal). ``options`` are those of
-    :class:`Explorer` (``editable``, ``mode``, ``style``, ``pick_radius``, ``blit``).
+    ``comb=True`` draws the curvature comb (see :func:`readable_comb`). ``alpha`` is the
+    knot spacing (0 uniform, the lesson's track; 0.5 centripetal; 1 chordal). ``options``
+    are those of :class:`Explorer` (``editable``, ``mode``, ``style``, ``pick_radius``, ``blit``).
     """
     return RollercoasterExplorer(track_points, time=time, alpha=alpha, comb=comb, **options)
 
@@ -521,11 +614,12 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
             for label, color, _ in _JOIN_GROUPS
         ]
         self._labels = []
+        self._comb_note = _comb_note(ax)
         ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), title="joins")
 
     @property
     def extra_artists(self):
-        return (*self._groups, *self._labels)
+        return (*self._groups, *self._labels, self._comb_note)
 
     def compute(self, points, params):
         curve = closed_curve(points, params["family"])
@@ -533,7 +627,7 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
         levels = [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(n)]
         where = curve(np.arange(n) / n)
         samples = curve.sample(PER_SEGMENT)
-        comb = plotting.curvature_comb(curve, 2 * PER_SEGMENT * n + 1)
+        *comb, comb_note = readable_comb(curve, 2 * PER_SEGMENT * n + 1)
         classes = {}
         for j, level in enumerate(levels):
             classes.setdefault(str(level), []).append(f"P_{j}")
@@ -550,9 +644,12 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
         outward = np.divide(outward, length, out=np.zeros_like(outward), where=length > 0)
         data = {"samples": samples, "points": points, "joins": where, "comb": comb}
         data["offsets"] = outward
-        extent = _extent(points, samples, comb[1]) if params["comb"] else _extent(points, samples)
-        frame = Frame(curve, data, extent, readouts)
+        labels = where + 0.1 * _diagonal(points) * outward  # room for the join labels
+        extent = _extent(points, samples, labels, *([comb[1]] if params["comb"] else []))
+        notes = [comb_note] if params["comb"] and comb_note else []
+        frame = Frame(curve, data, extent, readouts, notes)
         frame.levels = levels
+        frame.comb_note = comb_note if params["comb"] else ""
         return frame
 
     def apply(self, frame):
@@ -565,6 +662,7 @@ class JoinsExplorer(_ClosedTrackMixin, Explorer):
         _set_points(comb.envelope, tips)
         for artist in comb.artists:
             artist.set_visible(frame.params["comb"])
+        self._comb_note.set_text(frame.comb_note)
         levels = frame.levels
         for line, (_, _, member) in zip(self._groups, _JOIN_GROUPS, strict=True):
             chosen = [j for j, c in enumerate(levels) if member(c.parametric, c.geometric)]
@@ -611,6 +709,7 @@ class _CameraTrack:
     samples: np.ndarray
     size: float
     extent: np.ndarray
+    reach: dict  # view settings -> the farthest distance seen in one lap
 
 
 class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
@@ -629,7 +728,7 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
     play_parameter = "t"
     min_points = 4
     max_points = 65
-    figsize = (11.0, 5.5)
+    figsize = (9.4, 4.6)
 
     def __init__(self, points, *, camera_view: bool = True, **options):
         self.camera_view = bool(camera_view)
@@ -658,12 +757,39 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         curve = catmull_rom(track, closed=True)
         samples = curve.sample(PER_SEGMENT)
         extent = _extent(track, samples)
-        self._cache = _CameraTrack(key, curve, _measured(curve), samples, _diagonal(extent), extent)
+        self._cache = _CameraTrack(
+            key, curve, _measured(curve), samples, _diagonal(extent), extent, {}
+        )
         return self._cache
+
+    def _reach(self, track, target, params) -> float:
+        """The farthest distance the camera sees at ``REACH_SAMPLES`` places of the lap.
+
+        The view panel's height: fixed for a track and view settings, so that a Play
+        moves the dots in a still panel, and filled by what the camera sees on the lap.
+        """
+        key = (target.tobytes(), params["look"], params["fov"], params["constant_speed"])
+        if key not in track.reach:
+            t = np.linspace(0.0, 1.0, REACH_SAMPLES, endpoint=False)
+            u = track.table.parameter(t * track.table.length) if params["constant_speed"] else t
+            half = math.radians(params["fov"]) / 2.0
+            scene = np.vstack([track.samples, target])
+            farthest = 0.0
+            for position, velocity in zip(track.curve(u), track.curve.derivative(u), strict=True):
+                view, sight = velocity, target - position
+                if params["look"] == "at the target" and float(_norms(sight)) > 0:
+                    view = sight
+                length = float(_norms(view))
+                view = view / length if length > 0 else np.array([1.0, 0.0])
+                seen = self._seen(scene, position, view, half)
+                if len(seen):
+                    farthest = max(farthest, float(seen[:, 1].max()))
+            track.reach[key] = farthest if farthest > 0 else track.size
+        return track.reach[key]
 
     def build(self, figure):
         if self.camera_view:
-            ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+            ax, panel = figure.subplots(1, 2, width_ratios=(4, 3))
         else:
             ax, panel = figure.subplots(), None
         ax.set_title("camera path")
@@ -678,38 +804,53 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
                 ax, d["target"], color=plotting.PALETTE["yellow"], size=2.0, marker="*"
             ),
             "view": plotting.draw_vectors(
-                ax, d["position"], d["view"], scale=0.0, color=plotting.COLORS["cursor"]
+                ax, d["position"], d["view"], scale=0.0, color=VIEW_COLOR
             ),
-            "tangent": plotting.draw_vectors(ax, d["position"], d["tangent"], scale=0.0),
+            "tangent": plotting.draw_vectors(
+                ax, d["position"], d["tangent"], scale=0.0, color=TANGENT_COLOR
+            ),
             "normal": plotting.draw_vectors(
-                ax, d["position"], d["normal"], scale=0.0, color=plotting.PALETTE["blue"]
+                ax, d["position"], d["normal"], scale=0.0, color=NORMAL_COLOR
             ),
+        }
+        mark = {"ha": "center", "va": "center", "zorder": 7, "clip_on": True, "in_layout": False}
+        self._frame_labels = {
+            "tangent": ax.text(0.0, 0.0, "$T$", color=TANGENT_COLOR, **mark),
+            "normal": ax.text(0.0, 0.0, "$N$", color=NORMAL_COLOR, **mark),
         }
         self.drawings["target"].marker.set_label("target")
         (self._frustum,) = ax.plot([], [], color="black", lw=2.0, zorder=6, label="camera")
         (self._rays,) = ax.plot([], [], color="black", lw=0.8, ls=":", zorder=2)
         (self._sight,) = ax.plot([], [], color=plotting.COLORS["cursor"], lw=1.0, ls="--")
-        ax.plot([], [], color=plotting.COLORS["tangent"], label="$T$ (tangent)")
-        ax.plot([], [], color=plotting.PALETTE["blue"], label="$N$ (normal)")
-        ax.plot([], [], color=plotting.COLORS["cursor"], label="view direction")
-        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.15), fontsize="small", ncols=3)
-        self.extra_artists = [self._frustum, self._rays, self._sight]
+        ax.plot([], [], color=TANGENT_COLOR, label="$T$ (unit tangent)")
+        ax.plot([], [], color=NORMAL_COLOR, label="$N$ (unit normal)")
+        ax.plot([], [], color=VIEW_COLOR, label="view direction")
+        self.drawings["points"].markers.set_label("track points")
+        # one legend for both panels (the view panel draws with the same markers), below
+        # them: it covers nothing, and the layout keeps it inside the figure in any style
+        figure.legend(
+            handles=[
+                self.drawings["curve"].line, self.drawings["points"].markers,
+                self.drawings["target"].marker, self._frustum, *ax.lines[-3:],
+            ],
+            loc="outside lower center", ncols=4, fontsize="small",
+        )  # fmt: skip
+        self.extra_artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
         if panel is not None:
             panel.set_title("what the camera sees")
-            panel.set_xlabel("image position (−1 left edge … 1 right edge)")
+            panel.set_xlabel("image position")
             panel.set_ylabel("distance")
             panel.set_xlim(-1.05, 1.05)
-            panel.set_xticks([-1.0, -0.5, 0.0, 0.5, 1.0])
-            (self._seen_track,) = panel.plot(
-                [], [], ".", color=plotting.COLORS["curve"], ms=3, label="path"
+            panel.set_xticks(
+                [-1.0, -0.5, 0.0, 0.5, 1.0], ["−1\nleft", "−0.5", "0", "0.5", "1\nright"]
             )
+            (self._seen_track,) = panel.plot([], [], ".", color=plotting.COLORS["curve"], ms=3)
             (self._seen_points,) = panel.plot(
-                [], [], "o", color=plotting.COLORS["points"], mec="white", label="track points"
+                [], [], "o", color=plotting.COLORS["points"], mec="white"
             )
             (self._seen_target,) = panel.plot(
-                [], [], "*", color=plotting.PALETTE["yellow"], mec="black", ms=16, label="target"
+                [], [], "*", color=plotting.PALETTE["yellow"], mec="black", ms=16
             )
-            panel.legend(loc="upper right", fontsize="small")
             self.extra_artists += [self._seen_track, self._seen_points, self._seen_target]
         self._panel = panel
         self._drawn = None
@@ -783,6 +924,8 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             readouts["track points in view"] = len(data["seen points"])
         frame = Frame(curve, data, _extent(track.extent, target), readouts, notes)
         frame.track = track
+        if self.camera_view:
+            frame.reach = self._reach(track, target, params)
         return frame
 
     def apply(self, frame):
@@ -792,15 +935,21 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             self._drawn = None
             _set_points(self.drawings["curve"].line, d["samples"])
             self.drawings["points"].update(d["track"])
-            if self._panel is not None:
-                _fit_panel(self._panel, 1.05 * _diagonal(_extent(track.extent, d["target"])))
             self._drawn = track
+        if self._panel is not None and self._panel.get_ylim()[1] != 1.1 * frame.reach:
+            _fit_panel(self._panel, frame.reach)
         at_target = frame.params["look"] == "at the target"
         self.drawings["target"].update(d["target"])
         self.drawings["target"].marker.set_alpha(1.0 if at_target else 0.4)
         for name, scale in (("tangent", arrow), ("normal", arrow), ("view", 1.6 * arrow)):
             self.drawings[name].scale = scale
             self.drawings[name].update(d["position"], d[name])
+        # N beyond its tip; T beside its tip, away from N (the view arrow may run along T)
+        tangent, normal = d["tangent"], d["normal"]
+        self._frame_labels["tangent"].set_position(
+            d["position"] + arrow * (tangent - 0.35 * normal)
+        )
+        self._frame_labels["normal"].set_position(d["position"] + 1.3 * arrow * normal)
         _set_points(self._frustum, d["frustum"])
         _set_points(self._rays, d["rays"])
         _set_points(self._sight, np.stack([d["position"], d["target"]]))
@@ -809,6 +958,15 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
             _set_points(self._seen_track, d["seen track"])
             _set_points(self._seen_points, d["seen points"])
             _set_points(self._seen_target, d["seen target"])
+
+    def play_artists(self):
+        """What moves with ``t``: the camera, its frame and what it sees."""
+        artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
+        for name in ("view", "tangent", "normal"):
+            artists.extend(self.drawings[name].artists)
+        if self._panel is not None:
+            artists += [self._seen_track, self._seen_points, self._seen_target]
+        return artists
 
 
 def explore_camera(
@@ -824,13 +982,15 @@ def explore_camera(
     """Lesson 05: a camera on a closed Catmull-Rom path, with its frame ``T``, ``N``.
 
     ``t`` (slider and play button) is the fraction of the lap: with ``constant_speed``
-    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)``. The green arrow
-    is the unit tangent ``T``, the blue one the unit normal ``N``, the orange one where
-    the camera looks: along ``T`` or, with ``look="at the target"``, at the star. The
-    target (default: the centre of the track points) is the *last* draggable point of
-    ``explorer.points``: ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds
-    the panel of what the camera sees: every point within the view angle ``fov`` at its
-    image position ``-tan(angle) / tan(fov / 2)`` and its distance.
+    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)``. The green
+    arrow is the unit tangent ``T``, the purple one the unit normal ``N`` (each with its
+    letter), the orange one where the camera looks: along ``T`` or, with
+    ``look="at the target"``, at the star. The target (default: the centre of the track
+    points) is the *last* draggable point of ``explorer.points``:
+    ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds the panel of what the
+    camera sees: every point within the view angle ``fov`` at its image position
+    ``-tan(angle) / tan(fov / 2)`` and its distance, up to the farthest distance it sees
+    on the lap (so the panel holds still during a Play).
     """
     track_points = np.asarray(track_points, dtype=float)
     if target is None:
@@ -864,7 +1024,7 @@ class ParametrizationExplorer(Explorer):
     )
     min_points = 2
     max_points = 16
-    figsize = (10.0, 5.0)
+    figsize = (9.4, 5.2)
 
     def _minimum(self, params):
         return 4 if params["ends"] == "control" else 2
@@ -873,37 +1033,60 @@ class ParametrizationExplorer(Explorer):
         return f"ParametrizationExplorer with ends={params['ends']!r}"
 
     def build(self, figure):
-        ax, panel = figure.subplots(1, 2, width_ratios=(3, 2))
+        grid = figure.add_gridspec(2, 2, width_ratios=(3, 2), height_ratios=(3, 2))
+        ax = figure.add_subplot(grid[:, 0])
+        zoom = figure.add_subplot(grid[0, 1])
+        panel = figure.add_subplot(grid[1, 1])
         ax.set_title("Catmull-Rom: knot spacing $|P_{i+1} - P_i|^{\\alpha}$")
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
+        zoom.tick_params(labelsize="small")
+        zoom.xaxis.set_major_locator(MaxNLocator(4))
+        zoom.yaxis.set_major_locator(MaxNLocator(4))
         panel.set_title("speed $|c'(t)|$")
         panel.set_xlabel("$t$")
         panel.set_xlim(0.0, 1.0)
         frame = self._frame
-        self._overlays, self._overlay_speeds = {}, {}
+        self._overlays, self._overlay_speeds, self._zoomed = {}, {}, {}
         for name, alpha in NAMED_ALPHAS.items():
             style = {"color": _OVERLAY_COLORS[name], "lw": 1.5, "ls": "--", "alpha": 0.7}
             label = f"{name} α = {alpha:g}"
             (self._overlays[name],) = ax.plot([], [], zorder=2, label=label, **style)
             (self._overlay_speeds[name],) = panel.plot([], [], label=label, **style)
+            (self._zoomed[name],) = zoom.plot([], [], zorder=2, **style)
         self.drawings = {
             "curve": plotting.draw_curve(ax, frame.curve, 3, lw=4.0, label="current α"),
             "points": plotting.draw_control_polygon(ax, self._points),
         }
         (self._speed,) = panel.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
-        (self._cusps,) = ax.plot(
-            [], [], "v", color="black", ms=12, zorder=6, label="cusp (speed ≈ 0)"
+        marks = {
+            "cusps": {"marker": "v", "ls": "none", "color": "black", "ms": 12, "zorder": 6},
+            "loops": {
+                "marker": "o", "ls": "none", "ms": 18, "mfc": "none", "zorder": 6,
+                "mec": plotting.PALETTE["reddish_purple"], "mew": 3.0,
+            },
+        }  # fmt: skip
+        (self._cusps,) = ax.plot([], [], label="cusp (speed ≈ 0)", **marks["cusps"])
+        (self._loops,) = ax.plot([], [], label="loop (self-crossing)", **marks["loops"])
+        # the segment where the bold curve slows down most, magnified: a loop there is
+        # a small fraction of the whole view, as its size follows the short segment
+        (self._zoom_curve,) = zoom.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
+        (self._zoom_points,) = zoom.plot(
+            [], [], "o", color=plotting.COLORS["points"], mec="white", zorder=5
         )
-        (self._loops,) = ax.plot(
-            [], [], "o", ms=18, mfc="none", mec=plotting.PALETTE["reddish_purple"], mew=3.0,
-            zorder=6, label="loop (self-crossing)",
-        )  # fmt: skip
+        (self._zoom_cusps,) = zoom.plot([], [], **marks["cusps"])
+        (self._zoom_loops,) = zoom.plot([], [], **marks["loops"])
+        (self._zoom_box,) = ax.plot([], [], color="black", lw=1.0, zorder=1)
+        self._zoom = zoom
         self.extra_artists = (
             *self._overlays.values(), *self._overlay_speeds.values(), self._speed, self._cusps,
-            self._loops,
+            self._loops, *self._zoomed.values(), self._zoom_curve, self._zoom_points,
+            self._zoom_cusps, self._zoom_loops, self._zoom_box,
         )  # fmt: skip
-        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.15), ncols=3, fontsize="small")
+        figure.legend(
+            handles=ax.get_legend_handles_labels()[0], loc="outside lower center", ncols=3,
+            fontsize="small",
+        )  # fmt: skip
 
     def compute(self, points, params):
         alpha, ends = params["alpha"], params["ends"]
@@ -917,6 +1100,9 @@ class ParametrizationExplorer(Explorer):
             "loops": found.loops,
             "speed": np.column_stack([found.speed_t, found.speed]),
         }
+        segment = _slowest_segment(found, curve.n_segments)
+        inside = (segment + np.linspace(0.0, 1.0, DEFECT_SAMPLES + 1)) / curve.n_segments
+        data["zoomed"] = curve(inside)
         notes, drawn = [], [data["samples"]]
         for name, named in NAMED_ALPHAS.items():
             try:
@@ -929,26 +1115,75 @@ class ParametrizationExplorer(Explorer):
             readouts[f"{name} (α = {named:g})"] = defects.describe()
             data[name] = other.sample(2 * PER_SEGMENT)
             data[f"{name} speed"] = np.column_stack([defects.speed_t, defects.speed])
+            data[f"{name} zoomed"] = other(inside)
             drawn.append(data[name])
-        return Frame(curve, data, _extent(points, *drawn), readouts, notes)
+        frame = Frame(curve, data, _extent(points, *drawn), readouts, notes)
+        frame.segment = segment
+        return frame
 
     def apply(self, frame):
         d = frame.data
         _set_points(self.drawings["curve"].line, d["samples"])
         self.drawings["points"].update(d["points"])
-        _set_points(self._cusps, d["cusps"])
-        _set_points(self._loops, d["loops"])
+        for line, zoomed in ((self._cusps, self._zoom_cusps), (self._loops, self._zoom_loops)):
+            name = "cusps" if line is self._cusps else "loops"
+            _set_points(line, d[name])
+            _set_points(zoomed, d[name])
         _set_points(self._speed, d["speed"])
+        _set_points(self._zoom_curve, d["zoomed"])
+        _set_points(self._zoom_points, d["points"])
         top = float(d["speed"][:, 1].max())
         for name in NAMED_ALPHAS:
             shown = name in d
-            _set_points(self._overlays[name], d[name] if shown else np.empty((0, 2)))
-            speed = d[f"{name} speed"] if shown else np.empty((0, 2))
+            empty = np.empty((0, 2))
+            _set_points(self._overlays[name], d[name] if shown else empty)
+            _set_points(self._zoomed[name], d[f"{name} zoomed"] if shown else empty)
+            speed = d[f"{name} speed"] if shown else empty
             _set_points(self._overlay_speeds[name], speed)
             if shown:
                 top = max(top, float(speed[:, 1].max()))
+        self._zoom_frame = frame
         if not self.dragging:
             _fit_panel(self._speed.axes, top)
+            self._fit_zoom()
+
+    def _fit_view(self, extent):
+        changed = super()._fit_view(extent)
+        if not self.dragging:  # the magnification follows the main view
+            self._fit_zoom()
+        return changed
+
+    def _fit_zoom(self) -> None:
+        """The magnified view: the slowest segment of every curve, at equal scale."""
+        frame, zoom = self._zoom_frame, self._zoom
+        d = frame.data
+        shown = [d["zoomed"]] + [d[f"{n} zoomed"] for n in NAMED_ALPHAS if n in d]
+        box = _extent(*shown)
+        low, high = box.min(axis=0), box.max(axis=0)
+        centre = (low + high) / 2.0
+        half = np.maximum((high - low) / 2.0, 1e-6 * _diagonal(d["points"])) * 1.15
+        position = zoom.get_position()
+        width, height = self.figure.get_size_inches()
+        ratio = (position.height * height) / max(position.width * width, 1e-9)
+        half = np.maximum(half, [half[1] / ratio, half[0] * ratio])
+        zoom.set_xlim(centre[0] - half[0], centre[0] + half[0])
+        zoom.set_ylim(centre[1] - half[1], centre[1] + half[1])
+        (x0, x1), (y0, y1) = zoom.get_xlim(), zoom.get_ylim()
+        self._zoom_box.set_data([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0])
+        main = self.figure.axes[0].get_xlim()
+        factor = (main[1] - main[0]) / (x1 - x0)
+        first = frame.segment + (frame.params["ends"] == "control")  # the segment's start
+        zoom.set_title(
+            f"$P_{{{first}}}$ to $P_{{{first + 1}}}$ magnified ×{factor:.2g}", fontsize="medium"
+        )
+
+
+def _slowest_segment(found: Defects, n_segments: int) -> int:
+    """The segment whose smallest speed is the smallest fraction of its mean speed."""
+    speed = found.speed.reshape(-1)[:-1].reshape(n_segments, -1)
+    mean = speed.mean(axis=1)
+    ratio = np.divide(speed.min(axis=1), mean, out=np.ones(n_segments), where=mean > 0)
+    return int(np.argmin(ratio))
 
 
 def explore_parametrization(
@@ -960,7 +1195,9 @@ def explore_parametrization(
     the three named parametrizations; the right panel shows their speeds ``|c'(t)|``.
     Black triangles mark cusps (inside a segment the speed falls below 1 % of the
     segment's mean), purple rings loops (a segment crossing itself), for the bold curve;
-    the readouts count both for every parametrization. Consecutive points must be
+    the readouts count both for every parametrization. The upper right panel magnifies
+    the segment where the bold curve slows down most (the black box on the left), where
+    a loop or a cusp, small next to the whole figure, shows. Consecutive points must be
     distinct for ``alpha > 0`` (the status line says so otherwise).
     """
     return ParametrizationExplorer(points, alpha=alpha, ends=ends, **options)
