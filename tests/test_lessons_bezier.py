@@ -3,6 +3,8 @@ synthesized drags; degenerate inputs end in the status line, never in an artist.
 
 from unittest import mock
 
+import ipywidgets
+import matplotlib.colors
 import numpy as np
 import pytest
 from explorer_helpers import assert_artists_finite, drag, send_mouse
@@ -24,7 +26,12 @@ from splinelab.widgets import (
     explore_subdivision,
     explore_variation,
 )
-from splinelab.widgets.lessons_bezier import convex_hull, distance_outside, line_crossings
+from splinelab.widgets.lessons_bezier import (
+    convex_hull,
+    distance_outside,
+    line_crossings,
+    readout_name_html,
+)
 
 P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
 Q = np.array([[0.0, 0.0], [2.0, 3.0], [4.0, 0.0]])
@@ -51,6 +58,38 @@ def assert_all_finite(explorer):
 
 
 # ----------------------------------------------------------------------- de Casteljau
+def shown_labels(e, name="labels"):
+    """The visible labels of a drawing after a full draw: [(text, window extent)]."""
+    e.figure.canvas.draw()
+    renderer = e.figure.canvas.get_renderer()
+    texts = [t for t in e.drawings[name].texts if t.get_visible()]
+    return [(t.get_text(), t.get_window_extent(renderer)) for t in texts]
+
+
+def assert_readable(e, name="labels"):
+    """No two labels overlap, each lies inside the axes and covers no control point."""
+    labels = shown_labels(e, name)
+    ax = e.figure.axes[0]
+    frame = ax.bbox
+    points = ax.transData.transform(e.points)
+    for i, (text, box) in enumerate(labels):
+        assert frame.x0 - 0.5 <= box.x0, text
+        assert box.x1 <= frame.x1 + 0.5, text
+        assert frame.y0 - 0.5 <= box.y0, text
+        assert box.y1 <= frame.y1 + 0.5, text
+        inside = (
+            (points[:, 0] > box.x0) & (points[:, 0] < box.x1)
+            & (points[:, 1] > box.y0) & (points[:, 1] < box.y1)
+        )  # fmt: skip
+        assert not inside.any(), f"{text} covers a control point"
+        for other, second in labels[i + 1 :]:
+            overlap = min(box.x1, second.x1) - max(box.x0, second.x0) > 0.5 and (
+                min(box.y1, second.y1) - max(box.y0, second.y0) > 0.5
+            )
+            assert not overlap, f"{text} overlaps {other}"
+    return [text for text, _ in labels]
+
+
 def test_explore_bezier_is_the_lessons_explorer_with_play_and_labels():
     e = explore_bezier(P, t=0.25, mode="agg")
     assert isinstance(e, DeCasteljauExplorer)
@@ -59,17 +98,70 @@ def test_explore_bezier_is_the_lessons_explorer_with_play_and_labels():
     for line, level in zip(e.drawings["levels"].lines, levels[1:-1], strict=True):
         np.testing.assert_allclose(line.get_xydata(), level)
     np.testing.assert_allclose(e.drawings["levels"].point.get_xydata(), levels[-1])
-    texts = [t for t in e.drawings["labels"].texts if t.get_visible()]
-    assert [t.get_text() for t in texts][:5] == ["$P_{0}$", "$P_{1}$", "$P_{2}$", "$P_{3}$",
-                                                 "$P_{0}^{(1)}$"]  # fmt: skip
-    assert len(texts) == 4 + 3 + 2 + 1
-    np.testing.assert_allclose(texts[-1].xy, levels[-1][0])
+    names = assert_readable(e)
+    assert sorted(names) == sorted(
+        [
+            "$c(t)$",
+            "$P_{0}$",
+            "$P_{1}$",
+            "$P_{2}$",
+            "$P_{3}$",
+            "$P_{0}^{(1)}$",
+            "$P_{1}^{(1)}$",
+            "$P_{2}^{(1)}$",
+            "$P_{0}^{(2)}$",
+            "$P_{1}^{(2)}$",
+        ]
+    )  # fmt: skip: at t = 1/4 every point of the cubic's cascade has room for its name
+    (c,) = [t for t in e.drawings["labels"].texts if t.get_text() == "$c(t)$"]
+    np.testing.assert_allclose(c.xy, levels[-1][0])
     e.play.value = 60  # the play button drives t
     assert e.params["t"] == pytest.approx(0.6)
     assert e.controls["t"].value == pytest.approx(0.6)
     e.set(t=0.3)
     assert e.play.value == 30
     np.testing.assert_allclose(e.drawings["levels"].point.get_xydata(), [sl.BezierCurve(P)(0.3)])
+
+
+def test_de_casteljau_labels_join_the_names_of_one_point_at_the_ends():
+    e = explore_bezier(P, t=0.0, mode="agg")
+    names = assert_readable(e)
+    assert "$P_{0} = P_{0}^{(1)} = P_{0}^{(2)} = c(t)$" in names
+    assert "$P_{3}$" in names
+    e.set(t=1.0)
+    names = assert_readable(e)
+    assert "$P_{3} = P_{2}^{(1)} = P_{1}^{(2)} = c(t)$" in names
+    assert "$P_{2} = P_{1}^{(1)} = P_{0}^{(2)}$" in names
+    assert "$P_{1} = P_{0}^{(1)}$" in names
+    quartic = explore_bezier(ZIGZAG6[:5], t=0.0, mode="agg")
+    names = assert_readable(quartic)
+    assert r"$P_{0} = P_{0}^{(1)} = \dots = P_{0}^{(3)} = c(t)$" in names  # long: shortened
+    six = explore_bezier(ZIGZAG6, t=0.0, mode="agg")  # one label a level: P_0 and c(t)
+    assert "$P_{0} = c(t)$" in assert_readable(six)
+
+
+ZIGZAG6 = np.c_[np.arange(7.0), [0, 2, -1, 3, 0, 2, 0]]
+ZIGZAG12 = np.c_[np.linspace(0, 6, 12), 2 * np.sin(np.arange(12))]
+
+
+@pytest.mark.parametrize(
+    ("points", "t"),
+    [(P, 0.5), (ZIGZAG6, 0.0), (ZIGZAG6, 0.4), (ZIGZAG6, 1.0), (ZIGZAG12, 0.5), (ZIGZAG12, 0.97)],
+)
+def test_de_casteljau_labels_never_overlap(points, t):
+    e = explore_bezier(points, t=t, mode="agg")
+    names = assert_readable(e)
+    assert any("c(t)" in name for name in names)  # c(t) is always named
+    if len(points) > 5:  # one label a level, in the level's colour
+        for text in e.drawings["labels"].texts:
+            if text.get_visible() and text.get_text().startswith("level "):
+                r = int(text.get_text().split()[1])
+                assert text.get_color() == e.drawings["levels"].lines[r - 1].get_color()
+    drag(e, 1, e.points[2] + [0.05, 0.05])  # a point dragged next to its neighbour
+    assert_readable(e)
+    e.set(levels=False)
+    names = assert_readable(e)
+    assert not any("^{(" in name or name.startswith("level") for name in names)
 
 
 def test_explore_bezier_reaches_degree_8_by_clicks_and_labels_levels():
@@ -82,23 +174,34 @@ def test_explore_bezier_reaches_degree_8_by_clicks_and_labels_levels():
     assert len(e.drawings["levels"].lines) == 7
     for line, level in zip(e.drawings["levels"].lines, levels[1:-1], strict=True):
         np.testing.assert_allclose(line.get_xydata(), level)
-    visible = [t.get_text() for t in e.drawings["labels"].texts if t.get_visible()]
-    assert visible[1:3] == ["level 1", "level 2"]  # one label a level at high degree
-    e.set(levels=False)
-    visible = [t.get_text() for t in e.drawings["labels"].texts if t.get_visible()]
-    assert visible == ["$P_i$", "$c(t)$"]
+    names = assert_readable(e)
+    assert not any("^{(" in name for name in names)  # one label a level at high degree
+    assert any(name.startswith("level ") for name in names)
     send_mouse(e, "button_press_event", e.points[4], shift=True)
     assert e.points.shape == (8, 2)
 
 
 # ----------------------------------------------------------------------- quadratic
+def html_values(widget):
+    """The values of every HTML widget inside ``widget``."""
+    if isinstance(widget, ipywidgets.HTML):
+        yield widget.value
+    for child in getattr(widget, "children", ()):
+        yield from html_values(child)
+
+
 def test_quadratic_expansion_follows_t_and_drags():
     e = explore_quadratic(Q, t=0.3, mode="agg")
     assert "0.49·(0, 0) + 0.42·(2, 3) + 0.09·(4, 0)" in e.expansion.value
     assert "(1.2, 1.26)" in e.expansion.value
-    drag(e, 1, (2.0, 4.0))
+    # every number once: beside the figure, not again in a table below it
+    assert [v for v in html_values(e.widget) if "(1.2, 1.26)" in v] == [e.expansion.value]
+    assert (
+        "P<sub>0</sub><sup>(1)</sup> = (1−t) P<sub>0</sub> + t P<sub>1</sub>" in e.expansion.value
+    )
+    drag(e, 1, (2.5, 2.8))
     p = e.points
-    np.testing.assert_allclose(p[1], [2.0, 4.0], atol=1e-9)
+    np.testing.assert_allclose(p[1], [2.5, 2.8], atol=1e-9)
     e.set(t=0.6)
     w = np.array([0.16, 0.48, 0.36])
     np.testing.assert_allclose(e.readouts["weights (1-t)², 2t(1-t), t²"], w)
@@ -107,11 +210,26 @@ def test_quadratic_expansion_follows_t_and_drags():
     np.testing.assert_allclose(
         e.drawings["level"].items[0].get_xydata(), sl.de_casteljau(p, 0.6)[1]
     )
+    # the arrows: c'(0)/2 = P_1 - P_0 leaving P_0, c'(1)/2 = P_2 - P_1 arriving at P_2
     quiver = e.drawings["tangents"].quiver
-    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [2 * (p[1] - p[0]), 2 * (p[2] - p[1])])
-    np.testing.assert_allclose(quiver.get_offsets(), p[[0, 2]])
+    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [p[1] - p[0], p[2] - p[1]])
+    np.testing.assert_allclose(quiver.get_offsets(), p[:2])
+    np.testing.assert_allclose(e.readouts["c'(0) = 2 (P_1 - P_0)"], 2 * (p[1] - p[0]))
     assert e.widget.children[1].children[1] is e.expansion
     assert not e.add_point((1.0, 1.0))  # three points, always
+    assert_readable(e)
+
+
+def test_quadratic_axes_fit_the_points_and_the_curve():
+    e = explore_quadratic(Q, t=0.3, mode="agg")
+    ax = e.figure.axes[0]
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    assert x0 < 0  # everything in view
+    assert y0 < 0
+    assert x1 > 4
+    assert y1 > 3
+    assert x1 - x0 < 1.5 * 4  # and no empty half of the axes
+    assert y1 - y0 < 1.5 * 3
 
 
 # ----------------------------------------------------------------------- Bernstein
@@ -271,10 +389,31 @@ def test_hull_holds_the_curve_and_collinear_gives_constant_speed():
     np.testing.assert_allclose(np.diff(ticks, axis=0), (P[-1] - P[0]) / 20 + 0 * ticks[1:])
     e.set(collinear=False)
     np.testing.assert_array_equal(e.points, moved)
+    assert e.controls["collinear"].value is False
     snapped = explore_hull(P, collinear=True, mode="agg")
     np.testing.assert_allclose(snapped.points, expected)
     snapped.reset()
     np.testing.assert_allclose(snapped.points, expected)
+
+
+def test_hull_dragging_a_snapped_point_unticks_collinear():
+    e = explore_hull(P, collinear=True, mode="agg")
+    assert e.controls["collinear"].value is True
+    snapped = e.points
+    drag(e, 1, (1.3, 0.5))
+    assert e.params["collinear"] is False
+    assert e.controls["collinear"].value is False  # the checkbox follows the points
+    assert e.readouts["evenly spaced on a line"] is False
+    np.testing.assert_allclose(e.points[1], [1.3, 0.5], atol=1e-9)
+    np.testing.assert_allclose(e.points[[0, 2, 3]], snapped[[0, 2, 3]])
+    e.controls["collinear"].value = True  # ticking again snaps the dragged points
+    np.testing.assert_allclose(e.points, snapped)
+    e.controls["collinear"].value = False  # and unticking brings the dragged ones back
+    np.testing.assert_allclose(e.points[1], [1.3, 0.5], atol=1e-9)
+    e.set(collinear=True)
+    assert e.add_point((5.0, 1.0))  # a new point: not collinear any more
+    assert e.controls["collinear"].value is False
+    assert e.points.shape == (5, 2)
 
 
 # ----------------------------------------------------------------------- subdivision
@@ -300,6 +439,68 @@ def test_subdivision_halves_trace_the_curve_and_elevation_changes_nothing():
     assert e.readouts["control points after elevation"] == 8
     e.set(elevate=0)
     assert not e.drawings["elevated"].items[0].get_visible()
+
+
+def test_subdivision_has_a_legend_and_says_what_depth_does():
+    e = explore_subdivision(P, t=0.5, mode="agg")
+    assert e.explanation in e.widget.children[0].children  # beside the sliders
+    assert (
+        "depth 0</b>: split at t, not halved further: 2 pieces of degree 3" in e.explanation.value
+    )
+    assert "8 control points in all" in e.explanation.value
+    e.set(depth=2)
+    assert "each part halved 2 times more" in e.explanation.value
+    assert "8 pieces of degree 3, 32 control points in all" in e.explanation.value
+    legend = e.figure.axes[0].get_legend()
+    labels = [t.get_text() for t in legend.get_texts()]
+    assert labels == [
+        "the curve", "control polygon", "de Casteljau levels at t", "pieces of [0, t]",
+        "pieces of [t, 1]", "elevated polygon",
+    ]  # fmt: skip
+    hexes = [matplotlib.colors.to_hex(h.get_color()) for h in legend.legend_handles]
+    colors = dict(zip(labels, hexes, strict=True))
+    segments = e.drawings["pieces"].items[0]
+    left = matplotlib.colors.to_hex(segments.get_colors()[0])
+    right = matplotlib.colors.to_hex(segments.get_colors()[-1])
+    assert (left, right) == (colors["pieces of [0, t]"], colors["pieces of [t, 1]"])
+    elevated = matplotlib.colors.to_hex(e.drawings["elevated"].items[0].get_color())
+    assert elevated == colors["elevated polygon"]
+    for line in e.drawings["levels"].lines:  # the levels never wear a piece's colour
+        assert matplotlib.colors.to_hex(line.get_color()) == colors["de Casteljau levels at t"]
+    assert len(set(colors.values())) == len(colors)
+    e.figure.canvas.draw()  # the legend is inside the figure, not cut off
+    box = legend.get_window_extent(e.figure.canvas.get_renderer())
+    assert box.x1 <= e.figure.bbox.x1
+    assert box.y1 <= e.figure.bbox.y1
+    assert box.x0 >= e.figure.axes[0].bbox.x1  # beside the axes, over nothing
+
+
+# ----------------------------------------------------------------------- readout names
+@pytest.mark.parametrize(
+    ("name", "html"),
+    [
+        ("segments (P_i to P_i+1), i =", "segments (P<sub>i</sub> to P<sub>i+1</sub>), i ="),
+        ("weights B_i^N(t)", "weights B<sub>i</sub><sup>N</sup>(t)"),
+        ("c'(1) = N (P_N - P_N-1)", "c′(1) = N (P<sub>N</sub> − P<sub>N−1</sub>)"),
+        ("P_0^(1) = (1-t) P_0", "P<sub>0</sub><sup>(1)</sup> = (1−t) P<sub>0</sub>"),
+        ("q_0 … q_3 of the segment", "q<sub>0</sub> … q<sub>3</sub> of the segment"),
+        ("x_{max} < 2", "x<sub>max</sub> &lt; 2"),
+        ("ends='control': segments", "ends=&#x27;control&#x27;: segments"),
+    ],
+)  # fmt: skip
+def test_readout_names_are_html_with_sub_and_superscripts(name, html):
+    assert readout_name_html(name) == html
+
+
+def test_readout_tables_show_the_names_with_subscripts():
+    e = explore_hodograph(P, mode="agg")
+    table = next(v for v in html_values(e.widget) if "data-readout" in v)
+    assert ">c′(0) = N (P<sub>1</sub> − P<sub>0</sub>)</th>" in table
+    assert "N (P<sub>i+1</sub> − P<sub>i</sub>)</th>" in table
+    assert 'data-readout="hodograph: control points N (P_i+1 - P_i)"' in table  # keys: plain
+    assert "P_i" not in table.replace(
+        'data-readout="hodograph: control points N (P_i+1 - P_i)"', ""
+    )
 
 
 # ----------------------------------------------------------------------- degenerate inputs

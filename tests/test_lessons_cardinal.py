@@ -7,7 +7,7 @@ import pytest
 from explorer_helpers import drag, send_mouse
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from test_lessons_bezier import check
+from test_lessons_bezier import assert_readable, check, html_values
 from test_widgets_properties import point_sets
 
 import splinelab as sl
@@ -45,6 +45,56 @@ def test_explore_cardinal_marks_catmull_rom():
     )
 
 
+def in_view(e, xy) -> bool:
+    (x0, x1), (y0, y1) = e.figure.axes[0].get_xlim(), e.figure.axes[0].get_ylim()
+    xy = np.asarray(xy).reshape(-1, 2)
+    return bool(((x0 < xy[:, 0]) & (xy[:, 0] < x1) & (y0 < xy[:, 1]) & (xy[:, 1] < y1)).all())
+
+
+def test_explore_cardinal_keeps_the_curvature_comb_in_view():
+    e = explore_cardinal(POINTS, k=0.5, mode="agg")
+    e.set(comb=True)
+    teeth = np.concatenate(e.drawings["comb"].teeth.get_segments())
+    assert not in_view(explore_cardinal(POINTS, k=0.5, mode="agg"), teeth)  # it was clipped
+    assert in_view(e, teeth)
+    drag(e, 2, (3.0, 4.0))  # a sharper bend: longer teeth, refitted on release
+    teeth = np.concatenate(e.drawings["comb"].teeth.get_segments())
+    assert in_view(e, teeth)
+    assert in_view(e, e.points)
+
+
+def test_explore_cardinal_controls_the_button_label_and_ends_when_closed():
+    e = explore_cardinal(POINTS, mode="agg")
+    button = e.catmull_rom_button
+    assert button.description == "k = ½: Catmull-Rom"
+    assert button.layout.width == "auto"  # as wide as its label
+    ends = e.controls["ends"]
+    assert ends.disabled is False
+    e.controls["closed"].value = True  # a closed curve has no ends
+    assert e.curve.closed
+    assert ends.disabled is True
+    assert "no ends" in ends.tooltip
+    e.set(closed=False)
+    assert ends.disabled is False
+    closed = explore_cardinal(POINTS, closed=True, mode="agg")
+    assert closed.controls["ends"].disabled is True
+
+
+@pytest.mark.parametrize(
+    "factory", [lambda p, **o: explore_segment(p[:4], **o), explore_bezier_equivalence]
+)
+def test_dragging_past_the_edge_refits_on_release(factory):
+    e = factory(POINTS, mode="agg")
+    (x0, x1), (y0, y1) = e.figure.axes[0].get_xlim(), e.figure.axes[0].get_ylim()
+    target = (x0 - 0.3 * (x1 - x0), y1 + 0.3 * (y1 - y0))  # beyond the upper left corner
+    drag(e, 0, target)
+    assert e.status == ""
+    np.testing.assert_allclose(e.points[0], target, atol=0.02 * (x1 - x0))  # a pixel or so
+    assert in_view(e, e.points)
+    assert in_view(e, e.curve(np.linspace(0, 1, 64)))
+    assert_readable(e)
+
+
 def test_segment_solves_the_hermite_system_in_the_open():
     e = explore_segment(POINTS[:4], k=0.5, mode="agg")
     assert e.readouts["max |difference|"] <= 1e-14
@@ -65,6 +115,10 @@ def test_segment_solves_the_hermite_system_in_the_open():
     assert "<td>0</td><td>1</td><td>2</td><td>3</td>" in html  # the derivative row at t = 1
     assert "c′(1) = k(P₃ − P₁)" in html
     assert e.widget.children[1].children[1] is e.system
+    names = assert_readable(e)
+    assert sorted(names) == sorted(
+        ["$P_0$", "$P_1$", "$P_2$", "$P_3$", "$k(P_2 - P_0)$", "$k(P_3 - P_1)$"]
+    )
 
 
 @pytest.mark.parametrize("ends", ["control", "duplicate", "reflect"])
@@ -98,6 +152,8 @@ def test_local_control_baseline_is_the_start_of_the_drag():
     e.set(k=0.5)
     assert e.changed == []
     assert e.readouts["changed segments (P_i to P_i+1), i ="] == "none"
+    table = next(v for v in html_values(e.widget) if "data-readout" in v)
+    assert ">changed segments (P<sub>i</sub> to P<sub>i+1</sub>), i =</th>" in table
     n = e.curve.n_segments
     assert e.add_point((7.5, 3.0))  # after P_7: one segment more
     assert e.curve.n_segments == n + 1
@@ -113,8 +169,8 @@ def test_bezier_equivalence_overlays_to_bezier():
     polygons = e.drawings["polygons"].items[0].get_segments()
     np.testing.assert_allclose(np.array(polygons), q)
     assert e.readouts["max |spline - Bézier segments|"] <= 1e-12
+    assert assert_readable(e) == ["$q_0$", "$q_1$", "$q_2$", "$q_3$"]
     labels = [t for t in e.drawings["labels"].texts if t.get_visible()]
-    assert [t.get_text() for t in labels] == ["$q_0$", "$q_1$", "$q_2$", "$q_3$"]
     np.testing.assert_allclose([t.xy for t in labels], q[2])
     assert e.controls["segment"].max == 2
     e.remove_point(0)

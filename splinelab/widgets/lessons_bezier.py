@@ -13,12 +13,17 @@ updates its artists in place (``set_data``) and asks for one redraw per change.
 from __future__ import annotations
 
 import itertools
+import re
 from html import escape
 
 import ipywidgets
+import matplotlib as mpl
 import numpy as np
+from matplotlib.artist import Artist
 from matplotlib.collections import LineCollection
+from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
+from matplotlib.text import Annotation
 
 from .. import plotting
 from .._validation import as_int, as_vector
@@ -95,6 +100,256 @@ class _Labels:
             text.set_visible(False)
 
 
+#: The places a :class:`_PlacedLabels` label tries around its point, in this order:
+#: (horizontal alignment, vertical alignment, direction of the offset).
+_PLACES = (
+    ("left", "bottom", (1.0, 1.0)),
+    ("right", "bottom", (-1.0, 1.0)),
+    ("left", "top", (1.0, -1.0)),
+    ("right", "top", (-1.0, -1.0)),
+    ("left", "center", (1.4, 0.0)),
+    ("right", "center", (-1.4, 0.0)),
+    ("center", "bottom", (0.0, 1.4)),
+    ("center", "top", (0.0, -1.4)),
+)
+
+
+def _math(string: str) -> str | None:
+    """The inside of a mathtext label ``$…$``, or None for plain text."""
+    if len(string) > 2 and string.startswith("$") and string.endswith("$"):
+        return string[1:-1]
+    return None
+
+
+def _joined(names: list) -> str:
+    """One label for several names of the same point: ``$P_0 = P_0^{(1)} = c(t)$``."""
+    if len(names) > 4:
+        names = [*names[:2], r"\dots", *names[-2:]]
+    return "$" + " = ".join(names) + "$"
+
+
+class _PlacedLabels(Artist):
+    """Labels next to points that never overlap each other, placed when the figure is drawn
+    (so they follow the limits, the layout and the size the figure has at that moment).
+
+    Each label tries the places of :data:`_PLACES` around its point and takes the first
+    whose box stays inside the axes and clear of the labels placed before it and of the
+    markers of ``markers`` (lines whose markers must stay visible); among those it
+    prefers places that cover fewer vertices of ``avoid`` (e.g. the curve). A label with
+    no such place is hidden. Labels are placed in ``priority`` order (lowest first).
+
+    Math labels marked ``merge`` whose points fall on one spot (within ``merge_pixels``)
+    become one label, ``$P_0 = P_0^{(1)} = c(t)$``, in the order given.
+    """
+
+    #: Space between a point's marker and its label, in points.
+    gap = 2.5
+    #: Points closer than this on the screen (pixels) count as one spot.
+    merge_pixels = 2.0
+
+    def __init__(self, ax, **style):
+        super().__init__()
+        self.axes = ax
+        self.set_figure(ax.figure)
+        self.set_zorder(8)
+        self.style = {"fontsize": "small", **style}
+        self.texts: list = []
+        self.markers: tuple = ()
+        self.avoid: tuple = ()
+        self._boxes: dict = {}
+        self._sizes: dict = {}
+        self._positions = np.zeros((0, 2))
+        self._strings: list = []
+        self._priority = np.zeros(0)
+        self._merge = np.zeros(0, dtype=bool)
+        self._colors: list = []
+        ax.add_artist(self)
+
+    @property
+    def artists(self) -> tuple:
+        return (self,)
+
+    def update(self, positions, strings, *, priority=None, merge=None, colors=None) -> None:
+        """The labels to place: one string a point (placed at the next draw)."""
+        n = len(strings)
+        self._positions = np.asarray(positions, dtype=float).reshape(-1, 2)[:n]
+        self._strings = list(strings)
+        self._priority = np.arange(n, dtype=float) if priority is None else np.asarray(priority)
+        self._merge = np.zeros(n, dtype=bool) if merge is None else np.asarray(merge, dtype=bool)
+        self._colors = [None] * n if colors is None else list(colors)
+        self.stale = True
+
+    @property
+    def shown(self) -> list:
+        """The labels drawn last time: ``(text, window extent)`` of each visible one."""
+        return [(t, self._boxes[t]) for t in self.texts if t.get_visible()]
+
+    def _text(self, i: int):
+        while len(self.texts) <= i:
+            text = Annotation(
+                "", (0.0, 0.0), xytext=(0.0, 0.0), textcoords="offset points", **self.style
+            )
+            text.axes = self.axes
+            text.set_figure(self.figure)
+            text.set_clip_on(False)
+            text.set_annotation_clip(False)  # place() hides labels of points outside
+            self.texts.append(text)
+        return self.texts[i]
+
+    def _groups(self, pixels) -> list:
+        """Indices of the labels, one list a spot: merged math names share one."""
+        groups, spots = [], []
+        for i in np.argsort(self._priority, kind="stable"):
+            if self._merge[i] and _math(self._strings[i]) is not None:
+                for spot, group in zip(spots, groups, strict=True):
+                    if np.hypot(*(pixels[i] - pixels[spot])) <= self.merge_pixels and all(
+                        self._merge[j] for j in group
+                    ):
+                        group.append(int(i))
+                        break
+                else:
+                    spots.append(int(i))
+                    groups.append([int(i)])
+            else:
+                spots.append(int(i))
+                groups.append([int(i)])
+        return groups
+
+    def _obstacles(self) -> tuple:
+        """Centres (pixels) and half sizes of the markers the labels must not cover."""
+        centres, halves = [np.zeros((0, 2))], [np.zeros(0)]
+        ratio = self.figure.dpi / 72.0
+        for line in self.markers:
+            if not line.get_visible() or line.get_marker() in (None, "None", "", " "):
+                continue
+            xy = np.asarray(line.get_xydata(), dtype=float).reshape(-1, 2)
+            centres.append(self.axes.transData.transform(xy))
+            halves.append(np.full(xy.shape[0], 0.5 * line.get_markersize() * ratio))
+        return np.vstack(centres), np.concatenate(halves)
+
+    def _soft(self) -> np.ndarray:
+        """Pixels along the lines of ``avoid`` (Line2D or polylines in data coordinates),
+        a few pixels apart, for counting how much of them a label would cover."""
+        parts = [np.zeros((0, 2))]
+        for item in self.avoid:
+            if isinstance(item, Line2D):
+                if not item.get_visible():
+                    continue
+                item = item.get_xydata()
+            xy = self.axes.transData.transform(np.asarray(item, dtype=float).reshape(-1, 2))
+            if xy.shape[0] < 2:
+                parts.append(xy)
+                continue
+            legs = np.diff(xy, axis=0)
+            steps = np.ceil(np.hypot(*legs.T) / 3.0)
+            steps = np.clip(np.nan_to_num(steps), 1, 400).astype(int)  # far off: stays cheap
+            leg = np.repeat(np.arange(legs.shape[0]), steps)
+            start = np.repeat(np.cumsum(steps) - steps, steps)
+            fraction = (np.arange(leg.size) - start) / steps[leg]
+            parts += [xy[leg] + fraction[:, None] * legs[leg], xy[-1:]]
+        return np.vstack(parts)
+
+    def _size(self, text, renderer) -> tuple:
+        """The label's width and height in pixels (measured once per text and dpi)."""
+        key = (text.get_text(), text.get_fontsize(), self.figure.dpi)
+        if key not in self._sizes:
+            text.set_visible(True)  # a hidden text measures 0
+            box = text.get_window_extent(renderer)
+            self._sizes[key] = (box.width, box.height)
+        return self._sizes[key]
+
+    def place(self, renderer) -> None:
+        """Choose every label's place (and which labels are shown) for this draw."""
+        self._boxes = {}
+        groups = []
+        if self._strings:
+            pixels = self.axes.transData.transform(self._positions)
+            groups = self._groups(pixels)
+        centres, halves = self._obstacles()
+        soft = self._soft()
+        taken: list = []  # boxes (x0, y0, x1, y1) of the labels placed
+        for k, group in enumerate(groups):
+            text = self._text(k)
+            first = group[0]
+            names = [_math(self._strings[i]) for i in sorted(group)]
+            text.set_text(_joined(names) if len(group) > 1 else self._strings[first])
+            text.set_color(
+                self._colors[first] or self.style.get("color", mpl.rcParams["text.color"])
+            )
+            text.xy = tuple(float(v) for v in self._positions[first])
+            anchor = pixels[first]
+            here = np.hypot(*(centres - anchor).T) <= self.merge_pixels
+            place = None
+            if self.axes.bbox.contains(*anchor):  # a point outside the axes: no label
+                size = self._size(text, renderer)
+                own = float(halves[here].max(initial=0.0))  # this point's marker
+                place = self._choose(anchor, own, size, taken, centres[~here], halves[~here], soft)
+            text.set_visible(place is not None)
+            if place is not None:
+                ha, va, offset, box = place
+                text.set_horizontalalignment(ha)
+                text.set_verticalalignment(va)
+                text.xyann = offset
+                taken.append(box)
+                self._boxes[text] = box
+        for text in self.texts[len(groups) :]:
+            text.set_visible(False)
+
+    def _choose(self, anchor, own, size, taken, centres, halves, soft):
+        """The first place of :data:`_PLACES` inside the axes and clear of ``taken`` and
+        of the markers, covering as little of ``soft`` as possible; None if none is."""
+        frame = self.axes.bbox
+        ratio = self.figure.dpi / 72.0
+        width, height = size
+        distance = own + self.gap * ratio
+        best, best_cost = None, np.inf
+        for order, (ha, va, (dx, dy)) in enumerate(_PLACES):
+            x0 = anchor[0] + dx * distance - {"left": 0.0, "right": width, "center": width / 2}[ha]
+            y0 = (
+                anchor[1] + dy * distance - {"bottom": 0.0, "top": height, "center": height / 2}[va]
+            )
+            box = (x0, y0, x0 + width, y0 + height)
+            inside = frame.x0 <= box[0] and frame.y0 <= box[1]
+            if not (inside and box[2] <= frame.x1 and box[3] <= frame.y1):
+                continue
+            if any(_overlap(box, other) for other in taken):
+                continue
+            if np.any(_inside(centres, box, halves)):
+                continue
+            covered = int(np.count_nonzero(_inside(soft, box, 2.0)))
+            cost = covered + 0.01 * order  # the earlier place wins a tie
+            if cost < best_cost:
+                offset = (dx * distance / ratio, dy * distance / ratio)  # in points
+                best, best_cost = (ha, va, offset, box), cost
+                if covered == 0:
+                    break
+        return best
+
+    def draw(self, renderer) -> None:
+        if not self.get_visible():
+            return
+        self.place(renderer)
+        for text in self.texts:
+            if text.get_visible():
+                text.draw(renderer)
+        self.stale = False
+
+
+def _overlap(a, b) -> bool:
+    """Whether the boxes ``(x0, y0, x1, y1)`` ``a`` and ``b`` overlap."""
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def _inside(xy, box, margin) -> np.ndarray:
+    """Which pixels ``xy`` lie within ``margin`` (one a point, or one for all) of ``box``."""
+    return (
+        (xy[:, 0] + margin > box[0])
+        & (xy[:, 0] - margin < box[2])
+        & (xy[:, 1] + margin > box[1])
+        & (xy[:, 1] - margin < box[3])
+    )
+
+
 class _Artists:
     """A few plain artists, for ``self.drawings`` (so that blitting moves them)."""
 
@@ -140,17 +395,60 @@ def _fit_equal(ax, points) -> None:
     ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
 
 
+_SUBSCRIPT = re.compile(r"_(\{[^}]*\}|\([^)]*\)|[A-Za-z0-9]+(?:[+-][A-Za-z0-9]+)?)")
+_SUPERSCRIPT = re.compile(r"\^(\{[^}]*\}|\([^)]*\)|[A-Za-z0-9]+)")
+_HEADER = re.compile(r"(<th[^>]*>)(.*?)(</th>)")
+
+
+def _scripts(html: str) -> str:
+    """``_x`` and ``^x`` of (escaped) text as ``<sub>``/``<sup>``, minus signs as −.
+
+    The script is one word, a word ``±`` a word (``P_i+1``, ``P_N-1``), ``(…)`` or
+    ``{…}`` (whose braces go).
+    """
+
+    def script(tag):
+        def replace(match):
+            body = match[1][1:-1] if match[1].startswith("{") else match[1]
+            return f"<{tag}>{body.replace('-', '−')}</{tag}>"
+
+        return replace
+
+    html = _SUPERSCRIPT.sub(script("sup"), _SUBSCRIPT.sub(script("sub"), html))
+    html = html.replace(" - ", " − ").replace("(1-t)", "(1−t)")
+    return html.replace("&#x27;(", "′(")  # c'(t) as c′(t)
+
+
+def readout_name_html(name: str) -> str:
+    """A readout's name as HTML: ``P_i+1`` as P<sub>i+1</sub>, ``B_i^N(t)`` as
+    B<sub>i</sub><sup>N</sup>(t)."""
+    return _scripts(escape(name))
+
+
+class _ReadoutNames:
+    """Mixin for explorers: the readout table's names with real subscripts and
+    superscripts (the names themselves, keys of ``readouts``, stay plain text)."""
+
+    def _readouts_html(self, readouts: dict) -> str:
+        html = super()._readouts_html(readouts)
+        return _HEADER.sub(lambda m: m[1] + _scripts(m[2]) + m[3], html)
+
+
 def _vector_html(v) -> str:
     return escape(format_value(np.asarray(v, dtype=float)))
 
 
 # --------------------------------------------------------------------------- 1. de Casteljau
-class DeCasteljauExplorer(BezierExplorer):
+class DeCasteljauExplorer(_ReadoutNames, BezierExplorer):
     """Lesson 03 §1: the generic :class:`BezierExplorer` plus a play button for ``t`` and
-    a label on every point of every de Casteljau level (``P_i^(r)``).
+    labels on the de Casteljau levels.
 
-    Degrees 1 … 11 (``max_points`` of the generic explorer, 12): click adds a control
-    point, shift-click removes one.
+    Up to degree 4 every point of every level is named (``P_i^(r)``); above, each level
+    gets one label, ``level r``, in its colour. Labels never overlap: ``c(t)`` and the
+    control points come first, a label with no room left is left out, and the names of
+    points that coincide (all of them at ``t = 0`` and ``t = 1``) are joined into one,
+    ``P_0 = P_0^(1) = … = c(t)``. Degrees 1 … 11 (``max_points`` of the generic explorer,
+    12): click adds a control point, shift-click removes one.
     """
 
     #: Above this many labelled points (degree 4), each level gets one label, not one a point.
@@ -182,29 +480,56 @@ class DeCasteljauExplorer(BezierExplorer):
 
     def build(self, figure):
         super().build(figure)
-        self.drawings["labels"] = _Labels(figure.axes[0])
+        self.drawings["labels"] = _PlacedLabels(figure.axes[0])
 
     def apply(self, frame):
         super().apply(frame)
-        levels = frame.data["levels"]
-        positions, strings = [], []
+        levels, shown = frame.data["levels"], frame.params["levels"]
         n = len(levels) - 1
-        if n * (n + 1) // 2 + n + 1 <= self.max_point_labels:
-            for r, level in enumerate(levels[:-1]):
-                if r and not frame.params["levels"]:
-                    continue
-                for i, xy in enumerate(level):
-                    positions.append(xy)
-                    strings.append(f"$P_{{{i}}}$" if r == 0 else f"$P_{{{i}}}^{{({r})}}$")
-        else:
-            for r, level in enumerate(levels[:-1]):
-                if r and not frame.params["levels"]:
-                    continue
-                positions.append(level[0])
-                strings.append("$P_i$" if r == 0 else f"level {r}")
-        positions.append(levels[-1][0])
-        strings.append("$c(t)$")
-        self.drawings["labels"].update(positions, strings)
+        # c(t) first, then the control points, then the levels in order
+        positions, strings, priority, colors = [levels[-1][0]], ["$c(t)$"], [0.0], [None]
+        positions += list(levels[0])
+        strings += [f"$P_{{{i}}}$" for i in range(n + 1)]
+        priority += [1.0] * (n + 1)
+        colors += [None] * (n + 1)
+        level_colors = [line.get_color() for line in self.drawings["levels"].lines]
+        each_point = n * (n + 1) // 2 + n + 1 <= self.max_point_labels
+        for r in range(1, n) if shown else ():
+            if each_point:
+                positions += list(levels[r])
+                strings += [f"$P_{{{i}}}^{{({r})}}$" for i in range(len(levels[r]))]
+                priority += [1.0 + r] * len(levels[r])
+                colors += [None] * len(levels[r])
+            else:  # one label a level, at its first or last point, alternately
+                positions.append(levels[r][0] if r % 2 else levels[r][-1])
+                strings.append(f"level {r}")
+                priority.append(1.0 + r)
+                colors.append(level_colors[r - 1])
+        order = np.argsort(priority, kind="stable")
+        # the cascade's order (P_i before P_i^(r) before c(t)) for joined names
+        cascade = [*range(1, len(strings)), 0]
+        rank = np.empty(len(strings))
+        rank[order] = np.arange(len(strings))
+        labels = self.drawings["labels"]
+        labels.markers = (
+            self.drawings["points"].markers,
+            *(self.drawings["levels"].lines if shown else ()),
+            self.drawings["levels"].point,
+        )
+        velocity = frame.data["velocity"] / n  # the arrow: c'(t)/N, as drawn
+        labels.avoid = (
+            self.drawings["curve"].line,
+            self.drawings["points"].polygon,
+            *(self.drawings["levels"].lines if shown else ()),
+            np.array([levels[-1][0], levels[-1][0] + velocity]),
+        )
+        labels.update(
+            [positions[i] for i in cascade],
+            [strings[i] for i in cascade],
+            priority=[rank[i] for i in cascade],
+            merge=[True] * len(strings),
+            colors=[colors[i] for i in cascade],
+        )
 
 
 def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> DeCasteljauExplorer:
@@ -217,18 +542,25 @@ def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> De
 
 
 # --------------------------------------------------------------------------- 2. quadratic
+#: The points of the quadratic figure, as labelled: c(t), the control points, level 1.
+QUADRATIC_LABELS = ("$c(t)$", "$P_0$", "$P_1$", "$P_2$", "$P_0^{(1)}$", "$P_1^{(1)}$")
+
+
 class QuadraticExplorer(Explorer):
     """Lesson 03 §2: the quadratic Bézier curve expanded by hand, live.
 
-    Beside the figure: the two first-level lerps with their numbers, then
-    ``c(t) = (1-t)² P_0 + 2t(1-t) P_1 + t² P_2`` with each weight's value; the arrows are
-    the end tangents ``2(P_1 - P_0)`` and ``2(P_2 - P_1)`` at full length.
+    Beside the figure (and only there: no second table of the same numbers below it):
+    the two first-level lerps with their numbers, then
+    ``c(t) = (1-t)² P_0 + 2t(1-t) P_1 + t² P_2`` with each weight's value, and the end
+    tangents. The arrows are the end tangents at half length, ``c'(0)/2 = P_1 - P_0``
+    leaving ``P_0`` and ``c'(1)/2 = P_2 - P_1`` arriving at ``P_2``: along the legs of the
+    polygon, so the axes fit the points and the curve.
     """
 
     parameters = (_t_slider(0.3),)
     min_points = 3
     max_points = 3
-    figsize = (6.5, 4.5)
+    figsize = (6.0, 4.2)
 
     def __init__(self, points, **kwargs):
         self.expansion = ipywidgets.HTML()  # apply() fills it, from the first frame on
@@ -252,9 +584,9 @@ class QuadraticExplorer(Explorer):
                     zorder=4,
                 )
             ),
-            "tangents": plotting.draw_vectors(ax, d["ends"], d["end_tangents"], scale=1.0),
+            "tangents": plotting.draw_vectors(ax, d["starts"], d["end_tangents"], scale=0.5),
             "cursor": plotting.draw_point(ax, d["position"]),
-            "labels": _Labels(ax),
+            "labels": _PlacedLabels(ax),
         }
 
     def compute(self, points, params):
@@ -265,7 +597,6 @@ class QuadraticExplorer(Explorer):
         weights = bernstein_basis(2, t)
         position = weights @ points
         end_tangents = np.array([2.0 * (points[1] - points[0]), 2.0 * (points[2] - points[1])])
-        ends = points[[0, 2]]
         readouts = {
             "t": t,
             "P_0^(1) = (1-t) P_0 + t P_1": levels[1][0],
@@ -281,51 +612,72 @@ class QuadraticExplorer(Explorer):
             "level": levels[1],
             "position": position,
             "weights": weights,
-            "ends": ends,
+            "starts": points[:2],  # c'(0)/2 leaves P_0, c'(1)/2 arrives at P_2 from P_1
             "end_tangents": end_tangents,
         }
-        return Frame(curve, data, _extent(points, samples, ends + end_tangents), readouts)
+        return Frame(curve, data, _extent(points, samples), readouts)
 
     def apply(self, frame):
         d, t = frame.data, frame.params["t"]
         self.drawings["curve"].update(frame.curve)
         self.drawings["points"].update(d["points"])
         _set_line(self.drawings["level"].items[0], d["level"])
-        self.drawings["tangents"].update(d["ends"], d["end_tangents"])
+        self.drawings["tangents"].update(d["starts"], d["end_tangents"])
         self.drawings["cursor"].update(d["position"])
-        labels = ["$P_0$", "$P_1$", "$P_2$", "$P_0^{(1)}$", "$P_1^{(1)}$", "$c(t)$"]
-        labels += ["$2(P_1 - P_0)$", "$2(P_2 - P_1)$"]
-        positions = np.vstack(
-            [d["points"], d["level"], d["position"], d["ends"] + d["end_tangents"]]
+        p = d["points"]
+        labels = self.drawings["labels"]
+        labels.markers = (
+            self.drawings["points"].markers,
+            self.drawings["level"].items[0],
+            self.drawings["cursor"].marker,
         )
-        self.drawings["labels"].update(positions, labels)
+        labels.avoid = (self.drawings["curve"].line, self.drawings["level"].items[0], p)
+        labels.update(
+            [d["position"], *p, *d["level"], 0.5 * (p[0] + p[1]), 0.5 * (p[1] + p[2])],
+            [*QUADRATIC_LABELS, "$c'(0)/2$", "$c'(1)/2$"],
+            merge=[True] * 6 + [False] * 2,
+            colors=[None] * 6 + [plotting.COLORS["tangent"]] * 2,
+        )
         self.expansion.value = self._expansion_html(d, t)
+
+    def _readouts_html(self, readouts: dict) -> str:
+        return ""  # the expansion beside the figure shows every number, once
 
     @staticmethod
     def _expansion_html(d: dict, t: float) -> str:
         p = [_vector_html(x) for x in d["points"]]
         w = d["weights"]
         s, u = f"{t:.4g}", f"{1 - t:.4g}"
+        names = [f"P<sub>{i}</sub>" for i in range(3)]
         rows = [
-            ("P₀⁽¹⁾ = (1−t) P₀ + t P₁", f"{u}·{p[0]} + {s}·{p[1]}", d["level"][0]),
-            ("P₁⁽¹⁾ = (1−t) P₁ + t P₂", f"{u}·{p[1]} + {s}·{p[2]}", d["level"][1]),
             (
-                "c(t) = (1−t)² P₀ + 2t(1−t) P₁ + t² P₂",
+                f"P<sub>0</sub><sup>(1)</sup> = (1−t) {names[0]} + t {names[1]}",
+                f"{u}·{p[0]} + {s}·{p[1]}",
+                d["level"][0],
+            ),
+            (
+                f"P<sub>1</sub><sup>(1)</sup> = (1−t) {names[1]} + t {names[2]}",
+                f"{u}·{p[1]} + {s}·{p[2]}",
+                d["level"][1],
+            ),
+            (
+                f"c(t) = (1−t)² {names[0]} + 2t(1−t) {names[1]} + t² {names[2]}",
                 " + ".join(f"{weight:.4g}·{point}" for weight, point in zip(w, p, strict=True)),
                 d["position"],
             ),
-            ("c′(0) = 2(P₁ − P₀)", f"2·({p[1]} − {p[0]})", d["end_tangents"][0]),
-            ("c′(1) = 2(P₂ − P₁)", f"2·({p[2]} − {p[1]})", d["end_tangents"][1]),
+            (f"c′(0) = 2({names[1]} − {names[0]})", f"2·({p[1]} − {p[0]})", d["end_tangents"][0]),
+            (f"c′(1) = 2({names[2]} − {names[1]})", f"2·({p[2]} − {p[1]})", d["end_tangents"][1]),
         ]
         body = "".join(
-            f"<tr><td>{escape(name)}</td><td>= {numbers}</td>"
-            f"<td>= <b>{_vector_html(value)}</b></td></tr>"
+            f"<tr><td>{name}</td><td>= {numbers}</td><td>= <b>{_vector_html(value)}</b></td></tr>"
             for name, numbers, value in rows
         )
         weights = ", ".join(f"{x:.4g}" for x in w)
         return (
             f"<p>t = {s}; weights (1−t)², 2t(1−t), t² = {weights} (sum {w.sum():.4g})</p>"
             f'<table class="splinelab-expansion">{body}</table>'
+            "<p>The arrows are c′(0)/2 = P<sub>1</sub> − P<sub>0</sub> and "
+            "c′(1)/2 = P<sub>2</sub> − P<sub>1</sub>: half the end tangents, along the legs.</p>"
         )
 
 
@@ -342,7 +694,7 @@ def _default_polygon(degree: int) -> np.ndarray:
     return np.column_stack([4.0 * s, 3.0 * np.sin(np.pi * s) + 0.5 * s])
 
 
-class BernsteinExplorer(Explorer):
+class BernsteinExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §3: the Bernstein polynomials ``B_i^N``, their values at ``t`` as bars
     (which sum to 1), and a control polygon of ``N + 1`` points whose curve they blend.
 
@@ -485,7 +837,7 @@ def explore_bernstein(degree: int = 3, t: float = 0.3, points=None, **options):
 
 
 # --------------------------------------------------------------------------- 4. hodograph
-class HodographExplorer(Explorer):
+class HodographExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §4: the curve with its end tangents and ``c'(t)``, and beside it the
     hodograph: the Bézier curve of degree ``N - 1`` with control points
     ``N (P_{i+1} - P_i)``, drawn from the origin, with the point ``c'(t)`` on it.
@@ -589,7 +941,7 @@ def affine_map(angle: float, scale_x: float, scale_y: float, shear: float) -> np
     return rotation @ np.array([[1.0, shear], [0.0, 1.0]]) @ np.diag([scale_x, scale_y])
 
 
-class AffineExplorer(Explorer):
+class AffineExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §5: affine invariance, demonstrated.
 
     ``x ↦ A x + b`` with ``A`` from the rotation, scale and shear sliders and
@@ -726,7 +1078,7 @@ def _insertion_index(points: np.ndarray, xy: np.ndarray) -> int:
     return int(np.argmin(costs))
 
 
-class VariationExplorer(Explorer):
+class VariationExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §5: variation diminishing. A line (drag its two grey handles) crosses the
     curve no more often than the control polygon; both counts are shown.
 
@@ -921,12 +1273,13 @@ def _evenly_spaced(points: np.ndarray) -> np.ndarray:
     return (1.0 - s) * points[0] + s * points[-1]
 
 
-class HullExplorer(Explorer):
+class HullExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §5: the curve inside the convex hull (shaded) of its control points, and
     linear precision: ``collinear`` snaps the points evenly onto the line ``P_0 P_N``,
     and the curve becomes that line at constant speed (the dots are equal steps in ``t``).
 
-    Switching ``collinear`` off brings the points back to where they were.
+    Switching ``collinear`` off brings the points back to where they were; dragging,
+    adding or removing a point switches it off too (the points stay where they are).
     """
 
     parameters = (Toggle("collinear", False, "collinear, evenly spaced"),)
@@ -953,7 +1306,18 @@ class HullExplorer(Explorer):
                 points = _evenly_spaced(points)
             elif self._loose is not None and self._loose.shape == points.shape:
                 points = self._loose
-        return super()._update(points, params, fit=fit)
+        elif params["collinear"] and not self._evenly_spaced(points):
+            # a point was dragged, added or removed: the points are no longer collinear
+            params = {**params, "collinear": False}
+            self._loose = None  # unticked by the drag: nothing to bring back
+        done = super()._update(points, params, fit=fit)
+        if done and self.controls["collinear"].value != self._params["collinear"]:
+            self._sync_controls()
+        return done
+
+    def _evenly_spaced(self, points) -> bool:
+        size = _scale(points - points.mean(axis=0))
+        return bool(np.abs(points - _evenly_spaced(points)).max() <= self.tolerance * size)
 
     def build(self, figure):
         ax = figure.subplots()
@@ -981,7 +1345,7 @@ class HullExplorer(Explorer):
         size = _scale(points - points.mean(axis=0))
         outside = distance_outside(samples, hull)
         speed = np.hypot(*curve.derivative(np.linspace(0.0, 1.0, SAMPLES)).T)
-        even = np.abs(points - _evenly_spaced(points)).max() <= self.tolerance * size
+        even = self._evenly_spaced(points)
         readouts = {
             "curve inside the hull": outside <= self.tolerance * size,
             "max distance outside the hull": outside,
@@ -1030,10 +1394,17 @@ def subdivide(curve: BezierCurve, t: float, depth: int) -> list:
     return pieces
 
 
-class SubdivisionExplorer(Explorer):
+#: The de Casteljau levels of the subdivision figure, all in one colour.
+LEVELS_COLOR = plotting.COLORS["levels"][0]
+
+
+class SubdivisionExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §6: subdivision at ``t`` (the two halves' polygons in two colours, built
     from the de Casteljau points), repeated ``depth`` times so the polygons close in on
     the curve; and ``elevate`` extra degrees: a longer polygon of the same curve.
+
+    A legend names the colours; the line beside the sliders says what ``depth`` does and
+    how many pieces and control points there are.
     """
 
     parameters = (
@@ -1043,8 +1414,15 @@ class SubdivisionExplorer(Explorer):
     )
     min_points = 2
     max_points = MAX_DEGREE + 1
+    figsize = (9.5, 4.5)
     #: Parameter values per piece at which pieces are compared with the curve.
     check_samples = 17
+
+    def __init__(self, points, **kwargs):
+        self.explanation = ipywidgets.HTML()  # apply() fills it, from the first frame on
+        self.explanation.add_class("splinelab-explanation")
+        super().__init__(points, **kwargs)
+        _add_controls(self, self.explanation)
 
     def build(self, figure):
         ax = figure.subplots()
@@ -1075,6 +1453,32 @@ class SubdivisionExplorer(Explorer):
                 )
             ),
         }
+        self._legend(ax)
+
+    def _legend(self, ax) -> None:
+        """What each colour is, outside the axes on the right (it never covers the curve)."""
+        left, right = self._side_colors
+        handles = [
+            Line2D([], [], color=plotting.COLORS["curve"], lw=4.0, alpha=0.35),
+            Line2D([], [], color=plotting.COLORS["polygon"], ls="--", marker="o",
+                   mfc=plotting.COLORS["points"], mec="white"),
+            Line2D([], [], color=LEVELS_COLOR, marker="o", ms=4, lw=1.0),
+            Line2D([], [], color=left, marker="o", ms=4, lw=1.5),
+            Line2D([], [], color=right, marker="o", ms=4, lw=1.5),
+            Line2D([], [], color=plotting.PALETTE["reddish_purple"], marker="s", ms=5, lw=1.0),
+        ]  # fmt: skip
+        labels = [
+            "the curve",
+            "control polygon",
+            "de Casteljau levels at t",
+            "pieces of [0, t]",
+            "pieces of [t, 1]",
+            "elevated polygon",
+        ]
+        ax.legend(
+            handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small",
+            borderaxespad=0.0,
+        )  # fmt: skip
 
     def compute(self, points, params):
         t, depth, extra = params["t"], params["depth"], params["elevate"]
@@ -1113,9 +1517,12 @@ class SubdivisionExplorer(Explorer):
 
     def apply(self, frame):
         d = frame.data
+        self.explanation.value = self._explanation_html(frame)
         self.drawings["curve"].update(frame.curve)
         self.drawings["points"].update(d["points"])
         self.drawings["levels"].update(d["levels"])
+        for line in self.drawings["levels"].lines:  # one colour: the pieces have theirs
+            line.set_color(LEVELS_COLOR)
         lines, left, right = self.drawings["pieces"].items
         lines.set_segments(list(d["polygons"]))
         lines.set_color([self._side_colors[side] for side in d["sides"]])
@@ -1124,6 +1531,20 @@ class SubdivisionExplorer(Explorer):
         elevated = self.drawings["elevated"].items[0]
         _set_line(elevated, d["elevated"])
         elevated.set_visible(frame.params["elevate"] > 0)
+
+    @staticmethod
+    def _explanation_html(frame) -> str:
+        depth, r = frame.params["depth"], frame.readouts
+        halved = (
+            "not halved further"
+            if depth == 0
+            else f"each part halved {depth} time{'s' if depth > 1 else ''} more (at u = 1/2)"
+        )
+        return (
+            f"<b>depth {depth}</b>: split at t, {halved}: "
+            f"{r['pieces']} pieces of degree {frame.curve.degree}, "
+            f"{r['control points of the pieces']} control points in all"
+        )
 
 
 def explore_subdivision(

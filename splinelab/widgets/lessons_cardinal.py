@@ -22,7 +22,15 @@ from ._controls import Choice, Slider
 from ._explorer import Explorer, Frame
 from ._lessons_base import place_beside
 from .explorers import SAMPLES, CardinalExplorer, _extent
-from .lessons_bezier import _Artists, _Labels, _line, _scale, _set_line
+from .lessons_bezier import (
+    _Artists,
+    _Labels,
+    _line,
+    _PlacedLabels,
+    _ReadoutNames,
+    _scale,
+    _set_line,
+)
 
 __all__ = [
     "CatmullRomExplorer",
@@ -53,15 +61,21 @@ def spline_name(k: float) -> str:
 
 
 # --------------------------------------------------------------------------- 9. k and Catmull-Rom
-class CatmullRomExplorer(CardinalExplorer):
+class CatmullRomExplorer(_ReadoutNames, CardinalExplorer):
     """Lesson 04 §1: the generic :class:`CardinalExplorer` with k = 1/2 marked: a button
     beside the k slider sets it, and the title and the ``spline`` readout name the curve
-    ("Catmull-Rom (k = 1/2)" or "cardinal, k = …")."""
+    ("Catmull-Rom (k = 1/2)" or "cardinal, k = …").
+
+    The view holds the curvature comb when it is shown, and the ``ends`` control is
+    disabled while ``closed`` is on (a closed curve has no ends).
+    """
 
     def __init__(self, points, **kwargs):
         super().__init__(points, **kwargs)
         self.catmull_rom_button = ipywidgets.Button(
-            description="k = ½: Catmull-Rom", tooltip="set the strain k to 1/2"
+            description="k = ½: Catmull-Rom",
+            tooltip="set the strain k to 1/2",
+            layout={"width": "auto"},  # the whole label, never cut to "k = ½: Catmull-…"
         )
         self.catmull_rom_button.on_click(lambda _: self.set(k=CATMULL_ROM_K))
         row = self.widget.children[0]
@@ -70,11 +84,16 @@ class CatmullRomExplorer(CardinalExplorer):
     def compute(self, points, params):
         frame = super().compute(points, params)
         frame.readouts = {"spline": spline_name(params["k"]), **frame.readouts}
+        if "comb" in frame.data:  # the teeth's tips stay in view
+            frame.extent = np.vstack([frame.extent, frame.data["comb"][1]])
         return frame
 
     def apply(self, frame):
         super().apply(frame)
         self.figure.axes[0].set_title(spline_name(frame.params["k"]).split(" (k = 1/2 is")[0])
+        ends = self.controls["ends"]  # made before the first apply
+        ends.disabled = bool(frame.params["closed"])
+        ends.tooltip = "a closed curve has no ends" if ends.disabled else None
 
 
 def explore_cardinal(
@@ -104,7 +123,7 @@ def _number(x: float) -> str:
     return f"{x:.4g}"
 
 
-class SegmentExplorer(Explorer):
+class SegmentExplorer(_ReadoutNames, Explorer):
     """Lesson 04 §2: four points, one segment from ``P_1`` to ``P_2`` (bold); ``P_0`` and
     ``P_3`` only steer, through the tangents ``k (P_2 - P_0)`` at ``P_1`` and
     ``k (P_3 - P_1)`` at ``P_2`` (arrows at full length).
@@ -142,8 +161,16 @@ class SegmentExplorer(Explorer):
                 )
             ),
             "tangents": plotting.draw_vectors(ax, d["knots"], d["tangents"]),
-            "labels": _Labels(ax),
+            "labels": _PlacedLabels(ax),
         }
+        self.drawings["labels"].markers = (
+            self.drawings["ends"].markers,
+            self.drawings["steering"].items[0],
+        )
+        self.drawings["labels"].avoid = (
+            self.drawings["curve"].line,
+            *self.drawings["chords"].items,
+        )
 
     def compute(self, points, params):
         k = params["k"]
@@ -191,6 +218,7 @@ class SegmentExplorer(Explorer):
         self.drawings["labels"].update(
             np.vstack([p, tips]),
             ["$P_0$", "$P_1$", "$P_2$", "$P_3$", "$k(P_2 - P_0)$", "$k(P_3 - P_1)$"],
+            colors=[None] * 4 + [plotting.COLORS["tangent"]] * 2,
         )
         self.system.value = self._system_html(frame)
 
@@ -251,7 +279,7 @@ def _listing(indices) -> str:
     return ", ".join(str(i) for i in indices) if indices else "none"
 
 
-class LocalControlExplorer(Explorer):
+class LocalControlExplorer(_ReadoutNames, Explorer):
     """Lesson 04 §3: local control, seen. During a drag, the segments that changed since it
     began are highlighted; the readout names them (segment ``i`` runs from ``P_i`` to
     ``P_{i+1}``, as in the lesson) and counts them (at most 4). Click adds a point,
@@ -343,7 +371,7 @@ def explore_local_control(
 
 
 # --------------------------------------------------------------------------- 12. Bézier form
-class BezierEquivalenceExplorer(Explorer):
+class BezierEquivalenceExplorer(_ReadoutNames, Explorer):
     """Lesson 04 §4: the cardinal spline and, overlaid, every segment's Bézier control
     polygon ``q_0 … q_3`` (``to_bezier``). The ``segment`` slider picks the segment whose
     ``q_0 … q_3`` are labelled (a cubic's last control point is ``q_3``)."""
@@ -367,8 +395,16 @@ class BezierEquivalenceExplorer(Explorer):
             ),
             "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "labels": _Labels(ax, offset=(6, -14)),
+            "labels": _PlacedLabels(ax),
         }
+        self.drawings["labels"].markers = (
+            self.drawings["points"].markers,
+            self.drawings["polygons"].items[1],
+        )
+        self.drawings["labels"].avoid = (
+            self.drawings["curve"].line,
+            self.drawings["polygons"].items[2],
+        )
 
     def compute(self, points, params):
         curve = CardinalSpline(points, params["k"])
@@ -441,7 +477,7 @@ def phantom_points(points: np.ndarray, ends: str) -> np.ndarray:
     return np.zeros((0, 2))
 
 
-class EndsExplorer(Explorer):
+class EndsExplorer(_ReadoutNames, Explorer):
     """Lesson 04 §5: the same points (drag them in the first panel) with each end
     convention, and closed. Phantom points are hollow; the readouts give each curve's
     number of segments and where it starts."""
