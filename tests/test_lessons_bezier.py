@@ -454,7 +454,7 @@ def test_subdivision_has_a_legend_and_says_what_depth_does():
     legend = e.figure.axes[0].get_legend()
     labels = [t.get_text() for t in legend.get_texts()]
     assert labels == [
-        "the curve", "control polygon", "de Casteljau levels at t", "pieces of [0, t]",
+        "the curve", "control polygon", "levels at t", "pieces of [0, t]",
         "pieces of [t, 1]", "elevated polygon",
     ]  # fmt: skip
     hexes = [matplotlib.colors.to_hex(h.get_color()) for h in legend.legend_handles]
@@ -466,7 +466,7 @@ def test_subdivision_has_a_legend_and_says_what_depth_does():
     elevated = matplotlib.colors.to_hex(e.drawings["elevated"].items[0].get_color())
     assert elevated == colors["elevated polygon"]
     for line in e.drawings["levels"].lines:  # the levels never wear a piece's colour
-        assert matplotlib.colors.to_hex(line.get_color()) == colors["de Casteljau levels at t"]
+        assert matplotlib.colors.to_hex(line.get_color()) == colors["levels at t"]
     assert len(set(colors.values())) == len(colors)
     e.figure.canvas.draw()  # the legend is inside the figure, not cut off
     box = legend.get_window_extent(e.figure.canvas.get_renderer())

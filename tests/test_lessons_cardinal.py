@@ -7,6 +7,7 @@ import pytest
 from explorer_helpers import drag, send_mouse
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
+from matplotlib.backend_bases import LocationEvent
 from test_lessons_bezier import assert_readable, check, html_values
 from test_widgets_properties import point_sets
 
@@ -19,6 +20,7 @@ from splinelab.widgets import (
     explore_cardinal,
     explore_ends,
     explore_local_control,
+    explore_quadratic,
     explore_segment,
 )
 
@@ -93,6 +95,31 @@ def test_dragging_past_the_edge_refits_on_release(factory):
     assert in_view(e, e.points)
     assert in_view(e, e.curve(np.linspace(0, 1, 64)))
     assert_readable(e)
+
+
+@pytest.mark.parametrize("name", ["segment", "equivalence", "quadratic"])
+def test_a_drag_that_leaves_the_figure_ends_there_and_refits(name):
+    factories = {
+        "segment": lambda: explore_segment(POINTS[:4], mode="agg"),
+        "equivalence": lambda: explore_bezier_equivalence(POINTS, mode="agg"),
+        "quadratic": lambda: explore_quadratic(POINTS[:3], mode="agg"),
+    }
+    e = factories[name]()
+    ax = e.figure.axes[0]
+    x1 = ax.get_xlim()[1]
+    start = e.points[-1]
+    send_mouse(e, "button_press_event", start)
+    # the last motion the browser reports: at the right edge, past the axes
+    edge = (x1 + 0.04 * (x1 - ax.get_xlim()[0]), start[1])
+    send_mouse(e, "motion_notify_event", edge)
+    assert e.dragging
+    assert not in_view(e, e.points)
+    x, y = ax.transData.transform(edge)
+    leave = LocationEvent("figure_leave_event", e.figure.canvas, x + 40, y)  # no release
+    e.figure.canvas.callbacks.process("figure_leave_event", leave)
+    assert not e.dragging
+    assert in_view(e, e.points)  # refitted, margin and all
+    assert in_view(e, e.curve(np.linspace(0, 1, 64)))
 
 
 def test_segment_solves_the_hermite_system_in_the_open():

@@ -426,12 +426,25 @@ def readout_name_html(name: str) -> str:
 
 
 class _ReadoutNames:
-    """Mixin for explorers: the readout table's names with real subscripts and
-    superscripts (the names themselves, keys of ``readouts``, stay plain text)."""
+    """Mixin for the explorers of lessons 03 and 04.
+
+    * The readout table's names get real subscripts and superscripts (the names
+      themselves, keys of ``readouts``, stay plain text).
+    * A drag that leaves the figure ends there: the browser sends no release from
+      outside the canvas, so the view is refitted (with its margin) as on a release,
+      instead of waiting for the mouse to come back.
+    """
 
     def _readouts_html(self, readouts: dict) -> str:
         html = super()._readouts_html(readouts)
         return _HEADER.sub(lambda m: m[1] + _scripts(m[2]) + m[3], html)
+
+    def _on_leave(self, event) -> None:
+        try:
+            self._end_drag()  # nothing to do unless a point is being dragged
+        except Exception as exc:  # a failing handler must not go silent in the log
+            self._report(exc)
+        super()._on_leave(event)
 
 
 def _vector_html(v) -> str:
@@ -546,7 +559,7 @@ def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> De
 QUADRATIC_LABELS = ("$c(t)$", "$P_0$", "$P_1$", "$P_2$", "$P_0^{(1)}$", "$P_1^{(1)}$")
 
 
-class QuadraticExplorer(Explorer):
+class QuadraticExplorer(_ReadoutNames, Explorer):
     """Lesson 03 §2: the quadratic Bézier curve expanded by hand, live.
 
     Beside the figure (and only there: no second table of the same numbers below it):
@@ -632,8 +645,15 @@ class QuadraticExplorer(Explorer):
             self.drawings["cursor"].marker,
         )
         labels.avoid = (self.drawings["curve"].line, self.drawings["level"].items[0], p)
+        along = 0.75 if t < 0.5 else 0.25  # along the arrows, away from P_0^(1), P_1^(1)
         labels.update(
-            [d["position"], *p, *d["level"], 0.5 * (p[0] + p[1]), 0.5 * (p[1] + p[2])],
+            [
+                d["position"],
+                *p,
+                *d["level"],
+                p[0] + along * (p[1] - p[0]),
+                p[1] + along * (p[2] - p[1]),
+            ],
             [*QUADRATIC_LABELS, "$c'(0)/2$", "$c'(1)/2$"],
             merge=[True] * 6 + [False] * 2,
             colors=[None] * 6 + [plotting.COLORS["tangent"]] * 2,
@@ -709,7 +729,7 @@ class BernsteinExplorer(_ReadoutNames, Explorer):
     )
     min_points = 2
     max_points = MAX_DEGREE + 1
-    figsize = (12.0, 4.2)
+    figsize = (9.0, 3.8)  # inside the notebook's output area, beside its toolbar
 
     def __init__(self, points, **kwargs):
         self._polygons: dict[int, np.ndarray] = {}
@@ -1414,7 +1434,6 @@ class SubdivisionExplorer(_ReadoutNames, Explorer):
     )
     min_points = 2
     max_points = MAX_DEGREE + 1
-    figsize = (9.5, 4.5)
     #: Parameter values per piece at which pieces are compared with the curve.
     check_samples = 17
 
@@ -1470,7 +1489,7 @@ class SubdivisionExplorer(_ReadoutNames, Explorer):
         labels = [
             "the curve",
             "control polygon",
-            "de Casteljau levels at t",
+            "levels at t",
             "pieces of [0, t]",
             "pieces of [t, 1]",
             "elevated polygon",

@@ -485,7 +485,7 @@ class EndsExplorer(_ReadoutNames, Explorer):
     parameters = (_k_slider(),)
     min_points = 4
     max_points = 24
-    figsize = (10.0, 7.0)
+    figsize = (9.0, 6.3)  # inside the notebook's output area, beside its toolbar
 
     def build(self, figure):
         axes = figure.subplots(2, 2, sharex=True, sharey=True).ravel()
