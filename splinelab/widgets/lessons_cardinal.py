@@ -167,10 +167,6 @@ class SegmentExplorer(_ReadoutNames, Explorer):
             self.drawings["ends"].markers,
             self.drawings["steering"].items[0],
         )
-        self.drawings["labels"].avoid = (
-            self.drawings["curve"].line,
-            *self.drawings["chords"].items,
-        )
 
     def compute(self, points, params):
         k = params["k"]
@@ -215,7 +211,13 @@ class SegmentExplorer(_ReadoutNames, Explorer):
         _set_line(self.drawings["steering"].items[0], p[[0, 3]])
         self.drawings["tangents"].update(d["knots"], d["tangents"])
         tips = d["knots"] + d["tangents"]
-        self.drawings["labels"].update(
+        labels = self.drawings["labels"]
+        labels.avoid = (  # the curve, the chords and the two arrows
+            self.drawings["curve"].line,
+            *self.drawings["chords"].items,
+            *(np.array([a, b]) for a, b in zip(d["knots"], tips, strict=True)),
+        )
+        labels.update(
             np.vstack([p, tips]),
             ["$P_0$", "$P_1$", "$P_2$", "$P_3$", "$k(P_2 - P_0)$", "$k(P_3 - P_1)$"],
             colors=[None] * 4 + [plotting.COLORS["tangent"]] * 2,
