@@ -181,6 +181,7 @@ def test_local_control_baseline_is_the_start_of_the_drag():
     assert e.readouts["changed segments (P_i to P_i+1), i ="] == "none"
     table = next(v for v in html_values(e.widget) if "data-readout" in v)
     assert ">changed segments (P<sub>i</sub> to P<sub>i+1</sub>), i =</th>" in table
+    assert sorted(assert_readable(e), key=int) == [str(i) for i in range(1, 6)]
     n = e.curve.n_segments
     assert e.add_point((7.5, 3.0))  # after P_7: one segment more
     assert e.curve.n_segments == n + 1

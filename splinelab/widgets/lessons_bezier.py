@@ -71,35 +71,6 @@ def _scale(*arrays) -> float:
 
 
 # --------------------------------------------------------------------------- drawings
-class _Labels:
-    """Text labels next to points, moved in place (a pool that grows, never re-plots)."""
-
-    def __init__(self, ax, offset=(6, 6), **style):
-        self.ax = ax
-        self.offset = offset
-        self.style = {"fontsize": "small", "zorder": 8, **style}
-        self.texts: list = []
-
-    @property
-    def artists(self) -> tuple:
-        return tuple(self.texts)
-
-    def update(self, positions, strings) -> None:
-        positions = np.asarray(positions, dtype=float).reshape(-1, 2)
-        while len(self.texts) < len(strings):
-            self.texts.append(
-                self.ax.annotate(
-                    "", (0.0, 0.0), xytext=self.offset, textcoords="offset points", **self.style
-                )
-            )
-        for text, xy, string in zip(self.texts, positions, strings, strict=False):
-            text.xy = (float(xy[0]), float(xy[1]))
-            text.set_text(string)
-            text.set_visible(True)
-        for text in self.texts[len(strings) :]:
-            text.set_visible(False)
-
-
 #: The places a :class:`_PlacedLabels` label tries around its point, in this order:
 #: (horizontal alignment, vertical alignment, direction of the offset).
 _PLACES = (
@@ -548,8 +519,9 @@ class DeCasteljauExplorer(_ReadoutNames, BezierExplorer):
 def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> DeCasteljauExplorer:
     """Lesson 03: drag the control points; ``t`` (or the play button) runs the cascade.
 
-    Every level of de Casteljau's cascade is drawn and labelled ``P_i^(r)``; click adds a
-    control point (up to degree 11), shift-click removes one.
+    Every level of de Casteljau's cascade is drawn and labelled (``P_i^(r)`` up to degree
+    4, ``level r`` above; labels never overlap); click adds a control point (up to degree
+    11), shift-click removes one.
     """
     return DeCasteljauExplorer(points, t=t, levels=levels, **options)
 

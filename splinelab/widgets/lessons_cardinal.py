@@ -24,7 +24,6 @@ from ._lessons_base import place_beside
 from .explorers import SAMPLES, CardinalExplorer, _extent
 from .lessons_bezier import (
     _Artists,
-    _Labels,
     _line,
     _PlacedLabels,
     _ReadoutNames,
@@ -313,8 +312,13 @@ class LocalControlExplorer(_ReadoutNames, Explorer):
             "changed": _Artists(highlight),
             "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
             "points": plotting.draw_control_polygon(ax, self._points),
-            "labels": _Labels(ax, offset=(0, 8), ha="center"),
+            "labels": _PlacedLabels(ax),
         }
+        self.drawings["labels"].markers = (self.drawings["points"].markers,)
+        self.drawings["labels"].avoid = (  # the numbers sit beside the curve, not on it
+            self.drawings["curve"].line,
+            self.drawings["points"].polygon,
+        )
 
     def compute(self, points, params):
         curve = CardinalSpline(points, params["k"], params["ends"])
