@@ -139,6 +139,10 @@ def use_style(name: str = "notebook") -> dict:
     """
     global _current_style
     params = style_params(name)
+    # A key that only another style sets goes back to matplotlib's default first, so that
+    # switching styles back and forth always lands on the same rcParams.
+    styled = {key for style in STYLES.values() for key in style}
+    mpl.rcParams.update({key: mpl.rcParamsDefault[key] for key in styled - set(params)})
     mpl.rcParams.update(params)
     _current_style = name
     return params

@@ -7,7 +7,8 @@ import pytest
 from explorer_helpers import drag, send_mouse
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from test_lessons_bezier import check
+from matplotlib.backend_bases import LocationEvent
+from test_lessons_bezier import assert_readable, check, html_values
 from test_widgets_properties import point_sets
 
 import splinelab as sl
@@ -19,6 +20,7 @@ from splinelab.widgets import (
     explore_cardinal,
     explore_ends,
     explore_local_control,
+    explore_quadratic,
     explore_segment,
 )
 
@@ -45,6 +47,81 @@ def test_explore_cardinal_marks_catmull_rom():
     )
 
 
+def in_view(e, xy) -> bool:
+    (x0, x1), (y0, y1) = e.figure.axes[0].get_xlim(), e.figure.axes[0].get_ylim()
+    xy = np.asarray(xy).reshape(-1, 2)
+    return bool(((x0 < xy[:, 0]) & (xy[:, 0] < x1) & (y0 < xy[:, 1]) & (xy[:, 1] < y1)).all())
+
+
+def test_explore_cardinal_keeps_the_curvature_comb_in_view():
+    e = explore_cardinal(POINTS, k=0.5, mode="agg")
+    e.set(comb=True)
+    teeth = np.concatenate(e.drawings["comb"].teeth.get_segments())
+    assert not in_view(explore_cardinal(POINTS, k=0.5, mode="agg"), teeth)  # it was clipped
+    assert in_view(e, teeth)
+    drag(e, 2, (3.0, 4.0))  # a sharper bend: longer teeth, refitted on release
+    teeth = np.concatenate(e.drawings["comb"].teeth.get_segments())
+    assert in_view(e, teeth)
+    assert in_view(e, e.points)
+
+
+def test_explore_cardinal_controls_the_button_label_and_ends_when_closed():
+    e = explore_cardinal(POINTS, mode="agg")
+    button = e.catmull_rom_button
+    assert button.description == "k = ½: Catmull-Rom"
+    assert button.layout.width == "auto"  # as wide as its label
+    ends = e.controls["ends"]
+    assert ends.disabled is False
+    e.controls["closed"].value = True  # a closed curve has no ends
+    assert e.curve.closed
+    assert ends.disabled is True
+    assert "no ends" in ends.tooltip
+    e.set(closed=False)
+    assert ends.disabled is False
+    closed = explore_cardinal(POINTS, closed=True, mode="agg")
+    assert closed.controls["ends"].disabled is True
+
+
+@pytest.mark.parametrize(
+    "factory", [lambda p, **o: explore_segment(p[:4], **o), explore_bezier_equivalence]
+)
+def test_dragging_past_the_edge_refits_on_release(factory):
+    e = factory(POINTS, mode="agg")
+    (x0, x1), (y0, y1) = e.figure.axes[0].get_xlim(), e.figure.axes[0].get_ylim()
+    target = (x0 - 0.3 * (x1 - x0), y1 + 0.3 * (y1 - y0))  # beyond the upper left corner
+    drag(e, 0, target)
+    assert e.status == ""
+    np.testing.assert_allclose(e.points[0], target, atol=0.02 * (x1 - x0))  # a pixel or so
+    assert in_view(e, e.points)
+    assert in_view(e, e.curve(np.linspace(0, 1, 64)))
+    assert_readable(e)
+
+
+@pytest.mark.parametrize("name", ["segment", "equivalence", "quadratic"])
+def test_a_drag_that_leaves_the_figure_ends_there_and_refits(name):
+    factories = {
+        "segment": lambda: explore_segment(POINTS[:4], mode="agg"),
+        "equivalence": lambda: explore_bezier_equivalence(POINTS, mode="agg"),
+        "quadratic": lambda: explore_quadratic(POINTS[:3], mode="agg"),
+    }
+    e = factories[name]()
+    ax = e.figure.axes[0]
+    x1 = ax.get_xlim()[1]
+    start = e.points[-1]
+    send_mouse(e, "button_press_event", start)
+    # the last motion the browser reports: at the right edge, past the axes
+    edge = (x1 + 0.04 * (x1 - ax.get_xlim()[0]), start[1])
+    send_mouse(e, "motion_notify_event", edge)
+    assert e.dragging
+    assert not in_view(e, e.points)
+    x, y = ax.transData.transform(edge)
+    leave = LocationEvent("figure_leave_event", e.figure.canvas, x + 40, y)  # no release
+    e.figure.canvas.callbacks.process("figure_leave_event", leave)
+    assert not e.dragging
+    assert in_view(e, e.points)  # refitted, margin and all
+    assert in_view(e, e.curve(np.linspace(0, 1, 64)))
+
+
 def test_segment_solves_the_hermite_system_in_the_open():
     e = explore_segment(POINTS[:4], k=0.5, mode="agg")
     assert e.readouts["max |difference|"] <= 1e-14
@@ -65,6 +142,10 @@ def test_segment_solves_the_hermite_system_in_the_open():
     assert "<td>0</td><td>1</td><td>2</td><td>3</td>" in html  # the derivative row at t = 1
     assert "c′(1) = k(P₃ − P₁)" in html
     assert e.widget.children[1].children[1] is e.system
+    names = assert_readable(e)
+    assert sorted(names) == sorted(
+        ["$P_0$", "$P_1$", "$P_2$", "$P_3$", "$k(P_2 - P_0)$", "$k(P_3 - P_1)$"]
+    )
 
 
 @pytest.mark.parametrize("ends", ["control", "duplicate", "reflect"])
@@ -98,6 +179,9 @@ def test_local_control_baseline_is_the_start_of_the_drag():
     e.set(k=0.5)
     assert e.changed == []
     assert e.readouts["changed segments (P_i to P_i+1), i ="] == "none"
+    table = next(v for v in html_values(e.widget) if "data-readout" in v)
+    assert ">changed segments (P<sub>i</sub> to P<sub>i+1</sub>), i =</th>" in table
+    assert sorted(assert_readable(e), key=int) == [str(i) for i in range(1, 6)]
     n = e.curve.n_segments
     assert e.add_point((7.5, 3.0))  # after P_7: one segment more
     assert e.curve.n_segments == n + 1
@@ -113,8 +197,8 @@ def test_bezier_equivalence_overlays_to_bezier():
     polygons = e.drawings["polygons"].items[0].get_segments()
     np.testing.assert_allclose(np.array(polygons), q)
     assert e.readouts["max |spline - Bézier segments|"] <= 1e-12
+    assert assert_readable(e) == ["$q_0$", "$q_1$", "$q_2$", "$q_3$"]
     labels = [t for t in e.drawings["labels"].texts if t.get_visible()]
-    assert [t.get_text() for t in labels] == ["$q_0$", "$q_1$", "$q_2$", "$q_3$"]
     np.testing.assert_allclose([t.xy for t in labels], q[2])
     assert e.controls["segment"].max == 2
     e.remove_point(0)

@@ -31,6 +31,20 @@ def test_use_style_sets_rcparams(name):
         assert colors[0] == plotting.PALETTE["blue"]
 
 
+def test_switching_styles_back_lands_on_the_same_rcparams():
+    # projector sets keys that notebook does not (tick and legend sizes): they must not
+    # survive a switch back to notebook.
+    keys = {key for style in plotting.STYLES.values() for key in style}
+    with mpl.rc_context():
+        plotting.use_style("notebook")
+        first = {key: mpl.rcParams[key] for key in keys}
+        plotting.use_style("projector")
+        assert mpl.rcParams["xtick.labelsize"] == plotting.STYLES["projector"]["xtick.labelsize"]
+        plotting.use_style("notebook")
+        assert {key: mpl.rcParams[key] for key in keys} == first
+        assert mpl.rcParams["legend.fontsize"] == mpl.rcParamsDefault["legend.fontsize"]
+
+
 def test_projector_is_larger_than_notebook():
     projector, notebook = plotting.STYLES["projector"], plotting.STYLES["notebook"]
     for key in ("font.size", "lines.linewidth", "lines.markersize"):
