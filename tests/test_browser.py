@@ -208,25 +208,42 @@ def _wait_idle(page) -> None:
     )
 
 
+def launch_chromium(playwright, profile, *, args=(), width=1400, height=1000):
+    """Debian's Chromium, headless, with a profile of its own (``profile``: a new folder)."""
+    return playwright.chromium.launch_persistent_context(
+        str(profile),
+        executable_path=str(CHROMIUM),
+        headless=True,
+        chromium_sandbox=False,
+        args=[*FLAGS, *args],
+        viewport={"width": width, "height": height},
+    )
+
+
+def open_notebook(page, base: str, token: str, name: str) -> None:
+    """Show notebook ``name`` in JupyterLab on ``page`` and wait for its kernel."""
+    page.set_default_timeout(TIMEOUT_MS)
+    page.goto(f"{base}/lab/tree/{name}?token={token}")
+    page.wait_for_selector(".jp-Notebook")
+    _wait_idle(page)
+
+
+def keep_failure(page, tmp_path: Path, stem: str) -> None:
+    """A full-page screenshot and the server's log, under test-artifacts/."""
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / f"{stem}.png"), full_page=True)
+    shutil.copy(tmp_path / "jupyter.log", ARTIFACTS / f"{stem}-jupyter.log")
+
+
 def test_slider_and_drag_in_jupyterlab(tmp_path):
     sync_playwright = _requirements()
     _notebook(tmp_path / "explorers.ipynb")
     with jupyter_lab(tmp_path) as (base, token, runtime), sync_playwright() as playwright:
-        context = playwright.chromium.launch_persistent_context(
-            str(tmp_path / "chromium-profile"),
-            executable_path=str(CHROMIUM),
-            headless=True,
-            chromium_sandbox=False,
-            args=FLAGS,
-            viewport={"width": 1400, "height": 1000},
-        )
+        context = launch_chromium(playwright, tmp_path / "chromium-profile")
         page = context.new_page()
-        page.set_default_timeout(TIMEOUT_MS)
         kernel = None
         try:
-            page.goto(f"{base}/lab/tree/explorers.ipynb?token={token}")
-            page.wait_for_selector(".jp-Notebook")
-            _wait_idle(page)
+            open_notebook(page, base, token, "explorers.ipynb")
             page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
             canvas = page.locator(".splinelab-explorer canvas").last
             canvas.wait_for(state="visible")
@@ -277,9 +294,7 @@ def test_slider_and_drag_in_jupyterlab(tmp_path):
             ARTIFACTS.mkdir(exist_ok=True)
             page.screenshot(path=str(ARTIFACTS / "browser-final.png"))
         except Exception:
-            ARTIFACTS.mkdir(exist_ok=True)
-            page.screenshot(path=str(ARTIFACTS / "browser-failure.png"), full_page=True)
-            shutil.copy(tmp_path / "jupyter.log", ARTIFACTS / "browser-failure-jupyter.log")
+            keep_failure(page, tmp_path, "browser-failure")
             raise
         finally:
             if kernel is not None:
@@ -308,21 +323,11 @@ def test_a_lesson_as_slides_keeps_its_figures_live(tmp_path):
     assert notes, "the lesson carries lecturer's notes"
     nbformat.write(lesson, tmp_path / "lecture.ipynb")
     with jupyter_lab(tmp_path) as (base, token, runtime), sync_playwright() as playwright:
-        context = playwright.chromium.launch_persistent_context(
-            str(tmp_path / "chromium-profile"),
-            executable_path=str(CHROMIUM),
-            headless=True,
-            chromium_sandbox=False,
-            args=FLAGS,
-            viewport={"width": 1400, "height": 1000},
-        )
+        context = launch_chromium(playwright, tmp_path / "chromium-profile")
         page = context.new_page()
-        page.set_default_timeout(TIMEOUT_MS)
         kernel = None
         try:
-            page.goto(f"{base}/lab/tree/lecture.ipynb?token={token}")
-            page.wait_for_selector(".jp-Notebook")
-            _wait_idle(page)
+            open_notebook(page, base, token, "lecture.ipynb")
             if not page.evaluate("window.jupyterapp.commands.hasCommand('deck:start')"):
                 _missing('jupyterlab-slideshow is not installed; `pip install -e ".[lecture]"`')
             # in the notebook the notes are folded away: a placeholder, not their text
@@ -394,9 +399,7 @@ def test_a_lesson_as_slides_keeps_its_figures_live(tmp_path):
             ARTIFACTS.mkdir(exist_ok=True)
             page.screenshot(path=str(ARTIFACTS / "browser-lecture.png"))
         except Exception:
-            ARTIFACTS.mkdir(exist_ok=True)
-            page.screenshot(path=str(ARTIFACTS / "browser-lecture-failure.png"), full_page=True)
-            shutil.copy(tmp_path / "jupyter.log", ARTIFACTS / "browser-lecture-failure-jupyter.log")
+            keep_failure(page, tmp_path, "browser-lecture-failure")
             raise
         finally:
             if kernel is not None:

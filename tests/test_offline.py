@@ -90,7 +90,14 @@ def test_the_runner_notices_a_network_that_answers(monkeypatch):
 def test_jupyterlab_runs_a_lesson_without_asking_the_network(tmp_path):
     # The browser side of the classroom: JupyterLab, the widgets and ipympl come from the
     # local server; every request to another host is recorded and refused.
-    from test_browser import CHROMIUM, FLAGS, TIMEOUT_MS, _requirements, _wait_idle, jupyter_lab
+    from test_browser import (
+        TIMEOUT_MS,
+        _requirements,
+        _wait_idle,
+        jupyter_lab,
+        launch_chromium,
+        open_notebook,
+    )
 
     sync_playwright = _requirements()
     lesson = ROOT / "lessons" / "03_bezier.ipynb"
@@ -107,20 +114,11 @@ def test_jupyterlab_runs_a_lesson_without_asking_the_network(tmp_path):
             route.abort()
 
     with jupyter_lab(tmp_path) as (base, token, _), sync_playwright() as playwright:
-        context = playwright.chromium.launch_persistent_context(
-            str(tmp_path / "chromium-profile"),
-            executable_path=str(CHROMIUM),
-            headless=True,
-            args=FLAGS,
-            viewport={"width": 1400, "height": 1000},
-        )
+        context = launch_chromium(playwright, tmp_path / "chromium-profile")
         try:
             context.route("**/*", only_this_machine)
             page = context.new_page()
-            page.set_default_timeout(TIMEOUT_MS)
-            page.goto(f"{base}/lab/tree/{lesson.name}?token={token}")
-            page.wait_for_selector(".jp-Notebook")
-            _wait_idle(page)
+            open_notebook(page, base, token, lesson.name)
             page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
             page.wait_for_function(
                 f"document.querySelectorAll('.splinelab-explorer canvas').length >= {explorers}",

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from test_browser import CHROMIUM, FLAGS, _requirements
+from test_browser import _requirements, launch_chromium
 
 from splinelab import offline_html
 
@@ -172,12 +172,12 @@ def _open_offline(page_path: Path, explorers: int) -> dict:
             route.abort()
 
     with sync_playwright() as playwright:
-        context = playwright.chromium.launch_persistent_context(
+        context = launch_chromium(
+            playwright,
             tempfile.mkdtemp(prefix="splinelab-chromium-"),
-            executable_path=str(CHROMIUM),
-            headless=True,
-            args=[*FLAGS, "--host-resolver-rules=MAP * ~NOTFOUND"],
-            viewport={"width": 1200, "height": 900},
+            args=["--host-resolver-rules=MAP * ~NOTFOUND"],
+            width=1200,
+            height=900,
         )
         try:
             context.route("**/*", only_local_files)
