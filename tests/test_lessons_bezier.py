@@ -26,11 +26,11 @@ from splinelab.widgets import (
     explore_subdivision,
     explore_variation,
 )
+from splinelab.widgets._html import readout_name_html
 from splinelab.widgets.lessons_bezier import (
     convex_hull,
     distance_outside,
     line_crossings,
-    readout_name_html,
 )
 
 P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])

@@ -3,7 +3,9 @@ and synthesized mouse events; failures show in the status line; redraws are coal
 
 import base64
 import io
+import re
 import warnings
+from html import escape
 
 import matplotlib as mpl
 import numpy as np
@@ -23,6 +25,7 @@ from splinelab.widgets import (
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
+from splinelab.widgets._html import readout_name_html
 
 
 def core_curve(explorer):
@@ -589,3 +592,40 @@ def test_widget_mode_saves_the_figure_image_for_pages_without_a_kernel(widget_ex
     assert np.allclose(canvas._size, image.size)
     state = canvas.get_state()
     assert state["_data_url"] == canvas._data_url
+
+
+@pytest.mark.parametrize("factory", [explore_linear, explore_polynomial, explore_cardinal])
+def test_every_explorer_ends_a_drag_that_leaves_the_figure_and_refits(factory):
+    from matplotlib.backend_bases import LocationEvent
+
+    explorer = factory(POINTS5, mode="agg")
+    ax = explorer.figure.axes[0]
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    send_mouse(explorer, "button_press_event", explorer.points[-1])
+    edge = (x1 + 0.05 * (x1 - x0), explorer.points[-1][1])  # past the axes' right edge
+    send_mouse(explorer, "motion_notify_event", edge)
+    assert explorer.dragging
+    x, y = ax.transData.transform(edge)
+    leave = LocationEvent("figure_leave_event", explorer.figure.canvas, x + 40, y)
+    explorer.figure.canvas.callbacks.process("figure_leave_event", leave)
+    assert not explorer.dragging  # no release comes from outside the canvas
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    low, high = explorer.points.min(axis=0), explorer.points.max(axis=0)
+    assert x0 <= low[0]
+    assert y0 <= low[1]
+    assert high[0] <= x1
+    assert high[1] <= y1
+    assert explorer.status == ""
+
+
+@pytest.mark.parametrize("factory", [explore_linear, explore_cardinal])
+def test_readout_names_carry_sub_and_superscripts_and_keys_stay_plain(factory):
+    explorer = factory(POINTS5, mode="agg")
+    html = explorer._readout_html.value
+    headers = re.findall(r"<th[^>]*>(.*?)</th>", html)
+    assert headers == [readout_name_html(name) for name in explorer.readouts]
+    typeset = [name for name in explorer.readouts if any(c in name for c in "_^'")]
+    assert typeset, "the explorer shows no name with a script or a prime"
+    for name in typeset:
+        assert readout_name_html(name) != escape(name)  # P_i as P<sub>i</sub>, c' as c′
+        assert f'data-readout="{escape(name)}"' in html

@@ -43,6 +43,7 @@ from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 from .._validation import as_choice, as_int, as_points, as_real, as_vector
 from ..plotting import COLORS, current_style, style_params
+from ._html import readout_name_html
 
 __all__ = ["Explorer", "Frame", "MODES", "DRAG_NOTICE"]
 
@@ -552,7 +553,7 @@ class Explorer:
 
     def _readouts_html(self, readouts: dict) -> str:
         rows = "".join(
-            f'<tr><th style="text-align: left; padding-right: 1em">{escape(name)}</th>'
+            f'<tr><th style="text-align: left; padding-right: 1em">{readout_name_html(name)}</th>'
             f'<td data-readout="{escape(name)}"><code>{escape(format_value(value))}</code>'
             "</td></tr>"
             for name, value in readouts.items()
@@ -798,6 +799,12 @@ class Explorer:
             self._report(exc)
 
     def _on_leave(self, event) -> None:
+        # A drag that leaves the figure ends there: the browser sends no release from
+        # outside the canvas, so the view is refitted as on a release, at once.
+        try:
+            self._end_drag()
+        except Exception as exc:  # a failing handler must not go silent in the log
+            self._report(exc)
         self._set_hover(None)
 
     def _end_drag(self) -> None:

@@ -13,7 +13,6 @@ updates its artists in place (``set_data``) and asks for one redraw per change.
 from __future__ import annotations
 
 import itertools
-import re
 from html import escape
 
 import ipywidgets
@@ -366,64 +365,12 @@ def _fit_equal(ax, points) -> None:
     ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
 
 
-_SUBSCRIPT = re.compile(r"_(\{[^}]*\}|\([^)]*\)|[A-Za-z0-9]+(?:[+-][A-Za-z0-9]+)?)")
-_SUPERSCRIPT = re.compile(r"\^(\{[^}]*\}|\([^)]*\)|[A-Za-z0-9]+)")
-_HEADER = re.compile(r"(<th[^>]*>)(.*?)(</th>)")
-
-
-def _scripts(html: str) -> str:
-    """``_x`` and ``^x`` of (escaped) text as ``<sub>``/``<sup>``, minus signs as −.
-
-    The script is one word, a word ``±`` a word (``P_i+1``, ``P_N-1``), ``(…)`` or
-    ``{…}`` (whose braces go).
-    """
-
-    def script(tag):
-        def replace(match):
-            body = match[1][1:-1] if match[1].startswith("{") else match[1]
-            return f"<{tag}>{body.replace('-', '−')}</{tag}>"
-
-        return replace
-
-    html = _SUPERSCRIPT.sub(script("sup"), _SUBSCRIPT.sub(script("sub"), html))
-    html = html.replace(" - ", " − ").replace("(1-t)", "(1−t)")
-    return html.replace("&#x27;(", "′(")  # c'(t) as c′(t)
-
-
-def readout_name_html(name: str) -> str:
-    """A readout's name as HTML: ``P_i+1`` as P<sub>i+1</sub>, ``B_i^N(t)`` as
-    B<sub>i</sub><sup>N</sup>(t)."""
-    return _scripts(escape(name))
-
-
-class _ReadoutNames:
-    """Mixin for the explorers of lessons 03 and 04.
-
-    * The readout table's names get real subscripts and superscripts (the names
-      themselves, keys of ``readouts``, stay plain text).
-    * A drag that leaves the figure ends there: the browser sends no release from
-      outside the canvas, so the view is refitted (with its margin) as on a release,
-      instead of waiting for the mouse to come back.
-    """
-
-    def _readouts_html(self, readouts: dict) -> str:
-        html = super()._readouts_html(readouts)
-        return _HEADER.sub(lambda m: m[1] + _scripts(m[2]) + m[3], html)
-
-    def _on_leave(self, event) -> None:
-        try:
-            self._end_drag()  # nothing to do unless a point is being dragged
-        except Exception as exc:  # a failing handler must not go silent in the log
-            self._report(exc)
-        super()._on_leave(event)
-
-
 def _vector_html(v) -> str:
     return escape(format_value(np.asarray(v, dtype=float)))
 
 
 # --------------------------------------------------------------------------- 1. de Casteljau
-class DeCasteljauExplorer(_ReadoutNames, BezierExplorer):
+class DeCasteljauExplorer(BezierExplorer):
     """Lesson 03 §1: the generic :class:`BezierExplorer` plus a play button for ``t`` and
     labels on the de Casteljau levels.
 
@@ -531,7 +478,7 @@ def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> De
 QUADRATIC_LABELS = ("$c(t)$", "$P_0$", "$P_1$", "$P_2$", "$P_0^{(1)}$", "$P_1^{(1)}$")
 
 
-class QuadraticExplorer(_ReadoutNames, Explorer):
+class QuadraticExplorer(Explorer):
     """Lesson 03 §2: the quadratic Bézier curve expanded by hand, live.
 
     Beside the figure (and only there: no second table of the same numbers below it):
@@ -686,7 +633,7 @@ def _default_polygon(degree: int) -> np.ndarray:
     return np.column_stack([4.0 * s, 3.0 * np.sin(np.pi * s) + 0.5 * s])
 
 
-class BernsteinExplorer(_ReadoutNames, Explorer):
+class BernsteinExplorer(Explorer):
     """Lesson 03 §3: the Bernstein polynomials ``B_i^N``, their values at ``t`` as bars
     (which sum to 1), and a control polygon of ``N + 1`` points whose curve they blend.
 
@@ -829,7 +776,7 @@ def explore_bernstein(degree: int = 3, t: float = 0.3, points=None, **options):
 
 
 # --------------------------------------------------------------------------- 4. hodograph
-class HodographExplorer(_ReadoutNames, Explorer):
+class HodographExplorer(Explorer):
     """Lesson 03 §4: the curve with its end tangents and ``c'(t)``, and beside it the
     hodograph: the Bézier curve of degree ``N - 1`` with control points
     ``N (P_{i+1} - P_i)``, drawn from the origin, with the point ``c'(t)`` on it.
@@ -933,7 +880,7 @@ def affine_map(angle: float, scale_x: float, scale_y: float, shear: float) -> np
     return rotation @ np.array([[1.0, shear], [0.0, 1.0]]) @ np.diag([scale_x, scale_y])
 
 
-class AffineExplorer(_ReadoutNames, Explorer):
+class AffineExplorer(Explorer):
     """Lesson 03 §5: affine invariance, demonstrated.
 
     ``x ↦ A x + b`` with ``A`` from the rotation, scale and shear sliders and
@@ -1070,7 +1017,7 @@ def _insertion_index(points: np.ndarray, xy: np.ndarray) -> int:
     return int(np.argmin(costs))
 
 
-class VariationExplorer(_ReadoutNames, Explorer):
+class VariationExplorer(Explorer):
     """Lesson 03 §5: variation diminishing. A line (drag its two grey handles) crosses the
     curve no more often than the control polygon; both counts are shown.
 
@@ -1265,7 +1212,7 @@ def _evenly_spaced(points: np.ndarray) -> np.ndarray:
     return (1.0 - s) * points[0] + s * points[-1]
 
 
-class HullExplorer(_ReadoutNames, Explorer):
+class HullExplorer(Explorer):
     """Lesson 03 §5: the curve inside the convex hull (shaded) of its control points, and
     linear precision: ``collinear`` snaps the points evenly onto the line ``P_0 P_N``,
     and the curve becomes that line at constant speed (the dots are equal steps in ``t``).
@@ -1390,7 +1337,7 @@ def subdivide(curve: BezierCurve, t: float, depth: int) -> list:
 LEVELS_COLOR = plotting.COLORS["levels"][0]
 
 
-class SubdivisionExplorer(_ReadoutNames, Explorer):
+class SubdivisionExplorer(Explorer):
     """Lesson 03 §6: subdivision at ``t`` (the two halves' polygons in two colours, built
     from the de Casteljau points), repeated ``depth`` times so the polygons close in on
     the curve; and ``elevate`` extra degrees: a longer polygon of the same curve.

@@ -26,7 +26,6 @@ from .lessons_bezier import (
     _Artists,
     _line,
     _PlacedLabels,
-    _ReadoutNames,
     _scale,
     _set_line,
 )
@@ -60,7 +59,7 @@ def spline_name(k: float) -> str:
 
 
 # --------------------------------------------------------------------------- 9. k and Catmull-Rom
-class CatmullRomExplorer(_ReadoutNames, CardinalExplorer):
+class CatmullRomExplorer(CardinalExplorer):
     """Lesson 04 §1: the generic :class:`CardinalExplorer` with k = 1/2 marked: a button
     beside the k slider sets it, and the title and the ``spline`` readout name the curve
     ("Catmull-Rom (k = 1/2)" or "cardinal, k = …").
@@ -122,7 +121,7 @@ def _number(x: float) -> str:
     return f"{x:.4g}"
 
 
-class SegmentExplorer(_ReadoutNames, Explorer):
+class SegmentExplorer(Explorer):
     """Lesson 04 §2: four points, one segment from ``P_1`` to ``P_2`` (bold); ``P_0`` and
     ``P_3`` only steer, through the tangents ``k (P_2 - P_0)`` at ``P_1`` and
     ``k (P_3 - P_1)`` at ``P_2`` (arrows at full length).
@@ -280,7 +279,7 @@ def _listing(indices) -> str:
     return ", ".join(str(i) for i in indices) if indices else "none"
 
 
-class LocalControlExplorer(_ReadoutNames, Explorer):
+class LocalControlExplorer(Explorer):
     """Lesson 04 §3: local control, seen. During a drag, the segments that changed since it
     began are highlighted; the readout names them (segment ``i`` runs from ``P_i`` to
     ``P_{i+1}``, as in the lesson) and counts them (at most 4). Click adds a point,
@@ -377,7 +376,7 @@ def explore_local_control(
 
 
 # --------------------------------------------------------------------------- 12. Bézier form
-class BezierEquivalenceExplorer(_ReadoutNames, Explorer):
+class BezierEquivalenceExplorer(Explorer):
     """Lesson 04 §4: the cardinal spline and, overlaid, every segment's Bézier control
     polygon ``q_0 … q_3`` (``to_bezier``). The ``segment`` slider picks the segment whose
     ``q_0 … q_3`` are labelled (a cubic's last control point is ``q_3``)."""
@@ -483,7 +482,7 @@ def phantom_points(points: np.ndarray, ends: str) -> np.ndarray:
     return np.zeros((0, 2))
 
 
-class EndsExplorer(_ReadoutNames, Explorer):
+class EndsExplorer(Explorer):
     """Lesson 04 §5: the same points (drag them in the first panel) with each end
     convention, and closed. Phantom points are hollow; the readouts give each curve's
     number of segments and where it starts."""
