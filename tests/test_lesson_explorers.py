@@ -141,6 +141,20 @@ def test_extrapolation_readout_flips_at_the_ends():
     assert not explorer.add_point((1, 1))  # a cubic takes exactly 4 points
 
 
+def test_extrapolation_legend_dot_takes_the_colour_of_the_cursor():
+    explorer = explore_extrapolation(POINTS5[:4], t=1.2, mode="agg")
+    legend = explorer.figure.axes[0].get_legend()
+    texts = [t.get_text() for t in legend.get_texts()]
+    key = legend.legend_handles[texts.index("$c(t)$")]
+    cursor = explorer.drawings["cursor"].marker
+    vermillion, orange = plotting.PALETTE["vermillion"], plotting.COLORS["cursor"]
+    assert key.get_color() == cursor.get_color() == vermillion
+    explorer.set(t=0.5)
+    assert key.get_color() == cursor.get_color() == orange
+    explorer.set(t=-0.2)
+    assert key.get_color() == vermillion
+
+
 # ====================================================================== explore_shape
 def figure_eight(n=8):
     theta = np.pi / n + 2 * np.pi * np.arange(n) / n  # no point on the crossing itself

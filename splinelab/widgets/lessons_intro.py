@@ -185,7 +185,10 @@ class ExtrapolationExplorer(LessonExplorer):
         self.extra_artists = [self._before, self._after, self._ends]
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        legend_beside(ax)
+        legend = legend_beside(ax)
+        # the legend's dot takes the colour of c(t): orange inside [0, 1], vermillion out
+        texts = [text.get_text() for text in legend.get_texts()]
+        self._cursor_key = legend.legend_handles[texts.index("$c(t)$")]
 
     def compute(self, points, params):
         curve = interpolate_polynomial(points, extrapolate=True)
@@ -218,9 +221,9 @@ class ExtrapolationExplorer(LessonExplorer):
         self.drawings["points"].update(d["points"])
         self.drawings["cursor"].update(d["position"])
         inside = frame.readouts["region"] == "interpolating"
-        self.drawings["cursor"].marker.set_color(
-            COLORS["cursor"] if inside else PALETTE["vermillion"]
-        )
+        color = COLORS["cursor"] if inside else PALETTE["vermillion"]
+        self.drawings["cursor"].marker.set_color(color)
+        self._cursor_key.set_color(color)
         self.drawings["labels"].update(d["ends"], ["$t = 0$", "$t = 1$"])
         self._before.set_data(d["before"][:, 0], d["before"][:, 1])
         self._after.set_data(d["after"][:, 0], d["after"][:, 1])
