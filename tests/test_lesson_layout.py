@@ -138,3 +138,23 @@ def test_the_toolbar_sits_above_the_figure_on_every_explorer():
             explorer.close()
     finally:
         matplotlib.use(backend)  # the other test modules expect Agg
+
+
+def legends_over_axes(figure):
+    """(legend's first label, axes' title) for every legend that overlaps some axes."""
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    legends = [*figure.legends, *(ax.get_legend() for ax in figure.axes)]
+    return [
+        (legend.get_texts()[0].get_text(), ax.get_title())
+        for legend in legends
+        if legend is not None
+        for ax in figure.axes
+        if legend.get_window_extent(renderer).overlaps(ax.get_window_extent(renderer))
+    ]
+
+
+@pytest.mark.parametrize("name", LESSON_FIGURES)
+def test_every_legend_is_outside_every_axes(name):
+    """No legend over any panel's curves either (the derivative panels of lessons 01-02)."""
+    assert legends_over_axes(LESSON_FIGURES[name]().figure) == []

@@ -19,6 +19,7 @@ from ..linear import PiecewiseLinear
 from ..polynomial import chebyshev_nodes, interpolate_polynomial
 from ._controls import Choice, Slider, Toggle
 from ._explorer import Explorer, Frame
+from ._lessons_base import legend_beside
 
 __all__ = [
     "LinearExplorer",
@@ -84,6 +85,7 @@ class LinearExplorer(Explorer):
             "cursor": plotting.draw_point(ax, curve(t)),
             "derivative": plotting.draw_derivative_panel(panel, curve, 1, t, SAMPLES),
         }
+        legend_beside(panel)  # off the staircase, which reaches every corner of the panel
         panel.set_xlim(0.0, 1.0)
 
     def compute(self, points, params):
@@ -158,6 +160,7 @@ class PolynomialExplorer(Explorer):
         (self._node_x,) = panel.plot([], [], "o", color=plotting.PALETTE["blue"])
         (self._node_y,) = panel.plot([], [], "o", color=plotting.PALETTE["vermillion"])
         self.extra_artists = (self._node_x, self._node_y)
+        legend_beside(panel)  # off the curves and the nodes (x(1) sits in the top corner)
         panel.set_xlim(-0.02, 1.02)
 
     def compute(self, points, params):
