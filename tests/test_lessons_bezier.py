@@ -296,6 +296,22 @@ def test_hodograph_panel_is_the_derivative_curve():
     )
 
 
+def test_hodograph_arrows_stay_in_view():
+    """c'(1)/N starts at P_N and points away from the curve: its tip is in the view too."""
+    e = explore_hodograph(P, t=0.5, mode="agg")
+    drag(e, 2, (3.5, 2.4))
+    ax = e.figure.axes[0]
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    for name in ("ends", "velocity"):
+        quiver = e.drawings[name].quiver
+        tips = quiver.get_offsets() + np.c_[quiver.U, quiver.V]
+        assert ((tips[:, 0] >= x0) & (tips[:, 0] <= x1)).all(), (name, tips, (x0, x1))
+        assert ((tips[:, 1] >= y0) & (tips[:, 1] <= y1)).all(), (name, tips, (y0, y1))
+    ends = e.drawings["ends"].quiver
+    p = e.points
+    np.testing.assert_allclose(ends.get_offsets() + np.c_[ends.U, ends.V], [p[1], 2 * p[3] - p[2]])
+
+
 # ----------------------------------------------------------------------- affine
 @pytest.mark.parametrize(
     "params",

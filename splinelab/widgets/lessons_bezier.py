@@ -897,7 +897,9 @@ class HodographExplorer(_ReadoutNames, Explorer):
             "hodograph_points": hodograph.control_points,
             "velocities": velocities,
         }
-        return Frame(curve, data, _extent(points, samples), readouts)
+        # the arrows' tips in view too: c'(1)/N points out of the curve, past P_N
+        tips = np.vstack([points[[0, -1]] + end_tangents / n, position + velocity / n])
+        return Frame(curve, data, _extent(points, samples, tips), readouts)
 
     def apply(self, frame):
         d, curve = frame.data, frame.curve
