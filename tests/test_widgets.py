@@ -589,3 +589,16 @@ def test_widget_mode_saves_the_figure_image_for_pages_without_a_kernel(widget_ex
     assert np.allclose(canvas._size, image.size)
     state = canvas.get_state()
     assert state["_data_url"] == canvas._data_url
+
+
+def test_a_long_control_label_is_not_cut_to_an_ellipsis():
+    from splinelab.widgets._controls import Choice, Slider
+
+    long = Slider("fov", 20.0, 160.0, 5.0, 70.0, "view angle °").make_widget(70.0)
+    assert long.description == "view angle °"
+    assert long.style.description_width == "initial"  # as wide as the text
+    short = Slider("t", 0.0, 1.0, 0.01, 0.5).make_widget(0.5)
+    assert short.description == "t"
+    assert short.style.description_width == ""  # the shared label column: rows align
+    dropdown = Choice("curve", ("a", "b"), "a", "the parametrization").make_widget("a")
+    assert dropdown.style.description_width == "initial"

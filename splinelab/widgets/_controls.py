@@ -11,6 +11,15 @@ from .._validation import as_int, as_real
 
 __all__ = ["Slider", "Choice", "Toggle"]
 
+#: The longest description that fits the controls' fixed label column (80 px); a longer
+#: one gets the width it needs instead of an ellipsis ("view angl…").
+LABEL_COLUMN = 10
+
+
+def _description(label: str) -> dict:
+    style = {"description_width": "initial"} if len(label) > LABEL_COLUMN else {}
+    return {"description": label, "style": style}
+
 
 @dataclass(frozen=True)
 class Slider:
@@ -38,8 +47,8 @@ class Slider:
             min=self.low,
             max=self.high,
             step=self.step,
-            description=self.label or self.name,
             continuous_update=True,
+            **_description(self.label or self.name),
             **options,
         )
 
@@ -61,7 +70,7 @@ class Choice:
 
     def make_widget(self, value) -> ipywidgets.Widget:
         return ipywidgets.Dropdown(
-            options=list(self.options), value=value, description=self.label or self.name
+            options=list(self.options), value=value, **_description(self.label or self.name)
         )
 
 
