@@ -629,3 +629,16 @@ def test_readout_names_carry_sub_and_superscripts_and_keys_stay_plain(factory):
     for name in typeset:
         assert readout_name_html(name) != escape(name)  # P_i as P<sub>i</sub>, c' as c′
         assert f'data-readout="{escape(name)}"' in html
+
+
+def test_a_long_control_label_is_not_cut_to_an_ellipsis():
+    from splinelab.widgets._controls import Choice, Slider
+
+    long = Slider("fov", 20.0, 160.0, 5.0, 70.0, "view angle °").make_widget(70.0)
+    assert long.description == "view angle °"
+    assert long.style.description_width == "initial"  # as wide as the text
+    short = Slider("t", 0.0, 1.0, 0.01, 0.5).make_widget(0.5)
+    assert short.description == "t"
+    assert short.style.description_width == ""  # the shared label column: rows align
+    dropdown = Choice("curve", ("a", "b"), "a", "the parametrization").make_widget("a")
+    assert dropdown.style.description_width == "initial"
