@@ -671,3 +671,17 @@ def test_control_compares_each_drag_with_the_curve_when_it_began():
     assert second == pytest.approx(np.mean(moved > 1e-9), abs=0.08)  # (a tolerance of 0.1 %)
     assert second < 0.75
     assert first < 0.5
+
+
+@pytest.mark.parametrize("mode", ["C0", "G1", "C1", "C2"])
+def test_continuity_legend_names_the_fixed_points_only_when_there_are_some(mode):
+    explorer = explore_continuity(mode="C2", display="agg")
+    explorer.set(mode=mode)  # the legend follows a change of mode, not only the start
+    legend = explorer.figure.axes[0].get_legend()
+    shown = {
+        text.get_text(): text.get_visible() and handle.get_visible()
+        for text, handle in zip(legend.get_texts(), legend.legend_handles, strict=True)
+    }
+    fixed = list(explorer.fixed_indices(explorer.params))
+    assert shown["set by the join condition"] == bool(fixed)
+    assert shown["control points (drag)"]

@@ -613,6 +613,14 @@ class ContinuityExplorer(LessonExplorer):
         extent = extent_of(p, left(u), right(u))
         return Frame(curves, data, extent, readouts, warnings=notes)
 
+    def _show_in_legend(self, label: str, shown: bool) -> None:
+        """Show or hide one legend entry (its place stays: the layout does not jump)."""
+        legend = self.figure.axes[0].get_legend()
+        for text, handle in zip(legend.get_texts(), legend.legend_handles, strict=True):
+            if text.get_text() == label:
+                text.set_visible(shown)
+                handle.set_visible(shown)
+
     def apply(self, frame):
         d, mode = frame.data, frame.params["mode"]
         fixed = list(self.fixed_indices(frame.params))
@@ -625,6 +633,7 @@ class ContinuityExplorer(LessonExplorer):
                 self.drawings[f"{side} {panel}"].update(d[f"{side} {panel}"])
         self.drawings["points"].update(d["points"][free])
         self.drawings["fixed"].update(d["points"][fixed])
+        self._show_in_legend("set by the join condition", bool(fixed))
         names = ["$p_0$", "$p_1$", "$p_2$", "$p_3 = q_0$", "$q_1$", "$q_2$", "$q_3$"]
         self.drawings["labels"].update(d["points"], names)
         self.figure.axes[0].set_title(
