@@ -10,11 +10,12 @@ For a curve ``c(t)`` with velocity ``c'`` and acceleration ``c''``::
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import as_parameter, as_real
+from ._validation import as_parameter, as_points, as_real, as_vector
 from .curve import Curve
 
 __all__ = [
@@ -26,6 +27,10 @@ __all__ = [
     "ArcLengthTable",
     "Continuity",
     "continuity",
+    "convex_hull",
+    "distance_outside",
+    "line_crossings",
+    "self_crossings",
 ]
 
 _GAUSS_ORDER = 10  # exact for polynomials of degree 19 on each interval
@@ -313,3 +318,132 @@ def continuity(left, right, tol: float = 1e-9) -> Continuity:
             if _close(ka, kb, tol):
                 geometric = 2
     return Continuity(parametric, geometric)
+
+
+# --------------------------------------------------------------------------- polygons
+# Plane geometry of control polygons and sampled curves (2-D points, shape (n, 2)).
+def _plane_points(points, name: str) -> np.ndarray:
+    points = as_points(points, name)
+    if points.shape[1] != 2:
+        raise ValueError(f"{name} must be points in the plane, shape (n, 2), got {points.shape}")
+    return points
+
+
+def _scale(*arrays) -> float:
+    """The size of the drawing: the largest coordinate (1 if everything is at 0)."""
+    largest = max(float(np.abs(np.asarray(a, dtype=float)).max(initial=0.0)) for a in arrays)
+    return largest if largest > 0.0 else 1.0
+
+
+def _cross2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def convex_hull(points, tol: float = 1e-12) -> np.ndarray:
+    """The convex hull by Andrew's monotone chain, counter-clockwise, no repeated vertex.
+
+    Collinear points give the two ends of their segment, coincident points one point.
+    Coordinates are scaled to the unit box first, so tiny and huge drawings agree; a turn
+    smaller than ``tol`` (of that box) counts as straight.
+    """
+    points = _plane_points(points, "points")
+    tol = as_real(tol, "tol")
+    centre = (points.min(axis=0) + points.max(axis=0)) / 2.0
+    size = _scale(points - centre)
+    unit = np.unique((points - centre) / size, axis=0)  # lexicographic order
+    if unit.shape[0] <= 2:
+        return unit * size + centre
+
+    def chain(ordered):
+        kept: list = []
+        for p in ordered:
+            while len(kept) >= 2:
+                o, a = kept[-2], kept[-1]
+                if (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0]) > tol:
+                    break
+                kept.pop()
+            kept.append(p)
+        return kept
+
+    lower, upper = chain(unit), chain(unit[::-1])
+    hull = np.array(lower[:-1] + upper[:-1])
+    return hull * size + centre
+
+
+def distance_outside(samples, hull) -> float:
+    """The largest distance of ``samples`` outside the convex polygon ``hull`` (CCW).
+
+    0 when all are inside. For a hull of one point or a segment, the distance to it.
+    """
+    samples = _plane_points(samples, "samples")
+    hull = _plane_points(hull, "hull")
+    repeated = np.all(hull == np.roll(hull, 1, axis=0), axis=1)  # e.g. a closed patch's
+    hull = hull[:1] if repeated.all() else hull[~repeated]
+    centre = hull.mean(axis=0)
+    size = _scale(samples - centre, hull - centre)
+    s, h = (samples - centre) / size, (hull - centre) / size
+    if h.shape[0] == 1:
+        return float(np.hypot(*(s - h[0]).T).max()) * size
+    if h.shape[0] == 2:
+        leg = h[1] - h[0]
+        u = np.clip((s - h[0]) @ leg / (leg @ leg), 0.0, 1.0)
+        return float(np.hypot(*(s - h[0] - u[:, None] * leg).T).max()) * size
+    edges = np.roll(h, -1, axis=0) - h
+    normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.hypot(*edges.T)[:, None]
+    outward = np.einsum("mkd,kd->mk", s[:, None, :] - h[None, :, :], normals)
+    return max(float(outward.max(axis=1).max()), 0.0) * size
+
+
+def line_crossings(points, a, b, *, closed: bool = False, tol: float = 1e-10):
+    """How often the polyline through ``points`` crosses the infinite line through ``a``, ``b``.
+
+    Counts sign changes of the signed distance along the polyline: a vertex on the line
+    between the two sides counts once, a touch (both neighbours on one side) not at all;
+    vertices within ``tol`` (relative to the size of the drawing) count as on the line.
+    Returns ``(count, crossing_points)``, the points where the polyline crosses.
+    """
+    points = _plane_points(points, "points")
+    a, b = as_vector(a, "a", 2), as_vector(b, "b", 2)
+    tol = as_real(tol, "tol")
+    if closed:
+        points = np.vstack([points, points[:1]])
+    centre = (a + b) / 2.0
+    size = _scale(points - centre, b - centre)
+    unit = (points - centre) / size  # scaled: tiny and huge drawings alike
+    direction = (b - a) / size
+    length = float(np.hypot(*direction))
+    if not length > 0.0:
+        return 0, np.zeros((0, 2))
+    distance = (direction[0] * unit[:, 1] - direction[1] * unit[:, 0]) / length
+    side = np.sign(distance)
+    side[np.abs(distance) <= tol] = 0.0
+    sided = np.flatnonzero(side)
+    count, crossings = 0, []
+    for i, j in itertools.pairwise(sided):
+        if side[i] == side[j]:
+            continue
+        count += 1
+        if j > i + 1:  # through vertices on the line: the first of them
+            crossings.append(points[i + 1])
+        else:
+            s = distance[i] / (distance[i] - distance[j])
+            crossings.append((1.0 - s) * points[i] + s * points[j])
+    return count, np.array(crossings).reshape(-1, 2)
+
+
+def self_crossings(polyline) -> np.ndarray:
+    """Points where a polyline crosses itself (non-adjacent edges), at most one per edge."""
+    polyline = _plane_points(polyline, "polyline")
+    start, edge = polyline[:-1], np.diff(polyline, axis=0)
+    a, d = start[:, None], edge[:, None]
+    b, e = start[None], edge[None]
+    with np.errstate(all="ignore"):
+        denominator = _cross2(d, e)
+        s = _cross2(b - a, e) / denominator
+        r = _cross2(b - a, d) / denominator
+    m = len(start)
+    index = np.arange(m)
+    apart = index[None] > index[:, None] + 1
+    hit = apart & (denominator != 0) & (s >= 0) & (s < 1) & (r >= 0) & (r < 1)
+    i, j = np.nonzero(hit)
+    return start[i] + s[i, j, None] * edge[i]

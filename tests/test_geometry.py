@@ -10,13 +10,14 @@ import numpy as np
 import numpy.polynomial.polynomial as npoly
 import pytest
 from conftest import assert_close, coordinate, point_arrays, scale_of
-from hypothesis import assume, given
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from numpy.polynomial import Polynomial
 from scipy.integrate import quad
 
 import splinelab as sl
+from splinelab import geometry
 
 T = np.linspace(0.0, 1.0, 31)
 PARABOLA = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])  # c(t) = (t, t²)
@@ -411,3 +412,41 @@ def test_continuity_needs_curves_of_one_dimension():
         ValueError, match="left and right must have the same dimension, got 2 and 3"
     ):
         sl.continuity(_cubic(), sl.BezierCurve(np.eye(3)))
+
+
+# ------------------------------------------------------------------ plane polygons
+def test_self_crossings_of_a_figure_eight_and_of_a_simple_polygon():
+    # a bow tie: the edges (0,0)-(2,2) and (2,0)-(0,2) cross at (1, 1)
+    bow = np.array([[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 2.0], [0.0, 0.0]])
+    np.testing.assert_allclose(geometry.self_crossings(bow), [[1.0, 1.0]])
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    assert geometry.self_crossings(square).shape == (0, 2)
+
+
+@settings(max_examples=60)
+@given(st.integers(3, 12), st.integers(0, 2**32 - 1))
+def test_self_crossings_lie_on_two_non_adjacent_edges(n, seed):
+    polyline = np.random.default_rng(seed).uniform(-1, 1, (n, 2))
+    for point in geometry.self_crossings(polyline):
+        starts, ends = polyline[:-1], polyline[1:]
+        edge = ends - starts
+        along = np.einsum("ij,ij->i", point - starts, edge) / np.einsum("ij,ij->i", edge, edge)
+        foot = starts + np.clip(along, 0, 1)[:, None] * edge
+        on = np.flatnonzero(np.linalg.norm(foot - point, axis=1) < 1e-9)
+        assert len(on) >= 2
+        assert on.max() - on.min() >= 2  # not merely the shared vertex of neighbours
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: geometry.convex_hull([[0, 0, 0]]), r"points must be points in the plane"),
+        (lambda: geometry.convex_hull([[0, np.nan]]), r"points"),
+        (lambda: geometry.line_crossings([[0, 0], [1, 1]], (0, 0), (1, 2, 3)), r"\ba\b|\bb\b"),
+        (lambda: geometry.distance_outside([[0, 0]], [[0, 0, 1]]), r"hull must be points"),
+        (lambda: geometry.self_crossings([0, 1, 2]), r"polyline must have shape \(n, d\)"),
+    ],
+)
+def test_plane_polygon_helpers_name_the_bad_argument(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()

@@ -14,6 +14,7 @@ from test_widgets_properties import point_sets
 
 import splinelab as sl
 from splinelab import plotting
+from splinelab.geometry import convex_hull, distance_outside, line_crossings
 from splinelab.widgets import (
     DeCasteljauExplorer,
     Explorer,
@@ -27,11 +28,6 @@ from splinelab.widgets import (
     explore_variation,
 )
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.lessons_bezier import (
-    convex_hull,
-    distance_outside,
-    line_crossings,
-)
 
 P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
 Q = np.array([[0.0, 0.0], [2.0, 3.0], [4.0, 0.0]])

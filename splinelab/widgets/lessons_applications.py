@@ -24,7 +24,7 @@ from matplotlib.ticker import MaxNLocator
 
 from .. import plotting
 from ..cardinal import CardinalSpline, catmull_rom
-from ..geometry import ArcLengthTable, continuity
+from ..geometry import ArcLengthTable, continuity, self_crossings
 from ..linear import PiecewiseLinear
 from ._controls import Choice, Slider, Toggle
 from ._explorer import Explorer, Frame
@@ -189,23 +189,6 @@ class Defects:
         )
 
 
-def _crossings(polyline: np.ndarray) -> np.ndarray:
-    """Points where a polyline crosses itself (non-adjacent edges), at most one per edge."""
-    start, edge = polyline[:-1], np.diff(polyline, axis=0)
-    a, d = start[:, None], edge[:, None]
-    b, e = start[None], edge[None]
-    with np.errstate(all="ignore"):
-        denominator = _cross(d, e)
-        s = _cross(b - a, e) / denominator
-        r = _cross(b - a, d) / denominator
-    m = len(start)
-    index = np.arange(m)
-    apart = index[None] > index[:, None] + 1
-    hit = apart & (denominator != 0) & (s >= 0) & (s < 1) & (r >= 0) & (r < 1)
-    i, j = np.nonzero(hit)
-    return start[i] + s[i, j, None] * edge[i]
-
-
 def segment_defects(curve, samples: int = DEFECT_SAMPLES) -> Defects:
     """Cusps (speed below ``CUSP_FRACTION`` of the segment's mean) and self-intersections
     inside each segment of a 2-D piecewise curve, from ``samples`` samples per segment.
@@ -230,7 +213,7 @@ def segment_defects(curve, samples: int = DEFECT_SAMPLES) -> Defects:
             cusps.extend(points[lo + 2 + np.flatnonzero(low)])
         angles = np.unwrap(np.arctan2(velocity[lo : hi + 1, 1], velocity[lo : hi + 1, 0]))
         if np.ptp(angles) > 0.9 * math.pi:
-            loops.extend(_crossings(points[lo : hi + 1]))
+            loops.extend(self_crossings(points[lo : hi + 1]))
     return Defects(
         np.reshape(np.asarray(cusps, dtype=float), (-1, 2)),
         np.reshape(np.asarray(loops, dtype=float), (-1, 2)),

@@ -12,7 +12,6 @@ updates its artists in place (``set_data``) and asks for one redraw per change.
 
 from __future__ import annotations
 
-import itertools
 from html import escape
 
 import ipywidgets
@@ -27,6 +26,7 @@ from matplotlib.text import Annotation
 from .. import plotting
 from .._validation import as_int, as_vector
 from ..bezier import BezierCurve, bernstein_basis, de_casteljau
+from ..geometry import convex_hull, distance_outside, line_crossings
 from ._controls import Slider, Toggle
 from ._explorer import Explorer, Frame, format_value
 from ._lessons_base import place_beside
@@ -973,42 +973,6 @@ def explore_affine(points, **options) -> AffineExplorer:
 
 
 # --------------------------------------------------------------------------- 6. variation
-def line_crossings(points, a, b, *, closed: bool = False, tol: float = 1e-10):
-    """How often the polyline through ``points`` crosses the infinite line through ``a``, ``b``.
-
-    Counts sign changes of the signed distance along the polyline: a vertex on the line
-    between the two sides counts once, a touch (both neighbours on one side) not at all;
-    vertices within ``tol`` (relative to the size of the drawing) count as on the line.
-    Returns ``(count, crossing_points)``, the points where the polyline crosses.
-    """
-    points = np.asarray(points, dtype=float)
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    if closed:
-        points = np.vstack([points, points[:1]])
-    centre = (a + b) / 2.0
-    size = _scale(points - centre, b - centre)
-    unit = (points - centre) / size  # scaled: tiny and huge drawings alike
-    direction = (b - a) / size
-    length = float(np.hypot(*direction))
-    if not length > 0.0:
-        return 0, np.zeros((0, 2))
-    distance = (direction[0] * unit[:, 1] - direction[1] * unit[:, 0]) / length
-    side = np.sign(distance)
-    side[np.abs(distance) <= tol] = 0.0
-    sided = np.flatnonzero(side)
-    count, crossings = 0, []
-    for i, j in itertools.pairwise(sided):
-        if side[i] == side[j]:
-            continue
-        count += 1
-        if j > i + 1:  # through vertices on the line: the first of them
-            crossings.append(points[i + 1])
-        else:
-            s = distance[i] / (distance[i] - distance[j])
-            crossings.append((1.0 - s) * points[i] + s * points[j])
-    return count, np.array(crossings).reshape(-1, 2)
-
-
 def _insertion_index(points: np.ndarray, xy: np.ndarray) -> int:
     """Where ``xy`` lengthens the polygon least (as :class:`Explorer` does)."""
     costs = [np.linalg.norm(xy - points[0])]
@@ -1155,60 +1119,6 @@ def explore_variation(points, line=None, **options) -> VariationExplorer:
 
 
 # --------------------------------------------------------------------------- 7. hull
-def convex_hull(points, tol: float = 1e-12) -> np.ndarray:
-    """The convex hull by Andrew's monotone chain, counter-clockwise, no repeated vertex.
-
-    Collinear points give the two ends of their segment, coincident points one point.
-    Coordinates are scaled to the unit box first, so tiny and huge drawings agree; a turn
-    smaller than ``tol`` (of that box) counts as straight.
-    """
-    points = np.asarray(points, dtype=float).reshape(-1, 2)
-    centre = (points.min(axis=0) + points.max(axis=0)) / 2.0
-    size = _scale(points - centre)
-    unit = np.unique((points - centre) / size, axis=0)  # lexicographic order
-    if unit.shape[0] <= 2:
-        return unit * size + centre
-
-    def chain(ordered):
-        kept: list = []
-        for p in ordered:
-            while len(kept) >= 2:
-                o, a = kept[-2], kept[-1]
-                if (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0]) > tol:
-                    break
-                kept.pop()
-            kept.append(p)
-        return kept
-
-    lower, upper = chain(unit), chain(unit[::-1])
-    hull = np.array(lower[:-1] + upper[:-1])
-    return hull * size + centre
-
-
-def distance_outside(samples, hull) -> float:
-    """The largest distance of ``samples`` outside the convex polygon ``hull`` (CCW).
-
-    0 when all are inside. For a hull of one point or a segment, the distance to it.
-    """
-    samples = np.asarray(samples, dtype=float).reshape(-1, 2)
-    hull = np.asarray(hull, dtype=float).reshape(-1, 2)
-    repeated = np.all(hull == np.roll(hull, 1, axis=0), axis=1)  # e.g. a closed patch's
-    hull = hull[:1] if repeated.all() else hull[~repeated]
-    centre = hull.mean(axis=0)
-    size = _scale(samples - centre, hull - centre)
-    s, h = (samples - centre) / size, (hull - centre) / size
-    if h.shape[0] == 1:
-        return float(np.hypot(*(s - h[0]).T).max()) * size
-    if h.shape[0] == 2:
-        leg = h[1] - h[0]
-        u = np.clip((s - h[0]) @ leg / (leg @ leg), 0.0, 1.0)
-        return float(np.hypot(*(s - h[0] - u[:, None] * leg).T).max()) * size
-    edges = np.roll(h, -1, axis=0) - h
-    normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.hypot(*edges.T)[:, None]
-    outward = np.einsum("mkd,kd->mk", s[:, None, :] - h[None, :, :], normals)
-    return max(float(outward.max(axis=1).max()), 0.0) * size
-
-
 def _evenly_spaced(points: np.ndarray) -> np.ndarray:
     s = np.linspace(0.0, 1.0, points.shape[0])[:, None]
     return (1.0 - s) * points[0] + s * points[-1]
