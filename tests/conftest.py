@@ -130,13 +130,14 @@ def _notebook_style_after_each_test():
 # ------------------------------------------------------------------ the real browser
 # One JupyterLab server and one Chromium per worker (tests/browser_helpers.py), shared by
 # the browser tests of its group. The browser tests run in two groups, which pytest-xdist
-# runs side by side on two workers, each worker with its server and browser: the layout
-# tests ("browser-layout") and the others ("browser"); within a group they run one after
-# another. Each lesson notebook's cells stay together on one worker, in order (nbval runs
-# them in one kernel), and so do the tests of a module that share a module-scoped fixture.
+# runs side by side on two workers, each worker with its server and browser: the lessons'
+# layout and hidden-notes tests, lesson by lesson ("browser-lessons"), and the others
+# ("browser"); within a group they run one after another. Each lesson notebook's cells
+# stay together on one worker, in order (nbval runs them in one kernel), and so do the
+# tests of a module that share a module-scoped fixture.
 BROWSER_GROUP = "browser"
 #: browser modules with a group (so a worker, a server and a browser) of their own
-BROWSER_GROUP_OF = {"test_browser_layout.py": "browser-layout"}
+BROWSER_GROUP_OF = {"test_browser_lessons.py": "browser-lessons"}
 
 
 def _is_browser_test(item) -> bool:
@@ -158,8 +159,23 @@ def _shares_a_wider_fixture(item) -> bool:
     )
 
 
+def _run_by_lesson(items) -> None:
+    """The tests of a module with ``RUN_BY_LESSON = True``, lesson by lesson (their
+    parameter ``lesson``), each lesson's in the order the module writes them: one page
+    makes a lesson's runs once, in that order, for all of them."""
+    positions = [k for k, item in enumerate(items) if getattr(item.module, "RUN_BY_LESSON", False)]
+
+    def key(k):
+        item = items[k]
+        return (item.callspec.params["lesson"].name, item.function.__code__.co_firstlineno, k)
+
+    for k, item in zip(positions, [items[j] for j in sorted(positions, key=key)]):
+        items[k] = item
+
+
 @pytest.hookimpl(trylast=True)  # after pytest's own reordering
 def pytest_collection_modifyitems(config, items):
+    _run_by_lesson(items)
     browser_modules = {item.path for item in items if _is_browser_test(item)}
     shared_modules = {item.path for item in items if _shares_a_wider_fixture(item)}
     for item in items:

@@ -1,26 +1,39 @@
-"""In a real browser: every explorer of every lesson fits the screen it is shown on.
+"""In a real browser, lesson by lesson: a student sees no lecturer's note and no reference
+solution after *Run All* and after *Restart Kernel and Run All*, and every explorer fits
+the screen it is shown on.
 
-JupyterLab in headless Chromium runs each lesson (Run All, as a student would) and the
-tests measure the drawn boxes of every explorer's canvas, controls and readouts against
-the area they can be seen in (the viewport, cut by every ancestor that clips them):
+JupyterLab in headless Chromium runs each lesson twice, in one page, the way a class uses
+it: *Run All* in the students' notebook style, then the kernel changed to the lecturer's
+projector style (``SPLINELAB_STYLE=projector``) and *Restart Kernel and Run All*. After
+each run:
 
-- in the notebook, at 1024 × 768, 1280 × 800, 1366 × 768 and 1920 × 1080, with the file
-  browser open and closed, every box is whole on screen horizontally and nothing from
-  the figure up to the notebook scrolls sideways;
+- hidden means hidden (tests/hidden_helpers.py): in the notebook and on every slide from
+  the title to the last, no line of the lesson's lecturer's notes, no reference solution
+  and no "✔ Correct"; the checks and every later cell saw the student's own (unfinished)
+  function, and no reference ran.
+
+On the notebook-style run the tests measure the drawn boxes of every explorer's canvas,
+controls and readouts against the area they can be seen in (the viewport, cut by every
+ancestor that clips them):
+
+- at 1024 × 768, 1280 × 800, 1366 × 768 and 1920 × 1080, with the file browser open and
+  closed, every box is whole on screen horizontally and nothing from the figure up to the
+  notebook scrolls sideways;
 - the figures are laid out again when the area changes: the canvas fills the width of
   its output area, shrinks with it when the window narrows or the file browser opens,
-  and grows back when the room comes back;
-- in the slideshow (jupyterlab-slideshow, the lecturer's projector style), at 1024 × 768,
-  1280 × 720, 1366 × 768 and 1920 × 1080, every explorer on its slide is whole on screen
-  with nothing scrolling sideways and its text at least 16 px high; at 1920 × 1080 the
-  figure takes at least 70 % of the slide's width and the readouts are on the same
-  screen;
-- when Esc ends the slideshow, the file browser it closed is open again and the notebook
-  shows the cell of the slide that was on screen.
+  and grows back when the room comes back.
 
-Each lesson is run once per style in one page of the session's browser, and the sizes
-are then set one after another on that page: every size after the first is also a
-change of the area that the figures must follow.
+On the projector-style run, in the slideshow (jupyterlab-slideshow), at 1024 × 768,
+1280 × 720, 1366 × 768 and 1920 × 1080, every explorer on its slide is whole on screen
+with nothing scrolling sideways and its text at least 16 px high; at 1920 × 1080 the
+figure takes at least 70 % of the slide's width and the readouts are on the same screen.
+And when Esc ends the slideshow, the file browser it closed is open again and the
+notebook shows the cell of the slide that was on screen.
+
+The sizes are set one after another on the page: every size after the first is also a
+change of the area that the figures must follow. The tests of a lesson run in the order
+they are written here (``RUN_BY_LESSON``, tests/conftest.py); each asks the workbench for
+the run it needs, so a test run on its own makes that run first.
 """
 
 from __future__ import annotations
@@ -28,9 +41,11 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+import hidden_helpers as hidden
 import nbformat
 import pytest
 from browser_helpers import (
+    ARTIFACTS,
     MEASURE_EXPLORERS,
     PROJECTOR_KERNEL,
     ROOT,
@@ -38,13 +53,16 @@ from browser_helpers import (
     TIMEOUT_MS,
     keep_failure,
     missing,
-    run_all,
-    set_kernel,
     set_sidebar,
+    wait_idle,
     wait_settled,
 )
+from browser_helpers import RAN_ALL as DRAWN
 
 pytestmark = pytest.mark.browser
+
+#: tests/conftest.py runs this module's tests lesson by lesson, in the order written here
+RUN_BY_LESSON = True
 
 LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
 NOTEBOOK_SIZES = [(1024, 768), (1280, 800), (1366, 768), (1920, 1080)]
@@ -61,6 +79,8 @@ SLIDE_SHARE = 0.7
 #: projector style: the smallest text of the controls and readouts, in CSS pixels
 PROJECTOR_TEXT_PX = 16.0
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+#: the runs of a lesson, in the order the workbench makes them
+RUNS = ("opened", "run all", "projector")
 
 
 def _size_id(size) -> str:
@@ -77,39 +97,43 @@ def _explorers_stored(lesson: Path) -> int:
     )
 
 
+#: change the notebook's kernel to another kernelspec (a new kernel; outputs stay)
+CHANGE_KERNEL = """async (name) => {
+    const panel = window.jupyterapp.shell.currentWidget;
+    await panel.sessionContext.changeKernel({name});
+}"""
+
+
 class Workbench:
     """One page of the session's browser, JupyterLab loaded once, one lesson open at a
-    time: run in the students' notebook style or in the lecturer's projector style (the
-    kernel started with ``SPLINELAB_STYLE=projector``)."""
+    time, a copy of it in a folder of the server's: as opened, after *Run All* in the
+    students' notebook style, or after the kernel was changed to the lecturer's projector
+    style and *Restart Kernel and Run All* ran."""
 
     def __init__(self, browser, lab):
         self.lab = lab
         self.context = browser.new_context(viewport={"width": 1366, "height": 768})
         self.page = self.context.new_page()
         self.page.set_default_timeout(TIMEOUT_MS)
-        self.folder = lab.folder_for("layout")
-        self.opened = None  # (lesson name, style)
-        self.path = None
+        self.lesson: Path | None = None
+        self.run: str | None = None  # one of RUNS
+        self.path: Path | None = None  # the copy on the server
+        self.loaded = False
         self.presenting = False
         self.explorer_cells: list[int] = []
 
     def _relative(self, path: Path) -> str:
         return path.relative_to(self.lab.root).as_posix()
 
-    def open(self, lesson: Path, style: str):
-        """The page with ``lesson`` run top to bottom in ``style``."""
-        if self.opened == (lesson.name, style):
-            return self.page
+    def open(self, lesson: Path):
+        """A fresh copy of ``lesson`` opened in the page (notebook kernel), no cell run."""
         self._close()
-        notebook = nbformat.read(lesson, as_version=4)
-        if style == "projector":
-            set_kernel(notebook, PROJECTOR_KERNEL)
-        self.path = self.folder / f"{lesson.stem}-{style}.ipynb"
-        nbformat.write(notebook, self.path)
+        self.path = hidden.copy_lesson(self.lab, lesson)
         relative = self._relative(self.path)
         page = self.page
-        if self.opened is None:
+        if not self.loaded:
             page.goto(self.lab.url(relative))
+            self.loaded = True
         else:
             page.evaluate("(path) => window.jupyterapp.commands.execute('docmanager:open', {path})",
                           relative)  # fmt: skip
@@ -123,13 +147,30 @@ class Workbench:
             arg=relative,
             timeout=TIMEOUT_MS,
         )
-        self.opened = (lesson.name, style)
+        self.lesson, self.run = lesson, "opened"
         # a slideshow left running elsewhere would present this notebook too
         if page.locator(".jp-Deck").count():
             page.evaluate("window.jupyterapp.commands.execute('deck:stop')")
             page.wait_for_function("() => document.querySelector('.jp-Deck') === null")
-        explorers = _explorers_stored(lesson)
-        run_all(page, explorers)
+        return page
+
+    def advance(self, run: str):
+        """Make the next run of the open lesson: ``"run all"`` (Run All, notebook style) or
+        ``"projector"`` (the kernel changed to the projector style, then Restart Kernel and
+        Run All)."""
+        assert RUNS.index(run) == RUNS.index(self.run) + 1, (self.run, run)
+        page = self.page
+        self._stop_presenting()
+        if run == "run all":
+            hidden.run_command(page, "runmenu:run-all")
+        else:
+            page.evaluate(CHANGE_KERNEL, PROJECTOR_KERNEL)
+            wait_idle(page)
+            hidden.run_command(page, "notebook:restart-run-all")
+        explorers = _explorers_stored(self.lesson)
+        page.wait_for_function(DRAWN, arg=explorers, timeout=TIMEOUT_MS * 2)
+        wait_idle(page)
+        self.run = run
         self.explorer_cells = page.evaluate(
             """() => [...document.querySelectorAll('.jp-Notebook .jp-Cell')]
                 .map((cell, i) => cell.querySelector('.splinelab-explorer') ? i : -1)
@@ -138,9 +179,19 @@ class Workbench:
         assert len(self.explorer_cells) == explorers, self.explorer_cells
         return page
 
+    def at(self, lesson: Path, run: str):
+        """The page with ``lesson`` after ``run``: the runs still missing are made, from a
+        fresh copy if the page is past ``run`` or shows another lesson."""
+        if self.lesson != lesson or RUNS.index(self.run) > RUNS.index(run):
+            self.open(lesson)
+        while self.run != run:
+            self.advance(RUNS[RUNS.index(self.run) + 1])
+        return self.page
+
     def notebook(self, lesson: Path, size, sidebar: bool):
-        """``lesson`` in the notebook style, at ``size``, the file browser open or not."""
-        page = self.open(lesson, "notebook")
+        """``lesson`` after Run All in the notebook style, at ``size``, the file browser
+        open or not."""
+        page = self.at(lesson, "run all")
         page.set_viewport_size({"width": size[0], "height": size[1]})
         set_sidebar(page, sidebar)
         wait_settled(page)
@@ -149,7 +200,7 @@ class Workbench:
 
     def deck(self, lesson: Path, size):
         """``lesson`` presented as slides in the projector style, at ``size``."""
-        page = self.open(lesson, "projector")
+        page = self.at(lesson, "projector")
         if not page.evaluate("window.jupyterapp.commands.hasCommand('deck:start')"):
             missing('jupyterlab-slideshow is not installed; `pip install -e ".[lecture]"`')
         page.set_viewport_size({"width": size[0], "height": size[1]})
@@ -174,20 +225,24 @@ class Workbench:
         )
         wait_settled(page)
 
+    def _stop_presenting(self) -> None:
+        if self.presenting:
+            self.page.evaluate("window.jupyterapp.commands.execute('deck:stop')")
+            self.page.wait_for_function("() => document.querySelector('.jp-Deck') === null")
+            self.presenting = False
+
     def _close(self) -> None:
-        if self.opened is None:
+        if self.lesson is None:
             return
         page = self.page
-        if self.presenting:
-            page.evaluate("window.jupyterapp.commands.execute('deck:stop')")
-            page.wait_for_function("() => document.querySelector('.jp-Deck') === null")
-            self.presenting = False
+        self._stop_presenting()
         # dispose of the tab without the "save your changes?" dialog, then end its kernel
         page.evaluate("window.jupyterapp.shell.currentWidget.dispose()")
         relative = self._relative(self.path)
         for session in self.lab.api("GET", "sessions"):
             if session["path"] == relative:
                 self.lab.api("DELETE", f"sessions/{session['id']}", timeout=30)
+        self.lesson = self.run = None
 
     def close(self) -> None:
         try:
@@ -266,8 +321,24 @@ def _wait_until_followed(page) -> None:
         wait_settled(page)
 
 
+# ------------------------------------------------------------ hidden means hidden
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_after_run_all_a_student_sees_no_note_and_no_solution(workbench, lesson):
+    page = workbench.open(lesson)
+    if not page.evaluate("window.jupyterapp.commands.hasCommand('deck:start')"):
+        missing('jupyterlab-slideshow is not installed; `pip install -e ".[lecture]"`')
+    forbidden = hidden.forbidden_for(lesson)
+    hidden.assert_nothing_hidden_shows(page, forbidden, f"{lesson.stem} as opened")
+    workbench.advance("run all")
+    hidden.assert_hidden_after(page, workbench.lab, lesson, workbench.path, "Run All")
+    exercises = page.locator(".jp-Cell", has_text="Each exercise: write your function")
+    exercises.first.scroll_into_view_if_needed()
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / f"hidden-{lesson.stem}-run-all.png"))
+
+
 # ---------------------------------------------------------------------- notebook
-@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS], scope="module")
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
 @pytest.mark.parametrize("sidebar", [True, False], ids=["file-browser-open", "file-browser-closed"])
 @pytest.mark.parametrize("size", NOTEBOOK_SIZES, ids=_size_id)
 def test_every_explorer_is_whole_on_screen_in_the_notebook(workbench, lesson, size, sidebar):
@@ -278,7 +349,7 @@ def test_every_explorer_is_whole_on_screen_in_the_notebook(workbench, lesson, si
     assert not problems, "\n".join(problems)
 
 
-@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS], scope="module")
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
 def test_explorers_follow_their_area_when_it_changes(workbench, lesson):
     wide = (1920, 1080)
     stages = [("wide", wide, False), ("narrow", (1024, 768), True), ("wide again", wide, False)]
@@ -310,8 +381,18 @@ def test_explorers_follow_their_area_when_it_changes(workbench, lesson):
     assert not problems, "\n".join(problems)
 
 
+# ------------------------------------------- hidden after Restart Kernel and Run All
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_after_restart_and_run_all_a_student_sees_no_note_and_no_solution(workbench, lesson):
+    """The same page after Run All: the kernel changed to the projector style (what a
+    lecturer presents with), then Restart Kernel and Run All."""
+    page = workbench.at(lesson, "run all")
+    workbench.advance("projector")
+    hidden.assert_hidden_after(page, workbench.lab, lesson, workbench.path, "Restart & Run All")
+
+
 # --------------------------------------------------------------------- slideshow
-@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS], scope="module")
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
 @pytest.mark.parametrize("size", SLIDE_SIZES, ids=_size_id)
 def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson, size):
     page = workbench.deck(lesson, size)
