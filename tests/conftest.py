@@ -163,7 +163,11 @@ def _run_by_lesson(items) -> None:
     """The tests of a module with ``RUN_BY_LESSON = True``, lesson by lesson (their
     parameter ``lesson``), each lesson's in the order the module writes them: one page
     makes a lesson's runs once, in that order, for all of them."""
-    positions = [k for k, item in enumerate(items) if getattr(item.module, "RUN_BY_LESSON", False)]
+    positions = [
+        k
+        for k, item in enumerate(items)
+        if getattr(getattr(item, "module", None), "RUN_BY_LESSON", False)
+    ]
 
     def key(k):
         item = items[k]
