@@ -263,7 +263,7 @@ def _keep_failure(request, workbench):
     yield
     report = getattr(request.node, "report_call", None)
     if report is not None and report.failed:
-        keep_failure(workbench.page, workbench.lab.folder, f"layout-{request.node.name}")
+        keep_failure(workbench.page, workbench.lab.folder, f"lessons-{request.node.name}")
 
 
 # --------------------------------------------------------------------- the checks
