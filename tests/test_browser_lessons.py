@@ -48,7 +48,6 @@ from browser_helpers import (
     ARTIFACTS,
     MEASURE_EXPLORERS,
     PROJECTOR_KERNEL,
-    ROOT,
     SHARED,
     TIMEOUT_MS,
     keep_failure,
@@ -64,7 +63,7 @@ pytestmark = pytest.mark.browser
 #: tests/conftest.py runs this module's tests lesson by lesson, in the order written here
 RUN_BY_LESSON = True
 
-LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
+LESSONS = hidden.LESSONS
 NOTEBOOK_SIZES = [(1024, 768), (1280, 800), (1366, 768), (1920, 1080)]
 SLIDE_SIZES = [(1024, 768), (1280, 720), (1366, 768), (1920, 1080)]
 #: a box may pass the edge of its area by this much (sub-pixel rounding of the layout)
