@@ -1,31 +1,26 @@
-"""Lesson 04's explorers: the strain k (k = 1/2 is Catmull-Rom), one segment's Hermite
-system solved in the open, local control, the Bézier form of every segment, the
-choices at the ends, and the jump of the second derivative at the joins.
+"""Lesson 04's figures, drawn in the page: the strain k (k = 1/2 is Catmull-Rom), one
+segment's Hermite system solved in the open, local control, the Bézier form of every
+segment, the choices at the ends, and the jump of the second derivative at the joins.
 
-:func:`explore_cardinal` here replaces the generic one of :mod:`.explorers` in
-``splinelab.widgets``: the same explorer with k = 1/2 marked as Catmull-Rom.
+Each is a :class:`~splinelab.widgets.live.LiveFigure`: the core hands the page the
+cardinal spline as a linear map of the points, ``A_0 + k A_1`` per segment, so a drag, the
+``k`` slider and ``t`` are drawn in the page at once; the ends, closing the curve and the
+number of points come from the kernel, and so do the readouts that need the core.
 """
 
 from __future__ import annotations
 
 from html import escape
 
-import ipywidgets
 import numpy as np
-from matplotlib.collections import LineCollection
-from matplotlib.lines import Line2D
 
 from .. import plotting
 from ..bezier import BezierCurve
 from ..cardinal import ENDS, CardinalSpline, phantom_points
-from ..geometry import one_sided_derivatives
-from ..plotting import extent_of
+from ..geometry import continuity, one_sided_derivatives
 from ..polynomial import polynomial_from_constraints, vandermonde
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Explorer, Frame
-from ._labels import PlacedLabels
-from ._lessons_base import ArtistGroup, drawing_scale, place_beside, plain_line, set_line
-from .explorers import SAMPLES, CardinalExplorer
+from .live import Button, LiveFigure, curve_map, linear_map
 
 __all__ = [
     "CatmullRomExplorer",
@@ -42,9 +37,13 @@ __all__ = [
     "explore_second_derivative",
     "changed_segments",
     "parabola_steps",
+    "spline_name",
 ]
 
 CATMULL_ROM_K = 0.5
+#: Samples of a whole curve (shared by its segments, every join among them).
+SAMPLES = 256
+C = plotting.COLORS
 
 
 def _k_slider(label: str = "k") -> Slider:
@@ -58,47 +57,147 @@ def spline_name(k: float) -> str:
     return f"cardinal, k = {k:.3g} (k = 1/2 is Catmull-Rom)"
 
 
-# --------------------------------------------------------------------------- 9. k and Catmull-Rom
-class CatmullRomExplorer(CardinalExplorer):
-    """Lesson 04 §1: the generic :class:`CardinalExplorer` with k = 1/2 marked: a button
-    beside the k slider sets it, and the title and the ``spline`` readout name the curve
-    ("Catmull-Rom (k = 1/2)" or "cardinal, k = …").
+def _name_readout(name: str = "spline") -> dict:
+    return {
+        "name": name,
+        "param": "k",
+        "cases": [[CATMULL_ROM_K, "Catmull-Rom (k = 1/2)"]],
+        "format": "cardinal, k = {k} (k = 1/2 is Catmull-Rom)",
+    }
 
-    The view holds the curvature comb when it is shown, and the ``ends`` control is
-    disabled while ``closed`` is on (a closed curve has no ends).
+
+def _cardinal(ends: str = "control", closed: bool = False):
+    """``make(points, k)`` for :func:`curve_map`: the lesson's cardinal spline."""
+    return lambda points, k: CardinalSpline(points, k, ends, closed)
+
+
+def _per_segment(segments: int) -> int:
+    return max(1, -(-SAMPLES // segments))
+
+
+def _points_layer(closed: bool = False, panel: int = 0) -> dict:
+    return {
+        "name": f"polygon {panel}", "kind": "line", "at": {"op": "points"}, "panel": panel,
+        "color": C["polygon"], "width": 1.2, "dash": [5, 4], "closed": closed, "z": 1,
+    }  # fmt: skip
+
+
+def _curve_layer(curve: str = "c", segments: int = 1, panel: int = 0, **style) -> dict:
+    layer = {
+        "name": f"curve {curve}", "kind": "line", "panel": panel, "color": C["curve"],
+        "width": 2.5, "z": 3,
+        "at": {"op": "sample", "curve": curve, "per": _per_segment(segments)},
+    }  # fmt: skip
+    layer.update(style)
+    return layer
+
+
+def _weakest_join(curve) -> str:
+    """The continuity of the least smooth join between segments, and where it is."""
+    if curve.n_segments < 2:
+        return "one segment: no joins"
+    pairs = [(i, i + 1) for i in range(curve.n_segments - 1)]
+    if curve.closed:
+        pairs.append((curve.n_segments - 1, 0))
+    levels = [continuity(curve.segment(a), curve.segment(b)) for a, b in pairs]
+    i = min(range(len(levels)), key=lambda j: (levels[j].parametric, levels[j].geometric))
+    where = (i + 1) / curve.n_segments
+    return f"{levels[i]} (the weakest join, at t = {where:.3g})"
+
+
+# --------------------------------------------------------------------------- §1 k and Catmull-Rom
+class CatmullRomExplorer(LiveFigure):
+    """Lesson 04 §1: drag a point and only the nearby segments move; ``k`` is the strain
+    (the button sets Catmull-Rom's 1/2); the green arrows are the tangents ``m_i / 3``,
+    the Bézier handles; the green polygon is the Bézier form of the segment that holds
+    ``c(t)``; the comb shows the curvature. ``ends`` is disabled while ``closed`` is on.
     """
 
-    def __init__(self, points, **kwargs):
-        super().__init__(points, **kwargs)
-        self.catmull_rom_button = ipywidgets.Button(
-            description="k = ½: Catmull-Rom",
-            tooltip="set the strain k to 1/2",
-            layout={"width": "auto"},  # the whole label, never cut to "k = ½: Catmull-…"
-        )
-        self.catmull_rom_button.on_click(lambda _: self.set(k=CATMULL_ROM_K))
-        row = self.widget.children[0]
-        row.children = (*row.children, self.catmull_rom_button)
+    parameters = (
+        _k_slider(),
+        Choice("ends", ENDS, "control", "ends"),
+        Toggle("closed", False, "closed"),
+        Slider("t", 0.0, 1.0, 0.01, 0.5, "t"),
+        Toggle("comb", False, "curvature comb"),
+    )
+    page_parameters = ("k", "t", "comb")
+    buttons = (Button("k = ½: Catmull-Rom", "set the strain k to 1/2", k=CATMULL_ROM_K),)
+    min_points = 2
+    max_points = 24
 
-    def build(self, figure):
-        super().build(figure)
-        # the title names the spline of every k: drawn with the curve, over the background
-        self.extra_artists = (*getattr(self, "extra_artists", ()), figure.axes[0].title)
+    def minimum_points(self, params):
+        if params["closed"]:
+            return 3
+        return 4 if params["ends"] == "control" else 2
 
-    def compute(self, points, params):
-        frame = super().compute(points, params)
-        frame.readouts = {"spline": spline_name(params["k"]), **frame.readouts}
-        if "comb" in frame.data:  # the teeth's tips stay in view
-            frame.extent = np.vstack([frame.extent, frame.data["comb"][1]])
-        return frame
+    def needs(self, params):
+        if params["closed"]:
+            return "a closed CardinalExplorer"
+        return f"CardinalExplorer with ends={params['ends']!r}"
 
-    def apply(self, frame):
-        super().apply(frame)
-        plotting.set_title(
-            self.figure.axes[0], spline_name(frame.params["k"]).split(" (k = 1/2 is")[0]
-        )
-        ends = self.controls["ends"]  # made before the first apply
-        ends.disabled = bool(frame.params["closed"])
-        ends.tooltip = "a closed curve has no ends" if ends.disabled else None
+    def _control(self, parameter):
+        spec = super()._control(parameter)
+        if parameter.name == "ends":
+            spec.update(disabled_by="closed", disabled_reason="a closed curve has no ends")
+        return spec
+
+    def scene(self, n, params):
+        make = _cardinal(params["ends"], params["closed"])
+        curve = make(np.eye(n), 0.5)
+        S = curve.n_segments
+        knots = linear_map(lambda p: make(p, 0.5).knots, n)
+        tangents = linear_map(lambda p, k: make(p, k).tangents, n, {"k": 0.5})
+        handles = {
+            "op": "rows", "of": {"op": "bezier", "curve": "c"}, "count": 4, "times": 4,
+            "start_of": {"op": "segment_of", "curve": "c", "t": {"param": "t"}},
+        }  # fmt: skip
+        return {
+            "panels": [{"title": {
+                "param": "k", "cases": [[CATMULL_ROM_K, "Catmull-Rom"]],
+                "format": "cardinal, k = {k}",
+            }, "aria": "the cardinal spline"}],  # fmt: skip
+            "aspect": 0.55,
+            "curves": {"c": curve_map(make, n, {"k": 0.5})},
+            "layers": [
+                {"name": "comb teeth", "kind": "line", "group": 2, "when": "comb",
+                 "color": C["comb"], "width": 1, "z": 0,
+                 "at": {"op": "comb", "curve": "c", "count": 121, "part": "teeth"}},
+                {"name": "comb tips", "kind": "line", "when": "comb", "color": C["comb"],
+                 "width": 1.2, "z": 0,
+                 "at": {"op": "comb", "curve": "c", "count": 121, "part": "tips"}},
+                _points_layer(params["closed"]),
+                _curve_layer("c", S),
+                {"name": "tangents", "kind": "arrows", "from": knots, "at": tangents,
+                 "scale": 1 / 3, "color": C["tangent"], "width": 1.8, "z": 4},
+                {"name": "handles", "kind": "line", "at": handles, "color": C["tangent"],
+                 "width": 1.5, "z": 5},
+                {"name": "handle points", "kind": "markers", "at": handles, "marker": "s",
+                 "color": C["tangent"], "size": 4, "z": 5},
+                {"name": "cursor", "kind": "markers", "color": C["cursor"], "size": 6,
+                 "edge": "#000", "z": 6, "extent": False,
+                 "at": {"op": "at", "curve": "c", "t": {"param": "t"}}},
+            ],  # fmt: skip
+            "readouts": [
+                _name_readout(),
+                {"name": "k", "param": "k"},
+                {"name": "t", "param": "t"},
+                {"name": "c(t)", "value": {"op": "at", "curve": "c", "t": {"param": "t"}}},
+                {"name": "segment", "value": {"op": "segment_of", "curve": "c",
+                                              "t": {"param": "t"}}},
+                {"name": "Bézier q_0 … q_3 of the segment", "value": handles},
+                {"name": "tangents m_i", "value": tangents},
+            ],  # fmt: skip
+        }
+
+    def readouts(self, points, params):
+        curve = CardinalSpline(points, params["k"], params["ends"], params["closed"])
+        return {"continuity": _weakest_join(curve)}
+
+    @property
+    def curve(self) -> CardinalSpline:
+        """The spline drawn, from the core."""
+        p = self._params
+        return CardinalSpline(self._points, p["k"], p["ends"], p["closed"])
 
 
 def explore_cardinal(
@@ -119,123 +218,77 @@ def explore_cardinal(
     return CatmullRomExplorer(points, k=k, ends=ends, closed=closed, t=t, comb=comb, **options)
 
 
-# --------------------------------------------------------------------------- 10. one segment
+# --------------------------------------------------------------------------- §2 one segment
 _ROW_NAMES = ("c(0) = P₁", "c(1) = P₂", "c′(0) = k(P₂−P₀)", "c′(1) = k(P₃−P₁)")
 _CONSTRAINTS = ((0.0, 0), (1.0, 0), (0.0, 1), (1.0, 1))  # (t, order) of each row
 
 
 def _number(x: float) -> str:
-    return f"{x:.4g}"
+    x = float(x) + 0.0
+    return "0" if abs(x) < 1e-12 else f"{x:.4g}"
 
 
-class SegmentExplorer(Explorer):
+class SegmentExplorer(LiveFigure):
     """Lesson 04 §2: four points, one segment from ``P_1`` to ``P_2`` (bold); ``P_0`` and
     ``P_3`` only steer, through the tangents ``k (P_2 - P_0)`` at ``P_1`` and
     ``k (P_3 - P_1)`` at ``P_2`` (arrows at full length).
 
-    Beside the figure, one table: the segment's Hermite system (each condition's row of
-    the matrix and its right side) and the coefficients solved in the open with
-    ``polynomial_from_constraints``; the readouts under it compare them with the
-    spline's segment, once. The labels of the arrows keep clear of the arrow heads.
+    Beside the figure, the segment's Hermite system (each condition's row and its right
+    side) and the coefficients solved in the open with ``polynomial_from_constraints``;
+    the readouts compare them with the spline's segment.
     """
 
     parameters = (_k_slider(),)
+    page_parameters = ("k",)
     min_points = 4
     max_points = 4
-    figsize = (6.5, 4.2)
-    #: The keep-out disk around an arrow's tip that its label stays out of (points).
-    tip_clearance = 13.0
 
-    def __init__(self, points, **kwargs):
-        self.system = ipywidgets.HTML()  # apply() fills it, from the first frame on
-        self.system.add_class("splinelab-hermite-system")
-        super().__init__(points, **kwargs)
-        place_beside(self, self.system)
-
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("one segment: $P_1 \\to P_2$; $P_0$, $P_3$ steer")
-        d = self._frame.data
-        grey = plotting.COLORS["polygon"]
-        self.drawings = {
-            "chords": ArtistGroup(
-                plain_line(ax, ":", color=grey, lw=1.0, zorder=1),
-                plain_line(ax, ":", color=grey, lw=1.0, zorder=1),
-            ),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES, lw=4.0),
-            "ends": plotting.draw_control_polygon(ax, d["points"][1:3], polygon=False),
-            "steering": ArtistGroup(
-                plain_line(
-                    ax, "D", color=plotting.COLORS["points"], mfc="white", mew=2.0, ms=8, zorder=5
-                )
-            ),
-            "tangents": plotting.draw_vectors(ax, d["knots"], d["tangents"]),
-            # transparent: room for the arrow heads, which no label may cover
-            "tips": ArtistGroup(plain_line(ax, "o", ms=self.tip_clearance, alpha=0.0)),
-            "labels": PlacedLabels(ax),
+    def scene(self, n, params):
+        chords = linear_map(lambda p: p[[0, 2, 1, 3]], n)
+        knots = linear_map(lambda p: p[1:3], n)
+        tangents = linear_map(lambda p, k: k * np.array([p[2] - p[0], p[3] - p[1]]), n, {"k": 1})
+        tips = {"op": "add", "of": [knots, tangents]}
+        return {
+            "panels": [{"title": "one segment: P₁ → P₂; P₀ and P₃ steer",
+                        "aria": "one cardinal segment"}],
+            "aspect": 0.62,
+            "curves": {"c": curve_map(lambda p, k: CardinalSpline(p, k), n, {"k": 0.5})},
+            "layers": [
+                {"name": "chords", "kind": "line", "group": 2, "at": chords,
+                 "color": C["polygon"], "width": 1, "dash": [2, 3], "z": 1},
+                _curve_layer("c", 1, width=4.5),
+                {"name": "steering", "kind": "markers", "marker": "D", "hollow": True,
+                 "color": C["points"], "size": 6, "z": 6,
+                 "at": linear_map(lambda p: p[[0, 3]], n)},
+                {"name": "tangents", "kind": "arrows", "from": knots, "at": tangents,
+                 "scale": 1.0, "color": C["tangent"], "width": 2, "z": 4},
+                {"name": "labels", "kind": "labels", "at": {"op": "cat", "of": [
+                    {"op": "points"}, tips]},
+                 "text": ["P₀", "P₁", "P₂", "P₃", "k(P₂ − P₀)", "k(P₃ − P₁)"]},
+            ],  # fmt: skip
         }
-        self.drawings["labels"].markers = (
-            self.drawings["ends"].markers,
-            self.drawings["steering"].items[0],
-            self.drawings["tips"].items[0],
-        )
 
-    def compute(self, points, params):
+    def _system(self, points, params):
         k = params["k"]
-        spline = CardinalSpline(points, k)
         p0, p1, p2, p3 = points
         values = (p1, p2, k * (p2 - p0), k * (p3 - p1))
         constraints = [(t, order, v) for (t, order), v in zip(_CONSTRAINTS, values, strict=True)]
         by_hand = polynomial_from_constraints(constraints)
         matrix = np.vstack([vandermonde([t], 3, derivative=order) for t, order in _CONSTRAINTS])
-        ours = spline.segment(0).coefficients
-        difference = float(np.abs(by_hand.coefficients - ours).max())
-        _, samples = plotting.sample_curve(spline, SAMPLES)
-        readouts = {
-            "max |a (solved) − spline.segment(0).coefficients|": difference,
+        return values, by_hand, matrix
+
+    def readouts(self, points, params):
+        _, by_hand, _ = self._system(points, params)
+        ours = CardinalSpline(points, params["k"]).segment(0).coefficients
+        return {
+            "max |a (solved) − spline.segment(0).coefficients|": float(
+                np.abs(by_hand.coefficients - ours).max()
+            ),
             "condition number of the matrix": by_hand.condition_number,
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": points[1:3],
-            "tangents": np.array(values[2:]),
-            "matrix": matrix,
-            "rhs": np.array(values),
-            "solved": by_hand.coefficients,
-            "spline": ours,
-        }
-        tips = points[1:3] + data["tangents"]
-        return Frame(spline, data, extent_of(points, samples, tips), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        p = d["points"]
-        first, second = self.drawings["chords"].items
-        set_line(first, p[[0, 2]])
-        set_line(second, p[[1, 3]])
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["ends"].update(p[1:3])
-        set_line(self.drawings["steering"].items[0], p[[0, 3]])
-        self.drawings["tangents"].update(d["knots"], d["tangents"])
-        tips = d["knots"] + d["tangents"]
-        set_line(self.drawings["tips"].items[0], tips)
-        labels = self.drawings["labels"]
-        labels.avoid = (  # the curve, the chords and the two arrows
-            self.drawings["curve"].line,
-            *self.drawings["chords"].items,
-            *(np.array([a, b]) for a, b in zip(d["knots"], tips, strict=True)),
-        )
-        labels.update(
-            np.vstack([p, tips]),
-            ["$P_0$", "$P_1$", "$P_2$", "$P_3$", "$k(P_2 - P_0)$", "$k(P_3 - P_1)$"],
-            colors=[None] * 4 + [plotting.COLORS["tangent"]] * 2,
-        )
-        self.system.value = self._system_html(frame)
-
-    @staticmethod
-    def _system_html(frame) -> str:
-        d = frame.data
+    def side(self, points, params):
+        values, by_hand, matrix = self._system(points, params)
         cell = 'style="padding: 0 0.3em; white-space: nowrap"'
         head = (
             f"<tr><th {cell}>condition</th><th {cell}>row</th>"
@@ -247,11 +300,11 @@ class SegmentExplorer(Explorer):
             f"<td {cell}>({_number(rhs[0])}, {_number(rhs[1])})</td>"
             f"<td {cell}>({_number(a[0])}, {_number(a[1])})</td></tr>"
             for name, row, rhs, a in zip(
-                _ROW_NAMES, d["matrix"], d["rhs"], d["solved"], strict=True
+                _ROW_NAMES, matrix, values, by_hand.coefficients, strict=True
             )
         )
         return (
-            f"<p>k = {_number(frame.params['k'])}: row · a = value</p>"
+            f"<p>k = {_number(params['k'])}: row · a = value</p>"
             f'<table class="splinelab-system">{head}{rows}</table>'
         )
 
@@ -262,7 +315,7 @@ def explore_segment(points, k: float = 0.5, **options) -> SegmentExplorer:
     return SegmentExplorer(points, k=k, **options)
 
 
-# --------------------------------------------------------------------------- 11. local control
+# --------------------------------------------------------------------------- §3 local control
 def changed_segments(before: CardinalSpline, after: CardinalSpline, rtol: float = 1e-12):
     """Indices of the segments of ``after`` that differ from ``before``.
 
@@ -270,34 +323,24 @@ def changed_segments(before: CardinalSpline, after: CardinalSpline, rtol: float 
     was added or removed) a segment counts as changed if no segment of ``before`` has its
     coefficients. The tolerance is relative to the size of the coefficients.
     """
-    a, b = before.coefficients, after.coefficients  # (4, S, d)
-    tol = rtol * drawing_scale(a, b)
-    if a.shape == b.shape:
-        differs = np.abs(a - b).max(axis=(0, 2)) > tol
-        return [int(i) for i in np.flatnonzero(differs)]
-    # (S_after, S_before): is segment i of after segment j of before?
-    same = (np.abs(b[:, :, None, :] - a[:, None, :, :]) <= tol).all(axis=(0, 3))
-    return [int(i) for i in np.flatnonzero(~same.any(axis=1))]
+    from .live._scene import changed_segments as by_coefficients
+
+    a = np.moveaxis(before.coefficients, 1, 0)  # (S, 4, d)
+    b = np.moveaxis(after.coefficients, 1, 0)
+    return by_coefficients(a, b, rtol)
 
 
-def _listing(indices) -> str:
-    return ", ".join(str(i) for i in indices) if indices else "none"
-
-
-class LocalControlExplorer(Explorer):
+class LocalControlExplorer(LiveFigure):
     """Lesson 04 §3: local control, seen. During a drag, the segments that changed since it
     began are highlighted; the readout names them (segment ``i`` runs from ``P_i`` to
     ``P_{i+1}``, as in the lesson) and counts them (at most 4). Click adds a point,
-    shift-click removes one; a changed count of points compares the segments by shape.
+    shift-click removes one.
     """
 
     parameters = (_k_slider(), Choice("ends", ENDS, "control", "ends"))
+    page_parameters = ("k",)
     min_points = 2
     max_points = 24
-
-    def __init__(self, points, **kwargs):
-        self._drag_baseline = None  # the spline when the current drag began
-        super().__init__(points, **kwargs)
 
     def minimum_points(self, params):
         return 4 if params["ends"] == "control" else 2
@@ -305,72 +348,41 @@ class LocalControlExplorer(Explorer):
     def needs(self, params):
         return f"LocalControlExplorer with ends={params['ends']!r}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("local control: the highlighted segments moved")
-        highlight = LineCollection(
-            [], colors=plotting.COLORS["highlight"], linewidths=9.0, alpha=0.45, zorder=2
-        )
-        ax.add_collection(highlight, autolim=False)
-        self.drawings = {
-            "changed": ArtistGroup(highlight),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "labels": PlacedLabels(ax),
-        }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (  # the numbers sit beside the curve, not on it
-            self.drawings["curve"].line,
-            self.drawings["points"].polygon,
-        )
-
-    def compute(self, points, params):
-        curve = CardinalSpline(points, params["k"], params["ends"])
-        previous = getattr(self, "_frame", None)
-        if self.dragging:
-            if self._drag_baseline is None:
-                self._drag_baseline = previous.curve
-            baseline = self._drag_baseline
-        else:
-            baseline = previous.curve if previous is not None else curve
-        changed = changed_segments(baseline, curve)
+    def scene(self, n, params):
+        make = _cardinal(params["ends"])
+        S = make(np.eye(n), 0.5).n_segments
         first = 1 if params["ends"] == "control" else 0  # segment s starts at P_(s + first)
-        per_segment = max(1, -(-SAMPLES // curve.n_segments))
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        u = np.linspace(0.0, 1.0, per_segment + 1)
-        pieces = np.array([curve.segment(s)(u) for s in changed]).reshape(-1, u.size, 2)
-        readouts = {
-            "changed segments (P_i to P_i+1), i =": _listing([s + first for s in changed]),
-            "how many changed": len(changed),
-            "spline.segment(s) indices, s =": _listing(changed),
-            "segments": curve.n_segments,
+        per = _per_segment(S)
+        return {
+            "panels": [{"title": "local control: the highlighted segments moved",
+                        "aria": "local control"}],
+            "aspect": 0.55,
+            "curves": {"c": curve_map(make, n, {"k": 0.5})},
+            "layers": [
+                {"name": "changed", "kind": "line", "group": per + 1, "color": C["highlight"],
+                 "width": 9, "alpha": 0.45, "z": 2, "extent": False,
+                 "at": {"op": "changed", "curve": "c", "per": per, "rtol": 1e-12}},
+                _points_layer(),
+                _curve_layer("c", S),
+                {"name": "numbers", "kind": "labels", "text": [str(s + first) for s in range(S)],
+                 "at": {"op": "each", "curve": "c", "u": 0.5}},
+            ],  # fmt: skip
+            "readouts": [
+                {"name": "changed segments (P_i to P_i+1), i =", "changed_of": "c",
+                 "plus": first},
+                {"name": "how many changed", "changed_of": "c", "as": "count"},
+                {"name": "spline.segment(s) indices, s =", "changed_of": "c"},
+            ],  # fmt: skip
         }
-        middles = np.array([curve.segment(s)(0.5) for s in range(curve.n_segments)])
-        data = {
-            "samples": samples,
-            "points": points,
-            "pieces": pieces,
-            "middles": middles,
-            "changed": np.array(changed, dtype=int) + first,
-        }
-        return Frame(curve, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        if not self.dragging:
-            self._drag_baseline = None  # the next drag starts afresh
-        d = frame.data
-        self.drawings["changed"].items[0].set_segments(list(d["pieces"]))
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        first = 1 if frame.params["ends"] == "control" else 0
-        self.drawings["labels"].update(
-            d["middles"], [str(s + first) for s in range(frame.curve.n_segments)]
-        )
+    def readouts(self, points, params):
+        return {"segments": CardinalSpline(points, params["k"], params["ends"]).n_segments}
 
     @property
     def changed(self) -> list:
-        """Segments (named by their first point ``P_i``) that changed, as the readout says."""
-        return [int(i) for i in self._frame.data["changed"]]
+        """Segments (named by their first point ``P_i``) that changed during the drag."""
+        value = self.all_readouts["changed segments (P_i to P_i+1), i ="]
+        return [] if value == "none" else [int(s) for s in value.split(", ")]
 
 
 def explore_local_control(
@@ -380,84 +392,66 @@ def explore_local_control(
     return LocalControlExplorer(points, k=k, ends=ends, **options)
 
 
-# --------------------------------------------------------------------------- 12. Bézier form
-class BezierEquivalenceExplorer(Explorer):
+# --------------------------------------------------------------------------- §4 Bézier form
+class BezierEquivalenceExplorer(LiveFigure):
     """Lesson 04 §4: the cardinal spline and, overlaid, every segment's Bézier control
-    polygon ``q_0 … q_3`` (``to_bezier``). The ``segment`` slider picks the segment whose
-    ``q_0 … q_3`` are labelled (a cubic's last control point is ``q_3``)."""
+    polygon ``q_0 … q_3``. The ``segment`` slider picks the segment whose ``q_0 … q_3``
+    are labelled (and offers the segments there are)."""
 
     parameters = (_k_slider(), Slider("segment", 0, 22, 1, 0, "segment", integer=True))
+    page_parameters = ("k", "segment")
     min_points = 4
     max_points = 24
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("every segment is a cubic Bézier curve")
-        polygons = LineCollection(
-            [], colors=plotting.COLORS["tangent"], linewidths=1.2, linestyles="--", zorder=3
-        )
-        ax.add_collection(polygons, autolim=False)
-        self.drawings = {
-            "polygons": ArtistGroup(
-                polygons,
-                plain_line(ax, "s", color=plotting.COLORS["tangent"], ms=6, mec="white", zorder=4),
-                plain_line(ax, "-", color=plotting.COLORS["cursor"], lw=6.0, alpha=0.5, zorder=2),
-            ),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "labels": PlacedLabels(ax),
-        }
-        self.drawings["labels"].markers = (
-            self.drawings["points"].markers,
-            self.drawings["polygons"].items[1],
-        )
-        self.drawings["labels"].avoid = (
-            self.drawings["curve"].line,
-            self.drawings["polygons"].items[2],
-        )
+    def _control(self, parameter):
+        spec = super()._control(parameter)
+        if parameter.name == "segment":
+            spec["max_of"] = "segments"
+        return spec
 
-    def compute(self, points, params):
+    def scene(self, n, params):
+        S = CardinalSpline(np.eye(n), 0.5).n_segments
+        chosen = {"param": "segment", "max": S - 1}
+        bezier = {"op": "bezier", "curve": "c"}
+        return {
+            "panels": [{"title": "every segment is a cubic Bézier curve",
+                        "aria": "the Bézier form of every segment"}],
+            "aspect": 0.55,
+            "limits": {"segments": S - 1},
+            "curves": {"c": curve_map(lambda p, k: CardinalSpline(p, k), n, {"k": 0.5})},
+            "layers": [
+                {"name": "chosen", "kind": "line", "color": C["cursor"], "width": 7,
+                 "alpha": 0.5, "z": 2,
+                 "at": {"op": "rows", "of": {"op": "pieces", "curve": "c", "per": 32},
+                        "start": {**chosen, "times": 33}, "count": 33}},
+                {"name": "polygons", "kind": "line", "group": 4, "at": bezier,
+                 "color": C["tangent"], "width": 1.3, "dash": [5, 3], "z": 3},
+                {"name": "handles", "kind": "markers", "marker": "s", "at": bezier,
+                 "color": C["tangent"], "size": 4, "z": 4},
+                _curve_layer("c", S),
+                {"name": "labels", "kind": "labels", "text": ["q₀", "q₁", "q₂", "q₃"],
+                 "color": C["tangent"],
+                 "at": {"op": "rows", "of": bezier, "start": {**chosen, "times": 4},
+                        "count": 4}},
+            ],  # fmt: skip
+            "readouts": [
+                {"name": "k", "param": "k"},
+                {"name": "labelled segment", "param": "segment", "max": S - 1},
+                {"name": "q_0 … q_3 of the segment",
+                 "value": {"op": "rows", "of": bezier, "start": {**chosen, "times": 4},
+                           "count": 4}},
+            ],  # fmt: skip
+        }
+
+    def readouts(self, points, params):
         curve = CardinalSpline(points, params["k"])
         q = curve.to_bezier()
-        chosen = min(params["segment"], curve.n_segments - 1)
         u = np.linspace(0.0, 1.0, 33)
         difference = max(
             float(np.abs(BezierCurve(q[s])(u) - curve.segment(s)(u)).max())
             for s in range(curve.n_segments)
         )
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        readouts = {
-            "k": params["k"],
-            "segments": curve.n_segments,
-            "labelled segment": chosen,
-            "q_0 … q_3 of the segment": q[chosen],
-            "max |spline - Bézier segments|": difference,
-        }
-        data = {
-            "samples": samples,
-            "points": points,
-            "bezier": q,
-            "chosen": curve.segment(chosen)(u),
-        }
-        return Frame(curve, data, extent_of(points, samples, q), readouts)
-
-    def apply(self, frame):
-        d = frame.data
-        polygons, handles, chosen = self.drawings["polygons"].items
-        polygons.set_segments(list(d["bezier"]))
-        set_line(handles, d["bezier"][:, 1:3])
-        set_line(chosen, d["chosen"])
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        i = frame.readouts["labelled segment"]
-        self.drawings["labels"].update(d["bezier"][i], [f"$q_{j}$" for j in range(4)])
-        control = self.controls["segment"]
-        if control.max != frame.curve.n_segments - 1:  # the slider offers the segments there are
-            self._syncing = True
-            try:
-                control.max = frame.curve.n_segments - 1
-            finally:
-                self._syncing = False
+        return {"segments": curve.n_segments, "max |spline − Bézier segments|": difference}
 
 
 def explore_bezier_equivalence(
@@ -467,7 +461,7 @@ def explore_bezier_equivalence(
     return BezierEquivalenceExplorer(points, k=k, segment=segment, **options)
 
 
-# --------------------------------------------------------------------------- 13. ends
+# --------------------------------------------------------------------------- §5 ends
 #: The panels of :class:`EndsExplorer`: (title, ends, closed).
 PANELS = (
     ("ends='control'", "control", False),
@@ -477,60 +471,53 @@ PANELS = (
 )
 
 
-class EndsExplorer(Explorer):
+class EndsExplorer(LiveFigure):
     """Lesson 04 §5: the same points (drag them in the first panel) with each end
-    convention, and closed. Phantom points are hollow; the readouts give each curve's
-    number of segments and where it starts."""
+    convention, and closed. Phantom points are hollow; the start of each curve is the
+    orange dot; the readouts give each curve's number of segments and where it starts."""
 
     parameters = (_k_slider(),)
+    page_parameters = ("k",)
     min_points = 4
     max_points = 24
-    figsize = (9.0, 6.3)  # inside the notebook's output area, beside its toolbar
 
-    def build(self, figure):
-        axes = figure.subplots(2, 2, sharex=True, sharey=True).ravel()
-        self.drawings = {}
-        for i, (ax, (title, ends, closed)) in enumerate(zip(axes, PANELS, strict=True)):
-            ax.set_title(title)
-            curve = CardinalSpline(self._points, self._params["k"], ends, closed)
-            self.drawings[f"curve {i}"] = plotting.draw_curve(ax, curve, SAMPLES)
-            self.drawings[f"points {i}"] = plotting.draw_control_polygon(
-                ax, self._points, closed=closed
-            )
-            self.drawings[f"phantoms {i}"] = ArtistGroup(
-                plain_line(
-                    ax, "o", mfc="none", mec=plotting.COLORS["points"], mew=2.0, ms=11, zorder=6
-                ),
-                plain_line(ax, "o", color=plotting.COLORS["cursor"], mec="black", ms=9, zorder=7),
-            )
+    def scene(self, n, params):
+        curves, layers, readouts = {}, [], []
+        for i, (title, ends, closed) in enumerate(PANELS):
+            name = f"c{i}"
+            make = _cardinal(ends, closed)
+            S = make(np.eye(n), 0.5).n_segments
+            curves[name] = curve_map(make, n, {"k": 0.5})
+            layers.append(_points_layer(closed, panel=i))
+            layers.append(_curve_layer(name, S, panel=i))
+            if not closed:
+                layers.append({
+                    "name": f"phantoms {i}", "kind": "markers", "hollow": True, "panel": i,
+                    "color": C["points"], "size": 6, "z": 6,
+                    "at": linear_map(lambda p, ends=ends: phantom_points(p, ends), n),
+                })  # fmt: skip
+            start = {"op": "at", "curve": name, "t": 0.0}
+            layers.append({
+                "name": f"start {i}", "kind": "markers", "panel": i, "color": C["cursor"],
+                "edge": "#000", "size": 5, "z": 7, "at": start,
+            })  # fmt: skip
+            readouts.append({"name": f"{title}: starts at", "value": start})
+        return {
+            "panels": [{"title": title, "aria": "the end conventions"} for title, _, _ in PANELS],
+            "cols": 2,
+            "aspect": 0.62,
+            "shared": True,
+            "points_in_every_panel": True,
+            "curves": curves,
+            "layers": layers,
+            "readouts": readouts,
+        }
 
-    def compute(self, points, params):
-        curves = [CardinalSpline(points, params["k"], ends, closed) for _, ends, closed in PANELS]
-        phantoms = [
-            np.zeros((0, 2)) if closed else phantom_points(points, ends)
-            for _, ends, closed in PANELS
-        ]
-        samples = [plotting.sample_curve(c, SAMPLES)[1] for c in curves]
-        starts = np.array([c(0.0) for c in curves])
-        readouts = {}
-        for (title, _, _), c, start in zip(PANELS, curves, starts, strict=True):
-            readouts[f"{title}: segments"] = c.n_segments
-            readouts[f"{title}: starts at"] = start
-        data = {"points": points, "samples": samples, "phantoms": phantoms, "starts": starts}
-        return Frame(curves[0], data, extent_of(points, *samples, *phantoms), readouts)
-
-    def apply(self, frame):
-        d = frame.data
-        curves = [
-            CardinalSpline(d["points"], frame.params["k"], ends, closed)
-            for _, ends, closed in PANELS
-        ]
-        for i, curve in enumerate(curves):
-            self.drawings[f"curve {i}"].update(curve)
-            self.drawings[f"points {i}"].update(d["points"])
-            phantoms, start = self.drawings[f"phantoms {i}"].items
-            set_line(phantoms, d["phantoms"][i])
-            set_line(start, d["starts"][i])
+    def readouts(self, points, params):
+        return {
+            f"{title}: segments": CardinalSpline(points, params["k"], ends, closed).n_segments
+            for title, ends, closed in PANELS
+        }
 
     @property
     def curves(self) -> list:
@@ -546,9 +533,9 @@ def explore_ends(points, k: float = 0.5, **options) -> EndsExplorer:
     return EndsExplorer(points, k=k, **options)
 
 
-# --------------------------------------------------------------------------- 13. is it C²?
+# --------------------------------------------------------------------------- §6 is it C²?
 def _vector(v) -> str:
-    return "(" + ", ".join(_number(float(x) + 0.0) for x in v) + ")"
+    return "(" + ", ".join(_number(x) for x in v) + ")"
 
 
 def _point_name(j: int) -> str:
@@ -556,84 +543,91 @@ def _point_name(j: int) -> str:
     return "P" + str(j).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
 
+def _parabola_basis(n: int) -> np.ndarray:
+    i = np.arange(n, dtype=float)
+    return np.column_stack([np.ones_like(i), i, i * i])
+
+
 def parabola_steps(points) -> np.ndarray:
     """The points at equal steps ``i = 0, 1, …`` along the parabola ``a + b i + c i²``
     nearest ``points`` (least squares in each coordinate)."""
     points = np.asarray(points, dtype=float)
-    i = np.arange(points.shape[0], dtype=float)
-    basis = np.column_stack([np.ones_like(i), i, i * i])
+    basis = _parabola_basis(points.shape[0])
     coefficients, *_ = np.linalg.lstsq(basis, points, rcond=None)
     return basis @ coefficients
 
 
-class SecondDerivativeExplorer(Explorer):
-    """Lesson 04 §5: is the spline C²? At every inner point ``P_j`` (``ends="duplicate"``,
+class SecondDerivativeExplorer(LiveFigure):
+    """Lesson 04 §6: is the spline C²? At every inner point ``P_j`` (``ends="duplicate"``,
     so segment ``i`` runs from ``P_i`` to ``P_{i+1}``) the second derivative of the
     segment arriving (``c''`` at its ``u = 1``) and of the segment leaving (at ``u = 0``),
     as arrows ``c''/6`` from ``P_j``, and the jump between their tips.
 
-    One readout a join (before, after, the jump), the largest jump and where the spline
-    is C², and a check: the same one-sided second derivatives from the velocity alone
-    (``spline.derivative``, three-point one-sided differences, exact for the quadratic
-    ``c'`` of a cubic). The values come from
-    :func:`splinelab.geometry.one_sided_derivatives`. Ticking ``parabola`` puts the
-    points at equal steps along the nearest parabola (and keeps them there while one is
-    dragged): there Catmull-Rom is C², any other ``k`` is not.
+    The readouts give each join (before, after, the jump), the largest jump and where the
+    spline is C², from :func:`splinelab.geometry.one_sided_derivatives`, and a check of
+    them from the velocity alone. Ticking ``parabola`` keeps the points at equal steps
+    along the nearest parabola: there Catmull-Rom is C², any other ``k`` is not.
     """
 
-    parameters = (
-        _k_slider(),
-        Toggle("parabola", False, "equal steps on a parabola"),
-    )
+    parameters = (_k_slider(), Toggle("parabola", False, "equal steps on a parabola"))
+    page_parameters = ("k",)
     min_points = 3
     max_points = 12
-    figsize = (8.0, 3.1)  # low: one readout a join goes under it
     #: The arrows are the second derivatives divided by this (for a cubic Bézier
     #: segment, c''(0)/6 = q_0 - 2 q_1 + q_2: the size of its polygon's legs).
     arrow_scale = 6.0
     #: A jump at most this, relative to the size of the drawing, counts as none.
     tolerance = 1e-9
 
-    def prepare(self, points, params):
-        return parabola_steps(points) if params["parabola"] else points
+    def constraint(self, n, params):
+        if not params["parabola"]:
+            return None
+        basis = _parabola_basis(n)
+        return basis @ np.linalg.lstsq(basis, np.eye(n), rcond=None)[0]
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("is it $C^2$? $c''$ on both sides of every join")
-        d = self._frame.data
-        before, after = plotting.PALETTE["orange"], plotting.PALETTE["sky_blue"]
-        jumps = LineCollection([], colors="black", linestyles="--", linewidths=1.2, zorder=5)
-        ring = {"ms": 15, "mfc": "none", "mec": plotting.COLORS["tangent"], "mew": 2.5, "zorder": 6}
-        ax.add_collection(jumps, autolim=False)
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, d["points"], polygon=False),
-            "before": plotting.draw_vectors(
-                ax, d["joins"], d["before"], scale=1.0 / self.arrow_scale, color=before
-            ),
-            "after": plotting.draw_vectors(
-                ax, d["joins"], d["after"], scale=1.0 / self.arrow_scale, color=after
-            ),
-            "jumps": ArtistGroup(jumps),
-            "smooth": ArtistGroup(plain_line(ax, "o", **ring)),
+    def scene(self, n, params):
+        S = n - 1
+        joins = linear_map(lambda p: p[1:-1], n)
+        before = {"op": "rows", "of": {"op": "each", "curve": "c", "u": 1.0, "order": 2,
+                                       "local": True}, "start": 0, "count": S - 1}
+        after = {"op": "rows", "of": {"op": "each", "curve": "c", "u": 0.0, "order": 2,
+                                      "local": True}, "start": 1, "count": S - 1}
+        w = 1 / self.arrow_scale
+        orange, sky = plotting.PALETTE["orange"], plotting.PALETTE["sky_blue"]
+        return {
+            "panels": [{"title": "is it C²? c″ on both sides of every join",
+                        "aria": "second derivatives at the joins"}],
+            "aspect": 0.42,
+            "curves": {"c": curve_map(lambda p, k: CardinalSpline(p, k, "duplicate"), n,
+                                      {"k": 0.5})},
+            "layers": [
+                _curve_layer("c", S),
+                {"name": "before", "kind": "arrows", "from": joins, "at": before, "scale": w,
+                 "color": orange, "width": 2, "z": 4},
+                {"name": "after", "kind": "arrows", "from": joins, "at": after, "scale": w,
+                 "color": sky, "width": 2, "z": 4},
+                {"name": "jumps", "kind": "line", "group": 2, "color": "#000", "width": 1.2,
+                 "dash": [4, 3], "z": 5,
+                 "at": {"op": "interleave", "of": [
+                     {"op": "add", "of": [joins, before], "scale": [1, w]},
+                     {"op": "add", "of": [joins, after], "scale": [1, w]}]}},
+                {"name": "smooth", "kind": "markers", "hollow": True, "color": C["tangent"],
+                 "size": 9, "z": 6, "extent": False,
+                 "at": {"op": "small", "values": {"op": "add", "of": [after, before],
+                                                  "scale": [1, -1]},
+                        "at": joins, "tol": self.tolerance,
+                        "scale_of": [{"op": "points"}, before, after]}},
+            ],  # fmt: skip
+            "legend": [
+                {"label": "c″/6 arriving (segment before, u = 1)", "color": orange},
+                {"label": "c″/6 leaving (segment after, u = 0)", "color": sky},
+                {"label": "the jump", "color": "#000", "dash": True},
+                {"label": "no jump: C² at this join", "color": C["tangent"], "kind": "ring"},
+            ],  # fmt: skip
         }
-        handles = [
-            Line2D([], [], color=before, marker=">", lw=2.0),
-            Line2D([], [], color=after, marker=">", lw=2.0),
-            Line2D([], [], color="black", ls="--", lw=1.2),
-            Line2D([], [], ls="none", marker="o", **ring),
-        ]
-        labels = [
-            "$c''/6$ arriving (segment before, $u = 1$)",
-            "$c''/6$ leaving (segment after, $u = 0$)",
-            "the jump",
-            "no jump: $C^2$ at this join",
-        ]
-        figure.legend(handles, labels, loc="outside lower center", ncols=2, fontsize="small")
 
-    def compute(self, points, params):
-        k = params["k"]
-        spline = CardinalSpline(points, k, "duplicate")
+    def readouts(self, points, params):
+        spline = CardinalSpline(points, params["k"], "duplicate")
         before, after = one_sided_derivatives(spline, 2)
         jumps = after - before
         n = spline.n_segments
@@ -650,50 +644,29 @@ class SecondDerivativeExplorer(Explorer):
             float(np.abs(by_differences[0] - before).max()),
             float(np.abs(by_differences[1] - after).max()),
         )
-        _, samples = plotting.sample_curve(spline, SAMPLES)
-        joins = points[1:-1]
+        from .live._scene import drawing_scale
+
         size = np.abs(jumps).max(axis=1)
         smooth = size <= self.tolerance * drawing_scale(points, before, after)
-        readouts = {}
+        readouts: dict = {}
         for j, (b, a, jump) in enumerate(zip(before, after, jumps, strict=True), start=1):
-            readouts[f"c'' at P_{j}: before → after, jump"] = (
+            readouts[f"c″ at {_point_name(j)}: before → after, jump"] = (
                 f"{_vector(b)} → {_vector(a)}, jump {_vector(jump)}"
             )
         largest = int(np.argmax(size))
         where = ", ".join(_point_name(j + 1) for j in np.flatnonzero(smooth))
         readouts["largest |jump|; C² at"] = (
-            f"{float(np.hypot(*jumps[largest])):.4g} at {_point_name(largest + 1)}; "
+            f"{_number(np.hypot(*jumps[largest]))} at {_point_name(largest + 1)}; "
             f"C² at {where or 'no join'}"
         )
-        readouts["one-sided differences of c'(t) agree to"] = agree
-        data = {
-            "samples": samples,
-            "points": points,
-            "joins": joins,
-            "before": before,
-            "after": after,
-            "jumps": np.stack(
-                [joins + before / self.arrow_scale, joins + after / self.arrow_scale], axis=1
-            ),
-            "smooth": joins[smooth],
-        }
-        tips = data["jumps"].reshape(-1, 2)
-        return Frame(spline, data, extent_of(points, samples, tips), readouts)
-
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["before"].update(d["joins"], d["before"])
-        self.drawings["after"].update(d["joins"], d["after"])
-        self.drawings["jumps"].items[0].set_segments(list(d["jumps"]))
-        set_line(self.drawings["smooth"].items[0], d["smooth"])
+        readouts["one-sided differences of c′(t) agree to"] = agree
+        return readouts
 
 
 def explore_second_derivative(
     points, k: float = 0.5, parabola: bool = False, **options
 ) -> SecondDerivativeExplorer:
-    """Lesson 04 §5: drag the points, slide ``k``: does ``c''`` jump at the joins?
+    """Lesson 04 §6: drag the points, slide ``k``: does ``c''`` jump at the joins?
 
     ``parabola`` puts the points at equal steps along the nearest parabola.
     """

@@ -1,0 +1,444 @@
+// The scene of a live figure: what each layer is computed from, evaluated in the page.
+//
+// The kernel (splinelab.widgets.live) hands the page a scene: the curves as linear maps of
+// the points (a piecewise polynomial whose coefficients are matrices times the points,
+// one term per power of a page parameter such as the strain k) and the layers, each an
+// expression over the points, the curves and the parameters. Everything here is generic:
+// matrix products, polynomial evaluation, norms and cross products. The same language
+// has a kernel-side interpreter (scene.py); tests hold both to the core's curves.
+//
+// Arrays are {rows, cols, data: Float64Array} in row-major order; a layer with
+// "group": g is drawn as rows/g polylines of g vertices.
+
+export function decode(m) {
+  // a matrix from the kernel: base64 of float64 little-endian, with its shape
+  if (m === null || m === undefined) return null;
+  if (m.data instanceof Float64Array) return m;
+  const bytes = atob(m.b64);
+  const buffer = new ArrayBuffer(bytes.length);
+  const view = new Uint8Array(buffer);
+  for (let i = 0; i < bytes.length; i++) view[i] = bytes.charCodeAt(i);
+  const data = new Float64Array(buffer);
+  const shape = m.shape;
+  const rows = shape[0];
+  const cols = shape.length > 1 ? shape.slice(1).reduce((a, b) => a * b, 1) : 1;
+  return { rows, cols, data, shape };
+}
+
+export function matrix(rows, cols) {
+  return { rows, cols, data: new Float64Array(rows * cols) };
+}
+
+export function param(spec, params) {
+  // a number, or {"param": name} (with "times", "plus", "max" applied in that order)
+  if (typeof spec === "number") return spec;
+  let value = Number(params[spec.param]);
+  if (spec.times !== undefined) value *= spec.times;
+  if (spec.plus !== undefined) value += spec.plus;
+  if (spec.max !== undefined) value = Math.min(value, spec.max);
+  if (spec.min !== undefined) value = Math.max(value, spec.min);
+  return value;
+}
+
+function termWeight(powers, params) {
+  let w = 1.0;
+  for (const name in powers) w *= Math.pow(Number(params[name]), powers[name]);
+  return w;
+}
+
+export function prepareCurve(curve) {
+  // decode once: terms [{m: (S*(deg+1)) x w, p: powers}], idx (S x w) point indices
+  if (curve._ready) return curve;
+  curve.terms = curve.terms.map((t) => ({ m: decode(t.m), p: t.p }));
+  curve._ready = true;
+  return curve;
+}
+
+export function coefficients(curve, P, params) {
+  // the monomial coefficients of every segment: Float64Array (S, deg+1, 2)
+  prepareCurve(curve);
+  const S = curve.S, d1 = curve.deg + 1, w = curve.w, idx = curve.idx;
+  const out = new Float64Array(S * d1 * 2);
+  for (const term of curve.terms) {
+    const weight = termWeight(term.p, params);
+    if (weight === 0) continue;
+    const m = term.m.data;
+    for (let s = 0; s < S; s++) {
+      for (let j = 0; j < d1; j++) {
+        let x = 0.0, y = 0.0;
+        const row = (s * d1 + j) * w;
+        for (let c = 0; c < w; c++) {
+          const a = m[row + c];
+          if (a === 0) continue;
+          const p = idx[s * w + c];
+          x += a * P.data[2 * p];
+          y += a * P.data[2 * p + 1];
+        }
+        const o = (s * d1 + j) * 2;
+        out[o] += weight * x;
+        out[o + 1] += weight * y;
+      }
+    }
+  }
+  return out;
+}
+
+function segmentValue(coef, curve, s, u, order, out, o) {
+  // c^(order)(u) of segment s in its own parameter u, by Horner's rule
+  const d1 = curve.deg + 1;
+  let x = 0.0, y = 0.0;
+  for (let j = d1 - 1; j >= order; j--) {
+    let factor = 1.0;
+    for (let r = 0; r < order; r++) factor *= j - r;
+    const c = (s * d1 + j) * 2;
+    x = x * u + factor * coef[c];
+    y = y * u + factor * coef[c + 1];
+  }
+  out[o] = x;
+  out[o + 1] = y;
+}
+
+export function segmentAt(S, t) {
+  // the segment that holds t and the local parameter: t in [s/S, (s+1)/S), the last closed
+  const s = Math.min(Math.max(Math.floor(t * S), 0), S - 1);
+  return [s, t * S - s];
+}
+
+function sampleCurve(coef, curve, per, order) {
+  // per samples a segment at u = j/per, and the very end: S*per + 1 rows
+  const S = curve.S;
+  const out = matrix(S * per + 1, 2);
+  const chain = Math.pow(S, order); // d/dt = S d/du
+  for (let s = 0; s < S; s++) {
+    for (let j = 0; j < per; j++) segmentValue(coef, curve, s, j / per, order, out.data, 2 * (s * per + j));
+  }
+  segmentValue(coef, curve, S - 1, 1.0, order, out.data, 2 * S * per);
+  if (order) for (let i = 0; i < out.data.length; i++) out.data[i] *= chain;
+  return out;
+}
+
+function uniformSamples(coef, curve, count, order) {
+  // c^(order) at t = i/(count-1): the samples of plotting.curvature_comb
+  const out = matrix(count, 2);
+  const chain = Math.pow(curve.S, order);
+  for (let i = 0; i < count; i++) {
+    const t = i / (count - 1);
+    const [s, u] = segmentAt(curve.S, t);
+    segmentValue(coef, curve, s, u, order, out.data, 2 * i);
+    out.data[2 * i] *= chain;
+    out.data[2 * i + 1] *= chain;
+  }
+  return out;
+}
+
+function comb(coef, curve, count, part) {
+  // the curvature comb: teeth from c(t) to c(t) - scale kappa N, the longest a fifth of
+  // the bounding box's diagonal (plotting.curvature_comb)
+  const base = uniformSamples(coef, curve, count, 0);
+  const v = uniformSamples(coef, curve, count, 1);
+  const a = uniformSamples(coef, curve, count, 2);
+  let largestCoordinate = 0.0;
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (let i = 0; i < count; i++) {
+    const x = base.data[2 * i], y = base.data[2 * i + 1];
+    largestCoordinate = Math.max(largestCoordinate, Math.abs(x), Math.abs(y));
+    x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+  }
+  const stop = 1e-12 * Math.max(1.0, largestCoordinate);
+  const kappa = new Float64Array(count), nx = new Float64Array(count), ny = new Float64Array(count);
+  let largest = 0.0;
+  for (let i = 0; i < count; i++) {
+    const vx = v.data[2 * i], vy = v.data[2 * i + 1];
+    const speed = Math.hypot(vx, vy);
+    if (speed > stop) {
+      const cross = vx * a.data[2 * i + 1] - vy * a.data[2 * i];
+      kappa[i] = cross / speed / speed / speed;
+      nx[i] = -vy / speed;
+      ny[i] = vx / speed;
+    }
+    largest = Math.max(largest, Math.abs(kappa[i]));
+  }
+  const diagonal = Math.hypot(x1 - x0, y1 - y0);
+  const scale = largest > 0 && Number.isFinite(largest) ? (0.2 * diagonal) / largest : 0.0;
+  const tips = matrix(count, 2);
+  for (let i = 0; i < count; i++) {
+    tips.data[2 * i] = base.data[2 * i] - scale * kappa[i] * nx[i];
+    tips.data[2 * i + 1] = base.data[2 * i + 1] - scale * kappa[i] * ny[i];
+  }
+  if (part === "tips") return tips;
+  const teeth = matrix(2 * count, 2); // pairs: base, tip
+  for (let i = 0; i < count; i++) {
+    teeth.data.set(base.data.subarray(2 * i, 2 * i + 2), 4 * i);
+    teeth.data.set(tips.data.subarray(2 * i, 2 * i + 2), 4 * i + 2);
+  }
+  return teeth;
+}
+
+function toBezier(coef, curve) {
+  // the Bernstein (Bézier) control points of every segment from its monomial coefficients
+  const S = curve.S, n = curve.deg, d1 = n + 1;
+  const out = matrix(S * d1, 2);
+  const binom = (a, b) => {
+    let r = 1;
+    for (let i = 1; i <= b; i++) r = (r * (a - b + i)) / i;
+    return r;
+  };
+  for (let s = 0; s < S; s++) {
+    for (let i = 0; i <= n; i++) {
+      // q_i = sum_{j<=i} C(i,j)/C(n,j) a_j
+      let x = 0.0, y = 0.0;
+      for (let j = 0; j <= i; j++) {
+        const w = binom(i, j) / binom(n, j);
+        x += w * coef[(s * d1 + j) * 2];
+        y += w * coef[(s * d1 + j) * 2 + 1];
+      }
+      out.data[2 * (s * d1 + i)] = x;
+      out.data[2 * (s * d1 + i) + 1] = y;
+    }
+  }
+  return out;
+}
+
+function rows(a, start, count) {
+  start = Math.max(0, Math.min(start, a.rows));
+  count = Math.max(0, Math.min(count, a.rows - start));
+  return { rows: count, cols: a.cols, data: a.data.slice(start * a.cols, (start + count) * a.cols) };
+}
+
+function linear(spec, P, params) {
+  const n = P.rows;
+  let out = null;
+  for (const term of spec.terms) {
+    const m = decode(term.m);
+    if (!spec._decoded) term.m = m;
+    const weight = termWeight(term.p || {}, params);
+    if (out === null) out = matrix(m.rows, 2);
+    if (weight === 0) continue;
+    for (let r = 0; r < m.rows; r++) {
+      let x = 0.0, y = 0.0;
+      for (let c = 0; c < n; c++) {
+        const a = m.data[r * n + c];
+        if (a === 0) continue;
+        x += a * P.data[2 * c];
+        y += a * P.data[2 * c + 1];
+      }
+      out.data[2 * r] += weight * x;
+      out.data[2 * r + 1] += weight * y;
+    }
+  }
+  spec._decoded = true;
+  return out;
+}
+
+export function evaluate(expr, ctx) {
+  // ctx: {P, params, scene, cache, memory}; results are cached per evaluation pass
+  const key = expr._key || (expr._key = JSON.stringify(expr, (k, v) => (k.startsWith("_") ? undefined : v)));
+  if (ctx.cache.has(key)) return ctx.cache.get(key);
+  const value = evaluateUncached(expr, ctx);
+  ctx.cache.set(key, value);
+  return value;
+}
+
+function curveCoefficients(name, ctx) {
+  const key = "coef:" + name;
+  if (!ctx.cache.has(key)) ctx.cache.set(key, coefficients(ctx.scene.curves[name], ctx.P, ctx.params));
+  return ctx.cache.get(key);
+}
+
+function evaluateUncached(expr, ctx) {
+  const { P, params } = ctx;
+  switch (expr.op) {
+    case "points":
+      return P;
+    case "const":
+      return decode(expr.m);
+    case "lin":
+      return linear(expr, P, params);
+    case "sample": {
+      const curve = ctx.scene.curves[expr.curve];
+      return sampleCurve(curveCoefficients(expr.curve, ctx), curve, expr.per, expr.order || 0);
+    }
+    case "at": {
+      const curve = ctx.scene.curves[expr.curve];
+      const coef = curveCoefficients(expr.curve, ctx);
+      const t = param(expr.t, params);
+      const [s, u] = segmentAt(curve.S, t);
+      const out = matrix(1, 2);
+      segmentValue(coef, curve, s, u, expr.order || 0, out.data, 0);
+      const chain = Math.pow(curve.S, expr.order || 0);
+      out.data[0] *= chain;
+      out.data[1] *= chain;
+      return out;
+    }
+    case "each": {
+      // every segment at its own parameter u (0: where it starts, 1: where it ends)
+      const curve = ctx.scene.curves[expr.curve];
+      const coef = curveCoefficients(expr.curve, ctx);
+      const out = matrix(curve.S, 2);
+      const chain = expr.local ? 1 : Math.pow(curve.S, expr.order || 0);
+      for (let s = 0; s < curve.S; s++) segmentValue(coef, curve, s, expr.u, expr.order || 0, out.data, 2 * s);
+      for (let i = 0; i < out.data.length; i++) out.data[i] *= chain;
+      return out;
+    }
+    case "pieces": {
+      // segment s sampled at u = j/(per) for j = 0..per: (S*(per+1)) rows, group per+1
+      const curve = ctx.scene.curves[expr.curve];
+      const coef = curveCoefficients(expr.curve, ctx);
+      const per = expr.per;
+      const out = matrix(curve.S * (per + 1), 2);
+      for (let s = 0; s < curve.S; s++)
+        for (let j = 0; j <= per; j++) segmentValue(coef, curve, s, j / per, 0, out.data, 2 * (s * (per + 1) + j));
+      return out;
+    }
+    case "segment_of": {
+      // the segment index that holds the parameter t, as a 1x1 array
+      const curve = ctx.scene.curves[expr.curve];
+      const out = matrix(1, 1);
+      out.data[0] = segmentAt(curve.S, param(expr.t, params))[0];
+      return out;
+    }
+    case "bezier":
+      return toBezier(curveCoefficients(expr.curve, ctx), ctx.scene.curves[expr.curve]);
+    case "comb":
+      return comb(curveCoefficients(expr.curve, ctx), ctx.scene.curves[expr.curve], expr.count, expr.part);
+    case "rows": {
+      const a = evaluate(expr.of, ctx);
+      let start = param(expr.start, params);
+      if (expr.start_of) start = evaluate(expr.start_of, ctx).data[0] * (expr.times || 1);
+      return rows(a, Math.round(start), expr.count === undefined ? a.rows : expr.count);
+    }
+    case "cat": {
+      const parts = expr.of.map((e) => evaluate(e, ctx));
+      const total = parts.reduce((a, p) => a + p.rows, 0);
+      const out = matrix(total, 2);
+      let o = 0;
+      for (const p of parts) {
+        out.data.set(p.data, o);
+        o += p.data.length;
+      }
+      return out;
+    }
+    case "add": {
+      // sum of scale_i * of_i (same shapes)
+      const parts = expr.of.map((e) => evaluate(e, ctx));
+      const out = matrix(parts[0].rows, 2);
+      parts.forEach((p, i) => {
+        const w = expr.scale ? param(expr.scale[i], params) : 1.0;
+        for (let j = 0; j < out.data.length; j++) out.data[j] += w * p.data[j];
+      });
+      return out;
+    }
+    case "interleave": {
+      // rows a_0, b_0, a_1, b_1, ...: pairs for line segments from a_i to b_i
+      const a = evaluate(expr.of[0], ctx), b = evaluate(expr.of[1], ctx);
+      const out = matrix(2 * a.rows, 2);
+      for (let i = 0; i < a.rows; i++) {
+        out.data[4 * i] = a.data[2 * i]; out.data[4 * i + 1] = a.data[2 * i + 1];
+        out.data[4 * i + 2] = b.data[2 * i]; out.data[4 * i + 3] = b.data[2 * i + 1];
+      }
+      return out;
+    }
+    case "small": {
+      // the rows of "at" where the row of "values" is small against the drawing's size
+      const values = evaluate(expr.values, ctx), at = evaluate(expr.at, ctx);
+      const scale = drawingScale(expr.scale_of.map((e) => evaluate(e, ctx)));
+      const keep = [];
+      for (let i = 0; i < values.rows; i++) {
+        const size = Math.max(Math.abs(values.data[2 * i]), Math.abs(values.data[2 * i + 1]));
+        if (size <= expr.tol * scale) keep.push(i);
+      }
+      const out = matrix(keep.length, 2);
+      keep.forEach((i, j) => out.data.set(at.data.subarray(2 * i, 2 * i + 2), 2 * j));
+      return out;
+    }
+    case "changed": {
+      // the pieces of the segments that differ from those when the drag began (or from
+      // the previous state); ctx.memory holds the baseline coefficients
+      const curve = ctx.scene.curves[expr.curve];
+      const coef = curveCoefficients(expr.curve, ctx);
+      const baseline = ctx.memory && ctx.memory[expr.curve];
+      const per = expr.per;
+      const changed = changedSegments(baseline, coef, curve, expr.rtol);
+      ctx.changed[expr.curve] = changed;
+      const out = matrix(changed.length * (per + 1), 2);
+      changed.forEach((s, k) => {
+        for (let j = 0; j <= per; j++) segmentValue(coef, curve, s, j / per, 0, out.data, 2 * (k * (per + 1) + j));
+      });
+      out.segments = changed;
+      return out;
+    }
+    default:
+      throw new Error("unknown scene operation " + expr.op);
+  }
+}
+
+export function drawingScale(arrays) {
+  // the largest magnitude among the arrays (1 if all are 0), as _lessons_base.drawing_scale
+  let largest = 0.0;
+  for (const a of arrays) for (let i = 0; i < a.data.length; i++) largest = Math.max(largest, Math.abs(a.data[i]));
+  return largest > 0 ? largest : 1.0;
+}
+
+export function changedSegments(baseline, coef, curve, rtol) {
+  if (!baseline) return [];
+  const d1 = curve.deg + 1;
+  if (baseline.length !== coef.length) {
+    // a point was added or removed: a segment counts as changed if no old one has its shape
+    const S0 = baseline.length / (d1 * 2);
+    const tol = rtol * drawingScale([{ data: baseline }, { data: coef }]);
+    const out = [];
+    for (let s = 0; s < curve.S; s++) {
+      let found = false;
+      for (let r = 0; r < S0 && !found; r++) {
+        let same = true;
+        for (let j = 0; j < d1 * 2 && same; j++) same = Math.abs(coef[s * d1 * 2 + j] - baseline[r * d1 * 2 + j]) <= tol;
+        found = same;
+      }
+      if (!found) out.push(s);
+    }
+    return out;
+  }
+  const tol = rtol * drawingScale([{ data: baseline }, { data: coef }]);
+  const out = [];
+  for (let s = 0; s < curve.S; s++) {
+    let differs = false;
+    for (let j = 0; j < d1 * 2; j++) differs = differs || Math.abs(coef[s * d1 * 2 + j] - baseline[s * d1 * 2 + j]) > tol;
+    if (differs) out.push(s);
+  }
+  return out;
+}
+
+export function evaluateScene(scene, P, params, memory) {
+  // every layer's vertices (and every page readout's value) for one state
+  const ctx = { P, params, scene, cache: new Map(), memory, changed: {} };
+  const layers = {};
+  for (const layer of scene.layers) {
+    layers[layer.name] = {
+      at: layer.at ? evaluate(layer.at, ctx) : null,
+      from: layer.from ? evaluate(layer.from, ctx) : null,
+    };
+  }
+  const readouts = {};
+  for (const readout of scene.readouts || []) {
+    readouts[readout.name] = readout.value ? evaluate(readout.value, ctx) : null;
+  }
+  return { layers, readouts, ctx };
+}
+
+export function applyConstraint(scene, P) {
+  // points set by a constraint (e.g. equal steps on a parabola): P <- C P
+  if (!scene.constraint) return P;
+  const C = decode(scene.constraint);
+  scene.constraint = C;
+  const out = matrix(P.rows, 2);
+  for (let r = 0; r < P.rows; r++) {
+    let x = 0.0, y = 0.0;
+    for (let c = 0; c < P.rows; c++) {
+      x += C.data[r * P.rows + c] * P.data[2 * c];
+      y += C.data[r * P.rows + c] * P.data[2 * c + 1];
+    }
+    out.data[2 * r] = x;
+    out.data[2 * r + 1] = y;
+  }
+  return out;
+}
