@@ -133,15 +133,15 @@ def _weight(powers: dict, params: dict) -> float:
 def _param(spec, params: dict) -> float:
     if isinstance(spec, int | float):
         return float(spec)
-    value = float(params[spec["param"]])
-    if "times" in spec:
-        value *= spec["times"]
-    if "plus" in spec:
-        value += spec["plus"]
+    value = float(params[spec["param"]])  # clamped, then scaled, then shifted
     if "max" in spec:
         value = min(value, spec["max"])
     if "min" in spec:
         value = max(value, spec["min"])
+    if "times" in spec:
+        value *= spec["times"]
+    if "plus" in spec:
+        value += spec["plus"]
     return value
 
 

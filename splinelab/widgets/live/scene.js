@@ -30,13 +30,13 @@ export function matrix(rows, cols) {
 }
 
 export function param(spec, params) {
-  // a number, or {"param": name} (with "times", "plus", "max" applied in that order)
+  // a number, or {"param": name}: clamped to "min" and "max", then "times", then "plus"
   if (typeof spec === "number") return spec;
   let value = Number(params[spec.param]);
-  if (spec.times !== undefined) value *= spec.times;
-  if (spec.plus !== undefined) value += spec.plus;
   if (spec.max !== undefined) value = Math.min(value, spec.max);
   if (spec.min !== undefined) value = Math.max(value, spec.min);
+  if (spec.times !== undefined) value *= spec.times;
+  if (spec.plus !== undefined) value += spec.plus;
   return value;
 }
 
@@ -303,8 +303,9 @@ function evaluateUncached(expr, ctx) {
       return comb(curveCoefficients(expr.curve, ctx), ctx.scene.curves[expr.curve], expr.count, expr.part);
     case "rows": {
       const a = evaluate(expr.of, ctx);
-      let start = param(expr.start, params);
-      if (expr.start_of) start = evaluate(expr.start_of, ctx).data[0] * (expr.times || 1);
+      const start = expr.start_of
+        ? evaluate(expr.start_of, ctx).data[0] * (expr.times || 1)
+        : param(expr.start, params);
       return rows(a, Math.round(start), expr.count === undefined ? a.rows : expr.count);
     }
     case "cat": {
