@@ -60,7 +60,9 @@ def node() -> str:
     found = shutil.which("node")
     if found is None:
         if os.environ.get("CI"):
-            pytest.fail("Node.js is needed to run the page's scene interpreter (apt-get install nodejs)")
+            pytest.fail(
+                "Node.js is needed to run the page's scene interpreter (apt-get install nodejs)"
+            )
         pytest.skip("Node.js is not installed")
     return found
 

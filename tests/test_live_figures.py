@@ -38,9 +38,13 @@ def close(a, b, rtol=1e-12) -> bool:
 
 FACTORIES = {
     "cardinal": lambda p, rng: lc.explore_cardinal(
-        p, k=float(rng.uniform(-0.5, 1.5)), t=float(rng.uniform(0, 1)),
-        ends=str(rng.choice(lc.ENDS)), closed=bool(rng.random() < 0.3), comb=True,
-    ),  # fmt: skip
+        p,
+        k=float(rng.uniform(-0.5, 1.5)),
+        t=float(rng.uniform(0, 1)),
+        ends=str(rng.choice(lc.ENDS)),
+        closed=bool(rng.random() < 0.3),
+        comb=True,
+    ),
     "segment": lambda p, rng: lc.explore_segment(p[:4], k=float(rng.uniform(-0.5, 1.5))),
     "local": lambda p, rng: lc.explore_local_control(
         p, k=float(rng.uniform(-0.5, 1.5)), ends=str(rng.choice(lc.ENDS))
@@ -74,9 +78,7 @@ def states(name: str, count: int = 24):
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 def test_the_page_draws_what_the_kernel_computes(name):
     cases = states(name)
-    page = page_evaluate(
-        [(f.current_scene, f.points, f.params, memory) for f, memory in cases]
-    )
+    page = page_evaluate([(f.current_scene, f.points, f.params, memory) for f, memory in cases])
     for (figure, memory), drawn in zip(cases, page):
         kernel = evaluate_scene(figure.current_scene, figure.points, figure.params, memory)
         assert close(drawn["points"], figure.points)  # a constraint keeps the kernel's points
@@ -88,10 +90,13 @@ def test_the_page_draws_what_the_kernel_computes(name):
                 )  # fmt: skip
         for readout, value in kernel["readouts"].items():
             if isinstance(value, np.ndarray):
-                assert close(drawn["readouts"][readout], value.reshape(drawn["readouts"][readout].shape))
+                assert close(
+                    drawn["readouts"][readout], value.reshape(drawn["readouts"][readout].shape)
+                )
     if name == "local":  # the drags reached segments that changed and ones that did not
         changed = [len(d["changed"]["c"]) for d in page]
-        assert max(changed) >= 3 and min(changed) <= 4
+        assert max(changed) >= 3
+        assert min(changed) <= 4
 
 
 def test_states_reach_every_end_convention():
@@ -210,7 +215,8 @@ def test_the_kernel_ends_with_the_page_state_and_answers_with_readouts():
     moved[2] += [0.5, 0.5]
     page_sends(figure, moved, k=0.25, t=0.8)
     assert close(figure.points, moved)
-    assert figure.params["k"] == 0.25 and figure.params["t"] == 0.8
+    assert figure.params["k"] == 0.25
+    assert figure.params["t"] == 0.8
     view = figure.widget
     assert view.computed == view.revision
     assert dict(view.kernel_readouts)["continuity"] == lc._weakest_join(
@@ -237,7 +243,8 @@ def test_a_state_the_curve_cannot_take_is_said_and_the_page_goes_back():
     assert "needs at least 4 points" in figure.status
     assert figure.widget.status_error
     assert figure.widget.epoch == epoch + 1  # the page adopts the last valid state
-    assert close(figure.points, p) and figure.params["ends"] == "duplicate"
+    assert close(figure.points, p)
+    assert figure.params["ends"] == "duplicate"
     page_sends(figure, p, k=7.0)  # out of the slider's range
     assert "k must lie in" in figure.status
     page_sends(figure, np.full((4, 2), np.nan))
@@ -266,7 +273,8 @@ def test_the_page_messages_add_and_remove_points_and_answer_pings():
 def test_segment_figure_shows_the_system_beside_it():
     figure = lc.explore_segment(random_points(4), k=0.5)
     html = figure.widget.side_html
-    assert html.count("<tr>") == 5 and "c′(0) = k(P₂−P₀)" in html
+    assert html.count("<tr>") == 5
+    assert "c′(0) = k(P₂−P₀)" in html
     assert not figure.add_point([0.0, 0.0])  # exactly four points
     assert "cannot be added" in figure.status
     readouts = figure.all_readouts
@@ -298,8 +306,10 @@ def test_reset_and_repr_and_the_static_image():
     figure.move_point(1, [0.0, 9.0])
     figure.set(k=1.0)
     figure.reset()
-    assert close(figure.points, p) and figure.params["k"] == 0.3
+    assert close(figure.points, p)
+    assert figure.params["k"] == 0.3
     assert repr(figure).startswith("CatmullRomExplorer(5 points, k=0.3")
     bundle = figure._repr_mimebundle_()
-    assert bundle["image/png"] and "application/vnd.jupyter.widget-view+json" in bundle
+    assert bundle["image/png"]
+    assert "application/vnd.jupyter.widget-view+json" in bundle
     assert "text/html" not in bundle  # nbval would compare it

@@ -21,13 +21,18 @@ from splinelab import plotting
 from splinelab.widgets import (
     DRAG_NOTICE,
     explore_bezier,
-    explore_cardinal,
     explore_linear,
     explore_polynomial,
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
 from splinelab.widgets._html import readout_name_html
+from splinelab.widgets.explorers import CardinalExplorer
+
+
+def explore_cardinal(points, **options):
+    """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
+    return CardinalExplorer(points, **options)
 
 
 def core_curve(explorer):
@@ -440,7 +445,7 @@ def test_mimebundle_leaves_a_png_and_no_html(explorer):
 def test_repr_names_the_state():
     explorer = explore_cardinal(POINTS5, k=0.3, mode="agg")
     assert repr(explorer) == (
-        "CatmullRomExplorer(5 points, k=0.3, ends='control', closed=False, t=0.5, comb=False)"
+        "CardinalExplorer(5 points, k=0.3, ends='control', closed=False, t=0.5, comb=False)"
     )
 
 

@@ -12,11 +12,17 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from PIL import Image
 
-from splinelab.widgets import explore_bezier, explore_cardinal, explore_linear, lessons_c2
+from splinelab.widgets import explore_bezier, explore_linear, lessons_c2
 from splinelab.widgets._canvas import diff_region, encode_png
 from splinelab.widgets._layout import FIT_SCRIPT, FRAME_PX, MIN_HEIGHT, fit_size, layout_key
+from splinelab.widgets.explorers import CardinalExplorer
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0], [7.0, 2.5]])
+
+
+def explore_cardinal(points, **options):
+    """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
+    return CardinalExplorer(points, **options)
 
 
 # ------------------------------------------------------------------ options
@@ -62,9 +68,8 @@ def test_a_slider_that_moves_only_drawn_artists_blits_the_same_pixels():
 def test_a_change_beyond_the_moving_artists_draws_in_full():
     explorer = explore_cardinal(POINTS, mode="agg", k=0.5)
     explorer.set(t=0.3)
-    draws, title = explorer.draws, explorer.figure.axes[0].get_title()
-    explorer.set(k=0.0)  # the title names the spline: it moves with the curve
-    assert explorer.figure.axes[0].get_title() != title
+    draws = explorer.draws
+    explorer.set(k=0.0)  # the curve and its arrows move: drawn over the background
     assert explorer.draws == draws
     explorer.figure.axes[0].set_xlim(-5.0, 20.0)  # the toolbar's zoom: new ticks
     explorer.set(t=0.4)
@@ -450,7 +455,7 @@ def test_no_explorer_overrides_a_private_method_of_the_base():
 # ------------------------------------------------------------------ settled layouts
 #: explorers of every lesson module: these with the points of this module, the others
 #: with their defaults
-NEEDS_POINTS = ("explore_linear", "explore_bezier", "explore_cardinal")
+NEEDS_POINTS = ("explore_linear", "explore_bezier")
 SETTLED = [
     *NEEDS_POINTS,
     "explore_lerp",

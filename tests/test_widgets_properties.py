@@ -20,10 +20,10 @@ from test_widgets import assert_draws_core
 from splinelab.cardinal import ENDS
 from splinelab.widgets import (
     explore_bezier,
-    explore_cardinal,
     explore_linear,
     explore_polynomial,
 )
+from splinelab.widgets.explorers import CardinalExplorer
 
 SETTINGS = settings(
     max_examples=3,  # for each kind of point set: 15 examples per explorer
@@ -36,6 +36,11 @@ SETTINGS = settings(
 
 KINDS = ("random", "coincident", "collinear", "huge", "tiny")
 SCALES = {"huge": (1e40, 1e100, 1e149, 1e200, 1e300), "tiny": (1e-150, 1e-300, 1e-310)}
+
+
+def explore_cardinal(points, **options):
+    """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
+    return CardinalExplorer(points, **options)
 
 
 @st.composite

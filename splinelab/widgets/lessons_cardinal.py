@@ -152,41 +152,90 @@ class CatmullRomExplorer(LiveFigure):
             "start_of": {"op": "segment_of", "curve": "c", "t": {"param": "t"}},
         }  # fmt: skip
         return {
-            "panels": [{"title": {
-                "param": "k", "cases": [[CATMULL_ROM_K, "Catmull-Rom"]],
-                "format": "cardinal, k = {k}",
-            }, "aria": "the cardinal spline"}],  # fmt: skip
+            "panels": [
+                {
+                    "title": {
+                        "param": "k",
+                        "cases": [[CATMULL_ROM_K, "Catmull-Rom"]],
+                        "format": "cardinal, k = {k}",
+                    },
+                    "aria": "the cardinal spline",
+                }
+            ],
             "aspect": 0.55,
             "curves": {"c": curve_map(make, n, {"k": 0.5})},
             "layers": [
-                {"name": "comb teeth", "kind": "line", "group": 2, "when": "comb",
-                 "color": C["comb"], "width": 1, "z": 0,
-                 "at": {"op": "comb", "curve": "c", "count": 121, "part": "teeth"}},
-                {"name": "comb tips", "kind": "line", "when": "comb", "color": C["comb"],
-                 "width": 1.2, "z": 0,
-                 "at": {"op": "comb", "curve": "c", "count": 121, "part": "tips"}},
+                {
+                    "name": "comb teeth",
+                    "kind": "line",
+                    "group": 2,
+                    "when": "comb",
+                    "color": C["comb"],
+                    "width": 1,
+                    "z": 0,
+                    "at": {"op": "comb", "curve": "c", "count": 121, "part": "teeth"},
+                },
+                {
+                    "name": "comb tips",
+                    "kind": "line",
+                    "when": "comb",
+                    "color": C["comb"],
+                    "width": 1.2,
+                    "z": 0,
+                    "at": {"op": "comb", "curve": "c", "count": 121, "part": "tips"},
+                },
                 _points_layer(params["closed"]),
                 _curve_layer("c", S),
-                {"name": "tangents", "kind": "arrows", "from": knots, "at": tangents,
-                 "scale": 1 / 3, "color": C["tangent"], "width": 1.8, "z": 4},
-                {"name": "handles", "kind": "line", "at": handles, "color": C["tangent"],
-                 "width": 1.5, "z": 5},
-                {"name": "handle points", "kind": "markers", "at": handles, "marker": "s",
-                 "color": C["tangent"], "size": 4, "z": 5},
-                {"name": "cursor", "kind": "markers", "color": C["cursor"], "size": 6,
-                 "edge": "#000", "z": 6, "extent": False,
-                 "at": {"op": "at", "curve": "c", "t": {"param": "t"}}},
-            ],  # fmt: skip
+                {
+                    "name": "tangents",
+                    "kind": "arrows",
+                    "from": knots,
+                    "at": tangents,
+                    "scale": 1 / 3,
+                    "color": C["tangent"],
+                    "width": 1.8,
+                    "z": 4,
+                },
+                {
+                    "name": "handles",
+                    "kind": "line",
+                    "at": handles,
+                    "color": C["tangent"],
+                    "width": 1.5,
+                    "z": 5,
+                },
+                {
+                    "name": "handle points",
+                    "kind": "markers",
+                    "at": handles,
+                    "marker": "s",
+                    "color": C["tangent"],
+                    "size": 4,
+                    "z": 5,
+                },
+                {
+                    "name": "cursor",
+                    "kind": "markers",
+                    "color": C["cursor"],
+                    "size": 6,
+                    "edge": "#000",
+                    "z": 6,
+                    "extent": False,
+                    "at": {"op": "at", "curve": "c", "t": {"param": "t"}},
+                },
+            ],
             "readouts": [
                 _name_readout(),
                 {"name": "k", "param": "k"},
                 {"name": "t", "param": "t"},
                 {"name": "c(t)", "value": {"op": "at", "curve": "c", "t": {"param": "t"}}},
-                {"name": "segment", "value": {"op": "segment_of", "curve": "c",
-                                              "t": {"param": "t"}}},
+                {
+                    "name": "segment",
+                    "value": {"op": "segment_of", "curve": "c", "t": {"param": "t"}},
+                },
                 {"name": "Bézier q_0 … q_3 of the segment", "value": handles},
                 {"name": "tangents m_i", "value": tangents},
-            ],  # fmt: skip
+            ],
         }
 
     def readouts(self, points, params):
@@ -249,23 +298,50 @@ class SegmentExplorer(LiveFigure):
         tangents = linear_map(lambda p, k: k * np.array([p[2] - p[0], p[3] - p[1]]), n, {"k": 1})
         tips = {"op": "add", "of": [knots, tangents]}
         return {
-            "panels": [{"title": "one segment: P₁ → P₂; P₀ and P₃ steer",
-                        "aria": "one cardinal segment"}],
+            "panels": [
+                {"title": "one segment: P₁ → P₂; P₀ and P₃ steer", "aria": "one cardinal segment"}
+            ],
             "aspect": 0.62,
             "curves": {"c": curve_map(lambda p, k: CardinalSpline(p, k), n, {"k": 0.5})},
             "layers": [
-                {"name": "chords", "kind": "line", "group": 2, "at": chords,
-                 "color": C["polygon"], "width": 1, "dash": [2, 3], "z": 1},
+                {
+                    "name": "chords",
+                    "kind": "line",
+                    "group": 2,
+                    "at": chords,
+                    "color": C["polygon"],
+                    "width": 1,
+                    "dash": [2, 3],
+                    "z": 1,
+                },
                 _curve_layer("c", 1, width=4.5),
-                {"name": "steering", "kind": "markers", "marker": "D", "hollow": True,
-                 "color": C["points"], "size": 6, "z": 6,
-                 "at": linear_map(lambda p: p[[0, 3]], n)},
-                {"name": "tangents", "kind": "arrows", "from": knots, "at": tangents,
-                 "scale": 1.0, "color": C["tangent"], "width": 2, "z": 4},
-                {"name": "labels", "kind": "labels", "at": {"op": "cat", "of": [
-                    {"op": "points"}, tips]},
-                 "text": ["P₀", "P₁", "P₂", "P₃", "k(P₂ − P₀)", "k(P₃ − P₁)"]},
-            ],  # fmt: skip
+                {
+                    "name": "steering",
+                    "kind": "markers",
+                    "marker": "D",
+                    "hollow": True,
+                    "color": C["points"],
+                    "size": 6,
+                    "z": 6,
+                    "at": linear_map(lambda p: p[[0, 3]], n),
+                },
+                {
+                    "name": "tangents",
+                    "kind": "arrows",
+                    "from": knots,
+                    "at": tangents,
+                    "scale": 1.0,
+                    "color": C["tangent"],
+                    "width": 2,
+                    "z": 4,
+                },
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "at": {"op": "cat", "of": [{"op": "points"}, tips]},
+                    "text": ["P₀", "P₁", "P₂", "P₃", "k(P₂ − P₀)", "k(P₃ − P₁)"],
+                },
+            ],
         }
 
     def _system(self, points, params):
@@ -354,25 +430,37 @@ class LocalControlExplorer(LiveFigure):
         first = 1 if params["ends"] == "control" else 0  # segment s starts at P_(s + first)
         per = _per_segment(S)
         return {
-            "panels": [{"title": "local control: the highlighted segments moved",
-                        "aria": "local control"}],
+            "panels": [
+                {"title": "local control: the highlighted segments moved", "aria": "local control"}
+            ],
             "aspect": 0.55,
             "curves": {"c": curve_map(make, n, {"k": 0.5})},
             "layers": [
-                {"name": "changed", "kind": "line", "group": per + 1, "color": C["highlight"],
-                 "width": 9, "alpha": 0.45, "z": 2, "extent": False,
-                 "at": {"op": "changed", "curve": "c", "per": per, "rtol": 1e-12}},
+                {
+                    "name": "changed",
+                    "kind": "line",
+                    "group": per + 1,
+                    "color": C["highlight"],
+                    "width": 9,
+                    "alpha": 0.45,
+                    "z": 2,
+                    "extent": False,
+                    "at": {"op": "changed", "curve": "c", "per": per, "rtol": 1e-12},
+                },
                 _points_layer(),
                 _curve_layer("c", S),
-                {"name": "numbers", "kind": "labels", "text": [str(s + first) for s in range(S)],
-                 "at": {"op": "each", "curve": "c", "u": 0.5}},
-            ],  # fmt: skip
+                {
+                    "name": "numbers",
+                    "kind": "labels",
+                    "text": [str(s + first) for s in range(S)],
+                    "at": {"op": "each", "curve": "c", "u": 0.5},
+                },
+            ],
             "readouts": [
-                {"name": "changed segments (P_i to P_i+1), i =", "changed_of": "c",
-                 "plus": first},
+                {"name": "changed segments (P_i to P_i+1), i =", "changed_of": "c", "plus": first},
                 {"name": "how many changed", "changed_of": "c", "as": "count"},
                 {"name": "spline.segment(s) indices, s =", "changed_of": "c"},
-            ],  # fmt: skip
+            ],
         }
 
     def readouts(self, points, params):
@@ -414,33 +502,71 @@ class BezierEquivalenceExplorer(LiveFigure):
         chosen = {"param": "segment", "max": S - 1}
         bezier = {"op": "bezier", "curve": "c"}
         return {
-            "panels": [{"title": "every segment is a cubic Bézier curve",
-                        "aria": "the Bézier form of every segment"}],
+            "panels": [
+                {
+                    "title": "every segment is a cubic Bézier curve",
+                    "aria": "the Bézier form of every segment",
+                }
+            ],
             "aspect": 0.55,
             "limits": {"segments": S - 1},
             "curves": {"c": curve_map(lambda p, k: CardinalSpline(p, k), n, {"k": 0.5})},
             "layers": [
-                {"name": "chosen", "kind": "line", "color": C["cursor"], "width": 7,
-                 "alpha": 0.5, "z": 2,
-                 "at": {"op": "rows", "of": {"op": "pieces", "curve": "c", "per": 32},
-                        "start": {**chosen, "times": 33}, "count": 33}},
-                {"name": "polygons", "kind": "line", "group": 4, "at": bezier,
-                 "color": C["tangent"], "width": 1.3, "dash": [5, 3], "z": 3},
-                {"name": "handles", "kind": "markers", "marker": "s", "at": bezier,
-                 "color": C["tangent"], "size": 4, "z": 4},
+                {
+                    "name": "chosen",
+                    "kind": "line",
+                    "color": C["cursor"],
+                    "width": 7,
+                    "alpha": 0.5,
+                    "z": 2,
+                    "at": {
+                        "op": "rows",
+                        "of": {"op": "pieces", "curve": "c", "per": 32},
+                        "start": {**chosen, "times": 33},
+                        "count": 33,
+                    },
+                },
+                {
+                    "name": "polygons",
+                    "kind": "line",
+                    "group": 4,
+                    "at": bezier,
+                    "color": C["tangent"],
+                    "width": 1.3,
+                    "dash": [5, 3],
+                    "z": 3,
+                },
+                {
+                    "name": "handles",
+                    "kind": "markers",
+                    "marker": "s",
+                    "at": bezier,
+                    "color": C["tangent"],
+                    "size": 4,
+                    "z": 4,
+                },
                 _curve_layer("c", S),
-                {"name": "labels", "kind": "labels", "text": ["q₀", "q₁", "q₂", "q₃"],
-                 "color": C["tangent"],
-                 "at": {"op": "rows", "of": bezier, "start": {**chosen, "times": 4},
-                        "count": 4}},
-            ],  # fmt: skip
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "text": ["q₀", "q₁", "q₂", "q₃"],
+                    "color": C["tangent"],
+                    "at": {"op": "rows", "of": bezier, "start": {**chosen, "times": 4}, "count": 4},
+                },
+            ],
             "readouts": [
                 {"name": "k", "param": "k"},
                 {"name": "labelled segment", "param": "segment", "max": S - 1},
-                {"name": "q_0 … q_3 of the segment",
-                 "value": {"op": "rows", "of": bezier, "start": {**chosen, "times": 4},
-                           "count": 4}},
-            ],  # fmt: skip
+                {
+                    "name": "q_0 … q_3 of the segment",
+                    "value": {
+                        "op": "rows",
+                        "of": bezier,
+                        "start": {**chosen, "times": 4},
+                        "count": 4,
+                    },
+                },
+            ],
         }
 
     def readouts(self, points, params):
@@ -588,42 +714,92 @@ class SecondDerivativeExplorer(LiveFigure):
     def scene(self, n, params):
         S = n - 1
         joins = linear_map(lambda p: p[1:-1], n)
-        before = {"op": "rows", "of": {"op": "each", "curve": "c", "u": 1.0, "order": 2,
-                                       "local": True}, "start": 0, "count": S - 1}
-        after = {"op": "rows", "of": {"op": "each", "curve": "c", "u": 0.0, "order": 2,
-                                      "local": True}, "start": 1, "count": S - 1}
+        before = {
+            "op": "rows",
+            "of": {"op": "each", "curve": "c", "u": 1.0, "order": 2, "local": True},
+            "start": 0,
+            "count": S - 1,
+        }
+        after = {
+            "op": "rows",
+            "of": {"op": "each", "curve": "c", "u": 0.0, "order": 2, "local": True},
+            "start": 1,
+            "count": S - 1,
+        }
         w = 1 / self.arrow_scale
         orange, sky = plotting.PALETTE["orange"], plotting.PALETTE["sky_blue"]
         return {
-            "panels": [{"title": "is it C²? c″ on both sides of every join",
-                        "aria": "second derivatives at the joins"}],
+            "panels": [
+                {
+                    "title": "is it C²? c″ on both sides of every join",
+                    "aria": "second derivatives at the joins",
+                }
+            ],
             "aspect": 0.42,
-            "curves": {"c": curve_map(lambda p, k: CardinalSpline(p, k, "duplicate"), n,
-                                      {"k": 0.5})},
+            "curves": {
+                "c": curve_map(lambda p, k: CardinalSpline(p, k, "duplicate"), n, {"k": 0.5})
+            },
             "layers": [
                 _curve_layer("c", S),
-                {"name": "before", "kind": "arrows", "from": joins, "at": before, "scale": w,
-                 "color": orange, "width": 2, "z": 4},
-                {"name": "after", "kind": "arrows", "from": joins, "at": after, "scale": w,
-                 "color": sky, "width": 2, "z": 4},
-                {"name": "jumps", "kind": "line", "group": 2, "color": "#000", "width": 1.2,
-                 "dash": [4, 3], "z": 5,
-                 "at": {"op": "interleave", "of": [
-                     {"op": "add", "of": [joins, before], "scale": [1, w]},
-                     {"op": "add", "of": [joins, after], "scale": [1, w]}]}},
-                {"name": "smooth", "kind": "markers", "hollow": True, "color": C["tangent"],
-                 "size": 9, "z": 6, "extent": False,
-                 "at": {"op": "small", "values": {"op": "add", "of": [after, before],
-                                                  "scale": [1, -1]},
-                        "at": joins, "tol": self.tolerance,
-                        "scale_of": [{"op": "points"}, before, after]}},
-            ],  # fmt: skip
+                {
+                    "name": "before",
+                    "kind": "arrows",
+                    "from": joins,
+                    "at": before,
+                    "scale": w,
+                    "color": orange,
+                    "width": 2,
+                    "z": 4,
+                },
+                {
+                    "name": "after",
+                    "kind": "arrows",
+                    "from": joins,
+                    "at": after,
+                    "scale": w,
+                    "color": sky,
+                    "width": 2,
+                    "z": 4,
+                },
+                {
+                    "name": "jumps",
+                    "kind": "line",
+                    "group": 2,
+                    "color": "#000",
+                    "width": 1.2,
+                    "dash": [4, 3],
+                    "z": 5,
+                    "at": {
+                        "op": "interleave",
+                        "of": [
+                            {"op": "add", "of": [joins, before], "scale": [1, w]},
+                            {"op": "add", "of": [joins, after], "scale": [1, w]},
+                        ],
+                    },
+                },
+                {
+                    "name": "smooth",
+                    "kind": "markers",
+                    "hollow": True,
+                    "color": C["tangent"],
+                    "size": 9,
+                    "z": 6,
+                    "extent": False,
+                    "at": {
+                        "op": "small",
+                        "values": {"op": "add", "of": [after, before], "scale": [1, -1]},
+                        "at": joins,
+                        "tol": self.tolerance,
+                        "scale_of": [{"op": "points"}, before, after],
+                    },
+                },
+            ],
             "legend": [
                 {"label": "c″/6 arriving (segment before, u = 1)", "color": orange},
                 {"label": "c″/6 leaving (segment after, u = 0)", "color": sky},
                 {"label": "the jump", "color": "#000", "dash": True},
                 {"label": "no jump: C² at this join", "color": C["tangent"], "kind": "ring"},
-            ],  # fmt: skip
+            ],
         }
 
     def readouts(self, points, params):

@@ -168,7 +168,9 @@ class LiveFigure:
         if style == "current":
             style = current_style()
         if style not in (None, "notebook", "projector"):
-            raise ValueError(f"style must be 'notebook', 'projector', 'current' or None, got {style!r}")
+            raise ValueError(
+                f"style must be 'notebook', 'projector', 'current' or None, got {style!r}"
+            )
         self.style = style or "notebook"
         defaults = self._defaults_with(params)
         points = self._validate_points(points, defaults)
@@ -327,7 +329,9 @@ class LiveFigure:
         for p in self.parameters:
             specs.append(self._control(p))
         for b in self.buttons:
-            specs.append({"kind": "button", "label": b.label, "tooltip": b.tooltip, "set": b.values})
+            specs.append(
+                {"kind": "button", "label": b.label, "tooltip": b.tooltip, "set": b.values}
+            )
         return specs
 
     def _control(self, parameter) -> dict:

@@ -112,9 +112,7 @@ def curve_map(
     }
 
 
-def linear_map(
-    make: Callable[..., Any], n: int, linear: dict[str, float] | None = None
-) -> dict:
+def linear_map(make: Callable[..., Any], n: int, linear: dict[str, float] | None = None) -> dict:
     """A ``lin`` expression: ``make(points, **values)`` (an ``(m, 2)`` array linear in the
     points, e.g. phantom points or tangents) as matrices applied to the points."""
     eye = np.eye(n)
@@ -200,10 +198,13 @@ def _comb(coef: np.ndarray, S: int, count: int, part: str) -> np.ndarray:
 
 
 def _bezier(coef: np.ndarray) -> np.ndarray:
-    S, d1, _ = coef.shape
+    _S, d1, _ = coef.shape
     n = d1 - 1
     convert = np.array(
-        [[math.comb(i, j) / math.comb(n, j) if j <= i else 0.0 for j in range(d1)] for i in range(d1)]
+        [
+            [math.comb(i, j) / math.comb(n, j) if j <= i else 0.0 for j in range(d1)]
+            for i in range(d1)
+        ]
     )
     return np.einsum("ij,sjd->sid", convert, coef).reshape(-1, 2)
 

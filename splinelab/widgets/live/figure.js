@@ -103,11 +103,11 @@ class Figure {
   // ------------------------------------------------------------------ DOM
   build() {
     const root = this.root;
-    root.classList.add(NS);
+    root.classList.add(NS, "splinelab-explorer"); // one class for every figure of the lessons
     this.controlBar = el("div", { class: `${NS}-controls` });
     this.panelsBox = el("div", { class: `${NS}-panels` });
     this.legendBox = el("div", { class: `${NS}-legend` });
-    this.readoutBox = el("table", { class: `${NS}-readouts` });
+    this.readoutBox = el("table", { class: `${NS}-readouts splinelab-readouts` });
     this.sideBox = el("div", { class: `${NS}-side` });
     this.statusBox = el("div", { class: `${NS}-status`, role: "status", "aria-live": "polite" });
     this.body = el("div", { class: `${NS}-body` }, [
@@ -612,8 +612,13 @@ class Figure {
     const rows = Math.ceil(scene.panels.length / cols);
     const gap = 8;
     const w = Math.floor((width - gap * (cols - 1)) / cols);
-    const room = Math.max(180, window.innerHeight * (scene.height_share || 0.58) - 40 * rows);
-    const h = Math.floor(Math.min(w * (scene.aspect || 0.6), room / rows));
+    // the height left for the canvases: what the notebook (or the slide) shows at once,
+    // less the controls, titles, legend and readouts of this figure
+    const visible = this.visibleHeight();
+    const drawn = this.panels.reduce((sum, p, i) => sum + (i % cols === 0 ? p.canvas.getBoundingClientRect().height : 0), 0);
+    const others = this.root.getBoundingClientRect().height - drawn;
+    const room = Math.max(200 * rows, visible - others - 16);
+    const h = Math.floor(Math.max(160, Math.min(w * (scene.aspect || 0.6), room / rows)));
     const ratio = window.devicePixelRatio || 1;
     const projector = this.model.get("style") === "projector";
     this.scale = Math.max(1, Math.min(2.2, (w * cols) / 760)) * (projector ? 1.25 : 1);
@@ -634,6 +639,18 @@ class Figure {
     this.ratio = ratio;
     this.font = font;
     return changed;
+  }
+
+  visibleHeight() {
+    // the scrolling area the figure sits in (the notebook's, a slide's), else the window
+    const output = this.root.closest(".jp-OutputArea, .output_area");
+    for (let a = (output || this.root).parentElement; a !== null; a = a.parentElement) {
+      const style = getComputedStyle(a);
+      // (from outside the output area, which is only as tall as the figure)
+      if (["auto", "scroll"].includes(style.overflowY) && a.clientHeight > 0)
+        return Math.min(a.clientHeight, window.innerHeight);
+    }
+    return window.innerHeight;
   }
 
   fitView(index, box, w, h, margins) {
