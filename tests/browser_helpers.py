@@ -396,7 +396,8 @@ def open_in_lab(page, lab: JupyterLab, path) -> None:
 RAN_ALL = """(n) => {
     const prompts = [...document.querySelectorAll('.jp-Notebook .jp-InputPrompt')];
     const drawn = [...document.querySelectorAll('.splinelab-explorer')]
-        .filter(e => e.querySelector('.jupyter-matplotlib-canvas-div canvas, .splinelab-live-canvas') !== null);
+        .filter(e => e.querySelector(
+            '.jupyter-matplotlib-canvas-div canvas, .splinelab-live-canvas') !== null);
     return !prompts.some(p => p.innerText.includes('*')) && drawn.length >= n;
 }"""
 
@@ -550,7 +551,8 @@ MEASURE_EXPLORERS = """() => {
     };
     const boxOf = (label, e) => ({what: label, ...rect(e), area: visibleArea(e)});
     const CONTROLS = '.widget-inline-hbox, .widget-button, .widget-toggle-buttons, '
-        + '.widget-play, .jupyter-matplotlib-toolbar, .splinelab-live-control, .splinelab-live-button';
+        + '.widget-play, .jupyter-matplotlib-toolbar, '
+        + '.splinelab-live-control, .splinelab-live-button';
     return [...document.querySelectorAll('.splinelab-explorer')].map((root, index) => {
         if (!shown(root)) return null;
         const canvas = root.querySelector('.jupyter-matplotlib-canvas-div canvas')
