@@ -50,8 +50,9 @@ def _notebook(path):
         path,
         [
             "%matplotlib widget",
-            "import numpy as np\nfrom splinelab.widgets import explore_cardinal",
-            f"ex = explore_cardinal(np.array({POINTS}), k=0.5, t=0.3)\nex",
+            # the kernel-drawn explorer (ipympl), as lessons 00-03, 05 and 06 use it
+            "import numpy as np\nfrom splinelab.widgets.explorers import CardinalExplorer",
+            f"ex = CardinalExplorer(np.array({POINTS}), k=0.5, t=0.3)\nex",
         ],
     )
 
@@ -164,14 +165,15 @@ def test_a_lesson_as_slides_keeps_its_figures_live(lab, page):
         page.wait_for_timeout(500)
         before = _pixels(canvas)
 
-        # on the slide, the keyboard moves the k slider and the figure follows
-        handle = page.locator(".splinelab-explorer .noUi-handle").first
+        # on the slide, the keyboard moves the k slider and the figure follows (drawn in
+        # the page; the kernel hears of it)
+        handle = page.locator(".splinelab-explorer input[type=range]").first
         handle.focus()
         page.keyboard.press("ArrowRight")
         _wait_for_readout(page, "k", "0.55")
         explorer = "[v for v in Out.values() if hasattr(v, 'params')][-1]"
+        page.wait_for_timeout(800)
         assert kernel.value(f"float({explorer}.params['k'])") == pytest.approx(0.55)
-        page.wait_for_timeout(500)
         after = _pixels(canvas)
         assert (after != before).any(axis=2).sum() > 100, "the figure did not change"
         assert page.locator(".jp-Deck").count() >= 1, "the slideshow ended"

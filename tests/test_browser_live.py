@@ -1,0 +1,140 @@
+"""Lesson 04's live figures in JupyterLab in Chromium: what the page drew is the core's.
+
+For every figure of the lesson: after mouse drags, keyboard moves and slider steps, the
+arrays the page drew equal the kernel's layers at the kernel's state to 1e-12 (relative),
+and the kernel ends with the page's points; every pointer event of a drag is drawn; the
+keyboard selects and moves points, Esc hands the keys back, a mouse drag takes no focus.
+"""
+
+from __future__ import annotations
+
+import json
+
+import nbformat
+import numpy as np
+import pytest
+from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
+
+pytestmark = pytest.mark.browser
+
+FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
+
+#: the arrays figure i drew last: {layer: {at, from}} as nested lists, and its points
+DRAWN = f"""(i) => {{
+    const f = {FIGURES}[i];
+    const out = {{}};
+    for (const [name, v] of Object.entries(f.result.layers)) {{
+        out[name] = {{}};
+        for (const key of ['at', 'from'])
+            if (v[key]) out[name][key] = Array.from(v[key].data);
+    }}
+    return {{layers: out, points: Array.from(f.P.data), frames: f.frames,
+             revision: f.revision}};
+}}"""
+
+#: where point j of figure i is on the screen
+WHERE = f"""([i, j]) => {{
+    const f = {FIGURES}[i];
+    const panel = f.panels.findIndex(p => p.draggable);
+    const box = f.panels[panel].canvas.getBoundingClientRect();
+    const [x, y] = f.pixel(panel, f.P.data[2 * j], f.P.data[2 * j + 1]);
+    return [box.left + x, box.top + y];
+}}"""
+
+
+def _lesson(lab) -> tuple:
+    lesson = nbformat.read(ROOT / "lessons" / "04_cardinal.ipynb", as_version=4)
+    figures = [c for c in lesson.cells if c.cell_type == "code" and "sw.explore_" in c.source]
+    for cell in figures:  # name each figure: the kernel is asked about it by name
+        cell.source = "figure = " + cell.source
+        cell.source += "\nFIGURES.append(figure)\nfigure"
+    setup = next(c for c in lesson.cells if c.cell_type == "code")
+    setup.source += (
+        "\nFIGURES = []\n"
+        "def drawn(f):\n"
+        "    from splinelab.widgets.live import evaluate_scene\n"
+        "    layers = evaluate_scene(f.current_scene, f.points, f.params)['layers']\n"
+        "    return {'points': f.points.ravel().tolist(), 'layers': {n: {k: v.ravel().tolist()"
+        " for k, v in layer.items()} for n, layer in layers.items()}}"
+    )
+    path = lab.folder_for("live") / "live.ipynb"
+    nbformat.write(lesson, path)
+    return path, len(figures)
+
+
+def _agree(page, kernel, i: int) -> None:
+    """The page's drawing of figure ``i`` is the kernel's, at the kernel's state."""
+    wait_idle(page)
+    page.wait_for_function(
+        f"(i) => {{ const f = {FIGURES}[i]; return f.model.get('computed') >= f.revision; }}",
+        arg=i,
+    )
+    drawn = page.evaluate(DRAWN, i)
+    expected = kernel.value(f"drawn(FIGURES[{i}])")
+    np.testing.assert_array_equal(drawn["points"], expected["points"])  # the page's points
+    scale = max(1.0, float(np.abs(expected["points"]).max()))
+    for name, layer in expected["layers"].items():
+        if name == "changed":  # compared with the drag's start, which only the page holds
+            continue
+        for key, values in layer.items():
+            np.testing.assert_allclose(
+                drawn["layers"][name][key], values, rtol=1e-12, atol=1e-12 * scale,
+                err_msg=f"figure {i}, layer {name}",
+            )  # fmt: skip
+
+
+def test_every_figure_of_lesson_04_draws_the_kernels_state(lab, page):
+    path, count = _lesson(lab)
+    open_in_lab(page, lab, path)
+    run_all(page, explorers=count)
+    kernel = lab.kernel(path)
+    rng = np.random.default_rng(4)
+    try:
+        assert page.evaluate(f"() => {FIGURES}.length") == count
+        for i in range(count):
+            page.evaluate(f"(i) => {FIGURES}[i].root.scrollIntoView()", i)
+            wait_idle(page)
+            n = len(page.evaluate(DRAWN, i)["points"]) // 2
+            fixed = set(kernel.value(f"list(FIGURES[{i}].current_scene['fixed'])"))
+            free = [j for j in range(n) if j not in fixed]
+            # a continuous drag of 30 pointer steps: every one is drawn
+            j = int(rng.choice(free))
+            start = page.evaluate(WHERE, [i, j])
+            frames = page.evaluate(DRAWN, i)["frames"]
+            page.mouse.move(*start)
+            page.mouse.down()
+            for s in range(1, 31):
+                page.mouse.move(start[0] + 2 * s, start[1] - 1.5 * s)
+            page.mouse.up()
+            drawn = page.evaluate(DRAWN, i)
+            assert drawn["frames"] - frames >= 30, f"figure {i}: not every step was drawn"
+            assert page.evaluate(
+                f"(i) => document.activeElement !== {FIGURES}[i].panels[0].canvas", i
+            ), "a mouse drag took the focus (Space and Esc would not reach the slideshow)"
+            _agree(page, kernel, i)
+            # the keyboard: Tab to the figure, ] picks the next point, the arrows move it
+            canvas = page.locator(".splinelab-live").nth(i).locator("canvas[tabindex]")
+            canvas.focus()
+            before = page.evaluate(DRAWN, i)["points"]
+            page.keyboard.press("]")
+            page.keyboard.press("ArrowRight")
+            page.keyboard.press("Shift+ArrowUp")
+            after = page.evaluate(DRAWN, i)["points"]
+            assert sum(a != b for a, b in zip(before, after)) == 2, (
+                f"figure {i}: the keys moved no point, or more than one"
+            )
+            label = canvas.get_attribute("aria-activedescendant")
+            assert label, "no point is selected for a screen reader"
+            assert page.locator(f"#{label}").text_content().startswith("P")
+            page.keyboard.press("Escape")
+            assert page.evaluate("() => document.activeElement?.tagName") != "CANVAS"
+            # a slider step, by the keyboard
+            sliders = page.locator(".splinelab-live").nth(i).locator("input[type=range]")
+            if sliders.count():
+                sliders.first.focus()
+                page.keyboard.press("ArrowLeft")
+            _agree(page, kernel, i)
+        status = kernel.value("[f.status for f in FIGURES]")
+        assert status == [""] * count, json.dumps(status)
+    finally:
+        kernel.close()
