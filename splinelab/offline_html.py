@@ -4,11 +4,13 @@
 
 runs each lesson top to bottom in a fresh kernel, saves the widgets' state with it, and
 writes ``OUTPUT/<lesson>.html`` (default ``build/offline-html``) with an ``index.html``.
-The pages show every figure and every control as the lesson left them; sliders can be moved
-but nothing recomputes, since there is no kernel. The JavaScript the pages need (the widget
-renderer, ipympl's canvas, RequireJS and MathJax) is copied beside them into ``_static/``,
-so the folder can be zipped, copied to a USB stick or put on any static web server, and
-opened with no network at all.
+The pages show every figure and every control as the lesson left them. The live figures
+(``splinelab.widgets.live``, anywidget widgets) carry their own code and state and keep
+recomputing in the page as points are dragged and sliders moved; the ipympl figures' sliders
+can be moved but nothing recomputes, since there is no kernel. The JavaScript the pages need
+(the widget renderer, anywidget's and ipympl's front ends, RequireJS and MathJax) is copied
+beside them into ``_static/``, so the folder can be zipped, copied to a USB stick or put on
+any static web server, and opened with no network at all.
 
 Those files come from the npm registry, fetched once at pinned versions, checked against the
 registry's sha512 and kept in a cache (``--cache``, default ``~/.cache/splinelab/npm``).
@@ -90,6 +92,16 @@ ASSETS = (
         (("dist/index.js", "jupyter-matplotlib"), ("LICENSE", "jupyter-matplotlib")),
     ),
     Asset(
+        # anywidget's front end (an AMD module), for the live figures (splinelab.widgets.live):
+        # the Python package asks for the same version (anywidget._version), and the figure's
+        # own JavaScript travels in the saved widget state (_esm), loaded from a blob: URL.
+        "anywidget",
+        "0.11.0",
+        "sha512-LHZgW2j5UjyerZSZcO+BtZPXGMSORQV2bUT480hOR5x/BXS8sOradi/71amJfMueSEnKX0dqPwTfsOGHTsyZpQ==",
+        "MIT",
+        (("dist/index.js", "anywidget"), ("LICENSE", "anywidget")),
+    ),
+    Asset(
         # One file with every TeX extension and SVG output: no fonts to fetch.
         "mathjax",
         "3.2.2",
@@ -102,9 +114,11 @@ ASSETS = (
 TEMPLATE = Path(__file__).with_name("_offline_html")
 LESSON = re.compile(r"^\d\d_[\w-]+\.ipynb$")
 BANNER = (
-    "Offline edition: every figure and control shows the state the lesson left it in. "
-    "Nothing recomputes here (there is no Python kernel); to drag points and move sliders, "
-    "open the lesson in JupyterLab or on Binder."
+    "Offline edition, with no Python kernel behind the page. Figures drawn in the page "
+    "(lesson 04's so far) recompute here as you drag their points, press keys or move their "
+    "sliders; only their readouts that need Python keep the saved state. The other "
+    "figures show the state the lesson left them in: to explore them, open the lesson in "
+    "JupyterLab or on Binder."
 )
 
 

@@ -78,7 +78,9 @@ class LiveView(anywidget.AnyWidget):
     side_html = traitlets.Unicode("").tag(sync=True)
     status = traitlets.Unicode("").tag(sync=True)
     status_error = traitlets.Bool(False).tag(sync=True)
-    style = traitlets.Unicode("notebook").tag(sync=True)
+    #: "notebook" or "projector". Not called ``style``: a DOM widget's front end takes its
+    #: ``style`` for a style widget and fails to draw one from a string.
+    look = traitlets.Unicode("notebook").tag(sync=True)
     #: What answering one state costs the kernel (ms): the page spaces its updates by it.
     cost = traitlets.Float(0.0).tag(sync=True)
 
@@ -181,7 +183,7 @@ class LiveFigure:
         self._memory = None
         self.status = ""
         self.error: Exception | None = None
-        self.widget = LiveView(style=self.style)
+        self.widget = LiveView(look=self.style)
         self.widget.controls = self._controls()
         self._publish(readouts=True)
         self.widget.observe(self._on_page, names="revision")

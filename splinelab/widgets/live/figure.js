@@ -317,7 +317,7 @@ class Figure {
       ["change:side_html", () => this.renderSide()],
       ["change:status", () => this.renderStatus()],
       ["change:status_error", () => this.renderStatus()],
-      ["change:style", () => this.applyStyle()],
+      ["change:look", () => this.applyStyle()],
       ["msg:custom", (msg) => {
         if (msg && msg.type === "pong") this.answered();
       }],
@@ -366,7 +366,7 @@ class Figure {
   }
 
   applyStyle() {
-    this.root.classList.toggle(`${NS}-projector`, this.model.get("style") === "projector");
+    this.root.classList.toggle(`${NS}-projector`, this.model.get("look") === "projector");
     if (this.resize()) this.draw();
   }
 
@@ -615,7 +615,7 @@ class Figure {
     const room = Math.max(180, window.innerHeight * (scene.height_share || 0.58) - 40 * rows);
     const h = Math.floor(Math.min(w * (scene.aspect || 0.6), room / rows));
     const ratio = window.devicePixelRatio || 1;
-    const projector = this.model.get("style") === "projector";
+    const projector = this.model.get("look") === "projector";
     this.scale = Math.max(1, Math.min(2.2, (w * cols) / 760)) * (projector ? 1.25 : 1);
     const font = Math.max(projector ? 16 : 12, Math.min(30, 12.5 * this.scale));
     this.root.style.setProperty("--splinelab-font", `${font}px`);
@@ -788,7 +788,7 @@ class Figure {
   }
 
   lineWidth(layer) {
-    const projector = this.model.get("style") === "projector";
+    const projector = this.model.get("look") === "projector";
     return (layer.width || 2) * (projector ? 1.5 : 1) * Math.max(1, this.scale * 0.8);
   }
 
