@@ -10,6 +10,7 @@ formula must be drawn.
 from __future__ import annotations
 
 import base64
+import contextlib
 import hashlib
 import html
 import json
@@ -112,17 +113,55 @@ def test_the_pinned_canvas_front_end_is_the_one_ipympl_asks_for():
     assert [major, minor] == wanted[:2], f"ipympl asks for {js_semver}, pinned {asset.version}"
 
 
-def test_widget_state_is_protocol_2_which_the_pinned_renderer_reads(edition):
-    _, pages, _, _ = edition
-    (renderer,) = [a for a in offline_html.ASSETS if a.name == "@jupyter-widgets/html-manager"]
-    assert renderer.version.startswith("1.")  # html-manager 1.x renders widget protocol 2
-    text = pages[0].read_text()
+def test_the_pinned_live_figure_front_end_is_the_one_anywidget_asks_for():
+    import anywidget
+    from anywidget._version import _ANYWIDGET_SEMVER_VERSION as wanted
+
+    (asset,) = [a for a in offline_html.ASSETS if a.name == "anywidget"]
+    assert asset.version == anywidget.__version__, "the npm and the PyPI package are one release"
+    # the widgets ask for "~0.11.*": the same major and minor version
+    assert wanted.startswith("~"), wanted
+    major, minor, _ = asset.version.split(".")
+    assert wanted[1:].split(".")[:2] == [major, minor], f"anywidget asks for {wanted}"
+    assert ("dist/index.js", "anywidget") in asset.files
+    assert ("LICENSE", "anywidget") in asset.files
+    template = (offline_html.TEMPLATE / "splinelab-offline" / "index.html.j2").read_text()
+    assert '"anywidget": "{{ resources.static }}/anywidget/index"' in template
+
+
+def test_live_figures_carry_their_code_in_the_saved_state_and_blob_urls_are_allowed(edition):
+    output, *_ = edition
+    text = (output / "04_cardinal.html").read_text()
+    state = json.loads(_saved_state(text))["state"]
+    live = [m for m in state.values() if m["model_module"] == "anywidget"]
+    assert len(live) == _explorer_outputs(ROOT / "lessons" / "04_cardinal.ipynb")
+    for model in live:
+        assert model["model_name"] == "AnyModel"
+        assert model["state"]["_view_name"] == "AnyView"
+        assert "export default" in model["state"]["_esm"]  # the figure's own code, inline
+    # anywidget imports that code from a blob: URL: a Content-Security-Policy, if the page
+    # had one, would have to allow it
+    for policy in re.findall(r"Content-Security-Policy[^>]*content=\"([^\"]*)\"", text, re.I):
+        assert "blob:" in policy, policy
+    assert (output / "_static" / "anywidget" / "index.js").is_file()
+    assert "anywidget` 0.11.0 (MIT)" in (output / "_static" / "THIRD-PARTY.md").read_text()
+
+
+def _saved_state(text: str) -> str:
     state = re.search(
         r'<script type="application/vnd.jupyter.widget-state\+json">\s*(\{.*?\})\s*</script>',
         text,
         re.S,
     )
-    assert json.loads(state.group(1))["version_major"] == 2
+    assert state, "no saved widget state"
+    return state.group(1)
+
+
+def test_widget_state_is_protocol_2_which_the_pinned_renderer_reads(edition):
+    _, pages, _, _ = edition
+    (renderer,) = [a for a in offline_html.ASSETS if a.name == "@jupyter-widgets/html-manager"]
+    assert renderer.version.startswith("1.")  # html-manager 1.x renders widget protocol 2
+    assert json.loads(_saved_state(pages[0].read_text()))["version_major"] == 2
 
 
 def test_a_tarball_that_does_not_match_its_pin_is_refused(tmp_path):
@@ -152,55 +191,80 @@ def test_no_lessons_is_a_clear_error(tmp_path):
 
 
 # ------------------------------------------------------------- in the browser, offline
-FIGURES = """() => [...document.querySelectorAll('.jupyter-matplotlib-canvas-div')]
-    .map(div => div.querySelector('canvas'))  // the figure; the second canvas is for zooming
-    .map(c => {
+# The share of a figure's canvas pixels that are ink: ipympl's figures (the first canvas of
+# each; the second is for zooming) and the live figures (all their panels' canvases).
+INK = """(canvases) => {
+    let ink = 0, area = 0;
+    for (const c of canvases) {
         const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-        let ink = 0;
         for (let i = 0; i < data.length; i += 4) {
             if (data[i + 3] > 0 && (data[i] < 200 || data[i + 1] < 200 || data[i + 2] < 200)) ink++;
         }
-        return ink / (c.width * c.height);
-    })"""
+        area += c.width * c.height;
+    }
+    return area ? ink / area : 0;
+}"""
+FIGURES = f"""() => {{
+    const ink = {INK};
+    const canvas = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div')]
+        .map(div => ink([div.querySelector('canvas')]));
+    const live = [...document.querySelectorAll('.splinelab-live')]
+        .map(figure => ink([...figure.querySelectorAll('canvas')]));
+    return canvas.concat(live);
+}}"""
+# Every figure there: ipympl's canvases, and live figures that drew a frame
+DRAWN = (
+    "document.querySelectorAll('.jupyter-matplotlib').length"
+    " + [...document.querySelectorAll('.splinelab-live')]"
+    "     .filter(f => f.__splinelab && f.__splinelab.frames > 0 && f.querySelector('canvas'))"
+    "     .length"
+)
 
 
-def _open_offline(browser, page_path: Path, explorers: int) -> dict:
-    """Open a page from disk with every non-file request aborted; what it drew."""
-    left, failed, errors = [], [], []
+@contextlib.contextmanager
+def _offline_page(browser, page_path: Path, figures: int):
+    """A page opened from disk with every non-file request aborted, once it has drawn
+    ``figures`` figures and its formulas; and what left it (``left``, ``failed``, ``errors``)."""
+    seen: dict = {"left": [], "failed": [], "errors": []}
 
     def only_local_files(route):
         if route.request.url.startswith("file://"):
             route.continue_()
         else:
-            left.append(route.request.url)
+            seen["left"].append(route.request.url)
             route.abort()
 
     context = browser.new_context(viewport={"width": 1200, "height": 900})
     try:
         context.route("**/*", only_local_files)
         page = context.new_page()
-        page.on("requestfailed", lambda request: failed.append(request.url))
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda error: errors.append(str(error)))
+        page.on("requestfailed", lambda request: seen["failed"].append(request.url))
+        page.on("console", lambda m: seen["errors"].append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda error: seen["errors"].append(str(error)))
         page.goto(page_path.as_uri())
         page.wait_for_function(
-            f"document.querySelectorAll('.jupyter-matplotlib').length >= {explorers}"
-            " && document.querySelectorAll('mjx-container').length > 0",
+            f"{DRAWN} >= {figures} && document.querySelectorAll('mjx-container').length > 0",
             timeout=60_000,
         )
         page.wait_for_timeout(500)  # the saved images decode
+        yield page, seen
+    finally:
+        context.close()
+
+
+def _open_offline(browser, page_path: Path, explorers: int) -> dict:
+    """Open a page from disk with every non-file request aborted; what it drew."""
+    with _offline_page(browser, page_path, explorers) as (page, seen):
         return {
-            "left": left,
-            "failed": failed,
-            "errors": errors,
+            **seen,
             "ink": page.evaluate(FIGURES),
             "formulas": page.locator("mjx-container").count(),
             "math_errors": page.locator("mjx-merror").count(),
-            "sliders": page.locator(".widget-slider, .widget-hslider").count(),
+            "sliders": page.locator(
+                ".widget-slider, .widget-hslider, .splinelab-live input[type=range]"
+            ).count(),
             "links": page.eval_on_selector_all("a[href]", "a => a.map(e => e.href)"),
         }
-    finally:
-        context.close()
 
 
 def _assert_nothing_left_the_machine(seen: dict) -> None:
@@ -223,6 +287,104 @@ def test_page_shows_every_figure_with_the_network_blocked(browser, edition, less
     assert all(share > 0.005 for share in ink), f"blank figures: {ink}"
     if explorers:
         assert seen["sliders"] > 0
+
+
+# What the page's first live figure drew: its points, frames, selected point and pixels
+LIVE = """() => {
+    const figure = document.querySelector('.splinelab-live').__splinelab;
+    let hash = 0;
+    for (const canvas of figure.root.querySelectorAll('canvas')) {
+        const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+        for (let i = 0; i < data.length; i++) hash = (Math.imul(hash, 31) + data[i]) | 0;
+    }
+    return {points: Array.from(figure.P.data), frames: figure.frames, hash,
+            selected: figure.selected, params: figure.params};
+}"""
+SAVED_STATE_NOTE = "from the saved state (no Python here)"
+
+
+@pytest.mark.browser
+def test_live_figures_recompute_in_the_page_with_the_network_blocked(browser, edition):
+    output, *_ = edition
+    lesson = ROOT / "lessons" / "04_cardinal.ipynb"
+    figures = _explorer_outputs(lesson)
+    with _offline_page(browser, output / "04_cardinal.html", figures) as (page, seen):
+        # every live figure drew its canvases, with ink on them
+        live = page.locator(".splinelab-live")
+        assert live.count() == figures
+        ink = page.evaluate(
+            f"() => [...document.querySelectorAll('.splinelab-live')]"
+            f".map(f => ({INK})([...f.querySelectorAll('canvas')]))"
+        )
+        assert all(share > 0.005 for share in ink), f"blank live figures: {ink}"
+
+        # the mouse drags a point of the first figure: up and to the right
+        figure = live.first
+        canvas = figure.locator("canvas[tabindex]").first
+        canvas.scroll_into_view_if_needed()
+        before = page.evaluate(LIVE)
+        i = 1
+        x, y = page.evaluate(
+            """(i) => {
+                const figure = document.querySelector('.splinelab-live').__splinelab;
+                const panel = (figure.scene.drag_panels || [0])[0];
+                const [x, y] = figure.pixel(panel, figure.P.data[2 * i], figure.P.data[2 * i + 1]);
+                const box = figure.panels[panel].canvas.getBoundingClientRect();
+                return [box.left + x, box.top + y];
+            }""",
+            i,
+        )
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + 40, y - 25, steps=5)
+        page.mouse.up()
+        page.wait_for_timeout(200)
+        dragged = page.evaluate(LIVE)
+        assert dragged["points"][2 * i] > before["points"][2 * i] + 1e-6, "not dragged right"
+        assert dragged["points"][2 * i + 1] > before["points"][2 * i + 1] + 1e-6, "not up"
+        assert [p for k, p in enumerate(dragged["points"]) if k // 2 != i] == [
+            p for k, p in enumerate(before["points"]) if k // 2 != i
+        ], "only the dragged point moves"
+        assert dragged["frames"] > before["frames"]
+        assert dragged["hash"] != before["hash"], "the canvas was not redrawn"
+
+        # a slider of the figure recomputes it
+        name, slider_id, further = page.evaluate(
+            """() => {
+                const figure = document.querySelector('.splinelab-live').__splinelab;
+                const [name, {input}] = Object.entries(figure.inputs)
+                    .find(([, {c}]) => c.kind === 'slider' && c.page);
+                const up = Number(input.value) < Number(input.max);
+                const further = up ? 'ArrowRight' : 'ArrowLeft';
+                return [name, input.id, further];
+            }"""
+        )
+        figure.locator(f"#{slider_id}").focus()
+        for _ in range(5):
+            page.keyboard.press(further)
+        page.wait_for_timeout(200)
+        slid = page.evaluate(LIVE)
+        assert slid["params"][name] != dragged["params"][name], f"the slider left {name}"
+        assert slid["frames"] > dragged["frames"]
+        assert slid["hash"] != dragged["hash"], "the slider did not redraw the figure"
+
+        # the keyboard: Tab to the canvas, ] picks the next point, → moves it right
+        canvas.focus()
+        page.keyboard.press("]")
+        picked = page.evaluate(LIVE)["selected"]
+        assert picked is not None
+        page.keyboard.press("ArrowRight")
+        page.wait_for_timeout(200)
+        keyed = page.evaluate(LIVE)
+        assert keyed["points"][2 * picked] > slid["points"][2 * picked], "→ did not move it"
+        assert keyed["points"][2 * picked + 1] == pytest.approx(slid["points"][2 * picked + 1])
+        assert keyed["hash"] != slid["hash"]
+
+        # the readouts only Python computes say where their values come from
+        note = figure.locator(".splinelab-live-note").first
+        note.wait_for(timeout=10_000)
+        assert SAVED_STATE_NOTE in note.inner_text()
+    _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 
 @pytest.mark.browser
