@@ -556,6 +556,7 @@ MEASURE_EXPLORERS = """() => {
     return [...document.querySelectorAll('.splinelab-explorer')].map((root, index) => {
         if (!shown(root)) return null;
         const canvas = root.querySelector('.jupyter-matplotlib-canvas-div canvas')
+            ?? root.querySelector('.splinelab-live-panels')  // a live figure's panels
             ?? root.querySelector('canvas');
         const controls = [...root.querySelectorAll(CONTROLS)].filter(shown)
             .filter(e => e.closest('.jupyter-matplotlib-toolbar') === e
