@@ -46,7 +46,7 @@ def _lesson(lab) -> tuple:
     lesson = nbformat.read(ROOT / "lessons" / "04_cardinal.ipynb", as_version=4)
     figures = [c for c in lesson.cells if c.cell_type == "code" and "sw.explore_" in c.source]
     for cell in figures:  # name each figure: the kernel is asked about it by name
-        cell.source = "figure = " + cell.source
+        cell.source = cell.source.replace("sw.explore_", "figure = sw.explore_", 1)
         cell.source += "\nFIGURES.append(figure)\nfigure"
     setup = next(c for c in lesson.cells if c.cell_type == "code")
     setup.source += (

@@ -12,6 +12,7 @@ const NS = "splinelab-live";
 const SYNC_MIN_MS = 150; // the shortest interval between two updates for the kernel
 const KERNEL_SHARE = 0.05; // the kernel's busy share at most, while a student drags
 const OFFLINE_AFTER_MS = 2500; // no answer by then: this page has no kernel
+const CONTROL_KEYS = new Set(["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "Home", "End", "PageUp", "PageDown"]);
 
 function el(tag, attrs = {}, children = []) {
   const node = document.createElement(tag);
@@ -123,6 +124,14 @@ class Figure {
 
   buildControls() {
     this.controlBar.replaceChildren();
+    if (!this.controlKeys) {
+      // a control's own keys (the arrows of a slider) stay with it: the notebook and the
+      // slideshow, listening on the page, must not also turn them into a cell or a slide
+      this.controlKeys = (e) => {
+        if (CONTROL_KEYS.has(e.key)) e.stopPropagation();
+      };
+      this.controlBar.addEventListener("keydown", this.controlKeys);
+    }
     this.inputs = {};
     for (const c of this.model.get("controls")) {
       const id = `${NS}-${Math.random().toString(36).slice(2)}`;
@@ -516,6 +525,7 @@ class Figure {
       this.announce();
       this.draw();
       e.preventDefault();
+      e.stopPropagation();
       return;
     }
     const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
@@ -528,11 +538,13 @@ class Figure {
       clearTimeout(this.keyTimer);
       this.keyTimer = setTimeout(() => this.announce(), 400);
       e.preventDefault();
+      e.stopPropagation();
       return;
     }
     if ((e.key === "Delete" || e.key === "Backspace") && this.scene.editable && this.selected !== null) {
       this.model.send({ type: "remove", index: this.selected });
       e.preventDefault();
+      e.stopPropagation();
     }
   }
 
@@ -617,7 +629,7 @@ class Figure {
     const visible = this.visibleHeight();
     const drawn = this.panels.reduce((sum, p, i) => sum + (i % cols === 0 ? p.canvas.getBoundingClientRect().height : 0), 0);
     const others = this.root.getBoundingClientRect().height - drawn;
-    const room = Math.max(200 * rows, visible - others - 16);
+    const room = Math.max(200 * rows, visible - others - 40);
     const h = Math.floor(Math.max(160, Math.min(w * (scene.aspect || 0.6), room / rows)));
     const ratio = window.devicePixelRatio || 1;
     const projector = this.model.get("look") === "projector";
@@ -627,7 +639,11 @@ class Figure {
     let changed = false;
     for (const panel of this.panels) {
       const c = panel.canvas;
-      if (c.width !== Math.round(w * ratio) || c.height !== Math.round(h * ratio)) {
+      const now = c.getBoundingClientRect();
+      // a change of a pixel or two (a scroll bar coming and going) is not followed: no
+      // resize loop
+      const same = Math.abs(now.width - w) <= 2 && Math.abs(now.height - h) <= 2 && c.width > 300;
+      if (!same && (c.width !== Math.round(w * ratio) || c.height !== Math.round(h * ratio))) {
         c.width = Math.round(w * ratio);
         c.height = Math.round(h * ratio);
         c.style.width = `${w}px`;
