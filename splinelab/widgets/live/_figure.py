@@ -402,6 +402,7 @@ class LiveFigure:
     # ----------------------------------------------------------------- the page
     def _on_page(self, change) -> None:
         """The page drew a new state: take it, answer with the readouts."""
+        start = time.perf_counter()
         view = self.widget
         try:
             points = np.array(view.points, dtype=float).reshape(-1, 2)
@@ -425,7 +426,9 @@ class LiveFigure:
                 view.scene = self.current_scene
             view.kernel_readouts = [[k, format_readout(v)] for k, v in self._readouts.items()]
             view.side_html = self._side
-            view.cost = self._cost
+            # the whole answer, checks and messages included: the page spaces its updates
+            # by it, so that a dragging student keeps the kernel busy 5 % of the time
+            view.cost = 1000.0 * (time.perf_counter() - start)
             view.computed = change.new
 
     def _on_message(self, _widget, content, _buffers) -> None:

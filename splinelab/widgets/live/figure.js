@@ -1039,9 +1039,74 @@ class Figure {
   }
 }
 
+// Once per page: when the slideshow (jupyterlab-slideshow) ends, give the lecturer back
+// the notebook as it was. The slideshow collapses both sidebars when it starts and leaves
+// them so, and the notebook shows its top: the sidebars open at the start are noted and
+// their tabs pressed again, and the cell of the slide last shown is brought to the top
+// until the lecturer scrolls, clicks or types. Each figure notes its notebook panel.
+function watchDeck() {
+  if (window.splinelabDeck || typeof MutationObserver === "undefined") return window.splinelabDeck;
+  const watch = (window.splinelabDeck = { open: [], panel: null });
+  watch.note = (target) => {
+    if (!target || target.splinelabDeckNoted) return;
+    target.splinelabDeckNoted = true;
+    new MutationObserver(() => {
+      if (target.classList.contains("jp-Deck")) watch.panel = target;
+    }).observe(target, { attributes: true, attributeFilter: ["class"] });
+  };
+  const press = (tab) => {
+    const b = tab.getBoundingClientRect();
+    const at = { bubbles: true, cancelable: true, button: 0, isPrimary: true, pointerId: 1, clientX: b.left + b.width / 2, clientY: b.top + b.height / 2 };
+    tab.dispatchEvent(new PointerEvent("pointerdown", at));
+    document.dispatchEvent(new PointerEvent("pointerup", at));
+  };
+  const back = (shown) => {
+    const cell = shown && shown.querySelector(".jp-Cell.jp-mod-active");
+    const area = cell && cell.closest(".jp-WindowedPanel-outer");
+    if (!area) return;
+    const align = () => {
+      area.scrollTop += cell.getBoundingClientRect().top - area.getBoundingClientRect().top;
+    };
+    const keep = new ResizeObserver(align);
+    const events = ["wheel", "pointerdown", "keydown", "touchstart"];
+    const end = () => {
+      keep.disconnect();
+      events.forEach((name) => window.removeEventListener(name, end, true));
+    };
+    events.forEach((name) => window.addEventListener(name, end, true));
+    keep.observe(area.firstElementChild || area);
+    align();
+    setTimeout(end, 5000);
+  };
+  new MutationObserver(() => {
+    const presenting = document.body.dataset.jpDeckMode === "presenting";
+    if (presenting && !watch.presenting) {
+      watch.open = [...document.querySelectorAll(".jp-SideBar .lm-TabBar-tab.lm-mod-current")]
+        .map((tab) => tab.dataset.id)
+        .filter(Boolean);
+    } else if (!presenting && watch.presenting) {
+      const shown = watch.panel;
+      setTimeout(() => {
+        for (const id of watch.open) {
+          const tab = document.querySelector(`.jp-SideBar .lm-TabBar-tab[data-id=${JSON.stringify(id)}]`);
+          if (tab && !tab.classList.contains("lm-mod-current")) press(tab);
+        }
+        back(shown);
+      }, 150);
+    }
+    watch.presenting = presenting;
+  }).observe(document.body, { attributes: true, attributeFilter: ["data-jp-deck-mode"] });
+  watch.presenting = document.body.dataset.jpDeckMode === "presenting";
+  return watch;
+}
+
 export default {
   render({ model, el: root }) {
     const figure = new Figure(model, root);
+    const deck = watchDeck();
+    const note = () => deck && deck.note(root.closest(".jp-NotebookPanel") || root.closest(".jp-Deck"));
+    note();
+    requestAnimationFrame(note); // once the view is in the page
     root.__splinelab = figure; // tests read the state the page drew
     return () => figure.destroy();
   },
