@@ -618,7 +618,10 @@ class Figure {
     // each canvas fills its share of the output area's width, in CSS pixels, and the
     // figure with its controls and readouts fits the window's height
     const width = this.panelsBox.clientWidth || this.root.clientWidth;
-    if (!width) return false;
+    this.ratio = this.ratio || window.devicePixelRatio || 1;
+    this.scale = this.scale || 1;
+    this.font = this.font || 13;
+    if (!width) return false; // not in the page yet: the resize observer calls again
     const scene = this.scene;
     const cols = scene.cols || 1;
     const rows = Math.ceil(scene.panels.length / cols);
@@ -961,6 +964,7 @@ class Figure {
       const texts = layer.text || [];
       for (let i = 0; i < a.rows && i < texts.length; i++) {
         const [x, y] = this.pixel(index, a.data[2 * i], a.data[2 * i + 1]);
+        if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
         const tw = ctx.measureText(texts[i]).width, th = font * 1.1;
         let best = null, bestCost = Infinity;
         for (const [dx, dy] of directions) {
@@ -979,6 +983,7 @@ class Figure {
             }
           }
         }
+        if (best === null) continue;
         placed.push(best);
         ctx.fillStyle = "rgba(255,255,255,0.75)";
         ctx.fillRect(best[0] - 2, best[1], best[2] - best[0] + 4, best[3] - best[1]);
