@@ -18,6 +18,7 @@ import splinelab as sl
 from splinelab import plotting
 from splinelab.geometry import one_sided_derivatives
 from splinelab.widgets import lessons_cardinal as lc
+from splinelab.widgets.lessons_hermite import explore_hermite, hermite
 from splinelab.widgets.live import curve_map, evaluate_scene, linear_map
 from splinelab.widgets.live._scene import coefficients
 
@@ -37,6 +38,7 @@ def close(a, b, rtol=1e-12) -> bool:
 
 
 FACTORIES = {
+    "hermite": lambda p, rng: explore_hermite(p[:4], t=float(rng.uniform(0, 1)), comb=True),
     "cardinal": lambda p, rng: lc.explore_cardinal(
         p,
         k=float(rng.uniform(-0.5, 1.5)),
@@ -67,10 +69,9 @@ def states(name: str, count: int = 24):
         memory = None
         if name == "local":  # a drag from this state: the moved segments light up
             figure.remember_drag()
-            memory = figure._memory
+            memory = figure.drag_baseline
             i = int(rng.integers(0, figure.points.shape[0]))
             figure.move_point(i, figure.points[i] + rng.normal(0, 1, 2))
-            figure._memory = memory
         out.append((figure, memory))
     return out
 
@@ -313,3 +314,36 @@ def test_reset_and_repr_and_the_static_image():
     assert bundle["image/png"]
     assert "application/vnd.jupyter.widget-view+json" in bundle
     assert "text/html" not in bundle  # nbval would compare it
+
+
+def test_a_hermite_segment_with_draggable_handles_is_one_small_module():
+    """The base carries a new figure: one module of at most about 100 lines, drawing the
+    core's segment, using no private name of the base."""
+    import inspect
+
+    from splinelab.widgets import lessons_hermite
+
+    source = inspect.getsource(lessons_hermite)
+    assert len(source.splitlines()) <= 100
+    p = random_points(4)
+    figure = explore_hermite(p, t=0.3)
+    segment = hermite(p)
+    assert close(figure.layer("curve"), segment(np.linspace(0.0, 1.0, 129)))
+    assert close(figure.layer("velocity"), segment.derivative(0.3)[None])
+    assert close(figure.layer("velocity", "from"), segment(0.3)[None])
+    assert close(segment.derivative(0.0), 3 * (p[1] - p[0]))  # the handle is m_0 / 3
+
+
+@pytest.mark.parametrize("module", ["lessons_cardinal", "lessons_hermite"])
+def test_lesson_modules_use_no_private_name_of_the_base(module):
+    import importlib
+    import inspect
+    import re
+
+    from splinelab.widgets.live._figure import LiveFigure
+
+    base = set(re.findall(r"self\.(_\w+)", inspect.getsource(LiveFigure)))
+    assert {"_points", "_params", "_memory"} <= base  # the test sees the base's state
+    source = inspect.getsource(importlib.import_module(f"splinelab.widgets.{module}"))
+    used = set(re.findall(r"self\.(_\w+)", source))
+    assert not used & base, sorted(used & base)

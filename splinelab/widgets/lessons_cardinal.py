@@ -245,8 +245,8 @@ class CatmullRomExplorer(LiveFigure):
     @property
     def curve(self) -> CardinalSpline:
         """The spline drawn, from the core."""
-        p = self._params
-        return CardinalSpline(self._points, p["k"], p["ends"], p["closed"])
+        p = self.params
+        return CardinalSpline(self.points, p["k"], p["ends"], p["closed"])
 
 
 def explore_cardinal(
@@ -649,7 +649,7 @@ class EndsExplorer(LiveFigure):
     def curves(self) -> list:
         """The four splines drawn, in the order of :data:`PANELS`."""
         return [
-            CardinalSpline(self._points, self._params["k"], ends, closed)
+            CardinalSpline(self.points, self.params["k"], ends, closed)
             for _, ends, closed in PANELS
         ]
 

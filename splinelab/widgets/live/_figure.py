@@ -527,7 +527,13 @@ class LiveFigure:
         }
 
     def end_drag(self) -> None:
+        """End a drag begun with :meth:`remember_drag`."""
         self._memory = None
+
+    @property
+    def drag_baseline(self) -> dict | None:
+        """The curves' coefficients when the current drag began (None outside a drag)."""
+        return self._memory
 
     # ----------------------------------------------------------------- display
     def to_png(self) -> bytes:

@@ -74,7 +74,8 @@ def curve_map(
     """A curve of the scene: the linear map from ``n`` points to its coefficients.
 
     ``make(points, **values)`` builds the core's curve (a piecewise polynomial with
-    ``coefficients`` of shape ``(degree + 1, S, d)`` and uniform segments in ``t``); it is
+    ``coefficients`` of shape ``(degree + 1, S, d)`` and uniform segments in ``t``, or one
+    polynomial with ``coefficients`` of shape ``(degree + 1, d)``); it is
     called on the identity, so the curve's coefficients are the map's columns. Page
     parameters in ``linear`` (name → a value to check linearity at) become one term each.
     Each segment keeps only the points it depends on (local support).
@@ -83,7 +84,9 @@ def curve_map(
     eye = np.eye(n)
 
     def coefficient_map(**values):
-        return np.asarray(make(eye, **values).coefficients, dtype=float)  # (deg+1, S, n)
+        coefficients = np.asarray(make(eye, **values).coefficients, dtype=float)
+        # (deg+1, S, n); one polynomial, (deg+1, n), is a curve of one segment
+        return coefficients[:, None, :] if coefficients.ndim == 2 else coefficients
 
     terms = _terms(coefficient_map, linear)
     degree = terms[0][0].shape[0] - 1
