@@ -5,8 +5,9 @@
 One JupyterLab server and one headless Chromium (Debian's, as in the browser tests) run,
 in one session:
 
-* lesson 04's cardinal explorer (``sw.explore_cardinal(points, k=0.5)``, the lesson's
-  cell): one press of → or ← on the k slider and on the t slider, and one mouse step of
+* the kernel-drawn cardinal explorer (``explorers.CardinalExplorer(points, k=0.5)``
+  with lesson 04's points; lesson 04's own figures are drawn in the page now, see
+  ``bench_live.py``): one press of → or ← on the k slider and on the t slider, and one mouse step of
   a drag of P₃ under way (after its first step);
 * the bare baseline: an ipympl figure of the same size with the same curve, a
   FloatSlider whose observer calls ``set_data`` and ``draw_idle``;
@@ -157,7 +158,10 @@ def _lesson_explorer_cell() -> str:
     """Lesson 04's cardinal explorer cell, its explorer kept as ``ex``."""
     lesson = nbformat.read(ROOT / "lessons" / "04_cardinal.ipynb", as_version=4)
     (source,) = [c.source for c in lesson.cells if "sw.explore_cardinal(" in c.source]
-    return source.replace("sw.explore_cardinal(", "ex = sw.explore_cardinal(") + "\nex"
+    source = source.replace(
+        "sw.explore_cardinal(", "ex = sw.explorers.CardinalExplorer("
+    )  # the kernel-drawn explorer, with the lesson's points
+    return source + "\nex"
 
 
 def _notebooks(folder: Path) -> tuple[Path, Path]:

@@ -2,7 +2,8 @@
 
     python tests/benchmarks/bench_explorers.py [--repeat 30] [--before PATH]
 
-A lesson-sized figure: lesson 04's ``explore_cardinal`` (a curve of 256 samples, its
+A lesson-sized figure: the kernel-drawn cardinal explorer (``explorers.CardinalExplorer``,
+what lesson 04 showed before its figures moved to the page; a curve of 256 samples, its
 control polygon, the knot tangents, the Bézier handles of one segment, the comb, the
 ``c(t)`` cursor), rendered with Agg. Measured with the explorers' public interface only,
 so that the same script measures another checkout (``--before``, e.g. a clone of main):
@@ -60,7 +61,7 @@ def _measure(repeat: int) -> dict:
     from matplotlib.backend_bases import MouseEvent
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    from splinelab.widgets import explore_cardinal
+    from splinelab.widgets.explorers import CardinalExplorer as explore_cardinal
 
     points = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0], [7.0, 2.5]])
 
