@@ -13,7 +13,7 @@ import numpy as np
 from .. import plotting
 from ..hermite import CubicHermite
 from ._controls import Slider, Toggle
-from .live import LiveFigure, curve_map, linear_map
+from .live import LiveFigure, arrows, curve_map, labels, line, linear_map, markers
 
 __all__ = ["HermiteExplorer", "explore_hermite"]
 
@@ -29,90 +29,44 @@ def hermite(points) -> CubicHermite:
 class HermiteExplorer(LiveFigure):
     """Drag the end points and the tangent handles; ``t`` moves ``c(t)`` and ``c'(t)/3``."""
 
-    parameters = (
-        Slider("t", 0.0, 1.0, 0.01, 0.5, "t"),
-        Toggle("comb", False, "curvature comb"),
-    )
+    parameters = (Slider("t", 0.0, 1.0, 0.01, 0.5, "t"), Toggle("comb", False, "curvature comb"))
     page_parameters = ("t", "comb")
     min_points = max_points = 4
 
     def scene(self, n, params):
-        tangents = linear_map(lambda p: 3.0 * np.array([p[1] - p[0], p[3] - p[2]]), n)
         at = {"op": "at", "curve": "c", "t": {"param": "t"}}
+        velocity = {**at, "order": 1}
+        tangents = linear_map(lambda p: 3.0 * np.array([p[1] - p[0], p[3] - p[2]]), n)
+        comb = {"op": "comb", "curve": "c", "count": 81}
         return {
-            "panels": [
-                {
-                    "title": "a cubic Hermite segment: drag the handles",
-                    "aria": "a cubic Hermite segment",
-                }
-            ],
+            "panels": [{"title": "a cubic Hermite segment: drag the handles"}],
             "aspect": 0.55,
             "curves": {"c": curve_map(hermite, n)},
             "point_names": ["P₀", "H₀ (handle of P₀)", "H₁ (handle of P₁)", "P₁"],
             "layers": [
-                {
-                    "name": "comb",
-                    "kind": "line",
-                    "group": 2,
-                    "when": "comb",
-                    "width": 1,
-                    "color": C["comb"],
-                    "at": {"op": "comb", "curve": "c", "count": 81},
-                },
-                {
-                    "name": "handles",
-                    "kind": "line",
-                    "group": 2,
-                    "color": C["tangent"],
-                    "width": 1.5,
-                    "dash": [5, 3],
-                    "at": linear_map(lambda p: p, n),
-                },
-                {
-                    "name": "curve",
-                    "kind": "line",
-                    "color": C["curve"],
-                    "width": 3,
-                    "z": 2,
-                    "at": {"op": "sample", "curve": "c", "per": 128},
-                },
-                {
-                    "name": "velocity",
-                    "kind": "arrows",
-                    "from": at,
-                    "scale": 1 / 3,
-                    "color": C["cursor"],
-                    "z": 3,
-                    "at": {**at, "order": 1},
-                },
-                {
-                    "name": "cursor",
-                    "kind": "markers",
-                    "color": C["cursor"],
-                    "edge": "#000",
-                    "size": 6,
-                    "z": 4,
-                    "extent": False,
-                    "at": at,
-                },
-                {
-                    "name": "labels",
-                    "kind": "labels",
-                    "text": ["P₀", "H₀", "H₁", "P₁"],
-                    "at": {"op": "points"},
-                },
+                line("comb", comb, group=2, when="comb", width=1, color=C["comb"]),
+                line("handles", {"op": "points"}, group=2, color=C["tangent"], dash=[5, 3]),
+                line(
+                    "curve",
+                    {"op": "sample", "curve": "c", "per": 128},
+                    color=C["curve"],
+                    width=3,
+                    z=2,
+                ),
+                arrows("velocity", at, velocity, 1 / 3, color=C["cursor"], z=3),
+                markers("cursor", at, color=C["cursor"], edge="#000", size=6, extent=False),
+                labels("labels", {"op": "points"}, ["P₀", "H₀", "H₁", "P₁"]),
             ],
             "readouts": [
                 {"name": "t", "param": "t"},
                 {"name": "c(t)", "value": at},
-                {"name": "c′(t)", "value": {**at, "order": 1}},
+                {"name": "c′(t)", "value": velocity},
                 {"name": "tangents m₀, m₁ = 3(H₀ − P₀), 3(P₁ − H₁)", "value": tangents},
             ],
         }
 
     def readouts(self, points, params):
-        segment = hermite(points)
-        speed = np.hypot(*segment.derivative(np.linspace(0.0, 1.0, 201)).T)
+        speed = np.hypot(*hermite(points).derivative(np.linspace(0.0, 1.0, 201)).T)
         return {"slowest speed |c′|": float(speed.min())}
 
 

@@ -13,13 +13,17 @@ A new figure is one class: its ``parameters`` (which of them the page computes:
 """
 
 from ._figure import Button, LiveFigure, LiveView, format_readout
-from ._scene import curve_map, evaluate_scene, linear_map
+from ._scene import arrows, curve_map, evaluate_scene, labels, line, linear_map, markers
 
 __all__ = [
     "LiveFigure",
     "LiveView",
     "Button",
     "curve_map",
+    "line",
+    "markers",
+    "arrows",
+    "labels",
     "linear_map",
     "evaluate_scene",
     "format_readout",

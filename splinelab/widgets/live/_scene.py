@@ -32,6 +32,10 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "line",
+    "markers",
+    "arrows",
+    "labels",
     "encode",
     "decode",
     "curve_map",
@@ -121,6 +125,33 @@ def linear_map(make: Callable[..., Any], n: int, linear: dict[str, float] | None
     eye = np.eye(n)
     terms = _terms(lambda **values: np.asarray(make(eye, **values), dtype=float), linear or {})
     return {"op": "lin", "terms": [{"m": encode(m), "p": p} for m, p in terms]}
+
+
+# --------------------------------------------------------------------------- layers
+def line(name: str, at: dict, **style) -> dict:
+    """A layer of polylines through the rows of ``at`` (``group=g``: one every g rows).
+
+    Style keys: ``color``, ``width`` (px), ``dash`` (px list), ``alpha``, ``closed``, ``z``
+    (drawing order), ``panel``, ``when`` (a toggle parameter that shows it), ``extent``
+    (False: the view need not hold it).
+    """
+    return {"name": name, "kind": "line", "at": at, **style}
+
+
+def markers(name: str, at: dict, **style) -> dict:
+    """A layer of markers at the rows of ``at`` (``marker``: "o", "s", "D"; ``size``,
+    ``hollow``, ``edge``, and the keys of :func:`line`)."""
+    return {"name": name, "kind": "markers", "at": at, **style}
+
+
+def arrows(name: str, base: dict, vectors: dict, scale: float = 1.0, **style) -> dict:
+    """A layer of arrows from the rows of ``base`` to ``base + scale * vectors``."""
+    return {"name": name, "kind": "arrows", "from": base, "at": vectors, "scale": scale, **style}
+
+
+def labels(name: str, at: dict, text, **style) -> dict:
+    """Labels ``text`` beside the rows of ``at``, placed where they overlap least."""
+    return {"name": name, "kind": "labels", "at": at, "text": list(text), **style}
 
 
 # --------------------------------------------------------------------------- the interpreter
