@@ -118,8 +118,17 @@ def drag_step(page, kernel, selector: str, step: int) -> float:
     page.mouse.down()
     page.mouse.move(start[0] + step / 2, start[1] - step / 2)
     _settle(page, selector)
+    if selector == ".bench-live" and not page.evaluate(
+        "() => document.querySelector('.bench-live').__splinelab.drag !== null"
+    ):
+        page.mouse.up()
+        raise RuntimeError(f"the press at {start} took no point of the live figure")
+    # t0 is the pointer event (a live figure's press cancels the mouse events that follow)
     ms = _measure(
-        page, selector, ["mousemove"], lambda: page.mouse.move(start[0] + step, start[1] - step)
+        page,
+        selector,
+        ["pointermove", "mousemove"],
+        lambda: page.mouse.move(start[0] + step, start[1] - step),
     )
     page.mouse.up()
     _settle(page, selector)
