@@ -18,9 +18,9 @@ drag under way, an arrow key on the figure (the live one moves its selected poin
 arrow key on the k slider. The subjects take turns, round after round (a change of load
 on a shared machine hits all alike): read the medians and the ratios to the bare press.
 
-Then each explorer is dragged continuously for ``--drag-seconds`` (a pointer step every
-16 ms): the benchmark counts the pointer events and the frames drawn, and the CPU time
-the kernel spent meanwhile (its share of one core).
+Then each explorer is dragged continuously for ``--drag-seconds`` (pointer steps as fast
+as the browser takes them): the benchmark counts the pointer events and the frames drawn,
+and the CPU time the kernel spent meanwhile (its share of one core).
 
 Targets (issue 20): drag step, key press and slider step of the live figure at most 0.1×
 the bare figure's slider press; every pointer event of a drag drawn; the kernel at most
@@ -162,11 +162,11 @@ def continuous_drag(page, kernel, selector: str, seconds: float) -> dict:
     page.mouse.move(*start)
     page.mouse.down()
     steps = 0
-    while time.perf_counter() - wall < seconds:
-        steps += 1
-        phase = (steps % 60) / 60 * 2 * math.pi  # round and round, 40 by 25 px
-        page.mouse.move(start[0] + 40 * (1 - math.cos(phase)), start[1] - 25 * math.sin(phase))
-        page.wait_for_timeout(16)
+    while time.perf_counter() - wall < seconds:  # as fast as the browser takes them
+        steps += 4
+        phase = (steps % 240) / 240 * 2 * math.pi  # round and round, 40 by 25 px
+        x, y = start[0] + 40 * (1 - math.cos(phase)), start[1] - 25 * math.sin(phase)
+        page.mouse.move(x, y, steps=4)
     page.mouse.up()
     elapsed = time.perf_counter() - wall
     wait_idle(page)
