@@ -91,6 +91,8 @@ def test_every_figure_of_lesson_04_draws_the_kernels_state(lab, page):
     rng = np.random.default_rng(4)
     try:
         assert page.evaluate(f"() => {FIGURES}.length") == count
+        # with a kernel, a figure waits for its answers: it never says it has none
+        assert page.evaluate(f"() => {FIGURES}.map(f => f.offline)") == [False] * count
         for i in range(count):
             page.evaluate(f"(i) => {FIGURES}[i].root.scrollIntoView()", i)
             wait_idle(page)

@@ -383,7 +383,7 @@ def test_live_figures_recompute_in_the_page_with_the_network_blocked(browser, ed
         # the readouts only Python computes say where their values come from
         note = figure.locator(".splinelab-live-note").first
         note.wait_for(timeout=10_000)
-        assert SAVED_STATE_NOTE in note.inner_text()
+        assert SAVED_STATE_NOTE in note.inner_text(), "the page did not know it has no kernel"
     _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 

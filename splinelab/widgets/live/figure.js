@@ -246,6 +246,14 @@ class Figure {
   }
 
   ping() {
+    // a page without a kernel (the offline edition's widget manager has none) knows at
+    // once; elsewhere the kernel's first answer to a ping says it is there
+    const manager = this.model.widget_manager;
+    if (manager && !("kernel" in manager)) {
+      this.offline = true;
+      this.renderReadouts();
+      return;
+    }
     this.model.send({ type: "ping" });
     setTimeout(() => {
       if (!this.kernelSeen) {
