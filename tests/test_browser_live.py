@@ -1,6 +1,6 @@
-"""Lesson 04's live figures in JupyterLab in Chromium: what the page drew is the core's.
+"""The lessons' live figures in JupyterLab in Chromium: what the page drew is the core's.
 
-For every figure of the lesson: after mouse drags, keyboard moves and slider steps, the
+For every figure of every lesson in ``LIVE_LESSONS``: after mouse drags, keyboard moves and slider steps, the
 arrays the page drew equal the kernel's layers at the kernel's state to 1e-12 (relative),
 and the kernel ends with the page's points; every pointer event of a drag is drawn; the
 keyboard selects and moves points, Esc hands the keys back, a mouse drag takes no focus.
@@ -16,6 +16,9 @@ import pytest
 from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 
 pytestmark = pytest.mark.browser
+
+#: the lessons whose figures are all live (drawn in the page)
+LIVE_LESSONS = ["04_cardinal"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
@@ -42,8 +45,8 @@ WHERE = f"""([i, j]) => {{
 }}"""
 
 
-def _lesson(lab) -> tuple:
-    lesson = nbformat.read(ROOT / "lessons" / "04_cardinal.ipynb", as_version=4)
+def _lesson(lab, name: str) -> tuple:
+    lesson = nbformat.read(ROOT / "lessons" / f"{name}.ipynb", as_version=4)
     figures = [c for c in lesson.cells if c.cell_type == "code" and "sw.explore_" in c.source]
     for cell in figures:  # name each figure: the kernel is asked about it by name
         cell.source = cell.source.replace("sw.explore_", "figure = sw.explore_", 1)
@@ -57,7 +60,7 @@ def _lesson(lab) -> tuple:
         "    return {'points': f.points.ravel().tolist(), 'layers': {n: {k: v.ravel().tolist()"
         " for k, v in layer.items()} for n, layer in layers.items()}}"
     )
-    path = lab.folder_for("live") / "live.ipynb"
+    path = lab.folder_for(f"live-{name}") / "live.ipynb"
     nbformat.write(lesson, path)
     return path, len(figures)
 
@@ -83,8 +86,9 @@ def _agree(page, kernel, i: int) -> None:
             )  # fmt: skip
 
 
-def test_every_figure_of_lesson_04_draws_the_kernels_state(lab, page):
-    path, count = _lesson(lab)
+@pytest.mark.parametrize("name", LIVE_LESSONS)
+def test_every_figure_draws_the_kernels_state(lab, page, name):
+    path, count = _lesson(lab, name)
     open_in_lab(page, lab, path)
     run_all(page, explorers=count)
     kernel = lab.kernel(path)

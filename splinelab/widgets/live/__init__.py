@@ -10,10 +10,24 @@
 A new figure is one class: its ``parameters`` (which of them the page computes:
 ``page_parameters``), its ``scene(n, params)`` (panels, curves, layers) and the
 ``readouts(points, params)`` that need the core.
+
+A panel is drawn at equal scale unless it says ``"equal": False`` (a graph against
+``t``, bars); ``"limits": [x0, x1, y0, y1]`` fixes what it names (``None``: from the
+data), ``"xlabel"`` and ``"ylabel"`` name its axes.
 """
 
 from ._figure import Button, LiveFigure, LiveView, format_readout
-from ._scene import arrows, curve_map, evaluate_scene, labels, line, linear_map, markers
+from ._scene import (
+    arrows,
+    bars,
+    curve_map,
+    evaluate_scene,
+    fill,
+    labels,
+    line,
+    linear_map,
+    markers,
+)
 
 __all__ = [
     "LiveFigure",
@@ -24,6 +38,8 @@ __all__ = [
     "markers",
     "arrows",
     "labels",
+    "bars",
+    "fill",
     "linear_map",
     "evaluate_scene",
     "format_readout",

@@ -560,13 +560,21 @@ class LiveFigure:
                 if isinstance(title, dict):
                     title = _title_text(title, self._params)
                 ax.set_title(title)
-                ax.set_aspect("equal", adjustable="datalim")
+                if panel.get("equal", True):
+                    ax.set_aspect("equal", adjustable="datalim")
+                ax.set_xlabel(panel.get("xlabel", ""))
+                ax.set_ylabel(panel.get("ylabel", ""))
                 for layer in sorted(scene["layers"], key=lambda layer: layer.get("z", 0)):
                     if layer.get("panel", 0) != index or not _visible(layer, self._params):
                         continue
                     _draw_static(ax, layer, values[layer["name"]])
                 if index in scene.get("drag_panels", [0]):
                     ax.plot(*self._points.T, "o", color=COLORS["points"], zorder=8)
+                limits = panel.get("limits") or [None] * 4
+                if limits[0] is not None or limits[1] is not None:
+                    ax.set_xlim(limits[0], limits[1])
+                if limits[2] is not None or limits[3] is not None:
+                    ax.set_ylim(limits[2], limits[3])
             figure.set_layout_engine("constrained")
         return figure
 
@@ -630,6 +638,12 @@ def _draw_static(ax, layer: dict, value: dict) -> None:
     elif kind == "markers":
         face = "white" if layer.get("hollow") else layer.get("fill", color)
         ax.plot(*a.T, layer.get("marker", "o"), color=color, mfc=face, alpha=alpha, ls="none")
+    elif kind == "bars":
+        ax.bar(a[:, 0], a[:, 1], width=layer.get("bar", 0.8), color=color, alpha=alpha)
+    elif kind == "fill":
+        group = layer.get("group", a.shape[0])
+        for s in range(0, a.shape[0] - group + 1, group):
+            ax.fill(*a[s : s + group].T, color=layer.get("fill", color), alpha=alpha, lw=0)
     elif kind == "arrows":
         base = value["from"]
         tips = base + layer.get("scale", 1.0) * a

@@ -154,6 +154,18 @@ def labels(name: str, at: dict, text, **style) -> dict:
     return {"name": name, "kind": "labels", "at": at, "text": list(text), **style}
 
 
+def bars(name: str, at: dict, bar: float = 0.8, **style) -> dict:
+    """Bars from 0 to the heights of ``at``'s rows ``(x, height)``, ``bar`` wide in x
+    (data units; ``color``, ``alpha`` and the keys of :func:`line`)."""
+    return {"name": name, "kind": "bars", "at": at, "bar": bar, **style}
+
+
+def fill(name: str, at: dict, **style) -> dict:
+    """Shaded regions: the rows of ``at`` as closed polygons (``group=g``: one every g
+    rows; ``fill`` or ``color``, ``alpha``, and the keys of :func:`line`)."""
+    return {"name": name, "kind": "fill", "at": at, **style}
+
+
 # --------------------------------------------------------------------------- the interpreter
 def _weight(powers: dict, params: dict) -> float:
     w = 1.0

@@ -713,8 +713,13 @@ class Figure {
   }
 
   fitView(index, box, w, h, margins) {
-    // equal scale: the extent with a margin, centred in the panel
-    let [x0, x1, y0, y1] = box;
+    // equal scale: the extent with a margin, centred in the panel; a panel with
+    // `equal: false` (a graph against t, bars) scales each axis to its own extent, and
+    // `limits` ([x0, x1, y0, y1], null for "from the data") fix what they name
+    const spec = this.scene.panels[index] || {};
+    const limits = spec.limits || [null, null, null, null];
+    if (spec.equal === false) return this.freeView(box, limits, w, h, margins);
+    let [x0, x1, y0, y1] = box.map((v, i) => (limits[i] === null || limits[i] === undefined ? v : limits[i]));
     const pad = 0.08;
     let dx = x1 - x0, dy = y1 - y0;
     const size = Math.max(dx, dy, 1e-9 * Math.max(1, Math.abs(x0), Math.abs(y0)), 1e-300);
@@ -729,7 +734,23 @@ class Figure {
     return { x0: cx - hx, x1: cx + hx, y0: cy - hy, y1: cy + hy, sx: s, sy: s, ox: left, oy: h - bottom, w, h };
   }
 
+  freeView(box, limits, w, h, margins) {
+    const axis = (lo, hi, fixedLo, fixedHi) => {
+      const given = (v) => v !== null && v !== undefined;
+      let a = given(fixedLo) ? fixedLo : lo, b = given(fixedHi) ? fixedHi : hi;
+      if (!(b - a > 1e-12 * Math.max(1, Math.abs(a)))) { a -= 0.5; b += 0.5; }
+      const pad = 0.05 * (b - a);
+      return [given(fixedLo) ? a : a - pad, given(fixedHi) ? b : b + pad];
+    };
+    const [x0, x1] = axis(box[0], box[1], limits[0], limits[1]);
+    const [y0, y1] = axis(box[2], box[3], limits[2], limits[3]);
+    const [left, right, top, bottom] = margins;
+    const pw = w - left - right, ph = h - top - bottom;
+    return { x0, x1, y0, y1, sx: pw / (x1 - x0), sy: ph / (y1 - y0), ox: left, oy: h - bottom, w, h, free: true };
+  }
+
   holds(view, box) {
+    if (view && view.free) return false; // graphs follow their data at once
     if (!view) return false;
     const [x0, x1, y0, y1] = box;
     if (x0 < view.x0 || x1 > view.x1 || y0 < view.y0 || y1 > view.y1) return false;
@@ -776,7 +797,11 @@ class Figure {
     this.panels.forEach((panel, i) => {
       const c = panel.canvas;
       const w = c.width / this.ratio, h = c.height / this.ratio;
-      const margins = [3.4 * this.font, 0.8 * this.font, 0.8 * this.font, 2.0 * this.font];
+      const spec = scene.panels[i] || {};
+      const margins = [
+        (spec.ylabel ? 4.6 : 3.4) * this.font, 0.8 * this.font,
+        0.8 * this.font, (spec.xlabel ? 3.2 : 2.0) * this.font,
+      ];
       const view = this.views[i];
       const box = boxes[i];
       if (!Number.isFinite(box[0])) return;
@@ -859,8 +884,23 @@ class Figure {
     }
     ctx.strokeStyle = "#888";
     ctx.strokeRect(v.ox, top, w, h);
+    ctx.fillStyle = "#333";
+    ctx.font = `${font}px sans-serif`;
+    if (spec.xlabel) {
+      ctx.textAlign = "center";
+      ctx.textBaseline = "bottom";
+      ctx.fillText(spec.xlabel, v.ox + w / 2, v.h - 0.2 * font);
+    }
+    if (spec.ylabel) {
+      ctx.save();
+      ctx.translate(0.3 * font, top + h / 2);
+      ctx.rotate(-Math.PI / 2);
+      ctx.textAlign = "center";
+      ctx.textBaseline = "top";
+      ctx.fillText(spec.ylabel, 0, 0);
+      ctx.restore();
+    }
     ctx.restore();
-    void spec;
   }
 
   lineWidth(layer) {
@@ -918,6 +958,23 @@ class Figure {
           ctx.stroke();
           ctx.strokeStyle = layer.color || "#000";
         } else if (layer.hollow) ctx.stroke();
+      }
+    } else if (layer.kind === "bars") {
+      // rows (x, height): a bar from 0, `bar` wide in x (data units)
+      const half = (layer.bar || 0.8) / 2;
+      for (let i = 0; i < a.rows; i++) {
+        const x = a.data[2 * i], y = a.data[2 * i + 1];
+        const [p0, q0] = this.pixel(index, x - half, 0);
+        const [p1, q1] = this.pixel(index, x + half, y);
+        ctx.fillRect(Math.min(p0, p1), Math.min(q0, q1), Math.abs(p1 - p0), Math.abs(q1 - q0));
+      }
+    } else if (layer.kind === "fill") {
+      // a shaded region: each group of rows is a closed polygon
+      const group = layer.group || a.rows;
+      for (let s = 0; s + group <= a.rows; s += group) {
+        this.polyline(ctx, index, a, s, group);
+        ctx.closePath();
+        ctx.fill();
       }
     } else if (layer.kind === "arrows") {
       const tips = this.arrowTips(layer, value);
