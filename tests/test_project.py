@@ -1,5 +1,6 @@
 """The project's own promises: lint-clean code, and CI running the README's test command."""
 
+import os
 import re
 import shutil
 import subprocess
@@ -50,3 +51,24 @@ def test_ruff_is_clean(command):
         [ruff, *command, "."], cwd=ROOT, capture_output=True, text=True, check=False
     )
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_one_lesson_runs_alone_on_several_workers(tmp_path):
+    # the way a lecturer checks one edited lesson: its cells stay on one worker (one kernel,
+    # in order), and the whole command's coverage threshold does not fail a run of lessons
+    lesson = min((ROOT / "lessons").glob("*.ipynb"), key=lambda p: p.stat().st_size)
+    environment = {
+        **os.environ,
+        **{name: str(tmp_path / name) for name in ("JUPYTER_CONFIG_DIR", "IPYTHONDIR")},
+        "MPLCONFIGDIR": str(tmp_path / "mpl"),
+    }
+    environment.pop("COV_CORE_SOURCE", None)  # not a part of this run's coverage
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", str(lesson.relative_to(ROOT)), "-n", "2",
+         "-p", "no:cacheprovider", "-q"],
+        cwd=ROOT, capture_output=True, text=True, check=False, env=environment, timeout=600,
+    )  # fmt: skip
+    summary = result.stdout.strip().splitlines()[-1]
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
+    assert "passed" in summary, summary
+    assert "failed" not in summary, summary
