@@ -1,4 +1,5 @@
-"""pytest settings for the lessons, also when they are run alone.
+"""pytest settings for the lessons, also when they are run alone (here, not in ``lessons/``,
+which students see).
 
 ``python -m pytest lessons/03_bezier.ipynb`` is the way to check one edited lesson: nbval
 runs the notebook's cells in one kernel, in order, so on several workers they stay on one,
@@ -10,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-LESSONS = Path(__file__).resolve().parent
+LESSONS = Path(__file__).resolve().parent / "lessons"
 
 
 def pytest_configure(config):
