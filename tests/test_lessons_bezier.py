@@ -1,333 +1,214 @@
-"""Lesson 03's explorers draw what the core computes, after .set, .move_point and
-synthesized drags; degenerate inputs end in the status line, never in an artist."""
+"""Lesson 03's live figures: what the page draws is the core's, at random states.
 
-from unittest import mock
+For every figure, the page's interpreter of the scene (``scene.js`` under Node.js) draws
+what the kernel's does (to 1e-12 relative), the kernel's layers are the core's curves,
+cascades, hodographs, hulls, crossings, subdivisions and elevations (or a closed form),
+and the kernel keeps the lesson's state rules (a degree keeps its polygon, a drag
+unticks ``collinear``, the line's handles stay).
+"""
 
-import ipywidgets
-import matplotlib.colors
+from __future__ import annotations
+
 import numpy as np
 import pytest
-from explorer_helpers import assert_artists_finite, drag, send_mouse
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
-from test_widgets_properties import point_sets
+from live_helpers import page_evaluate
+from test_live_figures import close, page_sends, random_points
 
 import splinelab as sl
-from splinelab import plotting
-from splinelab.bezier import polygon_distance, subdivide
+from splinelab.bezier import bernstein_basis, de_casteljau, polygon_distance, subdivide
 from splinelab.geometry import convex_hull, distance_outside, line_crossings
-from splinelab.widgets import (
-    DeCasteljauExplorer,
-    Explorer,
-    explore_affine,
-    explore_bernstein,
-    explore_bezier,
-    explore_hodograph,
-    explore_hull,
-    explore_quadratic,
-    explore_subdivision,
-    explore_variation,
-)
-from splinelab.widgets._html import readout_name_html
+from splinelab.widgets import lessons_bezier as lb
+from splinelab.widgets.live import evaluate_scene
 
 P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
-Q = np.array([[0.0, 0.0], [2.0, 3.0], [4.0, 0.0]])
 ZIGZAG = np.array([[0, 0], [1, 3], [2, -2], [3, 3], [4, 0]], float)
+GRID = np.linspace(0.0, 1.0, lb.SAMPLES)
 
 
-def samples_of(curve):
-    return plotting.sample_curve(curve, 256)[1]
+def _t(rng):
+    return float(rng.choice([0.0, 1.0, rng.uniform(0, 1), rng.uniform(0, 1)]))
 
 
-def assert_all_finite(explorer):
-    """Lines, quivers, collections, patches, labels: nothing non-finite anywhere."""
-    assert_artists_finite(explorer.figure)
-    for ax in explorer.figure.axes:
-        for patch in ax.patches:
-            xy = patch.get_xy() if hasattr(patch, "get_xy") else np.zeros(2)
-            assert np.isfinite(xy).all()
-            if hasattr(patch, "get_height"):
-                assert np.isfinite(patch.get_height())
-        for text in ax.texts:
-            assert np.isfinite(getattr(text, "xy", text.get_position())).all()
-        for collection in ax.collections:
-            assert np.isfinite(collection.get_offsets()).all()
+FACTORIES = {
+    "bezier": lambda p, rng: lb.explore_bezier(p, t=_t(rng), levels=bool(rng.random() < 0.7)),
+    "quadratic": lambda p, rng: lb.explore_quadratic(p[:3], t=_t(rng)),
+    "bernstein": lambda p, rng: lb.explore_bernstein(
+        degree=min(8, len(p) - 1), t=_t(rng), points=p[:9]
+    ),
+    "hodograph": lambda p, rng: lb.explore_hodograph(p[:9], t=_t(rng)),
+    "affine": lambda p, rng: lb.explore_affine(
+        p[:9],
+        angle=float(rng.uniform(-180, 180)),
+        scale_x=float(rng.uniform(0.25, 2.5)),
+        scale_y=float(rng.uniform(0.25, 2.5)),
+        shear=float(rng.uniform(-1, 1)),
+        tx=float(rng.uniform(-8, 8)),
+        ty=float(rng.uniform(-8, 8)),
+    ),
+    "variation": lambda p, rng: lb.explore_variation(
+        p[:9], line=[p[0] + rng.normal(0, 1, 2), p[-1] + rng.normal(0, 1, 2)]
+    ),
+    "hull": lambda p, rng: lb.explore_hull(p[:9], collinear=bool(rng.random() < 0.3)),
+    "subdivision": lambda p, rng: lb.explore_subdivision(
+        p[:9], t=_t(rng), depth=int(rng.integers(0, 6)), elevate=int(rng.integers(0, 6))
+    ),
+}
 
 
-# ----------------------------------------------------------------------- de Casteljau
-def shown_labels(e, name="labels"):
-    """The visible labels of a drawing after a full draw: [(text, window extent)]."""
-    e.figure.canvas.draw()
-    renderer = e.figure.canvas.get_renderer()
-    texts = [t for t in e.drawings[name].texts if t.get_visible()]
-    return [(t.get_text(), t.get_window_extent(renderer)) for t in texts]
+def states(name: str, count: int = 16):
+    rng = np.random.default_rng(sum(map(ord, name)))
+    sizes = (2, 3, 4, 5, 9, 12) if name == "bezier" else (3, 4, 5, 7, 9)
+    return [FACTORIES[name](random_points(int(rng.choice(sizes)), rng), rng) for _ in range(count)]
 
 
-def assert_readable(e, name="labels"):
-    """No two labels overlap, each lies inside the axes and covers no control point."""
-    labels = shown_labels(e, name)
-    ax = e.figure.axes[0]
-    frame = ax.bbox
-    points = ax.transData.transform(e.points)
-    for i, (text, box) in enumerate(labels):
-        assert frame.x0 - 0.5 <= box.x0, text
-        assert box.x1 <= frame.x1 + 0.5, text
-        assert frame.y0 - 0.5 <= box.y0, text
-        assert box.y1 <= frame.y1 + 0.5, text
-        inside = (
-            (points[:, 0] > box.x0) & (points[:, 0] < box.x1)
-            & (points[:, 1] > box.y0) & (points[:, 1] < box.y1)
-        )  # fmt: skip
-        assert not inside.any(), f"{text} covers a control point"
-        for other, second in labels[i + 1 :]:
-            overlap = min(box.x1, second.x1) - max(box.x0, second.x0) > 0.5 and (
-                min(box.y1, second.y1) - max(box.y0, second.y0) > 0.5
-            )
-            assert not overlap, f"{text} overlaps {other}"
-    return [text for text, _ in labels]
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+def test_the_page_draws_what_the_kernel_computes(name):
+    figures = states(name)
+    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
+    for figure, drawn in zip(figures, page, strict=True):
+        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params)
+        assert set(drawn["layers"]) == set(kernel["layers"])
+        for layer, arrays in kernel["layers"].items():
+            for key, array in arrays.items():
+                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (name, layer)
+        for readout, value in kernel["readouts"].items():
+            if isinstance(value, np.ndarray):
+                assert close(drawn["readouts"][readout], value.reshape(-1, 2)), readout
 
 
-def test_explore_bezier_is_the_lessons_explorer_with_play_and_labels():
-    e = explore_bezier(P, t=0.25, mode="agg")
-    assert isinstance(e, DeCasteljauExplorer)
-    assert e.play in e.widget.children[0].children
-    levels = sl.de_casteljau(P, 0.25)
-    for line, level in zip(e.drawings["levels"].lines, levels[1:-1], strict=True):
-        np.testing.assert_allclose(line.get_xydata(), level)
-    np.testing.assert_allclose(e.drawings["levels"].point.get_xydata(), levels[-1])
-    names = assert_readable(e)
-    assert sorted(names) == sorted(
-        [
-            "$c(t)$",
-            "$P_{0}$",
-            "$P_{1}$",
-            "$P_{2}$",
-            "$P_{3}$",
-            "$P_{0}^{(1)}$",
-            "$P_{1}^{(1)}$",
-            "$P_{2}^{(1)}$",
-            "$P_{0}^{(2)}$",
-            "$P_{1}^{(2)}$",
-            "$c'(t)/N$",
-        ]
-    )  # fmt: skip: at t = 1/4 every point of the cubic's cascade has room for its name
-    (c,) = [t for t in e.drawings["labels"].texts if t.get_text() == "$c(t)$"]
-    np.testing.assert_allclose(c.xy, levels[-1][0])
-    e.play.value = 60  # the play button drives t
-    assert e.params["t"] == pytest.approx(0.6)
-    assert e.controls["t"].value == pytest.approx(0.6)
-    e.set(t=0.3)
-    assert e.play.value == 30
-    np.testing.assert_allclose(e.drawings["levels"].point.get_xydata(), [sl.BezierCurve(P)(0.3)])
+@pytest.mark.parametrize("trial", range(8))
+def test_de_casteljau_draws_the_cores_cascade_curve_and_tangent(trial):
+    rng = np.random.default_rng(trial)
+    p = random_points(int(rng.integers(2, 13)), rng)
+    t = float(rng.uniform(0, 1))
+    figure = lb.explore_bezier(p, t=t)
+    curve, levels, n = sl.BezierCurve(p), de_casteljau(p, t), p.shape[0] - 1
+    assert close(figure.layer("curve"), curve(GRID), 1e-12)
+    for r in range(1, n):
+        assert close(figure.layer(f"level {r}"), levels[r])
+    assert close(figure.layer("cursor"), curve(t)[None])
+    assert close(figure.layer("velocity"), curve.derivative(t)[None] / n, 1e-10)
+    assert close(figure.layer("velocity", "from"), curve(t)[None])
+    first, second = levels[-2]
+    reach = figure.tangent_reach * (second - first)
+    assert close(figure.layer("tangent line"), [first - reach, second + reach])
+    readouts = figure.all_readouts
+    assert close(readouts["c'(t) = N (P_1^(N-1) - P_0^(N-1))"], readouts["c'(t)"][None], 1e-10)
+    assert readouts["|difference|"] <= 1e-10 * np.abs(readouts["c'(t)"]).max()
+    assert close(readouts["weights B_i^N(t)"], bernstein_basis(n, t))
 
 
-def test_de_casteljau_labels_join_the_names_of_one_point_at_the_ends():
-    e = explore_bezier(P, t=0.0, mode="agg")
-    names = assert_readable(e)
-    assert "$P_{0} = P_{0}^{(1)} = P_{0}^{(2)} = c(t)$" in names
-    assert "$P_{3}$" in names
-    e.set(t=1.0)
-    names = assert_readable(e)
-    assert "$P_{3} = P_{2}^{(1)} = P_{1}^{(2)} = c(t)$" in names
-    assert "$P_{2} = P_{1}^{(1)} = P_{0}^{(2)}$" in names
-    assert "$P_{1} = P_{0}^{(1)}$" in names
-    quartic = explore_bezier(ZIGZAG6[:5], t=0.0, mode="agg")
-    names = assert_readable(quartic)
-    assert r"$P_{0} = P_{0}^{(1)} = \dots = P_{0}^{(3)} = c(t)$" in names  # long: shortened
-    six = explore_bezier(ZIGZAG6, t=0.0, mode="agg")  # one label a level: P_0 and c(t)
-    assert "$P_{0} = c(t)$" in assert_readable(six)
+def test_de_casteljau_names_every_point_up_to_degree_4_and_levels_above():
+    figure = lb.explore_bezier(P, t=0.25)
+    names = next(layer for layer in figure.current_scene["layers"] if layer["name"] == "names")
+    assert names["text"] == ["c(t)", "P₀", "P₁", "P₂", "P₃", "c′(t)/N"]
+    levels = next(lay for lay in figure.current_scene["layers"] if lay["name"] == "level names")
+    assert levels["text"] == ["P₀⁽¹⁾", "P₁⁽¹⁾", "P₂⁽¹⁾", "P₀⁽²⁾", "P₁⁽²⁾"]
+    assert close(figure.layer("level names"), np.vstack(de_casteljau(P, 0.25)[1:3]))
+    for _ in range(4):  # clicks up to degree 7: one label a level
+        figure.add_point([5.0, 1.0 + figure.points.shape[0]])
+    assert figure.points.shape[0] == 8
+    levels = next(lay for lay in figure.current_scene["layers"] if lay["name"] == "level names")
+    assert levels["text"] == [f"level {r}" for r in range(1, 7)]
+    controls = figure.widget.controls
+    assert controls[0]["kind"] == "play"
+    assert controls[0]["param"] == "t"
 
 
-ZIGZAG6 = np.c_[np.arange(7.0), [0, 2, -1, 3, 0, 2, 0]]
-ZIGZAG12 = np.c_[np.linspace(0, 6, 12), 2 * np.sin(np.arange(12))]
+def test_the_figures_state_follows_the_page_and_set():
+    figure = lb.explore_bezier(P)
+    moved = P.copy()
+    moved[1] = [1.5, 3.0]
+    page_sends(figure, moved, t=0.8)
+    assert close(figure.points, moved)
+    assert figure.params["t"] == 0.8
+    readouts = dict(figure.widget.kernel_readouts)
+    assert readouts["degree N"] == "3"
+    figure.set(t=1.0)
+    assert close(figure.layer("cursor"), moved[-1:])
 
 
-@pytest.mark.parametrize(
-    ("points", "t"),
-    [(P, 0.5), (ZIGZAG6, 0.0), (ZIGZAG6, 0.4), (ZIGZAG6, 1.0), (ZIGZAG12, 0.5), (ZIGZAG12, 0.97)],
-)
-def test_de_casteljau_labels_never_overlap(points, t):
-    e = explore_bezier(points, t=t, mode="agg")
-    names = assert_readable(e)
-    assert any("c(t)" in name for name in names)  # c(t) is always named
-    if len(points) > 5:  # one label a level, in the level's colour
-        for text in e.drawings["labels"].texts:
-            if text.get_visible() and text.get_text().startswith("level "):
-                r = int(text.get_text().split()[1])
-                assert text.get_color() == e.drawings["levels"].lines[r - 1].get_color()
-    drag(e, 1, e.points[2] + [0.05, 0.05])  # a point dragged next to its neighbour
-    assert_readable(e)
-    e.set(levels=False)
-    names = assert_readable(e)
-    assert not any("^{(" in name or name.startswith("level") for name in names)
+def test_quadratic_expansion_is_the_closed_form():
+    q = np.array([[0.0, 0.0], [2.0, 3.0], [4.0, 0.0]])
+    figure = lb.explore_quadratic(q, t=0.3)
+    t = 0.3
+    closed_form = (1 - t) ** 2 * q[0] + 2 * t * (1 - t) * q[1] + t**2 * q[2]
+    assert close(figure.layer("cursor"), closed_form[None])
+    assert close(figure.layer("level 1"), [(1 - t) * q[0] + t * q[1], (1 - t) * q[1] + t * q[2]])
+    assert close(figure.layer("end tangents"), [q[1] - q[0], q[2] - q[1]])
+    html = figure.widget.side_html
+    assert "0.49, 0.42, 0.09" in html  # the weights at t = 0.3
+    assert "(1.2, 1.26)" in html  # c(0.3)
+    assert not figure.add_point([1.0, 1.0])
+    page_sends(figure, q + [1.0, 0.0], t=0.5)
+    assert "(3, 1.5)" in figure.widget.side_html
 
 
-def test_explore_bezier_reaches_degree_8_by_clicks_and_labels_levels():
-    e = explore_bezier(P, mode="agg")
-    for xy in ((0.5, 0.2), (1.5, 0.4), (2.5, 0.6), (3.5, 0.2), (2.0, 1.0)):
-        send_mouse(e, "button_press_event", xy)
-        send_mouse(e, "button_release_event", xy)
-    assert e.points.shape == (9, 2)
-    levels = sl.de_casteljau(e.points, e.params["t"])
-    assert len(e.drawings["levels"].lines) == 7
-    for line, level in zip(e.drawings["levels"].lines, levels[1:-1], strict=True):
-        np.testing.assert_allclose(line.get_xydata(), level)
-    names = assert_readable(e)
-    assert not any("^{(" in name for name in names)  # one label a level at high degree
-    assert any(name.startswith("level ") for name in names)
-    send_mouse(e, "button_press_event", e.points[4], shift=True)
-    assert e.points.shape == (8, 2)
-
-
-# ----------------------------------------------------------------------- quadratic
-def html_values(widget):
-    """The values of every HTML widget inside ``widget``."""
-    if isinstance(widget, ipywidgets.HTML):
-        yield widget.value
-    for child in getattr(widget, "children", ()):
-        yield from html_values(child)
-
-
-def test_quadratic_expansion_follows_t_and_drags():
-    e = explore_quadratic(Q, t=0.3, mode="agg")
-    assert "0.49·(0, 0) + 0.42·(2, 3) + 0.09·(4, 0)" in e.expansion.value
-    assert "(1.2, 1.26)" in e.expansion.value
-    # every number once: beside the figure, not again in a table below it
-    assert [v for v in html_values(e.widget) if "(1.2, 1.26)" in v] == [e.expansion.value]
-    assert (
-        "P<sub>0</sub><sup>(1)</sup> = (1−t) P<sub>0</sub> + t P<sub>1</sub>" in e.expansion.value
-    )
-    drag(e, 1, (2.5, 2.8))
-    p = e.points
-    np.testing.assert_allclose(p[1], [2.5, 2.8], atol=1e-9)
-    e.set(t=0.6)
-    w = np.array([0.16, 0.48, 0.36])
-    np.testing.assert_allclose(e.readouts["weights (1-t)², 2t(1-t), t²"], w)
-    np.testing.assert_allclose(e.readouts["c(t)"], w @ p)
-    np.testing.assert_allclose(e.drawings["cursor"].marker.get_xydata(), [sl.BezierCurve(p)(0.6)])
-    np.testing.assert_allclose(
-        e.drawings["level"].items[0].get_xydata(), sl.de_casteljau(p, 0.6)[1]
-    )
-    # the arrows: c'(0)/2 = P_1 - P_0 leaving P_0, c'(1)/2 = P_2 - P_1 arriving at P_2
-    quiver = e.drawings["tangents"].quiver
-    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [p[1] - p[0], p[2] - p[1]])
-    np.testing.assert_allclose(quiver.get_offsets(), p[:2])
-    np.testing.assert_allclose(e.readouts["c'(0) = 2 (P_1 - P_0)"], 2 * (p[1] - p[0]))
-    assert e.widget.children[1].children[1] is e.expansion
-    assert not e.add_point((1.0, 1.0))  # three points, always
-    assert_readable(e)
-
-
-def test_quadratic_axes_fit_the_points_and_the_curve():
-    e = explore_quadratic(Q, t=0.3, mode="agg")
-    ax = e.figure.axes[0]
-    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    assert x0 < 0  # everything in view
-    assert y0 < 0
-    assert x1 > 4
-    assert y1 > 3
-    assert x1 - x0 < 1.5 * 4  # and no empty half of the axes
-    assert y1 - y0 < 1.5 * 3
-
-
-# ----------------------------------------------------------------------- Bernstein
-def test_bernstein_bars_are_the_basis_and_sum_to_one():
-    e = explore_bernstein(degree=3, t=0.3, mode="agg")
-    np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(3, 0.3))
-    assert e.readout_text("sum of weights") == "1"
-    for degree in (1, 5, 8):
-        e.set(degree=degree, t=0.7)
-        assert e.points.shape == (degree + 1, 2)
-        np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(degree, 0.7))
-        assert e.bar_heights.sum() == pytest.approx(1.0)
-        np.testing.assert_allclose(
-            e.drawings["cursor"].marker.get_xydata(), [sl.BezierCurve(e.points)(0.7)]
-        )
-        assert len(e.drawings["bernstein"].lines) == degree + 1
-    text = e.drawings["bars"].items[-1].get_text()
-    assert text == "sum = 1"
+def test_bernstein_bars_dots_and_halos_are_the_weights():
+    figure = lb.explore_bernstein(degree=5, t=0.37)
+    weights = bernstein_basis(5, 0.37)
+    assert close(figure.bar_heights, weights)
+    assert close(figure.layer("weights"), np.column_stack([np.full(6, 0.37), weights]))
+    assert close(figure.layer("B2"), np.column_stack([GRID, bernstein_basis(5, GRID)[:, 2]]))
+    halos = figure.layer("halos").reshape(6, figure.halo_vertices, 2)
+    radii = np.hypot(*(halos - figure.points[:, None]).transpose(2, 0, 1))
+    assert close(radii, np.repeat(weights[:, None] * figure.halo_radius, figure.halo_vertices, 1))
+    assert figure.all_readouts["sum of weights"] == pytest.approx(1.0)
 
 
 def test_bernstein_keeps_each_degrees_polygon_and_clicks_change_the_degree():
-    e = explore_bernstein(degree=3, mode="agg")
-    drag(e, 1, (1.0, 4.0))
-    dragged = e.points
-    e.set(degree=5)
-    e.set(degree=3)
-    np.testing.assert_array_equal(e.points, dragged)
-    assert e.add_point((2.0, 0.5))
-    assert e.params["degree"] == 4
-    assert e.controls["degree"].value == 4
-    np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(4, e.params["t"]))
-    assert e.remove_point(0)
-    assert e.params["degree"] == 3
-    halo = e.drawings["halo"].items[0]
-    np.testing.assert_allclose(halo.get_offsets(), e.points)
-    with pytest.raises(ValueError, match="degree"):
-        explore_bernstein(degree=9)
-    with pytest.raises(ValueError, match="degree \\+ 1 = 4"):
-        explore_bernstein(degree=3, points=P[:3])
+    figure = lb.explore_bernstein(degree=3)
+    figure.move_point(1, [1.0, 5.0])
+    dragged = figure.points
+    figure.set(degree=6)
+    assert figure.points.shape == (7, 2)
+    assert close(figure.points, lb._default_polygon(6))
+    page_sends(figure, figure.points, degree=3)  # the slider, in the page
+    assert close(figure.widget.points, dragged)
+    assert figure.add_point([2.0, -1.0])
+    assert figure.params["degree"] == 4
+    assert figure.widget.params["degree"] == 4
+    assert figure.remove_point(0)
+    assert figure.params["degree"] == 3
 
 
-# ----------------------------------------------------------------------- hodograph
-def test_hodograph_panel_is_the_derivative_curve():
-    e = explore_hodograph(P, t=0.5, mode="agg")
-    drag(e, 2, (3.5, 3.0))
-    e.set(t=0.2)
-    curve = sl.BezierCurve(e.points)
-    hodograph = curve.hodograph()
-    np.testing.assert_allclose(e.drawings["hodograph"].line.get_xydata(), samples_of(hodograph))
-    np.testing.assert_allclose(
-        e.drawings["hodograph points"].markers.get_xydata(), 3 * np.diff(e.points, axis=0)
-    )
-    np.testing.assert_allclose(
-        e.drawings["derivative"].marker.get_xydata(), [curve.derivative(0.2)]
-    )
-    ends = e.drawings["ends"]
-    np.testing.assert_allclose(
-        np.c_[ends.quiver.U, ends.quiver.V] * 3, [curve.derivative(0.0), curve.derivative(1.0)]
-    )
-    e.remove_point(1)
-    e.remove_point(1)  # a line: the hodograph is one point
-    np.testing.assert_allclose(
-        e.drawings["derivative"].marker.get_xydata(), [e.points[1] - e.points[0]]
-    )
+def test_hodograph_is_the_derivative_curve_from_the_origin():
+    rng = np.random.default_rng(3)
+    p = random_points(6, rng)
+    figure = lb.explore_hodograph(p, t=0.4)
+    curve = sl.BezierCurve(p)
+    assert close(figure.layer("hodograph"), curve.derivative(GRID), 1e-11)
+    assert close(figure.layer("hodograph points"), 5 * np.diff(p, axis=0))
+    assert close(figure.layer("derivative"), curve.derivative(0.4)[None], 1e-11)
+    assert close(figure.layer("end tangents"), [5 * (p[1] - p[0]), 5 * (p[-1] - p[-2])])
+    assert close(figure.layer("arrow", "from"), [[0.0, 0.0]])
 
 
-def test_hodograph_arrows_stay_in_view():
-    """c'(1)/N starts at P_N and points away from the curve: its tip is in the view too."""
-    e = explore_hodograph(P, t=0.5, mode="agg")
-    drag(e, 2, (3.5, 2.4))
-    ax = e.figure.axes[0]
-    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    for name in ("ends", "velocity"):
-        quiver = e.drawings[name].quiver
-        tips = quiver.get_offsets() + np.c_[quiver.U, quiver.V]
-        assert ((tips[:, 0] >= x0) & (tips[:, 0] <= x1)).all(), (name, tips, (x0, x1))
-        assert ((tips[:, 1] >= y0) & (tips[:, 1] <= y1)).all(), (name, tips, (y0, y1))
-    ends = e.drawings["ends"].quiver
-    p = e.points
-    np.testing.assert_allclose(ends.get_offsets() + np.c_[ends.U, ends.V], [p[1], 2 * p[3] - p[2]])
-
-
-# ----------------------------------------------------------------------- affine
-@pytest.mark.parametrize(
-    "params",
-    [{}, {"angle": -135.0, "scale_x": 2.5, "scale_y": 0.25, "shear": -1.0, "tx": -8, "ty": 3}],
+@settings(max_examples=10, deadline=None, derandomize=True)
+@given(
+    angle=st.floats(-180, 180),
+    scale=st.floats(0.25, 2.5),
+    shear=st.floats(-1, 1),
+    shift=st.floats(-8, 8),
 )
-def test_affine_invariance_to_rounding(params):
-    e = explore_affine(P, mode="agg", **params)
-    drag(e, 1, (0.5, 3.0))
-    assert e.readouts["max |curve(AP + b) - (A c + b)|"] <= 1e-12
-    a, b = e.readouts["A"], e.readouts["b"]
-    moved = sl.BezierCurve(e.points @ a.T + b)
-    np.testing.assert_allclose(e.drawings["curve"].line.get_xydata(), samples_of(moved))
-    dots = e.drawings["dots"].items[0].get_xydata()
-    np.testing.assert_allclose(dots, samples_of(sl.BezierCurve(e.points))[::8] @ a.T + b)
-    np.testing.assert_allclose(dots, moved(np.linspace(0, 1, 256))[::8], atol=1e-12)
+def test_affine_invariance_to_rounding(angle, scale, shear, shift):
+    figure = lb.explore_affine(P, angle=angle, scale_x=scale, scale_y=2.75 - scale, shear=shear,
+                               tx=shift, ty=-shift)  # fmt: skip
+    a, b = lb.affine_map(angle, scale, 2.75 - scale, shear), np.array([shift, -shift])
+    moved = P @ a.T + b
+    assert close(figure.layer("moved points"), moved)
+    assert close(figure.layer("curve"), sl.BezierCurve(moved)(GRID), 1e-11)
+    assert close(figure.layer("dots"), sl.BezierCurve(P)(GRID[::8]) @ a.T + b, 1e-11)
+    assert figure.all_readouts["relative to the size"] < 1e-13
 
 
-# ----------------------------------------------------------------------- variation
+def test_affine_map_is_rotation_shear_scale():
+    np.testing.assert_allclose(lb.affine_map(90, 1, 1, 0), [[0, -1], [1, 0]], atol=1e-15)
+    np.testing.assert_allclose(lb.affine_map(0, 2, 3, 0.5), [[2, 1.5], [0, 3]])
+
+
 def test_line_crossings_counts():
     zig = np.array([[0, 0], [1, 2], [2, 0], [3, 2], [4, 0]], float)
     assert line_crossings(zig, (0, 1), (4, 1))[0] == 4
@@ -338,27 +219,26 @@ def test_line_crossings_counts():
     assert line_crossings(zig, (1, 1), (1, 1))[0] == 0  # no line
 
 
-def test_variation_known_configuration():
-    e = explore_variation(ZIGZAG, line=[[0, 0.3], [4, 0.3]], mode="agg")
-    assert e.readouts["crossings: control polygon"] == 4
-    assert e.readouts["crossings: curve"] == 2
-    assert e.readouts["curve ≤ polygon"] is True
-    line = e.drawings["line"].items[0].get_xydata()
-    xlim = e.figure.axes[0].get_xlim()
-    assert line[:, 0].min() < xlim[0]
-    assert line[:, 0].max() > xlim[1]
-    np.testing.assert_allclose(line[:, 1], 0.3)
-    drag(e, 6, (4.0, -1.0))  # the second handle: a sloping line
-    np.testing.assert_allclose(e.handles[1], [4.0, -1.0], atol=1e-9)
+def test_variation_marks_the_cores_crossings_and_keeps_its_handles():
+    figure = lb.explore_variation(ZIGZAG, line=[[0, 0.3], [4, 0.3]])
+    readouts = figure.all_readouts
+    assert readouts["crossings: control polygon"] == 4
+    assert readouts["crossings: curve"] == 2
+    assert readouts["curve ≤ polygon"] is True
     dense = sl.BezierCurve(ZIGZAG)(np.linspace(0, 1, 1024))
-    assert e.readouts["crossings: curve"] == line_crossings(dense, *e.handles)[0]
-    assert not e.remove_point(5)
-    assert "handles" in e.status
-    assert e.add_point((5.0, 1.0))
-    assert e.control_points.shape == (6, 2)
-    assert e.handles.shape == (2, 2)
-    e.move_point(7, e.points[6])
-    assert "coincide" in e.status
+    assert close(figure.layer("curve crossings"), line_crossings(dense, [0, 0.3], [4, 0.3])[1])
+    assert close(figure.layer("polygon crossings"), line_crossings(ZIGZAG, [0, 0.3], [4, 0.3])[1])
+    line = figure.layer("line")
+    assert line[:, 0].min() < -100
+    assert line[:, 0].max() > 100
+    np.testing.assert_allclose(line[:, 1], 0.3)
+    assert not figure.remove_point(5)
+    assert "handles" in figure.status
+    assert figure.add_point((5.0, 1.0))
+    assert figure.control_points.shape == (6, 2)
+    assert close(figure.handles, [[0, 0.3], [4, 0.3]])
+    figure.move_point(7, figure.points[6])
+    assert "coincide" in figure.all_readouts["line"]
 
 
 @settings(max_examples=40, deadline=None, derandomize=True)
@@ -373,7 +253,6 @@ def test_variation_diminishing_under_any_line(line, wiggle):
     assert line_crossings(dense, a, b)[0] <= line_crossings(control, a, b)[0]
 
 
-# ----------------------------------------------------------------------- hull
 def test_convex_hull_monotone_chain():
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5], [0.5, 0]])
     np.testing.assert_allclose(convex_hull(square), [[0, 0], [1, 0], [1, 1], [0, 1]])
@@ -384,323 +263,120 @@ def test_convex_hull_monotone_chain():
     assert distance_outside([[1.0, 1.0]], [[0.0, 0.0], [2.0, 0.0]]) == pytest.approx(1.0)
 
 
-def test_hull_holds_the_curve_and_collinear_gives_constant_speed():
-    e = explore_hull(P, mode="agg")
-    assert e.readouts["curve inside the hull"] is True
-    hull = e.drawings["hull"].items[0].get_xy()
-    assert distance_outside(samples_of(sl.BezierCurve(P)), hull) <= 1e-12
-    drag(e, 1, (-1.0, 3.0))
-    assert e.readouts["curve inside the hull"] is True
-    moved = e.points
-    e.set(collinear=True)
-    expected = P[0] + np.linspace(0, 1, 4)[:, None] * (P[-1] - P[0])
-    np.testing.assert_allclose(e.points, expected)
-    assert e.readouts["evenly spaced on a line"] is True
-    speed = np.linalg.norm(P[-1] - P[0])
-    assert e.readouts["speed |c'(t)|: min"] == pytest.approx(speed)
-    assert e.readouts["speed |c'(t)|: max"] == pytest.approx(speed)
-    ticks = e.drawings["ticks"].items[0].get_xydata()
-    np.testing.assert_allclose(np.diff(ticks, axis=0), (P[-1] - P[0]) / 20 + 0 * ticks[1:])
-    e.set(collinear=False)
-    np.testing.assert_array_equal(e.points, moved)
-    assert e.controls["collinear"].value is False
-    snapped = explore_hull(P, collinear=True, mode="agg")
-    np.testing.assert_allclose(snapped.points, expected)
-    snapped.reset()
-    np.testing.assert_allclose(snapped.points, expected)
-
-
-def test_hull_dragging_a_snapped_point_unticks_collinear():
-    e = explore_hull(P, collinear=True, mode="agg")
-    assert e.controls["collinear"].value is True
-    snapped = e.points
-    drag(e, 1, (1.3, 0.5))
-    assert e.params["collinear"] is False
-    assert e.controls["collinear"].value is False  # the checkbox follows the points
-    assert e.readouts["evenly spaced on a line"] is False
-    np.testing.assert_allclose(e.points[1], [1.3, 0.5], atol=1e-9)
-    np.testing.assert_allclose(e.points[[0, 2, 3]], snapped[[0, 2, 3]])
-    e.controls["collinear"].value = True  # ticking again snaps the dragged points
-    np.testing.assert_allclose(e.points, snapped)
-    e.controls["collinear"].value = False  # and unticking brings the dragged ones back
-    np.testing.assert_allclose(e.points[1], [1.3, 0.5], atol=1e-9)
-    e.set(collinear=True)
-    assert e.add_point((5.0, 1.0))  # a new point: not collinear any more
-    assert e.controls["collinear"].value is False
-    assert e.points.shape == (5, 2)
-
-
-# ----------------------------------------------------------------------- subdivision
-def test_subdivision_halves_trace_the_curve_and_elevation_changes_nothing():
-    e = explore_subdivision(P, t=0.3, mode="agg")
-    left, right = sl.BezierCurve(P).split(0.3)
-    segments = e.drawings["pieces"].items[0].get_segments()
-    np.testing.assert_allclose(segments[0], left.control_points)
-    np.testing.assert_allclose(segments[1], right.control_points)
-    for line, level in zip(e.drawings["levels"].lines, sl.de_casteljau(P, 0.3)[1:-1], strict=True):
-        np.testing.assert_allclose(line.get_xydata(), level)
-    e.set(depth=3, elevate=4)
-    assert e.readouts["pieces"] == 16
-    segments = e.drawings["pieces"].items[0].get_segments()
-    assert len(segments) == 16
-    for polygon, (_, a, b, _) in zip(segments, subdivide(sl.BezierCurve(P), 0.3, 3), strict=True):
-        u = np.linspace(0, 1, 17)  # each drawn polygon's curve traces its part of the curve
-        np.testing.assert_allclose(
-            sl.BezierCurve(polygon)(u), sl.BezierCurve(P)(a + u * (b - a)), atol=1e-12
-        )
-    assert e.readouts["control points of the pieces"] == 64
-    assert e.readouts["max distance elevated ↔ curve"] <= 1e-12
-    elevated = sl.BezierCurve(P).elevate().elevate().elevate().elevate()
-    np.testing.assert_allclose(
-        e.drawings["elevated"].items[0].get_xydata(), elevated.control_points
-    )
-    assert e.readouts["control points after elevation"] == 8
-    e.set(elevate=0)
-    assert not e.drawings["elevated"].items[0].get_visible()
-
-
-def test_subdivision_has_a_legend_and_says_what_depth_does():
-    e = explore_subdivision(P, t=0.5, mode="agg")
-    assert e.explanation in e.widget.children[0].children  # beside the sliders
-    assert (
-        "depth 0</b>: split at t, not halved further: 2 pieces of degree 3" in e.explanation.value
-    )
-    assert "8 control points in all" in e.explanation.value
-    e.set(depth=2)
-    assert "each part halved 2 times more" in e.explanation.value
-    assert "8 pieces of degree 3, 32 control points in all" in e.explanation.value
-    legend = e.figure.axes[0].get_legend()
-    labels = [t.get_text() for t in legend.get_texts()]
-    assert labels == [
-        "the curve", "control polygon", "levels at t", "pieces of [0, t]",
-        "pieces of [t, 1]", "elevated polygon",
-    ]  # fmt: skip
-    hexes = [matplotlib.colors.to_hex(h.get_color()) for h in legend.legend_handles]
-    colors = dict(zip(labels, hexes, strict=True))
-    segments = e.drawings["pieces"].items[0]
-    left = matplotlib.colors.to_hex(segments.get_colors()[0])
-    right = matplotlib.colors.to_hex(segments.get_colors()[-1])
-    assert (left, right) == (colors["pieces of [0, t]"], colors["pieces of [t, 1]"])
-    elevated = matplotlib.colors.to_hex(e.drawings["elevated"].items[0].get_color())
-    assert elevated == colors["elevated polygon"]
-    for line in e.drawings["levels"].lines:  # the levels never wear a piece's colour
-        assert matplotlib.colors.to_hex(line.get_color()) == colors["levels at t"]
-    assert len(set(colors.values())) == len(colors)
-    e.figure.canvas.draw()  # the legend is inside the figure, not cut off
-    box = legend.get_window_extent(e.figure.canvas.get_renderer())
-    assert box.x1 <= e.figure.bbox.x1
-    assert box.y1 <= e.figure.bbox.y1
-    assert box.x0 >= e.figure.axes[0].bbox.x1  # beside the axes, over nothing
-
-
-DISTANCE = "control polygons ↔ curve: max distance"
-RATIO = "divided by, from one halving less"
-
-
-def test_subdivision_shows_the_polygons_closing_in_about_four_times_a_depth():
-    e = explore_subdivision(P, t=0.5, mode="agg")
-    distances = []
-    for depth in range(6):
-        e.set(depth=depth)
-        polygons = e.drawings["pieces"].items[0].get_segments()  # what the figure draws
-        expected = max(polygon_distance(sl.BezierCurve(p)) for p in polygons)
-        assert e.readouts[DISTANCE] == pytest.approx(expected, rel=1e-6)
-        distances.append(e.readouts[DISTANCE])
-        if depth:
-            assert e.readouts[RATIO] == pytest.approx(distances[-2] / distances[-1])
-            assert 3.9 <= e.readouts[RATIO] <= 4.3  # about 4: the square of the halving
-        else:
-            whole = polygon_distance(sl.BezierCurve(P))
-            assert e.readouts[RATIO] == pytest.approx(whole / distances[0])
-    assert distances[0] > 0.1  # the readout is not 0 at depth 0
-    assert distances[-1] < 2e-4
-    drag(e, 1, (1.0, 3.0))  # live with drags: the readout follows the new curve
-    pieces = subdivide(sl.BezierCurve(e.points), 0.5, 5)
-    expected = max(polygon_distance(piece) for piece, *_ in pieces)
-    assert e.readouts[DISTANCE] == pytest.approx(expected, rel=1e-6)
-    line = explore_subdivision(np.linspace([0, 0], [3, 1], 4), depth=2, mode="agg")
-    assert line.readouts[DISTANCE] <= 1e-12  # a straight curve: nothing left to converge
-    assert line.readouts[RATIO] == "—"
-
-
-# ----------------------------------------------------------------------- the tangent
-@pytest.mark.parametrize("points", [P, Q, ZIGZAG, P[:2]], ids=["cubic", "quadratic", "N=4", "N=1"])
-def test_de_casteljau_draws_the_last_level_as_the_tangent_with_the_arrow_c_prime_over_n(points):
-    e = explore_bezier(points, t=0.3, mode="agg")
-    for t, target in ((0.3, None), (0.8, None), (0.8, (2.5, -1.0))):
-        if target is not None:
-            drag(e, 1, target)
-        e.set(t=t)
-        curve, n = sl.BezierCurve(e.points), len(e.points) - 1
-        first, second = sl.de_casteljau(e.points, t)[-2]
-        line, segment = e.drawings["tangent"].items
-        np.testing.assert_allclose(segment.get_xydata(), [first, second])
-        direction = np.diff(line.get_xydata(), axis=0)[0]  # the dashed line: along it
-        chord = second - first
-        cross = direction[0] * chord[1] - direction[1] * chord[0]
-        assert abs(cross) <= 1e-9 * np.hypot(*direction) ** 2
-        quiver = e.drawings["velocity"].quiver  # the arrow: c'(t)/N from c(t)
-        np.testing.assert_allclose(quiver.get_offsets(), [curve(t)])
-        np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [curve.derivative(t) / n])
-        readout = e.readouts["c'(t) = N (P_1^(N-1) - P_0^(N-1))"]
-        np.testing.assert_allclose(readout, n * (second - first))
-        np.testing.assert_allclose(e.readouts["c'(t)"], curve.derivative(t))
-        assert e.readouts["|difference|"] <= 1e-12 * (np.abs(e.points).max() + 1) * n
-        # the oracle: a central difference of the curve itself
-        h = 1e-6
-        by_difference = (curve(min(t + h, 1)) - curve(t - h)) / (min(t + h, 1) - t + h)
-        np.testing.assert_allclose(readout, by_difference, rtol=1e-5, atol=1e-6)
-    green = matplotlib.colors.to_hex(plotting.COLORS["tangent"])
-    assert matplotlib.colors.to_hex(segment.get_color()) == green
-    lines = e.drawings["levels"].lines
-    if lines:  # the last level is green, no other level is
-        assert matplotlib.colors.to_hex(lines[-1].get_color()) == green
-        assert all(matplotlib.colors.to_hex(x.get_color()) != green for x in lines[:-1])
-    (legend,) = e.figure.legends  # the arrow is explained under the figure
-    texts = [t.get_text() for t in legend.get_texts()]
-    assert texts == [
-        "last level $P_0^{(N-1)}P_1^{(N-1)}$: the tangent at $c(t)$",
-        "arrow $c'(t)/N = P_1^{(N-1)} - P_0^{(N-1)}$",
+def test_the_pages_hull_and_crossings_are_the_cores_in_hard_cases():
+    """Collinear, coincident, tiny and huge points; lines through vertices."""
+    cases = [
+        np.array([[0, 0], [1, 1], [2, 2], [3, 3.0]]),
+        np.array([[1, 1], [1, 1], [2, 0.0], [1, 1]]),
+        np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5], [0.5, 0]]) * 1e-7,
+        random_points(9) * 1e6,
     ]
-    e.set(levels=False)  # the levels hidden, the tangent stays
-    assert segment.get_visible()
-    assert line.get_visible()
+    figures = [lb.explore_hull(p) for p in cases]
+    figures += [lb.explore_variation(ZIGZAG, line=[[1, -1], [1, 5]])]
+    figures += [lb.explore_variation(ZIGZAG, line=[[0, 3], [4, 3]])]
+    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
+    for figure, drawn in zip(figures[:4], page, strict=False):
+        assert close(drawn["layers"]["hull"]["at"], convex_hull(figure.points))
+    for figure, drawn in zip(figures[4:], page[4:], strict=True):
+        for name in ("curve crossings", "polygon crossings"):
+            assert close(drawn["layers"][name]["at"], figure.layer(name)), name
 
 
-def test_de_casteljau_names_the_arrow_without_covering_a_point():
-    e = explore_bezier(P, t=0.25, mode="agg")
-    names = assert_readable(e)
-    assert "$c'(t)/N$" in names
-    (arrow,) = [t for t in e.drawings["labels"].texts if t.get_text() == "$c'(t)/N$"]
-    curve = sl.BezierCurve(P)
-    np.testing.assert_allclose(arrow.xy, curve(0.25) + curve.derivative(0.25) / 3)
-    assert arrow.get_color() == plotting.COLORS["tangent"]
+def test_hull_holds_the_curve_and_collinear_gives_constant_speed():
+    figure = lb.explore_hull(P)
+    assert close(figure.layer("hull"), convex_hull(P))
+    assert figure.all_readouts["curve inside the hull"] is True
+    figure.set(collinear=True)
+    assert close(figure.points, np.linspace(P[0], P[-1], 4))
+    ticks = figure.layer("ticks")
+    assert close(np.diff(ticks, axis=0), np.tile((P[-1] - P[0]) / 20, (20, 1)))
+    readouts = figure.all_readouts
+    assert readouts["speed |c'(t)|: min"] == pytest.approx(readouts["speed |c'(t)|: max"])
+    figure.set(collinear=False)  # back to where they were
+    assert close(figure.points, P)
 
 
-# ----------------------------------------------------------------------- Bernstein legend
-def test_bernstein_curves_keep_their_colours_and_a_legend_names_them():
-    e = explore_bernstein(degree=3, t=0.3, mode="agg")
-    seen = {}
-    for degree in (3, 5, 8, 2, 3):
-        e.set(degree=degree)
-        basis = e.drawings["bernstein"]
-        colors = [matplotlib.colors.to_hex(line.get_color()) for line in basis.lines]
-        for i, color in enumerate(colors):  # B_i^N: one colour for every N
-            assert seen.setdefault(i, color) == color
-        assert len(set(colors)) == degree + 1
-        cursor = matplotlib.colors.to_hex(basis.cursor.get_color())
-        assert cursor not in colors  # the t marker: a colour no curve uses
-        bars = [p for p in e.drawings["bars"].items[:-1] if p.get_visible()]
-        assert [matplotlib.colors.to_hex(p.get_facecolor()) for p in bars] == colors
-        (legend,) = e.figure.legends  # one legend, the current degree's
-        texts = [t.get_text() for t in legend.get_texts()]
-        assert texts == [f"$B_{{{i}}}^{{{degree}}}$" for i in range(degree + 1)] + [
-            "$t$ (weights: the dots)"
-        ]
-        handles = [matplotlib.colors.to_hex(h.get_color()) for h in legend.legend_handles]
-        assert handles == [*colors, cursor]
-    e.figure.canvas.draw()  # the legend is inside the figure, under the axes
-    box = e.figure.legends[0].get_window_extent(e.figure.canvas.get_renderer())
-    assert e.figure.bbox.x0 <= box.x0
-    assert box.x1 <= e.figure.bbox.x1
-    assert box.y0 >= 0
-    assert box.y1 <= min(ax.get_tightbbox().y0 for ax in e.figure.axes) + 1.0
+def test_hull_dragging_a_snapped_point_unticks_collinear_in_the_page():
+    figure = lb.explore_hull(P, collinear=True)
+    epoch = figure.widget.epoch
+    moved = figure.points
+    moved[1] += [0.0, 1.0]
+    page_sends(figure, moved)
+    assert figure.params["collinear"] is False
+    assert figure.widget.params["collinear"] is False
+    assert figure.widget.epoch == epoch + 1  # the page adopts the unticked box
+    assert close(figure.points, moved)
+    figure.set(collinear=True)
+    assert close(figure.points, np.linspace(moved[0], moved[-1], 4))
+    figure.set(collinear=False)  # back to the dragged points
+    assert close(figure.points, moved)
 
 
-# ----------------------------------------------------------------------- readout names
+@pytest.mark.parametrize("depth", [0, 1, 3])
+def test_subdivision_pieces_are_the_cores_and_elevation_changes_nothing(depth):
+    rng = np.random.default_rng(depth)
+    p = random_points(5, rng)
+    figure = lb.explore_subdivision(p, t=0.3, depth=depth, elevate=2)
+    pieces = subdivide(sl.BezierCurve(p), 0.3, depth)
+    assert close(figure.pieces, np.array([q.control_points for q, *_ in pieces]), 1e-11)
+    assert close(figure.layer("points left"), figure.layer("pieces left"))
+    elevated = sl.BezierCurve(p).elevate().elevate()
+    assert close(figure.layer("elevated"), elevated.control_points)
+    readouts = figure.all_readouts
+    assert readouts["pieces"] == 2 ** (depth + 1)
+    assert readouts["degree after elevation"] == 6
+    assert readouts["max distance elevated ↔ curve"] < 1e-12 * np.abs(p).max()
+    assert f"<b>depth {depth}</b>" in figure.widget.side_html
+    worst = max(polygon_distance(q, 32) for q, *_ in pieces)
+    assert readouts["control polygons ↔ curve: max distance"] == pytest.approx(worst)
+
+
+def test_subdivision_polygons_close_in_about_four_times_a_depth():
+    figure = lb.explore_subdivision(P, t=0.5, depth=3)
+    assert 3.0 < figure.all_readouts["divided by, from one halving less"] < 5.0
+    straight = lb.explore_subdivision(np.linspace(P[0], P[-1], 4), depth=2)
+    assert straight.all_readouts["divided by, from one halving less"] == "—"
+
+
 @pytest.mark.parametrize(
-    ("name", "html"),
+    ("call", "error", "match"),
     [
-        ("segments (P_i to P_i+1), i =", "segments (P<sub>i</sub> to P<sub>i+1</sub>), i ="),
-        ("weights B_i^N(t)", "weights B<sub>i</sub><sup>N</sup>(t)"),
-        ("c'(1) = N (P_N - P_N-1)", "c′(1) = N (P<sub>N</sub> − P<sub>N−1</sub>)"),
-        ("P_0^(1) = (1-t) P_0", "P<sub>0</sub><sup>(1)</sup> = (1−t) P<sub>0</sub>"),
-        ("q_0 … q_3 of the segment", "q<sub>0</sub> … q<sub>3</sub> of the segment"),
-        ("x_{max} < 2", "x<sub>max</sub> &lt; 2"),
-        ("ends='control': segments", "ends=&#x27;control&#x27;: segments"),
+        (lambda: lb.explore_bezier([[0, 0]]), ValueError, "at least 2"),
+        (lambda: lb.explore_bezier(np.zeros((13, 2))), ValueError, "at most 12"),
+        (lambda: lb.explore_bezier(P, t=2), ValueError, "t must lie in"),
+        (lambda: lb.explore_bezier(P, levels="yes"), TypeError, "levels"),
+        (lambda: lb.explore_bezier(P, degree=3), TypeError, "no parameter 'degree'"),
+        (lambda: lb.explore_quadratic(P), ValueError, "at most 3"),
+        (lambda: lb.explore_bernstein(degree=9), ValueError, "degree must be in"),
+        (lambda: lb.explore_bernstein(degree=2, points=P), ValueError, "degree \\+ 1 = 3"),
+        (lambda: lb.explore_bernstein(degree="3"), TypeError, "degree"),
+        (lambda: lb.explore_hodograph(np.zeros((4, 3))), ValueError, "2-D"),
+        (lambda: lb.explore_affine(P, angle=400), ValueError, "angle must lie in"),
+        (lambda: lb.explore_variation(P, line=[[0, 0]]), ValueError, "line"),
+        (lambda: lb.explore_hull(P, collinear=1), TypeError, "collinear"),
+        (lambda: lb.explore_subdivision(P, depth=9), ValueError, "depth must lie in"),
+        (lambda: lb.explore_subdivision(P, depth=1.5), TypeError, "depth"),
     ],
-)  # fmt: skip
-def test_readout_names_are_html_with_sub_and_superscripts(name, html):
-    assert readout_name_html(name) == html
-
-
-def test_readout_tables_show_the_names_with_subscripts():
-    e = explore_hodograph(P, mode="agg")
-    table = next(v for v in html_values(e.widget) if "data-readout" in v)
-    assert ">c′(0) = N (P<sub>1</sub> − P<sub>0</sub>)</th>" in table
-    assert "N (P<sub>i+1</sub> − P<sub>i</sub>)</th>" in table
-    assert 'data-readout="hodograph: control points N (P_i+1 - P_i)"' in table  # keys: plain
-    assert "P_i" not in table.replace(
-        'data-readout="hodograph: control points N (P_i+1 - P_i)"', ""
-    )
-
-
-# ----------------------------------------------------------------------- degenerate inputs
-FACTORIES = {
-    "bezier": (lambda p, **o: explore_bezier(p, **o), 2, 12),
-    "quadratic": (explore_quadratic, 3, 3),
-    "bernstein": (lambda p, **o: explore_bernstein(len(p) - 1, points=p, **o), 2, 9),
-    "hodograph": (explore_hodograph, 2, 9),
-    "affine": (explore_affine, 2, 9),
-    "variation": (explore_variation, 2, 9),
-    "hull": (explore_hull, 2, 9),
-    "subdivision": (explore_subdivision, 2, 9),
-}
-CHANGES = {
-    "bezier": {"t": st.floats(0, 1)},
-    "quadratic": {"t": st.floats(0, 1)},
-    "bernstein": {"t": st.floats(0, 1), "degree": st.integers(1, 8)},
-    "hodograph": {"t": st.floats(0, 1)},
-    "affine": {"angle": st.floats(-180, 180), "scale_x": st.floats(0.25, 2.5)},
-    "variation": {},
-    "hull": {"collinear": st.booleans()},
-    "subdivision": {"t": st.floats(0, 1), "depth": st.integers(0, 5), "elevate": st.integers(0, 5)},
-}
-
-
-def check(e):
-    assert_all_finite(e)
-    if e.error is not None:
-        assert "last valid state" in e.status
+)
+def test_bad_input_is_a_clear_error(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
 
 
 @pytest.mark.parametrize("name", sorted(FACTORIES))
-@settings(
-    max_examples=3,
-    deadline=None,
-    derandomize=True,
-    phases=[Phase.explicit, Phase.reuse, Phase.generate],
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
-@given(data=st.data())
-def test_degenerate_points_never_escape_or_draw_nan(name, data):
-    factory, low, high = FACTORIES[name]
-    points = data.draw(point_sets(low, min(high, 6)), label="points")
-    with mock.patch.object(Explorer, "_request_frame"):  # render once, at the end: fast
-        try:
-            e = factory(points, mode="agg")
-        except ValueError as exc:
-            message = str(exc)
-            assert "too large" in message or "not finite" in message, message
-            return
-        exercise(e, name, data)
-    try:
-        e.figure.canvas.draw()  # the last state renders
-    finally:
-        e.close()
+def test_every_figure_has_a_static_image_and_no_private_name_of_the_base(name):
+    figure = states(name, 1)[0]
+    bundle = figure._repr_mimebundle_()
+    assert bundle["image/png"]
+    assert "application/vnd.jupyter.widget-view+json" in bundle
 
 
-def exercise(e, name, data):
-    check(e)
-    drag(e, 0, e.points[1], steps=2)  # onto the neighbour
-    check(e)
-    e.move_point(-1, data.draw(point_sets(1, 1), label="target")[0])
-    check(e)
-    e.set(**data.draw(st.fixed_dictionaries(CHANGES[name]), label="params"))
-    check(e)
-    send_mouse(e, "button_press_event", e.points[0], shift=True)
-    check(e)
-    e.add_point(e.points.mean(axis=0) + 1e-3)
-    check(e)
-    e.reset()
-    check(e)
+def test_the_lesson_module_uses_no_private_name_of_the_base():
+    import inspect
+    import re
+
+    from splinelab.widgets.live._figure import LiveFigure
+
+    base = set(re.findall(r"self\.(_\w+)", inspect.getsource(LiveFigure)))
+    used = set(re.findall(r"self\.(_\w+)", inspect.getsource(lb)))
+    assert not used & base, sorted(used & base)

@@ -20,19 +20,23 @@ import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import (
     DRAG_NOTICE,
-    explore_bezier,
     explore_linear,
     explore_polynomial,
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.explorers import CardinalExplorer
+from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer
 
 
 def explore_cardinal(points, **options):
     """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
     return CardinalExplorer(points, **options)
+
+
+def explore_bezier(points, t: float = 0.5, levels: bool = True, **options):
+    """The generic kernel-drawn Bézier explorer (lesson 03's figures are drawn in the page)."""
+    return BezierExplorer(points, t=t, levels=levels, **options)
 
 
 def core_curve(explorer):

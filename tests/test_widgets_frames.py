@@ -12,10 +12,10 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from PIL import Image
 
-from splinelab.widgets import explore_bezier, explore_linear, lessons_c2
+from splinelab.widgets import explore_linear, lessons_c2
 from splinelab.widgets._canvas import diff_region, encode_png
 from splinelab.widgets._layout import FIT_SCRIPT, FRAME_PX, MIN_HEIGHT, fit_size, layout_key
-from splinelab.widgets.explorers import CardinalExplorer
+from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0], [7.0, 2.5]])
 
@@ -23,6 +23,11 @@ POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0], [
 def explore_cardinal(points, **options):
     """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
     return CardinalExplorer(points, **options)
+
+
+def explore_bezier(points, t: float = 0.5, levels: bool = True, **options):
+    """The generic kernel-drawn Bézier explorer (lesson 03's figures are drawn in the page)."""
+    return BezierExplorer(points, t=t, levels=levels, **options)
 
 
 # ------------------------------------------------------------------ options
@@ -455,13 +460,12 @@ def test_no_explorer_overrides_a_private_method_of_the_base():
 # ------------------------------------------------------------------ settled layouts
 #: explorers of every lesson module: these with the points of this module, the others
 #: with their defaults
-NEEDS_POINTS = ("explore_linear", "explore_bezier")
+NEEDS_POINTS = ("explore_linear",)
 SETTLED = [
     *NEEDS_POINTS,
     "explore_lerp",
     "explore_continuity",
     "explore_runge",
-    "explore_bernstein",
     "explore_tangents",
     *(name for name in lessons_c2.__all__ if name.startswith("explore_")),
 ]

@@ -19,11 +19,10 @@ from test_widgets import assert_draws_core
 
 from splinelab.cardinal import ENDS
 from splinelab.widgets import (
-    explore_bezier,
     explore_linear,
     explore_polynomial,
 )
-from splinelab.widgets.explorers import CardinalExplorer
+from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer
 
 SETTINGS = settings(
     max_examples=3,  # for each kind of point set: 15 examples per explorer
@@ -41,6 +40,11 @@ SCALES = {"huge": (1e40, 1e100, 1e149, 1e200, 1e300), "tiny": (1e-150, 1e-300, 1
 def explore_cardinal(points, **options):
     """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
     return CardinalExplorer(points, **options)
+
+
+def explore_bezier(points, t: float = 0.5, levels: bool = True, **options):
+    """The generic kernel-drawn Bézier explorer (lesson 03's figures are drawn in the page)."""
+    return BezierExplorer(points, t=t, levels=levels, **options)
 
 
 @st.composite

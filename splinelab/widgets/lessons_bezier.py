@@ -1,35 +1,36 @@
-"""Lesson 03's explorers: de Casteljau, the quadratic by hand, Bernstein weights, the
-hodograph, and the properties (affine invariance, variation diminishing, convex hull and
-linear precision, subdivision and degree elevation).
+"""Lesson 03's figures, drawn in the page: de Casteljau, the quadratic by hand, Bernstein
+weights, the hodograph, and the properties (affine invariance, variation diminishing,
+convex hull and linear precision, subdivision and degree elevation).
 
-Each ``explore_*`` function takes the initial points and parameters and returns an
-:class:`~splinelab.widgets.Explorer`; put it last in a cell to show it. Every explorer
-updates its artists in place (``set_data``) and asks for one redraw per change.
-
-:func:`explore_bezier` here replaces the generic one of :mod:`.explorers` in
-``splinelab.widgets``: the same explorer plus a play button and labelled levels.
+Each is a :class:`~splinelab.widgets.live.LiveFigure`. A Bézier curve is drawn in the page
+by the lerp cascade (the scene's ``casteljau``: convex weights, as accurate as the core at
+every degree) of its control points, so a drag and the ``t`` slider (and its play button)
+are drawn at once; what is not linear in the points (the convex hull, a line's
+crossings) is the core's computation, copied into the page for the offline edition and
+held to the core by the tests. Degrees, depths and the affine map come from the kernel,
+and so do the readouts and tables that need the core.
 """
 
 from __future__ import annotations
 
 from html import escape
 
-import ipywidgets
 import numpy as np
-from matplotlib.collections import LineCollection
-from matplotlib.lines import Line2D
-from matplotlib.patches import Polygon
 
 from .. import plotting
-from .._validation import as_int, as_vector
-from ..bezier import BezierCurve, bernstein_basis, de_casteljau, polygon_distances, subdivide
+from .._validation import as_int, as_points, as_vector
+from ..bezier import (
+    BezierCurve,
+    bernstein_basis,
+    de_casteljau,
+    polygon_distances,
+    subdivide,
+)
 from ..geometry import convex_hull, distance_outside, line_crossings
-from ..plotting import extent_of
+from ..plotting import insertion_index
 from ._controls import Slider, Toggle
-from ._explorer import Explorer, Frame, format_value
-from ._labels import PlacedLabels
-from ._lessons_base import ArtistGroup, drawing_scale, place_beside, plain_line, set_line
-from .explorers import SAMPLES, BezierExplorer
+from .live import LiveFigure, format_readout
+from .live._scene import drawing_scale, encode
 
 __all__ = [
     "DeCasteljauExplorer",
@@ -48,304 +49,370 @@ __all__ = [
     "explore_variation",
     "explore_hull",
     "explore_subdivision",
+    "affine_map",
     "convex_hull",
     "line_crossings",
 ]
 
-#: The highest degree the lesson's explorers offer (the prose says "up to degree 8").
+#: The highest degree the lesson's figures offer (the prose says "up to degree 8").
 MAX_DEGREE = 8
 #: Steps of the play button over t ∈ [0, 1].
 PLAY_STEPS = 100
+#: Samples of a curve (and its end).
+SAMPLES = 257
+C = plotting.COLORS
+P = plotting.PALETTE
+POINTS = {"op": "points"}
+T = {"param": "t"}
 
 
 def _t_slider(default: float) -> Slider:
     return Slider("t", 0.0, 1.0, 0.01, default, "t")
 
 
-# --------------------------------------------------------------------------- drawings
-def _add_controls(explorer, *widgets) -> None:
-    row = explorer.widget.children[0]
-    row.children = (*row.children, *widgets)
+def _sub(i) -> str:
+    return str(i).translate(str.maketrans("0123456789-N", "₀₁₂₃₄₅₆₇₈₉₋ₙ"))
 
 
-def _fit_equal(ax, points) -> None:
-    """Limits of a secondary panel that show ``points`` at equal scale on both axes."""
-    low, high = points.min(axis=0), points.max(axis=0)
-    centre, half = (low + high) / 2.0, (high - low) / 2.0
-    size = float(half.max())
-    if not size > 1e-9 * max(1.0, float(np.abs(centre).max())):
-        size = 0.1 * max(1.0, float(np.abs(centre).max()))
-    half = np.maximum(half, 0.05 * size) * 1.15
-    box = ax.get_position()
-    width, height = ax.figure.get_size_inches()
-    ratio = (box.height * height) / (box.width * width)
-    if half[1] < half[0] * ratio:
-        half[1] = half[0] * ratio
-    else:
-        half[0] = half[1] / ratio
-    ax.set_xlim(centre[0] - half[0], centre[0] + half[0])
-    ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
+def _sup(r) -> str:
+    return "⁽" + str(r).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")) + "⁾"
+
+
+def const(array) -> dict:
+    """A constant expression (rows computed by the kernel)."""
+    return {"op": "const", "m": encode(np.asarray(array, dtype=float).reshape(-1, 2))}
+
+
+def apply(matrix, of: dict) -> dict:
+    """``matrix @ of``: a fixed linear map of another expression's rows."""
+    return {"op": "apply", "m": encode(np.atleast_2d(np.asarray(matrix, dtype=float))), "of": of}
+
+
+def select(rows, count: int) -> np.ndarray:
+    """The 0/1 matrix that picks ``rows`` out of ``count``."""
+    out = np.zeros((len(rows), count))
+    out[np.arange(len(rows)), rows] = 1.0
+    return out
+
+
+def cascade(of: dict = POINTS, t=T) -> dict:
+    """Every level of the de Casteljau cascade of ``of`` at ``t``, stacked."""
+    return {"op": "casteljau", "of": of, "t": t, "part": "levels"}
+
+
+def samples(of: dict = POINTS, count: int = SAMPLES, group: int | None = None) -> dict:
+    """The Bézier curve of ``of`` (every ``group`` rows) at ``count`` equal steps of t."""
+    expr = {"op": "casteljau", "of": of, "part": "point", "samples": count}
+    if group is not None:
+        expr["group"] = group
+    return expr
+
+
+def point_at(of: dict = POINTS, t=T, group: int | None = None) -> dict:
+    """The Bézier curve of ``of`` (every ``group`` rows) at ``t``."""
+    expr = {"op": "casteljau", "of": of, "part": "point", "t": t}
+    if group is not None:
+        expr["group"] = group
+    return expr
+
+
+def level_start(n: int, r: int) -> int:
+    """The first row of level ``r`` in the stacked cascade of ``n`` points."""
+    return sum(n - q for q in range(r))
+
+
+def level(n: int, r: int, of: dict | None = None) -> dict:
+    """Level ``r`` of the cascade (``n`` points) at ``t``."""
+    return {
+        "op": "rows", "of": of or cascade(), "start": level_start(n, r), "count": n - r,
+    }  # fmt: skip
+
+
+def _polygon(panel: int = 0, dash=(5, 4), **style) -> dict:
+    layer = {
+        "name": f"polygon {panel}", "kind": "line", "at": POINTS, "panel": panel,
+        "color": C["polygon"], "width": 1.2, "dash": list(dash), "z": 1,
+    }  # fmt: skip
+    layer.update(style)
+    return layer
+
+
+def _curve(at: dict | None = None, name: str = "curve", **style) -> dict:
+    layer = {
+        "name": name, "kind": "line", "at": at or samples(), "color": C["curve"],
+        "width": 2.5, "z": 3,
+    }  # fmt: skip
+    layer.update(style)
+    return layer
+
+
+def _cursor(at: dict, name: str = "cursor", **style) -> dict:
+    layer = {
+        "name": name, "kind": "markers", "at": at, "color": C["cursor"], "edge": "#000",
+        "size": 6, "z": 7, "extent": False,
+    }  # fmt: skip
+    layer.update(style)
+    return layer
 
 
 def _vector_html(v) -> str:
-    return escape(format_value(np.asarray(v, dtype=float)))
+    return escape(format_readout(np.asarray(v, dtype=float)))
 
 
 # --------------------------------------------------------------------------- 1. de Casteljau
-class DeCasteljauExplorer(BezierExplorer):
-    """Lesson 03 §1: the generic :class:`BezierExplorer` plus a play button for ``t`` and
-    labels on the de Casteljau levels.
+class DeCasteljauExplorer(LiveFigure):
+    """Lesson 03 §1: drag the control points; ``t`` (or the play button) runs the cascade.
 
-    Up to degree 4 every point of every level is named (``P_i^(r)``); above, each level
-    gets one label, ``level r``, in its colour. Labels never overlap: ``c(t)`` and the
-    control points come first, a label with no room left is left out, and the names of
-    points that coincide (all of them at ``t = 0`` and ``t = 1``) are joined into one,
-    ``P_0 = P_0^(1) = … = c(t)``. Degrees 1 … 11 (``max_points`` of the generic explorer,
-    12): click adds a control point, shift-click removes one.
+    Every level of de Casteljau's cascade is drawn (``levels`` shows or hides the inner
+    ones); up to degree 4 every point of every level is named (``P_i^(r)``), above each
+    level gets one label, ``level r``. Degrees 1 … 11: click adds a control point,
+    shift-click removes one.
 
     The last level's segment, ``P_0^(N-1) P_1^(N-1)``, is drawn in the tangent's colour
-    and continued as the tangent line at ``c(t)``; the arrow from ``c(t)`` is
-    ``c'(t)/N = P_1^(N-1) - P_0^(N-1)`` (a legend under the figure says so). The readouts
-    put ``N (P_1^(N-1) - P_0^(N-1))`` beside ``BezierCurve.derivative(t)``.
+    and continued (dashed) as the tangent line at ``c(t)``; the arrow from ``c(t)`` is
+    ``c'(t)/N = P_1^(N-1) - P_0^(N-1)``. The readouts put ``N (P_1^(N-1) - P_0^(N-1))``
+    beside ``BezierCurve.derivative(t)``.
     """
 
-    #: Above this many labelled points (degree 4), each level gets one label, not one a point.
+    parameters = (_t_slider(0.5), Toggle("levels", True, "levels"))
+    page_parameters = ("t", "levels")
+    min_points = 2
+    max_points = 12
+    #: Up to this many labelled points (degree 4), each point of a level is named.
     max_point_labels = 15
     #: The inner levels' colours (the last level wears the tangent's).
-    level_colors = (plotting.PALETTE["sky_blue"], plotting.PALETTE["reddish_purple"])
+    level_colors = (P["sky_blue"], P["reddish_purple"])
     #: How far the tangent line runs past the last segment, in lengths of the segment.
     tangent_reach = 0.6
-
     play_parameter = "t"
     play_steps = PLAY_STEPS
     play_stride = 1
     play_interval = 60  # ms
     play_label = "play t"
 
-    def build(self, figure):
-        super().build(figure)
-        ax = figure.axes[0]
-        green = plotting.COLORS["tangent"]
-        width = plotting.line_width()
-        self.drawings["tangent"] = ArtistGroup(
-            plain_line(ax, "--", color=green, lw=width * 0.5, zorder=3),
-            plain_line(ax, "-", color=green, lw=width * 1.1, solid_capstyle="round", zorder=4),
-        )
-        self.drawings["labels"] = PlacedLabels(ax)
-        handles = [
-            Line2D([], [], color=green, lw=width * 1.1),
-            Line2D([], [], color=green, marker=">", ms=7, lw=width * 0.6),
-        ]
-        labels = [
-            "last level $P_0^{(N-1)}P_1^{(N-1)}$: the tangent at $c(t)$",
-            "arrow $c'(t)/N = P_1^{(N-1)} - P_0^{(N-1)}$",
-        ]
-        figure.legend(handles, labels, loc="outside lower left", ncols=2, fontsize="small")
+    def needs(self, params):
+        return "explore_bezier"
 
-    def compute(self, points, params):
-        frame = super().compute(points, params)
-        levels, n = frame.data["levels"], frame.curve.degree
-        first, second = levels[-2]  # the last level but the point: two points
-        cascade = n * (second - first)
-        derivative = frame.data["velocity"]  # BezierCurve.derivative(t)
-        reach = self.tangent_reach * (second - first)
-        frame.data["tangent"] = np.array([first, second])
-        frame.data["tangent_line"] = np.array([first - reach, second + reach])
-        frame.readouts = {
-            "degree N": n,
-            "t": params["t"],
-            "c(t)": levels[-1][0],
-            "c'(t) = N (P_1^(N-1) - P_0^(N-1))": cascade,
-            "c'(t)": derivative,  # BezierCurve.derivative(t)
-            "|difference|": float(np.abs(cascade - derivative).max()),
-            "c'(0) = N (P_1 - P_0)": frame.readouts["c'(0) = N (P_1 - P_0)"],
-            "c'(1) = N (P_N - P_N-1)": frame.readouts["c'(1) = N (P_N - P_N-1)"],
-            "weights B_i^N(t)": frame.readouts["weights B_i^N(t)"],
+    def scene(self, n, params):
+        N = n - 1
+        levels = cascade()
+        last = level_start(n, N)
+        first = {"op": "rows", "of": levels, "start": level_start(n, N - 1), "count": 1}
+        second = {"op": "rows", "of": levels, "start": level_start(n, N - 1) + 1, "count": 1}
+        position = {"op": "rows", "of": levels, "start": last, "count": 1}
+        velocity = {"op": "add", "of": [second, first], "scale": [1, -1]}  # c'(t) / N
+        reach = self.tangent_reach
+        tangent_line = {
+            "op": "cat",
+            "of": [
+                {"op": "add", "of": [first, second], "scale": [1 + reach, -reach]},
+                {"op": "add", "of": [second, first], "scale": [1 + reach, -reach]},
+            ],
         }
-        return frame
-
-    def apply(self, frame):
-        super().apply(frame)
-        levels, shown = frame.data["levels"], frame.params["levels"]
-        n = len(levels) - 1
-        lines = self.drawings["levels"].lines
-        for r, line in enumerate(lines, start=1):
-            last = r == n - 1
-            line.set_color(plotting.COLORS["tangent"] if last else self.level_colors[(r - 1) % 2])
-        line, segment = self.drawings["tangent"].items
-        set_line(line, frame.data["tangent_line"])
-        set_line(segment, frame.data["tangent"])
-        # c(t) first, then the control points, then the levels in order
-        positions, strings, priority, colors = [levels[-1][0]], ["$c(t)$"], [0.0], [None]
-        positions += list(levels[0])
-        strings += [f"$P_{{{i}}}$" for i in range(n + 1)]
-        priority += [1.0] * (n + 1)
-        colors += [None] * (n + 1)
-        level_colors = [line.get_color() for line in self.drawings["levels"].lines]
-        each_point = n * (n + 1) // 2 + n + 1 <= self.max_point_labels
-        for r in range(1, n) if shown else ():
+        layers = [_polygon(), _curve()]
+        names = [f"P{_sub(i)}" for i in range(n)]
+        level_names, level_at = [], []
+        each_point = self.max_point_labels >= N * (N + 1) // 2 + N + 1
+        for r in range(1, N):
+            color = C["tangent"] if r == N - 1 else self.level_colors[(r - 1) % 2]
+            at = level(n, r, levels)
+            layers.append({
+                "name": f"level {r}", "kind": "line", "at": at, "color": color,
+                "width": 2.4 if r == N - 1 else 1.4, "z": 4 if r == N - 1 else 2,
+                **({} if r == N - 1 else {"when": "levels"}),
+            })  # fmt: skip
+            layers.append({
+                "name": f"level {r} points", "kind": "markers", "at": at, "color": color,
+                "size": 3.5, "z": 5, **({} if r == N - 1 else {"when": "levels"}),
+            })  # fmt: skip
             if each_point:
-                positions += list(levels[r])
-                strings += [f"$P_{{{i}}}^{{({r})}}$" for i in range(len(levels[r]))]
-                priority += [1.0 + r] * len(levels[r])
-                colors += [None] * len(levels[r])
+                level_names += [f"P{_sub(i)}{_sup(r)}" for i in range(n - r)]
+                level_at.append(at)
             else:  # one label a level, at its first or last point, alternately
-                positions.append(levels[r][0] if r % 2 else levels[r][-1])
-                strings.append(f"level {r}")
-                priority.append(1.0 + r)
-                colors.append(level_colors[r - 1])
-        order = np.argsort(priority, kind="stable")
-        # the cascade's order (P_i before P_i^(r) before c(t)) for joined names
-        cascade = [*range(1, len(strings)), 0]
-        rank = np.empty(len(strings))
-        rank[order] = np.arange(len(strings))
-        labels = self.drawings["labels"]
-        labels.markers = (
-            self.drawings["points"].markers,
-            *(self.drawings["levels"].lines if shown else ()),
-            self.drawings["levels"].point,
-        )
-        velocity = frame.data["velocity"] / n  # the arrow: c'(t)/N, as drawn
-        tip = levels[-1][0] + velocity
-        labels.avoid = (
-            self.drawings["curve"].line,
-            self.drawings["points"].polygon,
-            *(self.drawings["levels"].lines if shown else ()),
-            *self.drawings["tangent"].items,
-            np.array([levels[-1][0], tip]),
-        )
-        labels.update(  # the arrow's name last: it gives way to every point's
-            [*(positions[i] for i in cascade), tip],
-            [*(strings[i] for i in cascade), "$c'(t)/N$"],
-            priority=[*(rank[i] for i in cascade), len(strings)],
-            merge=[True] * len(strings) + [False],
-            colors=[*(colors[i] for i in cascade), plotting.COLORS["tangent"]],
-        )
+                level_names.append(f"level {r}")
+                level_at.append({
+                    "op": "rows", "of": levels, "count": 1,
+                    "start": level_start(n, r) + (0 if r % 2 else n - r - 1),
+                })  # fmt: skip
+        tip = {"op": "add", "of": [position, velocity]}
+        layers += [
+            {
+                "name": "tangent line", "kind": "line", "at": tangent_line, "color": C["tangent"],
+                "width": 1.2, "dash": [6, 4], "z": 3, "extent": False,
+            },
+            {
+                "name": "velocity", "kind": "arrows", "from": position, "at": velocity,
+                "scale": 1.0, "color": C["tangent"], "width": 2, "z": 6,
+            },
+            _cursor(position),
+            {
+                "name": "names", "kind": "labels", "text": ["c(t)", *names, "c′(t)/N"],
+                "at": {"op": "cat", "of": [position, POINTS, tip]},
+            },
+        ]  # fmt: skip
+        if level_at:
+            layers.append({
+                "name": "level names", "kind": "labels", "when": "levels",
+                "text": level_names, "color": "#444", "at": {"op": "cat", "of": level_at},
+            })  # fmt: skip
+        legend = [
+            {"label": f"level {r}", "color": self.level_colors[(r - 1) % 2]}
+            for r in range(1, min(N - 1, 3))
+        ]
+        legend += [
+            {"label": "last level P₀⁽ᴺ⁻¹⁾P₁⁽ᴺ⁻¹⁾: the tangent at c(t)", "color": C["tangent"]},
+            {"label": "arrow c′(t)/N = P₁⁽ᴺ⁻¹⁾ − P₀⁽ᴺ⁻¹⁾", "color": C["tangent"], "kind": "arrow"},
+        ]
+        return {
+            "panels": [
+                {"title": f"de Casteljau, degree N = {N}", "aria": "the de Casteljau cascade"}
+            ],
+            "aspect": 0.55,
+            "curves": {},
+            "layers": layers,
+            "legend": legend,
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t)", "value": position},
+                {
+                    "name": "c'(t) = N (P_1^(N-1) - P_0^(N-1))",
+                    "value": {"op": "add", "of": [second, first], "scale": [N, -N]},
+                },
+            ],
+        }
+
+    def readouts(self, points, params):
+        t, N = params["t"], points.shape[0] - 1
+        curve = BezierCurve(points)
+        levels = de_casteljau(points, t)
+        cascade_value = N * (levels[-2][1] - levels[-2][0])
+        derivative = curve.derivative(t)
+        return {
+            "degree N": N,
+            "c'(t)": derivative,  # BezierCurve.derivative(t)
+            "|difference|": float(np.abs(cascade_value - derivative).max()),
+            "c'(0) = N (P_1 - P_0)": N * (points[1] - points[0]),
+            "c'(1) = N (P_N - P_N-1)": N * (points[-1] - points[-2]),
+            "weights B_i^N(t)": bernstein_basis(N, t),
+        }
+
+    @property
+    def curve(self) -> BezierCurve:
+        """The curve drawn, from the core."""
+        return BezierCurve(self.points)
 
 
 def explore_bezier(points, t: float = 0.5, levels: bool = True, **options) -> DeCasteljauExplorer:
     """Lesson 03: drag the control points; ``t`` (or the play button) runs the cascade.
 
     Every level of de Casteljau's cascade is drawn and labelled (``P_i^(r)`` up to degree
-    4, ``level r`` above; labels never overlap); click adds a control point (up to degree
-    11), shift-click removes one.
+    4, ``level r`` above); click adds a control point (up to degree 11), shift-click
+    removes one.
     """
     return DeCasteljauExplorer(points, t=t, levels=levels, **options)
 
 
 # --------------------------------------------------------------------------- 2. quadratic
-#: The points of the quadratic figure, as labelled: c(t), the control points, level 1.
-QUADRATIC_LABELS = ("$c(t)$", "$P_0$", "$P_1$", "$P_2$", "$P_0^{(1)}$", "$P_1^{(1)}$")
-
-
-class QuadraticExplorer(Explorer):
+class QuadraticExplorer(LiveFigure):
     """Lesson 03 §2: the quadratic Bézier curve expanded by hand, live.
 
-    Beside the figure (and only there: no second table of the same numbers below it):
-    the two first-level lerps with their numbers, then
+    Beside the figure: the two first-level lerps with their numbers, then
     ``c(t) = (1-t)² P_0 + 2t(1-t) P_1 + t² P_2`` with each weight's value, and the end
     tangents. The arrows are the end tangents at half length, ``c'(0)/2 = P_1 - P_0``
-    leaving ``P_0`` and ``c'(1)/2 = P_2 - P_1`` arriving at ``P_2``: along the legs of the
-    polygon, so the axes fit the points and the curve.
+    leaving ``P_0`` and ``c'(1)/2 = P_2 - P_1`` arriving at ``P_2``: along the legs.
     """
 
     parameters = (_t_slider(0.3),)
+    page_parameters = ("t",)
     min_points = 3
     max_points = 3
-    figsize = (6.0, 4.2)
 
-    def __init__(self, points, **kwargs):
-        self.expansion = ipywidgets.HTML()  # apply() fills it, from the first frame on
-        self.expansion.add_class("splinelab-expansion")
-        super().__init__(points, **kwargs)
-        place_beside(self, self.expansion)
+    def needs(self, params):
+        return "explore_quadratic"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("quadratic Bézier: two rounds of lerp")
-        d = self._frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "level": ArtistGroup(
-                plain_line(
-                    ax,
-                    "-o",
-                    color=plotting.COLORS["levels"][0],
-                    lw=plotting.mpl.rcParams["lines.linewidth"] * 0.6,
-                    zorder=4,
-                )
-            ),
-            "tangents": plotting.draw_vectors(ax, d["starts"], d["end_tangents"], scale=0.5),
-            "cursor": plotting.draw_point(ax, d["position"]),
-            "labels": PlacedLabels(ax),
+    def scene(self, n, params):
+        levels = cascade()
+        first = level(3, 1, levels)
+        position = {"op": "rows", "of": levels, "start": 5, "count": 1}
+        legs = apply([[-1, 1, 0], [0, -1, 1]], POINTS)  # c'(0)/2, c'(1)/2
+        along = apply([[0.4, 0.6, 0], [0, 0.4, 0.6]], POINTS)
+        return {
+            "panels": [{"title": "quadratic Bézier: two rounds of lerp", "aria": "the quadratic"}],
+            "aspect": 0.6,
+            "curves": {},
+            "point_names": ["P₀", "P₁", "P₂"],
+            "layers": [
+                _polygon(),
+                _curve(),
+                {
+                    "name": "level 1",
+                    "kind": "line",
+                    "at": first,
+                    "color": C["levels"][0],
+                    "width": 1.6,
+                    "z": 4,
+                },
+                {
+                    "name": "level 1 points",
+                    "kind": "markers",
+                    "at": first,
+                    "color": C["levels"][0],
+                    "size": 4,
+                    "z": 5,
+                },
+                {
+                    "name": "end tangents",
+                    "kind": "arrows",
+                    "from": apply(select([0, 1], 3), POINTS),
+                    "at": legs,
+                    "scale": 1.0,
+                    "color": C["tangent"],
+                    "width": 2,
+                    "z": 4,
+                },
+                _cursor(position),
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "text": ["c(t)", "P₀", "P₁", "P₂", "P₀⁽¹⁾", "P₁⁽¹⁾"],
+                    "at": {"op": "cat", "of": [position, POINTS, first]},
+                },
+                {
+                    "name": "tangent names",
+                    "kind": "labels",
+                    "color": C["tangent"],
+                    "text": ["c′(0)/2", "c′(1)/2"],
+                    "at": along,
+                },
+            ],
+            "readouts": [{"name": "t", "param": "t"}, {"name": "c(t)", "value": position}],
         }
 
-    def compute(self, points, params):
-        t = params["t"]
-        curve = BezierCurve(points)
-        _, samples = plotting.sample_curve(curve, SAMPLES)
+    def _terms(self, points, t):
         levels = de_casteljau(points, t)
         weights = bernstein_basis(2, t)
-        position = weights @ points
-        end_tangents = np.array([2.0 * (points[1] - points[0]), 2.0 * (points[2] - points[1])])
-        readouts = {
-            "t": t,
-            "P_0^(1) = (1-t) P_0 + t P_1": levels[1][0],
-            "P_1^(1) = (1-t) P_1 + t P_2": levels[1][1],
-            "weights (1-t)², 2t(1-t), t²": weights,
-            "c(t)": position,
-            "c'(0) = 2 (P_1 - P_0)": end_tangents[0],
-            "c'(1) = 2 (P_2 - P_1)": end_tangents[1],
-        }
-        data = {
-            "samples": samples,
-            "points": points,
+        return {
             "level": levels[1],
-            "position": position,
             "weights": weights,
-            "starts": points[:2],  # c'(0)/2 leaves P_0, c'(1)/2 arrives at P_2 from P_1
-            "end_tangents": end_tangents,
+            "position": weights @ points,
+            "end_tangents": np.array(
+                [2.0 * (points[1] - points[0]), 2.0 * (points[2] - points[1])]
+            ),
         }
-        return Frame(curve, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d, t = frame.data, frame.params["t"]
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        set_line(self.drawings["level"].items[0], d["level"])
-        self.drawings["tangents"].update(d["starts"], d["end_tangents"])
-        self.drawings["cursor"].update(d["position"])
-        p = d["points"]
-        labels = self.drawings["labels"]
-        labels.markers = (
-            self.drawings["points"].markers,
-            self.drawings["level"].items[0],
-            self.drawings["cursor"].marker,
-        )
-        labels.avoid = (self.drawings["curve"].line, self.drawings["level"].items[0], p)
-        along = 0.75 if t < 0.5 else 0.25  # along the arrows, away from P_0^(1), P_1^(1)
-        labels.update(
-            [
-                d["position"],
-                *p,
-                *d["level"],
-                p[0] + along * (p[1] - p[0]),
-                p[1] + along * (p[2] - p[1]),
-            ],
-            [*QUADRATIC_LABELS, "$c'(0)/2$", "$c'(1)/2$"],
-            merge=[True] * 6 + [False] * 2,
-            colors=[None] * 6 + [plotting.COLORS["tangent"]] * 2,
-        )
-        self.expansion.value = self._expansion_html(d, t)
+    def readouts(self, points, params):
+        d = self._terms(points, params["t"])
+        return {
+            "weights (1-t)², 2t(1-t), t²": d["weights"],
+            "c(t) = Σ weights · P_i": d["position"],
+        }
 
-    show_readouts = False  # the expansion beside the figure shows every number, once
-
-    @staticmethod
-    def _expansion_html(d: dict, t: float) -> str:
-        p = [_vector_html(x) for x in d["points"]]
+    def side(self, points, params):
+        t = params["t"]
+        d = self._terms(points, t)
+        p = [_vector_html(x) for x in points]
         w = d["weights"]
-        s, u = f"{t:.4g}", f"{1 - t:.4g}"
+        s, u = format_readout(t), format_readout(1 - t)
         names = [f"P<sub>{i}</sub>" for i in range(3)]
         rows = [
             (
@@ -360,7 +427,7 @@ class QuadraticExplorer(Explorer):
             ),
             (
                 f"c(t) = (1−t)² {names[0]} + 2t(1−t) {names[1]} + t² {names[2]}",
-                " + ".join(f"{weight:.4g}·{point}" for weight, point in zip(w, p, strict=True)),
+                " + ".join(f"{format_readout(x)}·{q}" for x, q in zip(w, p, strict=True)),
                 d["position"],
             ),
             (f"c′(0) = 2({names[1]} − {names[0]})", f"2·({p[1]} − {p[0]})", d["end_tangents"][0]),
@@ -370,9 +437,10 @@ class QuadraticExplorer(Explorer):
             f"<tr><td>{name}</td><td>= {numbers}</td><td>= <b>{_vector_html(value)}</b></td></tr>"
             for name, numbers, value in rows
         )
-        weights = ", ".join(f"{x:.4g}" for x in w)
+        weights = ", ".join(format_readout(x) for x in w)
         return (
-            f"<p>t = {s}; weights (1−t)², 2t(1−t), t² = {weights} (sum {w.sum():.4g})</p>"
+            f"<p>t = {s}; weights (1−t)², 2t(1−t), t² = {weights} "
+            f"(sum {format_readout(w.sum())})</p>"
             f'<table class="splinelab-expansion">{body}</table>'
             "<p>The arrows are c′(0)/2 = P<sub>1</sub> − P<sub>0</sub> and "
             "c′(1)/2 = P<sub>2</sub> − P<sub>1</sub>: half the end tangents, along the legs.</p>"
@@ -392,148 +460,147 @@ def _default_polygon(degree: int) -> np.ndarray:
     return np.column_stack([4.0 * s, 3.0 * np.sin(np.pi * s) + 0.5 * s])
 
 
-class BernsteinExplorer(Explorer):
+def _weighted(N: int, values) -> dict:
+    """Rows ``Σ_j B_j^N(t) V_{k,j}`` for each ``k``: the Bézier curves (one a group of
+    ``N + 1`` constant rows) at ``t``, i.e. the weights at ``t`` applied to constants."""
+    values = np.asarray(values, dtype=float).reshape(-1, N + 1, 2)
+    return point_at(const(values.reshape(-1, 2)), group=N + 1)
+
+
+class BernsteinExplorer(LiveFigure):
     """Lesson 03 §3: the Bernstein polynomials ``B_i^N``, their values at ``t`` as bars
     (which sum to 1), and a control polygon of ``N + 1`` points whose curve they blend.
 
     The ``degree`` slider sets ``N`` (1 … 8); each degree keeps its own dragged polygon
     (a new degree starts from an arch). Clicking adds a point, shift-click removes one:
     the degree follows. The halo around each control point grows with its weight.
-
-    ``B_i^N`` keeps its colour (``plotting.BERNSTEIN_COLORS[i]``) when ``N`` changes, its
-    bar wears it too, and a legend under the figure names the curves and the ``t``
-    cursor, whose orange no curve uses.
+    ``B_i^N`` keeps its colour (``plotting.BERNSTEIN_COLORS[i]``) whatever ``N``.
     """
 
     parameters = (
         Slider("degree", 1, MAX_DEGREE, 1, 3, "degree N", integer=True),
         _t_slider(0.3),
     )
+    page_parameters = ("t",)
     min_points = 2
     max_points = MAX_DEGREE + 1
-    figsize = (9.0, 4.1)  # inside the notebook's output area, beside its toolbar
+    #: Vertices of a halo, and its radius at weight 1 (of the size of the first polygon).
+    halo_vertices = 24
+    halo_reach = 0.12
 
     def __init__(self, points, **kwargs):
-        self._polygons: dict[int, np.ndarray] = {}
+        self.polygons: dict[int, np.ndarray] = {}
+        start = np.asarray(points, dtype=float)
+        size = float(np.hypot(*np.ptp(start, axis=0))) if start.ndim == 2 and start.size else 1.0
+        self.halo_radius = self.halo_reach * (size if size > 0 else 1.0)
         super().__init__(points, **kwargs)
-        self._polygons[self._params["degree"]] = self._points.copy()
+
+    def needs(self, params):
+        return "explore_bernstein"
 
     def resolve(self, points, params):
         n = points.shape[0]
         if n != params["degree"] + 1:
-            if params["degree"] != self._params["degree"]:  # the slider moved: new polygon
-                points = self._polygons.get(params["degree"])
+            current = self.params["degree"] if hasattr(self, "widget") else params["degree"]
+            if params["degree"] != current:  # the slider moved: that degree's polygon
+                self.polygons[current] = self.points
+                points = self.polygons.get(params["degree"])
                 if points is None:
                     points = _default_polygon(params["degree"])
             else:  # a point was added or removed: the degree follows
+                if not 2 <= n <= MAX_DEGREE + 1:
+                    raise ValueError(f"the degree must be in [1, {MAX_DEGREE}], got {n - 1}")
                 params = {**params, "degree": n - 1}
         return points, params
 
-    def committed(self, frame):
-        self._polygons[frame.params["degree"]] = frame.points.copy()
-
-    def build(self, figure):
-        ax, basis, bars = figure.subplots(1, 3, width_ratios=(3, 3, 2))
-        ax.set_title("$c(t) = \\sum_i B_i^N(t)\\,P_i$")
-        basis.set_title("Bernstein polynomials $B_i^N(t)$")
-        bars.set_title("weights at $t$")
-        d = self._frame.data
-        halo = ax.scatter(
-            d["points"][:, 0],
-            d["points"][:, 1],
-            s=d["sizes"],
-            color=plotting.COLORS["cursor"],
-            alpha=0.35,
-            zorder=1,
-            linewidths=0,
-        )
-        container = bars.bar(
-            np.arange(MAX_DEGREE + 1), np.zeros(MAX_DEGREE + 1), color="#7F7F7F", zorder=3
-        )
-        bars.set_ylim(0.0, 1.05)
-        bars.set_xlabel("$i$")
-        total = bars.text(0.97, 0.95, "", transform=bars.transAxes, ha="right", va="top")
-        self._bars_degree = -1
-        self.legend = None  # apply() makes it, and again for every new degree
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, d["points"]),
-            "halo": ArtistGroup(halo),
-            "cursor": plotting.draw_point(ax, d["position"]),
-            "bernstein": plotting.draw_bernstein(
-                basis, d["points"].shape[0] - 1, self._params["t"]
-            ),
-            "bars": ArtistGroup(*container.patches, total),
+    def scene(self, n, params):
+        N = n - 1
+        colors = [plotting.BERNSTEIN_COLORS[i] for i in range(n)]
+        eye = np.eye(n)
+        grid = np.linspace(0.0, 1.0, SAMPLES)
+        basis = bernstein_basis(N, grid)  # (samples, n)
+        position = point_at()
+        # the dots (t, B_i(t)) and bars (i, B_i(t)): the weights at t of constant polygons
+        dots = [_weighted(N, np.stack([np.linspace(0, 1, n), eye[i]], axis=1)) for i in range(n)]
+        bars = [_weighted(N, np.stack([np.full(n, float(i)), eye[i]], axis=1)) for i in range(n)]
+        angles = np.linspace(0.0, 2 * np.pi, self.halo_vertices, endpoint=False)
+        circle = self.halo_radius * np.column_stack([np.cos(angles), np.sin(angles)])
+        rim = np.zeros((n, self.halo_vertices, n, 2))  # halo i, vertex k, weight j
+        for i in range(n):
+            rim[i, :, i] = circle
+        centres = np.repeat(eye, self.halo_vertices, axis=0)  # each vertex at its point
+        halo = {"op": "add", "of": [apply(centres, POINTS), _weighted(N, rim)]}
+        cursor_line = point_at(const([[0, 0], [1, 0], [0, 1.05], [1, 1.05]]), group=2)
+        layers = [
+            {
+                "name": "halos", "kind": "fill", "at": halo, "group": self.halo_vertices,
+                "color": C["cursor"], "alpha": 0.35, "z": 0, "extent": False,
+            },
+            _polygon(),
+            _curve(),
+            _cursor(position),
+            {
+                "name": "t line", "kind": "line", "panel": 1, "at": cursor_line,
+                "color": C["cursor"], "width": 1.5, "z": 1,
+            },
+        ]  # fmt: skip
+        for i in range(n):
+            layers.append({
+                "name": f"B{i}", "kind": "line", "panel": 1, "color": colors[i], "width": 2,
+                "z": 2, "at": const(np.column_stack([grid, basis[:, i]])),
+            })  # fmt: skip
+        layers.append({
+            "name": "weights", "kind": "markers", "panel": 1, "color": C["cursor"],
+            "edge": "#000", "size": 4.5, "z": 3, "at": {"op": "cat", "of": dots},
+        })  # fmt: skip
+        for i in range(n):
+            layers.append({
+                "name": f"bar {i}", "kind": "bars", "panel": 2, "at": bars[i], "bar": 0.7,
+                "color": colors[i], "z": 2,
+            })  # fmt: skip
+        return {
+            "panels": [
+                {"title": "c(t) = Σ B_i^N(t) P_i", "aria": "the curve the weights blend"},
+                {
+                    "title": f"Bernstein polynomials B_i^{N}(t)",
+                    "equal": False,
+                    "limits": [0.0, 1.0, 0.0, 1.05],
+                    "xlabel": "t",
+                },
+                {
+                    "title": "weights at t",
+                    "equal": False,
+                    "xlabel": "i",
+                    "limits": [-0.6, N + 0.6, 0.0, 1.05],
+                },
+            ],
+            "cols": 3,
+            "aspect": 0.9,
+            "curves": {},
+            "layers": layers,
+            "legend": [
+                *({"label": f"B{_sub(i)}{_sup(N)[1:-1]}", "color": colors[i]} for i in range(n)),
+                {"label": "t (weights: the dots)", "color": C["cursor"]},
+            ],
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t) = Σ B_i^N(t) P_i", "value": position},
+            ],
         }
 
-    def compute(self, points, params):
-        n, t = points.shape[0] - 1, params["t"]
-        curve = BezierCurve(points)
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        weights = bernstein_basis(n, t)
-        position = weights @ points
-        readouts = {
-            "degree N": n,
-            "t": t,
+    def readouts(self, points, params):
+        weights = bernstein_basis(points.shape[0] - 1, params["t"])
+        return {
+            "degree N": points.shape[0] - 1,
             "weights B_i^N(t)": weights,
             "sum of weights": float(weights.sum()),
-            "c(t) = Σ B_i^N(t) P_i": position,
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "weights": weights,
-            "sizes": 60.0 + 1400.0 * weights,
-            "position": position,
-        }
-        return Frame(curve, data, extent_of(points, samples), readouts)
-
-    def apply(self, frame):
-        d, n = frame.data, frame.data["points"].shape[0] - 1
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        halo = self.drawings["halo"].items[0]
-        halo.set_offsets(d["points"])
-        halo.set_sizes(d["sizes"])
-        self.drawings["cursor"].update(d["position"])
-        basis = self.drawings["bernstein"]
-        basis.update(n, frame.params["t"])
-        *patches, total = self.drawings["bars"].items
-        colors = [line.get_color() for line in basis.lines]
-        for i, patch in enumerate(patches):
-            patch.set_visible(i <= n)
-            patch.set_height(float(d["weights"][i]) if i <= n else 0.0)
-            if i <= n:
-                patch.set_facecolor(colors[i])
-        total.set_text(f"sum = {d['weights'].sum():.4g}")
-        if n != self._bars_degree:
-            bars = total.axes
-            bars.set_xlim(-0.6, n + 0.6)
-            bars.set_xticks(range(n + 1))
-            self._bars_degree = n
-            self._name_curves(basis, n)
-
-    def _name_curves(self, basis, n: int) -> None:
-        """The legend under the figure: ``B_0^N … B_N^N`` and the cursor, in one row."""
-        if self.legend is not None:
-            self.legend.remove()
-        labels = [f"$B_{{{i}}}^{{{n}}}$" for i in range(n + 1)]
-        self.legend = self.figure.legend(
-            [*basis.lines, basis.cursor],
-            [*labels, "$t$ (weights: the dots)"],
-            loc="outside lower center",
-            ncols=n + 2,
-            fontsize="small",
-            frameon=False,
-            handlelength=1.5,
-            columnspacing=1.2,
-        )
 
     @property
     def bar_heights(self) -> np.ndarray:
-        """The heights of the visible bars (the weights ``B_i^N(t)`` drawn)."""
-        patches = self.drawings["bars"].items[:-1]
-        return np.array([p.get_height() for p in patches if p.get_visible()])
+        """The heights of the bars drawn (the weights ``B_i^N(t)``)."""
+        n = self.points.shape[0]
+        return np.array([self.layer(f"bar {i}")[0, 1] for i in range(n)])
 
 
 def explore_bernstein(degree: int = 3, t: float = 0.3, points=None, **options):
@@ -556,7 +623,12 @@ def explore_bernstein(degree: int = 3, t: float = 0.3, points=None, **options):
 
 
 # --------------------------------------------------------------------------- 4. hodograph
-class HodographExplorer(Explorer):
+def _hodograph_points(p):
+    """``N (P_{i+1} - P_i)``: the control points of the hodograph."""
+    return BezierCurve(p).hodograph().control_points
+
+
+class HodographExplorer(LiveFigure):
     """Lesson 03 §4: the curve with its end tangents and ``c'(t)``, and beside it the
     hodograph: the Bézier curve of degree ``N - 1`` with control points
     ``N (P_{i+1} - P_i)``, drawn from the origin, with the point ``c'(t)`` on it.
@@ -566,87 +638,132 @@ class HodographExplorer(Explorer):
     """
 
     parameters = (_t_slider(0.5),)
+    page_parameters = ("t",)
     min_points = 2
     max_points = MAX_DEGREE + 1
 
-    def build(self, figure):
-        ax, panel = figure.subplots(1, 2)
-        ax.set_title("curve; arrows $c'/N$")
-        panel.set_title("hodograph $c'(t)$ from the origin")
-        panel.axhline(0.0, color="#7F7F7F", lw=0.8)
-        panel.axvline(0.0, color="#7F7F7F", lw=0.8)
-        d, curve = self._frame.data, self._frame.curve
-        scale = 1.0 / curve.degree
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, d["points"]),
-            "ends": plotting.draw_vectors(ax, d["ends"], d["end_tangents"], scale=scale),
-            "velocity": plotting.draw_vectors(
-                ax, d["position"], d["velocity"], scale=scale, color=plotting.COLORS["cursor"]
-            ),
-            "cursor": plotting.draw_point(ax, d["position"]),
-            "hodograph": plotting.draw_curve(panel, curve.hodograph(), SAMPLES),
-            "hodograph points": plotting.draw_control_polygon(
-                panel, d["hodograph_points"], color=plotting.COLORS["tangent"]
-            ),
-            "arrow": plotting.draw_vectors(
-                panel, np.zeros(2), d["velocity"], color=plotting.COLORS["cursor"]
-            ),
-            "derivative": plotting.draw_point(panel, d["velocity"]),
+    def needs(self, params):
+        return "explore_hodograph"
+
+    def scene(self, n, params):
+        N = n - 1
+        eye = np.eye(n)
+        H = apply(_hodograph_points(eye), POINTS)
+        ends = apply(select([0, n - 1], n), POINTS)
+        end_tangents = apply(N * np.array([eye[1] - eye[0], eye[-1] - eye[-2]]), POINTS)
+        position = point_at()
+        velocity = point_at(H)
+        origin = const([[0.0, 0.0]])
+        axes = const([[-1e6, 0], [1e6, 0], [0, -1e6], [0, 1e6]])
+        grey = "#7F7F7F"
+        return {
+            "panels": [
+                {"title": "curve; arrows c′/N", "aria": "the curve"},
+                {"title": "hodograph c′(t) from the origin", "aria": "the hodograph"},
+            ],
+            "cols": 2,
+            "aspect": 0.8,
+            "curves": {},
+            "layers": [
+                _polygon(),
+                _curve(),
+                {
+                    "name": "end tangents",
+                    "kind": "arrows",
+                    "from": ends,
+                    "at": end_tangents,
+                    "scale": 1 / N,
+                    "color": C["tangent"],
+                    "width": 2,
+                    "z": 4,
+                },
+                {
+                    "name": "velocity",
+                    "kind": "arrows",
+                    "from": position,
+                    "at": velocity,
+                    "scale": 1 / N,
+                    "color": C["cursor"],
+                    "width": 2,
+                    "z": 5,
+                },
+                _cursor(position),
+                {
+                    "name": "axes",
+                    "kind": "line",
+                    "panel": 1,
+                    "group": 2,
+                    "at": axes,
+                    "color": grey,
+                    "width": 0.8,
+                    "z": 0,
+                    "extent": False,
+                },
+                {
+                    "name": "origin",
+                    "kind": "markers",
+                    "panel": 1,
+                    "at": origin,
+                    "color": grey,
+                    "size": 2,
+                    "z": 0,
+                },
+                _curve(samples(H), "hodograph", panel=1),
+                {
+                    "name": "hodograph polygon",
+                    "kind": "line",
+                    "panel": 1,
+                    "at": H,
+                    "color": C["tangent"],
+                    "width": 1.2,
+                    "dash": [5, 4],
+                    "z": 1,
+                },
+                {
+                    "name": "hodograph points",
+                    "kind": "markers",
+                    "panel": 1,
+                    "at": H,
+                    "color": C["tangent"],
+                    "size": 4,
+                    "z": 4,
+                },
+                {
+                    "name": "arrow",
+                    "kind": "arrows",
+                    "panel": 1,
+                    "from": origin,
+                    "at": velocity,
+                    "scale": 1.0,
+                    "color": C["cursor"],
+                    "width": 2,
+                    "z": 5,
+                },
+                _cursor(velocity, "derivative", panel=1),
+            ],
+            "legend": [
+                {"label": "end tangents c′(0)/N, c′(1)/N", "color": C["tangent"], "kind": "arrow"},
+                {"label": "c′(t)", "color": C["cursor"], "kind": "arrow"},
+                {"label": "hodograph control points N(Pᵢ₊₁ − Pᵢ)", "color": C["tangent"]},
+            ],
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t)", "value": position},
+                {"name": "c'(t)", "value": velocity},
+            ],
         }
 
-    def compute(self, points, params):
-        t = params["t"]
+    def readouts(self, points, params):
         curve = BezierCurve(points)
-        n = curve.degree
+        N = curve.degree
         hodograph = curve.hodograph()
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        _, velocities = plotting.sample_curve(hodograph, SAMPLES)
-        position, velocity = curve(t), curve.derivative(t)
-        end_tangents = np.array([n * (points[1] - points[0]), n * (points[-1] - points[-2])])
-        readouts = {
-            "degree N": n,
-            "t": t,
-            "c(t)": position,
-            "c'(t)": velocity,
-            "c'(0) = N (P_1 - P_0)": end_tangents[0],
-            "c'(1) = N (P_N - P_N-1)": end_tangents[1],
+        return {
+            "degree N": N,
+            "c'(0) = N (P_1 - P_0)": N * (points[1] - points[0]),
+            "c'(1) = N (P_N - P_N-1)": N * (points[-1] - points[-2]),
             "hodograph: degree": hodograph.degree,
             "hodograph: control points N (P_i+1 - P_i)": hodograph.control_points,
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "ends": points[[0, -1]],
-            "end_tangents": end_tangents,
-            "position": position,
-            "velocity": velocity,
-            "hodograph_points": hodograph.control_points,
-            "velocities": velocities,
-        }
-        # the arrows' tips in view too: c'(1)/N points out of the curve, past P_N
-        tips = np.vstack([points[[0, -1]] + end_tangents / n, position + velocity / n])
-        return Frame(curve, data, extent_of(points, samples, tips), readouts)
-
-    def apply(self, frame):
-        d, curve = frame.data, frame.curve
-        scale = 1.0 / curve.degree
-        self.drawings["curve"].update(curve)
-        self.drawings["points"].update(d["points"])
-        for name, origins, vectors in (
-            ("ends", d["ends"], d["end_tangents"]),
-            ("velocity", d["position"], d["velocity"]),
-        ):
-            self.drawings[name].scale = scale
-            self.drawings[name].update(origins, vectors)
-        self.drawings["cursor"].update(d["position"])
-        self.drawings["hodograph"].update(curve.hodograph())
-        self.drawings["hodograph points"].update(d["hodograph_points"])
-        self.drawings["arrow"].update(np.zeros(2), d["velocity"])
-        self.drawings["derivative"].update(d["velocity"])
-        if not self.dragging:  # fixed limits during a drag keep the blit background valid
-            box = np.vstack([d["hodograph_points"], d["velocities"], np.zeros((1, 2))])
-            _fit_equal(self.figure.axes[1], box)
 
 
 def explore_hodograph(points, t: float = 0.5, **options) -> HodographExplorer:
@@ -662,13 +779,13 @@ def affine_map(angle: float, scale_x: float, scale_y: float, shear: float) -> np
     return rotation @ np.array([[1.0, shear], [0.0, 1.0]]) @ np.diag([scale_x, scale_y])
 
 
-class AffineExplorer(Explorer):
+class AffineExplorer(LiveFigure):
     """Lesson 03 §5: affine invariance, demonstrated.
 
     ``x ↦ A x + b`` with ``A`` from the rotation, scale and shear sliders and
-    ``b = (tx, ty)``. The solid curve is built from the transformed control points; the
-    dots on it are the original curve's points, transformed. The readout is the largest
-    distance between the two (rounding only).
+    ``b = (tx, ty)`` (computed in the kernel; a drag is drawn in the page). The solid
+    curve is built from the transformed control points; the dots on it are the original
+    curve's points, transformed. The readout is the largest distance between the two.
     """
 
     parameters = (
@@ -681,196 +798,216 @@ class AffineExplorer(Explorer):
     )
     min_points = 2
     max_points = MAX_DEGREE + 1
-    figsize = (8.0, 5.0)
     #: Every how many samples of the original curve a transformed dot is drawn.
     dot_every = 8
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("curve of $AP + b$ (line) and $A\\,c(t) + b$ (dots)")
-        d = self._frame.data
-        self.drawings = {
-            "original": plotting.draw_curve(
-                ax, BezierCurve(d["points"]), SAMPLES, color="#7F7F7F", alpha=0.7
-            ),
-            "points": plotting.draw_control_polygon(ax, d["points"]),
-            "moved points": plotting.draw_control_polygon(
-                ax, d["moved_points"], color=plotting.COLORS["tangent"]
-            ),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "dots": ArtistGroup(
-                plain_line(
-                    ax,
-                    "o",
-                    color=plotting.COLORS["cursor"],
-                    mec="black",
-                    mew=0.6,
-                    ms=plotting.mpl.rcParams["lines.markersize"] * 0.8,
-                    zorder=6,
-                )
-            ),
+    def needs(self, params):
+        return "explore_affine"
+
+    @staticmethod
+    def transform(params) -> tuple[np.ndarray, np.ndarray]:
+        """``A`` and ``b`` of the parameters."""
+        matrix = affine_map(params["angle"], params["scale_x"], params["scale_y"], params["shear"])
+        return matrix, np.array([params["tx"], params["ty"]], dtype=float)
+
+    def scene(self, n, params):
+        matrix, offset = self.transform(params)
+
+        def moved(of):
+            return {"op": "affine", "of": of, "A": matrix.tolist(), "b": offset.tolist()}
+
+        dots = samples(count=(SAMPLES - 1) // self.dot_every + 1)
+        return {
+            "panels": [
+                {"title": "curve of AP + b (line) and A c(t) + b (dots)", "aria": "affine map"}
+            ],
+            "aspect": 0.6,
+            "curves": {},
+            "layers": [
+                _curve(name="original", color="#7F7F7F", alpha=0.7, z=2),
+                _polygon(),
+                {
+                    "name": "moved polygon",
+                    "kind": "line",
+                    "at": moved(POINTS),
+                    "color": C["tangent"],
+                    "width": 1.2,
+                    "dash": [5, 4],
+                    "z": 1,
+                },
+                {
+                    "name": "moved points",
+                    "kind": "markers",
+                    "at": moved(POINTS),
+                    "color": C["tangent"],
+                    "size": 5,
+                    "z": 5,
+                },
+                _curve(samples(moved(POINTS))),
+                _cursor(moved(dots), "dots", size=4, extent=True),
+            ],
+            "legend": [
+                {"label": "the original curve", "color": "#7F7F7F"},
+                {"label": "AP + b and its curve", "color": C["tangent"]},
+                {"label": "A c(t) + b", "color": C["cursor"], "kind": "ring"},
+            ],
         }
 
-    def compute(self, points, params):
-        matrix = affine_map(params["angle"], params["scale_x"], params["scale_y"], params["shear"])
-        offset = np.array([params["tx"], params["ty"]])
-        original = BezierCurve(points)
+    def readouts(self, points, params):
+        matrix, offset = self.transform(params)
         moved_points = points @ matrix.T + offset
-        curve = BezierCurve(moved_points)
-        grid, samples = plotting.sample_curve(original, SAMPLES)
-        mapped = samples @ matrix.T + offset
-        difference = float(np.abs(curve(grid) - mapped).max())
-        readouts = {
+        grid = np.linspace(0.0, 1.0, SAMPLES)
+        mapped = BezierCurve(points)(grid) @ matrix.T + offset
+        difference = float(np.abs(BezierCurve(moved_points)(grid) - mapped).max())
+        return {
             "A": matrix,
             "b": offset,
             "max |curve(AP + b) - (A c + b)|": difference,
             "relative to the size": difference / drawing_scale(moved_points),
         }
-        data = {
-            "points": points,
-            "moved_points": moved_points,
-            "samples": samples,
-            "dots": mapped[:: self.dot_every],
-        }
-        return Frame(curve, data, extent_of(points, samples, moved_points, mapped), readouts)
-
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["original"].update(BezierCurve(d["points"]))
-        self.drawings["points"].update(d["points"])
-        self.drawings["moved points"].update(d["moved_points"])
-        self.drawings["curve"].update(frame.curve)
-        set_line(self.drawings["dots"].items[0], d["dots"])
 
 
 def explore_affine(points, **options) -> AffineExplorer:
     """Lesson 03 §5: move the sliders; transformed curve and transformed points coincide.
 
     ``options`` may set the initial ``angle``, ``scale_x``, ``scale_y``, ``shear``,
-    ``tx``, ``ty`` and those of :class:`Explorer`.
+    ``tx``, ``ty`` and those of :class:`LiveFigure`.
     """
     return AffineExplorer(points, **options)
 
 
 # --------------------------------------------------------------------------- 6. variation
-def _insertion_index(points: np.ndarray, xy: np.ndarray) -> int:
-    """Where ``xy`` lengthens the polygon least (as :class:`Explorer` does)."""
-    costs = [np.linalg.norm(xy - points[0])]
-    legs = np.linalg.norm(np.diff(points, axis=0), axis=1)
-    detour = np.linalg.norm(points[:-1] - xy, axis=1) + np.linalg.norm(points[1:] - xy, axis=1)
-    costs.extend(detour - legs)
-    costs.append(np.linalg.norm(xy - points[-1]))
-    return int(np.argmin(costs))
-
-
-class VariationExplorer(Explorer):
+class VariationExplorer(LiveFigure):
     """Lesson 03 §5: variation diminishing. A line (drag its two grey handles) crosses the
-    curve no more often than the control polygon; both counts are shown.
+    curve no more often than the control polygon; both counts are shown, and the
+    crossings are marked (× on the curve, + on the polygon).
 
-    ``points`` of the explorer are the control points followed by the two handles
+    ``points`` of the figure are the control points followed by the two handles
     (``control_points`` and ``handles`` give them apart); clicks add control points.
     """
 
-    parameters = ()
     min_points = 4  # 2 control points + 2 handles
     max_points = MAX_DEGREE + 3
-    figsize = (8.0, 5.0)
     #: Samples of the curve for counting crossings (sign changes between samples).
     crossing_samples = 1024
+    #: How far the line runs past its handles, in lengths between them.
+    line_reach = 200.0
 
     @property
     def control_points(self) -> np.ndarray:
-        return self._points[:-2].copy()
+        return self.points[:-2]
 
     @property
     def handles(self) -> np.ndarray:
-        return self._points[-2:].copy()
+        return self.points[-2:]
 
     def needs(self, params):
         return "VariationExplorer (2 control points and the line's 2 handles)"
 
+    def scene(self, n, params):
+        m = n - 2
+        control = apply(select(range(m), n), POINTS)
+        handles = apply(select([m, n - 1], n), POINTS)
+        r = self.line_reach
+        line = apply([[1 + r, -r], [-r, 1 + r]], handles)
+        dense = samples(control, self.crossing_samples)
+        return {
+            "panels": [
+                {
+                    "title": "a line crosses the curve at most as often as the polygon",
+                    "aria": "variation diminishing",
+                }
+            ],
+            "aspect": 0.6,
+            "curves": {},
+            "point_names": [*(f"P{_sub(i)}" for i in range(m)), "line handle 1", "line handle 2"],
+            "layers": [
+                {
+                    "name": "line",
+                    "kind": "line",
+                    "at": line,
+                    "color": "#7F7F7F",
+                    "width": 1.5,
+                    "z": 2,
+                    "extent": False,
+                },
+                _polygon(at=control, dash=[]),
+                _curve(samples(control)),
+                {
+                    "name": "handles",
+                    "kind": "markers",
+                    "marker": "s",
+                    "at": handles,
+                    "color": "#555555",
+                    "size": 7,
+                    "z": 5,
+                },
+                {
+                    "name": "curve crossings",
+                    "kind": "markers",
+                    "marker": "D",
+                    "hollow": True,
+                    "at": {"op": "crossings", "of": dense, "line": handles},
+                    "color": C["curve"],
+                    "size": 6,
+                    "z": 6,
+                    "extent": False,
+                },
+                {
+                    "name": "polygon crossings",
+                    "kind": "markers",
+                    "marker": "s",
+                    "hollow": True,
+                    "at": {"op": "crossings", "of": control, "line": handles},
+                    "color": C["points"],
+                    "size": 8,
+                    "z": 6,
+                    "extent": False,
+                },
+            ],
+            "legend": [
+                {"label": "the line (drag its grey handles)", "color": "#7F7F7F"},
+                {"label": "crossings of the curve", "color": C["curve"], "kind": "ring"},
+                {"label": "crossings of the control polygon", "color": C["points"], "kind": "ring"},
+            ],
+        }
+
+    def readouts(self, points, params):
+        control, (a, b) = points[:-2], points[-2:]
+        dense = BezierCurve(control)(np.linspace(0.0, 1.0, self.crossing_samples))
+        on_curve, _ = line_crossings(dense, a, b)
+        on_polygon, _ = line_crossings(control, a, b)
+        out = {
+            "crossings: curve": on_curve,
+            "crossings: control polygon": on_polygon,
+            "curve ≤ polygon": on_curve <= on_polygon,
+            "degree N": control.shape[0] - 1,
+        }
+        if not float(np.hypot(*(b - a))) > 1e-12 * drawing_scale(points[-2:]):
+            out["line"] = "the two handles coincide: drag one away to make a line"
+        return out
+
     def add_point(self, xy, index=None) -> bool:
         """Insert a control point (never among the handles)."""
         xy = as_vector(xy, "xy", 2)
-        control = self._points[:-2]
+        control = self.points[:-2]
         if index is None:
-            index = _insertion_index(control, xy)
+            index = insertion_index(control, xy)
         index = as_int(index, "index")
         if not 0 <= index <= control.shape[0]:
             raise ValueError(f"index must be in [0, {control.shape[0]}], got {index}")
         return super().add_point(xy, index)
 
-    def removal_message(self, i, params):
-        if i >= self._points.shape[0] - 2:  # control points go, the line's handles stay
-            return "The line's two handles cannot be removed; drag them instead."
-        return None
-
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("a line crosses the curve at most as often as the polygon")
-        d = self._frame.data
-        self.drawings = {
-            "line": ArtistGroup(plain_line(ax, "-", color="#7F7F7F", lw=1.5, zorder=2)),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, d["points"]),
-            "handles": ArtistGroup(
-                plain_line(ax, "s", color="#555555", ms=9, mec="white", zorder=5),
-                plain_line(ax, "x", color=plotting.COLORS["curve"], ms=10, mew=2.5, zorder=6),
-                plain_line(ax, "+", color=plotting.COLORS["points"], ms=12, mew=2.5, zorder=6),
-                ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", zorder=8),
-            ),
-        }
-        self.drawings["points"].polygon.set_linestyle("-")  # the polygon's crossings count
-
-    def compute(self, points, params):
-        control, handles = points[:-2], points[-2:]
-        curve = BezierCurve(control)
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        dense = curve(np.linspace(0.0, 1.0, self.crossing_samples))
-        a, b = handles
-        warnings = []
-        on_curve, curve_points = line_crossings(dense, a, b)
-        on_polygon, polygon_points = line_crossings(control, a, b)
-        direction = b - a
-        length = float(np.hypot(*direction))
-        if not length > 1e-12 * drawing_scale(handles):
-            warnings.append("The line's two handles coincide: drag one away to make a line.")
-            line = handles
-        else:
-            reach = 4.0 * (float(np.hypot(*np.ptp(np.vstack([points, samples]), axis=0))) + length)
-            line = np.array([a - reach * direction / length, a + reach * direction / length])
-        readouts = {
-            "crossings: curve": on_curve,
-            "crossings: control polygon": on_polygon,
-            "curve ≤ polygon": on_curve <= on_polygon,
-            "degree N": curve.degree,
-        }
-        data = {
-            "samples": samples,
-            "points": control,
-            "handles": handles,
-            "line": line,
-            "curve_crossings": curve_points,
-            "polygon_crossings": polygon_points,
-        }
-        frame = Frame(curve, data, extent_of(points, samples), readouts, warnings)
-        return frame
-
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        line_artist = self.drawings["line"].items[0]
-        set_line(line_artist, d["line"])
-        handles, on_curve, on_polygon, text = self.drawings["handles"].items
-        set_line(handles, d["handles"])
-        set_line(on_curve, d["curve_crossings"])
-        set_line(on_polygon, d["polygon_crossings"])
-        r = frame.readouts
-        text.set_text(
-            f"crossings: curve {r['crossings: curve']}  ·  "
-            f"polygon {r['crossings: control polygon']}"
-        )
+    def remove_point(self, i) -> bool:
+        """Remove a control point; the line's two handles stay."""
+        n = self.points.shape[0]
+        j = as_int(i, "i")
+        if -2 <= j - n < 0 or j in (-1, -2):
+            self.status = "The line's two handles cannot be removed; drag them instead."
+            self.widget.status = self.status
+            self.widget.status_error = False
+            return False
+        return super().remove_point(i)
 
 
 def explore_variation(points, line=None, **options) -> VariationExplorer:
@@ -878,8 +1015,6 @@ def explore_variation(points, line=None, **options) -> VariationExplorer:
 
     ``line``: the two handle points (default: a horizontal line at the mean height).
     """
-    from .._validation import as_points
-
     control = as_points(points, minimum=2, needs="explore_variation")
     if line is None:
         low, high = control.min(axis=0), control.max(axis=0)
@@ -901,7 +1036,7 @@ def _evenly_spaced(points: np.ndarray) -> np.ndarray:
     return (1.0 - s) * points[0] + s * points[-1]
 
 
-class HullExplorer(Explorer):
+class HullExplorer(LiveFigure):
     """Lesson 03 §5: the curve inside the convex hull (shaded) of its control points, and
     linear precision: ``collinear`` snaps the points evenly onto the line ``P_0 P_N``,
     and the curve becomes that line at constant speed (the dots are equal steps in ``t``).
@@ -913,88 +1048,87 @@ class HullExplorer(Explorer):
     parameters = (Toggle("collinear", False, "collinear, evenly spaced"),)
     min_points = 2
     max_points = MAX_DEGREE + 1
-    figsize = (8.0, 5.0)
     #: Dots at equal steps of t.
     ticks = 21
     #: Outside the hull by at most this (relative to the size) counts as inside.
     tolerance = 1e-9
 
     def __init__(self, points, **kwargs):
-        self._loose = None
+        self.loose = None
         if kwargs.get("collinear"):
-            self._loose = np.array(points, dtype=float)
-            points = _evenly_spaced(self._loose)
+            self.loose = np.array(points, dtype=float)
+            points = _evenly_spaced(self.loose)
         super().__init__(points, **kwargs)
 
+    def needs(self, params):
+        return "explore_hull"
+
     def resolve(self, points, params):
-        # Only a change of the toggle itself (the same points) snaps or restores.
-        unmoved = points.shape == self._points.shape and np.array_equal(points, self._points)
-        if unmoved and params["collinear"] != self._params["collinear"]:
+        if not hasattr(self, "widget"):
+            return points, params
+        current, before = self.points, self.params
+        unmoved = points.shape == current.shape and np.array_equal(points, current)
+        if unmoved and params["collinear"] != before["collinear"]:
             if params["collinear"]:
-                self._loose = points.copy()
+                self.loose = points.copy()
                 points = _evenly_spaced(points)
-            elif self._loose is not None and self._loose.shape == points.shape:
-                points = self._loose
+            elif self.loose is not None and self.loose.shape == points.shape:
+                points = self.loose
         elif params["collinear"] and not self.is_evenly_spaced(points):
             # a point was dragged, added or removed: the points are no longer collinear
             params = {**params, "collinear": False}
-            self._loose = None  # unticked by the drag: nothing to bring back
+            self.loose = None
         return points, params
 
     def is_evenly_spaced(self, points) -> bool:
         """Whether ``points`` lie evenly spaced on a line (to ``tolerance``)."""
+        points = np.asarray(points, dtype=float)
         size = drawing_scale(points - points.mean(axis=0))
         return bool(np.abs(points - _evenly_spaced(points)).max() <= self.tolerance * size)
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("convex hull of the control points")
-        d = self._frame.data
-        patch = Polygon(
-            d["hull"], closed=True, color=plotting.PALETTE["sky_blue"], alpha=0.25, zorder=1
-        )
-        ax.add_patch(patch)
-        self.drawings = {
-            "hull": ArtistGroup(patch),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, d["points"]),
-            "ticks": ArtistGroup(
-                plain_line(
-                    ax, "o", color=plotting.COLORS["cursor"], mec="black", mew=0.6, ms=5, zorder=6
-                )
-            ),
+    def scene(self, n, params):
+        return {
+            "panels": [{"title": "convex hull of the control points", "aria": "the convex hull"}],
+            "aspect": 0.6,
+            "curves": {},
+            "layers": [
+                {
+                    "name": "hull",
+                    "kind": "fill",
+                    "at": {"op": "hull", "of": POINTS},
+                    "color": P["sky_blue"],
+                    "alpha": 0.25,
+                    "z": 0,
+                },
+                _polygon(),
+                _curve(),
+                _cursor(samples(count=self.ticks), "ticks", size=4.5, extent=True),
+            ],
+            "legend": [
+                {"label": "convex hull", "color": P["sky_blue"], "kind": "box"},
+                {
+                    "label": f"c(t) at t = 0, 1/{self.ticks - 1}, …, 1",
+                    "color": C["cursor"],
+                    "kind": "ring",
+                },
+            ],
         }
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         curve = BezierCurve(points)
-        _, samples = plotting.sample_curve(curve, SAMPLES)
+        grid = np.linspace(0.0, 1.0, SAMPLES)
         hull = convex_hull(points)
         size = drawing_scale(points - points.mean(axis=0))
-        outside = distance_outside(samples, hull)
-        speed = np.hypot(*curve.derivative(np.linspace(0.0, 1.0, SAMPLES)).T)
-        even = self.is_evenly_spaced(points)
-        readouts = {
+        outside = distance_outside(curve(grid), hull)
+        speed = np.hypot(*curve.derivative(grid).T)
+        return {
             "curve inside the hull": outside <= self.tolerance * size,
             "max distance outside the hull": outside,
             "hull vertices": hull.shape[0],
-            "evenly spaced on a line": bool(even),
+            "evenly spaced on a line": self.is_evenly_spaced(points),
             "speed |c'(t)|: min": float(speed.min()),
             "speed |c'(t)|: max": float(speed.max()),
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "hull": hull,
-            "ticks": curve(np.linspace(0.0, 1.0, self.ticks)),
-        }
-        return Frame(curve, data, extent_of(points, samples), readouts)
-
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["hull"].items[0].set_xy(d["hull"])
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        set_line(self.drawings["ticks"].items[0], d["ticks"])
 
 
 def explore_hull(points, collinear: bool = False, **options) -> HullExplorer:
@@ -1004,20 +1138,38 @@ def explore_hull(points, collinear: bool = False, **options) -> HullExplorer:
 
 # --------------------------------------------------------------------------- 8. subdivision
 #: The de Casteljau levels of the subdivision figure, all in one colour.
-LEVELS_COLOR = plotting.COLORS["levels"][0]
+LEVELS_COLOR = C["levels"][0]
+SIDE_COLORS = (P["vermillion"], P["bluish_green"])
+ELEVATED_COLOR = P["reddish_purple"]
 
 
-class SubdivisionExplorer(Explorer):
-    """Lesson 03 §6: subdivision at ``t`` (the two halves' polygons in two colours, built
-    from the de Casteljau points), repeated ``depth`` times so the polygons close in on
-    the curve; and ``elevate`` extra degrees: a longer polygon of the same curve.
+def halving(n: int, depth: int) -> np.ndarray:
+    """The map from a polygon of ``n`` points to the polygons of its ``2**depth`` pieces
+    after halving ``depth`` times (the core's ``subdivide`` on the identity)."""
+    if depth == 0:
+        return np.eye(n)
+    pieces = subdivide(BezierCurve(np.eye(n)), 0.5, depth - 1)
+    return np.vstack([piece.control_points for piece, *_ in pieces])
 
-    A legend names the colours; the line beside the sliders says what ``depth`` does and
-    how many pieces and control points there are. The pieces trace the curve exactly;
-    what converges is their control polygons: the readout is the largest distance of a
-    piece's polygon from its piece (:func:`~splinelab.bezier.polygon_distances`), and by
-    how much it shrank from one halving less (about 4: the distance goes as the square
-    of the pieces' length). For a straight curve it is 0 from the start ("—").
+
+def elevation(n: int, times: int) -> np.ndarray:
+    """The map from ``n`` control points to those of the curve elevated ``times``."""
+    curve = BezierCurve(np.eye(n))
+    for _ in range(times):
+        curve = curve.elevate()
+    return curve.control_points
+
+
+class SubdivisionExplorer(LiveFigure):
+    """Lesson 03 §6: subdivision at ``t`` (the two halves' polygons in two colours, the
+    first and the last points of the de Casteljau levels), repeated ``depth`` times so
+    the polygons close in on the curve; and ``elevate`` extra degrees: a longer polygon of
+    the same curve.
+
+    The line beside the sliders says what ``depth`` does and how many pieces and control
+    points there are. The readout is the largest distance of a piece's polygon from its
+    piece (:func:`~splinelab.bezier.polygon_distances`), and by how much it shrank from
+    one halving less (about 4). For a straight curve it is 0 from the start ("—").
     """
 
     parameters = (
@@ -1025,79 +1177,77 @@ class SubdivisionExplorer(Explorer):
         Slider("depth", 0, 5, 1, 0, "depth", integer=True),
         Slider("elevate", 0, 5, 1, 0, "elevate", integer=True),
     )
+    page_parameters = ("t",)
     min_points = 2
     max_points = MAX_DEGREE + 1
-    #: Samples of ``polygon_distances`` (a drag at depth 5 measures 96 pieces a frame).
+    #: Samples of ``polygon_distances`` (a drag at depth 5 measures 64 pieces).
     distance_samples = 32
 
-    def __init__(self, points, **kwargs):
-        self.explanation = ipywidgets.HTML()  # apply() fills it, from the first frame on
-        self.explanation.add_class("splinelab-explanation")
-        super().__init__(points, **kwargs)
-        _add_controls(self, self.explanation)
+    def needs(self, params):
+        return "explore_subdivision"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("subdivision and degree elevation")
-        d = self._frame.data
-        colors = (plotting.PALETTE["vermillion"], plotting.PALETTE["bluish_green"])
-        pieces = LineCollection([], linewidths=1.5, zorder=3, alpha=0.9)
-        ax.add_collection(pieces, autolim=False)
-        self._side_colors = colors
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES, lw=4.0, alpha=0.35),
-            "points": plotting.draw_control_polygon(ax, d["points"]),
-            "levels": plotting.draw_de_casteljau(ax, d["levels"]),
-            "pieces": ArtistGroup(
-                pieces,
-                plain_line(ax, "o", color=colors[0], ms=4, zorder=4),
-                plain_line(ax, "o", color=colors[1], ms=4, zorder=4),
-            ),
-            "elevated": ArtistGroup(
-                plain_line(
-                    ax,
-                    "-s",
-                    color=plotting.PALETTE["reddish_purple"],
-                    lw=1.0,
-                    ms=5,
-                    zorder=4,
-                    alpha=0.8,
-                )
-            ),
-        }
-        self._legend(ax)
-
-    def _legend(self, ax) -> None:
-        """What each colour is, outside the axes on the right (it never covers the curve)."""
-        left, right = self._side_colors
-        handles = [
-            Line2D([], [], color=plotting.COLORS["curve"], lw=4.0, alpha=0.35),
-            Line2D([], [], color=plotting.COLORS["polygon"], ls="--", marker="o",
-                   mfc=plotting.COLORS["points"], mec="white"),
-            Line2D([], [], color=LEVELS_COLOR, marker="o", ms=4, lw=1.0),
-            Line2D([], [], color=left, marker="o", ms=4, lw=1.5),
-            Line2D([], [], color=right, marker="o", ms=4, lw=1.5),
-            Line2D([], [], color=plotting.PALETTE["reddish_purple"], marker="s", ms=5, lw=1.0),
+    def scene(self, n, params):
+        depth, extra = params["depth"], params["elevate"]
+        N = n - 1
+        levels = cascade()
+        rows = n * (n + 1) // 2
+        firsts = [level_start(n, r) for r in range(n)]
+        lasts = [level_start(n, r) + n - r - 1 for r in reversed(range(n))]
+        halves = halving(n, depth)
+        left = apply(halves @ select(firsts, rows), levels)
+        right = apply(halves @ select(lasts, rows), levels)
+        layers = [
+            _curve(width=4.0, alpha=0.35, z=1),
+            _polygon(),
+            {
+                "name": "levels at t", "kind": "markers", "at": {"op": "rows", "of": levels,
+                "start": n, "count": rows - n}, "color": LEVELS_COLOR, "size": 3.5, "z": 4,
+            },
         ]  # fmt: skip
-        labels = [
-            "the curve",
-            "control polygon",
-            "levels at t",
-            "pieces of [0, t]",
-            "pieces of [t, 1]",
-            "elevated polygon",
-        ]
-        ax.legend(
-            handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small",
-            borderaxespad=0.0,
-        )  # fmt: skip
+        for r in range(1, N):
+            layers.append({
+                "name": f"level {r}", "kind": "line", "at": level(n, r, levels),
+                "color": LEVELS_COLOR, "width": 1.0, "z": 4,
+            })  # fmt: skip
+        for name, at, color in (("left", left, SIDE_COLORS[0]), ("right", right, SIDE_COLORS[1])):
+            layers.append({
+                "name": f"pieces {name}", "kind": "line", "at": at, "group": n, "color": color,
+                "width": 1.5, "alpha": 0.9, "z": 3,
+            })  # fmt: skip
+            layers.append({
+                "name": f"points {name}", "kind": "markers", "at": at, "color": color,
+                "size": 3.5, "z": 4,
+            })  # fmt: skip
+        if extra:
+            elevated = apply(elevation(n, extra), POINTS)
+            layers.append({
+                "name": "elevated", "kind": "line", "at": elevated, "color": ELEVATED_COLOR,
+                "width": 1.0, "alpha": 0.8, "z": 4,
+            })  # fmt: skip
+            layers.append({
+                "name": "elevated points", "kind": "markers", "marker": "s", "at": elevated,
+                "color": ELEVATED_COLOR, "size": 4, "z": 4,
+            })  # fmt: skip
+        return {
+            "panels": [{"title": "subdivision and degree elevation", "aria": "subdivision"}],
+            "aspect": 0.6,
+            "curves": {},
+            "layers": layers,
+            "legend": [
+                {"label": "the curve", "color": C["curve"]},
+                {"label": "control polygon", "color": C["polygon"], "dash": True},
+                {"label": "levels at t", "color": LEVELS_COLOR},
+                {"label": "pieces of [0, t]", "color": SIDE_COLORS[0]},
+                {"label": "pieces of [t, 1]", "color": SIDE_COLORS[1]},
+                {"label": "elevated polygon", "color": ELEVATED_COLOR},
+            ],
+            "readouts": [{"name": "split at t", "param": "t"}],
+        }
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         t, depth, extra = params["t"], params["depth"], params["elevate"]
         curve = BezierCurve(points)
-        _, samples = plotting.sample_curve(curve, SAMPLES)
         pieces = subdivide(curve, t, depth)
-        # what converges: the pieces' polygons to the curve (the pieces are the curve)
         where = self.distance_samples
         polygons = [p.control_points for p, *_ in pieces]
         distance = float(polygon_distances(polygons, where).max())
@@ -1107,61 +1257,38 @@ class SubdivisionExplorer(Explorer):
         for _ in range(extra):
             elevated = elevated.elevate()
         grid = np.linspace(0.0, 1.0, SAMPLES)
-        elevation_gap = float(np.abs(elevated(grid) - curve(grid)).max())
-        polygons = np.array([piece.control_points for piece, *_ in pieces])
-        sides = np.array([side for *_, side in pieces])
-        readouts = {
-            "split at t": t,
+        return {
             "pieces": len(pieces),
-            "control points of the pieces": int(polygons.shape[0] * polygons.shape[1]),
+            "control points of the pieces": len(pieces) * points.shape[0],
             "control polygons ↔ curve: max distance": distance,
             "divided by, from one halving less": (
                 before / distance if distance > 1e-12 * drawing_scale(points) else "—"
             ),
             "degree after elevation": elevated.degree,
             "control points after elevation": elevated.degree + 1,
-            "max distance elevated ↔ curve": elevation_gap,
+            "max distance elevated ↔ curve": float(np.abs(elevated(grid) - curve(grid)).max()),
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "levels": de_casteljau(points, t),
-            "polygons": polygons,
-            "sides": sides,
-            "elevated": elevated.control_points,
-        }
-        return Frame(curve, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        self.explanation.value = self._explanation_html(frame)
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["levels"].update(d["levels"])
-        for line in self.drawings["levels"].lines:  # one colour: the pieces have theirs
-            line.set_color(LEVELS_COLOR)
-        lines, left, right = self.drawings["pieces"].items
-        lines.set_segments(list(d["polygons"]))
-        lines.set_color([self._side_colors[side] for side in d["sides"]])
-        set_line(left, d["polygons"][d["sides"] == 0])
-        set_line(right, d["polygons"][d["sides"] == 1])
-        elevated = self.drawings["elevated"].items[0]
-        set_line(elevated, d["elevated"])
-        elevated.set_visible(frame.params["elevate"] > 0)
-
-    @staticmethod
-    def _explanation_html(frame) -> str:
-        depth, r = frame.params["depth"], frame.readouts
+    def side(self, points, params):
+        depth = params["depth"]
+        pieces = 2 ** (depth + 1)
         halved = (
             "not halved further"
             if depth == 0
             else f"each part halved {depth} time{'s' if depth > 1 else ''} more (at u = 1/2)"
         )
         return (
-            f"<b>depth {depth}</b>: split at t, {halved}: "
-            f"{r['pieces']} pieces of degree {frame.curve.degree}, "
-            f"{r['control points of the pieces']} control points in all"
+            f"<p><b>depth {depth}</b>: split at t, {halved}: "
+            f"{pieces} pieces of degree {points.shape[0] - 1}, "
+            f"{pieces * points.shape[0]} control points in all</p>"
         )
+
+    @property
+    def pieces(self) -> np.ndarray:
+        """The pieces' control polygons drawn, ``(pieces, N + 1, 2)``, along the curve."""
+        n = self.points.shape[0]
+        both = np.vstack([self.layer("pieces left"), self.layer("pieces right")])
+        return both.reshape(-1, n, 2)
 
 
 def explore_subdivision(

@@ -22,7 +22,10 @@ Hooks for a new figure (nothing else to override):
 ``constraint(n, params)``
     an ``(n, n)`` matrix the points are kept at (``P ← C P``), or None;
 ``minimum_points(params)``, ``needs(params)``, ``fixed_indices(params)``
-    as for the kernel-drawn explorers.
+    as for the kernel-drawn explorers;
+``resolve(points, params) -> (points, params)``
+    the state a change leads to (e.g. a new degree brings its own polygon, a drag
+    unticks a toggle): the page adopts it when it differs from what the page sent.
 """
 
 from __future__ import annotations
@@ -213,6 +216,9 @@ class LiveFigure:
     def fixed_indices(self, params: dict) -> tuple:
         return ()
 
+    def resolve(self, points: np.ndarray, params: dict) -> tuple:
+        return points, params
+
     # ----------------------------------------------------------------- state
     @property
     def points(self) -> np.ndarray:
@@ -364,6 +370,7 @@ class LiveFigure:
     def _try_state(self, points: np.ndarray, params: dict) -> bool:
         """Accept ``points`` and ``params`` if the figure can draw them; else say why."""
         try:
+            points, params = self.resolve(points, params)
             minimum = self.minimum_points(params)
             if points.shape[0] < minimum:
                 raise ValueError(
@@ -422,6 +429,9 @@ class LiveFigure:
             return
         if rebuild and not np.array_equal(self._points, points):
             self._publish(readouts=True)  # a new constraint moved the points: the page adopts
+            return
+        if self._params != params or not np.array_equal(self._points, points):
+            self._publish(readouts=True)  # resolve() changed the state: the page adopts it
             return
         self._compute_readouts()
         with view.hold_sync():

@@ -19,7 +19,22 @@ Expressions (JSON objects with an ``op``):
     segment's start or end, as separate pieces, as Bézier control points, its
     curvature comb, the segments that changed;
 ``rows``, ``cat``, ``add``, ``interleave``, ``small``
-    slices, joins and sums of other expressions.
+    slices, joins and sums of other expressions;
+``casteljau``
+    the lerp cascade of every ``group`` rows of another expression, at the parameter
+    ``t`` (``part="levels"``: every level, stacked) or at ``samples`` equal steps of
+    ``t`` in ``[0, 1]`` (``part="point"``: the last level only); its weights are convex,
+    so a Bézier curve of any degree is drawn as accurately as the core evaluates it;
+``affine``
+    ``x ↦ A x + b`` on every row of another expression (``A``, ``b`` numbers the kernel
+    computed);
+``apply``
+    a constant matrix times another expression (a selection of rows, a fixed subdivision);
+``hull``, ``crossings``
+    the convex hull of the rows of another expression, and where a polyline crosses the
+    line through two rows of another: as :func:`splinelab.geometry.convex_hull` and
+    :func:`splinelab.geometry.line_crossings` compute them (the page's copies are held to
+    them).
 """
 
 from __future__ import annotations
@@ -272,6 +287,31 @@ def changed_segments(baseline, coef: np.ndarray, rtol: float) -> list[int]:
     return [int(s) for s in np.flatnonzero(~same.any(axis=1))]
 
 
+def _cascade(rows: np.ndarray, t: float) -> list[np.ndarray]:
+    """Every level of the lerp cascade of ``rows`` at ``t`` (the page's arithmetic)."""
+    levels = [rows]
+    while levels[-1].shape[0] > 1:
+        a = levels[-1]
+        levels.append((1.0 - t) * a[:-1] + t * a[1:])
+    return levels
+
+
+def _casteljau(expr: dict, a: np.ndarray, params: dict) -> np.ndarray:
+    group = expr.get("group", a.shape[0])
+    starts = range(0, a.shape[0] - group + 1, group) if group else ()
+    out = []
+    for start in starts:
+        rows = a[start : start + group]
+        if expr.get("part", "levels") == "levels":
+            out.extend(_cascade(rows, _param(expr["t"], params)))
+        elif "samples" in expr:
+            count = expr["samples"]
+            out.extend(_cascade(rows, j / (count - 1))[-1] for j in range(count))
+        else:
+            out.append(_cascade(rows, _param(expr["t"], params))[-1])
+    return np.vstack(out) if out else np.zeros((0, 2))
+
+
 class _Context:
     def __init__(self, scene: dict, points: np.ndarray, params: dict, memory: dict | None):
         self.scene, self.points, self.params, self.memory = scene, points, params, memory
@@ -335,6 +375,26 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         s = np.repeat(changed, per + 1)
         u = np.tile(np.arange(per + 1) / per, len(changed))
         return _segment_value(coef, s, u, 0)
+    if op == "casteljau":
+        return _casteljau(expr, _evaluate(expr["of"], ctx), params)
+    if op == "affine":
+        a = _evaluate(expr["of"], ctx)
+        (a00, a01), (a10, a11) = expr["A"]
+        b0, b1 = expr.get("b", (0.0, 0.0))
+        return np.column_stack(
+            [a00 * a[:, 0] + a01 * a[:, 1] + b0, a10 * a[:, 0] + a11 * a[:, 1] + b1]
+        )
+    if op == "apply":
+        return decode(expr["m"]) @ _evaluate(expr["of"], ctx)
+    if op == "hull":
+        from ...geometry import convex_hull
+
+        return convex_hull(_evaluate(expr["of"], ctx))
+    if op == "crossings":
+        from ...geometry import line_crossings
+
+        polyline, line = _evaluate(expr["of"], ctx), _evaluate(expr["line"], ctx)
+        return line_crossings(polyline, line[0], line[1])[1]
     if op == "rows":
         a = _evaluate(expr["of"], ctx)
         if "start_of" in expr:

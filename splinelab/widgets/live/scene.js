@@ -301,6 +301,43 @@ function evaluateUncached(expr, ctx) {
       return toBezier(curveCoefficients(expr.curve, ctx), ctx.scene.curves[expr.curve]);
     case "comb":
       return comb(curveCoefficients(expr.curve, ctx), ctx.scene.curves[expr.curve], expr.count, expr.part);
+    case "casteljau":
+      return casteljau(expr, evaluate(expr.of, ctx), params);
+    case "affine": {
+      // x -> A x + b on every row (A and b computed by the kernel)
+      const a = evaluate(expr.of, ctx);
+      const [[a00, a01], [a10, a11]] = expr.A;
+      const [b0, b1] = expr.b || [0, 0];
+      const out = matrix(a.rows, 2);
+      for (let i = 0; i < a.rows; i++) {
+        const x = a.data[2 * i], y = a.data[2 * i + 1];
+        out.data[2 * i] = a00 * x + a01 * y + b0;
+        out.data[2 * i + 1] = a10 * x + a11 * y + b1;
+      }
+      return out;
+    }
+    case "apply": {
+      // a constant matrix (from the kernel) times another expression
+      const m = decode(expr.m), a = evaluate(expr.of, ctx);
+      if (!expr._decoded) { expr.m = m; expr._decoded = true; }
+      const out = matrix(m.rows, 2);
+      for (let r = 0; r < m.rows; r++) {
+        let x = 0.0, y = 0.0;
+        for (let c = 0; c < a.rows; c++) {
+          const w = m.data[r * m.cols + c];
+          if (w === 0) continue;
+          x += w * a.data[2 * c];
+          y += w * a.data[2 * c + 1];
+        }
+        out.data[2 * r] = x;
+        out.data[2 * r + 1] = y;
+      }
+      return out;
+    }
+    case "hull":
+      return convexHull(evaluate(expr.of, ctx));
+    case "crossings":
+      return lineCrossings(evaluate(expr.of, ctx), evaluate(expr.line, ctx));
     case "rows": {
       const a = evaluate(expr.of, ctx);
       const start = expr.start_of
@@ -371,6 +408,132 @@ function evaluateUncached(expr, ctx) {
     default:
       throw new Error("unknown scene operation " + expr.op);
   }
+}
+
+function cascade(a, start, count, t, out, o, levels) {
+  // the lerp cascade of rows start .. start+count-1 at t: every level (levels) or the last
+  // point only, written at row o of out; returns the next free row
+  const work = a.data.slice(2 * start, 2 * (start + count));
+  if (levels) {
+    out.data.set(work, 2 * o);
+    o += count;
+  }
+  for (let m = count - 1; m >= 1; m--) {
+    for (let i = 0; i < m; i++) {
+      work[2 * i] = (1.0 - t) * work[2 * i] + t * work[2 * i + 2];
+      work[2 * i + 1] = (1.0 - t) * work[2 * i + 1] + t * work[2 * i + 3];
+    }
+    if (levels) {
+      out.data.set(work.subarray(0, 2 * m), 2 * o);
+      o += m;
+    }
+  }
+  if (!levels) {
+    out.data.set(work.subarray(0, 2), 2 * o);
+    o += 1;
+  }
+  return o;
+}
+
+function casteljau(expr, a, params) {
+  // every group of rows through the lerp cascade: all levels at t, or the last point at
+  // t or at "samples" equal steps of t in [0, 1]
+  const group = expr.group === undefined ? a.rows : expr.group;
+  const groups = group ? Math.floor(a.rows / group) : 0;
+  const part = expr.part || "levels";
+  const per = part === "levels" ? (group * (group + 1)) / 2 : expr.samples !== undefined ? expr.samples : 1;
+  const out = matrix(groups * per, 2);
+  let o = 0;
+  for (let g = 0; g < groups; g++) {
+    if (part === "levels") o = cascade(a, g * group, group, param(expr.t, params), out, o, true);
+    else if (expr.samples !== undefined)
+      for (let j = 0; j < expr.samples; j++) o = cascade(a, g * group, group, j / (expr.samples - 1), out, o, false);
+    else o = cascade(a, g * group, group, param(expr.t, params), out, o, false);
+  }
+  return out;
+}
+
+function largestOf(values) {
+  // geometry._scale: the largest magnitude (1 if all are 0)
+  let largest = 0.0;
+  for (const v of values) largest = Math.max(largest, Math.abs(v));
+  return largest > 0 ? largest : 1.0;
+}
+
+export function convexHull(a) {
+  // splinelab.geometry.convex_hull: Andrew's monotone chain on the points scaled to the
+  // unit box, counter-clockwise from the lowest-leftmost, turns under 1e-12 straight
+  const tol = 1e-12;
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (let i = 0; i < a.rows; i++) {
+    x0 = Math.min(x0, a.data[2 * i]); x1 = Math.max(x1, a.data[2 * i]);
+    y0 = Math.min(y0, a.data[2 * i + 1]); y1 = Math.max(y1, a.data[2 * i + 1]);
+  }
+  const cx = (x0 + x1) / 2.0, cy = (y0 + y1) / 2.0;
+  const shifted = [];
+  for (let i = 0; i < a.rows; i++) shifted.push(a.data[2 * i] - cx, a.data[2 * i + 1] - cy);
+  const size = largestOf(shifted);
+  let unit = [];
+  for (let i = 0; i < a.rows; i++) unit.push([shifted[2 * i] / size, shifted[2 * i + 1] / size]);
+  unit.sort((p, q) => (p[0] !== q[0] ? p[0] - q[0] : p[1] - q[1]));
+  unit = unit.filter((p, i) => i === 0 || p[0] !== unit[i - 1][0] || p[1] !== unit[i - 1][1]);
+  let hull = unit;
+  if (unit.length > 2) {
+    const chain = (ordered) => {
+      const kept = [];
+      for (const p of ordered) {
+        while (kept.length >= 2) {
+          const o = kept[kept.length - 2], q = kept[kept.length - 1];
+          if ((q[0] - o[0]) * (p[1] - o[1]) - (q[1] - o[1]) * (p[0] - o[0]) > tol) break;
+          kept.pop();
+        }
+        kept.push(p);
+      }
+      return kept;
+    };
+    const lower = chain(unit), upper = chain(unit.slice().reverse());
+    hull = lower.slice(0, -1).concat(upper.slice(0, -1));
+  }
+  const out = matrix(hull.length, 2);
+  hull.forEach((p, i) => {
+    out.data[2 * i] = p[0] * size + cx;
+    out.data[2 * i + 1] = p[1] * size + cy;
+  });
+  return out;
+}
+
+export function lineCrossings(points, line) {
+  // splinelab.geometry.line_crossings: where the polyline changes sides of the line
+  // through line's two rows (vertices within 1e-10 of the size count as on it)
+  const tol = 1e-10;
+  const ax = line.data[0], ay = line.data[1], bx = line.data[2], by = line.data[3];
+  const cx = (ax + bx) / 2.0, cy = (ay + by) / 2.0;
+  const values = [];
+  for (let i = 0; i < points.rows; i++) values.push(points.data[2 * i] - cx, points.data[2 * i + 1] - cy);
+  values.push(bx - cx, by - cy);
+  const size = largestOf(values);
+  const dx = (bx - ax) / size, dy = (by - ay) / size;
+  const length = Math.hypot(dx, dy);
+  if (!(length > 0.0)) return matrix(0, 2);
+  const distance = [], sided = [];
+  for (let i = 0; i < points.rows; i++) {
+    const ux = (points.data[2 * i] - cx) / size, uy = (points.data[2 * i + 1] - cy) / size;
+    distance.push((dx * uy - dy * ux) / length);
+    if (Math.abs(distance[i]) > tol && distance[i] !== 0) sided.push(i);
+  }
+  const found = [];
+  for (let k = 0; k + 1 < sided.length; k++) {
+    const i = sided[k], j = sided[k + 1];
+    if (Math.sign(distance[i]) === Math.sign(distance[j])) continue;
+    if (j > i + 1) found.push([points.data[2 * (i + 1)], points.data[2 * (i + 1) + 1]]);
+    else {
+      const s = distance[i] / (distance[i] - distance[j]);
+      found.push([(1.0 - s) * points.data[2 * i] + s * points.data[2 * j], (1.0 - s) * points.data[2 * i + 1] + s * points.data[2 * j + 1]]);
+    }
+  }
+  const out = matrix(found.length, 2);
+  found.forEach((p, i) => out.data.set(p, 2 * i));
+  return out;
 }
 
 export function drawingScale(arrays) {
