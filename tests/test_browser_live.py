@@ -18,7 +18,7 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 pytestmark = pytest.mark.browser
 
 #: the lessons whose figures are all live (drawn in the page)
-LIVE_LESSONS = ["04_cardinal"]
+LIVE_LESSONS = ["03_bezier", "04_cardinal"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
@@ -50,10 +50,12 @@ def _lesson(lab, name: str) -> tuple:
     figures = [c for c in lesson.cells if c.cell_type == "code" and "sw.explore_" in c.source]
     for cell in figures:  # name each figure: the kernel is asked about it by name
         cell.source = cell.source.replace("sw.explore_", "figure = sw.explore_", 1)
-        cell.source += "\nFIGURES.append(figure)\nfigure"
+        # a figure another lesson's port owns may still be kernel-drawn: only live ones
+        cell.source += "\nif isinstance(figure, LiveFigure):\n    FIGURES.append(figure)\nfigure"
     setup = next(c for c in lesson.cells if c.cell_type == "code")
     setup.source += (
-        "\nFIGURES = []\n"
+        "\nfrom splinelab.widgets.live import LiveFigure\n"
+        "FIGURES = []\n"
         "def drawn(f):\n"
         "    from splinelab.widgets.live import evaluate_scene\n"
         "    layers = evaluate_scene(f.current_scene, f.points, f.params)['layers']\n"
@@ -94,6 +96,8 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
     kernel = lab.kernel(path)
     rng = np.random.default_rng(4)
     try:
+        count = kernel.value("len(FIGURES)")  # the live ones
+        assert count > 0
         assert page.evaluate(f"() => {FIGURES}.length") == count
         # with a kernel, a figure waits for its answers: it never says it has none
         assert page.evaluate(f"() => {FIGURES}.map(f => f.offline)") == [False] * count

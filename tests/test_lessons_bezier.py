@@ -380,3 +380,37 @@ def test_the_lesson_module_uses_no_private_name_of_the_base():
     base = set(re.findall(r"self\.(_\w+)", inspect.getsource(LiveFigure)))
     used = set(re.findall(r"self\.(_\w+)", inspect.getsource(lb)))
     assert not used & base, sorted(used & base)
+
+
+def _degenerate(points: np.ndarray, how: str) -> np.ndarray:
+    points = points.astype(float).copy()
+    if how == "coincident":
+        points[:] = points[0]
+    elif how == "collinear":
+        points[:, 1] = 2.0 * points[:, 0] + 1.0
+    elif how == "pair":
+        points[1] = points[0]
+    elif how == "tiny":
+        points *= 1e-12
+    elif how == "huge":
+        points *= 1e9
+    elif how == "overflow":
+        points *= 1e95
+    return points
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+@pytest.mark.parametrize("how", ["coincident", "collinear", "pair", "tiny", "huge", "overflow"])
+def test_degenerate_points_never_escape_or_draw_nan(name, how):
+    figure = states(name, 1)[0]
+    target = _degenerate(figure.points, how)
+    for i, xy in enumerate(target):
+        figure.move_point(i, xy)
+    assert figure.error is None or figure.status.endswith("the last valid state.")
+    values = evaluate_scene(figure.current_scene, figure.points, figure.params)
+    for layer, arrays in values["layers"].items():
+        for array in arrays.values():
+            assert np.isfinite(array).all(), (layer, how)
+    for value in figure.all_readouts.values():
+        if not isinstance(value, str):
+            assert np.isfinite(np.asarray(value, dtype=float)).all()

@@ -560,9 +560,9 @@ class BernsteinExplorer(LiveFigure):
             })  # fmt: skip
         return {
             "panels": [
-                {"title": "c(t) = Σ B_i^N(t) P_i", "aria": "the curve the weights blend"},
+                {"title": "c(t) = Σ Bᵢᴺ(t) Pᵢ", "aria": "the curve the weights blend"},
                 {
-                    "title": f"Bernstein polynomials B_i^{N}(t)",
+                    "title": f"Bernstein polynomials Bᵢ{_sup(N)[1:-1]}(t)",
                     "equal": False,
                     "limits": [0.0, 1.0, 0.0, 1.05],
                     "xlabel": "t",
