@@ -20,6 +20,7 @@ import splinelab as sl
 from splinelab.bezier import bernstein_basis, de_casteljau, polygon_distance, subdivide
 from splinelab.geometry import convex_hull, distance_outside, line_crossings
 from splinelab.widgets import lessons_bezier as lb
+from splinelab.widgets._html import readout_name_html
 from splinelab.widgets.live import evaluate_scene
 
 P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
@@ -382,6 +383,18 @@ def test_the_lesson_module_uses_no_private_name_of_the_base():
     assert not used & base, sorted(used & base)
 
 
+CHANGES = {
+    "bezier": {"t": 1.0, "levels": False},
+    "quadratic": {"t": 0.0},
+    "bernstein": {"t": 0.5, "degree": 1},
+    "hodograph": {"t": 1.0},
+    "affine": {"angle": -180.0, "scale_x": 0.25, "shear": -1.0},
+    "variation": {},
+    "hull": {"collinear": True},
+    "subdivision": {"t": 0.0, "depth": 5, "elevate": 5},
+}
+
+
 def _degenerate(points: np.ndarray, how: str) -> np.ndarray:
     points = points.astype(float).copy()
     if how == "coincident":
@@ -406,6 +419,8 @@ def test_degenerate_points_never_escape_or_draw_nan(name, how):
     target = _degenerate(figure.points, how)
     for i, xy in enumerate(target):
         figure.move_point(i, xy)
+    figure.set(**CHANGES[name])
+    figure.add_point(figure.points.mean(axis=0) + 1e-3)
     assert figure.error is None or figure.status.endswith("the last valid state.")
     values = evaluate_scene(figure.current_scene, figure.points, figure.params)
     for layer, arrays in values["layers"].items():
@@ -414,3 +429,19 @@ def test_degenerate_points_never_escape_or_draw_nan(name, how):
     for value in figure.all_readouts.values():
         if not isinstance(value, str):
             assert np.isfinite(np.asarray(value, dtype=float)).all()
+
+
+@pytest.mark.parametrize(
+    ("name", "html"),
+    [
+        ("segments (P_i to P_i+1), i =", "segments (P<sub>i</sub> to P<sub>i+1</sub>), i ="),
+        ("weights B_i^N(t)", "weights B<sub>i</sub><sup>N</sup>(t)"),
+        ("c'(1) = N (P_N - P_N-1)", "c′(1) = N (P<sub>N</sub> − P<sub>N−1</sub>)"),
+        ("P_0^(1) = (1-t) P_0", "P<sub>0</sub><sup>(1)</sup> = (1−t) P<sub>0</sub>"),
+        ("q_0 … q_3 of the segment", "q<sub>0</sub> … q<sub>3</sub> of the segment"),
+        ("x_{max} < 2", "x<sub>max</sub> &lt; 2"),
+        ("ends='control': segments", "ends=&#x27;control&#x27;: segments"),
+    ],
+)  # fmt: skip
+def test_readout_names_are_html_with_sub_and_superscripts(name, html):
+    assert readout_name_html(name) == html
