@@ -1194,8 +1194,9 @@ class SubdivisionExplorer(LiveFigure):
         firsts = [level_start(n, r) for r in range(n)]
         lasts = [level_start(n, r) + n - r - 1 for r in reversed(range(n))]
         halves = halving(n, depth)
-        left = apply(halves @ select(firsts, rows), levels)
-        right = apply(halves @ select(lasts, rows), levels)
+        # the two parts' polygons (picked from the levels), then halved: two small maps
+        left = apply(halves, apply(select(firsts, rows), levels))
+        right = apply(halves, apply(select(lasts, rows), levels))
         layers = [
             _curve(width=4.0, alpha=0.35, z=1),
             _polygon(),
