@@ -1,25 +1,21 @@
-"""Lesson 05 explorers: rollercoaster, joins, camera path and Catmull-Rom parametrizations.
+"""Lesson 05's figures, drawn in the page: the rollercoaster, the joins, the camera path
+and the parametrizations of Catmull-Rom.
 
-All four build on :class:`~splinelab.widgets.Explorer` and draw what the core computes
-(``catmull_rom``, ``ArcLengthTable``, ``continuity``, ``curvature``); they add no maths of
-their own beyond reading values off the core's curves (one-sided curvatures at the joins,
-minimum speeds and crossings of sampled segments, angles seen by a camera).
-
-The two explorers that move something along the track (:func:`explore_rollercoaster`,
-:func:`explore_camera`) put an ``ipywidgets.Play`` button in front of their slider. Work
-that only depends on the points (the spline, its :class:`ArcLengthTable`, the samples, the
-comb, the joins) is cached and redone only when the points change, so one step of the
-animation costs one ``table.parameter`` query, a few evaluations, ``set_data`` calls and
-a blit of the moving artists over the kept rest of the figure.
+Each is a :class:`~splinelab.widgets.live.LiveFigure`. The uniform closed Catmull-Rom
+track is linear in its points, so the core hands the page its matrices and a drag, the
+time slider and Play are drawn in the page at once. What is not linear in the points
+(constant speed by the :class:`~splinelab.geometry.ArcLengthTable`, the knots of the
+centripetal and chordal curves, the camera's unit frame, cusps and loops, the
+continuity class of a join) the kernel computes from the core and sends as arrays
+(``points_in_scene``: a new scene whenever the points move). What moves with the time
+slider is tabulated on the Play's own steps, so Play stays in the page.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
-from matplotlib.ticker import MaxNLocator
 
 from .. import plotting
 from ..cardinal import CardinalSpline, catmull_rom
@@ -31,9 +27,8 @@ from ..geometry import (
     segment_defects,
 )
 from ..linear import PiecewiseLinear
-from ..plotting import extent_of, set_line
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Explorer, Frame
+from .live import LiveFigure, arrows, const, curve_map, labels, line, linear_map, markers
 
 __all__ = [
     "RollercoasterExplorer",
@@ -46,10 +41,12 @@ __all__ = [
     "explore_parametrization",
     "one_sided_curvatures",
     "describe_defects",
-    "readable_comb",
+    "g2_breaks",
+    "closed_curve",
+    "alpha_name",
 ]
 
-#: Samples per segment of every drawn curve (a closed track of 50 points gets 400).
+#: Samples per segment of every drawn curve.
 PER_SEGMENT = 8
 #: Samples per segment when looking for cusps and loops inside segments.
 DEFECT_SAMPLES = 160
@@ -57,13 +54,16 @@ DEFECT_SAMPLES = 160
 CUSP_FRACTION = 0.01
 #: One-sided curvatures at a join differ (G^2 breaks) beyond this relative tolerance.
 CURVATURE_RTOL = 1e-6
-#: The comb's teeth: the longest a fifth of the curve's size, unless a few curvatures
-#: exceed ``COMB_CLIP`` times the ``COMB_QUANTILE`` quantile of them (near a stop, e.g.):
-#: then teeth are scaled by that and those few clipped, so the rest stays readable.
-COMB_QUANTILE = 0.9
-COMB_CLIP = 3.0
-#: A curvature below this over the curve's size is rounding noise: the comb shows 0.
-COMB_NOISE = 1e-9
+#: The steps of a lap the moving things are tabulated at (Play's steps: 1000, stride 2).
+LAP_STEPS = 500
+#: The steps of the camera's lap (its tables are larger: a figure's state stays small).
+CAMERA_STEPS = 100
+#: The steps of the lap at which the view panel is tabulated (every other camera step),
+#: and the most places along the track it shows.
+SEEN_STEPS = 50
+SEEN_SAMPLES = 16
+#: Teeth of a curvature comb.
+COMB_TEETH = 161
 
 NAMED_ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
 _ALPHA_NAMES = {value: name for name, value in NAMED_ALPHAS.items()}
@@ -74,12 +74,12 @@ _OVERLAY_COLORS = {
 }
 NAIVE_COLOR = plotting.PALETTE["orange"]
 CONSTANT_COLOR = plotting.PALETTE["bluish_green"]
-#: The camera's frame: T in the tangent colour, N in one no other artist there uses.
 TANGENT_COLOR = plotting.COLORS["tangent"]
 NORMAL_COLOR = plotting.PALETTE["reddish_purple"]
 VIEW_COLOR = plotting.COLORS["cursor"]
-#: Lap positions at which the camera's view is sampled to fix the view panel's range.
-REACH_SAMPLES = 64
+C = plotting.COLORS
+#: Where a tabulated point that is not there (nothing seen) is put: far below any panel.
+_AWAY = -1e6
 
 
 # ---------------------------------------------------------------------- small helpers
@@ -107,12 +107,6 @@ def _rotate(vectors: np.ndarray, angle: float) -> np.ndarray:
     )
 
 
-def _fit_panel(ax, top: float, bottom: float = 0.0) -> None:
-    if not top > bottom:
-        top = bottom + 1.0
-    ax.set_ylim(bottom, bottom + 1.1 * (top - bottom))
-
-
 def _measured(curve) -> ArcLengthTable:
     """The arc-length table of a track, refusing one whose length overflows."""
     table = ArcLengthTable(curve)
@@ -122,6 +116,24 @@ def _measured(curve) -> ArcLengthTable:
             "move the points closer to the origin"
         )
     return table
+
+
+def _number(x: float) -> str:
+    x = float(x) + 0.0
+    return "0" if abs(x) < 1e-12 else f"{x:.4g}"
+
+
+def _lap_row(name: str = "time") -> dict:
+    """The row of a table over the lap's steps at the slider's value."""
+    return {"param": name, "times": LAP_STEPS}
+
+
+def _tabulated(table: np.ndarray, rows: int, name: str = "time", steps: int = LAP_STEPS) -> dict:
+    """``rows`` rows per lap step of ``table`` (``(steps + 1) * rows, 2``), at the slider."""
+    return {
+        "op": "rows", "of": const(table), "count": rows,
+        "start": {"param": name, "times": steps * rows},
+    }  # fmt: skip
 
 
 def g2_breaks(left, right, defined, size: float, rtol: float = CURVATURE_RTOL) -> np.ndarray:
@@ -142,7 +154,7 @@ def describe_defects(found: Defects) -> str:
 
     return (
         f"{count(len(found.cusps), 'cusp')}, {count(len(found.loops), 'loop')}, "
-        f"smallest speed {found.min_speed:.3g}"
+        f"smallest speed {_number(float(f'{found.min_speed:.3g}'))}"
     )
 
 
@@ -150,242 +162,205 @@ def _defects(curve) -> Defects:
     return segment_defects(curve, DEFECT_SAMPLES, CUSP_FRACTION)
 
 
-def readable_comb(curve, samples: int) -> tuple[np.ndarray, np.ndarray, str]:
-    """The curvature comb's bases and tips, robust to spikes, and a note saying how.
-
-    The teeth are those of :func:`splinelab.plotting.curvature_comb` (``κ`` along the
-    normal), scaled so that the longest is a fifth of the curve's size. Where ``κ`` spikes
-    (near a point where the curve stops, ``c' → 0``), the scale is set by the
-    ``COMB_QUANTILE`` quantile of ``κ`` instead and the few teeth beyond ``COMB_CLIP``
-    times it are clipped; curvatures at rounding level (a straight segment) are 0.
-    """
-    base, unit = plotting.curvature_comb(curve, samples, scale=1.0)
-    bent = base - unit  # κ N
-    kappa = _norms(bent)
-    size = _diagonal(base)
-    kappa = np.where(kappa * size > COMB_NOISE, kappa, 0.0)
-    if not kappa.any():
-        return base, base.copy(), "Curvature comb: κ = 0 wherever the curve moves (it is straight)."
-    direction = np.divide(bent, kappa[:, None], out=np.zeros_like(bent), where=kappa[:, None] > 0)
-    largest = float(kappa.max())
-    typical = float(np.quantile(kappa[kappa > 0], COMB_QUANTILE))
-    if largest <= COMB_CLIP * typical:
-        return base, base - direction * (0.2 * size / largest * kappa)[:, None], ""
-    longest = 0.2 * size
-    length = np.minimum(kappa * longest / (COMB_CLIP * typical), longest)
-    clipped = int(np.count_nonzero(kappa > COMB_CLIP * typical))
-    note = (
-        f"Curvature comb: {clipped} of {len(kappa)} teeth clipped (κ up to {largest:.3g}, "
-        f"{largest / typical:.3g}× its {COMB_QUANTILE:.0%} quantile {typical:.3g}); "
-        "the others to scale."
-    )
-    return base, base - direction * length[:, None], note
+def _comb_layers(curve_name: str | None, curve=None, when: str = "comb") -> list:
+    """The curvature comb: from the page's curve, or (``curve``) the core's teeth."""
+    if curve is None:
+        teeth = {"op": "comb", "curve": curve_name, "count": COMB_TEETH, "part": "teeth"}
+        tips = {"op": "comb", "curve": curve_name, "count": COMB_TEETH, "part": "tips"}
+    else:
+        base, top = plotting.curvature_comb(curve, COMB_TEETH)
+        teeth, tips = const(np.stack([base, top], axis=1).reshape(-1, 2)), const(top)
+    return [
+        line("comb teeth", teeth, group=2, when=when, color=C["comb"], width=1, z=0),
+        line("comb tips", tips, when=when, color=C["comb"], width=1.2, z=0),
+    ]
 
 
-def _comb_note(ax):
-    """A line of small text in the axes' lower left corner, for the comb's note."""
-    return ax.text(
-        0.01, 0.01, "", transform=ax.transAxes, fontsize="x-small", color="#555555",
-        ha="left", va="bottom", zorder=8, in_layout=False,
-    )  # fmt: skip
-
-
-class _PlayMixin:
-    """A Play button driving the ``time`` slider (the base's ``play_parameter``).
-
-    A change of that slider alone moves only moving artists (the carts, the cursor, the
-    camera), so every Play frame is drawn over the kept background.
-    """
-
-    play_parameter = "time"
-    play_steps = 1000
-    play_stride = 2  # 500 frames per lap
-    play_interval = 16  # ms: 60 frames per second, a lap in 8 s
-
-
-class _ClosedTrackMixin:
-    """A closed polygon of draggable points: a click inserts on the nearest leg.
-
-    The last ``after_track`` points (a camera's target) are not on the track: a click
-    never inserts among them and they cannot be removed.
-    """
+class _ClosedTrack:
+    """A closed polygon of points: a click inserts on the nearest leg; the last
+    ``after_track`` points (a camera's target) are not on the track."""
 
     after_track = 0
-    #: The status line when a point after the track is to be removed.
     not_removable = ""
 
-    def insertion_index(self, points, xy):
-        track = points[: points.shape[0] - self.after_track]
-        return plotting.closed_insertion_index(track, xy)
+    def add_point(self, xy, index=None):
+        if index is None:
+            points = self.points
+            track = points[: points.shape[0] - self.after_track]
+            index = plotting.closed_insertion_index(track, np.asarray(xy, dtype=float))
+        return super().add_point(xy, index)  # type: ignore[misc]
 
-    def removal_message(self, i, params):
-        return self.not_removable if i >= self._points.shape[0] - self.after_track else None
+    def remove_point(self, i):
+        n = self.points.shape[0]
+        if self.after_track and -n <= i < n and i % n >= n - self.after_track:
+            self.status = self.not_removable
+            self.widget.status = self.not_removable
+            return False
+        return super().remove_point(i)  # type: ignore[misc]
 
 
 # ---------------------------------------------------------------------- rollercoaster
-@dataclass
-class _Track:
-    """Everything that depends on the points only: rebuilt when they change."""
-
-    key: tuple
-    curve: object
-    table: ArcLengthTable
-    samples: np.ndarray
-    speed_time: np.ndarray
-    speed: np.ndarray
-    comb: tuple
-    comb_note: str
-    knots: np.ndarray
-    breaks: np.ndarray
-    curvatures: tuple
-    extent: np.ndarray
-    extent_comb: np.ndarray
-
-
-class RollercoasterExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
+class RollercoasterExplorer(_ClosedTrack, LiveFigure):
     """Lesson 05: two carts on a closed track, at parameter speed and at constant speed."""
 
     parameters = (
-        Slider("time", 0.0, 1.0, 0.01, 0.0, "time"),  # keyboard steps of 1 % of a lap
+        Slider("time", 0.0, 1.0, 0.01, 0.0, "time"),
         Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
         Toggle("comb", False, "curvature comb"),
     )
+    page_parameters = ("time", "comb")
+    points_in_scene = True
+    play_parameter = "time"
     min_points = 3
     max_points = 64
-    figsize = (9.0, 6.3)
 
     def needs(self, params):
         return "a closed track"
 
-    def _track(self, points, alpha) -> _Track:
-        key = (points.tobytes(), points.shape, alpha)
-        cached = getattr(self, "_cache", None)
-        if cached is not None and cached.key == key:
-            return cached
-        curve = catmull_rom(points, alpha=alpha, closed=True)
+    def curve_at(self, points, params):
+        """The track drawn, from the core."""
+        return catmull_rom(points, alpha=params["alpha"], closed=True)
+
+    def scene_at(self, points, params):
+        n = points.shape[0]
+        alpha = params["alpha"]
+        curve = self.curve_at(points, params)
         table = _measured(curve)
-        samples = curve.sample(PER_SEGMENT)
-        speed_time = curve.sample_parameters(2 * PER_SEGMENT)
+        lap = np.linspace(0.0, 1.0, LAP_STEPS + 1)
+        constant_t = table.parameter(lap * table.length)
+        naive_speed = _norms(curve.derivative(lap))
+        speed_t = curve.sample_parameters(2 * PER_SEGMENT)
         speed = _norms(curve.sample(2 * PER_SEGMENT, order=1))
-        *comb, comb_note = readable_comb(curve, 2 * PER_SEGMENT * curve.n_segments + 1)
         left, right, defined = one_sided_curvatures(curve)
         breaks = g2_breaks(left, right, defined, _diagonal(points))
-        extent = extent_of(points, samples)
-        self._cache = _Track(
-            key, curve, table, samples, speed_time, speed, comb, comb_note, curve.knots[:-1],
-            breaks, (left, right), extent, extent_of(extent, comb[1]),
-        )  # fmt: skip
-        return self._cache
-
-    def build(self, figure):
-        ax, panel = figure.subplots(2, 1, height_ratios=(3, 1.3))
-        ax.set_title("rollercoaster: drag the points")
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        panel.set_title("speed $|dc/d\\,\\mathrm{time}|$")
-        panel.set_xlabel("time (one lap = 1)")
-        panel.set_ylabel("speed")
-        panel.set_xlim(0.0, 1.0)
-        frame = self._frame
-        self.drawings = {
-            "comb": plotting.draw_curvature_comb(ax, frame.curve, 3),
-            "curve": plotting.draw_curve(ax, frame.curve, 3, label="track"),
-            "points": plotting.draw_control_polygon(ax, self._points, closed=True),
-            "naive": plotting.draw_point(ax, frame.data["carts"][0], color=NAIVE_COLOR, size=1.6),
-            "constant": plotting.draw_point(
-                ax, frame.data["carts"][1], color=CONSTANT_COLOR, size=1.6, marker="s"
+        top = max(float(speed.max()), table.length)
+        curves, layers = {}, []
+        if alpha == 0.0:  # linear in the points: drawn in the page
+            curves["c"] = curve_map(lambda p: catmull_rom(p, closed=True), n)
+            track = {"op": "sample", "curve": "c", "per": PER_SEGMENT}
+            naive = {"op": "at", "curve": "c", "t": {"param": "time"}}
+            layers += _comb_layers("c")
+        else:
+            track = const(curve.sample(PER_SEGMENT))
+            naive = _tabulated(curve(lap), 1)
+            layers += _comb_layers(None, curve)
+        time = {"param": "time"}
+        layers += [
+            line("track", track, color=C["curve"], width=3, z=3),
+            markers(
+                "G2 breaks",
+                const(curve.knots[:-1][breaks].reshape(-1, 2)),
+                marker="D",
+                hollow=True,
+                color="#555555",
+                size=8,
+                z=2,
             ),
+            markers("cart at t = time", naive, color=NAIVE_COLOR, size=9, edge="#000", z=7),
+            markers(
+                "cart at constant speed",
+                _tabulated(curve(constant_t), 1),
+                marker="s",
+                color=CONSTANT_COLOR,
+                size=9,
+                edge="#000",
+                z=7,
+            ),
+            line(
+                "speed at t = time",
+                const(np.column_stack([speed_t, speed])),
+                panel=1,
+                color=NAIVE_COLOR,
+                width=2,
+            ),
+            line(
+                "constant speed L",
+                const([[0.0, table.length], [1.0, table.length]]),
+                panel=1,
+                color=CONSTANT_COLOR,
+                width=2,
+            ),
+            line(
+                "cursor",
+                {
+                    "op": "add",
+                    "scale": [time, 1.0],
+                    "of": [const([[1.0, 0.0], [1.0, 0.0]]), const([[0.0, 0.0], [0.0, 1.1 * top]])],
+                },
+                panel=1,
+                color="#000",
+                width=1,
+                z=4,
+                extent=False,
+            ),
+            markers(
+                "speed dots",
+                {
+                    "op": "cat",
+                    "of": [
+                        _tabulated(np.column_stack([lap, naive_speed]), 1),
+                        {
+                            "op": "add",
+                            "scale": [time, 1.0],
+                            "of": [const([[1.0, 0.0]]), const([[0.0, table.length]])],
+                        },
+                    ],
+                },
+                panel=1,
+                color="#000",
+                size=5,
+                z=5,
+            ),
+        ]
+        return {
+            "panels": [
+                {"title": "rollercoaster: drag the points", "aria": "the rollercoaster track"},
+                {
+                    "title": "speed |dc/d time|",
+                    "equal": False,
+                    "limits": [0, 1, 0, 1.1 * top],
+                    "xlabel": "time (one lap = 1)",
+                    "ylabel": "speed",
+                    "aria": "the carts' speeds against time",
+                },
+            ],
+            "aspect": 0.8,
+            "cols": 2,
+            "curves": curves,
+            "layers": layers,
+            "legend": [
+                {"label": "track", "color": C["curve"]},
+                {"label": "cart at t = time; its speed |c′(t)|", "color": NAIVE_COLOR},
+                {"label": "cart at constant speed; its speed L", "color": CONSTANT_COLOR},
+                {"label": "curvature jumps (G² breaks)", "color": "#555555", "kind": "ring"},
+            ],
+            "readouts": [{"name": "time", "param": "time"}],
         }
-        self.drawings["points"].polygon.set_visible(False)
-        self.drawings["naive"].marker.set_label("cart at $t$ = time")
-        self.drawings["constant"].marker.set_label("cart at constant speed")
-        (self._breaks,) = ax.plot(
-            [], [], "D", ms=11, mfc="none", mec="#555555", mew=1.5, zorder=2,
-            label="curvature jumps ($G^2$ breaks)",
-        )  # fmt: skip
-        (self._naive_speed,) = panel.plot([], [], color=NAIVE_COLOR, label="$t$ = time: $|c'(t)|$")
-        (self._constant_speed,) = panel.plot(
-            [0.0, 1.0], [0.0, 0.0], color=CONSTANT_COLOR, label="constant speed: $L$"
-        )
-        (self._cursor,) = panel.plot([], [], color="black", lw=1.0, zorder=4)
-        (self._speed_dots,) = panel.plot([], [], "o", color="black", ms=6, zorder=5)
-        self._comb_note = _comb_note(ax)
-        self.extra_artists = (
-            self._breaks, self._naive_speed, self._constant_speed, self._cursor, self._speed_dots,
-            self._comb_note,
-        )  # fmt: skip
-        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
-        panel.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
-        self._drawn = None
 
-    def compute(self, points, params):
-        track = self._track(points, params["alpha"])
-        curve, length, time = track.curve, track.table.length, params["time"]
-        t = np.array([time, track.table.parameter(min(time * length, length))])
-        carts = curve(t)
-        naive_speed = float(_norms(curve.derivative(t[0])))
-        n_breaks = int(track.breaks.sum())
-        where = ", ".join(f"P_{j}" for j in np.flatnonzero(track.breaks)) or "none"
-        readouts = {
-            "track length L": length,
-            "time": time,
+    def readouts(self, points, params):
+        curve = self.curve_at(points, params)
+        table = _measured(curve)
+        time = params["time"]
+        t = np.array([time, table.parameter(min(time * table.length, table.length))])
+        breaks = g2_breaks(*one_sided_curvatures(curve), _diagonal(points))
+        where = ", ".join(f"P{_sub(j)}" for j in np.flatnonzero(breaks)) or "none"
+        return {
+            "track length L": table.length,
             "t of the cart at t = time": t[0],
             "t of the constant-speed cart": t[1],
-            "speed at t = time, |c'(t)|": naive_speed,
-            "speed at constant speed, L": length,
-            "G^2 breaks": f"{n_breaks} of {curve.n_segments} joins ({where})",
+            "speed at t = time, |c′(t)|": float(_norms(curve.derivative(t[0]))),
+            "speed at constant speed, L": table.length,
+            "G² breaks": f"{int(breaks.sum())} of {curve.n_segments} joins ({where})",
         }
-        data = {
-            "samples": track.samples,
-            "points": points,
-            "carts": carts,
-            "speeds": np.array([naive_speed, length]),
-            "speed curve": track.speed,
-            "comb": track.comb,
-            "breaks": track.knots[track.breaks],
-        }
-        notes = [track.comb_note] if params["comb"] and track.comb_note else []
-        extent = track.extent_comb if params["comb"] else track.extent
-        frame = Frame(curve, data, extent, readouts, notes)
-        frame.track = track
-        return frame
 
-    def apply(self, frame):
-        d, track = frame.data, frame.track
-        comb = self.drawings["comb"]
-        for artist in comb.artists:
-            artist.set_visible(frame.params["comb"])
-        self._comb_note.set_text(track.comb_note if frame.params["comb"] else "")
-        if self._drawn is not track or (self._stale_limits and not self.dragging):
-            self._drawn = None  # a failure half-way must not leave a stale cache mark
-            set_line(self.drawings["curve"].line, d["samples"])
-            self.drawings["points"].update(d["points"])
-            base, tips = d["comb"]
-            comb.teeth.set_segments(np.stack([base, tips], axis=1))
-            set_line(comb.envelope, tips)
-            set_line(self._breaks, d["breaks"])
-            self._naive_speed.set_data(track.speed_time, d["speed curve"])
-            self._constant_speed.set_ydata([track.table.length] * 2)
-            top = max(float(d["speed curve"].max()), track.table.length)
-            self._stale_limits = self.dragging  # a drag keeps the blit background's limits
-            if not self.dragging:
-                _fit_panel(self._naive_speed.axes, top)
-            self._drawn = track
-        time = frame.params["time"]
-        self.drawings["naive"].update(d["carts"][0])
-        self.drawings["constant"].update(d["carts"][1])
-        low, high = self._naive_speed.axes.get_ylim()
-        self._cursor.set_data([time, time], [low, high])
-        self._speed_dots.set_data([time, time], d["speeds"])
+    @property
+    def curve(self):
+        """The track drawn, from the core."""
+        return self.curve_at(self.points, self.params)
 
-    def play_artists(self):
-        """What moves with ``time``: the carts, the cursor and the dots on the speeds."""
-        return [
-            *self.drawings["naive"].artists, *self.drawings["constant"].artists,
-            self._cursor, self._speed_dots,
-        ]  # fmt: skip
 
-    _stale_limits = False
+def _sub(j: int) -> str:
+    return str(j).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
 
 def explore_rollercoaster(
@@ -395,11 +370,11 @@ def explore_rollercoaster(
 
     The orange cart sits at ``t = time`` (parameter speed: each segment takes the same
     time, however long), the green one at ``t = table.parameter(time · L)`` (constant
-    speed). The lower panel shows both speeds ``|dc/dtime|`` against time: ``|c'(t)|``
-    and ``L``. Black diamonds mark the joins where the curvature jumps (G^2 breaks);
-    ``comb=True`` draws the curvature comb (see :func:`readable_comb`). ``alpha`` is the
-    knot spacing (0 uniform, the lesson's track; 0.5 centripetal; 1 chordal). ``options``
-    are those of :class:`Explorer` (``editable``, ``mode``, ``style``, ``pick_radius``, ``blit``).
+    speed; drawn at the nearest of the lap's 500 Play steps). The lower panel shows both
+    speeds ``|dc/dtime|`` against time: ``|c'(t)|`` and ``L``. Diamonds mark the joins
+    where the curvature jumps (G^2 breaks); ``comb=True`` draws the curvature comb.
+    ``alpha`` is the knot spacing (0 uniform, the lesson's track; 0.5 centripetal; 1
+    chordal).
     """
     return RollercoasterExplorer(track_points, time=time, alpha=alpha, comb=comb, **options)
 
@@ -409,16 +384,13 @@ FAMILIES = ("Catmull-Rom (uniform)", "centripetal", "piecewise linear", "cardina
 
 #: Marker groups of the joins: (label, colour, test on (parametric, geometric)).
 _JOIN_GROUPS = (
-    ("$C^2$ or $G^2$", plotting.PALETTE["bluish_green"], lambda p, g: p >= 2 or g >= 2),
-    ("$C^1$ and $G^1$", plotting.PALETTE["blue"], lambda p, g: p == 1 and g == 1),
-    ("$G^1$ only ($C^0$)", plotting.PALETTE["orange"], lambda p, g: p == 0 and g == 1),
-    (
-        "$C^1$, not $G^1$ (stops)",
-        plotting.PALETTE["reddish_purple"],
-        lambda p, g: p == 1 and g == 0,
-    ),
-    ("$C^0$ only (a corner)", plotting.PALETTE["vermillion"], lambda p, g: p <= 0 and g <= 0),
+    ("C² or G²", plotting.PALETTE["bluish_green"], lambda p, g: p >= 2 or g >= 2),
+    ("C¹ and G¹", plotting.PALETTE["blue"], lambda p, g: p == 1 and g == 1),
+    ("G¹ only (C⁰)", plotting.PALETTE["orange"], lambda p, g: p == 0 and g == 1),
+    ("C¹, not G¹ (stops)", plotting.PALETTE["reddish_purple"], lambda p, g: p == 1 and g == 0),
+    ("C⁰ only (a corner)", plotting.PALETTE["vermillion"], lambda p, g: p <= 0 and g <= 0),
 )
+_SUPER = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 
 def closed_curve(points, family: str):
@@ -435,107 +407,80 @@ def closed_curve(points, family: str):
 def _join_label(level) -> str:
     if level.parametric < 0:
         return "gap"
-    return f"$C^{level.parametric}\\,G^{level.geometric}$"
+    return f"C{str(level.parametric).translate(_SUPER)} G{str(level.geometric).translate(_SUPER)}"
 
 
-class JoinsExplorer(_ClosedTrackMixin, Explorer):
+class JoinsExplorer(_ClosedTrack, LiveFigure):
     """Lesson 05: the continuity class of every join of a closed curve, live."""
 
     parameters = (
         Choice("family", FAMILIES, FAMILIES[0], "curve"),
         Toggle("comb", True, "curvature comb"),
     )
+    page_parameters = ("comb",)
+    points_in_scene = True
     min_points = 3
     max_points = 24
-    figsize = (9.0, 5.5)
 
     def needs(self, params):
         return "a closed curve"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("continuity at the joins")
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        frame = self._frame
-        self.drawings = {
-            "comb": plotting.draw_curvature_comb(ax, frame.curve, 3),
-            "curve": plotting.draw_curve(ax, frame.curve, 3),
-            "points": plotting.draw_control_polygon(ax, self._points, closed=True, polygon=False),
+    def levels(self, points, family):
+        """The continuity of every join ``P_j`` (segment ``j - 1`` meets segment ``j``)."""
+        curve = closed_curve(points, family)
+        n = curve.n_segments
+        return [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(n)]
+
+    def scene_at(self, points, params):
+        n = points.shape[0]
+        family = params["family"]
+        levels = self.levels(points, family)
+        layers = []
+        curves = {}
+        if family == "centripetal":  # not linear in the points: the kernel's arrays
+            curve = closed_curve(points, family)
+            layers += _comb_layers(None, curve)
+            drawn = const(curve.sample(PER_SEGMENT))
+        else:
+            curves["c"] = curve_map(lambda p: closed_curve(p, family), n)
+            layers += _comb_layers("c")
+            drawn = {"op": "sample", "curve": "c", "per": PER_SEGMENT}
+        layers.append(line("curve", drawn, color=C["curve"], width=3, z=3))
+        legend = [{"label": "joins:", "color": "transparent"}]
+        for label, color, member in _JOIN_GROUPS:
+            chosen = [j for j, c in enumerate(levels) if member(c.parametric, c.geometric)]
+            legend.append({"label": label, "color": color, "kind": "ring"})
+            if chosen:
+                at = linear_map(lambda p, chosen=chosen: p[chosen], n)
+                layers.append(markers(f"joins {label}", at, color=color, size=11, alpha=0.8, z=4))
+        layers.append(
+            labels("join labels", {"op": "points"}, [_join_label(c) for c in levels], z=8)
+        )
+        return {
+            "panels": [{"title": "continuity at the joins", "aria": "a closed curve's joins"}],
+            "aspect": 0.55,
+            "curves": curves,
+            "layers": layers,
+            "legend": legend,
         }
-        self._groups = [
-            ax.plot([], [], "o", ms=20, color=color, alpha=0.8, zorder=4, label=label)[0]
-            for label, color, _ in _JOIN_GROUPS
-        ]
-        self._labels = []
-        self._comb_note = _comb_note(ax)
-        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), title="joins")
+
+    def readouts(self, points, params):
+        levels = self.levels(points, params["family"])
+        classes: dict = {}
+        for j, level in enumerate(levels):
+            classes.setdefault(str(level), []).append(f"P{_sub(j)}")
+        weakest = min(range(len(levels)), key=lambda j: (levels[j].parametric, levels[j].geometric))
+        return {
+            "curve": params["family"],
+            "joins": len(levels),
+            "classes": "; ".join(f"{name}: {', '.join(at)}" for name, at in classes.items()),
+            "weakest join": f"{levels[weakest]} at P{_sub(weakest)}",
+        }
 
     @property
-    def extra_artists(self):
-        return (*self._groups, *self._labels, self._comb_note)
-
-    def compute(self, points, params):
-        curve = closed_curve(points, params["family"])
-        n = curve.n_segments
-        levels = [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(n)]
-        where = curve(np.arange(n) / n)
-        samples = curve.sample(PER_SEGMENT)
-        *comb, comb_note = readable_comb(curve, 2 * PER_SEGMENT * n + 1)
-        classes = {}
-        for j, level in enumerate(levels):
-            classes.setdefault(str(level), []).append(f"P_{j}")
-        weakest = min(range(n), key=lambda j: (levels[j].parametric, levels[j].geometric))
-        readouts = {
-            "curve": params["family"],
-            "joins": n,
-            "classes": "; ".join(f"{name}: {', '.join(at)}" for name, at in classes.items()),
-            "weakest join": f"{levels[weakest]} at P_{weakest}",
-        }
-        centre = points.mean(axis=0)
-        outward = where - centre
-        length = _norms(outward)[:, None]
-        outward = np.divide(outward, length, out=np.zeros_like(outward), where=length > 0)
-        data = {"samples": samples, "points": points, "joins": where, "comb": comb}
-        data["offsets"] = outward
-        labels = where + 0.1 * _diagonal(points) * outward  # room for the join labels
-        extent = extent_of(points, samples, labels, *([comb[1]] if params["comb"] else []))
-        notes = [comb_note] if params["comb"] and comb_note else []
-        frame = Frame(curve, data, extent, readouts, notes)
-        frame.levels = levels
-        frame.comb_note = comb_note if params["comb"] else ""
-        return frame
-
-    def apply(self, frame):
-        d, ax = frame.data, self.figure.axes[0]
-        set_line(self.drawings["curve"].line, d["samples"])
-        self.drawings["points"].update(d["points"])
-        comb = self.drawings["comb"]
-        base, tips = d["comb"]
-        comb.teeth.set_segments(np.stack([base, tips], axis=1))
-        set_line(comb.envelope, tips)
-        for artist in comb.artists:
-            artist.set_visible(frame.params["comb"])
-        self._comb_note.set_text(frame.comb_note)
-        levels = frame.levels
-        for line, (_, _, member) in zip(self._groups, _JOIN_GROUPS, strict=True):
-            chosen = [j for j, c in enumerate(levels) if member(c.parametric, c.geometric)]
-            set_line(line, d["joins"][chosen])
-        while len(self._labels) > len(levels):
-            self._labels.pop().remove()
-        while len(self._labels) < len(levels):
-            label = ax.annotate(
-                "", (0.0, 0.0), xytext=(0.0, 0.0), textcoords="offset points", ha="center",
-                va="center", zorder=8, fontsize="small",
-                bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.8},
-            )  # fmt: skip
-            self._labels.append(label)
-        for label, level, xy, offset in zip(
-            self._labels, levels, d["joins"], d["offsets"], strict=True
-        ):
-            label.set_text(_join_label(level))
-            label.xy = tuple(xy)
-            label.xyann = tuple(28.0 * offset)
+    def curve(self):
+        """The closed curve drawn, from the core."""
+        return closed_curve(self.points, self.params["family"])
 
 
 def explore_joins(track_points, family: str = FAMILIES[0], comb: bool = True, **options):
@@ -554,18 +499,46 @@ def explore_joins(track_points, family: str = FAMILIES[0], comb: bool = True, **
 LOOKS = ("along the path", "at the target")
 
 
-@dataclass
-class _CameraTrack:
-    key: tuple
-    curve: object
-    table: ArcLengthTable
-    samples: np.ndarray
-    size: float
-    extent: np.ndarray
-    reach: dict  # view settings -> the farthest distance seen in one lap
+def _seen(scene, position, view, half):
+    """Image position ``-tan(angle)/tan(fov/2)`` and distance of the points in view."""
+    relative = scene - position
+    depth = relative @ view
+    lateral = _cross(view, relative)  # > 0: to the left of the view direction
+    angle = np.arctan2(lateral, depth)
+    inside = np.abs(angle) <= half
+    image = -np.tan(angle[inside]) / math.tan(half)
+    return np.column_stack([image, _norms(relative[inside])])
 
 
-class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
+def camera_frame(curve, table, target, u, look: str):
+    """Position, unit tangent, unit normal, view direction and curvature at ``u``, and a
+    note where the frame is not the plain one (the path stops, the camera is at the target)."""
+    position = curve(u)
+    velocity, acceleration = curve.derivative(u), curve.derivative(u, 2)
+    speed = float(_norms(velocity))
+    note = ""
+    scale = max(1.0, float(np.abs(position).max()))
+    if speed > 1e-12 * scale:
+        tangent = velocity / speed
+        kappa = float(_cross(tangent, acceleration / speed)) / speed
+    else:  # the path stops here: its direction is that of c'' (a cusp), if any
+        size = float(_norms(acceleration))
+        tangent = acceleration / size if size > 0 else np.array([1.0, 0.0])
+        kappa = math.nan
+        note = "The path stops at this t (c′ = 0): T and N are those of c″."
+    normal = np.array([-tangent[1], tangent[0]])
+    view = tangent
+    if look == "at the target":
+        sight = target - position
+        distance = float(_norms(sight))
+        if distance > 1e-12 * scale:
+            view = sight / distance
+        else:
+            note = "The camera is at the target: it looks along the path."
+    return position, tangent, normal, view, kappa, note
+
+
+class CameraExplorer(_ClosedTrack, LiveFigure):
     """Lesson 05: a camera flies along a closed track with its frame (T, N).
 
     ``points`` are the track's points followed by the target: the last draggable point
@@ -578,241 +551,172 @@ class CameraExplorer(_PlayMixin, _ClosedTrackMixin, Explorer):
         Slider("fov", 20.0, 160.0, 5.0, 70.0, "view angle °"),
         Toggle("constant_speed", True, "constant speed"),
     )
+    page_parameters = ("t",)
+    points_in_scene = True
     play_parameter = "t"
+    play_steps = CAMERA_STEPS
+    play_stride = 1
+    play_interval = 80  # a lap in 8 s, as the rollercoaster's
     min_points = 4
-    max_points = 65
-    figsize = (9.4, 4.6)
+    max_points = 33  # 32 track points and the target: the saved state stays below 100 KB
+    after_track = 1
+    not_removable = "The target (the star) cannot be removed; drag it instead."
 
     def __init__(self, points, *, camera_view: bool = True, **options):
+        if not isinstance(camera_view, bool | np.bool_):
+            raise TypeError(f"camera_view must be True or False, got {camera_view!r}")
         self.camera_view = bool(camera_view)
         super().__init__(points, **options)
 
     def needs(self, params):
         return "a camera path (3 track points and the target)"
 
-    after_track = 1  # the target
-    not_removable = "The target (the star) cannot be removed; drag it instead."
+    def _u(self, table, t, params):
+        return table.parameter(np.asarray(t) * table.length) if params["constant_speed"] else t
 
-    def _track(self, track) -> _CameraTrack:
-        key = (track.tobytes(), track.shape)
-        cached = getattr(self, "_cache", None)
-        if cached is not None and cached.key == key:
-            return cached
-        curve = catmull_rom(track, closed=True)
-        samples = curve.sample(PER_SEGMENT)
-        extent = extent_of(track, samples)
-        self._cache = _CameraTrack(
-            key, curve, _measured(curve), samples, _diagonal(extent), extent, {}
-        )
-        return self._cache
-
-    def _reach(self, track, target, params) -> float:
-        """The farthest distance the camera sees at ``REACH_SAMPLES`` places of the lap.
-
-        The view panel's height: fixed for a track and view settings, so that a Play
-        moves the dots in a still panel, and filled by what the camera sees on the lap.
-        """
-        key = (target.tobytes(), params["look"], params["fov"], params["constant_speed"])
-        if key not in track.reach:
-            t = np.linspace(0.0, 1.0, REACH_SAMPLES, endpoint=False)
-            u = track.table.parameter(t * track.table.length) if params["constant_speed"] else t
-            half = math.radians(params["fov"]) / 2.0
-            scene = np.vstack([track.samples, target])
-            farthest = 0.0
-            for position, velocity in zip(track.curve(u), track.curve.derivative(u), strict=True):
-                view, sight = velocity, target - position
-                if params["look"] == "at the target" and float(_norms(sight)) > 0:
-                    view = sight
-                length = float(_norms(view))
-                view = view / length if length > 0 else np.array([1.0, 0.0])
-                seen = self._seen(scene, position, view, half)
-                if len(seen):
-                    farthest = max(farthest, float(seen[:, 1].max()))
-            track.reach[key] = farthest if farthest > 0 else track.size
-        return track.reach[key]
-
-    def build(self, figure):
-        if self.camera_view:
-            ax, panel = figure.subplots(1, 2, width_ratios=(4, 3))
-        else:
-            ax, panel = figure.subplots(), None
-        ax.set_title("camera path")
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        frame = self._frame
-        d = frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, frame.curve, 3, label="path"),
-            "points": plotting.draw_control_polygon(ax, d["track"], closed=True, polygon=False),
-            "target": plotting.draw_point(
-                ax, d["target"], color=plotting.PALETTE["yellow"], size=2.0, marker="*"
-            ),
-            "view": plotting.draw_vectors(
-                ax, d["position"], d["view"], scale=0.0, color=VIEW_COLOR
-            ),
-            "tangent": plotting.draw_vectors(
-                ax, d["position"], d["tangent"], scale=0.0, color=TANGENT_COLOR
-            ),
-            "normal": plotting.draw_vectors(
-                ax, d["position"], d["normal"], scale=0.0, color=NORMAL_COLOR
-            ),
-        }
-        mark = {"ha": "center", "va": "center", "zorder": 7, "clip_on": True, "in_layout": False}
-        self._frame_labels = {
-            "tangent": ax.text(0.0, 0.0, "$T$", color=TANGENT_COLOR, **mark),
-            "normal": ax.text(0.0, 0.0, "$N$", color=NORMAL_COLOR, **mark),
-        }
-        self.drawings["target"].marker.set_label("target")
-        (self._frustum,) = ax.plot([], [], color="black", lw=2.0, zorder=6, label="camera")
-        (self._rays,) = ax.plot([], [], color="black", lw=0.8, ls=":", zorder=2)
-        (self._sight,) = ax.plot([], [], color=plotting.COLORS["cursor"], lw=1.0, ls="--")
-        ax.plot([], [], color=TANGENT_COLOR, label="$T$ (unit tangent)")
-        ax.plot([], [], color=NORMAL_COLOR, label="$N$ (unit normal)")
-        ax.plot([], [], color=VIEW_COLOR, label="view direction")
-        self.drawings["points"].markers.set_label("track points")
-        # one legend for both panels (the view panel draws with the same markers), below
-        # them: it covers nothing, and the layout keeps it inside the figure in any style
-        figure.legend(
-            handles=[
-                self.drawings["curve"].line, self.drawings["points"].markers,
-                self.drawings["target"].marker, self._frustum, *ax.lines[-3:],
-            ],
-            loc="outside lower center", ncols=4, fontsize="small",
-        )  # fmt: skip
-        self.extra_artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
-        if panel is not None:
-            panel.set_title("what the camera sees")
-            panel.set_xlabel("image position")
-            panel.set_ylabel("distance")
-            panel.set_xlim(-1.05, 1.05)
-            panel.set_xticks(
-                [-1.0, -0.5, 0.0, 0.5, 1.0], ["−1\nleft", "−0.5", "0", "0.5", "1\nright"]
-            )
-            (self._seen_track,) = panel.plot([], [], ".", color=plotting.COLORS["curve"], ms=3)
-            (self._seen_points,) = panel.plot(
-                [], [], "o", color=plotting.COLORS["points"], mec="white"
-            )
-            (self._seen_target,) = panel.plot(
-                [], [], "*", color=plotting.PALETTE["yellow"], mec="black", ms=16
-            )
-            self.extra_artists += [self._seen_track, self._seen_points, self._seen_target]
-        self._panel = panel
-        self._drawn = None
-
-    def _seen(self, scene, position, view, half):
-        """Image position ``-tan(angle)/tan(fov/2)`` and distance of the points in view."""
-        relative = scene - position
-        depth = relative @ view
-        lateral = _cross(view, relative)  # > 0: to the left of the view direction
-        angle = np.arctan2(lateral, depth)
-        inside = np.abs(angle) <= half
-        image = -np.tan(angle[inside]) / math.tan(half)
-        return np.column_stack([image, _norms(relative[inside])])
-
-    def compute(self, points, params):
+    def scene_at(self, points, params):
+        n = points.shape[0]
         track_points, target = points[:-1], points[-1]
-        track = self._track(track_points)
-        curve, table = track.curve, track.table
-        t = params["t"]
-        u = table.parameter(t * table.length) if params["constant_speed"] else t
-        position = curve(u)
-        velocity, acceleration = curve.derivative(u), curve.derivative(u, 2)
-        speed = float(_norms(velocity))
-        notes = []
-        scale = max(1.0, float(np.abs(position).max()))
-        if speed > 1e-12 * scale:
-            tangent = velocity / speed
-            # κ = (c' × c'') / |c'|³, in unit-sized factors so that no product overflows
-            kappa = float(_cross(tangent, acceleration / speed)) / speed
-        else:  # the path stops here: its direction is that of c'' (a cusp), if any
-            size = float(_norms(acceleration))
-            tangent = acceleration / size if size > 0 else np.array([1.0, 0.0])
-            kappa = math.nan
-            notes.append("The path stops at this t (c' = 0): T and N are those of c''.")
-        normal = np.array([-tangent[1], tangent[0]])
-        view = tangent
-        if params["look"] == "at the target":
-            sight = target - position
-            distance = float(_norms(sight))
-            if distance > 1e-12 * scale:
-                view = sight / distance
-            else:
-                notes.append("The camera is at the target: it looks along the path.")
+        curve = catmull_rom(track_points, closed=True)
+        table = _measured(curve)
+        samples = curve.sample(PER_SEGMENT)
+        size = _diagonal(np.vstack([track_points, samples]))
+        arrow = 0.15 * size
         half = math.radians(params["fov"]) / 2.0
-        size = 0.1 * track.size
-        corners = position + size * np.stack([_rotate(view, half), _rotate(view, -half)])
-        far = position + 0.6 * track.size * np.stack([_rotate(view, half), _rotate(view, -half)])
-        readouts = {
-            "t": t,
+        lap = np.linspace(0.0, 1.0, CAMERA_STEPS + 1)
+        u = self._u(table, lap, params)
+        names = ("position", "T", "N", "view", "camera", "rays", "sight", "frame", "seen track",
+                 "seen points", "seen target")  # fmt: skip
+        rows: dict = {k: [] for k in names}
+        scene_points = np.vstack([track_points, target[None]])
+        count = min(curve.n_segments, SEEN_SAMPLES)
+        middles = curve((np.arange(count) + 0.5) / count)
+        for j, uj in enumerate(u):
+            position, tangent, normal, view, _, _ = camera_frame(
+                curve, table, target, float(uj), params["look"]
+            )
+            sides = np.stack([_rotate(view, half), _rotate(view, -half)])
+            corners, far = position + 0.1 * size * sides, position + 0.6 * size * sides
+            rows["position"].append(position[None])
+            rows["T"].append(tangent[None])
+            rows["N"].append(normal[None])
+            rows["view"].append(view[None])
+            rows["camera"].append(np.vstack([position, corners, position]))
+            rows["rays"].append(np.vstack([far[0], position, position, far[1]]))
+            rows["sight"].append(np.vstack([position, target]))
+            rows["frame"].append(
+                np.vstack([
+                    position + arrow * (tangent - 0.35 * normal), position + 1.3 * arrow * normal
+                ])
+            )  # fmt: skip
+            if self.camera_view and j % (CAMERA_STEPS // SEEN_STEPS) == 0:
+                seen = self._seen_rows(np.vstack([middles, scene_points]), position, view, half)
+                rows["seen track"].append(seen[: middles.shape[0]])
+                rows["seen points"].append(seen[middles.shape[0] : -1])
+                rows["seen target"].append(seen[-1:])
+        tables = {k: np.vstack(v) for k, v in rows.items() if v}
+
+        def at_t(name):
+            steps = SEEN_STEPS if name.startswith("seen") else CAMERA_STEPS
+            return _tabulated(tables[name], tables[name].shape[0] // (steps + 1), "t", steps)
+
+        at_target = params["look"] == "at the target"
+        position = at_t("position")
+        layers = [
+            line("path", {"op": "sample", "curve": "c", "per": PER_SEGMENT}, color=C["curve"],
+                 width=3, z=3),
+            markers(
+                "target", linear_map(lambda p: p[-1:], n), marker="*",
+                color=plotting.PALETTE["yellow"], edge="#000", size=12,
+                alpha=1.0 if at_target else 0.4, z=9,
+            ),
+            line("camera", at_t("camera"), color="#000", width=2, z=6),
+            line("rays", at_t("rays"), group=2, color="#000", width=0.8, dash=[2, 3], z=2,
+                 extent=False),
+            arrows("view", position, at_t("view"), 1.6 * arrow, color=VIEW_COLOR, z=5),
+            arrows("T", position, at_t("T"), arrow, color=TANGENT_COLOR, z=5),
+            arrows("N", position, at_t("N"), arrow, color=NORMAL_COLOR, z=5),
+            labels("frame", at_t("frame"), ["T", "N"], z=8),
+        ]  # fmt: skip
+        if at_target:
+            layers.append(
+                line("sight", at_t("sight"), color=VIEW_COLOR, width=1, dash=[5, 3], z=2,
+                     extent=False)
+            )  # fmt: skip
+        panels = [{"title": "camera path", "aria": "the camera's path"}]
+        if self.camera_view:
+            seen = np.vstack([tables["seen track"], tables["seen points"], tables["seen target"]])
+            reach = float(seen[:, 1].max(initial=0.0)) or size
+            layers += [
+                # the panel's limits are fixed: what is not seen, far below, is not drawn
+                markers("seen track", at_t("seen track"), panel=1, color=C["curve"], size=3),
+                markers("seen points", at_t("seen points"), panel=1, color=C["points"], size=6),
+                markers("seen target", at_t("seen target"), panel=1, marker="*",
+                        color=plotting.PALETTE["yellow"], edge="#000", size=12),
+            ]  # fmt: skip
+            panels.append({
+                "title": "what the camera sees", "equal": False,
+                "limits": [-1.05, 1.05, 0.0, 1.1 * reach],
+                "xlabel": "image position (−1 left, 1 right)", "ylabel": "distance",
+                "aria": "what the camera sees",
+            })  # fmt: skip
+        return {
+            "panels": panels,
+            "aspect": 0.75 if self.camera_view else 0.55,
+            "cols": 2 if self.camera_view else 1,
+            "curves": {"c": curve_map(lambda p: catmull_rom(p[:-1], closed=True), n)},
+            "layers": layers,
+            "point_names": [f"P{_sub(i)}" for i in range(n - 1)] + ["the target (star)"],
+            "legend": [
+                {"label": "path", "color": C["curve"]},
+                {"label": "track points", "color": C["points"], "kind": "ring"},
+                {"label": "target", "color": plotting.PALETTE["yellow"], "kind": "ring"},
+                {"label": "camera", "color": "#000"},
+                {"label": "T (unit tangent)", "color": TANGENT_COLOR},
+                {"label": "N (unit normal)", "color": NORMAL_COLOR},
+                {"label": "view direction", "color": VIEW_COLOR},
+            ],
+            "readouts": [{"name": "t", "param": "t"}],
+        }
+
+    def _seen_rows(self, group, position, view, half):
+        """Image position and distance of every point of ``group`` (not seen: far away)."""
+        relative = group - position
+        angle = np.arctan2(_cross(view, relative), relative @ view)
+        inside = np.abs(angle) <= half
+        image = np.where(inside, -np.tan(np.where(inside, angle, 0.0)) / math.tan(half), 0.0)
+        distance = np.where(inside, _norms(relative), _AWAY)
+        return np.column_stack([image, distance])
+
+    def readouts(self, points, params):
+        track_points, target = points[:-1], points[-1]
+        curve = catmull_rom(track_points, closed=True)
+        table = _measured(curve)
+        t = params["t"]
+        u = float(self._u(table, t, params))
+        position, tangent, normal, view, kappa, note = camera_frame(
+            curve, table, target, u, params["look"]
+        )
+        out = {
             "curve parameter": u,
             "arc length s": table.length_at(u),
             "position c": position,
             "T": tangent,
             "N": normal,
-            "curvature κ": kappa if math.isfinite(kappa) else "undefined (c' = 0)",
+            "curvature κ": kappa if math.isfinite(kappa) else "undefined (c′ = 0)",
             "looking": params["look"],
         }
-        data = {
-            "samples": track.samples,
-            "track": track_points,
-            "target": target,
-            "position": position,
-            "tangent": tangent,
-            "normal": normal,
-            "view": view,
-            "frustum": np.vstack([position, corners, position]),
-            "rays": np.vstack([far[0], position, far[1]]),
-        }
         if self.camera_view:
-            data["seen track"] = self._seen(track.samples, position, view, half)
-            data["seen points"] = self._seen(track_points, position, view, half)
-            data["seen target"] = self._seen(target[None], position, view, half)
-            readouts["track points in view"] = len(data["seen points"])
-        frame = Frame(curve, data, extent_of(track.extent, target), readouts, notes)
-        frame.track = track
-        if self.camera_view:
-            frame.reach = self._reach(track, target, params)
-        return frame
+            half = math.radians(params["fov"]) / 2.0
+            out["track points in view"] = len(_seen(track_points, position, view, half))
+        if note:
+            out["note"] = note
+        return out
 
-    def apply(self, frame):
-        d, track = frame.data, frame.track
-        arrow = 0.15 * track.size
-        if self._drawn is not track:
-            self._drawn = None
-            set_line(self.drawings["curve"].line, d["samples"])
-            self.drawings["points"].update(d["track"])
-            self._drawn = track
-        if self._panel is not None and self._panel.get_ylim()[1] != 1.1 * frame.reach:
-            _fit_panel(self._panel, frame.reach)
-        at_target = frame.params["look"] == "at the target"
-        self.drawings["target"].update(d["target"])
-        self.drawings["target"].marker.set_alpha(1.0 if at_target else 0.4)
-        for name, scale in (("tangent", arrow), ("normal", arrow), ("view", 1.6 * arrow)):
-            self.drawings[name].scale = scale
-            self.drawings[name].update(d["position"], d[name])
-        # N beyond its tip; T beside its tip, away from N (the view arrow may run along T)
-        tangent, normal = d["tangent"], d["normal"]
-        self._frame_labels["tangent"].set_position(
-            d["position"] + arrow * (tangent - 0.35 * normal)
-        )
-        self._frame_labels["normal"].set_position(d["position"] + 1.3 * arrow * normal)
-        set_line(self._frustum, d["frustum"])
-        set_line(self._rays, d["rays"])
-        set_line(self._sight, np.stack([d["position"], d["target"]]))
-        self._sight.set_visible(at_target)
-        if self._panel is not None:
-            set_line(self._seen_track, d["seen track"])
-            set_line(self._seen_points, d["seen points"])
-            set_line(self._seen_target, d["seen target"])
-
-    def play_artists(self):
-        """What moves with ``t``: the camera, its frame and what it sees."""
-        artists = [self._frustum, self._rays, self._sight, *self._frame_labels.values()]
-        for name in ("view", "tangent", "normal"):
-            artists.extend(self.drawings[name].artists)
-        if self._panel is not None:
-            artists += [self._seen_track, self._seen_points, self._seen_target]
-        return artists
+    @property
+    def curve(self):
+        """The camera's path, from the core."""
+        return catmull_rom(self.points[:-1], closed=True)
 
 
 def explore_camera(
@@ -828,15 +732,15 @@ def explore_camera(
     """Lesson 05: a camera on a closed Catmull-Rom path, with its frame ``T``, ``N``.
 
     ``t`` (slider and play button) is the fraction of the lap: with ``constant_speed``
-    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)``. The green
-    arrow is the unit tangent ``T``, the purple one the unit normal ``N`` (each with its
-    letter), the orange one where the camera looks: along ``T`` or, with
-    ``look="at the target"``, at the star. The target (default: the centre of the track
-    points) is the *last* draggable point of ``explorer.points``:
-    ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds the panel of what the
-    camera sees: every point within the view angle ``fov`` at its image position
-    ``-tan(angle) / tan(fov / 2)`` and its distance, up to the farthest distance it sees
-    on the lap (so the panel holds still during a Play).
+    the camera is at ``c(table.parameter(t · L))``, otherwise at ``c(t)`` (drawn at the
+    nearest of the lap's 500 Play steps). The green arrow is the unit tangent ``T``, the
+    purple one the unit normal ``N`` (each with its letter), the orange one where the
+    camera looks: along ``T`` or, with ``look="at the target"``, at the star. The target
+    (default: the centre of the track points) is the *last* draggable point of
+    ``explorer.points``: ``explorer.move_point(-1, xy)`` moves it. ``camera_view`` adds
+    the panel of what the camera sees: every point within the view angle ``fov`` at its
+    image position ``-tan(angle) / tan(fov / 2)`` and its distance, up to the farthest
+    distance it sees on the lap (so the panel holds still during a Play).
     """
     track_points = np.asarray(track_points, dtype=float)
     if target is None:
@@ -861,16 +765,24 @@ def alpha_name(alpha: float) -> str:
     return f"{alpha:g} ({name})" if name else f"{alpha:g}"
 
 
-class ParametrizationExplorer(Explorer):
+def _slowest_segment(found: Defects, n_segments: int) -> int:
+    """The segment whose smallest speed is the smallest fraction of its mean speed."""
+    speed = found.speed.reshape(-1)[:-1].reshape(n_segments, -1)
+    mean = speed.mean(axis=1)
+    ratio = np.divide(speed.min(axis=1), mean, out=np.ones(n_segments), where=mean > 0)
+    return int(np.argmin(ratio))
+
+
+class ParametrizationExplorer(LiveFigure):
     """Lesson 05: uniform, centripetal and chordal Catmull-Rom; cusps and loops."""
 
     parameters = (
         Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
         Choice("ends", ("control", "reflect"), "control", "ends"),
     )
+    points_in_scene = True
     min_points = 2
     max_points = 16
-    figsize = (9.4, 5.2)
 
     def minimum_points(self, params):
         return 4 if params["ends"] == "control" else 2
@@ -878,161 +790,111 @@ class ParametrizationExplorer(Explorer):
     def needs(self, params):
         return f"ParametrizationExplorer with ends={params['ends']!r}"
 
-    def build(self, figure):
-        grid = figure.add_gridspec(2, 2, width_ratios=(3, 2), height_ratios=(3, 2))
-        ax = figure.add_subplot(grid[:, 0])
-        zoom = figure.add_subplot(grid[0, 1])
-        panel = figure.add_subplot(grid[1, 1])
-        ax.set_title("Catmull-Rom: knot spacing $|P_{i+1} - P_i|^{\\alpha}$")
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        zoom.tick_params(labelsize="small")
-        zoom.xaxis.set_major_locator(MaxNLocator(4))
-        zoom.yaxis.set_major_locator(MaxNLocator(4))
-        panel.set_title("speed $|c'(t)|$")
-        panel.set_xlabel("$t$")
-        panel.set_xlim(0.0, 1.0)
-        frame = self._frame
-        self._overlays, self._overlay_speeds, self._zoomed = {}, {}, {}
-        for name, alpha in NAMED_ALPHAS.items():
-            style = {"color": _OVERLAY_COLORS[name], "lw": 1.5, "ls": "--", "alpha": 0.7}
-            label = f"{name} α = {alpha:g}"
-            (self._overlays[name],) = ax.plot([], [], zorder=2, label=label, **style)
-            (self._overlay_speeds[name],) = panel.plot([], [], label=label, **style)
-            (self._zoomed[name],) = zoom.plot([], [], zorder=2, **style)
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, frame.curve, 3, lw=4.0, label="current α"),
-            "points": plotting.draw_control_polygon(ax, self._points),
-        }
-        (self._speed,) = panel.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
-        marks = {
-            "cusps": {"marker": "v", "ls": "none", "color": "black", "ms": 12, "zorder": 6},
-            "loops": {
-                "marker": "o", "ls": "none", "ms": 18, "mfc": "none", "zorder": 6,
-                "mec": plotting.PALETTE["reddish_purple"], "mew": 3.0,
-            },
-        }  # fmt: skip
-        (self._cusps,) = ax.plot([], [], label="cusp (speed ≈ 0)", **marks["cusps"])
-        (self._loops,) = ax.plot([], [], label="loop (self-crossing)", **marks["loops"])
-        # the segment where the bold curve slows down most, magnified: a loop there is
-        # a small fraction of the whole view, as its size follows the short segment
-        (self._zoom_curve,) = zoom.plot([], [], color=plotting.COLORS["curve"], lw=3.0)
-        (self._zoom_points,) = zoom.plot(
-            [], [], "o", color=plotting.COLORS["points"], mec="white", zorder=5
-        )
-        (self._zoom_cusps,) = zoom.plot([], [], **marks["cusps"])
-        (self._zoom_loops,) = zoom.plot([], [], **marks["loops"])
-        (self._zoom_box,) = ax.plot([], [], color="black", lw=1.0, zorder=1)
-        self._zoom = zoom
-        self.extra_artists = (
-            *self._overlays.values(), *self._overlay_speeds.values(), self._speed, self._cusps,
-            self._loops, *self._zoomed.values(), self._zoom_curve, self._zoom_points,
-            self._zoom_cusps, self._zoom_loops, self._zoom_box,
-        )  # fmt: skip
-        figure.legend(
-            handles=ax.get_legend_handles_labels()[0], loc="outside lower center", ncols=3,
-            fontsize="small",
-        )  # fmt: skip
-
-    def compute(self, points, params):
+    def curves_at(self, points, params):
+        """The bold curve and the three named ones (None where one is not defined)."""
         alpha, ends = params["alpha"], params["ends"]
         curve = catmull_rom(points, alpha=alpha, ends=ends)
-        found = _defects(curve)
-        readouts = {"alpha": alpha_name(alpha), "current α": describe_defects(found)}
-        data = {
-            "samples": curve.sample(2 * PER_SEGMENT),
-            "points": points,
-            "cusps": found.cusps,
-            "loops": found.loops,
-            "speed": np.column_stack([found.speed_t, found.speed]),
-        }
-        segment = _slowest_segment(found, curve.n_segments)
-        inside = (segment + np.linspace(0.0, 1.0, DEFECT_SAMPLES + 1)) / curve.n_segments
-        data["zoomed"] = curve(inside)
-        notes, drawn = [], [data["samples"]]
+        others = {}
         for name, named in NAMED_ALPHAS.items():
             try:
-                other = curve if named == alpha else catmull_rom(points, alpha=named, ends=ends)
-            except ValueError as exc:
-                notes.append(f"The {name} curve is not drawn: {exc}.")
-                readouts[f"{name} (α = {named:g})"] = "not defined (coincident points)"
+                others[name] = (
+                    curve if named == alpha else catmull_rom(points, alpha=named, ends=ends)
+                )
+            except ValueError:
+                others[name] = None
+        return curve, others
+
+    def scene_at(self, points, params):
+        curve, others = self.curves_at(points, params)
+        found = _defects(curve)
+        segment = _slowest_segment(found, curve.n_segments)
+        inside = (segment + np.linspace(0.0, 1.0, DEFECT_SAMPLES + 1)) / curve.n_segments
+        zoomed = [curve(inside)]
+        layers, legend = [], []
+        for name, other in others.items():
+            legend.append({"label": f"{name} α = {NAMED_ALPHAS[name]:g}",
+                           "color": _OVERLAY_COLORS[name], "dash": True})  # fmt: skip
+            if other is None:
                 continue
+            style = {"color": _OVERLAY_COLORS[name], "width": 1.5, "dash": [6, 4], "alpha": 0.7}
             defects = found if other is curve else _defects(other)
-            readouts[f"{name} (α = {named:g})"] = describe_defects(defects)
-            data[name] = other.sample(2 * PER_SEGMENT)
-            data[f"{name} speed"] = np.column_stack([defects.speed_t, defects.speed])
-            data[f"{name} zoomed"] = other(inside)
-            drawn.append(data[name])
-        frame = Frame(curve, data, extent_of(points, *drawn), readouts, notes)
-        frame.segment = segment
-        return frame
+            layers += [
+                line(name, const(other.sample(2 * PER_SEGMENT)), z=2, **style),
+                line(f"{name} speed", const(np.column_stack([defects.speed_t, defects.speed])),
+                     panel=2, **style),
+                line(f"{name} zoomed", const(other(inside)), panel=1, z=2, **style),
+            ]  # fmt: skip
+            zoomed.append(other(inside))
+        box = np.vstack(zoomed)
+        low, high = box.min(axis=0), box.max(axis=0)
+        centre, half = (low + high) / 2, np.maximum((high - low) / 2, 1e-6 * _diagonal(points))
+        half = 1.15 * half
+        frame = np.array([centre - half, [centre[0] + half[0], centre[1] - half[1]], centre + half,
+                          [centre[0] - half[0], centre[1] + half[1]]])  # fmt: skip
+        main = _diagonal(np.vstack([points, curve.sample(2 * PER_SEGMENT)]))
+        factor = main / max(float(_norms(2 * half)), 1e-300)
+        first = segment + (params["ends"] == "control")
+        bold = {"color": C["curve"], "width": 3.5}
+        cusps, loops = found.cusps.reshape(-1, 2), found.loops.reshape(-1, 2)
+        cusp = {"marker": "v", "color": "#000", "size": 9, "z": 6}
+        ring = {"hollow": True, "color": plotting.PALETTE["reddish_purple"], "size": 12, "z": 6}
+        layers += [
+            line("curve", const(curve.sample(2 * PER_SEGMENT)), z=3, **bold),
+            line("polygon", {"op": "points"}, color=C["polygon"], width=1.2, dash=[5, 4], z=1),
+            line("zoom box", const(frame), closed=True, color="#000", width=1, z=1, extent=False),
+            markers("cusps", const(cusps), **cusp),
+            markers("loops", const(loops), **ring),
+            line("zoomed", const(curve(inside)), panel=1, **bold),
+            markers("zoomed points", {"op": "points"}, panel=1, color=C["points"], size=5,
+                    extent=False, z=5),
+            markers("zoomed cusps", const(cusps), panel=1, extent=False, **cusp),
+            markers("zoomed loops", const(loops), panel=1, extent=False, **ring),
+            line("speed", const(np.column_stack([found.speed_t, found.speed])), panel=2,
+                 **bold),
+        ]  # fmt: skip
+        legend += [
+            {"label": "current α", "color": C["curve"]},
+            {"label": "cusp (speed ≈ 0)", "color": "#000", "kind": "ring"},
+            {"label": "loop (self-crossing)", "color": plotting.PALETTE["reddish_purple"],
+             "kind": "ring"},
+        ]  # fmt: skip
+        return {
+            "panels": [
+                {"title": "knots spaced |Pᵢ₊₁ − Pᵢ|^α", "aria": "the curves"},
+                {
+                    "title": f"P{_sub(first)} to P{_sub(first + 1)} magnified ×{factor:.2g}",
+                    "aria": "the slowest segment, magnified",
+                },
+                {
+                    "title": "speed |c′(t)|",
+                    "equal": False,
+                    "limits": [0, 1, 0, None],
+                    "xlabel": "t",
+                    "aria": "the speeds against t",
+                },
+            ],
+            "cols": 3,
+            "aspect": 0.8,
+            "curves": {},
+            "layers": layers,
+            "legend": legend,
+        }
 
-    def apply(self, frame):
-        d = frame.data
-        set_line(self.drawings["curve"].line, d["samples"])
-        self.drawings["points"].update(d["points"])
-        for line, zoomed in ((self._cusps, self._zoom_cusps), (self._loops, self._zoom_loops)):
-            name = "cusps" if line is self._cusps else "loops"
-            set_line(line, d[name])
-            set_line(zoomed, d[name])
-        set_line(self._speed, d["speed"])
-        set_line(self._zoom_curve, d["zoomed"])
-        set_line(self._zoom_points, d["points"])
-        top = float(d["speed"][:, 1].max())
-        for name in NAMED_ALPHAS:
-            shown = name in d
-            empty = np.empty((0, 2))
-            set_line(self._overlays[name], d[name] if shown else empty)
-            set_line(self._zoomed[name], d[f"{name} zoomed"] if shown else empty)
-            speed = d[f"{name} speed"] if shown else empty
-            set_line(self._overlay_speeds[name], speed)
-            if shown:
-                top = max(top, float(speed[:, 1].max()))
-        self._zoom_frame = frame
-        if not self.dragging:
-            _fit_panel(self._speed.axes, top)
-            _fit_zoom(self._zoom, self._zoom_box, self._zoom_frame, self.figure)
+    def readouts(self, points, params):
+        curve, others = self.curves_at(points, params)
+        out = {"alpha": alpha_name(params["alpha"]), "current α": describe_defects(_defects(curve))}
+        for name, other in others.items():
+            key = f"{name} (α = {NAMED_ALPHAS[name]:g})"
+            out[key] = (
+                "not defined (coincident points)" if other is None
+                else describe_defects(_defects(other))
+            )  # fmt: skip
+        return out
 
-    def fit_view(self, extent):
-        changed = super().fit_view(extent)
-        if not self.dragging:  # the magnification follows the main view
-            _fit_zoom(self._zoom, self._zoom_box, self._zoom_frame, self.figure)
-        return changed
-
-
-def _fit_zoom(zoom, box_line, frame: Frame, figure) -> None:
-    """The magnified view: the slowest segment of every curve of ``frame``, at equal
-    scale, its box ``box_line`` drawn in the main view and its title."""
-    d = frame.data
-    shown = [d["zoomed"]] + [d[f"{n} zoomed"] for n in NAMED_ALPHAS if n in d]
-    box = extent_of(*shown)
-    low, high = box.min(axis=0), box.max(axis=0)
-    centre = (low + high) / 2.0
-    half = np.maximum((high - low) / 2.0, 1e-6 * _diagonal(d["points"])) * 1.15
-    position = zoom.get_position()
-    width, height = figure.get_size_inches()
-    ratio = (position.height * height) / max(position.width * width, 1e-9)
-    half = np.maximum(half, [half[1] / ratio, half[0] * ratio])
-    zoom.set_xlim(centre[0] - half[0], centre[0] + half[0])
-    zoom.set_ylim(centre[1] - half[1], centre[1] + half[1])
-    (x0, x1), (y0, y1) = zoom.get_xlim(), zoom.get_ylim()
-    box_line.set_data([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0])
-    main = figure.axes[0].get_xlim()
-    factor = (main[1] - main[0]) / (x1 - x0)
-    first = frame.segment + (frame.params["ends"] == "control")  # the segment's start
-    plotting.set_title(
-        zoom,
-        f"$P_{{{first}}}$ to $P_{{{first + 1}}}$ magnified ×{factor:.2g}",
-        fontsize="medium",
-    )
-
-
-def _slowest_segment(found: Defects, n_segments: int) -> int:
-    """The segment whose smallest speed is the smallest fraction of its mean speed."""
-    speed = found.speed.reshape(-1)[:-1].reshape(n_segments, -1)
-    mean = speed.mean(axis=1)
-    ratio = np.divide(speed.min(axis=1), mean, out=np.ones(n_segments), where=mean > 0)
-    return int(np.argmin(ratio))
+    @property
+    def curve(self):
+        """The bold curve, from the core."""
+        return catmull_rom(self.points, alpha=self.params["alpha"], ends=self.params["ends"])
 
 
 def explore_parametrization(
@@ -1044,9 +906,9 @@ def explore_parametrization(
     the three named parametrizations; the right panel shows their speeds ``|c'(t)|``.
     Black triangles mark cusps (inside a segment the speed falls below 1 % of the
     segment's mean), purple rings loops (a segment crossing itself), for the bold curve;
-    the readouts count both for every parametrization. The upper right panel magnifies
-    the segment where the bold curve slows down most (the black box on the left), where
-    a loop or a cusp, small next to the whole figure, shows. Consecutive points must be
+    the readouts count both for every parametrization. The middle panel magnifies the
+    segment where the bold curve slows down most (the black box on the left), where a
+    loop or a cusp, small next to the whole figure, shows. Consecutive points must be
     distinct for ``alpha > 0`` (the status line says so otherwise).
     """
     return ParametrizationExplorer(points, alpha=alpha, ends=ends, **options)

@@ -20,6 +20,7 @@ from ._figure import Button, LiveFigure, LiveView, format_readout
 from ._scene import (
     arrows,
     bars,
+    const,
     curve_map,
     evaluate_scene,
     fill,
@@ -41,6 +42,7 @@ __all__ = [
     "bars",
     "fill",
     "linear_map",
+    "const",
     "evaluate_scene",
     "format_readout",
 ]

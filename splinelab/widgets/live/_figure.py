@@ -162,6 +162,10 @@ class LiveFigure:
     play_stride: int = 2
     play_interval: int = 16
     play_label: str = "play"
+    #: The scene depends on where the points are, not only on how many (knots spaced by
+    #: their distances, an arc-length table): the kernel rebuilds it, from
+    #: :meth:`scene_at`, whenever they move; the page draws its last scene until then.
+    points_in_scene: bool = False
 
     def __init__(self, points, *, editable: bool = True, style: str | None = "current", **params):
         if not isinstance(editable, bool | np.bool_):
@@ -179,7 +183,7 @@ class LiveFigure:
         self._scene_key = None
         self._scene_cache: dict = {}
         points = self._prepare(points, defaults)
-        self._scene_of(points.shape[0], defaults)  # a bad configuration raises here
+        self._scene_of(points.shape[0], defaults, points)  # a bad configuration raises here
         self._initial = (points.copy(), dict(defaults))
         self._points, self._params = points, dict(defaults)
         self._memory = None
@@ -194,6 +198,11 @@ class LiveFigure:
     # ----------------------------------------------------------------- hooks
     def scene(self, n: int, params: dict) -> dict:  # pragma: no cover - abstract
         raise NotImplementedError
+
+    def scene_at(self, points: np.ndarray, params: dict) -> dict:
+        """The scene at ``points`` of a figure with ``points_in_scene`` (arrays the kernel
+        computed, e.g. with :func:`const`); by default :meth:`scene`."""
+        return self.scene(points.shape[0], params)
 
     def readouts(self, points: np.ndarray, params: dict) -> dict:
         return {}
@@ -227,7 +236,7 @@ class LiveFigure:
     @property
     def current_scene(self) -> dict:
         """The scene the page draws now."""
-        return self._scene_of(self._points.shape[0], self._params)
+        return self._scene_of(self._points.shape[0], self._params, self._points)
 
     def layer(self, name: str, key: str = "at") -> np.ndarray:
         """The array layer ``name`` draws now (``key="from"``: an arrow layer's bases)."""
@@ -298,15 +307,21 @@ class LiveFigure:
         matrix = self.constraint(points.shape[0], params)
         return points if matrix is None else np.asarray(matrix) @ points
 
-    def _kernel_key(self, n: int, params: dict) -> tuple:
-        return (n, *((k, params[k]) for k in sorted(params) if k not in self.page_parameters))
+    def _kernel_key(self, n: int, params: dict, points=None) -> tuple:
+        key = (n, *((k, params[k]) for k in sorted(params) if k not in self.page_parameters))
+        if self.points_in_scene and points is not None:
+            key += (np.asarray(points, dtype=float).tobytes(),)
+        return key
 
-    def _scene_of(self, n: int, params: dict) -> dict:
-        key = self._kernel_key(n, params)
+    def _scene_of(self, n: int, params: dict, points=None) -> dict:
+        key = self._kernel_key(n, params, points)
         if key not in self._scene_cache:
             if len(self._scene_cache) > 16:
                 self._scene_cache.clear()
-            scene = self.scene(n, params)
+            if self.points_in_scene and points is not None:
+                scene = self.scene_at(np.asarray(points, dtype=float), params)
+            else:
+                scene = self.scene(n, params)
             scene.setdefault("editable", self.editable)
             scene.setdefault("fixed", list(self.fixed_indices(params)))
             scene.setdefault("highlight", COLORS["highlight"])
@@ -370,7 +385,7 @@ class LiveFigure:
                     f"{self.needs(params)} needs at least {minimum} points, got {points.shape[0]}"
                 )
             points = self._prepare(points, params)
-            scene = self._scene_of(points.shape[0], params)
+            scene = self._scene_of(points.shape[0], params, points)
             values = evaluate_scene(scene, points, params)
             for name, arrays in values["layers"].items():
                 for array in arrays.values():
@@ -414,8 +429,8 @@ class LiveFigure:
             self._report(exc)
             self._publish(readouts=False)
             return
-        rebuild = self._kernel_key(points.shape[0], params) != self._kernel_key(
-            self._points.shape[0], self._params
+        rebuild = self._kernel_key(points.shape[0], params, points) != self._kernel_key(
+            self._points.shape[0], self._params, self._points
         )
         if not self._try_state(points, params):
             self._publish(readouts=False)  # the page goes back to the last valid state

@@ -40,6 +40,7 @@ __all__ = [
     "decode",
     "curve_map",
     "linear_map",
+    "const",
     "evaluate_scene",
     "coefficients",
 ]
@@ -125,6 +126,13 @@ def linear_map(make: Callable[..., Any], n: int, linear: dict[str, float] | None
     eye = np.eye(n)
     terms = _terms(lambda **values: np.asarray(make(eye, **values), dtype=float), linear or {})
     return {"op": "lin", "terms": [{"m": encode(m), "p": p} for m, p in terms]}
+
+
+def const(array) -> dict:
+    """A ``const`` expression: an array the kernel computed (redrawn when it sends a new
+    scene), for what is not linear in the points."""
+    array = np.asarray(array, dtype=float)
+    return {"op": "const", "m": encode(array.reshape(-1, array.shape[-1]) if array.ndim else array)}
 
 
 # --------------------------------------------------------------------------- layers
