@@ -666,7 +666,8 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             "cols": 2 if self.camera_view else 1,
             "curves": {"c": curve_map(lambda p: catmull_rom(p[:-1], closed=True), n)},
             "layers": layers,
-            "point_names": [f"P{_sub(i)}" for i in range(n - 1)] + ["the target (star)"],
+            "point_names": [f"P{_sub(i)}" for i in range(n - 1)]
+            + [f"P{_sub(n - 1)}, the target (star)"],
             "legend": [
                 {"label": "path", "color": C["curve"]},
                 {"label": "track points", "color": C["points"], "kind": "ring"},
