@@ -13,8 +13,11 @@ import re
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
 from live_helpers import page_evaluate
 from scipy.integrate import quad
+from test_widgets_properties import point_sets
 
 import splinelab as sl
 from splinelab.widgets import (
@@ -490,3 +493,66 @@ def test_the_lesson_module_uses_no_private_name_of_the_base():
     base = set(re.findall(r"self\.(_\w+)", inspect.getsource(LiveFigure)))
     used = set(re.findall(r"self\.(_\w+)", inspect.getsource(la)))
     assert not used & base, sorted(used & base)
+
+
+# --------------------------------------------------------------------------- degenerate input
+SETTINGS = settings(
+    max_examples=12,
+    phases=[Phase.explicit, Phase.reuse, Phase.generate],
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+    derandomize=True,
+)
+ALLOWED = ("too large", "not finite", "coincide")
+PROPERTIES = {
+    "rollercoaster": (
+        explore_rollercoaster,
+        3,
+        {"time": st.floats(0, 1), "alpha": st.sampled_from([0.0, 0.5, 1.0]), "comb": st.booleans()},
+    ),
+    "joins": (explore_joins, 3, {"family": st.sampled_from(la.FAMILIES), "comb": st.booleans()}),
+    "camera": (
+        explore_camera,
+        3,
+        {"t": st.floats(0, 1), "look": st.sampled_from(la.LOOKS), "constant_speed": st.booleans()},
+    ),
+    "parametrization": (
+        explore_parametrization,
+        4,
+        {"alpha": st.floats(0, 1), "ends": st.sampled_from(["control", "reflect"])},
+    ),
+}
+
+
+def finite(figure) -> None:
+    values = evaluate_scene(figure.current_scene, figure.points, figure.params)["layers"]
+    for name, arrays in values.items():
+        for array in arrays.values():
+            assert np.isfinite(array).all(), name
+    if figure.error is not None:
+        assert figure.status
+
+
+@pytest.mark.parametrize("name", sorted(PROPERTIES))
+@SETTINGS
+@given(data=st.data())
+def test_degenerate_inputs_never_raise_nor_draw_nan(name, data):
+    factory, minimum, params = PROPERTIES[name]
+    points = data.draw(point_sets(minimum, 6), label="points")
+    try:
+        figure = factory(points, **data.draw(st.fixed_dictionaries(params)))
+    except ValueError as exc:  # only a configuration that cannot be drawn at all
+        refused = str(exc)
+        assert any(word in refused for word in ALLOWED), refused
+        return
+    finite(figure)
+    figure.move_point(0, figure.points[1])  # onto its neighbour: coincident
+    finite(figure)
+    figure.move_point(-1, data.draw(point_sets(1, 1), label="target")[0])
+    finite(figure)
+    figure.set(**data.draw(st.fixed_dictionaries(params), label="new params"))
+    finite(figure)
+    figure.remove_point(0)
+    finite(figure)
+    figure.reset()
+    finite(figure)

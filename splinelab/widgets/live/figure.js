@@ -922,6 +922,15 @@ class Figure {
     if (shape === "s") ctx.rect(x - size, y - size, 2 * size, 2 * size);
     else if (shape === "D") {
       ctx.moveTo(x, y - size * 1.3); ctx.lineTo(x + size * 1.3, y); ctx.lineTo(x, y + size * 1.3); ctx.lineTo(x - size * 1.3, y); ctx.closePath();
+    } else if (shape === "v") { // a triangle pointing down
+      ctx.moveTo(x - size * 1.2, y - size * 0.8); ctx.lineTo(x + size * 1.2, y - size * 0.8); ctx.lineTo(x, y + size * 1.3); ctx.closePath();
+    } else if (shape === "*") { // a five-pointed star
+      for (let k = 0; k < 10; k++) {
+        const r = (k % 2 ? 0.6 : 1.5) * size, angle = -Math.PI / 2 + (k * Math.PI) / 5;
+        if (k === 0) ctx.moveTo(x + r * Math.cos(angle), y + r * Math.sin(angle));
+        else ctx.lineTo(x + r * Math.cos(angle), y + r * Math.sin(angle));
+      }
+      ctx.closePath();
     } else ctx.arc(x, y, size, 0, 2 * Math.PI);
   }
 
