@@ -13,6 +13,7 @@ slider is tabulated on the Play's own steps, so Play stays in the page.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -410,6 +411,14 @@ def _join_label(level) -> str:
     return f"C{str(level.parametric).translate(_SUPER)} G{str(level.geometric).translate(_SUPER)}"
 
 
+@functools.lru_cache(maxsize=8)
+def _join_levels(data: bytes, n: int, family: str) -> list:
+    """The joins' classes (the scene and the readouts of one state ask for them both)."""
+    curve = closed_curve(np.frombuffer(data).reshape(n, 2), family)
+    S = curve.n_segments
+    return [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(S)]
+
+
 class JoinsExplorer(_ClosedTrack, LiveFigure):
     """Lesson 05: the continuity class of every join of a closed curve, live."""
 
@@ -427,9 +436,8 @@ class JoinsExplorer(_ClosedTrack, LiveFigure):
 
     def levels(self, points, family):
         """The continuity of every join ``P_j`` (segment ``j - 1`` meets segment ``j``)."""
-        curve = closed_curve(points, family)
-        n = curve.n_segments
-        return [continuity(curve.segment(j - 1), curve.segment(j)) for j in range(n)]
+        points = np.ascontiguousarray(points, dtype=float)
+        return _join_levels(points.tobytes(), points.shape[0], family)
 
     def scene_at(self, points, params):
         n = points.shape[0]
