@@ -518,32 +518,45 @@ def _seen(scene, position, view, half):
     return np.column_stack([image, _norms(relative[inside])])
 
 
-def camera_frame(curve, table, target, u, look: str):
-    """Position, unit tangent, unit normal, view direction and curvature at ``u``, and a
-    note where the frame is not the plain one (the path stops, the camera is at the target)."""
+def camera_frames(curve, target, u, look: str) -> tuple:
+    """The camera at every parameter of the array ``u``: positions, unit tangents ``T``,
+    unit normals ``N`` (``T`` turned by 90°), view directions, curvatures (NaN where the
+    path stops), where it stops (``T`` is then the direction of ``c''``) and where it is
+    at the target (it then looks along the path)."""
+    u = np.atleast_1d(np.asarray(u, dtype=float))
     position = curve(u)
     velocity, acceleration = curve.derivative(u), curve.derivative(u, 2)
-    speed = float(_norms(velocity))
-    note = ""
-    scale = max(1.0, float(np.abs(position).max()))
-    if speed > 1e-12 * scale:
-        tangent = velocity / speed
-        kappa = float(_cross(tangent, acceleration / speed)) / speed
-    else:  # the path stops here: its direction is that of c'' (a cusp), if any
-        size = float(_norms(acceleration))
-        tangent = acceleration / size if size > 0 else np.array([1.0, 0.0])
-        kappa = math.nan
-        note = "The path stops at this t (c′ = 0): T and N are those of c″."
-    normal = np.array([-tangent[1], tangent[0]])
-    view = tangent
+    speed = _norms(velocity)
+    scale = np.maximum(1.0, np.abs(position).max(axis=1))
+    moving = speed > 1e-12 * scale
+    safe = np.where(moving, speed, 1.0)[:, None]
+    size = _norms(acceleration)
+    turning = np.where(size > 0, size, 1.0)[:, None]
+    stopped = np.where((size > 0)[:, None], acceleration / turning, [1.0, 0.0])
+    tangent = np.where(moving[:, None], velocity / safe, stopped)
+    # κ = (c' × c'') / |c'|³, in unit-sized factors so that no product overflows
+    kappa = np.where(moving, _cross(tangent, acceleration / safe) / safe[:, 0], math.nan)
+    normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
+    view, at_target = tangent, np.zeros(u.shape, dtype=bool)
     if look == "at the target":
-        sight = target - position
-        distance = float(_norms(sight))
-        if distance > 1e-12 * scale:
-            view = sight / distance
-        else:
-            note = "The camera is at the target: it looks along the path."
-    return position, tangent, normal, view, kappa, note
+        sight = np.asarray(target, dtype=float) - position
+        distance = _norms(sight)
+        at_target = distance <= 1e-12 * scale
+        view = np.where(
+            at_target[:, None], tangent, sight / np.where(at_target, 1.0, distance)[:, None]
+        )
+    return position, tangent, normal, view, kappa, ~moving, at_target
+
+
+def camera_frame(curve, target, u: float, look: str) -> tuple:
+    """:func:`camera_frames` at one ``u``, and a note where the frame is not the plain one."""
+    position, tangent, normal, view, kappa, stops, at_target = camera_frames(curve, target, u, look)
+    note = ""
+    if stops[0]:
+        note = "The path stops at this t (c′ = 0): T and N are those of c″."
+    if at_target[0]:
+        note = "The camera is at the target: it looks along the path."
+    return position[0], tangent[0], normal[0], view[0], float(kappa[0]), note
 
 
 class CameraExplorer(_ClosedTrack, LiveFigure):
@@ -592,37 +605,33 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
         arrow = 0.15 * size
         half = math.radians(params["fov"]) / 2.0
         lap = np.linspace(0.0, 1.0, CAMERA_STEPS + 1)
-        u = self._u(table, lap, params)
-        names = ("position", "T", "N", "view", "camera", "rays", "sight", "frame", "seen track",
-                 "seen points", "seen target")  # fmt: skip
-        rows: dict = {k: [] for k in names}
-        scene_points = np.vstack([track_points, target[None]])
-        count = min(curve.n_segments, SEEN_SAMPLES)
-        middles = curve((np.arange(count) + 0.5) / count)
-        for j, uj in enumerate(u):
-            position, tangent, normal, view, _, _ = camera_frame(
-                curve, table, target, float(uj), params["look"]
-            )
-            sides = np.stack([_rotate(view, half), _rotate(view, -half)])
-            corners, far = position + 0.1 * size * sides, position + 0.6 * size * sides
-            rows["position"].append(position[None])
-            rows["T"].append(tangent[None])
-            rows["N"].append(normal[None])
-            rows["view"].append(view[None])
-            rows["camera"].append(np.vstack([position, corners, position]))
-            rows["rays"].append(np.vstack([far[0], position, position, far[1]]))
-            rows["sight"].append(np.vstack([position, target]))
-            rows["frame"].append(
-                np.vstack([
-                    position + arrow * (tangent - 0.35 * normal), position + 1.3 * arrow * normal
-                ])
-            )  # fmt: skip
-            if self.camera_view and j % (CAMERA_STEPS // SEEN_STEPS) == 0:
-                seen = self._seen_rows(np.vstack([middles, scene_points]), position, view, half)
-                rows["seen track"].append(seen[: middles.shape[0]])
-                rows["seen points"].append(seen[middles.shape[0] : -1])
-                rows["seen target"].append(seen[-1:])
-        tables = {k: np.vstack(v) for k, v in rows.items() if v}
+        position, tangent, normal, view, *_ = camera_frames(
+            curve, target, self._u(table, lap, params), params["look"]
+        )
+        sides = np.stack([_rotate(view, half), _rotate(view, -half)], axis=1)  # (steps, 2, 2)
+        corners = position[:, None] + 0.1 * size * sides
+        far = position[:, None] + 0.6 * size * sides
+        # one table for each layer (a table used twice would be saved twice)
+        tables = {
+            "position": position, "T": tangent, "N": normal, "view": view,
+            "camera": np.concatenate([position[:, None], corners, position[:, None]], axis=1),
+            "rays": np.stack([far[:, 0], position, far[:, 1], position], axis=1),
+            "frame": np.stack(
+                [position + arrow * (tangent - 0.35 * normal), position + 1.3 * arrow * normal],
+                axis=1,
+            ),
+            "sight": np.stack([position, np.broadcast_to(target, position.shape)], axis=1),
+        }  # fmt: skip
+        tables = {name: table.reshape(-1, 2) for name, table in tables.items()}
+        if self.camera_view:
+            every = CAMERA_STEPS // SEEN_STEPS
+            count = min(curve.n_segments, SEEN_SAMPLES)
+            middles = curve((np.arange(count) + 0.5) / count)
+            group = np.vstack([middles, track_points, target[None]])
+            seen = self._seen_rows(group, position[::every], view[::every], half)
+            tables["seen track"] = seen[:, :count].reshape(-1, 2)
+            tables["seen points"] = seen[:, count:-1].reshape(-1, 2)
+            tables["seen target"] = seen[:, -1:].reshape(-1, 2)
 
         def at_t(name):
             steps = SEEN_STEPS if name.startswith("seen") else CAMERA_STEPS
@@ -653,8 +662,7 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             )  # fmt: skip
         panels = [{"title": "camera path", "aria": "the camera's path"}]
         if self.camera_view:
-            seen = np.vstack([tables["seen track"], tables["seen points"], tables["seen target"]])
-            reach = float(seen[:, 1].max(initial=0.0)) or size
+            reach = float(seen[..., 1].max(initial=0.0)) or size
             layers += [
                 # the panel's limits are fixed: what is not seen, far below, is not drawn
                 markers("seen track", at_t("seen track"), panel=1, color=C["curve"], size=3),
@@ -689,13 +697,14 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
         }
 
     def _seen_rows(self, group, position, view, half):
-        """Image position and distance of every point of ``group`` (not seen: far away)."""
-        relative = group - position
-        angle = np.arctan2(_cross(view, relative), relative @ view)
+        """Image position and distance of every point of ``group`` seen from each of the
+        ``positions`` along ``views``, ``(steps, len(group), 2)`` (not seen: far away)."""
+        relative = group[None] - position[:, None]
+        angle = np.arctan2(_cross(view[:, None], relative), np.einsum("skd,sd->sk", relative, view))
         inside = np.abs(angle) <= half
         image = np.where(inside, -np.tan(np.where(inside, angle, 0.0)) / math.tan(half), 0.0)
         distance = np.where(inside, _norms(relative), _AWAY)
-        return np.column_stack([image, distance])
+        return np.stack([image, distance], axis=-1)
 
     def readouts(self, points, params):
         track_points, target = points[:-1], points[-1]
@@ -704,7 +713,7 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
         t = params["t"]
         u = float(self._u(table, t, params))
         position, tangent, normal, view, kappa, note = camera_frame(
-            curve, table, target, u, params["look"]
+            curve, target, u, params["look"]
         )
         out = {
             "curve parameter": u,
