@@ -556,3 +556,19 @@ def test_degenerate_inputs_never_raise_nor_draw_nan(name, data):
     finite(figure)
     figure.reset()
     finite(figure)
+
+
+def test_a_scene_of_the_points_is_rebuilt_when_they_move_and_only_then():
+    from splinelab.widgets.lessons_cardinal import explore_cardinal
+
+    coaster = explore_rollercoaster(LOPSIDED)
+    before = coaster.current_scene
+    coaster.set(time=0.25)  # a page parameter: the same scene
+    assert coaster.current_scene is before
+    coaster.move_point(1, [4.0, -0.5])
+    assert coaster.current_scene is not before
+    # a figure linear in its points keeps its scene through a drag
+    cardinal = explore_cardinal(LESSON_POINTS)
+    scene = cardinal.current_scene
+    cardinal.move_point(1, [1.0, 2.0])
+    assert cardinal.current_scene is scene
