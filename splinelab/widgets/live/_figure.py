@@ -15,6 +15,9 @@ Hooks for a new figure (nothing else to override):
     panels, curves and layers for ``n`` points (built with :func:`curve_map`,
     :func:`linear_map` and the expressions of :mod:`._scene`); called again only when
     ``n`` or a kernel parameter changes;
+``scene_at(points, params) -> dict``
+    with ``points_in_scene = True``: the scene at these points, for what is not linear
+    in them (arrays the kernel computes, :func:`const`), rebuilt whenever they move;
 ``readouts(points, params) -> dict``
     name → value, computed in the kernel after the figure moved;
 ``side(points, params) -> str``
