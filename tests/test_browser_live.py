@@ -17,8 +17,8 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 
 pytestmark = pytest.mark.browser
 
-#: the lessons whose figures are all live (drawn in the page)
-LIVE_LESSONS = ["03_bezier", "04_cardinal"]
+#: the lessons with live figures (drawn in the page): each of them is checked
+LIVE_LESSONS = ["03_bezier", "04_cardinal", "05_applications"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
