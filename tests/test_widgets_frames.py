@@ -463,7 +463,16 @@ SETTLED = [
     "explore_runge",
     "explore_bernstein",
     "explore_tangents",
-    *(name for name in lessons_c2.__all__ if name.startswith("explore_")),
+    # lesson 06's kernel-drawn explorers (its live figures have no matplotlib layout)
+    *(
+        name
+        for name in lessons_c2.__all__
+        if name.startswith("explore_")
+        and not issubclass(
+            getattr(lessons_c2, getattr(lessons_c2, name).__annotations__["return"]),
+            lessons_c2.LiveFigure,
+        )
+    ),
 ]
 
 

@@ -17,8 +17,6 @@ from html import escape
 import ipywidgets
 import matplotlib as mpl
 import numpy as np
-from matplotlib.collections import LineCollection
-from matplotlib.lines import Line2D
 
 from .. import plotting
 from .._validation import as_int, as_points, as_real
@@ -28,6 +26,7 @@ from ..cardinal import ENDS, CardinalSpline
 from ..cubic_spline import CubicSpline
 from ..kochanek_bartels import KochanekBartels
 from ..plotting import COLORS, PALETTE, extent_of, set_line, style_params
+from ..polynomial import vandermonde
 from ..rational import RationalBezierCurve
 from ._controls import Choice, Slider, Toggle
 from ._explorer import Explorer, Frame, format_value
@@ -36,11 +35,16 @@ from ._labels import PlacedLabels
 from ._lessons_base import (
     SAMPLES,
     ArtistGroup,
-    draw_segments,
-    moved_mask,
-    moved_segments,
-    place_beside,
     plain_line,
+)
+from .live import (
+    Button,
+    LiveFigure,
+    curve_map,
+    format_readout,
+    linear_map,
+    multilinear_curve_map,
+    multilinear_map,
 )
 
 __all__ = [
@@ -135,23 +139,54 @@ def chord_tangents(points) -> np.ndarray:
     return (p.shape[0] - 1) * np.array([p[1] - p[0], p[-1] - p[-2]])
 
 
-class _DragBaseline:
-    """The samples of the state before the last change of the points (a drag counts
-    once, from its first motion to its release), to measure what moved."""
+C = COLORS
+#: Samples of a whole curve (shared by its segments).
+LIVE_SAMPLES = 256
+#: The colours of the levels of a cascade (as lesson 03's de Casteljau figure).
+LEVEL_COLORS = COLORS["levels"]
 
-    def __init__(self):
-        self.start = None
 
-    def before(self, explorer, key: str):
-        previous = getattr(explorer, "_frame", None)
-        if previous is None:
-            return None
-        if explorer.dragging:
-            if self.start is None:
-                self.start = previous.data[key]
-            return self.start
-        self.start = None
-        return previous.data[key]
+def _subscript(i: int) -> str:
+    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+def _superscript(i: int) -> str:
+    return str(i).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹"))
+
+
+def _per_segment(segments: int) -> int:
+    return max(1, -(-LIVE_SAMPLES // segments))
+
+
+def _points_layer(closed: bool = False, panel: int = 0) -> dict:
+    return {
+        "name": f"polygon {panel}", "kind": "line", "at": {"op": "points"}, "panel": panel,
+        "color": C["polygon"], "width": 1.2, "dash": [5, 4], "closed": closed, "z": 1,
+    }  # fmt: skip
+
+
+def _curve_layer(curve: str, segments: int, panel: int = 0, **style) -> dict:
+    layer = {
+        "name": f"curve {curve}", "kind": "line", "panel": panel, "color": C["curve"],
+        "width": 2.5, "z": 3,
+        "at": {"op": "sample", "curve": curve, "per": _per_segment(segments)},
+    }  # fmt: skip
+    layer.update(style)
+    return layer
+
+
+def _rounded(value, scale: float) -> np.ndarray:
+    """``value`` with its rounding noise (at most ``1e-12 · scale``) shown as 0."""
+    value = np.asarray(value, dtype=float)
+    return np.where(np.abs(value) <= 1e-12 * scale, 0.0, value) + 0.0
+
+
+def _comb_layer(curve: str, panel: int = 0) -> dict:
+    return {
+        "name": f"comb {curve}", "kind": "line", "group": 2, "when": "comb", "panel": panel,
+        "color": C["comb"], "width": 0.8, "z": 0,
+        "at": {"op": "comb", "curve": curve, "count": 121, "part": "teeth"},
+    }  # fmt: skip
 
 
 # --------------------------------------------------------------------------- 1. trilemma
@@ -174,132 +209,80 @@ def trilemma_curves(points) -> list:
     ]
 
 
-class TrilemmaExplorer(Explorer):
+class TrilemmaExplorer(LiveFigure):
     """Lesson 06 §1: a cubic spline cannot interpolate, be C² and be local at once.
 
     Three panels, the same points in each (drag a point in any of them: it moves in all
     three): Catmull-Rom, the natural cubic spline and the uniform cubic B-spline (the
-    points are its control points), each with its curvature comb (one scale for all
-    three, so the combs compare) and, lit, the part of the curve that moved in the last
-    drag. The readouts give each curve's moved share: the share of its samples (at least
-    256, equal steps of ``t`` in every segment) that moved by more than ``1e-9`` of the
-    figure's size. An interpolating curve's samples at the points it passes through that
-    did not move stay where they are: the natural spline's share is just under 1.
+    points are its control points), each with its curvature comb and, lit, the segments
+    that moved in the drag. The readouts count each curve's segments that moved: a
+    segment counts if its coefficients changed by more than ``1e-12`` of their size.
     """
 
     parameters = (Toggle("comb", True, "curvature comb"),)
+    page_parameters = ("comb",)
     min_points = 5
     max_points = 16
-    figsize = (10.0, 3.6)
 
-    def __init__(self, points, **kwargs):
-        self._baseline = _DragBaseline()
-        super().__init__(points, **kwargs)
-
-    def drag_axes(self):
-        return tuple(self.figure.axes[:3])
-
-    def build(self, figure):
-        axes = figure.subplots(1, 3, sharex=True, sharey=True)
-        self.drawings = {}
-        for i, (ax, (name, properties)) in enumerate(zip(axes, TRILEMMA, strict=True)):
-            # at most 15 pt: three titles side by side on the projector too
-            size = min(float(mpl.rcParams["font.size"]), 15.0)
-            ax.set_title(f"{name}\n{properties}", fontsize=size)
-            moved = draw_segments(ax, COLORS["highlight"], linewidths=8.0, alpha=0.4, zorder=2)
-            teeth = LineCollection([], colors=COLORS["comb"], linewidths=0.8, zorder=1)
-            ax.add_collection(teeth, autolim=False)
-            self.drawings[f"comb {i}"] = ArtistGroup(
-                teeth, plain_line(ax, "-", color=COLORS["comb"], lw=1.0, zorder=1)
-            )
-            self.drawings[f"moved {i}"] = ArtistGroup(moved)
-            self.drawings[f"curve {i}"] = ArtistGroup(
-                plain_line(ax, "-", color=COLORS["curve"], lw=plotting.line_width(), zorder=3)
-            )
-            self.drawings[f"points {i}"] = plotting.draw_control_polygon(
-                ax, self._points, polygon=(i == 2)
-            )
-            self.drawings[f"share {i}"] = ArtistGroup(
-                ax.text(
-                    0.02, 0.03, "", transform=ax.transAxes, fontsize="small", zorder=9,
-                    bbox={"facecolor": "white", "alpha": 0.8, "edgecolor": "none", "pad": 1.5},
-                )
-            )  # fmt: skip
-
-    def compute(self, points, params):
-        curves = trilemma_curves(points)
-        samples = [plotting.sample_curve(c, SAMPLES)[1] for c in curves]
-        size = _size(points, *samples)
-        previous = getattr(self, "_frame", None)
-        before = self._baseline.before(self, "samples")
-        unchanged = previous is not None and np.array_equal(points, previous.points)
-        if unchanged and not self.dragging:  # a toggle: the last drag's shares stay
-            masks = previous.data["masks"]
-        elif before is None or any(
-            b.shape != s.shape for b, s in zip(before, samples, strict=True)
-        ):
-            masks = [None, None, None]  # the first state, or a point added or removed
-        else:
-            masks = [moved_mask(s, b, MOVED * size) for s, b in zip(samples, before, strict=True)]
-        combs = [plotting.curvature_comb(c, 121, scale=1.0) for c in curves]  # tips - base = κ
-        largest = max(float(np.hypot(*(tips - base).T).max()) for base, tips in combs)
-        scale = 0.15 * size / largest if largest > 0 else 0.0  # one scale: the combs compare
-        combs = [(base, base + scale * (tips - base)) for base, tips in combs]
-        readouts = {}
-        for (name, _), mask in zip(TRILEMMA, masks, strict=True):
-            readouts[f"{name}: share moved"] = (
-                float(mask.mean()) if mask is not None else "– (no drag yet)"
-            )
-        readouts["share moved counts"] = (
-            f"each curve's samples ({', '.join(str(len(s)) for s in samples)}: equal steps of t "
-            f"in every segment) that moved by more than {MOVED:g} of the figure's size in "
-            "the last drag"
+    def scene(self, n, params):
+        curves, layers, readouts, panels = {}, [], [], []
+        makers = (
+            lambda p: CardinalSpline(p, 0.5, "duplicate"),
+            lambda p: CubicSpline(p),
+            lambda p: BSpline(p, 3, bspline_knots(p.shape[0], 3, "uniform")),
         )
-        data = {"points": points, "samples": samples, "masks": masks, "combs": combs}
-        shown = [tips for _, tips in combs] if params["comb"] else []
-        return Frame(curves[1], data, extent_of(points, *samples, *shown), readouts)
+        for i, ((name, properties), make) in enumerate(zip(TRILEMMA, makers, strict=True)):
+            key = f"c{i}"
+            curves[key] = curve_map(make, n)
+            S = curves[key]["S"]
+            per = _per_segment(S)
+            panels.append({"title": f"{name}: {properties}", "aria": name})
+            layers += [
+                _comb_layer(key, i),
+                {
+                    "name": f"moved {i}",
+                    "kind": "line",
+                    "group": per + 1,
+                    "panel": i,
+                    "color": C["highlight"],
+                    "width": 8,
+                    "alpha": 0.4,
+                    "z": 2,
+                    "extent": False,
+                    "at": {"op": "changed", "curve": key, "per": per, "rtol": 1e-12},
+                },
+                _curve_layer(key, S, panel=i),
+            ]
+            if i == 2:
+                layers.append(_points_layer(panel=i))
+            readouts.append({"name": f"{name}: segments moved", "changed_of": key, "as": "count"})
+        return {
+            "panels": panels,
+            "cols": 3,
+            "aspect": 0.9,
+            "shared": True,
+            "points_in_every_panel": True,
+            "drag_panels": [0, 1, 2],
+            "curves": curves,
+            "layers": layers,
+            "readouts": readouts,
+        }
 
-    def apply(self, frame):
-        if not self.dragging:
-            self._baseline.start = None  # the next drag is measured from where it starts
-        d = frame.data
-        for i, name in enumerate(name for name, _ in TRILEMMA):
-            teeth, envelope = self.drawings[f"comb {i}"].items
-            base, tips = d["combs"][i]
-            teeth.set_segments(np.stack([base, tips], axis=1))
-            set_line(envelope, tips)
-            for artist in (teeth, envelope):
-                artist.set_visible(frame.params["comb"])
-            set_line(self.drawings[f"curve {i}"].items[0], d["samples"][i])
-            self.drawings[f"points {i}"].update(d["points"])
-            mask = d["masks"][i]
-            (moved,) = self.drawings[f"moved {i}"].items
-            moved.set_segments([] if mask is None else moved_segments(d["samples"][i], mask))
-            share = frame.readouts[f"{name}: share moved"]
-            (text,) = self.drawings[f"share {i}"].items
-            text.set_text(
-                "drag a point" if isinstance(share, str) else f"moved: {100 * share:.0f} %"
-            )
+    def readouts(self, points, params):
+        return {
+            f"{name}: segments": curve.n_segments
+            for (name, _), curve in zip(TRILEMMA, trilemma_curves(points), strict=True)
+        }
 
     @property
     def curves(self) -> list:
         """Catmull-Rom, the natural spline and the uniform cubic B-spline drawn now."""
-        return trilemma_curves(self._points)
-
-    @property
-    def moved_shares(self) -> dict:
-        """Each curve's share of samples moved in the last drag (None before any)."""
-        return {
-            name: (None if isinstance(v, str) else v)
-            for (name, _), v in zip(
-                TRILEMMA, (self.readouts[f"{n}: share moved"] for n, _ in TRILEMMA), strict=True
-            )
-        }
+        return trilemma_curves(self.points)
 
 
 def explore_trilemma(points=None, comb: bool = True, **options) -> TrilemmaExplorer:
     """Lesson 06 §1: drag a point in any panel; see which curve passes through it, which
-    is C² (the comb has no jumps) and which moves only nearby (the lit part).
+    is C² (the comb has no jumps) and which moves only nearby (the lit segments).
 
     ``points`` default to a wave of nine; at least five, at most sixteen.
     """
@@ -375,27 +358,19 @@ def system_html(system, ends: str) -> str:
     )
 
 
-class SplineSystemExplorer(Explorer):
+class SplineSystemExplorer(LiveFigure):
     """Lesson 06 §2: the natural spline's tridiagonal system, live.
 
-    Beside the figure (below it on a narrow screen) the system ``A m = rhs`` of
-    :meth:`CubicSpline.system`: one row per equation, the unknowns ``m_i`` (the tangents
-    at the points), the right-hand side and the solution; the end condition's rows are
-    highlighted (for ``ends="closed"``, the corners of the cyclic system). Drag a point:
-    the right-hand side changes, the matrix does not. The arrows are the solved tangents
-    ``m_i / 3`` (the Bézier handles).
+    Beside the figure the system ``A m = rhs`` of :meth:`CubicSpline.system`: one row per
+    equation, the unknowns ``m_i`` (the tangents at the points), the right-hand side and
+    the solution; the end condition's rows are highlighted (for ``ends="closed"``, the
+    corners of the cyclic system). Drag a point: the right-hand side changes, the matrix
+    does not. The arrows are the solved tangents ``m_i / 3`` (the Bézier handles).
     """
 
     parameters = (Choice("ends", SPLINE_ENDS, "natural", "ends"),)
     min_points = 3
     max_points = 9
-    figsize = (6.0, 4.2)
-
-    def __init__(self, points, **kwargs):
-        self.system = ipywidgets.HTML()  # apply() fills it, from the first frame on
-        self.system.add_class("splinelab-spline-system")
-        super().__init__(points, **kwargs)
-        place_beside(self, self.system)
 
     def minimum_points(self, params):
         return 4 if params["ends"] == "not-a-knot" else 3
@@ -403,50 +378,57 @@ class SplineSystemExplorer(Explorer):
     def needs(self, params):
         return f"SplineSystemExplorer with ends={params['ends']!r}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("C² spline: tangents from one system")
-        d = self._frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "tangents": plotting.draw_vectors(ax, d["knots"], d["tangents"], scale=1.0 / 3.0),
-            "labels": _placed_labels(ax),
+    def scene(self, n, params):
+        ends = params["ends"]
+        curve = curve_map(lambda p: cubic_spline(p, ends), n)
+        tangents = linear_map(lambda p: cubic_spline(p, ends).system().solve(), n)
+        return {
+            "panels": [{"title": "C² spline: tangents from one system", "aria": "the spline"}],
+            "aspect": 0.62,
+            "curves": {"c": curve},
+            "layers": [
+                _curve_layer("c", curve["S"]),
+                {
+                    "name": "tangents",
+                    "kind": "arrows",
+                    "from": {"op": "points"},
+                    "at": tangents,
+                    "scale": 1 / 3,
+                    "color": C["tangent"],
+                    "width": 1.8,
+                    "z": 4,
+                },
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "at": {"op": "points"},
+                    "text": [f"P{_subscript(i)}" for i in range(n)],
+                },
+            ],
         }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (self.drawings["curve"].line,)
 
-    def compute(self, points, params):
-        curve = cubic_spline(points, params["ends"])
-        system = curve.system()
-        _, samples = plotting.sample_curve(curve, SAMPLES)
+    def readouts(self, points, params):
+        system = cubic_spline(points, params["ends"]).system()
         m = system.solve()
-        readouts = {
+        return {
             "unknowns": system.size,
             "first row": system.first_row if not system.cyclic else system.inner_rows,
             "last row": system.last_row if not system.cyclic else system.inner_rows,
             "max |A m - rhs|": float(np.abs(system.matrix() @ m - system.rhs).max()),
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": points,
-            "tangents": m,
-            "matrix": system.matrix(),
-            "rhs": np.asarray(system.rhs),
-        }
-        tips = points + m / 3.0
-        return Frame(curve, data, extent_of(points, samples, tips), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["tangents"].update(d["knots"], d["tangents"])
-        self.drawings["labels"].update(
-            d["points"], [f"$P_{{{i}}}$" for i in range(len(d["points"]))]
-        )
-        self.system.value = system_html(frame.curve.system(), frame.params["ends"])
+    def side(self, points, params):
+        return system_html(cubic_spline(points, params["ends"]).system(), params["ends"])
+
+    @property
+    def curve(self) -> CubicSpline:
+        """The spline drawn, from the core."""
+        return cubic_spline(self.points, self.params["ends"])
+
+    @property
+    def system(self):
+        """The spline's system ``A m = rhs`` (:meth:`CubicSpline.system`)."""
+        return self.curve.system()
 
 
 def explore_spline_system(points=None, ends: str = "natural", **options) -> SplineSystemExplorer:
@@ -459,22 +441,32 @@ def explore_spline_system(points=None, ends: str = "natural", **options) -> Spli
 
 
 # --------------------------------------------------------------------------- 3. end conditions
-#: The curves of :class:`EndConditionsExplorer`: (parameter, ends, label, colour, style).
+#: The curves of :class:`EndConditionsExplorer`: (parameter, ends, label, colour, dashed).
 END_CURVES = (
-    ("natural", "natural", "natural: c'' = 0 at the ends", PALETTE["blue"], "-"),
-    ("clamped", "clamped", "clamped: c' given (arrows)", PALETTE["reddish_purple"], "-"),
+    ("natural", "natural", "natural: c″ = 0 at the ends", PALETTE["blue"], False),
+    ("clamped", "clamped", "clamped: c′ given (arrows)", PALETTE["reddish_purple"], False),
     (
         "not_a_knot",
         "not-a-knot",
-        "not-a-knot: c''' continuous at P₁, Pₙ₋₂",
+        "not-a-knot: c‴ continuous at P₁, Pₙ₋₂",
         PALETTE["bluish_green"],
-        "-",
+        False,
     ),
-    ("closed", "closed", "closed: C² at P₀ too", PALETTE["orange"], "--"),
+    ("closed", "closed", "closed: C² at P₀ too", PALETTE["orange"], True),
 )
 
 
-class EndConditionsExplorer(Explorer):
+def _end_curve(ends: str):
+    """``make(points, tangent)``: one curve of :class:`EndConditionsExplorer` (the clamped
+    one's end tangents are ``tangent`` times the end chords: linear in it)."""
+    if ends == "clamped":
+        return lambda p, tangent: CubicSpline(p, "clamped", tangent * chord_tangents(p))
+    if ends == "closed":
+        return lambda p, tangent: CubicSpline(p, closed=True)
+    return lambda p, tangent: CubicSpline(p, ends)
+
+
+class EndConditionsExplorer(LiveFigure):
     """Lesson 06 §3: the four ways to close the system, on the same points (drag them).
 
     Natural (``c'' = 0`` at both ends), clamped (the end tangents given: the arrows,
@@ -490,37 +482,47 @@ class EndConditionsExplorer(Explorer):
         Toggle("closed", True, "closed"),
         Slider("tangent", 0.0, 3.0, 0.1, 1.0, "clamped ×"),
     )
+    page_parameters = ("natural", "clamped", "not_a_knot", "closed", "tangent")
     min_points = 4
     max_points = 16
-    figsize = (9.0, 4.3)
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("end conditions on the same points")
-        d = self._frame.data
-        self.drawings = {}
-        for (name, _, label, color, style), samples in zip(END_CURVES, d["samples"], strict=True):
-            line = plain_line(
-                ax, style, color=color, lw=plotting.line_width(), label=label, zorder=3
+    def scene(self, n, params):
+        curves, layers = {}, []
+        for name, ends, _, color, dashed in END_CURVES:
+            curves[name] = curve_map(
+                lambda p, tangent, ends=ends: _end_curve(ends)(p, tangent), n, {"tangent": 0.7}
             )
-            set_line(line, samples)
-            self.drawings[name] = ArtistGroup(line)
-        self.drawings["tangents"] = plotting.draw_vectors(
-            ax, d["ends"], d["end tangents"], scale=1.0 / 3.0, color=PALETTE["reddish_purple"]
-        )
-        self.drawings["points"] = plotting.draw_control_polygon(ax, self._points, polygon=False)
-        plotting.legend_below(figure, ncols=2)
+            layer = _curve_layer(name, curves[name]["S"], color=color, when=name)
+            if dashed:
+                layer["dash"] = [7, 4]
+            layers.append(layer)
+        S = n - 1
+        layers.append({
+            "name": "tangents", "kind": "arrows", "when": "clamped", "z": 4, "width": 1.8,
+            "from": linear_map(lambda p: p[[0, -1]], n), "scale": 1 / 3,
+            "at": linear_map(
+                lambda p, tangent: tangent * chord_tangents(p) / S, n, {"tangent": 0.7}
+            ),
+            "color": PALETTE["reddish_purple"],
+        })  # fmt: skip
+        return {
+            "panels": [{"title": "end conditions on the same points", "aria": "end conditions"}],
+            "aspect": 0.5,
+            "curves": curves,
+            "layers": layers,
+            "legend": [
+                {"label": label, "color": color, "dash": dashed}
+                for _, _, label, color, dashed in END_CURVES
+            ],
+            "readouts": [{"name": "clamped ×", "param": "tangent"}],
+        }
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         tangents = params["tangent"] * chord_tangents(points)
-        curves = [
-            CubicSpline(points),
-            CubicSpline(points, "clamped", tangents),
-            CubicSpline(points, "not-a-knot"),
-            CubicSpline(points, closed=True),
-        ]
-        samples = [plotting.sample_curve(c, SAMPLES)[1] for c in curves]
-        natural, clamped, knot, closed = curves
+        natural = CubicSpline(points)
+        clamped = CubicSpline(points, "clamped", tangents)
+        knot = CubicSpline(points, "not-a-knot")
+        closed = CubicSpline(points, closed=True)
 
         def jump(curve, i, order):  # c^(order) across the join at the end of segment i
             return curve.segment(i + 1).derivative(0.0, order) - curve.segment(i).derivative(
@@ -528,30 +530,23 @@ class EndConditionsExplorer(Explorer):
             )
 
         s = clamped.n_segments
-        readouts = {
-            "natural: c''(0), c''(1)": natural.derivative([0.0, 1.0], 2),
-            "clamped: c'(0), c'(1)": clamped.derivative([0.0, 1.0]),
-            "clamped: given T_0, T_1": tangents,
-            "not-a-knot: jump of c''' at P_1, P_n-2 (per u)": np.array(
-                [jump(knot, 0, 3), jump(knot, s - 2, 3)]
+        size = _size(points)  # rounding noise of a derivative of order r: 1e-12 size S^r
+        return {
+            "natural: c″(0), c″(1)": _rounded(natural.derivative([0.0, 1.0], 2), size * s**2),
+            "clamped: c′(0), c′(1)": _rounded(clamped.derivative([0.0, 1.0]), size * s),
+            "clamped: given T₀, T₁": tangents,
+            "not-a-knot: jump of c‴ at P₁, Pₙ₋₂ (per u)": _rounded(
+                np.array([jump(knot, 0, 3), jump(knot, s - 2, 3)]), size
             ),
-            "closed: c''(1) - c''(0)": closed.derivative(1.0, 2) - closed.derivative(0.0, 2),
+            "closed: c″(1) − c″(0)": _rounded(
+                closed.derivative(1.0, 2) - closed.derivative(0.0, 2), size * (s + 1) ** 2
+            ),
         }
-        shown = [x for (name, *_), x in zip(END_CURVES, samples, strict=True) if params[name]]
-        ends = points[[0, -1]]
-        data = {"points": points, "samples": samples, "ends": ends, "end tangents": tangents / s}
-        extent = extent_of(points, *shown, ends + tangents / s / 3.0)
-        return Frame(natural, data, extent, readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        for (name, *_), samples in zip(END_CURVES, d["samples"], strict=True):
-            (line,) = self.drawings[name].items
-            set_line(line, samples)
-            line.set_visible(frame.params[name])
-        self.drawings["tangents"].update(d["ends"], d["end tangents"])
-        self.drawings["tangents"].quiver.set_visible(frame.params["clamped"])
-        self.drawings["points"].update(d["points"])
+    @property
+    def curves(self) -> list:
+        """Natural, clamped, not-a-knot and closed, as drawn now (from the core)."""
+        return [_end_curve(ends)(self.points, self.params["tangent"]) for _, ends, *_ in END_CURVES]
 
 
 def explore_end_conditions(points=None, tangent: float = 1.0, **options) -> EndConditionsExplorer:
@@ -573,7 +568,37 @@ def _knot_vector(knots, n: int, degree: int, name: str = "knots") -> np.ndarray 
     return BSpline(np.zeros((n, 2)), degree, knots).knots.copy()  # the core checks it
 
 
-class DeBoorExplorer(Explorer):
+class _Pieces:
+    """A piecewise polynomial by its monomial coefficients ``(degree + 1, S, d)`` in each
+    of ``S`` equal segments of ``t`` (what :func:`curve_map` reads)."""
+
+    def __init__(self, coefficients):
+        self.coefficients = coefficients
+
+
+def cascade_pieces(spline: BSpline) -> list[list[_Pieces]]:
+    """de Boor's cascade as curves of ``t``: level ``r``, point ``k`` (``P_{j-p+r+k}^{(r)}``
+    in the span ``j`` of each segment) is a polynomial of degree ``r`` in each segment,
+    found by interpolating the core's :meth:`BSpline.de_boor` at ``p + 1`` nodes inside
+    it (exact: its degree is at most ``p``). Needs equal segments of ``t``."""
+    p, S = spline.degree, spline.n_segments
+    nodes = (1.0 - np.cos((np.arange(p + 1) + 0.5) * math.pi / (p + 1))) / 2.0  # in (0, 1)
+    V = vandermonde(nodes, p)
+    out = [[np.zeros((p + 1, S, spline.dimension)) for _ in range(p + 1 - r)] for r in range(p + 1)]
+    for s in range(S):
+        levels = spline.de_boor((s + nodes) / S)  # [(p + 1, p + 1 - r, d)]
+        for r, level in enumerate(levels):
+            for k in range(p + 1 - r):
+                out[r][k][:, s, :] = np.linalg.solve(V, level[:, k, :])
+    return [[_Pieces(c) for c in level] for level in out]
+
+
+def _equal_segments(spline: BSpline) -> bool:
+    S = spline.n_segments
+    return bool(np.abs(spline.breakpoints - np.arange(S + 1) / S).max() <= 1e-14)
+
+
+class DeBoorExplorer(LiveFigure):
     """Lesson 06 §4: de Boor's cascade, the B-spline's de Casteljau.
 
     ``t`` (or Play) moves the point; the ``p + 1`` control points that act in its knot
@@ -582,9 +607,13 @@ class DeBoorExplorer(Explorer):
     curve are its knots, where the segments meet. The readouts: the knot value ``u``,
     the span ``j`` (``u_j ≤ u < u_{j+1}``), which control points act, and ``c(t)`` both
     from the cascade and from the curve.
+
+    With equal segments (the default knots) the page draws every ``t``: each point of the
+    cascade is a curve of ``t`` the core hands over; with other knots the kernel does.
     """
 
     parameters = (_T, Toggle("levels", True, "de Boor levels"))
+    page_parameters = ("t", "levels")
     play_parameter = "t"
     min_points = 2
     max_points = 14
@@ -597,6 +626,8 @@ class DeBoorExplorer(Explorer):
         if self.knots is not None:  # as many control points as the knots have room for
             self.min_points = self.max_points = self.knots.shape[0] - self.degree - 1
             kwargs.setdefault("editable", False)
+            if not _equal_segments(BSpline(np.zeros((n, 2)), self.degree, self.knots)):
+                self.page_parameters = ("levels",)  # t moves unequal segments: the kernel
         super().__init__(points, **kwargs)
 
     def minimum_points(self, params):
@@ -605,88 +636,151 @@ class DeBoorExplorer(Explorer):
     def needs(self, params):
         return f"a B-spline of degree {self.degree}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title(f"de Boor's cascade, degree {self.degree}")
-        d = self._frame.data
-        self.drawings = {
-            "active": ArtistGroup(
-                plain_line(ax, "-", color=COLORS["highlight"], lw=7.0, alpha=0.35, zorder=1)
-            ),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "knots": ArtistGroup(
-                plain_line(ax, "o", color="white", mec="black", ms=5, mew=1.0, zorder=4)
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "levels": plotting.draw_de_casteljau(ax, d["levels"]),
-            "labels": _placed_labels(ax),
+    def _spline(self, points) -> BSpline:
+        return BSpline(points, self.degree, self.knots)
+
+    def scene(self, n, params):
+        p = self.degree
+        spline = self._spline(np.eye(n))
+        S = spline.n_segments
+        curves = {"c": curve_map(self._spline, n) if "t" in self.page_parameters else None}
+        if "t" in self.page_parameters:
+            pieces = cascade_pieces(spline)
+            for r, level in enumerate(pieces):
+                for k, piece in enumerate(level):
+                    curves[f"L{r}.{k}"] = curve_map(lambda _p, piece=piece: piece, n)
+            level_of = [
+                {
+                    "op": "cat",
+                    "of": [
+                        {"op": "at", "curve": f"L{r}.{k}", "t": {"param": "t"}}
+                        for k in range(p + 1 - r)
+                    ],
+                }
+                for r in range(p + 1)
+            ]
+            samples = {"op": "sample", "curve": "c", "per": _per_segment(S)}
+        else:  # the kernel's t: every level a linear map of the points at that t
+            t = params["t"]
+            level_of = [
+                linear_map(lambda P, r=r: self._spline(P).de_boor(t)[r], n) for r in range(p + 1)
+            ]
+            grid = self._spline(np.eye(n)).sample_parameters(_per_segment(S))
+            samples = linear_map(lambda P: self._spline(P)(grid), n)
+            del curves["c"]
+        # which span t is in: the names of the cascade's points change with it
+        spans = [int(spline.span((s + 0.5) / S)) for s in range(S)]
+        texts = []
+        for j in spans:
+            names = ["c(t)"]
+            if (p * (p + 1)) // 2 + p + 1 <= self.max_point_labels:
+                for r in range(1, p):
+                    names += [
+                        f"P{_subscript(i)}⁽{_superscript(r)}⁾" for i in range(j - p + r, j + 1)
+                    ]
+            texts.append(names)
+        label_at = {"op": "cat", "of": [level_of[p], *level_of[1:p]]}
+        layers = [
+            {
+                "name": "active",
+                "kind": "line",
+                "at": level_of[0],
+                "color": C["highlight"],
+                "width": 7,
+                "alpha": 0.35,
+                "z": 1,
+            },
+            _points_layer(),
+            {
+                "name": "curve c",
+                "kind": "line",
+                "at": samples,
+                "color": C["curve"],
+                "width": 2.5,
+                "z": 3,
+            },
+            {
+                "name": "knots",
+                "kind": "markers",
+                "hollow": True,
+                "color": "#000",
+                "size": 4,
+                "z": 4,
+                "at": linear_map(lambda P: self._spline(P)(spline.breakpoints), n),
+            },
+        ]
+        for r in range(1, p):
+            layers.append({
+                "name": f"level {r}", "kind": "line", "at": level_of[r], "when": "levels",
+                "color": LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)], "width": 1.6, "z": 5,
+            })  # fmt: skip
+            layers.append({
+                "name": f"level {r} points", "kind": "markers", "at": level_of[r],
+                "when": "levels", "color": LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)],
+                "size": 4, "z": 5,
+            })  # fmt: skip
+        layers += [
+            {
+                "name": "c(t)",
+                "kind": "markers",
+                "at": level_of[p],
+                "color": C["cursor"],
+                "edge": "#000",
+                "size": 6,
+                "z": 7,
+                "extent": False,
+            },
+            {
+                "name": "point labels",
+                "kind": "labels",
+                "at": {"op": "points"},
+                "text": [f"P{_subscript(i)}" for i in range(n)],
+            },
+            {
+                "name": "cascade labels",
+                "kind": "labels",
+                "when": "levels",
+                "at": label_at,
+                "text_by": {"t": {"param": "t"}, "segments": S, "texts": texts},
+            },
+            {
+                "name": "c(t) label",
+                "kind": "labels",
+                "unless": True,
+                "when": "levels",
+                "at": level_of[p],
+                "text": ["c(t)"],
+            },
+        ]
+        return {
+            "panels": [{"title": f"de Boor's cascade, degree {p}", "aria": "de Boor's cascade"}],
+            "aspect": 0.55,
+            "curves": {k: v for k, v in curves.items() if v is not None},
+            "layers": layers,
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t) (de Boor)", "value": level_of[p]},
+            ],
         }
 
-    def compute(self, points, params):
-        spline = BSpline(points, self.degree, self.knots)
+    def readouts(self, points, params):
+        spline = self._spline(points)
         t, p = params["t"], self.degree
-        levels = spline.de_boor(t)
         j = spline.span(t)
         low, high = spline.domain
-        _, samples = plotting.sample_curve(spline, SAMPLES)
-        readouts = {
-            "t": t,
-            "u = u_p + t (u_n - u_p)": low + t * (high - low),
+        return {
+            "u = u_p + t (u_n − u_p)": low + t * (high - low),
             "knot span j": j,
             "u_j ≤ u < u_j+1": np.array([spline.knots[j], spline.knots[j + 1]]),
-            "control points acting": f"P_{j - p} … P_{j}",
-            "c(t) (de Boor)": levels[-1][0],
+            "control points acting": f"P{_subscript(j - p)} … P{_subscript(j)}",
             "c(t) (the curve)": spline(t),
             "knots": spline.knots,
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "levels": levels,
-            "active": points[j - p : j + 1],
-            "knots": spline(spline.breakpoints),
-            "span": j,
-        }
-        return Frame(spline, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d, p = frame.data, self.degree
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        set_line(self.drawings["active"].items[0], d["active"])
-        set_line(self.drawings["knots"].items[0], d["knots"])
-        levels = self.drawings["levels"]
-        levels.update(d["levels"])
-        shown = frame.params["levels"]
-        for line in levels.lines:
-            line.set_visible(shown)
-        j = d["span"]
-        positions, strings, priority = [d["levels"][-1][0]], ["$c(t)$"], [0.0]
-        positions += list(d["points"])
-        strings += [f"$P_{{{i}}}$" for i in range(len(d["points"]))]
-        priority += [1.0] * len(d["points"])
-        if shown and (p * (p + 1)) // 2 + p + 1 <= self.max_point_labels:
-            for r in range(1, p):
-                positions += list(d["levels"][r])
-                strings += [f"$P_{{{i}}}^{{({r})}}$" for i in range(j - p + r, j + 1)]
-                priority += [1.0 + r] * len(d["levels"][r])
-        labels = self.drawings["labels"]
-        labels.markers = (
-            self.drawings["points"].markers,
-            *(levels.lines if shown else ()),
-            levels.point,
-        )
-        labels.avoid = (self.drawings["curve"].line, self.drawings["points"].polygon)
-        labels.update(positions, strings, priority=priority, merge=[True] * len(strings))
-
-    def play_artists(self):
-        levels = self.drawings["levels"]
-        return [
-            *levels.lines,
-            levels.point,
-            self.drawings["labels"],
-            *self.drawings["active"].items,
-        ]
+    @property
+    def curve(self) -> BSpline:
+        """The B-spline drawn, from the core."""
+        return self._spline(self.points)
 
 
 def explore_de_boor(
@@ -997,7 +1091,7 @@ def uniform_cubic(points) -> BSpline:
     return BSpline(points, 3, bspline_knots(points.shape[0], 3, "uniform"))
 
 
-class BSplineBezierExplorer(Explorer):
+class BSplineBezierExplorer(LiveFigure):
     """Lesson 06 §7: every segment of a uniform cubic B-spline is a cubic Bézier curve.
 
     Each segment in its own colour with its Bézier control polygon (``BSpline.to_bezier``):
@@ -1008,29 +1102,93 @@ class BSplineBezierExplorer(Explorer):
     """
 
     parameters = (Toggle("thirds", True, "thirds of the legs"),)
+    page_parameters = ("thirds",)
     min_points = 4
     max_points = 14
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("uniform cubic B-spline = cubic Bézier segments")
-        thirds = plain_line(ax, "|", color="#555555", ms=9, mew=1.5, zorder=2)
-        self.drawings = {
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "thirds": ArtistGroup(thirds),
-            "pieces": ArtistGroup(draw_segments(ax, COLORS["curve"], linewidths=3.5, zorder=3)),
-            "polygons": ArtistGroup(
-                draw_segments(ax, COLORS["curve"], linewidths=1.2, linestyles="--", zorder=4)
-            ),
-            "inner": ArtistGroup(
-                ax.scatter([], [], marker="s", s=36, zorder=5, edgecolors="black")
-            ),
-            "joins": ArtistGroup(
-                ax.scatter([], [], marker="o", s=46, zorder=5, edgecolors="black")
-            ),
+    def scene(self, n, params):
+        curve = curve_map(uniform_cubic, n)
+        S = curve["S"]
+        pieces = {"op": "pieces", "curve": "c", "per": 64}
+        bezier = {"op": "bezier", "curve": "c"}
+        layers = [
+            _points_layer(),
+            {
+                "name": "thirds",
+                "kind": "markers",
+                "when": "thirds",
+                "marker": "D",
+                "color": "#555555",
+                "size": 2.5,
+                "z": 2,
+                "at": linear_map(
+                    lambda p: np.concatenate([(2 * p[:-1] + p[1:]) / 3, (p[:-1] + 2 * p[1:]) / 3]),
+                    n,
+                ),
+            },
+        ]
+        for s in range(S):
+            color = index_color(s)
+            layers += [
+                {
+                    "name": f"segment {s}",
+                    "kind": "line",
+                    "color": color,
+                    "width": 3.5,
+                    "z": 3,
+                    "at": {"op": "rows", "of": pieces, "start": 65 * s, "count": 65},
+                },
+                {
+                    "name": f"Bézier polygon {s}",
+                    "kind": "line",
+                    "color": color,
+                    "width": 1.2,
+                    "dash": [5, 3],
+                    "z": 4,
+                    "at": {"op": "rows", "of": bezier, "start": 4 * s, "count": 4},
+                },
+                {
+                    "name": f"inner {s}",
+                    "kind": "markers",
+                    "marker": "s",
+                    "color": color,
+                    "edge": "#000",
+                    "size": 4,
+                    "z": 5,
+                    "at": {"op": "rows", "of": bezier, "start": 4 * s + 1, "count": 2},
+                },
+            ]
+        layers.append({
+            "name": "joins", "kind": "markers", "hollow": True, "edge": "#000",
+            "color": "#000", "size": 4.5, "z": 6,
+            "at": {"op": "cat", "of": [
+                {"op": "each", "curve": "c", "u": 0.0},
+                {"op": "at", "curve": "c", "t": 1.0},
+            ]},
+        })  # fmt: skip
+        return {
+            "panels": [
+                {
+                    "title": "uniform cubic B-spline = cubic Bézier segments",
+                    "aria": "the Bézier segments of a B-spline",
+                }
+            ],
+            "aspect": 0.55,
+            "curves": {"c": curve},
+            "layers": layers,
+            "legend": [
+                {"label": "joins q₀, q₃ (circles)", "color": "#000", "kind": "ring"},
+                {"label": "inner q₁, q₂ (squares) at the thirds (diamonds)", "color": "#555555"},
+            ],
+            "readouts": [
+                {
+                    "name": "segment 0: q₀ … q₃",
+                    "value": {"op": "rows", "of": bezier, "start": 0, "count": 4},
+                }
+            ],
         }
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         spline = uniform_cubic(points)
         q = spline.to_bezier()  # (S, 4, 2)
         u = np.linspace(0.0, 1.0, 65)
@@ -1045,35 +1203,16 @@ class BSplineBezierExplorer(Explorer):
             float(np.abs(q[:, 0] - joins[:-1]).max()),
             float(np.abs(q[:, 3] - joins[1:]).max()),
         )
-        legs = np.concatenate([(2 * p[:-1] + p[1:]) / 3, (p[:-1] + 2 * p[1:]) / 3])
-        readouts = {
+        return {
             "segments": spline.n_segments,
-            "max |Bézier segments - B-spline|": difference,
-            "max |to_bezier - thirds rule|": rule,
-            "segment 0: q_0 … q_3": q[0],
+            "max |Bézier segments − B-spline|": difference,
+            "max |to_bezier − thirds rule|": rule,
         }
-        data = {"points": points, "bezier": q, "pieces": pieces, "legs": legs}
-        return Frame(spline, data, extent_of(points, pieces), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        colors = [index_color(i) for i in range(len(d["bezier"]))]
-        (pieces,) = self.drawings["pieces"].items
-        pieces.set_segments(list(d["pieces"]))
-        pieces.set_colors(colors)
-        (polygons,) = self.drawings["polygons"].items
-        polygons.set_segments(list(d["bezier"]))
-        polygons.set_colors(colors)
-        (inner,) = self.drawings["inner"].items
-        inner.set_offsets(d["bezier"][:, 1:3].reshape(-1, 2))
-        inner.set_facecolors(np.repeat(colors, 2))
-        (joins,) = self.drawings["joins"].items
-        joins.set_offsets(np.vstack([d["bezier"][:, 0], d["bezier"][-1:, 3]]))
-        joins.set_facecolors(["white"] * (len(d["bezier"]) + 1))
-        (thirds,) = self.drawings["thirds"].items
-        set_line(thirds, d["legs"])
-        thirds.set_visible(frame.params["thirds"])
-        self.drawings["points"].update(d["points"])
+    @property
+    def curve(self) -> BSpline:
+        """The B-spline drawn, from the core."""
+        return uniform_cubic(self.points)
 
 
 def explore_bspline_to_bezier(control_points=None, **options) -> BSplineBezierExplorer:
@@ -1086,13 +1225,13 @@ def explore_bspline_to_bezier(control_points=None, **options) -> BSplineBezierEx
 #: The conventions box: what the parameters mean in the terms of lesson 04.
 KB_CONVENTIONS = (
     "T = C = B = 0: Catmull-Rom. C = B = 0: the cardinal spline of lesson 04 with "
-    "k = (1 − T)/2 (tests/test_kochanek_bartels.py::"
-    "test_tension_alone_is_the_cardinal_spline_with_k_one_minus_t_over_two). "
-    "C ≠ 0: incoming and outgoing tangents differ, the curve is no longer C¹."
+    "k = (1 − T)/2. C ≠ 0: incoming and outgoing tangents differ, the curve is no "
+    "longer C¹."
 )
+_TCB = ("tension", "continuity", "bias")
 
 
-class KochanekBartelsExplorer(Explorer):
+class KochanekBartelsExplorer(LiveFigure):
     """Lesson 06 §8: Kochanek–Bartels splines, tension, continuity and bias.
 
     At every point both tangents, drawn at a third (the Bézier handles): the outgoing
@@ -1100,6 +1239,9 @@ class KochanekBartelsExplorer(Explorer):
     coincide unless ``C ≠ 0``. The readouts give the conventions of lesson 04 in these
     terms: ``k = (1 − T)/2`` for ``C = B = 0`` (``KochanekBartels.k``), the distance from
     that cardinal spline, and whether the joins are C¹.
+
+    The curve is linear in each of T, C and B (with their products): the core hands the
+    page one matrix per product, so the three sliders are drawn in the page.
     """
 
     parameters = (
@@ -1108,16 +1250,13 @@ class KochanekBartelsExplorer(Explorer):
         Slider("bias", -1.0, 1.0, 0.05, 0.0, "bias B"),
         Choice("ends", ENDS, "control", "ends"),
     )
+    page_parameters = _TCB
+    buttons = (
+        Button("T = C = B = 0: Catmull-Rom", "back to Catmull-Rom", tension=0.0,
+               continuity=0.0, bias=0.0),
+    )  # fmt: skip
     min_points = 2
     max_points = 16
-
-    def __init__(self, points, **kwargs):
-        super().__init__(points, **kwargs)
-        self.catmull_rom_button = ipywidgets.Button(
-            description="T = C = B = 0: Catmull-Rom", layout={"width": "auto"}
-        )
-        self.catmull_rom_button.on_click(lambda _: self.set(tension=0.0, continuity=0.0, bias=0.0))
-        self.add_controls(self.catmull_rom_button)
 
     def minimum_points(self, params):
         return 4 if params["ends"] == "control" else 2
@@ -1125,72 +1264,87 @@ class KochanekBartelsExplorer(Explorer):
     def needs(self, params):
         return f"KochanekBartelsExplorer with ends={params['ends']!r}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title(" ")  # in the figure's style; apply() gives the text
-        d = self._frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "outgoing": plotting.draw_vectors(ax, d["knots"], d["outgoing"], scale=1.0 / 3.0),
-            "incoming": plotting.draw_vectors(
-                ax, d["knots"] - d["incoming"] / 3.0, d["incoming"], scale=1.0 / 3.0,
-                color=PALETTE["orange"],
-            ),
-        }  # fmt: skip
-        proxies = [
-            Line2D([], [], color=COLORS["tangent"], lw=2.0, label="outgoing $m_i^+/3$"),
-            Line2D([], [], color=PALETTE["orange"], lw=2.0, label="incoming $m_i^-/3$"),
-        ]
-        plotting.legend_beside(ax, handles=proxies)
+    def scene(self, n, params):
+        ends = params["ends"]
 
-    def compute(self, points, params):
+        def make(p, tension, continuity, bias):
+            return KochanekBartels(p, tension, continuity, bias, ends)
+
+        curve = multilinear_curve_map(make, n, _TCB)
+        knots = linear_map(lambda p: make(p, 0.0, 0.0, 0.0).knots, n)
+        outgoing = multilinear_map(lambda p, **v: make(p, **v).outgoing_tangents, n, _TCB)
+        incoming = multilinear_map(lambda p, **v: make(p, **v).incoming_tangents, n, _TCB)
+        orange = PALETTE["orange"]
+        return {
+            "panels": [
+                {"title": "Kochanek–Bartels: tension, continuity, bias", "aria": "the spline"}
+            ],
+            "aspect": 0.5,
+            "curves": {"c": curve},
+            "layers": [
+                _curve_layer("c", curve["S"]),
+                {
+                    "name": "outgoing",
+                    "kind": "arrows",
+                    "from": knots,
+                    "at": outgoing,
+                    "scale": 1 / 3,
+                    "color": C["tangent"],
+                    "width": 1.8,
+                    "z": 4,
+                },
+                {
+                    "name": "incoming",
+                    "kind": "arrows",
+                    "at": incoming,
+                    "scale": 1 / 3,
+                    "from": {"op": "add", "of": [knots, incoming], "scale": [1, -1 / 3]},
+                    "color": orange,
+                    "width": 1.8,
+                    "z": 4,
+                },
+            ],
+            "legend": [
+                {"label": "outgoing m_i⁺/3", "color": C["tangent"]},
+                {"label": "incoming m_i⁻/3", "color": orange},
+            ],
+            "readouts": [
+                {"name": "tension T", "param": "tension"},
+                {"name": "continuity C", "param": "continuity"},
+                {"name": "bias B", "param": "bias"},
+            ],
+        }
+
+    def readouts(self, points, params):
         t, c, b = params["tension"], params["continuity"], params["bias"]
         spline = KochanekBartels(points, t, c, b, params["ends"])
-        _, samples = plotting.sample_curve(spline, SAMPLES)
         outgoing, incoming = spline.outgoing_tangents, spline.incoming_tangents
         kink = float(np.abs(outgoing - incoming)[1:-1].max(initial=0.0))
         scale = _size(points)
-        readouts = {"T, C, B": np.array([t, c, b])}
+        readouts: dict = {}
         try:
             k = spline.k
             cardinal = CardinalSpline(points, k, params["ends"])
             grid = np.linspace(0.0, 1.0, 101)
             readouts["k of lesson 04: (1 − T)/2"] = k
-            readouts["max |KB - CardinalSpline(k)|"] = float(
+            readouts["max |KB − CardinalSpline(k)|"] = float(
                 np.abs(spline(grid) - cardinal(grid)).max()
             )
         except AttributeError:
             readouts["k of lesson 04: (1 − T)/2"] = "none: C ≠ 0 or B ≠ 0"
         readouts["inner joins C¹"] = (
-            "yes: m_i⁺ = m_i⁻" if kink <= 1e-12 * scale else f"no: max |m_i⁺ − m_i⁻| = {kink:.3g}"
+            "yes: m_i⁺ = m_i⁻"
+            if kink <= 1e-12 * scale
+            else f"no: max |m_i⁺ − m_i⁻| = {format_readout(kink)}"
         )
         readouts["conventions"] = KB_CONVENTIONS
-        knots = spline.knots
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": knots,
-            "outgoing": outgoing,
-            "incoming": incoming,
-        }
-        tips = extent_of(knots + outgoing / 3.0, knots - incoming / 3.0)
-        return Frame(spline, data, extent_of(points, samples, tips), readouts)
+        return readouts
 
-    def apply(self, frame):
-        d, p = frame.data, frame.params
-        plotting.set_title(
-            self.figure.axes[0],
-            f"Kochanek–Bartels: T = {p['tension']:.2f}, C = {p['continuity']:.2f}, "
-            f"B = {p['bias']:.2f}",
-        )
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["outgoing"].update(d["knots"], d["outgoing"])
-        self.drawings["incoming"].update(d["knots"] - d["incoming"] / 3.0, d["incoming"])
-
-    def play_artists(self):
-        return [self.figure.axes[0].title]
+    @property
+    def curve(self) -> KochanekBartels:
+        """The spline drawn, from the core."""
+        p = self.params
+        return KochanekBartels(self.points, p["tension"], p["continuity"], p["bias"], p["ends"])
 
 
 def explore_kochanek_bartels(

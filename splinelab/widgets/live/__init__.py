@@ -27,6 +27,8 @@ from ._scene import (
     line,
     linear_map,
     markers,
+    multilinear_curve_map,
+    multilinear_map,
 )
 
 __all__ = [
@@ -41,6 +43,8 @@ __all__ = [
     "bars",
     "fill",
     "linear_map",
+    "multilinear_curve_map",
+    "multilinear_map",
     "evaluate_scene",
     "format_readout",
 ]

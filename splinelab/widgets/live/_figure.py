@@ -44,7 +44,7 @@ from matplotlib.figure import Figure
 from ..._validation import as_int, as_points, as_vector
 from ...plotting import COLORS, current_style, insertion_index, style_params
 from .._controls import Choice, Slider, Toggle
-from ._scene import coefficients, evaluate_scene
+from ._scene import coefficients, evaluate_scene, label_texts
 
 __all__ = ["LiveFigure", "LiveView", "Button", "format_readout"]
 
@@ -567,6 +567,8 @@ class LiveFigure:
                 for layer in sorted(scene["layers"], key=lambda layer: layer.get("z", 0)):
                     if layer.get("panel", 0) != index or not _visible(layer, self._params):
                         continue
+                    if "text_by" in layer:
+                        layer = {**layer, "text": label_texts(layer, self._params)}
                     _draw_static(ax, layer, values[layer["name"]])
                 if index in scene.get("drag_panels", [0]):
                     ax.plot(*self._points.T, "o", color=COLORS["points"], zorder=8)

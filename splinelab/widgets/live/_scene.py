@@ -40,6 +40,8 @@ __all__ = [
     "decode",
     "curve_map",
     "linear_map",
+    "multilinear_curve_map",
+    "multilinear_map",
     "evaluate_scene",
     "coefficients",
 ]
@@ -124,6 +126,79 @@ def linear_map(make: Callable[..., Any], n: int, linear: dict[str, float] | None
     points, e.g. phantom points or tangents) as matrices applied to the points."""
     eye = np.eye(n)
     terms = _terms(lambda **values: np.asarray(make(eye, **values), dtype=float), linear or {})
+    return {"op": "lin", "terms": [{"m": encode(m), "p": p} for m, p in terms]}
+
+
+def _multilinear_terms(make: Callable[..., np.ndarray], names) -> list:
+    """``make(**values)`` as ``Σ_S (Π_{p ∈ S} value_p) A_S`` over the subsets ``S`` of
+    ``names`` (a map linear in each parameter, with products, e.g. Kochanek–Bartels'
+    ``(1 − T)(1 + C)(1 + B)``), checked at a probe."""
+    import itertools
+
+    names = tuple(names)
+    subsets = [s for size in range(len(names) + 1) for s in itertools.combinations(names, size)]
+    corner = {
+        s: np.asarray(make(**{name: float(name in s) for name in names}), dtype=float)
+        for s in subsets
+    }
+    terms = []
+    for s in subsets:
+        m = sum(
+            (-1) ** (len(s) - size) * corner[r]
+            for size in range(len(s) + 1)
+            for r in itertools.combinations(s, size)
+        )
+        if not s or np.abs(m).max(initial=0.0) > 0.0:
+            terms.append((np.asarray(m, dtype=float), {name: 1 for name in s}))
+    probe = {name: 0.3 + 0.17 * i for i, name in enumerate(names)}
+    check = np.asarray(make(**probe), dtype=float)
+    expected = sum(_weight(p, probe) * m for m, p in terms)
+    scale = max(1.0, *(float(np.abs(m).max(initial=0.0)) for m, _ in terms))
+    if not np.allclose(check, expected, rtol=0.0, atol=1e-12 * scale):
+        raise ValueError(f"the figure's matrices are not multilinear in {', '.join(names)}")
+    return terms
+
+
+def multilinear_curve_map(make: Callable[..., Any], n: int, names, **extra) -> dict:
+    """:func:`curve_map` for a curve linear in each page parameter of ``names``, with
+    their products (one term per subset of ``names``)."""
+    eye = np.eye(n)
+
+    def coefficient_map(**values):
+        coefficients = np.asarray(make(eye, **values).coefficients, dtype=float)
+        return coefficients[:, None, :] if coefficients.ndim == 2 else coefficients
+
+    terms = _multilinear_terms(coefficient_map, names)
+    degree, segments = terms[0][0].shape[0] - 1, terms[0][0].shape[1]
+    used = np.zeros((segments, n), dtype=bool)
+    for matrix, _ in terms:
+        used |= np.abs(matrix).max(axis=0) > 0.0
+    width = max(1, int(used.sum(axis=1).max()))
+    idx = np.zeros((segments, width), dtype=int)
+    blocks = [np.zeros((segments, degree + 1, width)) for _ in terms]
+    for s in range(segments):
+        columns = np.flatnonzero(used[s])
+        idx[s, : columns.size] = columns
+        for block, (matrix, _) in zip(blocks, terms, strict=True):
+            block[s, :, : columns.size] = matrix[:, s, columns]
+    return {
+        "S": int(segments),
+        "deg": int(degree),
+        "w": width,
+        "idx": idx.ravel().tolist(),
+        "terms": [
+            {"m": encode(block.reshape(segments * (degree + 1), width)), "p": powers}
+            for block, (_, powers) in zip(blocks, terms, strict=True)
+        ],
+        **extra,
+    }
+
+
+def multilinear_map(make: Callable[..., Any], n: int, names) -> dict:
+    """:func:`linear_map` for an array linear in each parameter of ``names``, with their
+    products (e.g. Kochanek–Bartels' tangents in T, C and B)."""
+    eye = np.eye(n)
+    terms = _multilinear_terms(lambda **values: np.asarray(make(eye, **values), dtype=float), names)
     return {"op": "lin", "terms": [{"m": encode(m), "p": p} for m, p in terms]}
 
 
@@ -378,3 +453,13 @@ def evaluate_scene(scene: dict, points, params: dict, memory: dict | None = None
             segments = [s + r.get("plus", 0) for s in ctx.changed.get(r["changed_of"], [])]
             readouts[r["name"]] = len(segments) if r.get("as") == "count" else segments
     return {"layers": layers, "readouts": readouts}
+
+
+def label_texts(layer: dict, params: dict) -> list:
+    """A labels layer's texts now: ``text``, or with ``text_by`` (``{"t": param spec,
+    "segments": S, "texts": [...]}``) those of the segment that holds the parameter."""
+    spec = layer.get("text_by")
+    if spec is None:
+        return list(layer.get("text", ()))
+    s, _ = segment_at(spec["segments"], _param(spec["t"], params))
+    return list(spec["texts"][s]) if s < len(spec["texts"]) else []

@@ -1061,7 +1061,7 @@ class Figure {
     for (const layer of layers) {
       const a = result.layers[layer.name].at;
       if (!a) continue;
-      const texts = layer.text || [];
+      const texts = layer.text_by ? labelTexts(layer.text_by, this.params) : layer.text || [];
       for (let i = 0; i < a.rows && i < texts.length; i++) {
         const [x, y] = this.pixel(index, a.data[2 * i], a.data[2 * i + 1]);
         if (!Number.isFinite(x) || !Number.isFinite(y)) continue;

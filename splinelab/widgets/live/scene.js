@@ -443,3 +443,10 @@ export function applyConstraint(scene, P) {
   }
   return out;
 }
+
+export function labelTexts(spec, params) {
+  // the texts of a labels layer that change with a parameter: those of the segment (of
+  // spec.segments equal ones) that holds it
+  const [s] = segmentAt(spec.segments, param(spec.t, params));
+  return spec.texts[s] || [];
+}

@@ -1,0 +1,316 @@
+"""Lesson 06's live figures: what the page draws is the core's curve.
+
+For random states of every ported figure, the page's layers (``scene.js`` under Node.js)
+equal the kernel's interpreter to 1e-12 relative, and the kernel's layers equal the core
+(``CubicSpline``, ``BSpline``, ``KochanekBartels``) and independent oracles (scipy).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.interpolate
+from live_helpers import page_evaluate
+from test_live_figures import close, random_points
+
+import splinelab as sl
+from splinelab import plotting
+from splinelab.widgets import lessons_c2 as c2
+from splinelab.widgets.live import evaluate_scene, multilinear_map
+from splinelab.widgets.live._scene import label_texts
+
+
+def _tcb(rng):
+    return {name: float(rng.uniform(-1, 1)) for name in ("tension", "continuity", "bias")}
+
+
+FACTORIES = {
+    "trilemma": lambda p, rng: c2.explore_trilemma(p, comb=bool(rng.random() < 0.7)),
+    "system": lambda p, rng: c2.explore_spline_system(p[:9], ends=str(rng.choice(c2.SPLINE_ENDS))),
+    "ends": lambda p, rng: c2.explore_end_conditions(
+        p, tangent=float(rng.uniform(0, 3)), closed=bool(rng.random() < 0.7)
+    ),
+    "de Boor": lambda p, rng: c2.explore_de_boor(
+        p, degree=int(rng.integers(1, 5)) if p.shape[0] > 5 else 3, t=float(rng.uniform(0, 1))
+    ),
+    "to Bézier": lambda p, rng: c2.explore_bspline_to_bezier(p, thirds=bool(rng.random() < 0.5)),
+    "Kochanek-Bartels": lambda p, rng: c2.explore_kochanek_bartels(
+        p, ends=str(rng.choice(c2.ENDS)), **_tcb(rng)
+    ),
+}
+
+
+def states(name: str, count: int = 16):
+    rng = np.random.default_rng(sum(map(ord, name)))
+    out = []
+    for _ in range(count):
+        figure = FACTORIES[name](random_points(int(rng.integers(5, 13)), rng), rng)
+        memory = None
+        if name == "trilemma":  # a drag from this state: the moved segments light up
+            figure.remember_drag()
+            memory = figure.drag_baseline
+            i = int(rng.integers(0, figure.points.shape[0]))
+            figure.move_point(i, figure.points[i] + rng.normal(0, 1, 2))
+        out.append((figure, memory))
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+def test_the_page_draws_what_the_kernel_computes(name):
+    cases = states(name)
+    page = page_evaluate([(f.current_scene, f.points, f.params, memory) for f, memory in cases])
+    for (figure, memory), drawn in zip(cases, page, strict=True):
+        assert figure.status == ""
+        names = [layer["name"] for layer in figure.current_scene["layers"]]
+        assert len(names) == len(set(names)), names  # a layer hidden by its namesake
+        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params, memory)
+        assert set(drawn["layers"]) == set(kernel["layers"])
+        for layer, arrays in kernel["layers"].items():
+            for key, array in arrays.items():
+                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (
+                    name, layer, key, figure.params,
+                )  # fmt: skip
+        for readout, value in kernel["readouts"].items():
+            if isinstance(value, np.ndarray):
+                assert close(drawn["readouts"][readout], value.reshape(-1, value.shape[-1]))
+    if name == "trilemma":  # Catmull-Rom and the B-spline move locally, the natural one not
+        moved = [d["changed"] for d in page]
+        assert max(len(m["c1"]) for m in moved) >= 5
+        assert min(len(m["c0"]) for m in moved) <= 4
+        assert all(len(m["c2"]) <= 4 for m in moved)
+
+
+@pytest.mark.parametrize("trial", range(6))
+def test_the_trilemma_draws_the_three_curves_of_the_core(trial):
+    rng = np.random.default_rng(trial)
+    p = random_points(int(rng.integers(5, 12)), rng)
+    figure = c2.explore_trilemma(p)
+    for i, curve in enumerate(c2.trilemma_curves(p)):
+        samples = figure.layer(f"curve c{i}")
+        assert close(samples, curve(np.linspace(0.0, 1.0, samples.shape[0])))
+        base, tips = plotting.curvature_comb(curve, 121)
+        assert close(figure.layer(f"comb c{i}"), np.stack([base, tips], axis=1).reshape(-1, 2))
+    # the natural spline is scipy's natural cubic spline through the points at t = i/(n-1)
+    t = np.linspace(0.0, 1.0, p.shape[0])
+    oracle = scipy.interpolate.CubicSpline(t, p, bc_type="natural")
+    samples = figure.layer("curve c1")
+    assert close(samples, oracle(np.linspace(0.0, 1.0, samples.shape[0])), rtol=1e-10)
+
+
+def test_a_drag_lights_the_segments_that_moved_and_only_those():
+    figure = c2.explore_trilemma()
+    figure.remember_drag()
+    figure.move_point(4, figure.points[4] + [0.0, 1.0])
+    readouts = figure.all_readouts
+    assert readouts["Catmull-Rom: segments moved"] == 4
+    assert readouts["uniform cubic B-spline: segments moved"] == 4
+    assert (
+        readouts["natural cubic spline: segments moved"]
+        == readouts["natural cubic spline: segments"]
+    )
+    assert figure.current_scene["drag_panels"] == [0, 1, 2]
+
+
+@pytest.mark.parametrize("ends", c2.SPLINE_ENDS)
+def test_the_system_figure_draws_the_solved_tangents_and_the_table(ends):
+    p = random_points(6)
+    figure = c2.explore_spline_system(p, ends=ends)
+    curve = c2.cubic_spline(p, ends)
+    system = curve.system()
+    m = system.solve()
+    assert close(figure.layer("tangents"), m)
+    assert close(figure.layer("tangents", "from"), p)
+    samples = figure.layer("curve c")
+    assert close(samples, curve(np.linspace(0.0, 1.0, samples.shape[0])))
+    html = figure.widget.side_html
+    assert html.count("data-row=") == system.size
+    assert f"ends = {ends}" in html
+    assert figure.all_readouts["max |A m - rhs|"] < 1e-9 * np.abs(p).max()
+    if ends == "natural":  # the tangents are scipy's natural spline's derivatives
+        t = np.arange(p.shape[0])
+        oracle = scipy.interpolate.CubicSpline(t, p, bc_type="natural")
+        assert close(m, oracle(t, 1), rtol=1e-10)
+
+
+def test_end_conditions_follow_the_tangent_slider_and_the_toggles():
+    p = random_points(7)
+    figure = c2.explore_end_conditions(p, tangent=2.5)
+    tangents = 2.5 * c2.chord_tangents(p)
+    for (name, _, *_), curve in zip(c2.END_CURVES, figure.curves, strict=True):
+        samples = figure.layer(f"curve {name}")
+        assert close(samples, curve(np.linspace(0.0, 1.0, samples.shape[0])))
+    clamped = sl.CubicSpline(p, "clamped", tangents)
+    samples = figure.layer("curve clamped")
+    assert close(samples, clamped(np.linspace(0, 1, samples.shape[0])))
+    assert close(figure.layer("tangents"), tangents / 6)
+    r = figure.all_readouts
+    assert close(r["clamped: c′(0), c′(1)"], tangents)
+    assert np.all(r["natural: c″(0), c″(1)"] == 0)  # rounding noise reads as 0
+    assert np.all(r["not-a-knot: jump of c‴ at P₁, Pₙ₋₂ (per u)"] == 0)
+    assert np.all(r["closed: c″(1) − c″(0)"] == 0)
+    oracle = scipy.interpolate.CubicSpline(np.arange(7), p, bc_type="not-a-knot")
+    knot = figure.layer("curve not_a_knot")
+    assert close(knot, oracle(np.linspace(0, 6, knot.shape[0])), rtol=1e-10)
+    figure.set(clamped=False)
+    scene = figure.current_scene
+    assert {layer["name"]: layer.get("when") for layer in scene["layers"]}["tangents"] == "clamped"
+    assert [item["dash"] for item in scene["legend"]] == [False, False, False, True]
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 4])
+@pytest.mark.parametrize("t", [0.0, 0.13, 0.5, 0.77, 1.0])
+def test_de_boor_draws_the_cascade_of_the_core(degree, t):
+    p = random_points(8)
+    figure = c2.explore_de_boor(p, degree=degree, t=t)
+    spline = sl.BSpline(p, degree)
+    levels = spline.de_boor(t)
+    for r in range(1, degree):
+        assert close(figure.layer(f"level {r}"), levels[r])
+    assert close(figure.layer("c(t)"), levels[-1].reshape(1, 2))
+    j = spline.span(t)
+    assert close(figure.layer("active"), p[j - degree : j + 1])
+    oracle = scipy.interpolate.BSpline(spline.knots, p, degree)
+    assert close(figure.layer("c(t)")[0], oracle(t), rtol=1e-10)
+    samples = figure.layer("curve c")
+    assert close(samples, spline(np.linspace(0.0, 1.0, samples.shape[0])))
+    assert close(figure.layer("knots"), spline(spline.breakpoints))
+    layer = next(x for x in figure.current_scene["layers"] if x["name"] == "cascade labels")
+    names = label_texts(layer, figure.params)
+    assert names[0] == "c(t)"
+    if degree == 3:
+        assert names[1:4] == [f"P{c2._subscript(i)}⁽¹⁾" for i in range(j - 2, j + 1)]
+    readouts = figure.all_readouts
+    assert readouts["knot span j"] == j
+    assert (
+        readouts["control points acting"] == f"P{c2._subscript(j - degree)} … P{c2._subscript(j)}"
+    )
+
+
+def test_de_boor_with_unequal_knots_is_drawn_from_the_kernel():
+    knots = [0, 0, 0, 0.2, 0.7, 1, 1, 1]
+    points = c2.CONTROL[:5]
+    figure = c2.explore_de_boor(points, degree=2, knots=knots, t=0.5)
+    assert not figure.editable
+    assert "t" not in figure.page_parameters
+    oracle = scipy.interpolate.BSpline(np.array(knots, float), points, 2)
+    assert close(figure.layer("c(t)")[0], oracle(0.5), rtol=1e-12)
+    figure.set(t=0.9)
+    assert close(figure.layer("c(t)")[0], oracle(0.9), rtol=1e-12)
+    figure.move_point(2, points[2] + [0.5, 0.5])
+    moved = scipy.interpolate.BSpline(np.array(knots, float), figure.points, 2)
+    assert close(figure.layer("c(t)")[0], moved(0.9), rtol=1e-12)
+    assert not figure.add_point([9.0, 9.0])
+
+
+def test_de_boor_plays_t():
+    figure = c2.explore_de_boor()
+    play = figure.widget.controls[0]
+    assert play["kind"] == "play"
+    assert play["param"] == "t"
+
+
+def test_bspline_to_bezier_draws_to_bezier_at_thirds():
+    p = random_points(8)
+    figure = c2.explore_bspline_to_bezier(p)
+    q = c2.uniform_cubic(p).to_bezier()
+    for s in range(q.shape[0]):
+        assert close(figure.layer(f"Bézier polygon {s}"), q[s])
+        assert close(figure.layer(f"inner {s}"), q[s, 1:3])
+        u = np.linspace(0.0, 1.0, 65)
+        assert close(figure.layer(f"segment {s}"), sl.BezierCurve(q[s])(u))
+    assert close(figure.layer("joins"), np.vstack([q[:, 0], q[-1:, 3]]))
+    legs = figure.layer("thirds")
+    assert close(legs[: p.shape[0] - 1], (2 * p[:-1] + p[1:]) / 3)
+    r = figure.all_readouts
+    assert r["max |Bézier segments − B-spline|"] < 1e-12 * np.abs(p).max()
+    assert r["max |to_bezier − thirds rule|"] < 1e-12 * np.abs(p).max()
+
+
+@pytest.mark.parametrize("trial", range(8))
+def test_kochanek_bartels_draws_the_core_at_every_tension_continuity_bias(trial):
+    rng = np.random.default_rng(trial)
+    p = random_points(7, rng)
+    tcb = _tcb(rng)
+    ends = str(rng.choice(c2.ENDS))
+    figure = c2.explore_kochanek_bartels(p, ends=ends, **tcb)
+    spline = sl.KochanekBartels(p, tcb["tension"], tcb["continuity"], tcb["bias"], ends)
+    samples = figure.layer("curve c")
+    assert close(samples, spline(np.linspace(0.0, 1.0, samples.shape[0])))
+    assert close(figure.layer("outgoing"), spline.outgoing_tangents)
+    assert close(figure.layer("incoming"), spline.incoming_tangents)
+    assert close(figure.layer("incoming", "from"), spline.knots - spline.incoming_tangents / 3)
+    # the page's sliders: the same scene at other T, C, B is the core's there too
+    figure.set(tension=0.3, continuity=-0.4, bias=0.8)
+    other = sl.KochanekBartels(p, 0.3, -0.4, 0.8, ends)
+    assert close(figure.layer("curve c"), other(np.linspace(0.0, 1.0, samples.shape[0])))
+
+
+def test_kochanek_bartels_readouts_speak_lesson_04():
+    figure = c2.explore_kochanek_bartels()
+    r = figure.all_readouts
+    assert r["k of lesson 04: (1 − T)/2"] == 0.5
+    assert r["max |KB − CardinalSpline(k)|"] < 1e-12
+    assert r["inner joins C¹"].startswith("yes")
+    assert "tests/" not in r["conventions"]  # no test ids in a student's readout
+    figure.set(continuity=0.5)
+    r = figure.all_readouts
+    assert r["k of lesson 04: (1 − T)/2"].startswith("none")
+    assert r["inner joins C¹"].startswith("no")
+    button = next(c for c in figure.widget.controls if c["kind"] == "button")
+    assert button["set"] == {"tension": 0.0, "continuity": 0.0, "bias": 0.0}
+
+
+def test_maps_that_are_not_multilinear_are_refused():
+    with pytest.raises(ValueError, match="not multilinear in a, b"):
+        multilinear_map(lambda p, a, b: p * a * a * b, 4, ("a", "b"))
+    product = multilinear_map(lambda p, a, b: p * (1 - a) * (1 + b), 3, ("a", "b"))
+    assert sorted(tuple(sorted(t["p"])) for t in product["terms"]) == [
+        (), ("a",), ("a", "b"), ("b",),
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("call", "error", "name"),
+    [
+        (lambda: c2.explore_trilemma([[0, 0], [1, 1]]), ValueError, "points"),
+        (lambda: c2.explore_trilemma(np.zeros((6, 3))), ValueError, "points"),
+        (lambda: c2.explore_trilemma(comb="yes"), TypeError, "comb"),
+        (lambda: c2.explore_spline_system(ends="periodic"), ValueError, "ends"),
+        (lambda: c2.explore_end_conditions(tangent=5.0), ValueError, "tangent"),
+        (lambda: c2.explore_de_boor([[0, 0], [1, 1]]), ValueError, "control_points"),
+        (lambda: c2.explore_de_boor(degree=2.5), TypeError, "degree"),
+        (lambda: c2.explore_de_boor(degree=0), ValueError, "degree"),
+        (lambda: c2.explore_de_boor(knots=[0, 1, 0.5]), ValueError, "knots"),
+        (lambda: c2.explore_de_boor(t=1.5), ValueError, "t"),
+        (lambda: c2.explore_bspline_to_bezier("abc"), (ValueError, TypeError), "control_points"),
+        (lambda: c2.explore_kochanek_bartels(tension=2.0), ValueError, "tension"),
+        (lambda: c2.explore_kochanek_bartels(ends="open"), ValueError, "ends"),
+        (lambda: c2.explore_kochanek_bartels(q=1), TypeError, "no parameter 'q'"),
+    ],
+)
+def test_bad_arguments_name_themselves(call, error, name):
+    with pytest.raises(error, match=name):
+        call()
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+def test_every_figure_has_a_static_image_and_no_private_name_of_the_base(name):
+    figure = states(name, 1)[0][0]
+    assert figure._repr_mimebundle_()["image/png"]
+
+
+def test_the_lesson_module_uses_no_private_name_of_the_base():
+    import inspect
+    import re
+
+    from splinelab.widgets.live._figure import LiveFigure
+
+    base = set(re.findall(r"self\.(_\w+)", inspect.getsource(LiveFigure)))
+    live = [
+        c
+        for c in vars(c2).values()
+        if isinstance(c, type) and issubclass(c, LiveFigure) and c.__module__ == c2.__name__
+    ]
+    assert len(live) >= 6
+    used = {name for c in live for name in re.findall(r"self\.(_\w+)", inspect.getsource(c))}
+    assert not used & base, sorted(used & base)
