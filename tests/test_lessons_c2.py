@@ -1,5 +1,5 @@
-"""Lesson 06's kernel-drawn explorers (the basis, knot multiplicity, the rational arc) draw
-what the core computes: after .set and .move_point their readouts agree with the core and
+"""Lesson 06's kernel-drawn explorer (the rational arc) draws
+what the core computes: after .set its readouts agree with the core and
 with scipy; bad arguments name themselves. The live figures: ``test_live_c2.py``."""
 
 import math
@@ -7,21 +7,16 @@ import math
 import matplotlib
 import numpy as np
 import pytest
-import scipy.interpolate
 from explorer_helpers import assert_artists_finite, send_mouse, texts_cut_off
 
 import splinelab as sl
 from splinelab import widgets
 from splinelab.widgets import (
-    explore_bspline_basis,
-    explore_knot_multiplicity,
     explore_rational_arc,
 )
-from splinelab.widgets.lessons_c2 import CONTROL, WAVE, multiplicity_knots
+from splinelab.widgets.lessons_c2 import WAVE
 
 FACTORIES = {
-    "basis": explore_bspline_basis,
-    "knot multiplicity": explore_knot_multiplicity,
     "rational arc": explore_rational_arc,
 }
 
@@ -62,86 +57,6 @@ def test_every_explorer_builds_on_the_ipympl_canvas(name):
         e.close()
     finally:
         matplotlib.use(backend)  # the other test modules expect Agg
-
-
-# ----------------------------------------------------------------------- 5. the basis
-@pytest.mark.parametrize("degree", [1, 2, 3, 4, 5])
-def test_basis_agrees_with_scipy_and_sums_to_one(degree):
-    e = explore_bspline_basis(degree=3, t=0.37, mode="agg")
-    e.controls["degree"].value = degree
-    knots = sl.bspline_knots(4 + degree, degree)
-    n = len(knots) - degree - 1
-    u = e.readouts["u"]
-    oracle = np.array(
-        [
-            scipy.interpolate.BSpline.basis_element(knots[i : i + degree + 2], extrapolate=False)(u)
-            for i in range(n)
-        ]
-    )
-    oracle = np.nan_to_num(oracle)
-    np.testing.assert_allclose(e.frame.data["at"], oracle, atol=1e-14)
-    assert e.readouts["Σ_i N_i,p(u)"] == pytest.approx(1.0, abs=1e-14)
-    nonzero = [int(i) for i in e.readouts["non-zero at u: i ="].split(", ")]
-    assert nonzero == list(np.flatnonzero(oracle > 0))
-    assert len(nonzero) == degree + 1
-    visible = [line for line in e.lines if line.get_visible()]
-    assert len(visible) == n
-    for i, line in enumerate(visible):  # the same colour for N_i at every degree
-        assert matplotlib.colors.to_hex(line.get_color()) == matplotlib.colors.to_hex(
-            widgets.lessons_c2.index_color(i)
-        )
-        x, y = line.get_xdata(), line.get_ydata()
-        np.testing.assert_allclose(y, sl.bspline_basis(knots, degree, x)[:, i], atol=1e-14)
-    legend = e.figure.axes[0].get_legend()
-    assert [t.get_text() for t in legend.get_texts()] == [f"$N_{{{i},{degree}}}$" for i in range(n)]
-
-
-def test_basis_cursor_plays_and_knots_are_fixed():
-    e = explore_bspline_basis(mode="agg")
-    e.play.value = 500
-    assert e.readouts["u"] == pytest.approx(0.5)
-    np.testing.assert_allclose(line_data(e.drawings["cursor"].items[0])[:, 0], 0.5)
-    send_mouse(e, "button_press_event", e.points[3])
-    assert "knots" in e.status
-    custom = explore_bspline_basis(degree=2, knots=[0, 0, 0, 0.3, 0.3, 0.8, 1, 1, 1], mode="agg")
-    assert custom.frame.data["at"].shape == (6,)
-    custom.set(degree=5)  # too few knots for degree 5: said, and the last state kept
-    assert custom.error is not None
-    assert custom.params["degree"] == 2
-
-
-# ----------------------------------------------------------------------- 6. multiplicity
-def test_knot_multiplicity_makes_a_corner_at_a_control_point():
-    e = explore_knot_multiplicity(mode="agg")
-    assert e.readouts["c(u*) is a control point"] == "no"
-    np.testing.assert_allclose(e.readouts["c(0) - P_0"], 0.0, atol=1e-14)  # clamped ends
-    e.controls["multiplicity"].value = 3
-    knots = multiplicity_knots(7, "clamped", 3)
-    np.testing.assert_allclose(e.knots, knots)
-    assert np.count_nonzero(knots == 0.5) == 3
-    assert e.readouts["c(u*) is a control point"] == "yes, P_3"
-    left = e.curve.derivative(0.5 - 1e-9)
-    right = e.curve.derivative(0.5 + 1e-9)
-    cosine = left @ right / np.linalg.norm(left) / np.linalg.norm(right)
-    assert cosine < 0.99  # a corner
-    oracle = scipy.interpolate.BSpline(knots, CONTROL, 3)
-    np.testing.assert_allclose(
-        e.curve(np.linspace(0, 1, 33)), oracle(np.linspace(0, 1, 33)), atol=1e-12
-    )
-    e.controls["ends"].value = "open"
-    assert np.linalg.norm(e.readouts["c(0) - P_0"]) > 0.1  # open ends: near, not at
-    assert e.readouts["continuity at u*"].startswith("C^0")
-
-
-@pytest.mark.parametrize("ends", ["clamped", "open"])
-@pytest.mark.parametrize("m", [1, 2, 3])
-def test_knot_marks_sit_on_the_curve_at_the_distinct_knots(ends, m):
-    e = explore_knot_multiplicity(ends=ends, multiplicity=m, mode="agg")
-    marks = line_data(e.drawings["knots"].items[0])
-    low, high = e.curve.domain
-    distinct = np.unique(e.knots[3 : len(e.points) + 1])
-    np.testing.assert_allclose(marks, e.curve((distinct - low) / (high - low)), atol=1e-12)
-    assert e.readouts["multiplicity m"] == m
 
 
 def test_the_strain_k_of_the_c2_families_is_clear():
@@ -207,11 +122,6 @@ def test_rational_arc_theta_moves_the_points_and_they_are_fixed():
 @pytest.mark.parametrize(
     ("call", "error", "name"),
     [
-        (lambda: explore_bspline_basis(degree=7), ValueError, "degree"),
-        (lambda: explore_bspline_basis(knots=[1, 0, 0, 0, 0]), ValueError, "knots"),
-        (lambda: explore_knot_multiplicity(CONTROL[:5]), ValueError, "control_points"),
-        (lambda: explore_knot_multiplicity(multiplicity=4), ValueError, "multiplicity"),
-        (lambda: explore_knot_multiplicity(ends="closed"), ValueError, "ends"),
         (lambda: explore_rational_arc(theta=3.5), ValueError, "theta"),
         (lambda: explore_rational_arc(theta="wide"), TypeError, "theta"),
         (lambda: explore_rational_arc(weight=-1.0), ValueError, "weight"),

@@ -7,6 +7,8 @@ equal the kernel's interpreter to 1e-12 relative, and the kernel's layers equal 
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 import scipy.interpolate
@@ -34,6 +36,14 @@ FACTORIES = {
         p, degree=int(rng.integers(1, 5)) if p.shape[0] > 5 else 3, t=float(rng.uniform(0, 1))
     ),
     "to Bézier": lambda p, rng: c2.explore_bspline_to_bezier(p, thirds=bool(rng.random() < 0.5)),
+    "multiplicity": lambda p, rng: c2.explore_knot_multiplicity(
+        p if p.shape[0] >= 7 else np.vstack([p, p + 1.5]),
+        ends=str(rng.choice(c2.KNOT_ENDS)),
+        multiplicity=int(rng.integers(1, 4)),
+    ),
+    "basis": lambda p, rng: c2.explore_bspline_basis(
+        degree=int(rng.integers(1, 6)), t=round(float(rng.uniform(0, 1)), 2)
+    ),
     "Kochanek-Bartels": lambda p, rng: c2.explore_kochanek_bartels(
         p, ends=str(rng.choice(c2.ENDS)), **_tcb(rng)
     ),
@@ -260,6 +270,91 @@ def test_kochanek_bartels_readouts_speak_lesson_04():
     assert button["set"] == {"tension": 0.0, "continuity": 0.0, "bias": 0.0}
 
 
+@pytest.mark.parametrize("ends", c2.KNOT_ENDS)
+@pytest.mark.parametrize("m", [1, 2, 3])
+def test_knot_multiplicity_draws_the_core_b_spline(ends, m):
+    p = random_points(8)
+    figure = c2.explore_knot_multiplicity(p, ends=ends, multiplicity=m)
+    knots = c2.multiplicity_knots(8, ends, m)
+    assert close(figure.knots, knots)
+    spline = sl.BSpline(p, 3, knots)
+    low, high = spline.domain
+    oracle = scipy.interpolate.BSpline(knots, p, 3)
+    samples = figure.layer("curve")
+    grid = spline.sample_parameters(c2._per_segment(spline.n_segments))
+    assert close(samples, oracle(low + grid * (high - low)), rtol=1e-10)
+    distinct = np.unique(knots[3:9])
+    assert close(figure.layer("knots"), spline((distinct - low) / (high - low)))
+    r = figure.all_readouts
+    assert r["multiplicity m"] == m
+    assert r["continuity at u*"].startswith("C" + "⁰¹²"[3 - m])
+    star = figure.layer("u*")[0]
+    corner = np.flatnonzero(np.hypot(*(p - star).T) <= 1e-9 * np.abs(p).max())
+    assert (r["c(u*) is a control point"] == "no") == (corner.size == 0)
+    if m == 3:
+        assert r["c(u*) is a control point"] == f"yes, P{c2._subscript(int(corner[0]))}"
+    if ends == "clamped":
+        assert np.all(r["c(0) − P₀"] == 0)  # through the first point, noise shown as 0
+    else:
+        assert np.linalg.norm(r["c(0) − P₀"]) > 1e-6 * np.abs(p).max()
+    figure.move_point(2, p[2] + [1.0, -1.0])  # a drag: the same knots, the page's points
+    moved = scipy.interpolate.BSpline(knots, figure.points, 3)
+    assert close(figure.layer("curve"), moved(low + grid * (high - low)), rtol=1e-10)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 4, 5])
+def test_the_basis_agrees_with_scipy_at_every_step_of_t(degree):
+    figure = c2.explore_bspline_basis(degree=degree, t=0.37)
+    knots = sl.bspline_knots(4 + degree, degree)
+    n = len(knots) - degree - 1
+
+    def oracle(u):
+        values = [
+            scipy.interpolate.BSpline.basis_element(knots[i : i + degree + 2], extrapolate=False)(u)
+            for i in range(n)
+        ]
+        return np.nan_to_num(np.array(values))
+
+    scene = figure.current_scene
+    assert scene["legend"] == [
+        {"label": f"N{c2._subscript(i)},{c2._subscript(degree)}", "color": c2.index_color(i)}
+        for i in range(n)
+    ]  # the same colour for N_i at every degree
+    for i in range(n):
+        graph = figure.layer(f"N {i}")
+        assert close(graph[:, 1], sl.bspline_basis(knots, degree, graph[:, 0])[:, i])
+    for t in (0.0, 0.37, 0.5, 0.99, 1.0):
+        figure.set(t=t)
+        dots = np.vstack([figure.layer(f"N {i} at u") for i in range(n)])
+        assert close(dots[:, 0], np.full(n, t))  # clamped on [0, 1]: u = t
+        # scipy's basis elements are open on the right: at u = 1 the last one is 1
+        expected = oracle(t) if t < 1 else np.eye(n)[-1]
+        assert np.abs(dots[:, 1] - expected).max() <= 1e-14
+        assert close(figure.layer("cursor")[:, 0], [t, t])
+        r = figure.all_readouts
+        assert abs(r["Σ_i N_i,p(u)"] - 1.0) <= 1e-14
+        nonzero = [int(i) for i in r["non-zero at u: i ="].split(", ")]
+        assert nonzero == list(np.flatnonzero(dots[:, 1] > 0))
+        assert len(nonzero) <= degree + 1
+
+
+def test_the_basis_marks_are_the_fixed_knots_and_a_bad_degree_is_said():
+    figure = c2.explore_bspline_basis()
+    assert close(figure.points[:, 0], [0, 0.25, 0.5, 0.75, 1])
+    assert figure.current_scene["fixed"] == [0, 1, 2, 3, 4]
+    assert "knots" in figure.current_scene["locked_message"]
+    assert figure.current_scene["layers"][-1]["text"] == ["×4", "×4"]  # clamped ends, p = 3
+    play = figure.widget.controls[0]
+    assert (play["param"], play["steps"], play["stride"]) == ("t", 100, 1)  # the slider's steps
+    custom = c2.explore_bspline_basis(degree=2, knots=[0, 0, 0, 0.3, 0.3, 0.8, 1, 1, 1])
+    assert len([x for x in custom.current_scene["layers"] if x["name"].endswith("at u")]) == 6
+    custom.set(degree=5)  # too few knots for degree 5: said, and the last state kept
+    assert custom.error is not None
+    assert custom.params["degree"] == 2
+    size = len(json.dumps(c2.explore_bspline_basis(degree=5).current_scene))
+    assert size < 100_000  # the cursor's values at every step of t stay small
+
+
 def test_maps_that_are_not_multilinear_are_refused():
     with pytest.raises(ValueError, match="not multilinear in a, b"):
         multilinear_map(lambda p, a, b: p * a * a * b, 4, ("a", "b"))
@@ -286,6 +381,11 @@ def test_maps_that_are_not_multilinear_are_refused():
         (lambda: c2.explore_kochanek_bartels(tension=2.0), ValueError, "tension"),
         (lambda: c2.explore_kochanek_bartels(ends="open"), ValueError, "ends"),
         (lambda: c2.explore_kochanek_bartels(q=1), TypeError, "no parameter 'q'"),
+        (lambda: c2.explore_bspline_basis(degree=7), ValueError, "degree"),
+        (lambda: c2.explore_bspline_basis(knots=[1, 0, 0, 0, 0]), ValueError, "knots"),
+        (lambda: c2.explore_knot_multiplicity(c2.CONTROL[:5]), ValueError, "control_points"),
+        (lambda: c2.explore_knot_multiplicity(multiplicity=4), ValueError, "multiplicity"),
+        (lambda: c2.explore_knot_multiplicity(ends="closed"), ValueError, "ends"),
     ],
 )
 def test_bad_arguments_name_themselves(call, error, name):

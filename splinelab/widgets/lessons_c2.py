@@ -33,7 +33,6 @@ from ._explorer import Explorer, Frame, format_value
 from ._html import readout_name_html
 from ._labels import PlacedLabels
 from ._lessons_base import (
-    SAMPLES,
     ArtistGroup,
     plain_line,
 )
@@ -46,6 +45,7 @@ from .live import (
     multilinear_curve_map,
     multilinear_map,
 )
+from .live._scene import encode
 
 __all__ = [
     "TrilemmaExplorer",
@@ -802,34 +802,45 @@ def explore_de_boor(
 BASIS_SEGMENTS = 4
 
 
-class BasisExplorer(Explorer):
+class BasisExplorer(LiveFigure):
     """Lesson 06 §5: the B-spline basis ``N_{i,p}(u)``, with a cursor at ``t``.
 
-    Each ``N_{i,p}`` keeps its colour at every degree (legend beside). The dots on the
+    Each ``N_{i,p}`` keeps its colour at every degree (legend below). The dots on the
     cursor are ``N_{i,p}(u)``; the readouts give their sum (1 on the domain: the
     partition of unity) and which of them are non-zero (at most ``p + 1``: the span's).
-    The knots are the marks along the bottom, with their multiplicity. With the default
-    knots (clamped, uniform, four segments) every degree 1 … 5 works; with ``knots``
-    given, a degree that vector does not allow is refused in the status line.
+    The knots are the marks along the bottom (the figure's points, fixed), with their
+    multiplicity. With the default knots (clamped, uniform, four segments) every degree
+    1 … 5 works; with ``knots`` given, a degree that vector does not allow is refused in
+    the status line.
+
+    The graphs are the core's arrays for the degree; the cursor and its dots are the
+    core's values at every step of the ``t`` slider, sent once, so ``t`` and Play are
+    drawn in the page.
     """
 
     parameters = (Slider("degree", 1, 5, 1, 3, "degree p", integer=True), _T)
+    page_parameters = ("t",)
     play_parameter = "t"
+    play_steps = 100  # the slider's steps: the page has the dots at each
+    play_stride = 1
+    play_interval = 40
     min_points = 2
     max_points = 64
-    figsize = (9.0, 3.8)
+    #: The steps of ``t`` the page has the cursor's values at (the slider's).
+    steps = 100
 
     def __init__(self, *, knots=None, **kwargs):
         if knots is not None:
             degree = as_int(kwargs.get("degree", 3), "degree", minimum=1)
             bspline_basis(knots, degree, 0.5)  # the core checks the knots, by their name
         self.given_knots = None if knots is None else np.asarray(knots, dtype=float)
-        params = {"degree": kwargs.pop("degree", 3)}
         kwargs.setdefault("editable", False)
-        marks = self.knot_marks(self._knots_for(as_int(params["degree"], "degree")))
-        super().__init__(marks, **params, **kwargs)
+        degree = kwargs.get("degree", 3)
+        marks = self.knot_marks(np.unique(self.knots_for(as_int(degree, "degree"))))
+        super().__init__(marks, **kwargs)
 
-    def _knots_for(self, degree: int) -> np.ndarray:
+    def knots_for(self, degree: int) -> np.ndarray:
+        """The knot vector at ``degree``: the one given, or the clamped uniform one."""
         if self.given_knots is not None:
             return self.given_knots
         return bspline_knots(BASIS_SEGMENTS + degree, degree)
@@ -838,57 +849,89 @@ class BasisExplorer(Explorer):
     def knot_marks(knots) -> np.ndarray:
         return np.column_stack([knots, np.zeros_like(knots)])
 
-    def prepare(self, points, params):
-        return self.knot_marks(self._knots_for(params["degree"]))
-
     def fixed_indices(self, params):
-        return tuple(range(self._points.shape[0]))
+        return tuple(range(np.unique(self.knots_for(params["degree"])).shape[0]))
 
-    def locked_message(self, i, params):
-        return "The marks are the knots: they follow from the degree (and the knot vector given)."
-
-    def fit_view(self, extent):
-        ax = self.figure.axes[0]
-        low, high = float(extent[:, 0].min()), float(extent[:, 0].max())
-        pad = 0.03 * (high - low)
-        limits = (low - pad, high + pad, -0.1, 1.12)
-        if np.allclose((*ax.get_xlim(), *ax.get_ylim()), limits):
-            return False
-        ax.set_xlim(*limits[:2])
-        ax.set_ylim(*limits[2:])
-        return True
-
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_xlabel("$u$")
-        ax.set_title(" ")  # in the figure's style; apply() gives the text
-        self.lines = []  # one per basis function, made as the degree needs them
-        self.drawings = {
-            "cursor": ArtistGroup(plain_line(ax, "--", color="#333333", lw=1.5, zorder=4)),
-            "dots": ArtistGroup(ax.scatter([], [], s=40, zorder=6, edgecolors="black")),
-            "knots": ArtistGroup(plain_line(ax, "|", color="black", ms=14, mew=2.0, zorder=5)),
-            "multiplicity": ArtistGroup(),
-            "domain": ArtistGroup(
-                plain_line(ax, ":", color="#555555", lw=1.0, zorder=1),
-                plain_line(ax, ":", color="#555555", lw=1.0, zorder=1),
+    def scene(self, n, params):
+        p = params["degree"]
+        knots = self.knots_for(p)
+        count = knots.shape[0] - p - 1
+        spline = BSpline(np.zeros((count, 2)), p, knots)  # checks the knots for this degree
+        low, high = spline.domain
+        grid = np.union1d(np.linspace(knots[0], knots[-1], 201), knots)
+        values = bspline_basis(knots, p, grid)
+        u = low + np.arange(self.steps + 1) / self.steps * (high - low)
+        at = bspline_basis(knots, p, u)  # (steps + 1, count)
+        distinct, counts = np.unique(knots, return_counts=True)
+        layers = [
+            {
+                "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
+                "dash": [2, 3], "z": 1,
+                "at": _const([[low, -0.1], [low, 1.12], [high, -0.1], [high, 1.12]]),
+            },
+            {
+                "name": "cursor", "kind": "line", "color": "#333333", "width": 1.5,
+                "dash": [5, 4], "z": 4, "extent": False,
+                "at": {
+                    "op": "rows", "count": 2, "start": {"param": "t", "times": 2 * self.steps},
+                    "of": _const(np.column_stack([np.repeat(u, 2), np.tile([-0.1, 1.12], u.size)])),
+                },
+            },
+        ]  # fmt: skip
+        legend = []
+        for i in range(count):
+            color = index_color(i)
+            inside = (grid >= knots[i]) & (grid <= knots[i + p + 1])  # its support
+            layers.append({
+                "name": f"N {i}", "kind": "line", "color": color, "width": 2, "z": 3,
+                "at": _const(np.column_stack([grid[inside], values[inside, i]])),
+            })  # fmt: skip
+            layers.append({
+                "name": f"N {i} at u", "kind": "markers", "color": color, "edge": "#000",
+                "size": 5, "z": 6, "extent": False,
+                "at": {
+                    "op": "rows", "count": 1, "start": {"param": "t", "times": self.steps},
+                    "of": _const(np.column_stack([u, at[:, i]])),
+                },
+            })  # fmt: skip
+            legend.append({"label": f"N{_subscript(i)},{_subscript(p)}", "color": color})
+        repeated = [k for k, c in enumerate(counts) if c > 1]
+        layers.append({
+            "name": "multiplicities", "kind": "labels",
+            "at": _const(self.knot_marks(distinct[repeated])),
+            "text": [f"×{counts[k]}" for k in repeated],
+        })  # fmt: skip
+        return {
+            "panels": [
+                {
+                    "title": f"B-spline basis, degree {p}: {count} functions",
+                    "aria": "the B-spline basis",
+                    "equal": False,
+                    "limits": [None, None, -0.1, 1.12],
+                    "xlabel": "u",
+                }
+            ],
+            "aspect": 0.42,
+            "curves": {},
+            "layers": layers,
+            "legend": legend,
+            "point_names": [f"knot u = {format_readout(k)}" for k in distinct],
+            "locked_message": (
+                "The marks are the knots: they follow from the degree (and the knot vector given)."
             ),
+            "readouts": [{"name": "t", "param": "t"}],
         }
-        self._legend_count = -1
 
-    def compute(self, points, params):
-        p, knots = params["degree"], self._knots_for(params["degree"])
-        n = knots.shape[0] - p - 1
-        spline = BSpline(np.zeros((n, 2)), p, knots)  # checks the knots for this degree
+    def readouts(self, points, params):
+        p, knots = params["degree"], self.knots_for(params["degree"])
+        count = knots.shape[0] - p - 1
+        spline = BSpline(np.zeros((count, 2)), p, knots)
         low, high = spline.domain
         u = low + params["t"] * (high - low)
-        grid = np.linspace(knots[0], knots[-1], 401)
-        grid = np.union1d(grid, knots)
-        values = bspline_basis(knots, p, grid)
         at = bspline_basis(knots, p, u)
         j = spline.span(params["t"])
         nonzero = [int(i) for i in np.flatnonzero(at > 0.0)]
-        distinct, counts = np.unique(knots, return_counts=True)
-        readouts = {
+        return {
             "degree p": p,
             "u": u,
             "Σ_i N_i,p(u)": float(at.sum()),
@@ -897,62 +940,11 @@ class BasisExplorer(Explorer):
             "N_i,p(u) of those": at[j - p : j + 1],
             "knots": knots,
         }
-        data = {
-            "grid": grid,
-            "values": values,
-            "u": u,
-            "at": at,
-            "domain": np.array([low, high]),
-            "distinct": distinct,
-            "counts": counts,
-            "knots": knots,
-        }
-        extent = np.array([[knots[0], 0.0], [knots[-1], 1.0]])
-        return Frame(spline, data, extent, readouts)
 
-    def apply(self, frame):
-        ax = self.figure.axes[0]
-        d, p = frame.data, frame.params["degree"]
-        n = d["values"].shape[1]
-        while len(self.lines) < n:
-            i = len(self.lines)
-            self.lines.append(plain_line(ax, "-", color=index_color(i), lw=2.0, zorder=3))
-            self.drawings[f"N {i}"] = ArtistGroup(self.lines[-1])
-        for i, line in enumerate(self.lines):
-            line.set_visible(i < n)
-            line.set_label(f"$N_{{{i},{p}}}$" if i < n else "_hidden")
-            if i < n:  # drawn on its support [u_i, u_i+p+1] only: zero elsewhere
-                inside = (d["grid"] >= d["knots"][i]) & (d["grid"] <= d["knots"][i + p + 1])
-                line.set_data(d["grid"][inside], d["values"][inside, i])
-        if (n, p) != self._legend_count:  # a new legend: drawn with the background
-            self._legend_count = (n, p)
-            with _in_style(self):  # made after the figure: in its style all the same
-                plotting.legend_beside(ax, handles=self.lines[:n], ncols=1 if n <= 9 else 2)
-            plotting.set_title(ax, f"B-spline basis, degree {p}: {n} functions")
-        set_line(self.drawings["cursor"].items[0], [[d["u"], -0.1], [d["u"], 1.12]])
-        dots = self.drawings["dots"]
-        shown = np.flatnonzero(d["at"] > 0)
-        dots.items[0].set_offsets(np.column_stack([np.full(shown.size, d["u"]), d["at"][shown]]))
-        dots.items[0].set_facecolors([index_color(int(i)) for i in shown])
-        set_line(self.drawings["knots"].items[0], self.knot_marks(d["distinct"]))
-        texts = self.drawings["multiplicity"]
-        while len(texts.items) < len(d["distinct"]):
-            with _in_style(self):
-                text = ax.text(0, 0, "", fontsize="small", ha="center", va="bottom")
-            texts.items = (*texts.items, text)
-        for k, text in enumerate(texts.items):
-            if k < len(d["distinct"]) and d["counts"][k] > 1:
-                text.set_position((d["distinct"][k], 0.04))
-                text.set_text(f"×{d['counts'][k]}")
-            else:
-                text.set_text("")
-        low, high = d["domain"]
-        first, second = self.drawings["domain"].items
-        set_line(first, [[low, -0.1], [low, 1.12]])
-        set_line(second, [[high, -0.1], [high, 1.12]])
 
-    def play_artists(self):
-        return [*self.drawings["cursor"].items, *self.drawings["dots"].items]
+def _const(array) -> dict:
+    """A scene expression for an array the kernel computed (for the parameters now)."""
+    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
 
 
 def explore_bspline_basis(degree: int = 3, knots=None, t: float = 0.4, **options) -> BasisExplorer:
@@ -980,7 +972,7 @@ def multiplicity_knots(n: int, ends: str, multiplicity: int, degree: int = 3) ->
     return knots
 
 
-class KnotMultiplicityExplorer(Explorer):
+class KnotMultiplicityExplorer(LiveFigure):
     """Lesson 06 §6: knot multiplicity, live, on a cubic B-spline.
 
     ``ends``: clamped (``p + 1`` equal knots at each end: the curve starts at ``P_0`` and
@@ -988,6 +980,9 @@ class KnotMultiplicityExplorer(Explorer):
     and ends near, not at, them). ``multiplicity`` repeats the middle knot ``u*``: the
     curve is ``C^{3-m}`` there, and at ``m = 3`` it passes through a control point with
     a corner. The circles on the curve are the knots (``×m`` marks a repeated one).
+
+    At fixed knots the curve is linear in the points: the page draws a drag; the ends and
+    the multiplicity (new knots) come from the kernel.
     """
 
     parameters = (
@@ -998,74 +993,107 @@ class KnotMultiplicityExplorer(Explorer):
     max_points = 14
     degree = 3
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title(" ")  # in the figure's style; apply() gives the text
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "knots": ArtistGroup(
-                plain_line(ax, "o", color="white", mec="black", ms=6, mew=1.2, zorder=6)
-            ),
-            "special": ArtistGroup(
-                plain_line(ax, "o", color=COLORS["highlight"], mec="black", ms=9, zorder=6)
-            ),
-            "labels": _placed_labels(ax),
-        }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (self.drawings["curve"].line,)
+    def _spline(self, points, params) -> BSpline:
+        n = points.shape[0]
+        knots = multiplicity_knots(n, params["ends"], params["multiplicity"], self.degree)
+        return BSpline(points, self.degree, knots)
 
-    def compute(self, points, params):
+    def scene(self, n, params):
+        p, m = self.degree, params["multiplicity"]
+        spline = self._spline(np.eye(n), params)
+        knots = spline.knots
+        star = float(knots[(p + n) // 2])
+        low, high = spline.domain
+        t_star = (star - low) / (high - low)
+        grid = spline.sample_parameters(_per_segment(spline.n_segments))
+        distinct, counts = np.unique(knots[p : n + 1], return_counts=True)
+        inside = np.clip((distinct - low) / (high - low), 0.0, 1.0)
+        repeated = [i for i, c in enumerate(counts) if c > 1]
+        return {
+            "panels": [
+                {
+                    "title": (
+                        f"cubic B-spline, {params['ends']} ends, u* = {format_readout(star)} "
+                        f"repeated {m}×"
+                    ),
+                    "aria": "knot multiplicity",
+                }
+            ],
+            "aspect": 0.55,
+            "curves": {},
+            "layers": [
+                _points_layer(),
+                {
+                    "name": "curve",
+                    "kind": "line",
+                    "color": C["curve"],
+                    "width": 2.5,
+                    "z": 3,
+                    "at": linear_map(lambda P: self._spline(P, params)(grid), n),
+                },
+                {
+                    "name": "knots",
+                    "kind": "markers",
+                    "hollow": True,
+                    "color": "#000",
+                    "size": 4.5,
+                    "z": 6,
+                    "at": linear_map(lambda P: self._spline(P, params)(inside), n),
+                },
+                {
+                    "name": "u*",
+                    "kind": "markers",
+                    "color": C["highlight"],
+                    "edge": "#000",
+                    "size": 6.5,
+                    "z": 6,
+                    "at": linear_map(lambda P: self._spline(P, params)(t_star)[None], n),
+                },
+                {
+                    "name": "point labels",
+                    "kind": "labels",
+                    "at": {"op": "points"},
+                    "text": [f"P{_subscript(i)}" for i in range(n)],
+                },
+                {
+                    "name": "multiplicities",
+                    "kind": "labels",
+                    "at": linear_map(lambda P: self._spline(P, params)(inside[repeated]), n),
+                    "text": [f"×{counts[i]}" for i in repeated],
+                },
+            ],
+            "readouts": [
+                {
+                    "name": "c(u*)",
+                    "value": linear_map(lambda P: self._spline(P, params)(t_star)[None], n),
+                }
+            ],
+        }
+
+    def readouts(self, points, params):
         m, n = params["multiplicity"], points.shape[0]
-        knots = multiplicity_knots(n, params["ends"], m, self.degree)
-        spline = BSpline(points, self.degree, knots)
+        spline = self._spline(points, params)
+        knots = spline.knots
         star = float(knots[(self.degree + n) // 2])
         t_star = (star - spline.domain[0]) / (spline.domain[1] - spline.domain[0])
         at_star = spline(t_star)
-        _, samples = plotting.sample_curve(spline, SAMPLES)
         scale = _size(points)
         hits = np.flatnonzero(np.hypot(*(points - at_star).T) <= 1e-9 * scale)
-        start, end = spline(0.0), spline(1.0)
-        readouts = {
+        return {
             "knots": knots,
             "u*": star,
             "multiplicity m": m,
-            "continuity at u*": f"C^{self.degree - m} (C^(p - m), p = {self.degree})",
-            "c(u*) is a control point": f"yes, P_{int(hits[0])}" if hits.size else "no",
-            "c(0) - P_0": start - points[0],
-            "c(1) - P_n-1": end - points[-1],
+            "continuity at u*": f"C{_superscript(self.degree - m)} (C^(p − m), p = {self.degree})",
+            "c(u*) is a control point": f"yes, P{_subscript(int(hits[0]))}" if hits.size else "no",
+            "c(0) − P₀": _rounded(spline(0.0) - points[0], scale),
+            "c(1) − Pₙ₋₁": _rounded(spline(1.0) - points[-1], scale),
             "segments": spline.n_segments,
         }
-        distinct, counts = np.unique(knots[self.degree : n + 1], return_counts=True)
-        inside = (distinct - spline.domain[0]) / (spline.domain[1] - spline.domain[0])
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": spline(np.clip(inside, 0.0, 1.0)),
-            "counts": counts,
-            "star": at_star,
-            "ends": np.array([start, end]),
-        }
-        return Frame(spline, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        ax = self.figure.axes[0]
-        plotting.set_title(
-            ax,
-            f"cubic B-spline, {frame.params['ends']} ends, "
-            f"u* = {frame.readouts['u*']:.3g} repeated {frame.params['multiplicity']}×",
-        )
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        set_line(self.drawings["knots"].items[0], d["knots"])
-        set_line(self.drawings["special"].items[0], d["star"])
-        count = len(d["points"])
-        positions = [*d["points"], *d["knots"]]
-        strings = [f"$P_{{{i}}}$" for i in range(count)]
-        strings += [f"×{c}" if c > 1 else "" for c in d["counts"]]
-        keep = [i for i, s in enumerate(strings) if s]
-        self.drawings["labels"].update([positions[i] for i in keep], [strings[i] for i in keep])
+    @property
+    def curve(self) -> BSpline:
+        """The B-spline drawn, from the core."""
+        return self._spline(self.points, self.params)
 
     @property
     def knots(self) -> np.ndarray:
