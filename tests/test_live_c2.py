@@ -1,4 +1,4 @@
-"""Lesson 06's live figures: what the page draws is the core's curve.
+"""Lesson 06's live figures (all nine): what the page draws is the core's curve.
 
 For random states of every ported figure, the page's layers (``scene.js`` under Node.js)
 equal the kernel's interpreter to 1e-12 relative, and the kernel's layers equal the core
@@ -8,6 +8,7 @@ equal the kernel's interpreter to 1e-12 relative, and the kernel's layers equal 
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -43,6 +44,10 @@ FACTORIES = {
     ),
     "basis": lambda p, rng: c2.explore_bspline_basis(
         degree=int(rng.integers(1, 6)), t=round(float(rng.uniform(0, 1)), 2)
+    ),
+    "rational arc": lambda p, rng: c2.explore_rational_arc(
+        theta=float(rng.uniform(0.1, 2.8)),
+        weight=float(rng.choice([0.0, math.inf, 10 ** rng.uniform(-2, 2)])),
     ),
     "Kochanek-Bartels": lambda p, rng: c2.explore_kochanek_bartels(
         p, ends=str(rng.choice(c2.ENDS)), **_tcb(rng)
@@ -355,6 +360,63 @@ def test_the_basis_marks_are_the_fixed_knots_and_a_bad_degree_is_said():
     assert size < 100_000  # the cursor's values at every step of t stay small
 
 
+@pytest.mark.parametrize("theta", [0.3, math.pi / 2, 2.5])
+def test_the_rational_arc_is_the_circle_only_at_cos_half_theta(theta):
+    figure = c2.explore_rational_arc(theta=theta)
+    w = math.cos(theta / 2)
+    arc = sl.circular_arc(theta, start=-theta / 2)
+    assert close(figure.control_points, arc.control_points, rtol=1e-12)
+    assert close(figure.layer("control points"), arc.control_points, rtol=1e-12)
+    r = figure.all_readouts
+    assert r["cos(θ/2)"] == pytest.approx(w)
+    assert r["the curve is"] == "a parabola"  # weight 1
+    button = next(c for c in figure.widget.controls if c["kind"] == "button")
+    figure.set(**button["set"])
+    r = figure.all_readouts
+    assert r["w"] == pytest.approx(w, rel=1e-14)
+    assert r["max radial error | |c(t)| − 1 |"] < 1e-12
+    assert "circle" in r["the curve is"]
+    assert close(np.hypot(*figure.layer("curve").T), np.ones(513), rtol=1e-12)
+    assert close(figure.layer("curve"), arc(np.linspace(0, 1, 513)), rtol=1e-12)
+    for other in (w * 0.8, w * 1.25, 1.0, 50.0):
+        figure.set(weight_end="slider", log_weight=math.log10(other))
+        assert figure.all_readouts["max radial error | |c(t)| − 1 |"] > 1e-6
+    figure.set(weight_end="0")  # the chord
+    assert figure.all_readouts["w"] == 0.0
+    assert close(figure.layer("curve")[:, 0], np.full(513, math.cos(theta / 2)))
+    figure.set(weight_end="∞")  # the control polygon
+    r = figure.all_readouts
+    assert r["w"] == "∞"
+    assert r["max radial error | |c(t)| − 1 |"] == pytest.approx(1 / w - 1)
+    assert close(figure.layer("c(1/2)"), figure.control_points[1:2])
+
+
+def test_the_rational_arc_follows_theta_and_reads_degrees_as_a_person_would():
+    figure = c2.explore_rational_arc(weight=math.inf)
+    assert figure.params["weight_end"] == "∞"
+    assert figure.all_readouts["θ (degrees)"] == "90.0°"
+    figure.set(theta=1.57)  # the slider's step next to π/2
+    assert figure.all_readouts["θ (degrees)"] == "90.0°"
+    figure.set(theta=1.0)
+    assert close(figure.layer("control points")[1], [1 / math.cos(0.5), 0.0])
+    assert figure.current_scene["drag_panels"] == []  # the points follow θ
+    assert not figure.editable
+    assert c2.explore_rational_arc(weight=0).all_readouts["w"] == 0.0
+
+
+def test_the_strain_k_of_the_c2_families_is_clear():
+    points = c2.WAVE[:6]
+    assert sl.KochanekBartels(points, tension=0.2).k == pytest.approx(0.4)
+    assert sl.KochanekBartels(points).k == sl.catmull_rom(points).k == 0.5
+    with pytest.raises(AttributeError, match="continuity = bias = 0"):
+        _ = sl.KochanekBartels(points, bias=0.1).k
+    with pytest.raises(AttributeError, match="differs from point to point"):
+        _ = sl.KochanekBartels(points, tension=np.linspace(0, 0.5, 6)).k
+    with pytest.raises(AttributeError, match="CubicSpline has no strain k"):
+        _ = sl.CubicSpline(points).k
+    assert not hasattr(sl.CubicSpline(points), "k")
+
+
 def test_maps_that_are_not_multilinear_are_refused():
     with pytest.raises(ValueError, match="not multilinear in a, b"):
         multilinear_map(lambda p, a, b: p * a * a * b, 4, ("a", "b"))
@@ -386,6 +448,11 @@ def test_maps_that_are_not_multilinear_are_refused():
         (lambda: c2.explore_knot_multiplicity(c2.CONTROL[:5]), ValueError, "control_points"),
         (lambda: c2.explore_knot_multiplicity(multiplicity=4), ValueError, "multiplicity"),
         (lambda: c2.explore_knot_multiplicity(ends="closed"), ValueError, "ends"),
+        (lambda: c2.explore_rational_arc(theta=3.5), ValueError, "theta"),
+        (lambda: c2.explore_rational_arc(theta="wide"), TypeError, "theta"),
+        (lambda: c2.explore_rational_arc(weight=-1.0), ValueError, "weight"),
+        (lambda: c2.explore_rational_arc(weight=1e3), ValueError, "weight"),
+        (lambda: c2.explore_rational_arc(weight=None), TypeError, "weight"),
     ],
 )
 def test_bad_arguments_name_themselves(call, error, name):
@@ -393,10 +460,33 @@ def test_bad_arguments_name_themselves(call, error, name):
         call()
 
 
-@pytest.mark.parametrize("name", sorted(FACTORIES))
-def test_every_figure_has_a_static_image_and_no_private_name_of_the_base(name):
-    figure = states(name, 1)[0][0]
-    assert figure._repr_mimebundle_()["image/png"]
+LESSON_DEFAULTS = {
+    "trilemma": c2.explore_trilemma,
+    "system": c2.explore_spline_system,
+    "ends": c2.explore_end_conditions,
+    "de Boor": c2.explore_de_boor,
+    "basis": c2.explore_bspline_basis,
+    "multiplicity": c2.explore_knot_multiplicity,
+    "to Bézier": c2.explore_bspline_to_bezier,
+    "Kochanek-Bartels": c2.explore_kochanek_bartels,
+    "rational arc": c2.explore_rational_arc,
+}
+
+
+@pytest.mark.parametrize("name", sorted(LESSON_DEFAULTS))
+@pytest.mark.parametrize("style", ["notebook", "projector"])
+def test_every_figure_builds_with_the_lesson_defaults(name, style):
+    from splinelab import widgets
+
+    figure = LESSON_DEFAULTS[name](style=style)
+    assert figure.status == ""
+    assert figure.widget.look == style
+    assert figure._repr_mimebundle_()["image/png"].startswith("iVBOR")  # a PNG
+    assert getattr(widgets, type(figure).__name__) is type(figure)
+    assert LESSON_DEFAULTS[name].__name__ in widgets.__all__
+    for value in figure.all_readouts.values():  # as a person reads them: no 1e-15
+        if isinstance(value, str):
+            assert "e-1" not in value, value
 
 
 def test_the_lesson_module_uses_no_private_name_of_the_base():

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from PIL import Image
 
-from splinelab.widgets import explore_bezier, explore_linear, lessons_c2
+from splinelab.widgets import explore_bezier, explore_linear
 from splinelab.widgets._canvas import diff_region, encode_png
 from splinelab.widgets._layout import FIT_SCRIPT, FRAME_PX, MIN_HEIGHT, fit_size, layout_key
 from splinelab.widgets.explorers import CardinalExplorer
@@ -463,16 +463,6 @@ SETTLED = [
     "explore_runge",
     "explore_bernstein",
     "explore_tangents",
-    # lesson 06's kernel-drawn explorers (its live figures have no matplotlib layout)
-    *(
-        name
-        for name in lessons_c2.__all__
-        if name.startswith("explore_")
-        and not issubclass(
-            getattr(lessons_c2, getattr(lessons_c2, name).__annotations__["return"]),
-            lessons_c2.LiveFigure,
-        )
-    ),
 ]
 
 

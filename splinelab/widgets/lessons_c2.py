@@ -6,6 +6,12 @@ Bézier segments of a uniform B-spline, Kochanek–Bartels' tension, continuity 
 the rational quadratic that draws an exact circle arc. Every number comes from the core
 (:mod:`splinelab.cubic_spline`, :mod:`splinelab.bspline`, :mod:`splinelab.kochanek_bartels`,
 :mod:`splinelab.rational`); these classes only draw it.
+
+Each is a :class:`~splinelab.widgets.live.LiveFigure`, drawn in the page: the curves
+reach it as linear maps of the points (Kochanek–Bartels' as one map per product of T, C
+and B; de Boor's cascade as curves of ``t``; the basis as the core's values at every
+step of ``t``), so drags and those sliders are drawn at once; what changes the maps
+(ends, degree, knots, the arc's ``θ`` and weight) comes from the kernel.
 """
 
 from __future__ import annotations
@@ -14,28 +20,20 @@ import math
 import numbers
 from html import escape
 
-import ipywidgets
-import matplotlib as mpl
 import numpy as np
 
-from .. import plotting
 from .._validation import as_int, as_points, as_real
 from ..bezier import BezierCurve
 from ..bspline import BSpline, bspline_basis, bspline_knots
 from ..cardinal import ENDS, CardinalSpline
 from ..cubic_spline import CubicSpline
 from ..kochanek_bartels import KochanekBartels
-from ..plotting import COLORS, PALETTE, extent_of, set_line, style_params
+from ..plotting import COLORS, PALETTE, extent_of
 from ..polynomial import vandermonde
 from ..rational import RationalBezierCurve
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Explorer, Frame, format_value
+from ._explorer import format_value
 from ._html import readout_name_html
-from ._labels import PlacedLabels
-from ._lessons_base import (
-    ArtistGroup,
-    plain_line,
-)
 from .live import (
     Button,
     LiveFigure,
@@ -94,17 +92,6 @@ INDEX_COLORS = (
     "#7F7F7F",
     "#BCBD22",
 )
-
-
-def _in_style(explorer):
-    """The explorer's style, for an artist made after the figure (a new legend)."""
-    return mpl.rc_context(style_params(explorer.style) if explorer.style else {})
-
-
-def _placed_labels(ax) -> PlacedLabels:
-    """Labels that keep the figure's style: they are made when the figure is drawn, so
-    their size is fixed now, while the style is in force (0.83 of the text, "small")."""
-    return PlacedLabels(ax, fontsize=0.83 * float(mpl.rcParams["font.size"]))
 
 
 def index_color(i: int) -> str:
@@ -1391,7 +1378,9 @@ def explore_kochanek_bartels(
 
 
 # --------------------------------------------------------------------------- 9. rational arc
-WEIGHT_ENDS = ("slider", "0", "∞")
+#: The choice of the exact arc's weight ``cos(θ/2)`` (the button sets it).
+CIRCLE = "cos(θ/2)"
+WEIGHT_ENDS = ("slider", "0", "∞", CIRCLE)
 #: The log-scaled weight slider runs over 10^LOG_RANGE[0] … 10^LOG_RANGE[1].
 LOG_RANGE = (-2.0, 2.0)
 
@@ -1404,16 +1393,20 @@ def arc_points(theta: float) -> np.ndarray:
                      [math.cos(half), math.sin(half)]])  # fmt: skip
 
 
-class RationalArcExplorer(Explorer):
+class RationalArcExplorer(LiveFigure):
     """Lesson 06 §9: exact circles need weights.
 
     The rational quadratic Bézier curve with ``P_0``, ``P_2`` on the unit circle at
     ``∓θ/2`` and ``P_1`` where the tangents there cross, weights ``(1, w, 1)``. The
     middle weight runs from 0 (the chord) to ∞ (the control polygon): a log-scaled slider
     over ``10⁻² … 10²`` and the two ends by the ``w`` choice. At ``w = cos(θ/2)`` (the
-    button) the curve is the circle's arc: the readout of its largest radial error
-    ``max | |c(t)| − 1 |`` drops to rounding. Below it the curve is an ellipse's arc,
-    at 1 the parabola, above a hyperbola's.
+    button, or the choice) the curve is the circle's arc: the readout of its largest
+    radial error ``max | |c(t)| − 1 |`` drops to rounding. Below it the curve is an
+    ellipse's arc, at 1 the parabola, above a hyperbola's.
+
+    The curve is not linear in the weights and the points follow ``θ``: the kernel sends
+    the arrays for every ``θ`` and ``w`` (the points are not dragged: they follow ``θ``,
+    :attr:`control_points`).
     """
 
     parameters = (
@@ -1421,73 +1414,124 @@ class RationalArcExplorer(Explorer):
         Slider("log_weight", *LOG_RANGE, 0.01, 0.0, "log₁₀ w"),
         Choice("weight_end", WEIGHT_ENDS, "slider", "w"),
     )
+    buttons = (
+        Button("w = cos(θ/2): the circle", "the weight of the exact arc", weight_end=CIRCLE),
+    )
     min_points = 3
     max_points = 3
-    figsize = (7.5, 4.5)
 
     def __init__(self, **kwargs):
         kwargs.setdefault("editable", False)
         theta = as_real(kwargs.get("theta", math.pi / 2), "theta")
         super().__init__(arc_points(theta), **kwargs)
-        self.circle_button = ipywidgets.Button(
-            description="w = cos(θ/2): the circle", layout={"width": "auto"}
-        )
-        self.circle_button.on_click(lambda _: self.set(**weight_params(self.circle_weight)))
-        self.add_controls(self.circle_button)
 
     @property
     def circle_weight(self) -> float:
         """``cos(θ/2)``, the middle weight of the exact arc at the current ``θ``."""
-        return math.cos(self._params["theta"] / 2.0)
+        return math.cos(self.params["theta"] / 2.0)
 
-    def prepare(self, points, params):
-        return arc_points(params["theta"])
+    @property
+    def control_points(self) -> np.ndarray:
+        """``P_0, P_1, P_2`` at the current ``θ`` (:func:`arc_points`)."""
+        return arc_points(self.params["theta"])
+
+    def weight(self, params) -> float:
+        """The middle weight ``w`` the parameters say: 0, ∞, ``cos(θ/2)`` or the slider's."""
+        end = params["weight_end"]
+        if end == CIRCLE:
+            return math.cos(params["theta"] / 2.0)
+        return {"0": 0.0, "∞": math.inf}.get(end, 10.0 ** params["log_weight"])
 
     def fixed_indices(self, params):
         return (0, 1, 2)
 
-    def locked_message(self, i, params):
-        return "The points follow θ: P₀ and P₂ on the circle, P₁ where their tangents cross."
-
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("rational quadratic Bézier: weights (1, w, 1)")
-        angle = np.linspace(0.0, 2.0 * math.pi, 361)
-        ax.plot(
-            np.cos(angle),
-            np.sin(angle),
-            ":",
-            color="#555555",
-            lw=1.0,
-            zorder=1,
-            label="unit circle",
-        )
-        self.drawings = {
-            "curve": ArtistGroup(
-                plain_line(ax, "-", color=COLORS["curve"], lw=plotting.line_width(), zorder=3)
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "shoulder": plotting.draw_point(ax, self._frame.data["shoulder"]),
-            "labels": _placed_labels(ax),
-        }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (self.drawings["curve"].items[0],)
-
-    def compute(self, points, params):
-        theta = params["theta"]
-        end = params["weight_end"]
-        w = {"0": 0.0, "∞": math.inf}.get(end, 10.0 ** params["log_weight"])
+    def _arrays(self, params) -> dict:
+        points = arc_points(params["theta"])
+        w = self.weight(params)
         if math.isinf(w):  # the limit: the control polygon
             u = np.linspace(0.0, 1.0, 129)[:, None]
             samples = np.vstack([points[0] + u * (points[1] - points[0]),
                                  points[1] + u[1:] * (points[2] - points[1])])  # fmt: skip
-            curve = None
             shoulder = points[1]
         else:
             curve = RationalBezierCurve(points, [1.0, w, 1.0])
             samples = curve(np.linspace(0.0, 1.0, 513))
             shoulder = curve(0.5)
-        error = float(np.abs(np.hypot(*samples.T) - 1.0).max())
+        return {"points": points, "w": w, "samples": samples, "shoulder": shoulder}
+
+    def scene(self, n, params):
+        d = self._arrays(params)
+        angle = np.linspace(0.0, 2.0 * math.pi, 361)
+        shown = "∞" if math.isinf(d["w"]) else format_readout(d["w"])
+        return {
+            "panels": [
+                {"title": "rational quadratic Bézier: weights (1, w, 1)", "aria": "the arc"}
+            ],
+            "aspect": 0.6,
+            "drag_panels": [],
+            "curves": {},
+            "layers": [
+                {
+                    "name": "unit circle",
+                    "kind": "line",
+                    "color": "#555555",
+                    "width": 1,
+                    "dash": [2, 3],
+                    "z": 1,
+                    "at": _const(np.column_stack([np.cos(angle), np.sin(angle)])),
+                },
+                {
+                    "name": "polygon",
+                    "kind": "line",
+                    "color": C["polygon"],
+                    "width": 1.2,
+                    "dash": [5, 4],
+                    "z": 2,
+                    "at": _const(d["points"]),
+                },
+                {
+                    "name": "curve",
+                    "kind": "line",
+                    "color": C["curve"],
+                    "width": 2.5,
+                    "z": 3,
+                    "at": _const(d["samples"]),
+                },
+                {
+                    "name": "control points",
+                    "kind": "markers",
+                    "color": C["points"],
+                    "size": 5,
+                    "z": 5,
+                    "at": _const(d["points"]),
+                },
+                {
+                    "name": "c(1/2)",
+                    "kind": "markers",
+                    "color": C["cursor"],
+                    "edge": "#000",
+                    "size": 5,
+                    "z": 6,
+                    "at": _const(d["shoulder"][None]),
+                },
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "at": _const(d["points"]),
+                    "text": ["P₀ (w = 1)", f"P₁ (w = {shown})", "P₂ (w = 1)"],
+                },
+            ],
+            "legend": [
+                {"label": "unit circle", "color": "#555555", "dash": True},
+                {"label": "c(1/2)", "color": C["cursor"], "kind": "ring"},
+            ],
+        }
+
+    def readouts(self, points, params):
+        theta = params["theta"]
+        d = self._arrays(params)
+        w = d["w"]
+        error = float(np.abs(np.hypot(*d["samples"].T) - 1.0).max())
         cos_half = math.cos(theta / 2.0)
         if w == 0.0:
             kind = "the chord (w = 0)"
@@ -1497,26 +1541,18 @@ class RationalArcExplorer(Explorer):
             kind = "the circle's arc (w = cos(θ/2))"
         else:
             kind = "an ellipse's arc" if w < 1 else "a parabola" if w == 1 else "a hyperbola's arc"
-        readouts = {
-            "θ (degrees)": math.degrees(theta),
-            "w": w,
+        return {
+            "θ (degrees)": f"{math.degrees(theta):.1f}°",
+            "w": "∞" if math.isinf(w) else w,
             "cos(θ/2)": cos_half,
             "max radial error | |c(t)| − 1 |": error,
             "the curve is": kind,
         }
-        data = {"samples": samples, "points": points, "shoulder": shoulder}
-        return Frame(curve, data, extent_of(points, samples, [[-1, -1], [1, 1]]), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        set_line(self.drawings["curve"].items[0], d["samples"])
-        self.drawings["points"].update(d["points"])
-        self.drawings["shoulder"].update(d["shoulder"])
-        w = frame.readouts["w"]
-        shown = "∞" if math.isinf(w) else format_value(w)
-        self.drawings["labels"].update(
-            d["points"], ["$P_0$ (w = 1)", f"$P_1$ (w = {shown})", "$P_2$ (w = 1)"]
-        )
+    @property
+    def samples(self) -> np.ndarray:
+        """The curve drawn now (or the control polygon, at ``w = ∞``)."""
+        return self._arrays(self.params)["samples"]
 
 
 def weight_params(weight) -> dict:
