@@ -1,9 +1,10 @@
 """The lessons' live figures in JupyterLab in Chromium: what the page drew is the core's.
 
-For every figure of every lesson in ``LIVE_LESSONS``: after mouse drags, keyboard moves and slider steps, the
-arrays the page drew equal the kernel's layers at the kernel's state to 1e-12 (relative),
-and the kernel ends with the page's points; every pointer event of a drag is drawn; the
-keyboard selects and moves points, Esc hands the keys back, a mouse drag takes no focus.
+For every figure of every lesson in ``LIVE_LESSONS``: after mouse drags, keyboard moves and
+slider steps (where a figure has points to drag, sliders), the arrays the page drew equal
+the kernel's layers at the kernel's state to 1e-12 (relative), and the kernel ends with
+the page's points; every pointer event of a drag is drawn; the keyboard selects and moves
+points, Esc hands the keys back, a mouse drag takes no focus.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 pytestmark = pytest.mark.browser
 
 #: the lessons whose figures are all live (drawn in the page)
-LIVE_LESSONS = ["04_cardinal"]
+LIVE_LESSONS = ["04_cardinal", "06_c2_splines"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
@@ -76,8 +77,13 @@ def _agree(page, kernel, i: int) -> None:
     expected = kernel.value(f"drawn(FIGURES[{i}])")
     np.testing.assert_array_equal(drawn["points"], expected["points"])  # the page's points
     scale = max(1.0, float(np.abs(expected["points"]).max()))
+    # the layers of what changed are compared with the drag's start, which only the page holds
+    changed = kernel.value(
+        f"[l['name'] for l in FIGURES[{i}].current_scene['layers']"
+        " if l['at'].get('op') == 'changed']"
+    )
     for name, layer in expected["layers"].items():
-        if name == "changed":  # compared with the drag's start, which only the page holds
+        if name in changed:
             continue
         for key, values in layer.items():
             np.testing.assert_allclose(
@@ -103,37 +109,9 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
             n = len(page.evaluate(DRAWN, i)["points"]) // 2
             fixed = set(kernel.value(f"list(FIGURES[{i}].current_scene['fixed'])"))
             free = [j for j in range(n) if j not in fixed]
-            # a continuous drag of 30 pointer steps: every one is drawn
-            j = int(rng.choice(free))
-            start = page.evaluate(WHERE, [i, j])
-            frames = page.evaluate(DRAWN, i)["frames"]
-            page.mouse.move(*start)
-            page.mouse.down()
-            for s in range(1, 31):
-                page.mouse.move(start[0] + 2 * s, start[1] - 1.5 * s)
-            page.mouse.up()
-            drawn = page.evaluate(DRAWN, i)
-            assert drawn["frames"] - frames >= 30, f"figure {i}: not every step was drawn"
-            assert page.evaluate(
-                f"(i) => document.activeElement !== {FIGURES}[i].panels[0].canvas", i
-            ), "a mouse drag took the focus (Space and Esc would not reach the slideshow)"
-            _agree(page, kernel, i)
-            # the keyboard: Tab to the figure, ] picks the next point, the arrows move it
-            canvas = page.locator(".splinelab-live").nth(i).locator("canvas[tabindex]")
-            canvas.focus()
-            before = page.evaluate(DRAWN, i)["points"]
-            page.keyboard.press("]")
-            page.keyboard.press("ArrowRight")
-            page.keyboard.press("Shift+ArrowUp")
-            after = page.evaluate(DRAWN, i)["points"]
-            assert sum(a != b for a, b in zip(before, after)) == 2, (
-                f"figure {i}: the keys moved no point, or more than one"
-            )
-            label = canvas.get_attribute("aria-activedescendant")
-            assert label, "no point is selected for a screen reader"
-            assert page.locator(f"#{label}").text_content().startswith("P")
-            page.keyboard.press("Escape")
-            assert page.evaluate("() => document.activeElement?.tagName") != "CANVAS"
+            draggable = page.evaluate(f"(i) => {FIGURES}[i].panels.some(p => p.draggable)", i)
+            if free and draggable:
+                _drag_and_keys(page, kernel, i, free, rng)
             # a slider step, by the keyboard
             sliders = page.locator(".splinelab-live").nth(i).locator("input[type=range]")
             if sliders.count():
@@ -144,3 +122,38 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
         assert status == [""] * count, json.dumps(status)
     finally:
         kernel.close()
+
+
+def _drag_and_keys(page, kernel, i: int, free: list, rng) -> None:
+    """A mouse drag of a free point of figure ``i``, then the keyboard moves one."""
+    # a continuous drag of 30 pointer steps: every one is drawn
+    j = int(rng.choice(free))
+    start = page.evaluate(WHERE, [i, j])
+    frames = page.evaluate(DRAWN, i)["frames"]
+    page.mouse.move(*start)
+    page.mouse.down()
+    for s in range(1, 31):
+        page.mouse.move(start[0] + 2 * s, start[1] - 1.5 * s)
+    page.mouse.up()
+    drawn = page.evaluate(DRAWN, i)
+    assert drawn["frames"] - frames >= 30, f"figure {i}: not every step was drawn"
+    assert page.evaluate(f"(i) => document.activeElement !== {FIGURES}[i].panels[0].canvas", i), (
+        "a mouse drag took the focus (Space and Esc would not reach the slideshow)"
+    )
+    _agree(page, kernel, i)
+    # the keyboard: Tab to the figure, ] picks the next point, the arrows move it
+    canvas = page.locator(".splinelab-live").nth(i).locator("canvas[tabindex]").first
+    canvas.focus()
+    before = page.evaluate(DRAWN, i)["points"]
+    page.keyboard.press("]")
+    page.keyboard.press("ArrowRight")
+    page.keyboard.press("Shift+ArrowUp")
+    after = page.evaluate(DRAWN, i)["points"]
+    assert sum(a != b for a, b in zip(before, after)) == 2, (
+        f"figure {i}: the keys moved no point, or more than one"
+    )
+    label = canvas.get_attribute("aria-activedescendant")
+    assert label, "no point is selected for a screen reader"
+    assert page.locator(f"#{label}").text_content().startswith("P")
+    page.keyboard.press("Escape")
+    assert page.evaluate("() => document.activeElement?.tagName") != "CANVAS"
