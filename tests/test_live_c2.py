@@ -504,3 +504,35 @@ def test_the_lesson_module_uses_no_private_name_of_the_base():
     assert len(live) >= 6
     used = {name for c in live for name in re.findall(r"self\.(_\w+)", inspect.getsource(c))}
     assert not used & base, sorted(used & base)
+
+
+def test_the_page_names_the_cascade_points_as_the_kernel_does():
+    """``text_by`` labels (the names of de Boor's points change with the span of t): the
+    page's ``labelTexts`` (scene.js, under Node.js) picks the kernel's ``label_texts``."""
+    import shutil
+    import subprocess
+    import tempfile
+    from pathlib import Path
+
+    from live_helpers import SCENE_JS, node
+
+    figure = c2.explore_de_boor(random_points(9), degree=3)
+    layer = next(x for x in figure.current_scene["layers"] if x["name"] == "cascade labels")
+    ts = [0.0, 0.1, 0.16, 1 / 6, 0.3, 0.4, 0.6, 0.75, 0.9, 0.99, 1.0]
+    folder = Path(tempfile.mkdtemp(prefix="splinelab-labels-"))
+    module = folder / "scene.mjs"
+    shutil.copy(SCENE_JS, module)
+    script = (
+        "import(require('url').pathToFileURL(process.argv[1]).href).then((s) => "
+        "process.stdout.write(JSON.stringify(JSON.parse(process.argv[2]).map((t) => "
+        "s.labelTexts(JSON.parse(process.argv[3]), {t})))))"
+    )
+    result = subprocess.run(
+        [node(), "-e", script, str(module), json.dumps(ts), json.dumps(layer["text_by"])],
+        capture_output=True, text=True, timeout=60, check=True,
+    )  # fmt: skip
+    shutil.rmtree(folder, ignore_errors=True)
+    page = json.loads(result.stdout)
+    kernel = [label_texts(layer, {**figure.params, "t": t}) for t in ts]
+    assert page == kernel
+    assert len({tuple(names) for names in kernel}) == 6  # every span of the curve
