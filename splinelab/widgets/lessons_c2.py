@@ -75,10 +75,6 @@ WAVE = np.array(
 CONTROL = np.array(
     [[0, 0], [1, 2], [2.5, 2.6], [3.5, 0.4], [5, 0.2], [6, 2.2], [7.5, 1.4]], dtype=float
 )
-#: What counts as "moved": more than this share of the figure's size (the rounding of a
-#: solve is about 1e-15 of it; a real move is many orders above).
-MOVED = 1e-9
-
 #: Colours that stay apart for up to ten indices (basis functions, segments).
 INDEX_COLORS = (
     PALETTE["blue"],
