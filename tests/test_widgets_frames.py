@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from PIL import Image
 
-from splinelab.widgets import explore_linear, lessons_c2
+from splinelab.widgets import explore_linear
 from splinelab.widgets._canvas import diff_region, encode_png
 from splinelab.widgets._layout import FIT_SCRIPT, FRAME_PX, MIN_HEIGHT, fit_size, layout_key
 from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer
@@ -467,7 +467,6 @@ SETTLED = [
     "explore_continuity",
     "explore_runge",
     "explore_tangents",
-    *(name for name in lessons_c2.__all__ if name.startswith("explore_")),
 ]
 
 

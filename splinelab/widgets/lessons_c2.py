@@ -6,6 +6,12 @@ Bézier segments of a uniform B-spline, Kochanek–Bartels' tension, continuity 
 the rational quadratic that draws an exact circle arc. Every number comes from the core
 (:mod:`splinelab.cubic_spline`, :mod:`splinelab.bspline`, :mod:`splinelab.kochanek_bartels`,
 :mod:`splinelab.rational`); these classes only draw it.
+
+Each is a :class:`~splinelab.widgets.live.LiveFigure`, drawn in the page: the curves
+reach it as linear maps of the points (Kochanek–Bartels' as one map per product of T, C
+and B; de Boor's cascade as curves of ``t``; the basis as the core's values at every
+step of ``t``), so drags and those sliders are drawn at once; what changes the maps
+(ends, degree, knots, the arc's ``θ`` and weight) comes from the kernel.
 """
 
 from __future__ import annotations
@@ -14,34 +20,30 @@ import math
 import numbers
 from html import escape
 
-import ipywidgets
-import matplotlib as mpl
 import numpy as np
-from matplotlib.collections import LineCollection
-from matplotlib.lines import Line2D
 
-from .. import plotting
 from .._validation import as_int, as_points, as_real
 from ..bezier import BezierCurve
 from ..bspline import BSpline, bspline_basis, bspline_knots
 from ..cardinal import ENDS, CardinalSpline
 from ..cubic_spline import CubicSpline
 from ..kochanek_bartels import KochanekBartels
-from ..plotting import COLORS, PALETTE, extent_of, set_line, style_params
+from ..plotting import COLORS, PALETTE, extent_of
+from ..polynomial import vandermonde
 from ..rational import RationalBezierCurve
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Explorer, Frame, format_value
+from ._explorer import format_value
 from ._html import readout_name_html
-from ._labels import PlacedLabels
-from ._lessons_base import (
-    SAMPLES,
-    ArtistGroup,
-    draw_segments,
-    moved_mask,
-    moved_segments,
-    place_beside,
-    plain_line,
+from .live import (
+    Button,
+    LiveFigure,
+    curve_map,
+    format_readout,
+    linear_map,
+    multilinear_curve_map,
+    multilinear_map,
 )
+from .live._scene import encode
 
 __all__ = [
     "TrilemmaExplorer",
@@ -73,10 +75,6 @@ WAVE = np.array(
 CONTROL = np.array(
     [[0, 0], [1, 2], [2.5, 2.6], [3.5, 0.4], [5, 0.2], [6, 2.2], [7.5, 1.4]], dtype=float
 )
-#: What counts as "moved": more than this share of the figure's size (the rounding of a
-#: solve is about 1e-15 of it; a real move is many orders above).
-MOVED = 1e-9
-
 #: Colours that stay apart for up to ten indices (basis functions, segments).
 INDEX_COLORS = (
     PALETTE["blue"],
@@ -90,17 +88,6 @@ INDEX_COLORS = (
     "#7F7F7F",
     "#BCBD22",
 )
-
-
-def _in_style(explorer):
-    """The explorer's style, for an artist made after the figure (a new legend)."""
-    return mpl.rc_context(style_params(explorer.style) if explorer.style else {})
-
-
-def _placed_labels(ax) -> PlacedLabels:
-    """Labels that keep the figure's style: they are made when the figure is drawn, so
-    their size is fixed now, while the style is in force (0.83 of the text, "small")."""
-    return PlacedLabels(ax, fontsize=0.83 * float(mpl.rcParams["font.size"]))
 
 
 def index_color(i: int) -> str:
@@ -135,23 +122,54 @@ def chord_tangents(points) -> np.ndarray:
     return (p.shape[0] - 1) * np.array([p[1] - p[0], p[-1] - p[-2]])
 
 
-class _DragBaseline:
-    """The samples of the state before the last change of the points (a drag counts
-    once, from its first motion to its release), to measure what moved."""
+C = COLORS
+#: Samples of a whole curve (shared by its segments).
+LIVE_SAMPLES = 256
+#: The colours of the levels of a cascade (as lesson 03's de Casteljau figure).
+LEVEL_COLORS = COLORS["levels"]
 
-    def __init__(self):
-        self.start = None
 
-    def before(self, explorer, key: str):
-        previous = getattr(explorer, "_frame", None)
-        if previous is None:
-            return None
-        if explorer.dragging:
-            if self.start is None:
-                self.start = previous.data[key]
-            return self.start
-        self.start = None
-        return previous.data[key]
+def _subscript(i: int) -> str:
+    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+def _superscript(i: int) -> str:
+    return str(i).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹"))
+
+
+def _per_segment(segments: int) -> int:
+    return max(1, -(-LIVE_SAMPLES // segments))
+
+
+def _points_layer(closed: bool = False, panel: int = 0) -> dict:
+    return {
+        "name": f"polygon {panel}", "kind": "line", "at": {"op": "points"}, "panel": panel,
+        "color": C["polygon"], "width": 1.2, "dash": [5, 4], "closed": closed, "z": 1,
+    }  # fmt: skip
+
+
+def _curve_layer(curve: str, segments: int, panel: int = 0, **style) -> dict:
+    layer = {
+        "name": f"curve {curve}", "kind": "line", "panel": panel, "color": C["curve"],
+        "width": 2.5, "z": 3,
+        "at": {"op": "sample", "curve": curve, "per": _per_segment(segments)},
+    }  # fmt: skip
+    layer.update(style)
+    return layer
+
+
+def _rounded(value, scale: float) -> np.ndarray:
+    """``value`` with its rounding noise (at most ``1e-12 · scale``) shown as 0."""
+    value = np.asarray(value, dtype=float)
+    return np.where(np.abs(value) <= 1e-12 * scale, 0.0, value) + 0.0
+
+
+def _comb_layer(curve: str, panel: int = 0) -> dict:
+    return {
+        "name": f"comb {curve}", "kind": "line", "group": 2, "when": "comb", "panel": panel,
+        "color": C["comb"], "width": 0.8, "z": 0,
+        "at": {"op": "comb", "curve": curve, "count": 121, "part": "teeth"},
+    }  # fmt: skip
 
 
 # --------------------------------------------------------------------------- 1. trilemma
@@ -174,132 +192,80 @@ def trilemma_curves(points) -> list:
     ]
 
 
-class TrilemmaExplorer(Explorer):
+class TrilemmaExplorer(LiveFigure):
     """Lesson 06 §1: a cubic spline cannot interpolate, be C² and be local at once.
 
     Three panels, the same points in each (drag a point in any of them: it moves in all
     three): Catmull-Rom, the natural cubic spline and the uniform cubic B-spline (the
-    points are its control points), each with its curvature comb (one scale for all
-    three, so the combs compare) and, lit, the part of the curve that moved in the last
-    drag. The readouts give each curve's moved share: the share of its samples (at least
-    256, equal steps of ``t`` in every segment) that moved by more than ``1e-9`` of the
-    figure's size. An interpolating curve's samples at the points it passes through that
-    did not move stay where they are: the natural spline's share is just under 1.
+    points are its control points), each with its curvature comb and, lit, the segments
+    that moved in the drag. The readouts count each curve's segments that moved: a
+    segment counts if its coefficients changed by more than ``1e-12`` of their size.
     """
 
     parameters = (Toggle("comb", True, "curvature comb"),)
+    page_parameters = ("comb",)
     min_points = 5
     max_points = 16
-    figsize = (10.0, 3.6)
 
-    def __init__(self, points, **kwargs):
-        self._baseline = _DragBaseline()
-        super().__init__(points, **kwargs)
-
-    def drag_axes(self):
-        return tuple(self.figure.axes[:3])
-
-    def build(self, figure):
-        axes = figure.subplots(1, 3, sharex=True, sharey=True)
-        self.drawings = {}
-        for i, (ax, (name, properties)) in enumerate(zip(axes, TRILEMMA, strict=True)):
-            # at most 15 pt: three titles side by side on the projector too
-            size = min(float(mpl.rcParams["font.size"]), 15.0)
-            ax.set_title(f"{name}\n{properties}", fontsize=size)
-            moved = draw_segments(ax, COLORS["highlight"], linewidths=8.0, alpha=0.4, zorder=2)
-            teeth = LineCollection([], colors=COLORS["comb"], linewidths=0.8, zorder=1)
-            ax.add_collection(teeth, autolim=False)
-            self.drawings[f"comb {i}"] = ArtistGroup(
-                teeth, plain_line(ax, "-", color=COLORS["comb"], lw=1.0, zorder=1)
-            )
-            self.drawings[f"moved {i}"] = ArtistGroup(moved)
-            self.drawings[f"curve {i}"] = ArtistGroup(
-                plain_line(ax, "-", color=COLORS["curve"], lw=plotting.line_width(), zorder=3)
-            )
-            self.drawings[f"points {i}"] = plotting.draw_control_polygon(
-                ax, self._points, polygon=(i == 2)
-            )
-            self.drawings[f"share {i}"] = ArtistGroup(
-                ax.text(
-                    0.02, 0.03, "", transform=ax.transAxes, fontsize="small", zorder=9,
-                    bbox={"facecolor": "white", "alpha": 0.8, "edgecolor": "none", "pad": 1.5},
-                )
-            )  # fmt: skip
-
-    def compute(self, points, params):
-        curves = trilemma_curves(points)
-        samples = [plotting.sample_curve(c, SAMPLES)[1] for c in curves]
-        size = _size(points, *samples)
-        previous = getattr(self, "_frame", None)
-        before = self._baseline.before(self, "samples")
-        unchanged = previous is not None and np.array_equal(points, previous.points)
-        if unchanged and not self.dragging:  # a toggle: the last drag's shares stay
-            masks = previous.data["masks"]
-        elif before is None or any(
-            b.shape != s.shape for b, s in zip(before, samples, strict=True)
-        ):
-            masks = [None, None, None]  # the first state, or a point added or removed
-        else:
-            masks = [moved_mask(s, b, MOVED * size) for s, b in zip(samples, before, strict=True)]
-        combs = [plotting.curvature_comb(c, 121, scale=1.0) for c in curves]  # tips - base = κ
-        largest = max(float(np.hypot(*(tips - base).T).max()) for base, tips in combs)
-        scale = 0.15 * size / largest if largest > 0 else 0.0  # one scale: the combs compare
-        combs = [(base, base + scale * (tips - base)) for base, tips in combs]
-        readouts = {}
-        for (name, _), mask in zip(TRILEMMA, masks, strict=True):
-            readouts[f"{name}: share moved"] = (
-                float(mask.mean()) if mask is not None else "– (no drag yet)"
-            )
-        readouts["share moved counts"] = (
-            f"each curve's samples ({', '.join(str(len(s)) for s in samples)}: equal steps of t "
-            f"in every segment) that moved by more than {MOVED:g} of the figure's size in "
-            "the last drag"
+    def scene(self, n, params):
+        curves, layers, readouts, panels = {}, [], [], []
+        makers = (
+            lambda p: CardinalSpline(p, 0.5, "duplicate"),
+            lambda p: CubicSpline(p),
+            lambda p: BSpline(p, 3, bspline_knots(p.shape[0], 3, "uniform")),
         )
-        data = {"points": points, "samples": samples, "masks": masks, "combs": combs}
-        shown = [tips for _, tips in combs] if params["comb"] else []
-        return Frame(curves[1], data, extent_of(points, *samples, *shown), readouts)
+        for i, ((name, properties), make) in enumerate(zip(TRILEMMA, makers, strict=True)):
+            key = f"c{i}"
+            curves[key] = curve_map(make, n)
+            S = curves[key]["S"]
+            per = _per_segment(S)
+            panels.append({"title": f"{name}: {properties}", "aria": name})
+            layers += [
+                _comb_layer(key, i),
+                {
+                    "name": f"moved {i}",
+                    "kind": "line",
+                    "group": per + 1,
+                    "panel": i,
+                    "color": C["highlight"],
+                    "width": 8,
+                    "alpha": 0.4,
+                    "z": 2,
+                    "extent": False,
+                    "at": {"op": "changed", "curve": key, "per": per, "rtol": 1e-12},
+                },
+                _curve_layer(key, S, panel=i),
+            ]
+            if i == 2:
+                layers.append(_points_layer(panel=i))
+            readouts.append({"name": f"{name}: segments moved", "changed_of": key, "as": "count"})
+        return {
+            "panels": panels,
+            "cols": 3,
+            "aspect": 0.9,
+            "shared": True,
+            "points_in_every_panel": True,
+            "drag_panels": [0, 1, 2],
+            "curves": curves,
+            "layers": layers,
+            "readouts": readouts,
+        }
 
-    def apply(self, frame):
-        if not self.dragging:
-            self._baseline.start = None  # the next drag is measured from where it starts
-        d = frame.data
-        for i, name in enumerate(name for name, _ in TRILEMMA):
-            teeth, envelope = self.drawings[f"comb {i}"].items
-            base, tips = d["combs"][i]
-            teeth.set_segments(np.stack([base, tips], axis=1))
-            set_line(envelope, tips)
-            for artist in (teeth, envelope):
-                artist.set_visible(frame.params["comb"])
-            set_line(self.drawings[f"curve {i}"].items[0], d["samples"][i])
-            self.drawings[f"points {i}"].update(d["points"])
-            mask = d["masks"][i]
-            (moved,) = self.drawings[f"moved {i}"].items
-            moved.set_segments([] if mask is None else moved_segments(d["samples"][i], mask))
-            share = frame.readouts[f"{name}: share moved"]
-            (text,) = self.drawings[f"share {i}"].items
-            text.set_text(
-                "drag a point" if isinstance(share, str) else f"moved: {100 * share:.0f} %"
-            )
+    def readouts(self, points, params):
+        return {
+            f"{name}: segments": curve.n_segments
+            for (name, _), curve in zip(TRILEMMA, trilemma_curves(points), strict=True)
+        }
 
     @property
     def curves(self) -> list:
         """Catmull-Rom, the natural spline and the uniform cubic B-spline drawn now."""
-        return trilemma_curves(self._points)
-
-    @property
-    def moved_shares(self) -> dict:
-        """Each curve's share of samples moved in the last drag (None before any)."""
-        return {
-            name: (None if isinstance(v, str) else v)
-            for (name, _), v in zip(
-                TRILEMMA, (self.readouts[f"{n}: share moved"] for n, _ in TRILEMMA), strict=True
-            )
-        }
+        return trilemma_curves(self.points)
 
 
 def explore_trilemma(points=None, comb: bool = True, **options) -> TrilemmaExplorer:
     """Lesson 06 §1: drag a point in any panel; see which curve passes through it, which
-    is C² (the comb has no jumps) and which moves only nearby (the lit part).
+    is C² (the comb has no jumps) and which moves only nearby (the lit segments).
 
     ``points`` default to a wave of nine; at least five, at most sixteen.
     """
@@ -375,27 +341,19 @@ def system_html(system, ends: str) -> str:
     )
 
 
-class SplineSystemExplorer(Explorer):
+class SplineSystemExplorer(LiveFigure):
     """Lesson 06 §2: the natural spline's tridiagonal system, live.
 
-    Beside the figure (below it on a narrow screen) the system ``A m = rhs`` of
-    :meth:`CubicSpline.system`: one row per equation, the unknowns ``m_i`` (the tangents
-    at the points), the right-hand side and the solution; the end condition's rows are
-    highlighted (for ``ends="closed"``, the corners of the cyclic system). Drag a point:
-    the right-hand side changes, the matrix does not. The arrows are the solved tangents
-    ``m_i / 3`` (the Bézier handles).
+    Beside the figure the system ``A m = rhs`` of :meth:`CubicSpline.system`: one row per
+    equation, the unknowns ``m_i`` (the tangents at the points), the right-hand side and
+    the solution; the end condition's rows are highlighted (for ``ends="closed"``, the
+    corners of the cyclic system). Drag a point: the right-hand side changes, the matrix
+    does not. The arrows are the solved tangents ``m_i / 3`` (the Bézier handles).
     """
 
     parameters = (Choice("ends", SPLINE_ENDS, "natural", "ends"),)
     min_points = 3
     max_points = 9
-    figsize = (6.0, 4.2)
-
-    def __init__(self, points, **kwargs):
-        self.system = ipywidgets.HTML()  # apply() fills it, from the first frame on
-        self.system.add_class("splinelab-spline-system")
-        super().__init__(points, **kwargs)
-        place_beside(self, self.system)
 
     def minimum_points(self, params):
         return 4 if params["ends"] == "not-a-knot" else 3
@@ -403,50 +361,57 @@ class SplineSystemExplorer(Explorer):
     def needs(self, params):
         return f"SplineSystemExplorer with ends={params['ends']!r}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("C² spline: tangents from one system")
-        d = self._frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "tangents": plotting.draw_vectors(ax, d["knots"], d["tangents"], scale=1.0 / 3.0),
-            "labels": _placed_labels(ax),
+    def scene(self, n, params):
+        ends = params["ends"]
+        curve = curve_map(lambda p: cubic_spline(p, ends), n)
+        tangents = linear_map(lambda p: cubic_spline(p, ends).system().solve(), n)
+        return {
+            "panels": [{"title": "C² spline: tangents from one system", "aria": "the spline"}],
+            "aspect": 0.62,
+            "curves": {"c": curve},
+            "layers": [
+                _curve_layer("c", curve["S"]),
+                {
+                    "name": "tangents",
+                    "kind": "arrows",
+                    "from": {"op": "points"},
+                    "at": tangents,
+                    "scale": 1 / 3,
+                    "color": C["tangent"],
+                    "width": 1.8,
+                    "z": 4,
+                },
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "at": {"op": "points"},
+                    "text": [f"P{_subscript(i)}" for i in range(n)],
+                },
+            ],
         }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (self.drawings["curve"].line,)
 
-    def compute(self, points, params):
-        curve = cubic_spline(points, params["ends"])
-        system = curve.system()
-        _, samples = plotting.sample_curve(curve, SAMPLES)
+    def readouts(self, points, params):
+        system = cubic_spline(points, params["ends"]).system()
         m = system.solve()
-        readouts = {
+        return {
             "unknowns": system.size,
             "first row": system.first_row if not system.cyclic else system.inner_rows,
             "last row": system.last_row if not system.cyclic else system.inner_rows,
             "max |A m - rhs|": float(np.abs(system.matrix() @ m - system.rhs).max()),
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": points,
-            "tangents": m,
-            "matrix": system.matrix(),
-            "rhs": np.asarray(system.rhs),
-        }
-        tips = points + m / 3.0
-        return Frame(curve, data, extent_of(points, samples, tips), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["tangents"].update(d["knots"], d["tangents"])
-        self.drawings["labels"].update(
-            d["points"], [f"$P_{{{i}}}$" for i in range(len(d["points"]))]
-        )
-        self.system.value = system_html(frame.curve.system(), frame.params["ends"])
+    def side(self, points, params):
+        return system_html(cubic_spline(points, params["ends"]).system(), params["ends"])
+
+    @property
+    def curve(self) -> CubicSpline:
+        """The spline drawn, from the core."""
+        return cubic_spline(self.points, self.params["ends"])
+
+    @property
+    def system(self):
+        """The spline's system ``A m = rhs`` (:meth:`CubicSpline.system`)."""
+        return self.curve.system()
 
 
 def explore_spline_system(points=None, ends: str = "natural", **options) -> SplineSystemExplorer:
@@ -459,22 +424,32 @@ def explore_spline_system(points=None, ends: str = "natural", **options) -> Spli
 
 
 # --------------------------------------------------------------------------- 3. end conditions
-#: The curves of :class:`EndConditionsExplorer`: (parameter, ends, label, colour, style).
+#: The curves of :class:`EndConditionsExplorer`: (parameter, ends, label, colour, dashed).
 END_CURVES = (
-    ("natural", "natural", "natural: c'' = 0 at the ends", PALETTE["blue"], "-"),
-    ("clamped", "clamped", "clamped: c' given (arrows)", PALETTE["reddish_purple"], "-"),
+    ("natural", "natural", "natural: c″ = 0 at the ends", PALETTE["blue"], False),
+    ("clamped", "clamped", "clamped: c′ given (arrows)", PALETTE["reddish_purple"], False),
     (
         "not_a_knot",
         "not-a-knot",
-        "not-a-knot: c''' continuous at P₁, Pₙ₋₂",
+        "not-a-knot: c‴ continuous at P₁, Pₙ₋₂",
         PALETTE["bluish_green"],
-        "-",
+        False,
     ),
-    ("closed", "closed", "closed: C² at P₀ too", PALETTE["orange"], "--"),
+    ("closed", "closed", "closed: C² at P₀ too", PALETTE["orange"], True),
 )
 
 
-class EndConditionsExplorer(Explorer):
+def _end_curve(ends: str):
+    """``make(points, tangent)``: one curve of :class:`EndConditionsExplorer` (the clamped
+    one's end tangents are ``tangent`` times the end chords: linear in it)."""
+    if ends == "clamped":
+        return lambda p, tangent: CubicSpline(p, "clamped", tangent * chord_tangents(p))
+    if ends == "closed":
+        return lambda p, tangent: CubicSpline(p, closed=True)
+    return lambda p, tangent: CubicSpline(p, ends)
+
+
+class EndConditionsExplorer(LiveFigure):
     """Lesson 06 §3: the four ways to close the system, on the same points (drag them).
 
     Natural (``c'' = 0`` at both ends), clamped (the end tangents given: the arrows,
@@ -490,37 +465,47 @@ class EndConditionsExplorer(Explorer):
         Toggle("closed", True, "closed"),
         Slider("tangent", 0.0, 3.0, 0.1, 1.0, "clamped ×"),
     )
+    page_parameters = ("natural", "clamped", "not_a_knot", "closed", "tangent")
     min_points = 4
     max_points = 16
-    figsize = (9.0, 4.3)
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("end conditions on the same points")
-        d = self._frame.data
-        self.drawings = {}
-        for (name, _, label, color, style), samples in zip(END_CURVES, d["samples"], strict=True):
-            line = plain_line(
-                ax, style, color=color, lw=plotting.line_width(), label=label, zorder=3
+    def scene(self, n, params):
+        curves, layers = {}, []
+        for name, ends, _, color, dashed in END_CURVES:
+            curves[name] = curve_map(
+                lambda p, tangent, ends=ends: _end_curve(ends)(p, tangent), n, {"tangent": 0.7}
             )
-            set_line(line, samples)
-            self.drawings[name] = ArtistGroup(line)
-        self.drawings["tangents"] = plotting.draw_vectors(
-            ax, d["ends"], d["end tangents"], scale=1.0 / 3.0, color=PALETTE["reddish_purple"]
-        )
-        self.drawings["points"] = plotting.draw_control_polygon(ax, self._points, polygon=False)
-        plotting.legend_below(figure, ncols=2)
+            layer = _curve_layer(name, curves[name]["S"], color=color, when=name)
+            if dashed:
+                layer["dash"] = [7, 4]
+            layers.append(layer)
+        S = n - 1
+        layers.append({
+            "name": "tangents", "kind": "arrows", "when": "clamped", "z": 4, "width": 1.8,
+            "from": linear_map(lambda p: p[[0, -1]], n), "scale": 1 / 3,
+            "at": linear_map(
+                lambda p, tangent: tangent * chord_tangents(p) / S, n, {"tangent": 0.7}
+            ),
+            "color": PALETTE["reddish_purple"],
+        })  # fmt: skip
+        return {
+            "panels": [{"title": "end conditions on the same points", "aria": "end conditions"}],
+            "aspect": 0.5,
+            "curves": curves,
+            "layers": layers,
+            "legend": [
+                {"label": label, "color": color, "dash": dashed}
+                for _, _, label, color, dashed in END_CURVES
+            ],
+            "readouts": [{"name": "clamped ×", "param": "tangent"}],
+        }
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         tangents = params["tangent"] * chord_tangents(points)
-        curves = [
-            CubicSpline(points),
-            CubicSpline(points, "clamped", tangents),
-            CubicSpline(points, "not-a-knot"),
-            CubicSpline(points, closed=True),
-        ]
-        samples = [plotting.sample_curve(c, SAMPLES)[1] for c in curves]
-        natural, clamped, knot, closed = curves
+        natural = CubicSpline(points)
+        clamped = CubicSpline(points, "clamped", tangents)
+        knot = CubicSpline(points, "not-a-knot")
+        closed = CubicSpline(points, closed=True)
 
         def jump(curve, i, order):  # c^(order) across the join at the end of segment i
             return curve.segment(i + 1).derivative(0.0, order) - curve.segment(i).derivative(
@@ -528,30 +513,23 @@ class EndConditionsExplorer(Explorer):
             )
 
         s = clamped.n_segments
-        readouts = {
-            "natural: c''(0), c''(1)": natural.derivative([0.0, 1.0], 2),
-            "clamped: c'(0), c'(1)": clamped.derivative([0.0, 1.0]),
-            "clamped: given T_0, T_1": tangents,
-            "not-a-knot: jump of c''' at P_1, P_n-2 (per u)": np.array(
-                [jump(knot, 0, 3), jump(knot, s - 2, 3)]
+        size = _size(points)  # rounding noise of a derivative of order r: 1e-12 size S^r
+        return {
+            "natural: c″(0), c″(1)": _rounded(natural.derivative([0.0, 1.0], 2), size * s**2),
+            "clamped: c′(0), c′(1)": _rounded(clamped.derivative([0.0, 1.0]), size * s),
+            "clamped: given T₀, T₁": tangents,
+            "not-a-knot: jump of c‴ at P₁, Pₙ₋₂ (per u)": _rounded(
+                np.array([jump(knot, 0, 3), jump(knot, s - 2, 3)]), size
             ),
-            "closed: c''(1) - c''(0)": closed.derivative(1.0, 2) - closed.derivative(0.0, 2),
+            "closed: c″(1) − c″(0)": _rounded(
+                closed.derivative(1.0, 2) - closed.derivative(0.0, 2), size * (s + 1) ** 2
+            ),
         }
-        shown = [x for (name, *_), x in zip(END_CURVES, samples, strict=True) if params[name]]
-        ends = points[[0, -1]]
-        data = {"points": points, "samples": samples, "ends": ends, "end tangents": tangents / s}
-        extent = extent_of(points, *shown, ends + tangents / s / 3.0)
-        return Frame(natural, data, extent, readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        for (name, *_), samples in zip(END_CURVES, d["samples"], strict=True):
-            (line,) = self.drawings[name].items
-            set_line(line, samples)
-            line.set_visible(frame.params[name])
-        self.drawings["tangents"].update(d["ends"], d["end tangents"])
-        self.drawings["tangents"].quiver.set_visible(frame.params["clamped"])
-        self.drawings["points"].update(d["points"])
+    @property
+    def curves(self) -> list:
+        """Natural, clamped, not-a-knot and closed, as drawn now (from the core)."""
+        return [_end_curve(ends)(self.points, self.params["tangent"]) for _, ends, *_ in END_CURVES]
 
 
 def explore_end_conditions(points=None, tangent: float = 1.0, **options) -> EndConditionsExplorer:
@@ -573,7 +551,37 @@ def _knot_vector(knots, n: int, degree: int, name: str = "knots") -> np.ndarray 
     return BSpline(np.zeros((n, 2)), degree, knots).knots.copy()  # the core checks it
 
 
-class DeBoorExplorer(Explorer):
+class _Pieces:
+    """A piecewise polynomial by its monomial coefficients ``(degree + 1, S, d)`` in each
+    of ``S`` equal segments of ``t`` (what :func:`curve_map` reads)."""
+
+    def __init__(self, coefficients):
+        self.coefficients = coefficients
+
+
+def cascade_pieces(spline: BSpline) -> list[list[_Pieces]]:
+    """de Boor's cascade as curves of ``t``: level ``r``, point ``k`` (``P_{j-p+r+k}^{(r)}``
+    in the span ``j`` of each segment) is a polynomial of degree ``r`` in each segment,
+    found by interpolating the core's :meth:`BSpline.de_boor` at ``p + 1`` nodes inside
+    it (exact: its degree is at most ``p``). Needs equal segments of ``t``."""
+    p, S = spline.degree, spline.n_segments
+    nodes = (1.0 - np.cos((np.arange(p + 1) + 0.5) * math.pi / (p + 1))) / 2.0  # in (0, 1)
+    V = vandermonde(nodes, p)
+    out = [[np.zeros((p + 1, S, spline.dimension)) for _ in range(p + 1 - r)] for r in range(p + 1)]
+    for s in range(S):
+        levels = spline.de_boor((s + nodes) / S)  # [(p + 1, p + 1 - r, d)]
+        for r, level in enumerate(levels):
+            for k in range(p + 1 - r):
+                out[r][k][:, s, :] = np.linalg.solve(V, level[:, k, :])
+    return [[_Pieces(c) for c in level] for level in out]
+
+
+def _equal_segments(spline: BSpline) -> bool:
+    S = spline.n_segments
+    return bool(np.abs(spline.breakpoints - np.arange(S + 1) / S).max() <= 1e-14)
+
+
+class DeBoorExplorer(LiveFigure):
     """Lesson 06 §4: de Boor's cascade, the B-spline's de Casteljau.
 
     ``t`` (or Play) moves the point; the ``p + 1`` control points that act in its knot
@@ -582,9 +590,13 @@ class DeBoorExplorer(Explorer):
     curve are its knots, where the segments meet. The readouts: the knot value ``u``,
     the span ``j`` (``u_j ≤ u < u_{j+1}``), which control points act, and ``c(t)`` both
     from the cascade and from the curve.
+
+    With equal segments (the default knots) the page draws every ``t``: each point of the
+    cascade is a curve of ``t`` the core hands over; with other knots the kernel does.
     """
 
     parameters = (_T, Toggle("levels", True, "de Boor levels"))
+    page_parameters = ("t", "levels")
     play_parameter = "t"
     min_points = 2
     max_points = 14
@@ -597,6 +609,8 @@ class DeBoorExplorer(Explorer):
         if self.knots is not None:  # as many control points as the knots have room for
             self.min_points = self.max_points = self.knots.shape[0] - self.degree - 1
             kwargs.setdefault("editable", False)
+            if not _equal_segments(BSpline(np.zeros((n, 2)), self.degree, self.knots)):
+                self.page_parameters = ("levels",)  # t moves unequal segments: the kernel
         super().__init__(points, **kwargs)
 
     def minimum_points(self, params):
@@ -605,88 +619,151 @@ class DeBoorExplorer(Explorer):
     def needs(self, params):
         return f"a B-spline of degree {self.degree}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title(f"de Boor's cascade, degree {self.degree}")
-        d = self._frame.data
-        self.drawings = {
-            "active": ArtistGroup(
-                plain_line(ax, "-", color=COLORS["highlight"], lw=7.0, alpha=0.35, zorder=1)
-            ),
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "knots": ArtistGroup(
-                plain_line(ax, "o", color="white", mec="black", ms=5, mew=1.0, zorder=4)
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "levels": plotting.draw_de_casteljau(ax, d["levels"]),
-            "labels": _placed_labels(ax),
+    def _spline(self, points) -> BSpline:
+        return BSpline(points, self.degree, self.knots)
+
+    def scene(self, n, params):
+        p = self.degree
+        spline = self._spline(np.eye(n))
+        S = spline.n_segments
+        curves = {"c": curve_map(self._spline, n) if "t" in self.page_parameters else None}
+        if "t" in self.page_parameters:
+            pieces = cascade_pieces(spline)
+            for r, level in enumerate(pieces):
+                for k, piece in enumerate(level):
+                    curves[f"L{r}.{k}"] = curve_map(lambda _p, piece=piece: piece, n)
+            level_of = [
+                {
+                    "op": "cat",
+                    "of": [
+                        {"op": "at", "curve": f"L{r}.{k}", "t": {"param": "t"}}
+                        for k in range(p + 1 - r)
+                    ],
+                }
+                for r in range(p + 1)
+            ]
+            samples = {"op": "sample", "curve": "c", "per": _per_segment(S)}
+        else:  # the kernel's t: every level a linear map of the points at that t
+            t = params["t"]
+            level_of = [
+                linear_map(lambda P, r=r: self._spline(P).de_boor(t)[r], n) for r in range(p + 1)
+            ]
+            grid = self._spline(np.eye(n)).sample_parameters(_per_segment(S))
+            samples = linear_map(lambda P: self._spline(P)(grid), n)
+            del curves["c"]
+        # which span t is in: the names of the cascade's points change with it
+        spans = [int(spline.span((s + 0.5) / S)) for s in range(S)]
+        texts = []
+        for j in spans:
+            names = ["c(t)"]
+            if (p * (p + 1)) // 2 + p + 1 <= self.max_point_labels:
+                for r in range(1, p):
+                    names += [
+                        f"P{_subscript(i)}⁽{_superscript(r)}⁾" for i in range(j - p + r, j + 1)
+                    ]
+            texts.append(names)
+        label_at = {"op": "cat", "of": [level_of[p], *level_of[1:p]]}
+        layers = [
+            {
+                "name": "active",
+                "kind": "line",
+                "at": level_of[0],
+                "color": C["highlight"],
+                "width": 7,
+                "alpha": 0.35,
+                "z": 1,
+            },
+            _points_layer(),
+            {
+                "name": "curve c",
+                "kind": "line",
+                "at": samples,
+                "color": C["curve"],
+                "width": 2.5,
+                "z": 3,
+            },
+            {
+                "name": "knots",
+                "kind": "markers",
+                "hollow": True,
+                "color": "#000",
+                "size": 4,
+                "z": 4,
+                "at": linear_map(lambda P: self._spline(P)(spline.breakpoints), n),
+            },
+        ]
+        for r in range(1, p):
+            layers.append({
+                "name": f"level {r}", "kind": "line", "at": level_of[r], "when": "levels",
+                "color": LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)], "width": 1.6, "z": 5,
+            })  # fmt: skip
+            layers.append({
+                "name": f"level {r} points", "kind": "markers", "at": level_of[r],
+                "when": "levels", "color": LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)],
+                "size": 4, "z": 5,
+            })  # fmt: skip
+        layers += [
+            {
+                "name": "c(t)",
+                "kind": "markers",
+                "at": level_of[p],
+                "color": C["cursor"],
+                "edge": "#000",
+                "size": 6,
+                "z": 7,
+                "extent": False,
+            },
+            {
+                "name": "point labels",
+                "kind": "labels",
+                "at": {"op": "points"},
+                "text": [f"P{_subscript(i)}" for i in range(n)],
+            },
+            {
+                "name": "cascade labels",
+                "kind": "labels",
+                "when": "levels",
+                "at": label_at,
+                "text_by": {"t": {"param": "t"}, "segments": S, "texts": texts},
+            },
+            {
+                "name": "c(t) label",
+                "kind": "labels",
+                "unless": True,
+                "when": "levels",
+                "at": level_of[p],
+                "text": ["c(t)"],
+            },
+        ]
+        return {
+            "panels": [{"title": f"de Boor's cascade, degree {p}", "aria": "de Boor's cascade"}],
+            "aspect": 0.55,
+            "curves": {k: v for k, v in curves.items() if v is not None},
+            "layers": layers,
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t) (de Boor)", "value": level_of[p]},
+            ],
         }
 
-    def compute(self, points, params):
-        spline = BSpline(points, self.degree, self.knots)
+    def readouts(self, points, params):
+        spline = self._spline(points)
         t, p = params["t"], self.degree
-        levels = spline.de_boor(t)
         j = spline.span(t)
         low, high = spline.domain
-        _, samples = plotting.sample_curve(spline, SAMPLES)
-        readouts = {
-            "t": t,
-            "u = u_p + t (u_n - u_p)": low + t * (high - low),
+        return {
+            "u = u_p + t (u_n − u_p)": low + t * (high - low),
             "knot span j": j,
             "u_j ≤ u < u_j+1": np.array([spline.knots[j], spline.knots[j + 1]]),
-            "control points acting": f"P_{j - p} … P_{j}",
-            "c(t) (de Boor)": levels[-1][0],
+            "control points acting": f"P{_subscript(j - p)} … P{_subscript(j)}",
             "c(t) (the curve)": spline(t),
             "knots": spline.knots,
         }
-        data = {
-            "samples": samples,
-            "points": points,
-            "levels": levels,
-            "active": points[j - p : j + 1],
-            "knots": spline(spline.breakpoints),
-            "span": j,
-        }
-        return Frame(spline, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d, p = frame.data, self.degree
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        set_line(self.drawings["active"].items[0], d["active"])
-        set_line(self.drawings["knots"].items[0], d["knots"])
-        levels = self.drawings["levels"]
-        levels.update(d["levels"])
-        shown = frame.params["levels"]
-        for line in levels.lines:
-            line.set_visible(shown)
-        j = d["span"]
-        positions, strings, priority = [d["levels"][-1][0]], ["$c(t)$"], [0.0]
-        positions += list(d["points"])
-        strings += [f"$P_{{{i}}}$" for i in range(len(d["points"]))]
-        priority += [1.0] * len(d["points"])
-        if shown and (p * (p + 1)) // 2 + p + 1 <= self.max_point_labels:
-            for r in range(1, p):
-                positions += list(d["levels"][r])
-                strings += [f"$P_{{{i}}}^{{({r})}}$" for i in range(j - p + r, j + 1)]
-                priority += [1.0 + r] * len(d["levels"][r])
-        labels = self.drawings["labels"]
-        labels.markers = (
-            self.drawings["points"].markers,
-            *(levels.lines if shown else ()),
-            levels.point,
-        )
-        labels.avoid = (self.drawings["curve"].line, self.drawings["points"].polygon)
-        labels.update(positions, strings, priority=priority, merge=[True] * len(strings))
-
-    def play_artists(self):
-        levels = self.drawings["levels"]
-        return [
-            *levels.lines,
-            levels.point,
-            self.drawings["labels"],
-            *self.drawings["active"].items,
-        ]
+    @property
+    def curve(self) -> BSpline:
+        """The B-spline drawn, from the core."""
+        return self._spline(self.points)
 
 
 def explore_de_boor(
@@ -708,34 +785,45 @@ def explore_de_boor(
 BASIS_SEGMENTS = 4
 
 
-class BasisExplorer(Explorer):
+class BasisExplorer(LiveFigure):
     """Lesson 06 §5: the B-spline basis ``N_{i,p}(u)``, with a cursor at ``t``.
 
-    Each ``N_{i,p}`` keeps its colour at every degree (legend beside). The dots on the
+    Each ``N_{i,p}`` keeps its colour at every degree (legend below). The dots on the
     cursor are ``N_{i,p}(u)``; the readouts give their sum (1 on the domain: the
     partition of unity) and which of them are non-zero (at most ``p + 1``: the span's).
-    The knots are the marks along the bottom, with their multiplicity. With the default
-    knots (clamped, uniform, four segments) every degree 1 … 5 works; with ``knots``
-    given, a degree that vector does not allow is refused in the status line.
+    The knots are the marks along the bottom (the figure's points, fixed), with their
+    multiplicity. With the default knots (clamped, uniform, four segments) every degree
+    1 … 5 works; with ``knots`` given, a degree that vector does not allow is refused in
+    the status line.
+
+    The graphs are the core's arrays for the degree; the cursor and its dots are the
+    core's values at every step of the ``t`` slider, sent once, so ``t`` and Play are
+    drawn in the page.
     """
 
     parameters = (Slider("degree", 1, 5, 1, 3, "degree p", integer=True), _T)
+    page_parameters = ("t",)
     play_parameter = "t"
+    play_steps = 100  # the slider's steps: the page has the dots at each
+    play_stride = 1
+    play_interval = 40
     min_points = 2
     max_points = 64
-    figsize = (9.0, 3.8)
+    #: The steps of ``t`` the page has the cursor's values at (the slider's).
+    steps = 100
 
     def __init__(self, *, knots=None, **kwargs):
         if knots is not None:
             degree = as_int(kwargs.get("degree", 3), "degree", minimum=1)
             bspline_basis(knots, degree, 0.5)  # the core checks the knots, by their name
         self.given_knots = None if knots is None else np.asarray(knots, dtype=float)
-        params = {"degree": kwargs.pop("degree", 3)}
         kwargs.setdefault("editable", False)
-        marks = self.knot_marks(self._knots_for(as_int(params["degree"], "degree")))
-        super().__init__(marks, **params, **kwargs)
+        degree = kwargs.get("degree", 3)
+        marks = self.knot_marks(np.unique(self.knots_for(as_int(degree, "degree"))))
+        super().__init__(marks, **kwargs)
 
-    def _knots_for(self, degree: int) -> np.ndarray:
+    def knots_for(self, degree: int) -> np.ndarray:
+        """The knot vector at ``degree``: the one given, or the clamped uniform one."""
         if self.given_knots is not None:
             return self.given_knots
         return bspline_knots(BASIS_SEGMENTS + degree, degree)
@@ -744,57 +832,89 @@ class BasisExplorer(Explorer):
     def knot_marks(knots) -> np.ndarray:
         return np.column_stack([knots, np.zeros_like(knots)])
 
-    def prepare(self, points, params):
-        return self.knot_marks(self._knots_for(params["degree"]))
-
     def fixed_indices(self, params):
-        return tuple(range(self._points.shape[0]))
+        return tuple(range(np.unique(self.knots_for(params["degree"])).shape[0]))
 
-    def locked_message(self, i, params):
-        return "The marks are the knots: they follow from the degree (and the knot vector given)."
-
-    def fit_view(self, extent):
-        ax = self.figure.axes[0]
-        low, high = float(extent[:, 0].min()), float(extent[:, 0].max())
-        pad = 0.03 * (high - low)
-        limits = (low - pad, high + pad, -0.1, 1.12)
-        if np.allclose((*ax.get_xlim(), *ax.get_ylim()), limits):
-            return False
-        ax.set_xlim(*limits[:2])
-        ax.set_ylim(*limits[2:])
-        return True
-
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_xlabel("$u$")
-        ax.set_title(" ")  # in the figure's style; apply() gives the text
-        self.lines = []  # one per basis function, made as the degree needs them
-        self.drawings = {
-            "cursor": ArtistGroup(plain_line(ax, "--", color="#333333", lw=1.5, zorder=4)),
-            "dots": ArtistGroup(ax.scatter([], [], s=40, zorder=6, edgecolors="black")),
-            "knots": ArtistGroup(plain_line(ax, "|", color="black", ms=14, mew=2.0, zorder=5)),
-            "multiplicity": ArtistGroup(),
-            "domain": ArtistGroup(
-                plain_line(ax, ":", color="#555555", lw=1.0, zorder=1),
-                plain_line(ax, ":", color="#555555", lw=1.0, zorder=1),
+    def scene(self, n, params):
+        p = params["degree"]
+        knots = self.knots_for(p)
+        count = knots.shape[0] - p - 1
+        spline = BSpline(np.zeros((count, 2)), p, knots)  # checks the knots for this degree
+        low, high = spline.domain
+        grid = np.union1d(np.linspace(knots[0], knots[-1], 201), knots)
+        values = bspline_basis(knots, p, grid)
+        u = low + np.arange(self.steps + 1) / self.steps * (high - low)
+        at = bspline_basis(knots, p, u)  # (steps + 1, count)
+        distinct, counts = np.unique(knots, return_counts=True)
+        layers = [
+            {
+                "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
+                "dash": [2, 3], "z": 1,
+                "at": _const([[low, -0.1], [low, 1.12], [high, -0.1], [high, 1.12]]),
+            },
+            {
+                "name": "cursor", "kind": "line", "color": "#333333", "width": 1.5,
+                "dash": [5, 4], "z": 4, "extent": False,
+                "at": {
+                    "op": "rows", "count": 2, "start": {"param": "t", "times": 2 * self.steps},
+                    "of": _const(np.column_stack([np.repeat(u, 2), np.tile([-0.1, 1.12], u.size)])),
+                },
+            },
+        ]  # fmt: skip
+        legend = []
+        for i in range(count):
+            color = index_color(i)
+            inside = (grid >= knots[i]) & (grid <= knots[i + p + 1])  # its support
+            layers.append({
+                "name": f"N {i}", "kind": "line", "color": color, "width": 2, "z": 3,
+                "at": _const(np.column_stack([grid[inside], values[inside, i]])),
+            })  # fmt: skip
+            layers.append({
+                "name": f"N {i} at u", "kind": "markers", "color": color, "edge": "#000",
+                "size": 5, "z": 6, "extent": False,
+                "at": {
+                    "op": "rows", "count": 1, "start": {"param": "t", "times": self.steps},
+                    "of": _const(np.column_stack([u, at[:, i]])),
+                },
+            })  # fmt: skip
+            legend.append({"label": f"N{_subscript(i)},{_subscript(p)}", "color": color})
+        repeated = [k for k, c in enumerate(counts) if c > 1]
+        layers.append({
+            "name": "multiplicities", "kind": "labels",
+            "at": _const(self.knot_marks(distinct[repeated])),
+            "text": [f"×{counts[k]}" for k in repeated],
+        })  # fmt: skip
+        return {
+            "panels": [
+                {
+                    "title": f"B-spline basis, degree {p}: {count} functions",
+                    "aria": "the B-spline basis",
+                    "equal": False,
+                    "limits": [None, None, -0.1, 1.12],
+                    "xlabel": "u",
+                }
+            ],
+            "aspect": 0.42,
+            "curves": {},
+            "layers": layers,
+            "legend": legend,
+            "point_names": [f"knot u = {format_readout(k)}" for k in distinct],
+            "locked_message": (
+                "The marks are the knots: they follow from the degree (and the knot vector given)."
             ),
+            "readouts": [{"name": "t", "param": "t"}],
         }
-        self._legend_count = -1
 
-    def compute(self, points, params):
-        p, knots = params["degree"], self._knots_for(params["degree"])
-        n = knots.shape[0] - p - 1
-        spline = BSpline(np.zeros((n, 2)), p, knots)  # checks the knots for this degree
+    def readouts(self, points, params):
+        p, knots = params["degree"], self.knots_for(params["degree"])
+        count = knots.shape[0] - p - 1
+        spline = BSpline(np.zeros((count, 2)), p, knots)
         low, high = spline.domain
         u = low + params["t"] * (high - low)
-        grid = np.linspace(knots[0], knots[-1], 401)
-        grid = np.union1d(grid, knots)
-        values = bspline_basis(knots, p, grid)
         at = bspline_basis(knots, p, u)
         j = spline.span(params["t"])
         nonzero = [int(i) for i in np.flatnonzero(at > 0.0)]
-        distinct, counts = np.unique(knots, return_counts=True)
-        readouts = {
+        return {
             "degree p": p,
             "u": u,
             "Σ_i N_i,p(u)": float(at.sum()),
@@ -803,62 +923,11 @@ class BasisExplorer(Explorer):
             "N_i,p(u) of those": at[j - p : j + 1],
             "knots": knots,
         }
-        data = {
-            "grid": grid,
-            "values": values,
-            "u": u,
-            "at": at,
-            "domain": np.array([low, high]),
-            "distinct": distinct,
-            "counts": counts,
-            "knots": knots,
-        }
-        extent = np.array([[knots[0], 0.0], [knots[-1], 1.0]])
-        return Frame(spline, data, extent, readouts)
 
-    def apply(self, frame):
-        ax = self.figure.axes[0]
-        d, p = frame.data, frame.params["degree"]
-        n = d["values"].shape[1]
-        while len(self.lines) < n:
-            i = len(self.lines)
-            self.lines.append(plain_line(ax, "-", color=index_color(i), lw=2.0, zorder=3))
-            self.drawings[f"N {i}"] = ArtistGroup(self.lines[-1])
-        for i, line in enumerate(self.lines):
-            line.set_visible(i < n)
-            line.set_label(f"$N_{{{i},{p}}}$" if i < n else "_hidden")
-            if i < n:  # drawn on its support [u_i, u_i+p+1] only: zero elsewhere
-                inside = (d["grid"] >= d["knots"][i]) & (d["grid"] <= d["knots"][i + p + 1])
-                line.set_data(d["grid"][inside], d["values"][inside, i])
-        if (n, p) != self._legend_count:  # a new legend: drawn with the background
-            self._legend_count = (n, p)
-            with _in_style(self):  # made after the figure: in its style all the same
-                plotting.legend_beside(ax, handles=self.lines[:n], ncols=1 if n <= 9 else 2)
-            plotting.set_title(ax, f"B-spline basis, degree {p}: {n} functions")
-        set_line(self.drawings["cursor"].items[0], [[d["u"], -0.1], [d["u"], 1.12]])
-        dots = self.drawings["dots"]
-        shown = np.flatnonzero(d["at"] > 0)
-        dots.items[0].set_offsets(np.column_stack([np.full(shown.size, d["u"]), d["at"][shown]]))
-        dots.items[0].set_facecolors([index_color(int(i)) for i in shown])
-        set_line(self.drawings["knots"].items[0], self.knot_marks(d["distinct"]))
-        texts = self.drawings["multiplicity"]
-        while len(texts.items) < len(d["distinct"]):
-            with _in_style(self):
-                text = ax.text(0, 0, "", fontsize="small", ha="center", va="bottom")
-            texts.items = (*texts.items, text)
-        for k, text in enumerate(texts.items):
-            if k < len(d["distinct"]) and d["counts"][k] > 1:
-                text.set_position((d["distinct"][k], 0.04))
-                text.set_text(f"×{d['counts'][k]}")
-            else:
-                text.set_text("")
-        low, high = d["domain"]
-        first, second = self.drawings["domain"].items
-        set_line(first, [[low, -0.1], [low, 1.12]])
-        set_line(second, [[high, -0.1], [high, 1.12]])
 
-    def play_artists(self):
-        return [*self.drawings["cursor"].items, *self.drawings["dots"].items]
+def _const(array) -> dict:
+    """A scene expression for an array the kernel computed (for the parameters now)."""
+    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
 
 
 def explore_bspline_basis(degree: int = 3, knots=None, t: float = 0.4, **options) -> BasisExplorer:
@@ -886,7 +955,7 @@ def multiplicity_knots(n: int, ends: str, multiplicity: int, degree: int = 3) ->
     return knots
 
 
-class KnotMultiplicityExplorer(Explorer):
+class KnotMultiplicityExplorer(LiveFigure):
     """Lesson 06 §6: knot multiplicity, live, on a cubic B-spline.
 
     ``ends``: clamped (``p + 1`` equal knots at each end: the curve starts at ``P_0`` and
@@ -894,6 +963,9 @@ class KnotMultiplicityExplorer(Explorer):
     and ends near, not at, them). ``multiplicity`` repeats the middle knot ``u*``: the
     curve is ``C^{3-m}`` there, and at ``m = 3`` it passes through a control point with
     a corner. The circles on the curve are the knots (``×m`` marks a repeated one).
+
+    At fixed knots the curve is linear in the points: the page draws a drag; the ends and
+    the multiplicity (new knots) come from the kernel.
     """
 
     parameters = (
@@ -904,74 +976,107 @@ class KnotMultiplicityExplorer(Explorer):
     max_points = 14
     degree = 3
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title(" ")  # in the figure's style; apply() gives the text
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "knots": ArtistGroup(
-                plain_line(ax, "o", color="white", mec="black", ms=6, mew=1.2, zorder=6)
-            ),
-            "special": ArtistGroup(
-                plain_line(ax, "o", color=COLORS["highlight"], mec="black", ms=9, zorder=6)
-            ),
-            "labels": _placed_labels(ax),
-        }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (self.drawings["curve"].line,)
+    def _spline(self, points, params) -> BSpline:
+        n = points.shape[0]
+        knots = multiplicity_knots(n, params["ends"], params["multiplicity"], self.degree)
+        return BSpline(points, self.degree, knots)
 
-    def compute(self, points, params):
+    def scene(self, n, params):
+        p, m = self.degree, params["multiplicity"]
+        spline = self._spline(np.eye(n), params)
+        knots = spline.knots
+        star = float(knots[(p + n) // 2])
+        low, high = spline.domain
+        t_star = (star - low) / (high - low)
+        grid = spline.sample_parameters(_per_segment(spline.n_segments))
+        distinct, counts = np.unique(knots[p : n + 1], return_counts=True)
+        inside = np.clip((distinct - low) / (high - low), 0.0, 1.0)
+        repeated = [i for i, c in enumerate(counts) if c > 1]
+        return {
+            "panels": [
+                {
+                    "title": (
+                        f"cubic B-spline, {params['ends']} ends, u* = {format_readout(star)} "
+                        f"repeated {m}×"
+                    ),
+                    "aria": "knot multiplicity",
+                }
+            ],
+            "aspect": 0.55,
+            "curves": {},
+            "layers": [
+                _points_layer(),
+                {
+                    "name": "curve",
+                    "kind": "line",
+                    "color": C["curve"],
+                    "width": 2.5,
+                    "z": 3,
+                    "at": linear_map(lambda P: self._spline(P, params)(grid), n),
+                },
+                {
+                    "name": "knots",
+                    "kind": "markers",
+                    "hollow": True,
+                    "color": "#000",
+                    "size": 4.5,
+                    "z": 6,
+                    "at": linear_map(lambda P: self._spline(P, params)(inside), n),
+                },
+                {
+                    "name": "u*",
+                    "kind": "markers",
+                    "color": C["highlight"],
+                    "edge": "#000",
+                    "size": 6.5,
+                    "z": 6,
+                    "at": linear_map(lambda P: self._spline(P, params)(t_star)[None], n),
+                },
+                {
+                    "name": "point labels",
+                    "kind": "labels",
+                    "at": {"op": "points"},
+                    "text": [f"P{_subscript(i)}" for i in range(n)],
+                },
+                {
+                    "name": "multiplicities",
+                    "kind": "labels",
+                    "at": linear_map(lambda P: self._spline(P, params)(inside[repeated]), n),
+                    "text": [f"×{counts[i]}" for i in repeated],
+                },
+            ],
+            "readouts": [
+                {
+                    "name": "c(u*)",
+                    "value": linear_map(lambda P: self._spline(P, params)(t_star)[None], n),
+                }
+            ],
+        }
+
+    def readouts(self, points, params):
         m, n = params["multiplicity"], points.shape[0]
-        knots = multiplicity_knots(n, params["ends"], m, self.degree)
-        spline = BSpline(points, self.degree, knots)
+        spline = self._spline(points, params)
+        knots = spline.knots
         star = float(knots[(self.degree + n) // 2])
         t_star = (star - spline.domain[0]) / (spline.domain[1] - spline.domain[0])
         at_star = spline(t_star)
-        _, samples = plotting.sample_curve(spline, SAMPLES)
         scale = _size(points)
         hits = np.flatnonzero(np.hypot(*(points - at_star).T) <= 1e-9 * scale)
-        start, end = spline(0.0), spline(1.0)
-        readouts = {
+        return {
             "knots": knots,
             "u*": star,
             "multiplicity m": m,
-            "continuity at u*": f"C^{self.degree - m} (C^(p - m), p = {self.degree})",
-            "c(u*) is a control point": f"yes, P_{int(hits[0])}" if hits.size else "no",
-            "c(0) - P_0": start - points[0],
-            "c(1) - P_n-1": end - points[-1],
+            "continuity at u*": f"C{_superscript(self.degree - m)} (C^(p − m), p = {self.degree})",
+            "c(u*) is a control point": f"yes, P{_subscript(int(hits[0]))}" if hits.size else "no",
+            "c(0) − P₀": _rounded(spline(0.0) - points[0], scale),
+            "c(1) − Pₙ₋₁": _rounded(spline(1.0) - points[-1], scale),
             "segments": spline.n_segments,
         }
-        distinct, counts = np.unique(knots[self.degree : n + 1], return_counts=True)
-        inside = (distinct - spline.domain[0]) / (spline.domain[1] - spline.domain[0])
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": spline(np.clip(inside, 0.0, 1.0)),
-            "counts": counts,
-            "star": at_star,
-            "ends": np.array([start, end]),
-        }
-        return Frame(spline, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        ax = self.figure.axes[0]
-        plotting.set_title(
-            ax,
-            f"cubic B-spline, {frame.params['ends']} ends, "
-            f"u* = {frame.readouts['u*']:.3g} repeated {frame.params['multiplicity']}×",
-        )
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        set_line(self.drawings["knots"].items[0], d["knots"])
-        set_line(self.drawings["special"].items[0], d["star"])
-        count = len(d["points"])
-        positions = [*d["points"], *d["knots"]]
-        strings = [f"$P_{{{i}}}$" for i in range(count)]
-        strings += [f"×{c}" if c > 1 else "" for c in d["counts"]]
-        keep = [i for i, s in enumerate(strings) if s]
-        self.drawings["labels"].update([positions[i] for i in keep], [strings[i] for i in keep])
+    @property
+    def curve(self) -> BSpline:
+        """The B-spline drawn, from the core."""
+        return self._spline(self.points, self.params)
 
     @property
     def knots(self) -> np.ndarray:
@@ -997,7 +1102,7 @@ def uniform_cubic(points) -> BSpline:
     return BSpline(points, 3, bspline_knots(points.shape[0], 3, "uniform"))
 
 
-class BSplineBezierExplorer(Explorer):
+class BSplineBezierExplorer(LiveFigure):
     """Lesson 06 §7: every segment of a uniform cubic B-spline is a cubic Bézier curve.
 
     Each segment in its own colour with its Bézier control polygon (``BSpline.to_bezier``):
@@ -1008,29 +1113,93 @@ class BSplineBezierExplorer(Explorer):
     """
 
     parameters = (Toggle("thirds", True, "thirds of the legs"),)
+    page_parameters = ("thirds",)
     min_points = 4
     max_points = 14
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("uniform cubic B-spline = cubic Bézier segments")
-        thirds = plain_line(ax, "|", color="#555555", ms=9, mew=1.5, zorder=2)
-        self.drawings = {
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "thirds": ArtistGroup(thirds),
-            "pieces": ArtistGroup(draw_segments(ax, COLORS["curve"], linewidths=3.5, zorder=3)),
-            "polygons": ArtistGroup(
-                draw_segments(ax, COLORS["curve"], linewidths=1.2, linestyles="--", zorder=4)
-            ),
-            "inner": ArtistGroup(
-                ax.scatter([], [], marker="s", s=36, zorder=5, edgecolors="black")
-            ),
-            "joins": ArtistGroup(
-                ax.scatter([], [], marker="o", s=46, zorder=5, edgecolors="black")
-            ),
+    def scene(self, n, params):
+        curve = curve_map(uniform_cubic, n)
+        S = curve["S"]
+        pieces = {"op": "pieces", "curve": "c", "per": 64}
+        bezier = {"op": "bezier", "curve": "c"}
+        layers = [
+            _points_layer(),
+            {
+                "name": "thirds",
+                "kind": "markers",
+                "when": "thirds",
+                "marker": "D",
+                "color": "#555555",
+                "size": 2.5,
+                "z": 2,
+                "at": linear_map(
+                    lambda p: np.concatenate([(2 * p[:-1] + p[1:]) / 3, (p[:-1] + 2 * p[1:]) / 3]),
+                    n,
+                ),
+            },
+        ]
+        for s in range(S):
+            color = index_color(s)
+            layers += [
+                {
+                    "name": f"segment {s}",
+                    "kind": "line",
+                    "color": color,
+                    "width": 3.5,
+                    "z": 3,
+                    "at": {"op": "rows", "of": pieces, "start": 65 * s, "count": 65},
+                },
+                {
+                    "name": f"Bézier polygon {s}",
+                    "kind": "line",
+                    "color": color,
+                    "width": 1.2,
+                    "dash": [5, 3],
+                    "z": 4,
+                    "at": {"op": "rows", "of": bezier, "start": 4 * s, "count": 4},
+                },
+                {
+                    "name": f"inner {s}",
+                    "kind": "markers",
+                    "marker": "s",
+                    "color": color,
+                    "edge": "#000",
+                    "size": 4,
+                    "z": 5,
+                    "at": {"op": "rows", "of": bezier, "start": 4 * s + 1, "count": 2},
+                },
+            ]
+        layers.append({
+            "name": "joins", "kind": "markers", "hollow": True, "edge": "#000",
+            "color": "#000", "size": 4.5, "z": 6,
+            "at": {"op": "cat", "of": [
+                {"op": "each", "curve": "c", "u": 0.0},
+                {"op": "at", "curve": "c", "t": 1.0},
+            ]},
+        })  # fmt: skip
+        return {
+            "panels": [
+                {
+                    "title": "uniform cubic B-spline = cubic Bézier segments",
+                    "aria": "the Bézier segments of a B-spline",
+                }
+            ],
+            "aspect": 0.55,
+            "curves": {"c": curve},
+            "layers": layers,
+            "legend": [
+                {"label": "joins q₀, q₃ (circles)", "color": "#000", "kind": "ring"},
+                {"label": "inner q₁, q₂ (squares) at the thirds (diamonds)", "color": "#555555"},
+            ],
+            "readouts": [
+                {
+                    "name": "segment 0: q₀ … q₃",
+                    "value": {"op": "rows", "of": bezier, "start": 0, "count": 4},
+                }
+            ],
         }
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         spline = uniform_cubic(points)
         q = spline.to_bezier()  # (S, 4, 2)
         u = np.linspace(0.0, 1.0, 65)
@@ -1045,35 +1214,16 @@ class BSplineBezierExplorer(Explorer):
             float(np.abs(q[:, 0] - joins[:-1]).max()),
             float(np.abs(q[:, 3] - joins[1:]).max()),
         )
-        legs = np.concatenate([(2 * p[:-1] + p[1:]) / 3, (p[:-1] + 2 * p[1:]) / 3])
-        readouts = {
+        return {
             "segments": spline.n_segments,
-            "max |Bézier segments - B-spline|": difference,
-            "max |to_bezier - thirds rule|": rule,
-            "segment 0: q_0 … q_3": q[0],
+            "max |Bézier segments − B-spline|": difference,
+            "max |to_bezier − thirds rule|": rule,
         }
-        data = {"points": points, "bezier": q, "pieces": pieces, "legs": legs}
-        return Frame(spline, data, extent_of(points, pieces), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        colors = [index_color(i) for i in range(len(d["bezier"]))]
-        (pieces,) = self.drawings["pieces"].items
-        pieces.set_segments(list(d["pieces"]))
-        pieces.set_colors(colors)
-        (polygons,) = self.drawings["polygons"].items
-        polygons.set_segments(list(d["bezier"]))
-        polygons.set_colors(colors)
-        (inner,) = self.drawings["inner"].items
-        inner.set_offsets(d["bezier"][:, 1:3].reshape(-1, 2))
-        inner.set_facecolors(np.repeat(colors, 2))
-        (joins,) = self.drawings["joins"].items
-        joins.set_offsets(np.vstack([d["bezier"][:, 0], d["bezier"][-1:, 3]]))
-        joins.set_facecolors(["white"] * (len(d["bezier"]) + 1))
-        (thirds,) = self.drawings["thirds"].items
-        set_line(thirds, d["legs"])
-        thirds.set_visible(frame.params["thirds"])
-        self.drawings["points"].update(d["points"])
+    @property
+    def curve(self) -> BSpline:
+        """The B-spline drawn, from the core."""
+        return uniform_cubic(self.points)
 
 
 def explore_bspline_to_bezier(control_points=None, **options) -> BSplineBezierExplorer:
@@ -1086,13 +1236,13 @@ def explore_bspline_to_bezier(control_points=None, **options) -> BSplineBezierEx
 #: The conventions box: what the parameters mean in the terms of lesson 04.
 KB_CONVENTIONS = (
     "T = C = B = 0: Catmull-Rom. C = B = 0: the cardinal spline of lesson 04 with "
-    "k = (1 − T)/2 (tests/test_kochanek_bartels.py::"
-    "test_tension_alone_is_the_cardinal_spline_with_k_one_minus_t_over_two). "
-    "C ≠ 0: incoming and outgoing tangents differ, the curve is no longer C¹."
+    "k = (1 − T)/2. C ≠ 0: incoming and outgoing tangents differ, the curve is no "
+    "longer C¹."
 )
+_TCB = ("tension", "continuity", "bias")
 
 
-class KochanekBartelsExplorer(Explorer):
+class KochanekBartelsExplorer(LiveFigure):
     """Lesson 06 §8: Kochanek–Bartels splines, tension, continuity and bias.
 
     At every point both tangents, drawn at a third (the Bézier handles): the outgoing
@@ -1100,6 +1250,9 @@ class KochanekBartelsExplorer(Explorer):
     coincide unless ``C ≠ 0``. The readouts give the conventions of lesson 04 in these
     terms: ``k = (1 − T)/2`` for ``C = B = 0`` (``KochanekBartels.k``), the distance from
     that cardinal spline, and whether the joins are C¹.
+
+    The curve is linear in each of T, C and B (with their products): the core hands the
+    page one matrix per product, so the three sliders are drawn in the page.
     """
 
     parameters = (
@@ -1108,16 +1261,13 @@ class KochanekBartelsExplorer(Explorer):
         Slider("bias", -1.0, 1.0, 0.05, 0.0, "bias B"),
         Choice("ends", ENDS, "control", "ends"),
     )
+    page_parameters = _TCB
+    buttons = (
+        Button("T = C = B = 0: Catmull-Rom", "back to Catmull-Rom", tension=0.0,
+               continuity=0.0, bias=0.0),
+    )  # fmt: skip
     min_points = 2
     max_points = 16
-
-    def __init__(self, points, **kwargs):
-        super().__init__(points, **kwargs)
-        self.catmull_rom_button = ipywidgets.Button(
-            description="T = C = B = 0: Catmull-Rom", layout={"width": "auto"}
-        )
-        self.catmull_rom_button.on_click(lambda _: self.set(tension=0.0, continuity=0.0, bias=0.0))
-        self.add_controls(self.catmull_rom_button)
 
     def minimum_points(self, params):
         return 4 if params["ends"] == "control" else 2
@@ -1125,72 +1275,87 @@ class KochanekBartelsExplorer(Explorer):
     def needs(self, params):
         return f"KochanekBartelsExplorer with ends={params['ends']!r}"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title(" ")  # in the figure's style; apply() gives the text
-        d = self._frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, self._frame.curve, SAMPLES),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "outgoing": plotting.draw_vectors(ax, d["knots"], d["outgoing"], scale=1.0 / 3.0),
-            "incoming": plotting.draw_vectors(
-                ax, d["knots"] - d["incoming"] / 3.0, d["incoming"], scale=1.0 / 3.0,
-                color=PALETTE["orange"],
-            ),
-        }  # fmt: skip
-        proxies = [
-            Line2D([], [], color=COLORS["tangent"], lw=2.0, label="outgoing $m_i^+/3$"),
-            Line2D([], [], color=PALETTE["orange"], lw=2.0, label="incoming $m_i^-/3$"),
-        ]
-        plotting.legend_beside(ax, handles=proxies)
+    def scene(self, n, params):
+        ends = params["ends"]
 
-    def compute(self, points, params):
+        def make(p, tension, continuity, bias):
+            return KochanekBartels(p, tension, continuity, bias, ends)
+
+        curve = multilinear_curve_map(make, n, _TCB)
+        knots = linear_map(lambda p: make(p, 0.0, 0.0, 0.0).knots, n)
+        outgoing = multilinear_map(lambda p, **v: make(p, **v).outgoing_tangents, n, _TCB)
+        incoming = multilinear_map(lambda p, **v: make(p, **v).incoming_tangents, n, _TCB)
+        orange = PALETTE["orange"]
+        return {
+            "panels": [
+                {"title": "Kochanek–Bartels: tension, continuity, bias", "aria": "the spline"}
+            ],
+            "aspect": 0.5,
+            "curves": {"c": curve},
+            "layers": [
+                _curve_layer("c", curve["S"]),
+                {
+                    "name": "outgoing",
+                    "kind": "arrows",
+                    "from": knots,
+                    "at": outgoing,
+                    "scale": 1 / 3,
+                    "color": C["tangent"],
+                    "width": 1.8,
+                    "z": 4,
+                },
+                {
+                    "name": "incoming",
+                    "kind": "arrows",
+                    "at": incoming,
+                    "scale": 1 / 3,
+                    "from": {"op": "add", "of": [knots, incoming], "scale": [1, -1 / 3]},
+                    "color": orange,
+                    "width": 1.8,
+                    "z": 4,
+                },
+            ],
+            "legend": [
+                {"label": "outgoing m_i⁺/3", "color": C["tangent"]},
+                {"label": "incoming m_i⁻/3", "color": orange},
+            ],
+            "readouts": [
+                {"name": "tension T", "param": "tension"},
+                {"name": "continuity C", "param": "continuity"},
+                {"name": "bias B", "param": "bias"},
+            ],
+        }
+
+    def readouts(self, points, params):
         t, c, b = params["tension"], params["continuity"], params["bias"]
         spline = KochanekBartels(points, t, c, b, params["ends"])
-        _, samples = plotting.sample_curve(spline, SAMPLES)
         outgoing, incoming = spline.outgoing_tangents, spline.incoming_tangents
         kink = float(np.abs(outgoing - incoming)[1:-1].max(initial=0.0))
         scale = _size(points)
-        readouts = {"T, C, B": np.array([t, c, b])}
+        readouts: dict = {}
         try:
             k = spline.k
             cardinal = CardinalSpline(points, k, params["ends"])
             grid = np.linspace(0.0, 1.0, 101)
             readouts["k of lesson 04: (1 − T)/2"] = k
-            readouts["max |KB - CardinalSpline(k)|"] = float(
+            readouts["max |KB − CardinalSpline(k)|"] = float(
                 np.abs(spline(grid) - cardinal(grid)).max()
             )
         except AttributeError:
             readouts["k of lesson 04: (1 − T)/2"] = "none: C ≠ 0 or B ≠ 0"
         readouts["inner joins C¹"] = (
-            "yes: m_i⁺ = m_i⁻" if kink <= 1e-12 * scale else f"no: max |m_i⁺ − m_i⁻| = {kink:.3g}"
+            "yes: m_i⁺ = m_i⁻"
+            if kink <= 1e-12 * scale
+            else f"no: max |m_i⁺ − m_i⁻| = {format_readout(kink)}"
         )
         readouts["conventions"] = KB_CONVENTIONS
-        knots = spline.knots
-        data = {
-            "samples": samples,
-            "points": points,
-            "knots": knots,
-            "outgoing": outgoing,
-            "incoming": incoming,
-        }
-        tips = extent_of(knots + outgoing / 3.0, knots - incoming / 3.0)
-        return Frame(spline, data, extent_of(points, samples, tips), readouts)
+        return readouts
 
-    def apply(self, frame):
-        d, p = frame.data, frame.params
-        plotting.set_title(
-            self.figure.axes[0],
-            f"Kochanek–Bartels: T = {p['tension']:.2f}, C = {p['continuity']:.2f}, "
-            f"B = {p['bias']:.2f}",
-        )
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["outgoing"].update(d["knots"], d["outgoing"])
-        self.drawings["incoming"].update(d["knots"] - d["incoming"] / 3.0, d["incoming"])
-
-    def play_artists(self):
-        return [self.figure.axes[0].title]
+    @property
+    def curve(self) -> KochanekBartels:
+        """The spline drawn, from the core."""
+        p = self.params
+        return KochanekBartels(self.points, p["tension"], p["continuity"], p["bias"], p["ends"])
 
 
 def explore_kochanek_bartels(
@@ -1209,7 +1374,9 @@ def explore_kochanek_bartels(
 
 
 # --------------------------------------------------------------------------- 9. rational arc
-WEIGHT_ENDS = ("slider", "0", "∞")
+#: The choice of the exact arc's weight ``cos(θ/2)`` (the button sets it).
+CIRCLE = "cos(θ/2)"
+WEIGHT_ENDS = ("slider", "0", "∞", CIRCLE)
 #: The log-scaled weight slider runs over 10^LOG_RANGE[0] … 10^LOG_RANGE[1].
 LOG_RANGE = (-2.0, 2.0)
 
@@ -1222,16 +1389,20 @@ def arc_points(theta: float) -> np.ndarray:
                      [math.cos(half), math.sin(half)]])  # fmt: skip
 
 
-class RationalArcExplorer(Explorer):
+class RationalArcExplorer(LiveFigure):
     """Lesson 06 §9: exact circles need weights.
 
     The rational quadratic Bézier curve with ``P_0``, ``P_2`` on the unit circle at
     ``∓θ/2`` and ``P_1`` where the tangents there cross, weights ``(1, w, 1)``. The
     middle weight runs from 0 (the chord) to ∞ (the control polygon): a log-scaled slider
     over ``10⁻² … 10²`` and the two ends by the ``w`` choice. At ``w = cos(θ/2)`` (the
-    button) the curve is the circle's arc: the readout of its largest radial error
-    ``max | |c(t)| − 1 |`` drops to rounding. Below it the curve is an ellipse's arc,
-    at 1 the parabola, above a hyperbola's.
+    button, or the choice) the curve is the circle's arc: the readout of its largest
+    radial error ``max | |c(t)| − 1 |`` drops to rounding. Below it the curve is an
+    ellipse's arc, at 1 the parabola, above a hyperbola's.
+
+    The curve is not linear in the weights and the points follow ``θ``: the kernel sends
+    the arrays for every ``θ`` and ``w`` (the points are not dragged: they follow ``θ``,
+    :attr:`control_points`).
     """
 
     parameters = (
@@ -1239,73 +1410,124 @@ class RationalArcExplorer(Explorer):
         Slider("log_weight", *LOG_RANGE, 0.01, 0.0, "log₁₀ w"),
         Choice("weight_end", WEIGHT_ENDS, "slider", "w"),
     )
+    buttons = (
+        Button("w = cos(θ/2): the circle", "the weight of the exact arc", weight_end=CIRCLE),
+    )
     min_points = 3
     max_points = 3
-    figsize = (7.5, 4.5)
 
     def __init__(self, **kwargs):
         kwargs.setdefault("editable", False)
         theta = as_real(kwargs.get("theta", math.pi / 2), "theta")
         super().__init__(arc_points(theta), **kwargs)
-        self.circle_button = ipywidgets.Button(
-            description="w = cos(θ/2): the circle", layout={"width": "auto"}
-        )
-        self.circle_button.on_click(lambda _: self.set(**weight_params(self.circle_weight)))
-        self.add_controls(self.circle_button)
 
     @property
     def circle_weight(self) -> float:
         """``cos(θ/2)``, the middle weight of the exact arc at the current ``θ``."""
-        return math.cos(self._params["theta"] / 2.0)
+        return math.cos(self.params["theta"] / 2.0)
 
-    def prepare(self, points, params):
-        return arc_points(params["theta"])
+    @property
+    def control_points(self) -> np.ndarray:
+        """``P_0, P_1, P_2`` at the current ``θ`` (:func:`arc_points`)."""
+        return arc_points(self.params["theta"])
+
+    def weight(self, params) -> float:
+        """The middle weight ``w`` the parameters say: 0, ∞, ``cos(θ/2)`` or the slider's."""
+        end = params["weight_end"]
+        if end == CIRCLE:
+            return math.cos(params["theta"] / 2.0)
+        return {"0": 0.0, "∞": math.inf}.get(end, 10.0 ** params["log_weight"])
 
     def fixed_indices(self, params):
         return (0, 1, 2)
 
-    def locked_message(self, i, params):
-        return "The points follow θ: P₀ and P₂ on the circle, P₁ where their tangents cross."
-
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("rational quadratic Bézier: weights (1, w, 1)")
-        angle = np.linspace(0.0, 2.0 * math.pi, 361)
-        ax.plot(
-            np.cos(angle),
-            np.sin(angle),
-            ":",
-            color="#555555",
-            lw=1.0,
-            zorder=1,
-            label="unit circle",
-        )
-        self.drawings = {
-            "curve": ArtistGroup(
-                plain_line(ax, "-", color=COLORS["curve"], lw=plotting.line_width(), zorder=3)
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points),
-            "shoulder": plotting.draw_point(ax, self._frame.data["shoulder"]),
-            "labels": _placed_labels(ax),
-        }
-        self.drawings["labels"].markers = (self.drawings["points"].markers,)
-        self.drawings["labels"].avoid = (self.drawings["curve"].items[0],)
-
-    def compute(self, points, params):
-        theta = params["theta"]
-        end = params["weight_end"]
-        w = {"0": 0.0, "∞": math.inf}.get(end, 10.0 ** params["log_weight"])
+    def _arrays(self, params) -> dict:
+        points = arc_points(params["theta"])
+        w = self.weight(params)
         if math.isinf(w):  # the limit: the control polygon
             u = np.linspace(0.0, 1.0, 129)[:, None]
             samples = np.vstack([points[0] + u * (points[1] - points[0]),
                                  points[1] + u[1:] * (points[2] - points[1])])  # fmt: skip
-            curve = None
             shoulder = points[1]
         else:
             curve = RationalBezierCurve(points, [1.0, w, 1.0])
             samples = curve(np.linspace(0.0, 1.0, 513))
             shoulder = curve(0.5)
-        error = float(np.abs(np.hypot(*samples.T) - 1.0).max())
+        return {"points": points, "w": w, "samples": samples, "shoulder": shoulder}
+
+    def scene(self, n, params):
+        d = self._arrays(params)
+        angle = np.linspace(0.0, 2.0 * math.pi, 361)
+        shown = "∞" if math.isinf(d["w"]) else format_readout(d["w"])
+        return {
+            "panels": [
+                {"title": "rational quadratic Bézier: weights (1, w, 1)", "aria": "the arc"}
+            ],
+            "aspect": 0.6,
+            "drag_panels": [],
+            "curves": {},
+            "layers": [
+                {
+                    "name": "unit circle",
+                    "kind": "line",
+                    "color": "#555555",
+                    "width": 1,
+                    "dash": [2, 3],
+                    "z": 1,
+                    "at": _const(np.column_stack([np.cos(angle), np.sin(angle)])),
+                },
+                {
+                    "name": "polygon",
+                    "kind": "line",
+                    "color": C["polygon"],
+                    "width": 1.2,
+                    "dash": [5, 4],
+                    "z": 2,
+                    "at": _const(d["points"]),
+                },
+                {
+                    "name": "curve",
+                    "kind": "line",
+                    "color": C["curve"],
+                    "width": 2.5,
+                    "z": 3,
+                    "at": _const(d["samples"]),
+                },
+                {
+                    "name": "control points",
+                    "kind": "markers",
+                    "color": C["points"],
+                    "size": 5,
+                    "z": 5,
+                    "at": _const(d["points"]),
+                },
+                {
+                    "name": "c(1/2)",
+                    "kind": "markers",
+                    "color": C["cursor"],
+                    "edge": "#000",
+                    "size": 5,
+                    "z": 6,
+                    "at": _const(d["shoulder"][None]),
+                },
+                {
+                    "name": "labels",
+                    "kind": "labels",
+                    "at": _const(d["points"]),
+                    "text": ["P₀ (w = 1)", f"P₁ (w = {shown})", "P₂ (w = 1)"],
+                },
+            ],
+            "legend": [
+                {"label": "unit circle", "color": "#555555", "dash": True},
+                {"label": "c(1/2)", "color": C["cursor"], "kind": "ring"},
+            ],
+        }
+
+    def readouts(self, points, params):
+        theta = params["theta"]
+        d = self._arrays(params)
+        w = d["w"]
+        error = float(np.abs(np.hypot(*d["samples"].T) - 1.0).max())
         cos_half = math.cos(theta / 2.0)
         if w == 0.0:
             kind = "the chord (w = 0)"
@@ -1315,26 +1537,18 @@ class RationalArcExplorer(Explorer):
             kind = "the circle's arc (w = cos(θ/2))"
         else:
             kind = "an ellipse's arc" if w < 1 else "a parabola" if w == 1 else "a hyperbola's arc"
-        readouts = {
-            "θ (degrees)": math.degrees(theta),
-            "w": w,
+        return {
+            "θ (degrees)": f"{math.degrees(theta):.1f}°",
+            "w": "∞" if math.isinf(w) else w,
             "cos(θ/2)": cos_half,
             "max radial error | |c(t)| − 1 |": error,
             "the curve is": kind,
         }
-        data = {"samples": samples, "points": points, "shoulder": shoulder}
-        return Frame(curve, data, extent_of(points, samples, [[-1, -1], [1, 1]]), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        set_line(self.drawings["curve"].items[0], d["samples"])
-        self.drawings["points"].update(d["points"])
-        self.drawings["shoulder"].update(d["shoulder"])
-        w = frame.readouts["w"]
-        shown = "∞" if math.isinf(w) else format_value(w)
-        self.drawings["labels"].update(
-            d["points"], ["$P_0$ (w = 1)", f"$P_1$ (w = {shown})", "$P_2$ (w = 1)"]
-        )
+    @property
+    def samples(self) -> np.ndarray:
+        """The curve drawn now (or the control polygon, at ``w = ∞``)."""
+        return self._arrays(self.params)["samples"]
 
 
 def weight_params(weight) -> dict:

@@ -28,6 +28,8 @@ from ._scene import (
     line,
     linear_map,
     markers,
+    multilinear_curve_map,
+    multilinear_map,
 )
 
 __all__ = [
@@ -43,6 +45,8 @@ __all__ = [
     "fill",
     "linear_map",
     "const",
+    "multilinear_curve_map",
+    "multilinear_map",
     "evaluate_scene",
     "format_readout",
 ]
