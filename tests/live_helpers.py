@@ -38,7 +38,7 @@ process.stdin.on("end", async () => {
     const layers = {};
     for (const name in r.layers) {
       layers[name] = {};
-      for (const key of ["at", "from"]) {
+      for (const key of ["at", "from", "values"]) {
         const a = r.layers[name][key];
         if (a) layers[name][key] = { rows: a.rows, cols: a.cols, data: Array.from(a.data) };
       }

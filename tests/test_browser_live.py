@@ -18,7 +18,7 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 pytestmark = pytest.mark.browser
 
 #: the lessons whose figures are all live (drawn in the page)
-LIVE_LESSONS = ["04_cardinal"]
+LIVE_LESSONS = ["01_linear", "04_cardinal"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
@@ -28,7 +28,7 @@ DRAWN = f"""(i) => {{
     const out = {{}};
     for (const [name, v] of Object.entries(f.result.layers)) {{
         out[name] = {{}};
-        for (const key of ['at', 'from'])
+        for (const key of ['at', 'from', 'values'])
             if (v[key]) out[name][key] = Array.from(v[key].data);
     }}
     return {{layers: out, points: Array.from(f.P.data), frames: f.frames,
@@ -58,7 +58,10 @@ def _lesson(lab, name: str) -> tuple:
         "    from splinelab.widgets.live import evaluate_scene\n"
         "    layers = evaluate_scene(f.current_scene, f.points, f.params)['layers']\n"
         "    return {'points': f.points.ravel().tolist(), 'layers': {n: {k: v.ravel().tolist()"
-        " for k, v in layer.items()} for n, layer in layers.items()}}"
+        " for k, v in layer.items()} for n, layer in layers.items()},"
+        "            'baseline': [l['name'] for l in f.current_scene['layers']"
+        "                         if any(f'\"op\": \"{op}\"' in __import__('json').dumps(l)"
+        "                                for op in ('changed', 'moved'))]}"
     )
     path = lab.folder_for(f"live-{name}") / "live.ipynb"
     nbformat.write(lesson, path)
@@ -77,8 +80,8 @@ def _agree(page, kernel, i: int) -> None:
     np.testing.assert_array_equal(drawn["points"], expected["points"])  # the page's points
     scale = max(1.0, float(np.abs(expected["points"]).max()))
     for name, layer in expected["layers"].items():
-        if name == "changed":  # compared with the drag's start, which only the page holds
-            continue
+        if name in expected["baseline"]:  # compared with the drag's start: only the page
+            continue  # holds it
         for key, values in layer.items():
             np.testing.assert_allclose(
                 drawn["layers"][name][key], values, rtol=1e-12, atol=1e-12 * scale,
@@ -131,7 +134,8 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
             )
             label = canvas.get_attribute("aria-activedescendant")
             assert label, "no point is selected for a screen reader"
-            assert page.locator(f"#{label}").text_content().startswith("P")
+            # the point's name (P₀, a, q₁, …) and its coordinates
+            assert " at (" in page.locator(f"#{label}").text_content()
             page.keyboard.press("Escape")
             assert page.evaluate("() => document.activeElement?.tagName") != "CANVAS"
             # a slider step, by the keyboard

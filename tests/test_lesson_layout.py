@@ -9,20 +9,13 @@ from explorer_helpers import drag, send_mouse, texts_cut_off
 
 from splinelab.widgets import (
     explore_continuity,
-    explore_control,
     explore_cubic_system,
-    explore_extrapolation,
-    explore_fit,
-    explore_lerp,
-    explore_linear,
-    explore_pieces,
     explore_point_count,
     explore_polynomial,
     explore_runge,
-    explore_shape,
-    explore_speed_jump,
     explore_tangents,
 )
+from splinelab.widgets.explorers import explore_linear  # the generic kernel-drawn one
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.5]])
 SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
@@ -31,23 +24,12 @@ CUBIC = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
 
 #: The explorers of lessons 00-02, made as the lessons make them.
 LESSON_FIGURES = {
-    "fit": lambda: explore_fit(POINTS, mode="agg"),
-    "extrapolation": lambda: explore_extrapolation(POINTS[:4], t=1.2, mode="agg"),
-    "shape": lambda: explore_shape(POINTS, mode="agg"),
-    "control": lambda: explore_control(SEVEN, mode="agg"),
     "continuity": lambda: explore_continuity(mode="G1", display="agg"),
-    "pieces": lambda: explore_pieces(POINTS, t=0.3, mode="agg"),
     "continuity, G2": lambda: explore_continuity(mode="G2", display="agg"),
-    "lerp": lambda: explore_lerp((0.0, 0.0), (4.0, 2.0), t=0.3, mode="agg"),
-    "linear": lambda: explore_linear(POINTS, t=0.3, mode="agg"),
-    "speed jump": lambda: explore_speed_jump(
-        np.array([[0, 0], [0.5, 1], [3, 2], [4, 0.5], [7, 1]], float), mode="agg"
-    ),
     "cubic system": lambda: explore_cubic_system(CUBIC, mode="agg"),
     "point count": lambda: explore_point_count(FIVE, mode="agg"),
     "polynomial": lambda: explore_polynomial(FIVE, mode="agg"),
     "tangents": lambda: explore_tangents(mode="hermite", display="agg"),
-    "control, polynomial": lambda: explore_control(SEVEN, families=("polynomial",), mode="agg"),
     "runge": lambda: explore_runge(n=11, nodes="uniform", mode="agg"),
 }
 

@@ -203,7 +203,7 @@ def test_derivative_panel_labels_high_orders(ax):
 
 
 def test_use_style_switches_the_explorers_made_afterwards():
-    from splinelab.widgets import explore_linear
+    from splinelab.widgets.explorers import explore_linear  # the kernel-drawn explorer
 
     points = [[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]]
     try:

@@ -21,13 +21,14 @@ from splinelab import plotting
 from splinelab.widgets import (
     DRAG_NOTICE,
     explore_bezier,
-    explore_linear,
     explore_polynomial,
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.explorers import CardinalExplorer
+
+# the generic kernel-drawn polygon explorer (lesson 01's figure is drawn in the page)
+from splinelab.widgets.explorers import CardinalExplorer, explore_linear
 
 
 def explore_cardinal(points, **options):

@@ -12,10 +12,12 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from PIL import Image
 
-from splinelab.widgets import explore_bezier, explore_linear, lessons_c2
+from splinelab.widgets import explore_bezier, lessons_c2
 from splinelab.widgets._canvas import diff_region, encode_png
 from splinelab.widgets._layout import FIT_SCRIPT, FRAME_PX, MIN_HEIGHT, fit_size, layout_key
-from splinelab.widgets.explorers import CardinalExplorer
+
+# the generic kernel-drawn polygon explorer (lesson 01's figure is drawn in the page)
+from splinelab.widgets.explorers import CardinalExplorer, explore_linear
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0], [7.0, 2.5]])
 
@@ -458,7 +460,6 @@ def test_no_explorer_overrides_a_private_method_of_the_base():
 NEEDS_POINTS = ("explore_linear", "explore_bezier")
 SETTLED = [
     *NEEDS_POINTS,
-    "explore_lerp",
     "explore_continuity",
     "explore_runge",
     "explore_bernstein",
@@ -470,7 +471,7 @@ SETTLED = [
 def _made(name: str):
     import splinelab.widgets as sw
 
-    factory = getattr(sw, name)
+    factory = explore_linear if name == "explore_linear" else getattr(sw, name)
     return factory(POINTS) if name in NEEDS_POINTS else factory()
 
 

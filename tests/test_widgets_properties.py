@@ -20,10 +20,11 @@ from test_widgets import assert_draws_core
 from splinelab.cardinal import ENDS
 from splinelab.widgets import (
     explore_bezier,
-    explore_linear,
     explore_polynomial,
 )
-from splinelab.widgets.explorers import CardinalExplorer
+
+# the generic kernel-drawn polygon explorer (lesson 01's figure is drawn in the page)
+from splinelab.widgets.explorers import CardinalExplorer, explore_linear
 
 SETTINGS = settings(
     max_examples=3,  # for each kind of point set: 15 examples per explorer

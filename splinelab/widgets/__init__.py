@@ -36,7 +36,6 @@ from .explorers import CardinalExplorer as CardinalExplorer
 from .explorers import LinearExplorer as LinearExplorer
 from .explorers import PolynomialExplorer as PolynomialExplorer
 from .explorers import (
-    explore_linear,
     explore_polynomial,
 )
 from .lessons_applications import CameraExplorer as CameraExplorer
@@ -116,8 +115,9 @@ from .lessons_intro import (
     explore_shape,
 )
 from .lessons_linear import LerpExplorer as LerpExplorer
+from .lessons_linear import PolygonExplorer as PolygonExplorer
 from .lessons_linear import SpeedJumpExplorer as SpeedJumpExplorer
-from .lessons_linear import explore_lerp, explore_speed_jump
+from .lessons_linear import explore_lerp, explore_linear, explore_speed_jump
 from .lessons_polynomial import CubicSystemExplorer as CubicSystemExplorer
 from .lessons_polynomial import PointCountExplorer as PointCountExplorer
 from .lessons_polynomial import RungeExplorer as RungeExplorer

@@ -29,11 +29,11 @@ from ._lessons_base import (
     draw_segments,
     extent_of,
     fit_panel,
-    legend_below,
     legend_beside,
     line_width,
-    moved_segments,
 )
+from .live import LiveFigure, curve_map, evaluate_scene, linear_map
+from .live._scene import encode
 
 __all__ = [
     "FitExplorer",
@@ -71,73 +71,91 @@ def _diagonal(extent: np.ndarray) -> float:
 
 
 # ====================================================================== explore_fit
-class FitExplorer(LessonExplorer):
-    """Interpolation (Catmull-Rom) and approximation (Bézier) of the same points."""
+def _points_layer(panel: int = 0, **style) -> dict:
+    layer = {
+        "name": f"polygon {panel}", "kind": "line", "at": {"op": "points"}, "panel": panel,
+        "color": COLORS["polygon"], "width": 1.2, "dash": [5, 4], "z": 1,
+    }  # fmt: skip
+    layer.update(style)
+    return layer
+
+
+def _sample(curve: str, segments: int) -> dict:
+    return {"op": "sample", "curve": curve, "per": _per(segments)}
+
+
+class FitExplorer(LiveFigure):
+    """Interpolation (Catmull-Rom) and approximation (Bézier) of the same points: drawn
+    in the page, the gaps from each point to the nearest point of the Bézier curve too."""
 
     min_points = 2
     max_points = 12
-    figsize = (9.4, 4.4)
 
-    def build(self, figure):
-        left, right = figure.subplots(1, 2, sharex=True, sharey=True)
-        left.set_title("interpolation: Catmull-Rom\npasses through every point")
-        right.set_title("approximation: Bézier\npasses through the end points only")
-        frame = self._compute(self._points, self._params)
-        curves = frame.curve
-        self.drawings = {
-            "interpolating": plotting.draw_curve(
-                left, curves["catmull-rom"], SAMPLES, label="Catmull-Rom curve"
-            ),
-            "points": plotting.draw_control_polygon(left, self._points, polygon=False),
-            "approximating": plotting.draw_curve(
-                right, curves["bezier"], SAMPLES, label="Bézier curve"
-            ),
-            "control": plotting.draw_control_polygon(right, self._points),
-        }
-        self.drawings["points"].markers.set_label("points $P_i$ (drag)")
-        self.drawings["control"].markers.set_label("the same points")
-        self._gaps = draw_segments(right, PALETTE["vermillion"], linewidths=1.5, linestyles=":")
-        (self._worst,) = right.plot(
-            [], [], "o", mfc="none", mec=PALETTE["vermillion"], ms=14, mew=2, zorder=6,
-            label="largest distance",
-        )  # fmt: skip
-        self.extra_artists = [self._gaps, self._worst]
-        for ax in (left, right):
-            ax.set_xlabel("$x$")
-        legend_below(figure)  # outside the panels: it covers no point, however dragged
-        left.set_ylabel("$y$")
+    def scene(self, n, params):
+        S = n - 1
+        inner, outer = _sample("catmull-rom", S), _sample("bezier", 1)
+        nearest = {"op": "nearest", "of": {"op": "points"}, "on": outer}
+        gaps = {"op": "interleave", "of": [{"op": "points"}, nearest]}
+        return {
+            "panels": [
+                {"title": "interpolation: Catmull-Rom, through every point",
+                 "aria": "interpolation", "xlabel": "x", "ylabel": "y"},
+                {"title": "approximation: Bézier, through the ends only",
+                 "aria": "approximation", "xlabel": "x"},
+            ],
+            "cols": 2,
+            "aspect": 0.75,
+            "shared": True,
+            "points_in_every_panel": True,
+            "curves": {
+                "catmull-rom": curve_map(lambda p: catmull_rom(p, ends="duplicate"), n),
+                "bezier": curve_map(BezierCurve, n),
+            },
+            "layers": [
+                {"name": "interpolating", "kind": "line", "color": COLORS["curve"],
+                 "width": 2.5, "z": 3, "at": inner},
+                _points_layer(1),
+                {"name": "approximating", "kind": "line", "panel": 1, "color": COLORS["curve"],
+                 "width": 2.5, "z": 3, "at": outer},
+                {"name": "gaps", "kind": "line", "panel": 1, "group": 2, "z": 4,
+                 "color": PALETTE["vermillion"], "width": 1.5, "dash": [2, 3], "at": gaps},
+                {"name": "largest distance", "kind": "markers", "panel": 1, "z": 6,
+                 "hollow": True, "color": PALETTE["vermillion"], "size": 11, "extent": False,
+                 "at": {"op": "longest", "of": gaps}},
+            ],
+            "legend": [
+                {"label": "the curve", "color": COLORS["curve"]},
+                {"label": "points Pᵢ (drag in the left panel)", "color": COLORS["points"],
+                 "kind": "dot"},
+                {"label": "control polygon", "color": COLORS["polygon"], "dash": True},
+                {"label": "to the nearest point of the curve", "color": PALETTE["vermillion"],
+                 "dash": True},
+                {"label": "largest distance", "color": PALETTE["vermillion"], "kind": "ring"},
+            ],
+        }  # fmt: skip
 
-    def compute(self, points, params):
-        interpolating = catmull_rom(points, ends="duplicate")
-        approximating = BezierCurve(points)
-        _, inner = plotting.sample_curve(interpolating, SAMPLES)
-        _, outer = plotting.sample_curve(approximating, SAMPLES)
+    def readouts(self, points, params):
+        curves = self.curves_of(points)
+        S = points.shape[0] - 1  # the samples drawn: _per(S) per segment, _per(1) in all
+        inner = curves["catmull-rom"](np.linspace(0.0, 1.0, _per(S) * S + 1))
+        outer = curves["bezier"](np.linspace(0.0, 1.0, _per(1) + 1))
         gap_in, _ = distance_to_polyline(points, inner)
-        gap_out, nearest = distance_to_polyline(points, outer)
-        worst = int(np.argmax(gap_out))
-        readouts = {
+        gap_out, _ = distance_to_polyline(points, outer)
+        return {
             "max distance, Catmull-Rom": float(gap_in.max()),
             "max distance, Bézier": float(gap_out.max()),
-            "point farthest from the Bézier curve": f"P_{worst}",
+            "point farthest from the Bézier curve": f"P_{int(np.argmax(gap_out))}",
         }
-        data = {
-            "points": points,
-            "catmull-rom": inner,
-            "bezier": outer,
-            "gaps": np.stack([points, nearest], axis=1),
-            "worst": np.stack([points[worst], nearest[worst]]),
-        }
-        curves = {"catmull-rom": interpolating, "bezier": approximating}
-        return Frame(curves, data, extent_of(points, inner, outer), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["interpolating"].update(frame.curve["catmull-rom"])
-        self.drawings["approximating"].update(frame.curve["bezier"])
-        self.drawings["points"].update(d["points"])
-        self.drawings["control"].update(d["points"])
-        self._gaps.set_segments(d["gaps"])
-        self._worst.set_data(d["worst"][1:, 0], d["worst"][1:, 1])
+    @staticmethod
+    def curves_of(points) -> dict:
+        """The two curves of ``points``, from the core."""
+        return {"catmull-rom": catmull_rom(points, ends="duplicate"), "bezier": BezierCurve(points)}
+
+    @property
+    def curves(self) -> dict:
+        """The two curves drawn, from the core."""
+        return self.curves_of(self.points)
 
 
 def explore_fit(points, **options) -> FitExplorer:
@@ -145,93 +163,87 @@ def explore_fit(points, **options) -> FitExplorer:
 
     Left: the Catmull-Rom spline with ``ends="duplicate"`` passes through every point.
     Right: the Bézier curve with the points as control points passes only through the
-    first and the last; dotted lines join each point to the nearest point of the curve.
-    Drag the points in the left panel (click to add one, shift-click to remove one).
+    first and the last; dotted lines join each point to the nearest point of the curve,
+    the largest distance ringed. Drag the points in the left panel (click to add one,
+    shift-click to remove one).
 
     Readouts: ``"max distance, Catmull-Rom"`` and ``"max distance, Bézier"``, the largest
-    distance of a point from the sampled curve (0 for an interpolating curve).
+    distance of a point from the sampled curve (0 for an interpolating curve), and
+    ``"point farthest from the Bézier curve"``.
     """
     return FitExplorer(points, **options)
 
 
 # ====================================================================== extrapolation
-class ExtrapolationExplorer(LessonExplorer):
-    """The cubic through 4 points, continued past ``[0, 1]``."""
+#: The range of ``t`` the extrapolation figure draws and offers.
+EXTRAPOLATION_RANGE = (-0.5, 1.5)
 
-    parameters = (Slider("t", -0.5, 1.5, 0.05, 1.2, "t"),)
-    min_points = 4
-    max_points = 4
-    figsize = (8.0, 5.0)
-    domain = (-0.5, 1.5)
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("extrapolation: the cubic continued past its data")
-        frame = self._compute(self._points, self._params)
-        d = frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(
-                ax, frame.curve, SAMPLES, label="interpolated, $0 \\leq t \\leq 1$"
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "cursor": plotting.draw_point(ax, d["position"]),
-            "labels": PointLabels(ax, 2),
-        }
-        style = {"color": COLORS["curve"], "lw": line_width(), "ls": "--"}
-        (self._before,) = ax.plot([], [], **style, label="extrapolated, $t < 0$ or $t > 1$")
-        (self._after,) = ax.plot([], [], **style)
-        (self._ends,) = ax.plot(
-            [], [], "s", ms=12, mfc="none", mec="black", mew=1.5, zorder=6,
-            label="where the data ends",
-        )  # fmt: skip
-        self.drawings["points"].markers.set_label("points $P_i$ at $t_i = i/3$")
-        self.drawings["cursor"].marker.set_label("$c(t)$")
-        self.extra_artists = [self._before, self._after, self._ends]
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        legend = legend_beside(ax)
-        # the legend's dot takes the colour of c(t): orange inside [0, 1], vermillion out
-        texts = [text.get_text() for text in legend.get_texts()]
-        self._cursor_key = legend.legend_handles[texts.index("$c(t)$")]
+class ExtrapolationExplorer(LiveFigure):
+    """The cubic through 4 points, continued past ``[0, 1]``: drawn in the page."""
 
-    def compute(self, points, params):
-        curve = interpolate_polynomial(points, extrapolate=True)
-        t = params["t"]
+    parameters = (Slider("t", *EXTRAPOLATION_RANGE, 0.05, 1.2, "t"),)
+    page_parameters = ("t",)
+    min_points = max_points = 4
+    domain = EXTRAPOLATION_RANGE
+
+    def scene(self, n, params):
         low, high = self.domain
-        before = curve(np.linspace(low, 0.0, SAMPLES // 2))
-        after = curve(np.linspace(1.0, high, SAMPLES // 2))
-        _, inside = plotting.sample_curve(curve, SAMPLES)
-        position = curve(t)
-        interpolating = 0.0 <= t <= 1.0
-        readouts = {
-            "t": t,
-            "c(t)": position,
-            "region": "interpolating" if interpolating else "extrapolating",
+        make = lambda p: interpolate_polynomial(p, extrapolate=True)  # noqa: E731
+        half = SAMPLES // 2
+        before = linear_map(lambda p: make(p)(np.linspace(low, 0.0, half)), n)
+        after = linear_map(lambda p: make(p)(np.linspace(1.0, high, half)), n)
+        cursor = {"op": "at", "curve": "c", "t": {"param": "t"}}
+        ends = {
+            "op": "cat",
+            "of": [{"op": "at", "curve": "c", "t": 0.0}, {"op": "at", "curve": "c", "t": 1.0}],
+        }
+        inside = {"op": "where", "of": cursor, "value": {"param": "t"}, "low": 0.0, "high": 1.0}
+        dashed = {"color": COLORS["curve"], "width": 2.5, "dash": [7, 5], "z": 3}
+        return {
+            "panels": [{"title": "extrapolation: the cubic continued past its data",
+                        "aria": "extrapolation", "xlabel": "x", "ylabel": "y"}],
+            "aspect": 0.55,
+            "curves": {"c": curve_map(make, n)},
+            "layers": [
+                {"name": "inside", "kind": "line", "color": COLORS["curve"], "width": 2.5,
+                 "z": 3, "at": _sample("c", 1)},
+                {"name": "before", "kind": "line", "at": before, **dashed},
+                {"name": "after", "kind": "line", "at": after, **dashed},
+                {"name": "ends", "kind": "markers", "marker": "s", "hollow": True,
+                 "color": "#000", "size": 8, "z": 5, "at": ends},
+                {"name": "cursor", "kind": "markers", "color": COLORS["cursor"], "edge": "#000",
+                 "size": 7, "z": 6, "at": inside},
+                {"name": "cursor outside", "kind": "markers", "color": PALETTE["vermillion"],
+                 "edge": "#000", "size": 7, "z": 6, "at": {**inside, "outside": True}},
+                {"name": "labels", "kind": "labels", "text": ["t = 0", "t = 1"], "at": ends},
+            ],
+            "legend": [
+                {"label": "interpolated, 0 ≤ t ≤ 1", "color": COLORS["curve"]},
+                {"label": "extrapolated, t < 0 or t > 1", "color": COLORS["curve"],
+                 "dash": True},
+                {"label": "points Pᵢ at tᵢ = i/3", "color": COLORS["points"], "kind": "dot"},
+                {"label": "where the data ends", "color": "#000", "kind": "ring"},
+                {"label": "c(t) interpolating", "color": COLORS["cursor"], "kind": "dot"},
+                {"label": "c(t) extrapolating", "color": PALETTE["vermillion"], "kind": "dot"},
+            ],
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t)", "value": cursor},
+            ],
+        }  # fmt: skip
+
+    def readouts(self, points, params):
+        t = params["t"]
+        return {
+            "region": "interpolating" if 0.0 <= t <= 1.0 else "extrapolating",
             "data range": "t in [0, 1]",
         }
-        data = {
-            "points": points,
-            "inside": inside,
-            "before": before,
-            "after": after,
-            "ends": curve(np.array([0.0, 1.0])),
-            "position": position,
-        }
-        return Frame(curve, data, extent_of(points, inside, before, after), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["cursor"].update(d["position"])
-        inside = frame.readouts["region"] == "interpolating"
-        color = COLORS["cursor"] if inside else PALETTE["vermillion"]
-        self.drawings["cursor"].marker.set_color(color)
-        self._cursor_key.set_color(color)
-        self.drawings["labels"].update(d["ends"], ["$t = 0$", "$t = 1$"])
-        self._before.set_data(d["before"][:, 0], d["before"][:, 1])
-        self._after.set_data(d["after"][:, 0], d["after"][:, 1])
-        self._ends.set_data(d["ends"][:, 0], d["ends"][:, 1])
+    @property
+    def curve(self):
+        """The cubic drawn, from the core."""
+        return interpolate_polynomial(self.points, extrapolate=True)
 
 
 def explore_extrapolation(points, t: float = 1.2, **options) -> ExtrapolationExplorer:
@@ -249,13 +261,13 @@ def explore_extrapolation(points, t: float = 1.2, **options) -> ExtrapolationExp
 
 
 # ====================================================================== explore_shape
-class ShapeExplorer(LessonExplorer):
-    """Global properties of a Catmull-Rom curve: open or closed, crossings, length."""
+class ShapeExplorer(LiveFigure):
+    """Global properties of a Catmull-Rom curve: open or closed, crossings, length. The
+    crossings of the drawn polyline are found in the page as it moves."""
 
     parameters = (Toggle("closed", False, "closed"),)
     min_points = 2
     max_points = 16
-    figsize = (8.0, 5.0)
 
     def minimum_points(self, params):
         return 3 if params["closed"] else 2
@@ -263,53 +275,56 @@ class ShapeExplorer(LessonExplorer):
     def needs(self, params):
         return "a closed ShapeExplorer" if params["closed"] else "ShapeExplorer"
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("global properties: open or closed, self-intersections, length")
-        frame = self._compute(self._points, self._params)
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES, label="Catmull-Rom curve"),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-        }
-        self.drawings["points"].markers.set_label("points $P_i$ (drag)")
-        (self._crossings,) = ax.plot(
-            [], [], "X", color=PALETTE["reddish_purple"], ms=13, mec="black", mew=0.8, zorder=6,
-            label="self-intersection",
-        )  # fmt: skip
-        (self._start,) = ax.plot(
-            [], [], ">", color="black", ms=10, zorder=6, label="start, $t = 0$"
-        )
-        self.extra_artists = [self._crossings, self._start]
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        legend_beside(ax)
+    def scene(self, n, params):
+        closed = bool(params["closed"])
+        curve = curve_map(lambda p: catmull_rom(p, ends="duplicate", closed=closed), n)
+        samples = _sample("c", curve["S"])
+        return {
+            "panels": [{"title": "global properties: open or closed, self-intersections, length",
+                        "aria": "global properties", "xlabel": "x", "ylabel": "y"}],
+            "aspect": 0.55,
+            "curves": {"c": curve},
+            "layers": [
+                {"name": "curve", "kind": "line", "color": COLORS["curve"], "width": 2.5,
+                 "z": 3, "at": samples},
+                {"name": "crossings", "kind": "markers", "marker": "D", "size": 7, "z": 6,
+                 "color": PALETTE["reddish_purple"], "edge": "#000",
+                 "at": {"op": "crossings", "of": samples, "closed": closed}},
+                {"name": "start", "kind": "markers", "marker": "s", "size": 5, "z": 6,
+                 "color": "#000", "at": {"op": "at", "curve": "c", "t": 0.0}},
+            ],
+            "legend": [
+                {"label": "Catmull-Rom curve", "color": COLORS["curve"]},
+                {"label": "points Pᵢ (drag)", "color": COLORS["points"], "kind": "dot"},
+                {"label": "self-intersection", "color": PALETTE["reddish_purple"],
+                 "kind": "dot"},
+                {"label": "start, t = 0", "color": "#000", "kind": "dot"},
+            ],
+        }  # fmt: skip
 
-    def compute(self, points, params):
-        closed = params["closed"]
+    def readouts(self, points, params):
+        closed = bool(params["closed"])
         curve = catmull_rom(points, ends="duplicate", closed=closed)
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        crossings = self_crossings(samples, closed=closed)
-        readouts = {
+        # the crossings of the polyline the page draws (a crossing at a sample is counted
+        # by the same rounding as the page's)
+        samples = evaluate_scene(self.current_scene, points, params)["layers"]["curve"]["at"]
+        return {
             "shape": "closed" if closed else "open",
-            "self-intersections": int(crossings.shape[0]),
+            "self-intersections": int(self_crossings(samples, closed=closed).shape[0]),
             "length": arc_length(curve),
         }
-        data = {"points": points, "samples": samples, "crossings": crossings}
-        return Frame(curve, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self._crossings.set_data(d["crossings"][:, 0], d["crossings"][:, 1])
-        self._start.set_data(d["samples"][:1, 0], d["samples"][:1, 1])
+    @property
+    def curve(self):
+        """The spline drawn, from the core."""
+        return catmull_rom(self.points, ends="duplicate", closed=bool(self.params["closed"]))
 
 
 def explore_shape(points, closed: bool = False, **options) -> ShapeExplorer:
     """Lesson 00: Catmull-Rom through the points (``ends="duplicate"``); ``closed`` wraps.
 
     Drag a point across the curve to make it cross itself: every crossing is marked with
-    an X. Click to add a point, shift-click to remove one.
+    a diamond. Click to add a point, shift-click to remove one.
 
     Readouts: ``"shape"`` (``"open"`` / ``"closed"``), ``"self-intersections"`` (the
     crossings of non-neighbouring legs of the drawn polyline), ``"length"`` (``arc_length``).
@@ -333,122 +348,107 @@ _FAMILY_TITLES = {
 }
 
 
-class ControlExplorer(LessonExplorer):
+def _per(segments: int) -> int:
+    """Samples per segment: about :data:`SAMPLES` on the whole curve."""
+    return max(1, -(-SAMPLES // segments))
+
+
+class ControlExplorer(LiveFigure):
     """Local vs global control: what part of each curve moves when one point moves.
 
-    The shading compares each curve with the curve *before the current drag began* (for
-    ``move_point``: before that move). It stays after the release, until the next drag;
-    ``reset()`` clears it. The light band is what moved beyond rounding, by more than
+    Drawn in the page: each family is a linear map of the points, and the shading
+    compares each curve, sample by sample, with the curve *when the current drag began*
+    (for ``move_point``: before that move). It stays after the release, until the next
+    drag; ``reset()`` clears it. The light band is what moved beyond rounding, by more than
     :data:`ROUNDING_TOLERANCE` of the drawing's diagonal; the darker band inside it what
     moved *visibly*, by more than :data:`MOVED_TOLERANCE` of it; a readout gives each share.
     """
 
     min_points = 2
     max_points = 12
-    figsize = (9.4, 4.4)
 
     def __init__(self, points, families=DEFAULT_FAMILIES, **options):
-        self.families = families
-        self._reference = None
-        self._forget = False
+        self.families = tuple(families)
         super().__init__(points, **options)
 
-    def build(self, figure):
-        axes = np.atleast_1d(figure.subplots(1, len(self.families), sharex=True, sharey=True))
-        frame = self._compute(self._points, self._params)
-        self.drawings = {}
-        self.extra_artists = []
-        self._shades, self._visible_shades, self._ghosts = {}, {}, {}
-        for i, (ax, family) in enumerate(zip(axes, self.families, strict=True)):
-            ax.set_title(_FAMILY_TITLES[family])
-            (ghost,) = ax.plot(
-                [], [], "--", color=COLORS["polygon"], lw=line_width(0.7), zorder=2,
-                label="before the drag",
-            )  # fmt: skip
-            shade = draw_segments(
-                ax, PALETTE["orange"], linewidths=line_width(6.0), alpha=0.22, zorder=2,
-                capstyle="round", joinstyle="round", label="moved (beyond rounding)",
-            )  # fmt: skip
-            visible = draw_segments(
-                ax, PALETTE["orange"], linewidths=line_width(3.0), alpha=0.6, zorder=2,
-                capstyle="round", joinstyle="round", label="moved visibly (> 0.1 %)",
-            )  # fmt: skip
-            self.drawings[family] = plotting.draw_curve(
-                ax, frame.curve[family], SAMPLES, label="curve"
-            )
-            self.drawings[f"points {i}"] = plotting.draw_control_polygon(
-                ax, self._points, polygon=False
-            )
-            self._shades[family], self._ghosts[family] = shade, ghost
-            self._visible_shades[family] = visible
-            self.extra_artists += [ghost, shade, visible]
-            ax.set_xlabel("$x$")
-        axes[0].set_ylabel("$y$")
-        self.drawings["points"] = self.drawings.pop("points 0")
-        self.drawings["points"].markers.set_label("points (drag here)")
-        legend_below(figure)  # the panels share their entries
+    def scene(self, n, params):
+        curves, layers, readouts = {}, [], []
+        for family in self.families:
+            curves[family] = curve_map(lambda p, family=family: _family_curve(family, p), n)
+        S = {f: curves[f]["S"] for f in self.families}
+        # the drawing's diagonal: the points and every curve, as now
+        scale_of = [{"op": "points"}] + [
+            {"op": "sample", "curve": f, "per": _per(S[f])} for f in self.families
+        ]
+        orange = PALETTE["orange"]
+        for i, family in enumerate(self.families):
+            moved = {"op": "moved", "curve": family, "per": _per(S[family]), "scale_of": scale_of}
+            beyond = {**moved, "tol": ROUNDING_TOLERANCE}
+            visibly = {**moved, "tol": MOVED_TOLERANCE}
+            layers += [
+                {"name": f"{family} before", "kind": "line", "panel": i, "z": 2,
+                 "color": COLORS["polygon"], "width": 1.5, "dash": [5, 4], "extent": False,
+                 "at": {**beyond, "part": "before"}},
+                {"name": f"{family} moved", "kind": "line", "panel": i, "group": 2, "z": 1,
+                 "color": orange, "width": 12, "alpha": 0.22, "extent": False, "at": beyond},
+                {"name": f"{family} moved visibly", "kind": "line", "panel": i, "group": 2,
+                 "z": 1.5, "color": orange, "width": 6, "alpha": 0.6, "extent": False,
+                 "at": visibly},
+                {"name": family, "kind": "line", "panel": i, "z": 3, "color": COLORS["curve"],
+                 "width": 2.5, "at": {"op": "sample", "curve": family, "per": _per(S[family])}},
+            ]  # fmt: skip
+            readouts += [
+                {"name": f"share moved, {family}", "value": {**beyond, "part": "share"}},
+                {"name": f"share moved visibly, {family}", "value": {**visibly, "part": "share"}},
+            ]
+        return {
+            "panels": [
+                {
+                    "title": _FAMILY_TITLES[f],
+                    "aria": f"local and global control: {f}",
+                    "xlabel": "x",
+                    "ylabel": "y" if i == 0 else "",
+                }
+                for i, f in enumerate(self.families)
+            ],
+            "cols": len(self.families),
+            "aspect": 0.75 if len(self.families) > 1 else 0.5,
+            "shared": True,
+            "points_in_every_panel": True,
+            "curves": curves,
+            "layers": layers,
+            "legend": [
+                {"label": "curve", "color": COLORS["curve"]},
+                {"label": "before the drag", "color": COLORS["polygon"], "dash": True},
+                {"label": "moved (beyond rounding)", "color": "#f6dfae"},
+                {"label": "moved visibly (> 0.1 %)", "color": "#edbd5c"},
+                {
+                    "label": "points (drag in the first panel)",
+                    "color": COLORS["points"],
+                    "kind": "dot",
+                },
+            ],
+            "readouts": readouts,
+        }
 
-    def _current_samples(self):
-        """The samples a later state is compared with: the curve as it is now."""
-        frame = getattr(self, "_frame", None)
-        return None if frame is None else {f: frame.data[f] for f in self.families}
+    def move_point(self, i: int, xy) -> None:
+        """Move point ``i`` to ``xy``: the shading compares with the curves before it."""
+        self.remember_drag()
+        super().move_point(i, xy)
 
-    def drag_started(self, i):
-        self._reference = self._current_samples()  # a drag compares with where it began
-
-    def resolve(self, points, params):
-        if self._forget:
-            self._forget = False
-            self._reference = None
-        elif not self.dragging:  # a scripted move compares with the curve before it
-            same = points.shape == self._points.shape
-            self._reference = self._current_samples() if same else None
-        return points, params
-
-    def reset(self):
-        self._forget = True
+    def reset(self) -> None:
+        """Back to the points the figure was made with, no shading."""
+        self.end_drag()
         super().reset()
 
-    def compute(self, points, params):
-        curves, samples = {}, {}
-        for family in self.families:
-            curves[family] = _family_curve(family, points)
-            samples[family] = plotting.sample_curve(curves[family], SAMPLES)[1]
-        extent = extent_of(points, *samples.values())
-        diagonal = _diagonal(extent)
-        reference = self._reference
-        data, readouts = {"points": points}, {}
-        for family in self.families:
-            before = samples[family]
-            if reference is not None and reference[family].shape == before.shape:
-                before = reference[family]
-            shift = np.hypot(*(samples[family] - before).T)
-            mask = shift > ROUNDING_TOLERANCE * diagonal
-            visibly = shift > MOVED_TOLERANCE * diagonal
-            data[family] = samples[family]
-            data[f"{family} before"] = before
-            data[f"{family} moved"] = moved_segments(samples[family], mask)
-            data[f"{family} moved visibly"] = moved_segments(samples[family], visibly)
-            readouts[f"share moved, {family}"] = float(mask.mean())
-            readouts[f"share moved visibly, {family}"] = float(visibly.mean())
-        return Frame(curves, data, extent, readouts)
-
-    def apply(self, frame):
-        d = frame.data
-        for i, family in enumerate(self.families):
-            self.drawings[family].update(frame.curve[family])
-            key = "points" if i == 0 else f"points {i}"
-            self.drawings[key].update(d["points"])
-            self._shades[family].set_segments(d[f"{family} moved"])
-            self._visible_shades[family].set_segments(d[f"{family} moved visibly"])
-            moved = len(d[f"{family} moved"]) > 0
-            ghost = self._ghosts[family]
-            ghost.set_data(d[f"{family} before"][:, 0], d[f"{family} before"][:, 1])
-            ghost.set_visible(moved)
+    @property
+    def curves(self) -> dict:
+        """The curves drawn, from the core, by family."""
+        return {f: _family_curve(f, self.points) for f in self.families}
 
 
 def explore_control(points, families=DEFAULT_FAMILIES, **options) -> ControlExplorer:
-    """Lesson 00 (and 02): drag one point and see which part of each curve moves.
+    """Lesson 00 (and 02, 03): drag one point and see which part of each curve moves.
 
     One panel per family, side by side, with the same points: ``"polynomial"`` is
     ``interpolate_polynomial(points)`` (global control: every sample moves),
@@ -766,101 +766,109 @@ def _fraction(t: float) -> str:
     return str(value) if abs(float(value) - t) < 1e-12 else f"{t:.3g}"
 
 
-class PiecesExplorer(LessonExplorer):
-    """A Catmull-Rom spline drawn piece by piece, its knots marked, ``t`` on the knot line."""
+class PiecesExplorer(LiveFigure):
+    """A Catmull-Rom spline drawn piece by piece, its knots marked, ``t`` on the knot line
+    (drawn in the page)."""
 
     parameters = (Slider("t", 0.0, 1.0, 0.01, 0.3, "t"),)
+    page_parameters = ("t",)
     min_points = 2
     max_points = 10
-    figsize = (8.6, 5.4)
 
-    def build(self, figure):
-        ax, line = figure.subplots(2, 1, height_ratios=(5, 1))
-        ax.set_title("a spline: polynomial pieces that meet at the knots")
-        line.set_title("the parameter $t$: one interval per piece, the knots between them")
-        frame = self._compute(self._points, self._params)
-        d = frame.data
-        count = self.max_points - 1
-        self.drawings = {}
-        for i in range(count):
+    def scene(self, n, params):
+        curve = curve_map(lambda p: catmull_rom(p, ends="duplicate"), n)
+        S = curve["S"]
+        per = _per(S)
+        knots = np.arange(S + 1) / S
+        pieces = {"op": "pieces", "curve": "c", "per": per}
+        at_knots = {"op": "cat", "of": [{"op": "each", "curve": "c", "u": 0.0},
+                                        {"op": "at", "curve": "c", "t": 1.0}]}  # fmt: skip
+        layers = []
+        for i in range(S):
             color = _PIECE_CYCLE[i % len(_PIECE_CYCLE)]
-            label = "pieces (one colour each)" if i == 0 else None
-            self.drawings[f"piece {i}"] = draw_line(
-                ax, color=color, lw=line_width(), zorder=3, label=label
-            )
-            self.drawings[f"interval {i}"] = draw_line(
-                line, color=color, lw=line_width(3.0), solid_capstyle="butt", zorder=2
-            )
-        self.drawings["points"] = plotting.draw_control_polygon(ax, self._points, polygon=False)
-        self.drawings["points"].markers.set_label("points $P_i$ (drag)")
-        self.drawings["knots"] = draw_line(
-            ax, "D", mfc="white", mec="black", mew=1.5, ms=11, zorder=4,
-            label="$c(t_k)$ at the knots $t_k$: the pieces meet",
-        )  # fmt: skip
-        self.drawings["knot ticks"] = draw_line(line, "|", color="black", ms=16, mew=2, zorder=4)
-        self.drawings["cursor"] = plotting.draw_point(ax, d["position"])
-        self.drawings["cursor"].marker.set_label("$c(t)$")
-        self.drawings["t"] = plotting.draw_point(line, d["t"])
-        self.drawings["knot labels"] = PointLabels(line, self.max_points)
-        for text in self.drawings["knot labels"].texts:
-            text.set_position((0, -18))
-            text.set_horizontalalignment("center")
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        legend_beside(ax)
-        line.set_xlim(-0.03, 1.03)
-        line.set_ylim(-1.0, 1.0)
-        line.set_yticks([])
-        line.set_xticks([])  # the knots are the labels of this line
-        line.set_xlabel("$t$ (knots labelled)")
-        for side in ("left", "right", "top"):
-            line.spines[side].set_visible(False)
+            layers += [
+                {"name": f"piece {i}", "kind": "line", "color": color, "width": 3, "z": 3,
+                 "at": {"op": "rows", "of": pieces, "start": i * (per + 1), "count": per + 1}},
+                {"name": f"interval {i}", "kind": "line", "panel": 1, "color": color,
+                 "width": 7, "z": 2, "at": const([[knots[i], 0.0], [knots[i + 1], 0.0]])},
+            ]  # fmt: skip
+        ticks = np.repeat(np.column_stack([knots, np.zeros_like(knots)]), 2, axis=0)
+        ticks[::2, 1], ticks[1::2, 1] = -0.25, 0.25
+        layers += [
+            {"name": "knots", "kind": "markers", "marker": "D", "hollow": True, "color": "#000",
+             "size": 6, "z": 5, "at": at_knots},
+            {"name": "cursor", "kind": "markers", "color": COLORS["cursor"], "edge": "#000",
+             "size": 7, "z": 6, "extent": False, "at": {"op": "at", "curve": "c",
+                                                        "t": {"param": "t"}}},
+            {"name": "knot ticks", "kind": "line", "panel": 1, "group": 2, "color": "#000",
+             "width": 2, "z": 4, "at": const(ticks)},
+            {"name": "t", "kind": "markers", "panel": 1, "color": COLORS["cursor"],
+             "edge": "#000", "size": 7, "z": 6,
+             "at": {"op": "columns", "x": _t_pair(), "y": const([[0.0, 0.0]])}},
+            {"name": "knot labels", "kind": "labels", "panel": 1,
+             "text": [_fraction(k) for k in knots],
+             "at": const(np.column_stack([knots, np.full_like(knots, -0.25)]))},
+        ]  # fmt: skip
+        return {
+            "panels": [
+                {"title": "a spline: polynomial pieces that meet at the knots",
+                 "aria": "the pieces of a spline", "xlabel": "x", "ylabel": "y"},
+                {"title": "the parameter t: an interval per piece, knots between",
+                 "aria": "the parameter line", "equal": False,
+                 "limits": [-0.03, 1.03, -1.0, 1.0], "xlabel": "t (knots labelled)"},
+            ],
+            "cols": 2,
+            "aspect": 0.75,
+            "curves": {"c": curve},
+            "layers": layers,
+            "legend": [
+                {"label": "pieces (one colour each)", "color": _PIECE_CYCLE[0]},
+                {"label": "points Pᵢ (drag)", "color": COLORS["points"], "kind": "dot"},
+                {"label": "c(t_k) at the knots t_k: the pieces meet", "color": "#000",
+                 "kind": "ring"},
+                {"label": "c(t) and t", "color": COLORS["cursor"], "kind": "dot"},
+            ],
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t)", "value": {"op": "at", "curve": "c", "t": {"param": "t"}}},
+            ],
+        }  # fmt: skip
 
-    def compute(self, points, params):
+    def readouts(self, points, params):
         curve = catmull_rom(points, ends="duplicate")
         count = curve.n_segments
         knots = np.asarray(curve.breakpoints, dtype=float)
-        per = max(2, SAMPLES // count)
-        pieces = [curve(np.linspace(knots[i], knots[i + 1], per + 1)) for i in range(count)]
         t = params["t"]
         i = min(int(np.floor(t * count)), count - 1)
         u = t * count - i
         joins = {str(continuity(curve.segment(k), curve.segment(k + 1))) for k in range(count - 1)}
-        readouts = {
+        return {
             "pieces": count,
-            "knots t_k": knots,
-            "t": t,
+            "knots t_k": ", ".join(_fraction(k) for k in knots),
             "piece at t": f"{i}, for t in [{_fraction(knots[i])}, {_fraction(knots[i + 1])}], "
-            f"its own parameter u = {u:.3g}",
+            f"its own parameter u = {_number(u)}",
             "continuity at the inner knots": ", ".join(sorted(joins)) or "no inner knot",
         }
-        data = {
-            "points": points,
-            "pieces": pieces,
-            "knots": curve(knots),
-            "knot line": knots,
-            "position": curve(t),
-            "t": np.array([t, 0.0]),
-        }
-        return Frame(curve, data, extent_of(points, *pieces), readouts)
 
-    def apply(self, frame):
-        d = frame.data
-        knots = d["knot line"]
-        count = len(d["pieces"])
-        for i in range(self.max_points - 1):
-            piece = d["pieces"][i] if i < count else np.empty((0, 2))
-            interval = np.array([[knots[i], 0.0], [knots[i + 1], 0.0]]) if i < count else piece
-            self.drawings[f"piece {i}"].update(piece)
-            self.drawings[f"interval {i}"].update(interval)
-        self.drawings["points"].update(d["points"])
-        self.drawings["knots"].update(d["knots"])
-        self.drawings["knot ticks"].update(np.column_stack([knots, np.zeros_like(knots)]))
-        self.drawings["cursor"].update(d["position"])
-        self.drawings["t"].update(d["t"])
-        self.drawings["knot labels"].update(
-            np.column_stack([knots, np.zeros_like(knots)]), [_fraction(k) for k in knots]
-        )
+    @property
+    def curve(self):
+        """The spline drawn, from the core."""
+        return catmull_rom(self.points, ends="duplicate")
+
+
+def _number(x: float) -> str:
+    x = float(x) + 0.0
+    return "0" if abs(x) < 1e-12 else f"{x:.4g}"
+
+
+def const(array) -> dict:
+    """A constant of the scene (the same for every state of the points)."""
+    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
+
+
+def _t_pair() -> dict:
+    """``[[t, t]]``: the slider's ``t`` as an array (a graph's abscissa)."""
+    return {"op": "add", "of": [const([[1.0, 1.0]])], "scale": [{"param": "t"}]}
 
 
 def explore_pieces(points, t: float = 0.3, **options) -> PiecesExplorer:
@@ -868,9 +876,10 @@ def explore_pieces(points, t: float = 0.3, **options) -> PiecesExplorer:
 
     Each polynomial piece in its own colour; white diamonds mark ``c(t_k)``, where two
     pieces meet, at the knots ``t_k = k / S`` of the ``S`` pieces (for this interpolating
-    spline they are the points themselves). Below, the parameter line: one coloured
-    interval per piece, the knots as ticks, and ``t`` (the slider; the dot ``c(t)`` above).
-    Drag a point; click to add one (a new piece and a new knot), shift-click to remove one.
+    spline they are the points themselves). Beside it, the parameter line: one coloured
+    interval per piece, the knots as ticks, and ``t`` (the slider; the dot ``c(t)`` on the
+    curve). Drag a point; click to add one (a new piece and a new knot), shift-click to
+    remove one.
 
     Readouts: ``"pieces"``, ``"knots t_k"``, ``"t"``, ``"piece at t"`` (the piece, its
     interval and its own parameter ``u = S t - i``), ``"continuity at the inner knots"``

@@ -653,7 +653,10 @@ def _draw_static(ax, layer: dict, value: dict) -> None:
             )
         ax.update_datalim(np.vstack([base, tips]))
     elif kind == "labels":
-        for (x, y), text in zip(a, layer.get("text", ()), strict=False):
+        texts = layer.get("text", ())
+        if "values" in value:
+            texts = [format_readout(float(v)) for v in value["values"][:, 0]]
+        for (x, y), text in zip(a, texts, strict=False):
             ax.annotate(
                 text, (x, y), xytext=(6, 6), textcoords="offset points", color=color,
                 fontsize="small",

@@ -19,7 +19,13 @@ Expressions (JSON objects with an ``op``):
     segment's start or end, as separate pieces, as Bézier control points, its
     curvature comb, the segments that changed;
 ``rows``, ``cat``, ``add``, ``interleave``, ``small``
-    slices, joins and sums of other expressions.
+    slices, joins and sums of other expressions;
+``where``, ``columns``, ``norm``
+    rows shown while a parameter is in a range, one column of each of two expressions
+    side by side (a graph against ``t``), the length of every row;
+``nearest``, ``longest``, ``crossings``, ``moved``
+    the nearest points on a polyline, the longest of pairs, where a polyline crosses
+    itself, how a curve moved since the drag began (sample by sample).
 """
 
 from __future__ import annotations
@@ -150,7 +156,8 @@ def arrows(name: str, base: dict, vectors: dict, scale: float = 1.0, **style) ->
 
 
 def labels(name: str, at: dict, text, **style) -> dict:
-    """Labels ``text`` beside the rows of ``at``, placed where they overlap least."""
+    """Labels ``text`` beside the rows of ``at``, placed where they overlap least
+    (``values=expr``: the text is each row's first number, rounded as a person would)."""
     return {"name": name, "kind": "labels", "at": at, "text": list(text), **style}
 
 
@@ -358,7 +365,65 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         scale = drawing_scale(*(_evaluate(e, ctx) for e in expr["scale_of"]))
         keep = np.abs(values).max(axis=1) <= expr["tol"] * scale
         return at[keep]
+    if op == "where":  # the rows of "of" while a parameter is in [low, high] (or outside)
+        a = _evaluate(expr["of"], ctx)
+        value = _param(expr["value"], params)
+        inside = expr.get("low", -math.inf) <= value <= expr.get("high", math.inf)
+        return a if inside != bool(expr.get("outside", False)) else a[:0]
+    if op == "columns":  # rows (x[i, xcol], y[i, ycol]): a graph of one coordinate
+        x, y = _evaluate(expr["x"], ctx), _evaluate(expr["y"], ctx)
+        return np.column_stack([x[:, expr.get("xcol", 0)], y[:, expr.get("ycol", 0)]])
+    if op == "norm":  # the length of every row, as one column
+        a = _evaluate(expr["of"], ctx)
+        return np.hypot(a[:, 0], a[:, 1])[:, None]
+    if op == "nearest":  # each row of "of"'s nearest point on the polyline "on"
+        from .._lessons_base import distance_to_polyline
+
+        return distance_to_polyline(_evaluate(expr["of"], ctx), _evaluate(expr["on"], ctx))[1]
+    if op == "longest":  # of pairs (a_i, b_i): the b of the longest (first of equals)
+        pairs = _evaluate(expr["of"], ctx).reshape(-1, 2, 2)
+        if pairs.shape[0] == 0:
+            return np.zeros((0, 2))
+        lengths = np.hypot(*(pairs[:, 1] - pairs[:, 0]).T)
+        return pairs[int(np.argmax(lengths)), 1][None]
+    if op == "crossings":  # where a polyline crosses itself (geometry.self_crossings)
+        from ...geometry import self_crossings
+
+        return self_crossings(_evaluate(expr["of"], ctx), closed=bool(expr.get("closed")))
+    if op == "moved":
+        return _moved(expr, ctx)
     raise ValueError(f"unknown scene operation {op!r}")
+
+
+def _diagonal(*arrays) -> float:
+    rows = np.vstack([np.asarray(a, dtype=float).reshape(-1, 2) for a in arrays])
+    return float(np.hypot(*(rows.max(axis=0) - rows.min(axis=0))))
+
+
+def _moved(expr: dict, ctx: _Context) -> np.ndarray:
+    """How a curve moved since the drag began, sample by sample: a sample moved when it
+    is farther than ``tol`` times the diagonal of ``scale_of``'s box from where it was.
+    ``part``: "pairs" (consecutive samples that both moved, group 2), "share" (the
+    fraction of samples that moved, 1 x 1) or "before" (the curve when the drag began,
+    while any sample moved)."""
+    curve, coef = ctx.curve(expr["curve"])
+    S, per, part = curve["S"], expr["per"], expr.get("part", "pairs")
+    baseline = None if ctx.memory is None else ctx.memory.get(expr["curve"])
+    if baseline is not None:
+        baseline = np.asarray(baseline, dtype=float).reshape(coef.shape[0], -1, 2)
+    if baseline is None or baseline.shape != coef.shape:
+        return np.zeros((1, 1)) if part == "share" else np.zeros((0, 2))
+    s = np.append(np.repeat(np.arange(S), per), S - 1)
+    u = np.append(np.tile(np.arange(per) / per, S), 1.0)
+    now, before = _segment_value(coef, s, u, 0), _segment_value(baseline, s, u, 0)
+    tol = expr["tol"] * _diagonal(*(_evaluate(e, ctx) for e in expr["scale_of"]))
+    moved = np.hypot(*(now - before).T) > tol
+    if part == "share":
+        return np.array([[moved.mean()]])
+    if part == "before":
+        return before if moved.any() else np.zeros((0, 2))
+    both = np.flatnonzero(moved[:-1] & moved[1:])
+    return np.stack([now[both], now[both + 1]], axis=1).reshape(-1, 2)
 
 
 def evaluate_scene(scene: dict, points, params: dict, memory: dict | None = None) -> dict:
@@ -368,7 +433,7 @@ def evaluate_scene(scene: dict, points, params: dict, memory: dict | None = None
     layers = {}
     for layer in scene["layers"]:
         layers[layer["name"]] = {
-            key: _evaluate(layer[key], ctx) for key in ("at", "from") if key in layer
+            key: _evaluate(layer[key], ctx) for key in ("at", "from", "values") if key in layer
         }
     readouts: dict[str, Any] = {}
     for r in scene.get("readouts", ()):

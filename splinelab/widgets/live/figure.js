@@ -1061,7 +1061,7 @@ class Figure {
     for (const layer of layers) {
       const a = result.layers[layer.name].at;
       if (!a) continue;
-      const texts = layer.text || [];
+      const texts = layer.values ? this.valueTexts(result.layers[layer.name].values) : layer.text || [];
       for (let i = 0; i < a.rows && i < texts.length; i++) {
         const [x, y] = this.pixel(index, a.data[2 * i], a.data[2 * i + 1]);
         if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
@@ -1094,6 +1094,13 @@ class Figure {
     ctx.restore();
     this.placedLabels = this.placedLabels || {};
     this.placedLabels[index] = placed;
+  }
+
+  valueTexts(a) {
+    // a labels layer's numbers as text: each row's first column
+    const out = [];
+    for (let i = 0; i < a.rows; i++) out.push(formatNumber(a.data[i * a.cols]));
+    return out;
   }
 
   renderReadoutsSoon() {

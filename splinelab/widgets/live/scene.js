@@ -368,9 +368,136 @@ function evaluateUncached(expr, ctx) {
       out.segments = changed;
       return out;
     }
+    case "where": {
+      // the rows of "of" while a parameter is in [low, high] ("outside": while it is not)
+      const a = evaluate(expr.of, ctx);
+      const value = param(expr.value, params);
+      const low = expr.low === undefined ? -Infinity : expr.low;
+      const high = expr.high === undefined ? Infinity : expr.high;
+      const inside = low <= value && value <= high;
+      return inside !== Boolean(expr.outside) ? a : rows(a, 0, 0);
+    }
+    case "columns": {
+      // rows (x[i, xcol], y[i, ycol]): one coordinate against another (a graph against t)
+      const x = evaluate(expr.x, ctx), y = evaluate(expr.y, ctx);
+      const xc = expr.xcol || 0, yc = expr.ycol || 0;
+      const out = matrix(x.rows, 2);
+      for (let i = 0; i < x.rows; i++) {
+        out.data[2 * i] = x.data[i * x.cols + xc];
+        out.data[2 * i + 1] = y.data[i * y.cols + yc];
+      }
+      return out;
+    }
+    case "norm": {
+      // the length of every row, as one column
+      const a = evaluate(expr.of, ctx);
+      const out = { rows: a.rows, cols: 1, data: new Float64Array(a.rows) };
+      for (let i = 0; i < a.rows; i++) out.data[i] = Math.hypot(a.data[2 * i], a.data[2 * i + 1]);
+      return out;
+    }
+    case "nearest":
+      return nearestOn(evaluate(expr.of, ctx), evaluate(expr.on, ctx));
+    case "longest": {
+      // of pairs (a_i, b_i): the b of the longest pair (the first of equals)
+      const a = evaluate(expr.of, ctx);
+      let best = -1, length = -Infinity;
+      for (let i = 0; 2 * i + 1 < a.rows; i++) {
+        const d = Math.hypot(a.data[4 * i + 2] - a.data[4 * i], a.data[4 * i + 3] - a.data[4 * i + 1]);
+        if (d > length) { length = d; best = i; }
+      }
+      return best < 0 ? matrix(0, 2) : rows(a, 2 * best + 1, 1);
+    }
+    case "crossings":
+      return crossings(evaluate(expr.of, ctx), Boolean(expr.closed));
+    case "moved":
+      return moved(expr, ctx);
     default:
       throw new Error("unknown scene operation " + expr.op);
   }
+}
+
+function nearestOn(A, B) {
+  // each row of A's nearest point on the polyline B (its legs are segments)
+  const out = matrix(A.rows, 2);
+  for (let r = 0; r < A.rows; r++) {
+    const px = A.data[2 * r], py = A.data[2 * r + 1];
+    if (B.rows === 1) { out.data[2 * r] = B.data[0]; out.data[2 * r + 1] = B.data[1]; continue; }
+    let best = Infinity;
+    for (let k = 0; k + 1 < B.rows; k++) {
+      const ax = B.data[2 * k], ay = B.data[2 * k + 1];
+      const lx = B.data[2 * k + 2] - ax, ly = B.data[2 * k + 3] - ay;
+      const length2 = lx * lx + ly * ly;
+      const along = (px - ax) * lx + (py - ay) * ly;
+      const s = Math.min(1, Math.max(0, length2 > 0 ? along / length2 : 0));
+      const fx = ax + s * lx, fy = ay + s * ly;
+      const gap = Math.hypot(px - fx, py - fy);
+      if (gap < best) { best = gap; out.data[2 * r] = fx; out.data[2 * r + 1] = fy; }
+    }
+  }
+  return out;
+}
+
+function crossings(a, closed) {
+  // where a polyline crosses itself: non-neighbouring edges, both parameters in [0, 1)
+  // (geometry.self_crossings)
+  const m = a.rows - 1;
+  const found = [];
+  if (m < 3) return matrix(0, 2);
+  const cross = (ux, uy, vx, vy) => ux * vy - uy * vx;
+  for (let i = 0; i < m; i++) {
+    for (let j = i + 2; j < m; j++) {
+      if (closed && i === 0 && j === m - 1) continue;
+      const ax = a.data[2 * i], ay = a.data[2 * i + 1], bx = a.data[2 * i + 2], by = a.data[2 * i + 3];
+      const cx = a.data[2 * j], cy = a.data[2 * j + 1], ex = a.data[2 * j + 2], ey = a.data[2 * j + 3];
+      if (Math.min(ax, bx) > Math.max(cx, ex) || Math.min(cx, ex) > Math.max(ax, bx)) continue;
+      if (Math.min(ay, by) > Math.max(cy, ey) || Math.min(cy, ey) > Math.max(ay, by)) continue;
+      const dx = bx - ax, dy = by - ay, gx = ex - cx, gy = ey - cy;
+      const denominator = cross(dx, dy, gx, gy);
+      if (Math.abs(denominator) <= 1e-12 * Math.hypot(dx, dy) * Math.hypot(gx, gy)) continue;
+      const ox = cx - ax, oy = cy - ay;
+      const s = cross(ox, oy, gx, gy) / denominator, r = cross(ox, oy, dx, dy) / denominator;
+      if (s >= 0 && s < 1 && r >= 0 && r < 1) found.push(ax + s * dx, ay + s * dy);
+    }
+  }
+  const out = matrix(found.length / 2, 2);
+  out.data.set(found);
+  return out;
+}
+
+function moved(expr, ctx) {
+  // how a curve moved since the drag began, sample by sample (scene.py's _moved)
+  const curve = ctx.scene.curves[expr.curve];
+  const coef = curveCoefficients(expr.curve, ctx);
+  const baseline = ctx.memory && ctx.memory[expr.curve];
+  const part = expr.part || "pairs";
+  if (!baseline || baseline.length !== coef.length) {
+    return part === "share" ? { rows: 1, cols: 1, data: new Float64Array(1) } : matrix(0, 2);
+  }
+  const now = sampleCurve(coef, curve, expr.per, 0);
+  const before = sampleCurve(baseline, curve, expr.per, 0);
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (const e of expr.scale_of) {
+    const a = evaluate(e, ctx);
+    for (let i = 0; i < a.rows; i++) {
+      x0 = Math.min(x0, a.data[2 * i]); x1 = Math.max(x1, a.data[2 * i]);
+      y0 = Math.min(y0, a.data[2 * i + 1]); y1 = Math.max(y1, a.data[2 * i + 1]);
+    }
+  }
+  const tol = expr.tol * Math.hypot(x1 - x0, y1 - y0);
+  const m = now.rows;
+  const flags = new Uint8Array(m);
+  let count = 0;
+  for (let i = 0; i < m; i++) {
+    flags[i] = Math.hypot(now.data[2 * i] - before.data[2 * i], now.data[2 * i + 1] - before.data[2 * i + 1]) > tol ? 1 : 0;
+    count += flags[i];
+  }
+  if (part === "share") return { rows: 1, cols: 1, data: new Float64Array([count / m]) };
+  if (part === "before") return count ? before : matrix(0, 2);
+  const pairs = [];
+  for (let i = 0; i + 1 < m; i++) if (flags[i] && flags[i + 1]) pairs.push(i);
+  const out = matrix(2 * pairs.length, 2);
+  pairs.forEach((i, k) => out.data.set(now.data.subarray(2 * i, 2 * i + 4), 4 * k));
+  return out;
 }
 
 export function drawingScale(arrays) {
@@ -418,6 +545,8 @@ export function evaluateScene(scene, P, params, memory) {
       at: layer.at ? evaluate(layer.at, ctx) : null,
       from: layer.from ? evaluate(layer.from, ctx) : null,
     };
+    // a labels layer's numbers (its text, rounded): the first column of "values"
+    if (layer.values) layers[layer.name].values = evaluate(layer.values, ctx);
   }
   const readouts = {};
   for (const readout of scene.readouts || []) {
