@@ -18,7 +18,7 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 pytestmark = pytest.mark.browser
 
 #: the lessons whose figures are all live (drawn in the page)
-LIVE_LESSONS = ["01_linear", "04_cardinal"]
+LIVE_LESSONS = ["00_introduction", "01_linear", "04_cardinal"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 

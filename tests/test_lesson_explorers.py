@@ -17,7 +17,6 @@ import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import (
     Explorer,
-    explore_continuity,
     explore_cubic_system,
     explore_point_count,
     explore_runge,
@@ -27,7 +26,6 @@ from splinelab.widgets._lessons_base import (
     distance_to_polyline,
     moved_segments,
 )
-from splinelab.widgets.lessons_intro import constrain_join
 from splinelab.widgets.lessons_polynomial import FAMILY_A3, runge_function, runge_points
 
 SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
@@ -65,84 +63,6 @@ def test_moved_segments_are_the_runs_of_moved_samples():
     samples = np.c_[np.arange(6.0), np.zeros(6)]
     runs = moved_segments(samples, np.array([0, 1, 1, 0, 1, 0], bool))
     assert [run[:, 0].tolist() for run in runs] == [[1.0, 2.0], [4.0]]
-
-
-# ====================================================================== continuity
-def pieces(explorer):
-    p = explorer.points
-    return sl.BezierCurve(p[:4]), sl.BezierCurve(np.vstack([p[3], p[4:]]))
-
-
-REQUIRED = {"C0": (0, 0), "G1": (0, 1), "C1": (1, 1), "G2": (0, 2), "C2": (2, 2)}
-
-
-@pytest.mark.parametrize("mode", ["C0", "G1", "C1", "G2", "C2"])
-def test_continuity_modes_hold_after_drags(mode):
-    explorer = explore_continuity(mode=mode, display="agg")
-    drag(explorer, 2, (2.0, 2.6), steps=2)
-    drag(explorer, 1, (1.2, 1.0))
-    explorer.move_point(3, (3.2, 1.0))
-    left, right = pieces(explorer)
-    measured = sl.continuity(left, right)
-    parametric, geometric = REQUIRED[mode]
-    assert measured.parametric >= parametric
-    assert measured.geometric >= geometric
-    assert explorer.readouts["measured continuity"] == str(measured)
-    np.testing.assert_allclose(explorer.readouts["c'(0.5-), left"], 2 * left.derivative(1.0))
-    np.testing.assert_allclose(explorer.readouts["c'(0.5+), right"], 2 * right.derivative(0.0))
-    d = explorer.drawings
-    np.testing.assert_allclose(drawn(d["left"].line), plotting.sample_curve(left, 128)[1])
-    np.testing.assert_allclose(drawn(d["right"].line), plotting.sample_curve(right, 128)[1])
-    quiver = d["right velocity"].quiver
-    np.testing.assert_allclose([quiver.U[0], quiver.V[0]], 2 * right.derivative(0.0) / 6)
-    u = np.linspace(0, 1, 129)
-    speed = drawn(d["left speed"].line)
-    np.testing.assert_allclose(speed, np.c_[u / 2, np.hypot(*(2 * left.derivative(u)).T)])
-    heading = drawn(d["right angle"].line)[:, 1]
-    direction = sl.unit_tangent(right, u[1:-1])
-    np.testing.assert_allclose(
-        np.cos(np.radians(heading[1:-1])), direction[:, 0], atol=1e-9
-    )  # the unwrapped angle is the unit tangent's
-
-
-def test_continuity_g1_slides_q1_along_the_tangent():
-    explorer = explore_continuity(display="agg")
-    p = explorer.points
-    drag(explorer, 4, p[4] + (0.0, 0.8), steps=2)  # off the line: projected back onto it
-    p = explorer.points
-    direction = (p[3] - p[2]) / np.hypot(*(p[3] - p[2]))
-    offset = p[4] - p[3]
-    cross = direction[0] * offset[1] - direction[1] * offset[0]
-    assert cross == pytest.approx(0.0, abs=1e-12)
-    assert np.dot(direction, offset) > 0
-    assert explorer.readouts["measured continuity"].endswith("G^1")
-    explorer.set(mode="C1")
-    assert explorer.readouts["measured continuity"] == "C^1, G^1"
-    np.testing.assert_allclose(explorer.points[4], 2 * p[3] - p[2])
-
-
-def test_continuity_constrained_points_cannot_be_grabbed():
-    explorer = explore_continuity(mode="C2", display="agg")
-    before = explorer.points
-    drag(explorer, 5, before[5] + (0.5, 0.5), steps=2)  # q2 is set by the C2 condition
-    np.testing.assert_array_equal(explorer.points, before)
-    np.testing.assert_array_equal(drawn(explorer.drawings["fixed"].line), before[[4, 5]])
-    drag(explorer, 6, before[6] + (0.5, 0.5), steps=2)  # q3 is free
-    np.testing.assert_allclose(explorer.points[6], before[6] + 0.5, atol=1e-9)
-    p = explorer.points
-    np.testing.assert_allclose(p[5], p[1] - 4 * p[2] + 4 * p[3])
-
-
-def test_continuity_degenerate_tangent_says_so():
-    explorer = explore_continuity(display="agg")
-    explorer.move_point(2, explorer.points[3])
-    assert "no direction" in explorer.status
-    assert explorer.error is None
-    assert_artists_finite(explorer.figure)
-    with pytest.raises(ValueError, match="mode must be one of"):
-        explore_continuity(mode="G3", display="agg")
-    p, _ = constrain_join(np.arange(14.0).reshape(7, 2), "C0")
-    np.testing.assert_array_equal(p, np.arange(14.0).reshape(7, 2))
 
 
 # ====================================================================== cubic system
@@ -352,11 +272,6 @@ def degenerate(n):
 
 
 FACTORIES = {
-    "continuity": (
-        lambda: explore_continuity(display="agg"),
-        7,
-        {"mode": ["C0", "G1", "C1", "G2", "C2"]},
-    ),
     "cubic system": (lambda: explore_cubic_system(FIVE[:4], mode="agg"), 4, {}),
     "point count": (lambda: explore_point_count(FIVE, mode="agg"), 5, {"points": [3, 4, 5]}),
     "tangents": (
@@ -415,19 +330,6 @@ def test_runge_every_n_and_choice_is_finite():
     assert_artists_finite(explorer.figure)
 
 
-def test_a_failing_prepare_goes_to_the_status_line(monkeypatch):
-    explorer = explore_continuity(display="agg")
-    before = explorer.points
-
-    def broken(points, params):
-        raise RuntimeError("no constraint")
-
-    monkeypatch.setattr(explorer, "prepare", broken)
-    explorer.move_point(0, (1.0, 1.0))
-    assert explorer.status.startswith("RuntimeError: no constraint")
-    np.testing.assert_array_equal(explorer.points, before)
-
-
 def test_widget_mode_puts_the_system_beside_the_canvas():
     backend = matplotlib.get_backend()
     try:
@@ -440,20 +342,6 @@ def test_widget_mode_puts_the_system_beside_the_canvas():
         explorer.close()
     finally:
         matplotlib.use(backend)  # the other test modules expect Agg
-
-
-@pytest.mark.parametrize("mode", ["C0", "G1", "C1", "C2"])
-def test_continuity_legend_names_the_fixed_points_only_when_there_are_some(mode):
-    explorer = explore_continuity(mode="C2", display="agg")
-    explorer.set(mode=mode)  # the legend follows a change of mode, not only the start
-    legend = explorer.figure.axes[0].get_legend()
-    shown = {
-        text.get_text(): text.get_visible() and handle.get_visible()
-        for text, handle in zip(legend.get_texts(), legend.legend_handles, strict=True)
-    }
-    fixed = list(explorer.fixed_indices(explorer.params))
-    assert shown["set by the join condition"] == bool(fixed)
-    assert shown["control points (drag)"]
 
 
 def _ring_marks_the_point_under(explorer, pointer) -> bool:

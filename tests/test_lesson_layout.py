@@ -8,7 +8,6 @@ import pytest
 from explorer_helpers import drag, send_mouse, texts_cut_off
 
 from splinelab.widgets import (
-    explore_continuity,
     explore_cubic_system,
     explore_point_count,
     explore_polynomial,
@@ -24,8 +23,6 @@ CUBIC = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
 
 #: The explorers of lessons 00-02, made as the lessons make them.
 LESSON_FIGURES = {
-    "continuity": lambda: explore_continuity(mode="G1", display="agg"),
-    "continuity, G2": lambda: explore_continuity(mode="G2", display="agg"),
     "cubic system": lambda: explore_cubic_system(CUBIC, mode="agg"),
     "point count": lambda: explore_point_count(FIVE, mode="agg"),
     "polynomial": lambda: explore_polynomial(FIVE, mode="agg"),
@@ -73,36 +70,13 @@ def test_lesson_figures_cut_no_text(name):
     assert texts_cut_off(LESSON_FIGURES[name]().figure) == []
 
 
-@pytest.mark.parametrize(("join", "locked", "name"), [("C1", 4, "q_1"), ("C2", 5, "q_2")])
-def test_a_click_on_a_locked_point_says_why(join, locked, name):
-    ex = explore_continuity(mode=join, display="agg")
-    before = ex.points
-    send_mouse(ex, "button_press_event", before[locked])
-    send_mouse(ex, "motion_notify_event", before[locked] + 0.5)
-    send_mouse(ex, "button_release_event", before[locked] + 0.5)
-    np.testing.assert_array_equal(ex.points, before)  # nothing moved
-    assert ex.status.startswith(f"{name} is locked in {join} mode")
-    assert "choose the join C0, G1 or G2" in ex.status
-    # a free point still drags, and the message goes with the next change
-    drag(ex, 1, before[1] + [0.2, 0.1])
-    np.testing.assert_allclose(ex.points[1], before[1] + [0.2, 0.1])
-    assert "locked" not in ex.status
-
-
 def test_a_click_on_a_runge_node_says_why():
     ex = explore_runge(n=7, mode="agg")
     send_mouse(ex, "button_press_event", ex.points[3])
     assert "samples of f" in ex.status
 
 
-def test_a_click_beside_the_locked_point_says_nothing():
-    ex = explore_continuity(mode="C1", display="agg")
-    far = ex.points[4] + [0.0, 0.6]  # well outside the pick radius
-    send_mouse(ex, "button_press_event", far)
-    assert ex.status == ""
-
-
-@pytest.mark.parametrize("name", ["continuity", "runge"])
+@pytest.mark.parametrize("name", ["runge"])
 def test_tall_figures_fit_a_laptop_window(name):
     """The figure leaves room in a 1000 px window for the controls and the readouts."""
     figure = LESSON_FIGURES[name]().figure
@@ -116,7 +90,6 @@ def test_the_toolbar_sits_above_the_figure_on_every_explorer():
     try:  # importing ipympl's backend switches to it
         for make in (
             lambda: explore_linear(POINTS, mode="widget"),
-            lambda: explore_continuity(display="widget"),
             lambda: explore_runge(mode="widget"),
         ):
             explorer = make()

@@ -13,7 +13,6 @@ import splinelab as sl
 from splinelab.bezier import match_curvature
 from splinelab.widgets import (
     Explorer,
-    explore_continuity,
     explore_cubic_system,
     explore_runge,
 )
@@ -117,80 +116,6 @@ def test_match_curvature_refuses_what_has_no_curvature():
         match_curvature(left[:2], right)
 
 
-# ====================================================================== lesson 00: G²
-def right_piece(explorer):
-    p = explorer.points
-    return sl.BezierCurve(p[:4]), sl.BezierCurve(np.vstack([p[3], p[4:]]))
-
-
-def test_g2_mode_matches_the_curvature_on_both_sides_after_drags():
-    explorer = explore_continuity(mode="G2", display="agg")
-    for i, target in ((2, (2.0, 2.6)), (4, (4.5, 0.0)), (5, (4.0, -1.0)), (1, (1.2, 1.0))):
-        drag(explorer, i, target, steps=3)
-        left, right = right_piece(explorer)
-        measured = sl.continuity(left, right)
-        assert measured.geometric == 2, (i, measured)
-        kappa = bezier_end_curvature(left.control_points, 1)
-        rings = drawn(explorer.drawings["join curvatures"].line)
-        np.testing.assert_allclose(rings, [[0.5, kappa], [0.5, kappa]], rtol=1e-7)
-        np.testing.assert_allclose(
-            explorer.readouts["curvatures κ(0.5-), κ(0.5+)"],
-            [sl.curvature(left, 1.0), sl.curvature(right, 0.0)],
-        )
-        p = explorer.points
-        assert explorer.readouts["q_2's distance h from the tangent line"] == pytest.approx(
-            1.5 * kappa * np.sum((p[4] - p[3]) ** 2), rel=1e-7
-        )
-    # q_2 slides along the parallel: its distance across the tangent stays
-    p = explorer.points
-    tangent = (p[4] - p[3]) / np.hypot(*(p[4] - p[3]))
-    h = cross(tangent, p[5] - p[3])
-    drag(explorer, 5, p[5] + 0.7 * tangent + 0.5 * np.array([-tangent[1], tangent[0]]))
-    q = explorer.points
-    assert cross(tangent, q[5] - q[3]) == pytest.approx(h)
-    assert np.dot(q[5] - p[5], tangent) == pytest.approx(0.7, abs=1e-9)
-    guides = explorer._guides.get_segments()
-    assert len(guides) == 2  # the tangent line and its parallel through q_2
-
-
-def test_curvature_panel_draws_each_pieces_curvature_and_the_modes_below_g2_differ():
-    explorer = explore_continuity(mode="G1", display="agg")
-    left, right = right_piece(explorer)
-    u = np.linspace(0, 1, 129)
-    np.testing.assert_allclose(
-        drawn(explorer.drawings["right curvature"].line), np.c_[0.5 + u / 2, sl.curvature(right, u)]
-    )
-    np.testing.assert_allclose(
-        drawn(explorer.drawings["left curvature"].line), np.c_[u / 2, sl.curvature(left, u)]
-    )
-    for mode in ("G1", "C1"):
-        explorer.set(mode=mode)
-        a, b = explorer.readouts["curvatures κ(0.5-), κ(0.5+)"]
-        assert abs(a - b) > 0.1, mode  # the default points: G1 and C1 are not G2
-    explorer.set(mode="C2")
-    a, b = explorer.readouts["curvatures κ(0.5-), κ(0.5+)"]
-    assert a == pytest.approx(b)  # C² with a non-zero velocity is G²
-
-
-def test_c0_says_how_to_see_the_kink_until_there_is_one():
-    explorer = explore_continuity(mode="G1", display="agg")
-    explorer.set(mode="C0")
-    assert "drag q_1 off that line" in explorer.status
-    assert explorer.readouts["measured continuity"].endswith("G^1")
-    p = explorer.points
-    drag(explorer, 4, p[4] + (0.0, 0.8), steps=2)
-    assert explorer.readouts["measured continuity"] == "C^0, G^0"
-    assert "drag q_1" not in explorer.status
-
-
-def test_g2_with_a_degenerate_join_says_so():
-    explorer = explore_continuity(mode="G2", display="agg")
-    explorer.move_point(2, explorer.points[3])
-    assert "G^2 is undefined" in explorer.status
-    assert explorer.error is None
-    assert_artists_finite(explorer.figure)
-
-
 # ====================================================================== lesson 02
 def test_condition_beyond_one_over_epsilon_is_said_not_printed():
     assert pytest.approx(4.5036e15, rel=1e-4) == UNRESOLVED_CONDITION
@@ -246,9 +171,7 @@ def test_every_new_figure_renders(monkeypatch):
 
     from PIL import Image
 
-    figures = [
-        explore_continuity(mode="G2", display="agg"),
-    ]
+    figures = []
     for explorer in figures:
         image = Image.open(io.BytesIO(explorer.to_png()))
         assert image.size[0] > 500

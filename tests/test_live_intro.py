@@ -61,6 +61,12 @@ FACTORIES = {
     ),
     "shape": _shape,
     "pieces": lambda p, rng: li.explore_pieces(p[:10], t=float(rng.uniform(0, 1))),
+    "continuity": lambda p, rng: li.explore_continuity(
+        str(rng.choice(li.CONTINUITY_MODES)),
+        np.vstack([p, p + 1.0])[:7],
+        reach=float(rng.uniform(*li.REACH_RANGE)),
+        bend=float(rng.uniform(*li.BEND_RANGE)),
+    ),
 }
 
 
@@ -361,3 +367,144 @@ def test_pieces_gain_a_piece_and_a_knot_with_a_point():
     assert figure.all_readouts["piece at t"] == "4, for t in [4/5, 1], its own parameter u = 1"
     with pytest.raises(ValueError, match="at most 10"):
         li.explore_pieces(np.arange(22.0).reshape(11, 2))
+
+
+# ====================================================================== explore_continuity
+def bezier_end_curvature(points, end):
+    """Closed form from the derivatives of the Bernstein form, independent of the core."""
+    p = np.asarray(points, float)
+    n = len(p) - 1
+    if end == 0:
+        d1, d2 = n * (p[1] - p[0]), n * (n - 1) * (p[2] - 2 * p[1] + p[0])
+    else:
+        d1, d2 = n * (p[-1] - p[-2]), n * (n - 1) * (p[-1] - 2 * p[-2] + p[-3])
+    return (d1[0] * d2[1] - d1[1] * d2[0]) / np.hypot(*d1) ** 3
+
+
+@pytest.mark.parametrize("mode", li.CONTINUITY_MODES)
+@pytest.mark.parametrize("trial", range(4))
+def test_continuity_modes_hold_after_drags(mode, trial):
+    rng = np.random.default_rng(trial)
+    figure = li.explore_continuity(mode, reach=float(rng.uniform(0.3, 2.5)),
+                                   bend=float(rng.uniform(-3, 3)))  # fmt: skip
+    for _ in range(3):  # drags of the free points: the constrained ones follow
+        free = [i for i in range(7) if i not in figure.fixed_indices(figure.params)]
+        i = int(rng.choice(free))
+        figure.move_point(i, figure.points[i] + rng.normal(0, 0.5, 2))
+    p = figure.points
+    left, right = p[:4], np.vstack([p[3], p[4:]])
+    d = p[3] - p[2]
+    cross = lambda a, b: a[0] * b[1] - a[1] * b[0]
+    if mode != "C0":  # G1 at least: q_1 - q_0 is a positive multiple of p_3 - p_2
+        e = p[4] - p[3]
+        assert abs(cross(d, e)) <= 1e-12 * np.hypot(*d) * np.hypot(*e)
+        assert d @ e > 0
+    if mode in ("C1", "C2"):
+        assert close(p[4] - p[3], d)  # equal velocities
+    if mode in ("G2", "C2"):  # equal curvatures, from the closed form
+        assert bezier_end_curvature(left, 1) == pytest.approx(
+            bezier_end_curvature(right, 0), rel=1e-9, abs=1e-12
+        )
+    if mode == "C2":
+        assert close(right[2] - 2 * right[1] + right[0], left[3] - 2 * left[2] + left[1])
+    measured = sl.continuity(sl.BezierCurve(left), sl.BezierCurve(right))
+    r = figure.all_readouts
+    assert r["measured continuity"] == str(measured)
+    assert measured.geometric >= {"C0": 0, "G1": 1, "C1": 1, "G2": 2, "C2": 2}[mode]
+    assert measured.parametric >= {"C1": 1, "C2": 2}.get(mode, 0)
+    # what is drawn: the core's pieces, their legs and the graphs against t
+    for side, piece in zip(("left", "right"), figure.pieces, strict=True):
+        samples = figure.layer(f"{side} piece")
+        u = np.linspace(0, 1, samples.shape[0])
+        assert close(samples, piece(u))
+        speed = figure.layer(f"{side} speed")
+        assert close(speed[:, 1], 2 * np.hypot(*piece.derivative(u).T))
+        assert close(speed[:, 0], (0.0 if side == "left" else 0.5) + 0.5 * u)
+        bend = figure.layer(f"{side} curvature")[:, 1]
+        assert close(bend, sl.curvature(piece, u), rtol=1e-9)
+    assert close(figure.layer("left velocity"), [d])
+    assert close(figure.layer("right velocity"), [p[4] - p[3]])
+    assert close(r["c'(0.5-), left"], [6 * d])
+    angles = np.concatenate([figure.layer("left angle")[:, 1], figure.layer("right angle")[:, 1]])
+    velocity = np.vstack([2 * piece.derivative(np.linspace(0, 1, 129)) for piece in figure.pieces])
+    assert close(angles, np.degrees(np.unwrap(np.arctan2(velocity[:, 1], velocity[:, 0]))))
+    assert np.abs(np.diff(angles)).max() < 180  # unwrapped: no jump of a full turn
+    rings = figure.layer("join curvatures")[:, 1]
+    assert close(rings, r["curvatures κ(0.5-), κ(0.5+)"], rtol=1e-9)
+
+
+def test_continuity_default_is_the_lessons_g1_join_and_c0_says_how_to_see_a_kink():
+    figure = li.explore_continuity()
+    assert figure.params["mode"] == "G1"
+    assert close(figure.points[:4], li.CONTINUITY_POINTS[:4])
+    assert figure.all_readouts["measured continuity"].endswith("G^1")
+    figure.set(mode="C0")
+    assert "drag q_1 off that line" in figure.all_readouts["note"]
+    figure.move_point(4, figure.points[4] + (0.0, 0.5))
+    assert "note" not in figure.all_readouts
+    assert figure.all_readouts["measured continuity"] == "C^0, G^0"
+    figure.set(mode="C1")
+    assert figure.current_scene["fixed"] == [4]
+    assert "q₁ is set by the join" in figure.current_scene["locked_message"]
+    before = figure.points[4].copy()
+    figure.move_point(4, (9.0, 9.0))  # a locked point: the join puts it back
+    assert close(figure.points[4], before)
+    figure.set(mode="G2", reach=2.0)
+    assert figure.all_readouts["measured continuity"].endswith("G^2")
+    assert close(figure.points[4] - figure.points[3], 2.0 * (figure.points[3] - figure.points[2]))
+
+
+def test_continuity_rejects_bad_input():
+    with pytest.raises(ValueError, match="mode"):
+        li.explore_continuity(mode="G3")
+    with pytest.raises(ValueError, match=r"7 points|at least 7"):
+        li.explore_continuity(points=li.CONTINUITY_POINTS[:5])
+    with pytest.raises(ValueError, match="reach"):
+        li.explore_continuity(reach=5.0)
+    with pytest.raises(TypeError, match="display"):
+        li.explore_continuity(display=3)
+    assert np.allclose(li.join_matrix("C0"), np.eye(7))
+    assert np.allclose(li.join_matrix("C2") @ np.arange(14.0).reshape(7, 2),
+                       li.constrain_join(np.arange(14.0).reshape(7, 2), "C2")[0])  # fmt: skip
+
+
+# ====================================================================== degenerate input
+def _degenerate(kind: str, n: int) -> np.ndarray:
+    rng = np.random.default_rng(n)
+    base = rng.normal(0, 1, (n, 2))
+    if kind == "coincident":
+        return np.zeros((n, 2))
+    if kind == "collinear":
+        return np.c_[np.arange(n), 2 * np.arange(n)].astype(float)
+    if kind == "repeated":
+        base[1] = base[0]
+        return base
+    return base * {"tiny": 1e-12, "huge": 1e9}[kind]
+
+
+MAKERS = {
+    "control": lambda p: explore_control(p[:7], families=li.FAMILIES),
+    "fit": lambda p: li.explore_fit(p),
+    "extrapolation": lambda p: li.explore_extrapolation(p[:4]),
+    "shape": lambda p: li.explore_shape(p, closed=True),
+    "pieces": lambda p: li.explore_pieces(p),
+    "continuity": lambda p: li.explore_continuity("G2", p[:7]),
+}
+
+
+@pytest.mark.parametrize("kind", ["coincident", "collinear", "repeated", "tiny", "huge"])
+@pytest.mark.parametrize("name", sorted(MAKERS))
+def test_degenerate_points_end_in_the_status_line_never_in_a_nan(name, kind):
+    """Points that break naive code: the figure draws finite arrays, or says why not."""
+    figure = MAKERS[name](_degenerate(kind, 8))
+    figure.move_point(1, figure.points[1] + 1e-3)  # and after a drag
+    if figure.status:
+        assert figure.status.endswith("The figure shows the last valid state.")
+    scene = evaluate_scene(figure.current_scene, figure.points, figure.params)
+    for layer, arrays in scene["layers"].items():
+        for array in arrays.values():
+            assert np.isfinite(array).all(), (name, kind, layer)
+    readouts = figure.all_readouts
+    for value in readouts.values():
+        if isinstance(value, np.ndarray | float):
+            assert np.isfinite(value).all(), (name, kind, readouts)

@@ -217,3 +217,26 @@ def test_every_figure_has_a_static_image_and_a_widget():
         assert "application/vnd.jupyter.widget-view+json" in bundle
         assert repr(figure).startswith(type(figure).__name__)
     assert ll.lerp_weights(0.25) == pytest.approx([0.75, 0.25])
+
+
+@pytest.mark.parametrize("kind", ["coincident", "tiny", "huge"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda p: explore_lerp(p[0], p[1], t=1.5),
+        lambda p: explore_linear(p, t=1.0),
+        lambda p: explore_speed_jump(p, t=0.0),
+    ],
+    ids=["lerp", "linear", "speed"],
+)
+def test_degenerate_points_draw_finite_arrays(make, kind):
+    points = {"coincident": np.zeros((5, 2)), "tiny": UNEVEN * 1e-12, "huge": UNEVEN * 1e9}[kind]
+    figure = make(points)
+    for layer, arrays in evaluate_scene(figure.current_scene, figure.points, figure.params)[
+        "layers"
+    ].items():
+        for array in arrays.values():
+            assert np.isfinite(array).all(), layer
+    assert figure.status == ""
+    if kind == "coincident" and isinstance(figure, ll.SpeedJumpExplorer):  # no speed at all
+        assert close(figure.all_readouts["jumps at the inner knots"], np.zeros(3))

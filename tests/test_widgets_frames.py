@@ -460,7 +460,6 @@ def test_no_explorer_overrides_a_private_method_of_the_base():
 NEEDS_POINTS = ("explore_linear", "explore_bezier")
 SETTLED = [
     *NEEDS_POINTS,
-    "explore_continuity",
     "explore_runge",
     "explore_bernstein",
     "explore_tangents",

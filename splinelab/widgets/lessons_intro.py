@@ -8,29 +8,17 @@ panels mirror them.
 
 from __future__ import annotations
 
-import matplotlib as mpl
 import numpy as np
 
-from .. import plotting
 from ..bezier import BezierCurve, match_curvature
 from ..cardinal import catmull_rom
-from ..curve import PiecewisePolynomial
 from ..geometry import arc_length, continuity, curvature, self_crossings
 from ..plotting import COLORS, PALETTE
 from ..polynomial import interpolate_polynomial
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Frame
 from ._lessons_base import (
     SAMPLES,
-    LessonExplorer,
-    PointLabels,
     distance_to_polyline,
-    draw_line,
-    draw_segments,
-    extent_of,
-    fit_panel,
-    legend_beside,
-    line_width,
 )
 from .live import LiveFigure, curve_map, evaluate_scene, linear_map
 from .live._scene import encode
@@ -536,186 +524,231 @@ def _curvatures(curve, u: np.ndarray) -> np.ndarray:
     return kappa
 
 
-class ContinuityExplorer(LessonExplorer):
-    """Two cubic Bézier pieces joined at ``p_3 = q_0`` with a chosen continuity."""
+#: ``β₁``, the reach of ``q_1``: ``q_1 - q_0 = β₁ (p_3 - p_2)`` (G1, G2; C1 and C2 take 1).
+REACH_RANGE = (0.25, 3.0)
+#: ``β₂``, the bend of ``q_2`` along the tangent (G2; C2 takes 0).
+BEND_RANGE = (-4.0, 4.0)
 
-    min_points = 7
-    max_points = 7
-    figsize = (9.4, 6.0)
+
+def join_matrix(mode: str, reach: float = 1.0, bend: float = 0.0) -> np.ndarray:
+    """The ``7 × 7`` matrix that sets the right piece's constrained points for ``mode``.
+
+    With ``d = p_3 - p_2`` and the Beta-constraints of a join (``c_r'(0) = β₁ c_l'(1)``,
+    ``c_r''(0) = β₁² c_l''(1) + β₂ c_l'(1)``): G1 puts ``q_1 = p_3 + β₁ d`` on the tangent
+    ray; G2 also ``q_2 = p_3 + 2 β₁ d + β₁² (p_3 - 2 p_2 + p_1) + (β₂ / 2) d``, which gives
+    both pieces the same curvature at the join; C1 and C2 are ``β₁ = 1``, ``β₂ = 0``
+    (``q_1 = 2 p_3 - p_2``, ``q_2 = p_1 - 4 p_2 + 4 p_3``); C0 sets only the shared point.
+    Linear in the points: the page applies it as it drags.
+    """
+    C = np.eye(7)
+    if mode in ("C1", "C2"):
+        reach, bend = 1.0, 0.0
+    if mode != "C0":
+        if mode in ("G1", "G2", "C1", "C2"):
+            C[4] = 0.0
+            C[4, 3], C[4, 2] = 1.0 + reach, -reach
+        if mode in ("G2", "C2"):
+            C[5] = 0.0
+            d = np.zeros(7)
+            d[3], d[2] = 1.0, -1.0
+            second = np.zeros(7)
+            second[3], second[2], second[1] = 1.0, -2.0, 1.0
+            C[5] = 2 * reach * d + reach**2 * second + 0.5 * bend * d
+            C[5, 3] += 1.0
+    return C
+
+
+class ContinuityExplorer(LiveFigure):
+    """Two cubic Bézier pieces joined at ``p_3 = q_0`` with a chosen continuity, drawn in
+    the page: the join condition is a linear map of the points (:func:`join_matrix`), so
+    the constrained points follow a drag at once; the sliders ``β₁`` and ``β₂`` slide
+    ``q_1`` along the tangent (G1, G2) and ``q_2`` along its line (G2)."""
+
+    min_points = max_points = 7
 
     def __init__(self, points, join: str = "G1", **options):
-        # The lesson calls this choice "mode", like Explorer's display mode (the keyword
-        # ``mode`` of the constructor), so its initial value goes in through the defaults.
+        # the lesson calls the join "mode": its initial value goes in through the defaults
         join = Choice("mode", CONTINUITY_MODES, "G1").validate(join)
-        self.parameters = (Choice("mode", CONTINUITY_MODES, join, "join"),)
+        self.parameters = (
+            Choice("mode", CONTINUITY_MODES, join, "join"),
+            Slider("reach", *REACH_RANGE, 0.05, 1.0, "β₁: |q₁ − q₀| / |p₃ − p₂|"),
+            Slider("bend", *BEND_RANGE, 0.1, 0.0, "β₂: q₂ along the tangent"),
+        )
+        points = np.asarray(points, dtype=float)
+        if points.shape == (7, 2) and "reach" not in options:
+            leg, own = points[3] - points[2], points[4] - points[3]
+            if np.hypot(*leg) > 0:  # q_1 keeps its own distance from the join
+                reach = float(np.clip(np.hypot(*own) / np.hypot(*leg), *REACH_RANGE))
+                options["reach"] = round(reach / 0.05) * 0.05
         super().__init__(points, **options)
 
-    def prepare(self, points, params):
-        return constrain_join(points, params["mode"])[0]
+    def constraint(self, n, params):
+        return join_matrix(params["mode"], params["reach"], params["bend"])
 
     def fixed_indices(self, params):
-        return {"C1": (4,), "C2": (4, 5)}.get(params["mode"], ())
+        return {"C0": (), "G1": (4,), "C1": (4,), "G2": (4, 5), "C2": (4, 5)}[params["mode"]]
 
-    def locked_message(self, i, params):
-        if i == 4:
-            rule, inputs = "q_1 = 2 p_3 - p_2 (equal velocities at the join)", "p_2 or p_3"
-        else:
-            rule, inputs = "q_2 = p_1 - 4 p_2 + 4 p_3 (equal c'' at the join)", "p_1, p_2 or p_3"
-        return (
-            f"{'q_1' if i == 4 else 'q_2'} is locked in {params['mode']} mode: {rule}. "
-            f"Drag {inputs} to move it, or choose the join C0, G1 or G2 to drag it yourself."
-        )
-
-    def build(self, figure):
-        grid = figure.add_gridspec(2, 3, height_ratios=(3, 2))
-        ax = figure.add_subplot(grid[0, :])
-        speed = figure.add_subplot(grid[1, 0])
-        angle = figure.add_subplot(grid[1, 1], sharex=speed)
-        bend = figure.add_subplot(grid[1, 2], sharex=speed)
-        ax.set_title("two cubic Bézier pieces joined at $p_3 = q_0$")
-        speed.set_title("speed $|c'(t)|$")
-        angle.set_title("direction of travel (°)")
-        bend.set_title("curvature $\\kappa(t)$")
-        frame = self._compute(self._points, self._params)
-        d = frame.data
-        self.drawings = {}
-        for name, color in zip(("left", "right"), _PIECE_COLORS, strict=True):
-            self.drawings[name] = plotting.draw_curve(
-                ax, frame.curve[name], SAMPLES // 2, color=color, label=f"{name} piece"
-            )
-            polygon = plotting.draw_control_polygon(ax, d[f"{name} control"])
-            polygon.markers.set_visible(False)  # markers: free and fixed points, below
-            self.drawings[f"{name} polygon"] = polygon
-            self.drawings[f"{name} velocity"] = plotting.draw_vectors(
-                ax, d["join"], d[f"{name} velocity"], scale=1.0 / 6.0, color=color
-            )
-            for panel, key in ((speed, "speed"), (angle, "angle"), (bend, "curvature")):
-                self.drawings[f"{name} {key}"] = draw_line(panel, color=color, lw=line_width(0.8))
-        self._guides = draw_segments(
-            ax, COLORS["polygon"], linewidths=1.0, linestyles=":", zorder=1
-        )
-        self.extra_artists = [self._guides]
-        self.drawings["join curvatures"] = draw_line(
-            bend, "o", color="black", mfc="white", ms=6, mew=1.5, zorder=6
-        )
-        size = float(mpl.rcParams["lines.markersize"])
-        self.drawings["points"] = draw_line(
-            ax, "o", color=COLORS["points"], ms=size, mec="white", zorder=5,
-            label="control points (drag)",
-        )  # fmt: skip
-        self.drawings["fixed"] = draw_line(
-            ax, "s", mfc="white", mec=COLORS["points"], mew=2.0, ms=size, zorder=5,
-            label="set by the join condition",
-        )  # fmt: skip
-        self.drawings["labels"] = PointLabels(ax, 7)
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        legend_beside(ax)
-        for panel in (speed, angle, bend):
-            panel.axvline(0.5, color=COLORS["polygon"], lw=1.0, ls=":", zorder=1)
-            panel.set_xlabel("$t$ (join at 0.5)")
-            panel.set_xlim(0.0, 1.0)
-        bend.axhline(0.0, color=COLORS["polygon"], lw=0.8, zorder=1)
-
-    def compute(self, points, params):
-        p, notes = constrain_join(points, params["mode"])
-        left_control = p[:4]
-        right_control = np.vstack([p[3:4], p[4:]])
-        left, right = BezierCurve(left_control), BezierCurve(right_control)
-        whole = PiecewisePolynomial(np.stack([left.coefficients, right.coefficients], axis=1))
-        u = np.linspace(0.0, 1.0, SAMPLES // 2 + 1)
+    def scene(self, n, params):
+        mode = params["mode"]
+        per = SAMPLES // 2
+        u = np.linspace(0.0, 1.0, per + 1)
         t = {"left": 0.5 * u, "right": 0.5 + 0.5 * u}
-        velocity = {"left": 2.0 * left.derivative(u), "right": 2.0 * right.derivative(u)}  # dc/dt
-        heading = np.degrees(
-            np.unwrap(np.arctan2(*np.vstack([velocity["left"], velocity["right"]])[:, ::-1].T))
-        )
-        half = u.shape[0]
-        join_left, join_right = velocity["left"][-1], velocity["right"][0]
-        # the curvature does not depend on the parametrization: each piece's own u will do
-        bends = {"left": _curvatures(left, u), "right": _curvatures(right, u)}
-        measured = continuity(left, right)
-        readouts = {
-            "mode": params["mode"],
-            "measured continuity": str(measured),
-            "c'(0.5-), left": join_left,
-            "c'(0.5+), right": join_right,
-            "speeds |c'(0.5-)|, |c'(0.5+)|": np.hypot(*np.stack([join_left, join_right]).T),
-            "curvatures κ(0.5-), κ(0.5+)": np.array([bends["left"][-1], bends["right"][0]]),
+        pieces = {
+            "left": lambda p: BezierCurve(p[:4]),
+            "right": lambda p: BezierCurve(np.vstack([p[3:4], p[4:]])),
         }
-        leg = p[4] - p[3]
+        curves = {side: curve_map(make, n) for side, make in pieces.items()}
+        velocity = {  # dc/dt: each piece runs over half of t
+            side: {"op": "add", "of": [{"op": "sample", "curve": side, "per": per, "order": 1}],
+                   "scale": [2.0]}
+            for side in pieces
+        }  # fmt: skip
+        second = {  # d²c/dt² = 4 d²c/du²
+            side: {"op": "add", "of": [{"op": "sample", "curve": side, "per": per, "order": 2}],
+                   "scale": [4.0]}
+            for side in pieces
+        }  # fmt: skip
+        heading = {
+            "op": "heading",
+            "of": {"op": "cat", "of": [velocity["left"], velocity["right"]]},
+        }
+        bends = {side: {"op": "curvature", "of": [velocity[side], second[side]]} for side in pieces}
+        join = _rows({"op": "points"}, 3, 1)
+        legs = {
+            "left": linear_map(lambda p: (p[3] - p[2])[None], n),
+            "right": linear_map(lambda p: (p[4] - p[3])[None], n),
+        }
+        layers = []
+        for k, (side, color) in enumerate(zip(pieces, _PIECE_COLORS, strict=True)):
+            layers += [
+                {"name": f"{side} piece", "kind": "line", "color": color, "width": 2.5, "z": 3,
+                 "at": {"op": "sample", "curve": side, "per": per}},
+                {"name": f"{side} polygon", "kind": "line", "color": COLORS["polygon"],
+                 "width": 1.2, "dash": [5, 4], "z": 1,
+                 "at": _rows({"op": "points"}, 3 * k, 4)},
+                {"name": f"{side} velocity", "kind": "arrows", "from": join, "at": legs[side],
+                 "color": color, "width": 2, "z": 4},
+                {"name": f"{side} speed", "kind": "line", "panel": 1, "color": color,
+                 "width": 2, "z": 3, "at": {"op": "columns", "x": const(np.c_[t[side], t[side]]),
+                                            "y": {"op": "norm", "of": velocity[side]}}},
+                {"name": f"{side} angle", "kind": "line", "panel": 2, "color": color,
+                 "width": 2, "z": 3,
+                 "at": {"op": "columns", "x": const(np.c_[t[side], t[side]]),
+                        "y": _rows(heading, k * (per + 1), per + 1)}},
+                {"name": f"{side} curvature", "kind": "line", "panel": 3, "color": color,
+                 "width": 2, "z": 3, "at": {"op": "columns", "x": const(np.c_[t[side], t[side]]),
+                                            "y": bends[side]}},
+            ]  # fmt: skip
+        layers += [
+            {"name": "join curvatures", "kind": "markers", "panel": 3, "hollow": True,
+             "color": "#000", "size": 6, "z": 5,
+             "at": {"op": "cat", "of": [  # columns: "cat" joins two-column rows only
+                 {"op": "columns", "x": const([[0.5, 0.5]]), "y": _rows(bends["left"], per, 1)},
+                 {"op": "columns", "x": const([[0.5, 0.5]]), "y": _rows(bends["right"], 0, 1)},
+             ]}},
+            {"name": "curvature zero", "kind": "line", "panel": 3, "color": COLORS["polygon"],
+             "width": 1, "z": 1, "at": const([[0.0, 0.0], [1.0, 0.0]])},
+            {"name": "labels", "kind": "labels", "at": {"op": "points"},
+             "text": ["p₀", "p₁", "p₂", "p₃ = q₀", "q₁", "q₂", "q₃"]},
+        ]  # fmt: skip
+        if mode in ("G1", "G2"):  # where q_1 (G1, G2) and q_2 (G2) slide: dotted lines
+            guides = [lambda p: np.stack([p[3], p[3] + 3.0 * (p[3] - p[2])])]
+            if mode == "G2":
+                guides.append(
+                    lambda p: np.stack([p[5] - 2.0 * (p[3] - p[2]), p[5] + 2.0 * (p[3] - p[2])])
+                )
+            for g, make in enumerate(guides):
+                layers.append({
+                    "name": f"guide {g}", "kind": "line", "color": COLORS["polygon"],
+                    "width": 1, "dash": [2, 3], "z": 1, "extent": False,
+                    "at": linear_map(make, n),
+                })  # fmt: skip
+        locked = {
+            4: "q₁ is set by the join: drag p₂ or p₃ to move it"
+            + (", or slide β₁ along the tangent" if mode in ("G1", "G2") else ""),
+            5: "q₂ is set by the join: drag p₁, p₂ or p₃ to move it"
+            + (", or slide β₁ and β₂" if mode == "G2" else ""),
+        }
+        graph = {"equal": False, "xlabel": "t (join at 0.5)"}
+        return {
+            "panels": [
+                {"title": f"two cubic Bézier pieces joined with {mode[0]}{'⁰¹²'[int(mode[1])]} "
+                          "continuity", "aria": "the join", "xlabel": "x", "ylabel": "y"},
+                {"title": "speed |c′(t)|", "aria": "the speed", **graph,
+                 "limits": [0.0, 1.0, 0.0, None]},
+                {"title": "direction of travel (°)", "aria": "the direction", **graph,
+                 "limits": [0.0, 1.0, None, None]},
+                {"title": "curvature κ(t)", "aria": "the curvature", **graph,
+                 "limits": [0.0, 1.0, None, None]},
+            ],
+            "cols": 2,
+            "aspect": 0.5,
+            "curves": curves,
+            "layers": layers,
+            "point_names": ["p₀", "p₁", "p₂", "p₃ = q₀", "q₁", "q₂", "q₃"],
+            "locked_message": " ".join(locked[i] + "." for i in self.fixed_indices(params)),
+            "legend": [
+                {"label": "left piece", "color": _PIECE_COLORS[0]},
+                {"label": "right piece", "color": _PIECE_COLORS[1]},
+                {"label": "control points (drag)", "color": COLORS["points"], "kind": "dot"},
+                {"label": "set by the join condition", "color": "#999", "kind": "dot"},
+                {"label": "c′(0.5∓)/6: the legs at the join", "color": "#000"},
+                {"label": "κ at the join, both sides", "color": "#000", "kind": "ring"},
+            ],
+            "readouts": [
+                {"name": "c'(0.5-), left", "value": _rows(velocity["left"], per, 1)},
+                {"name": "c'(0.5+), right", "value": _rows(velocity["right"], 0, 1)},
+            ],
+        }  # fmt: skip
+
+    def readouts(self, points, params):
+        left, right = self.pieces_of(points)
+        measured = continuity(left, right)
+        join_left, join_right = 2.0 * left.derivative(1.0), 2.0 * right.derivative(0.0)
+        bends = np.array([_curvature_at(left, 1.0), _curvature_at(right, 0.0)])
+        leg = points[4] - points[3]
         reach = float(np.hypot(*leg))
         tangent = leg / reach if reach > 0.0 else np.zeros(2)
-        offset = p[5] - p[3]
-        readouts["q_2's distance h from the tangent line"] = float(
-            tangent[0] * offset[1] - tangent[1] * offset[0]
-        )
-        readouts["1.5 κ(0.5-) |q_1 - q_0|²"] = 1.5 * float(bends["left"][-1]) * reach**2
+        offset = points[5] - points[3]
+        out = {
+            "mode": params["mode"],
+            "measured continuity": str(measured),
+            "speeds |c'(0.5-)|, |c'(0.5+)|": np.hypot(*np.stack([join_left, join_right]).T),
+            "curvatures κ(0.5-), κ(0.5+)": bends,
+            "q_2's distance h from the tangent line": float(
+                tangent[0] * offset[1] - tangent[1] * offset[0]
+            ),
+            "1.5 κ(0.5-) |q_1 - q_0|²": 1.5 * float(bends[0]) * reach**2,
+        }
         if params["mode"] == "C0" and measured.geometric >= 1:
-            notes.append(
+            out["note"] = (
                 "C0 sets only the shared point, and q_1 still lies on the tangent line: "
                 "drag q_1 off that line to see a kink."
             )
-        data = {
-            "points": p,
-            "left control": left_control,
-            "right control": right_control,
-            "join": p[3],
-            "left velocity": join_left,
-            "right velocity": join_right,
-            "join curvatures": np.array([[0.5, bends["left"][-1]], [0.5, bends["right"][0]]]),
-        }
-        for side in ("left", "right"):
-            data[f"{side} speed"] = np.column_stack([t[side], np.hypot(*velocity[side].T)])
-            data[f"{side} curvature"] = np.column_stack([t[side], bends[side]])
-        data["left angle"] = np.column_stack([t["left"], heading[:half]])
-        data["right angle"] = np.column_stack([t["right"], heading[half:]])
-        # where q_1 (G1, G2) and q_2 (G2) may slide: the tangent line and its parallel
-        span = 2.0 * float(np.hypot(*np.ptp(p, axis=0)))
-        guides = []
-        if params["mode"] in ("G1", "G2") and reach > 0.0:
-            guides.append(np.stack([p[3], p[3] + span * tangent]))
-            if params["mode"] == "G2":
-                guides.append(np.stack([p[5] - span * tangent, p[5] + span * tangent]))
-        data["guides"] = guides
-        curves = {"left": left, "right": right, "whole": whole}
-        extent = extent_of(p, left(u), right(u))
-        return Frame(curves, data, extent, readouts, warnings=notes)
+        return out
 
-    def _show_in_legend(self, label: str, shown: bool) -> None:
-        """Show or hide one legend entry (its place stays: the layout does not jump)."""
-        legend = self.figure.axes[0].get_legend()
-        for text, handle in zip(legend.get_texts(), legend.legend_handles, strict=True):
-            if text.get_text() == label:
-                text.set_visible(shown)
-                handle.set_visible(shown)
+    @staticmethod
+    def pieces_of(points) -> tuple:
+        """The two pieces of ``points`` (``p_0 … p_3``, then ``q_1, q_2, q_3``), from the core."""
+        p = np.asarray(points, dtype=float)
+        return BezierCurve(p[:4]), BezierCurve(np.vstack([p[3:4], p[4:]]))
 
-    def apply(self, frame):
-        d, mode = frame.data, frame.params["mode"]
-        fixed = list(self.fixed_indices(frame.params))
-        free = [i for i in range(7) if i not in fixed]
-        for side in ("left", "right"):
-            self.drawings[side].update(frame.curve[side])
-            self.drawings[f"{side} velocity"].update(d["join"], d[f"{side} velocity"])
-            self.drawings[f"{side} polygon"].update(d[f"{side} control"])
-            for panel in ("speed", "angle", "curvature"):
-                self.drawings[f"{side} {panel}"].update(d[f"{side} {panel}"])
-        self.drawings["join curvatures"].update(d["join curvatures"])
-        self._guides.set_segments(d["guides"])
-        self.drawings["points"].update(d["points"][free])
-        self.drawings["fixed"].update(d["points"][fixed])
-        self._show_in_legend("set by the join condition", bool(fixed))
-        names = ["$p_0$", "$p_1$", "$p_2$", "$p_3 = q_0$", "$q_1$", "$q_2$", "$q_3$"]
-        self.drawings["labels"].update(d["points"], names)
-        self.figure.axes[0].set_title(
-            f"two cubic Bézier pieces joined with {mode[0]}$^{mode[1]}$ continuity"
-        )
-        if not self.dragging:  # fixed limits during a drag keep the blit background valid
-            speeds = np.concatenate([d["left speed"][:, 1], d["right speed"][:, 1]])
-            angles = np.concatenate([d["left angle"][:, 1], d["right angle"][:, 1]])
-            bends = np.concatenate([d["left curvature"][:, 1], d["right curvature"][:, 1]])
-            fit_panel(self.figure.axes[1], speeds, low=0.0)
-            fit_panel(self.figure.axes[2], angles)
-            fit_panel(self.figure.axes[3], np.append(bends, 0.0))
+    @property
+    def pieces(self) -> tuple:
+        """The two pieces drawn, from the core."""
+        return self.pieces_of(self.points)
+
+
+def _curvature_at(curve, u: float) -> float:
+    """``splinelab.curvature`` of a piece at ``u``; 0 where it has no velocity."""
+    speed = float(np.hypot(*curve.derivative(u)))
+    if speed <= 1e-12 * max(1.0, float(np.abs(curve.control_points).max())):
+        return 0.0
+    return float(curvature(curve, u))
+
+
+def _rows(expr: dict, start: int, count: int) -> dict:
+    return {"op": "rows", "of": expr, "start": start, "count": count}
 
 
 def explore_continuity(
@@ -725,30 +758,28 @@ def explore_continuity(
 
     The left piece has control points ``p_0 … p_3``, the right ``q_0 = p_3, q_1, q_2, q_3``.
     ``mode`` ("C0", "G1", "C1", "G2", "C2") sets the right piece's constrained points from
-    the left piece (white squares; see :func:`constrain_join`); the others can be dragged.
-    In G1 and G2 mode ``q_1`` can be dragged too: it slides along the tangent line, keeping
-    its distance from the join; in G2 ``q_2`` slides along the line parallel to the tangent
-    whose distance ``1.5 κ |q_1 - q_0|²`` matches the curvature (both lines dotted). The
-    arrows at the join are the one-sided velocities ``c'(0.5∓)`` / 6 (i.e. the legs
-    ``p_3 - p_2`` and ``q_1 - q_0``). Lower panels: the speed ``|c'(t)|`` and
-    the direction of travel (the angle of the unit tangent, unwrapped) against the global
-    parameter ``t``, each piece on half of ``[0, 1]``, and the signed curvature ``κ``, with
-    both one-sided values at the join ringed. In C0 mode, while the join is still G1 (as
-    the other modes left it), the status line says to drag ``q_1`` off the tangent line.
+    the left piece (grey; see :func:`join_matrix`); the others can be dragged. In G1 and G2
+    ``q_1`` lies on the tangent ray at ``β₁`` times the leg ``p_3 - p_2`` (the slider ``β₁``
+    slides it along the dotted line); in G2 ``q_2`` is where both pieces have the same
+    curvature, ``β₂`` sliding it along its dotted line. The arrows at the join are the
+    legs ``p_3 - p_2`` and ``q_1 - q_0``, i.e. the one-sided velocities ``c'(0.5∓)/6``.
+    The other panels: the speed ``|c'(t)|``, the direction of travel (the angle of the unit
+    tangent, unwrapped) and the signed curvature ``κ`` against the global parameter
+    ``t``, each piece on half of ``[0, 1]``, both one-sided curvatures at the join ringed.
 
     ``points``: the 7 points ``p_0 … p_3, q_1, q_2, q_3`` (default
     :data:`CONTINUITY_POINTS`). Readouts: ``"mode"``, ``"measured continuity"``
     (``str(splinelab.continuity(left, right))``, e.g. ``"C^1, G^1"``), ``"c'(0.5-), left"``,
-    ``"c'(0.5+), right"`` (velocities in the global ``t``), the two speeds and the two
-    curvatures ``"curvatures κ(0.5-), κ(0.5+)"`` (``splinelab.curvature`` of each piece).
-
-    ``mode`` is the lesson's join mode (``explorer.set(mode="C1")``); the display mode of
-    the other explorers (``"auto"``, ``"widget"``, ``"inline"``, ``"agg"``) is ``display``
-    here.
+    ``"c'(0.5+), right"`` (velocities in the global ``t``), the two speeds, the two
+    curvatures ``"curvatures κ(0.5-), κ(0.5+)"``, and in C0 mode while the join is still
+    G1 a note to drag ``q_1`` off the tangent line. ``display`` is accepted for the
+    kernel-drawn explorers' sake and ignored (the figure is drawn in the page).
     """
+    if not isinstance(display, str):
+        raise TypeError(f"display must be a string such as 'auto', got {display!r}")
     options.setdefault("editable", False)
     points = CONTINUITY_POINTS if points is None else points
-    return ContinuityExplorer(points, join=mode, mode=display, **options)
+    return ContinuityExplorer(points, join=mode, **options)
 
 
 # ====================================================================== pieces and knots

@@ -296,7 +296,15 @@ class LiveFigure:
 
     def _prepare(self, points: np.ndarray, params: dict) -> np.ndarray:
         matrix = self.constraint(points.shape[0], params)
-        return points if matrix is None else np.asarray(matrix) @ points
+        if matrix is None:
+            return points
+        constrained = np.asarray(matrix) @ points
+        # the page applies the constraint as it drags: points that keep it already (to
+        # rounding: the page sums in its own order) stay the page's, to the last bit
+        scale = max(1.0, float(np.abs(constrained).max(initial=0.0)))
+        if np.abs(constrained - points).max(initial=0.0) <= 1e-12 * scale:
+            return points
+        return constrained
 
     def _kernel_key(self, n: int, params: dict) -> tuple:
         return (n, *((k, params[k]) for k in sorted(params) if k not in self.page_parameters))

@@ -25,7 +25,9 @@ Expressions (JSON objects with an ``op``):
     side by side (a graph against ``t``), the length of every row;
 ``nearest``, ``longest``, ``crossings``, ``moved``
     the nearest points on a polyline, the longest of pairs, where a polyline crosses
-    itself, how a curve moved since the drag began (sample by sample).
+    itself, how a curve moved since the drag began (sample by sample);
+``heading``, ``curvature``
+    the direction of rows in degrees (unwrapped), the signed curvature from c′ and c″.
 """
 
 from __future__ import annotations
@@ -392,6 +394,16 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return self_crossings(_evaluate(expr["of"], ctx), closed=bool(expr.get("closed")))
     if op == "moved":
         return _moved(expr, ctx)
+    if op == "heading":  # the direction of every row in degrees, unwrapped along the rows
+        a = _evaluate(expr["of"], ctx)
+        return np.degrees(np.unwrap(np.arctan2(a[:, 1], a[:, 0])))[:, None]
+    if op == "curvature":  # cross(c', c'') / |c'|^3 of rows of c' and c'' (0: no speed)
+        d1, d2 = (_evaluate(e, ctx) for e in expr["of"])
+        speed = np.hypot(d1[:, 0], d1[:, 1])
+        moving = speed > 1e-12 * max(1.0, float(np.abs(d1).max(initial=0.0)))
+        safe = np.where(moving, speed, 1.0)
+        cross = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
+        return np.where(moving, cross / safe / safe / safe, 0.0)[:, None]
     raise ValueError(f"unknown scene operation {op!r}")
 
 

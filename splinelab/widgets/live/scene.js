@@ -411,6 +411,38 @@ function evaluateUncached(expr, ctx) {
       return crossings(evaluate(expr.of, ctx), Boolean(expr.closed));
     case "moved":
       return moved(expr, ctx);
+    case "heading": {
+      // the direction of every row in degrees, unwrapped along the rows (numpy.unwrap)
+      const a = evaluate(expr.of, ctx);
+      const out = { rows: a.rows, cols: 1, data: new Float64Array(a.rows) };
+      let correction = 0.0, previous = 0.0;
+      for (let i = 0; i < a.rows; i++) {
+        const angle = Math.atan2(a.data[2 * i + 1], a.data[2 * i]);
+        if (i > 0) {
+          const dd = angle - previous;
+          let mod = ((((dd + Math.PI) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI)) - Math.PI;
+          if (mod === -Math.PI && dd > 0) mod = Math.PI;
+          if (Math.abs(dd) >= Math.PI) correction += mod - dd;
+        }
+        previous = angle;
+        out.data[i] = ((angle + correction) * 180) / Math.PI;
+      }
+      return out;
+    }
+    case "curvature": {
+      // cross(c', c'') / |c'|^3 for rows of c' and c'' (0 where there is no speed)
+      const d1 = evaluate(expr.of[0], ctx), d2 = evaluate(expr.of[1], ctx);
+      let largest = 0.0;
+      for (let i = 0; i < d1.data.length; i++) largest = Math.max(largest, Math.abs(d1.data[i]));
+      const stop = 1e-12 * Math.max(1.0, largest);
+      const out = { rows: d1.rows, cols: 1, data: new Float64Array(d1.rows) };
+      for (let i = 0; i < d1.rows; i++) {
+        const vx = d1.data[2 * i], vy = d1.data[2 * i + 1];
+        const speed = Math.hypot(vx, vy);
+        if (speed > stop) out.data[i] = (vx * d2.data[2 * i + 1] - vy * d2.data[2 * i]) / speed / speed / speed;
+      }
+      return out;
+    }
     default:
       throw new Error("unknown scene operation " + expr.op);
   }
