@@ -84,6 +84,8 @@ def test_lerp_draws_the_point_its_parts_and_its_weights(t):
     assert close(figure.layer("line"), [a - 0.5 * (b - a), a + 1.5 * (b - a)])
     assert close(figure.layer("weight of a"), [[0.0, 1 - t]])
     assert close(figure.layer("weight of b"), [[1.0, t]])
+    layers = evaluate_scene(figure.current_scene, figure.points, figure.params)["layers"]
+    assert close(layers["weight labels"]["values"][:, 0], [1 - t, t])  # each bar's number
     inside = 0 <= t <= 1
     assert figure.layer("cursor").shape[0] == int(inside)  # orange on the segment
     assert figure.layer("cursor outside").shape[0] == int(not inside)  # vermillion off it

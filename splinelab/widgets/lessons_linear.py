@@ -133,8 +133,9 @@ class LerpExplorer(LiveFigure):
                  "color": COLORS["polygon"], "width": 1, "z": 1},
                 {"name": "one", "kind": "line", "panel": 1, "at": const(np.add(span, [0, 1])),
                  "color": COLORS["polygon"], "width": 1, "dash": [5, 4], "z": 1},
-                {"name": "weight labels", "kind": "labels", "panel": 1, "text": ["1 − t", "t"],
-                 "at": bars},
+                {"name": "weight labels", "kind": "labels", "panel": 1, "text": [],
+                 "at": bars,  # each bar's value: its height, as the first column
+                 "values": {"op": "columns", "x": bars, "xcol": 1, "y": bars, "ycol": 0}},
             ],
             "legend": [
                 {"label": "the line through a and b", "color": COLORS["polygon"], "dash": True},
