@@ -188,6 +188,7 @@ def test_speed_jump_draws_each_pieces_speed_and_the_jumps():
     assert close(figure.layer("speed at t"), [[0.3, speeds[1]]])
     labels = evaluate_scene(figure.current_scene, figure.points, figure.params)["layers"]
     assert close(labels["speed labels"]["values"][:, 0], speeds)
+    assert close(labels["jump labels"]["values"][:, 0], np.diff(speeds))  # each jump's number
     assert close(figure.layer("speed labels"), 0.5 * (UNEVEN[:-1] + UNEVEN[1:]))
 
 

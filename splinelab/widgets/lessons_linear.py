@@ -362,6 +362,15 @@ class SpeedJumpExplorer(LiveFigure):
                 "op": "interleave",
                 "of": [_rows(each, 0, S - 1), _rows(each, 1, S - 1)],
             }
+            # each jump's value: the speed after the knot less the speed before it
+            after, before = (
+                {"op": "columns", "x": speed, "y": speed}
+                for speed in (
+                    {"op": "norm", "of": _rows(each, 1, S - 1)},
+                    {"op": "norm", "of": _rows(each, 0, S - 1)},
+                )
+            )
+            jumps = {"op": "add", "of": [after, before], "scale": [1.0, -1.0]}
             layers += [
                 {"name": "jumps", "kind": "line", "panel": 1, "group": 2, "width": 3, "z": 4,
                  "color": PALETTE["vermillion"],
@@ -372,8 +381,7 @@ class SpeedJumpExplorer(LiveFigure):
                      "op": "interleave", "of": [const(np.zeros((S - 1, 2))),
                                                 _rows(each, 0, S - 1)]}}}},
                 {"name": "jump labels", "kind": "labels", "panel": 1,
-                 "color": PALETTE["vermillion"], "text": [f"jump at t{_sub(i)}" for i in
-                                                          range(1, S)],
+                 "color": PALETTE["vermillion"], "text": [], "values": jumps,
                  "at": {"op": "columns", "x": const(inner[::2]),
                         "y": {"op": "norm", "of": _rows(each, 1, S - 1)}}},
             ]  # fmt: skip
@@ -432,18 +440,14 @@ class SpeedJumpExplorer(LiveFigure):
         return PiecewiseLinear(self.points)
 
 
-def _sub(i: int) -> str:
-    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
-
-
 def explore_speed_jump(points, t: float = 0.3, **options) -> SpeedJumpExplorer:
     """Lesson 01: the speed of the piecewise linear curve, piece by piece.
 
     Left: the polygon through the points (drag them; click to add one, shift-click to
     remove one), each piece labelled with its speed. Right: the speed ``|c'(t)|`` against
     ``t``, constant ``(N - 1) |P_{i+1} - P_i|`` on piece ``i`` (``splinelab.PiecewiseLinear``'s
-    derivative), with the jump at every inner knot ``t_i = i/(N - 1)`` drawn in vermillion.
-    The slider moves the dot ``c(t)`` and the dot on the speed.
+    derivative), with the jump at every inner knot ``t_i = i/(N - 1)`` drawn in vermillion
+    and labelled. The slider moves the dot ``c(t)`` and the dot on the speed.
 
     Readouts: ``"speeds of the pieces, (N - 1)|P_(i+1) - P_i|"``, ``"jumps at the inner
     knots"`` (right speed minus left speed), ``"t"``, ``"speed |c'(t)|"``, ``"largest
