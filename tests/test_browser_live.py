@@ -19,7 +19,14 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 pytestmark = pytest.mark.browser
 
 #: the lessons with live figures (drawn in the page): each of them is checked
-LIVE_LESSONS = ["03_bezier", "04_cardinal", "05_applications", "06_c2_splines"]
+LIVE_LESSONS = [
+    "00_introduction",
+    "01_linear",
+    "03_bezier",
+    "04_cardinal",
+    "05_applications",
+    "06_c2_splines",
+]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
@@ -29,7 +36,7 @@ DRAWN = f"""(i) => {{
     const out = {{}};
     for (const [name, v] of Object.entries(f.result.layers)) {{
         out[name] = {{}};
-        for (const key of ['at', 'from'])
+        for (const key of ['at', 'from', 'values'])
             if (v[key]) out[name][key] = Array.from(v[key].data);
     }}
     return {{layers: out, points: Array.from(f.P.data), frames: f.frames,
@@ -61,7 +68,10 @@ def _lesson(lab, name: str) -> tuple:
         "    from splinelab.widgets.live import evaluate_scene\n"
         "    layers = evaluate_scene(f.current_scene, f.points, f.params)['layers']\n"
         "    return {'points': f.points.ravel().tolist(), 'layers': {n: {k: v.ravel().tolist()"
-        " for k, v in layer.items()} for n, layer in layers.items()}}"
+        " for k, v in layer.items()} for n, layer in layers.items()},"
+        "            'baseline': [l['name'] for l in f.current_scene['layers']"
+        "                         if any(f'\"op\": \"{op}\"' in __import__('json').dumps(l)"
+        "                                for op in ('changed', 'moved'))]}"
     )
     path = lab.folder_for(f"live-{name}") / "live.ipynb"
     nbformat.write(lesson, path)
@@ -79,14 +89,9 @@ def _agree(page, kernel, i: int) -> None:
     expected = kernel.value(f"drawn(FIGURES[{i}])")
     np.testing.assert_array_equal(drawn["points"], expected["points"])  # the page's points
     scale = max(1.0, float(np.abs(expected["points"]).max()))
-    # the layers of what changed are compared with the drag's start, which only the page holds
-    changed = kernel.value(
-        f"[l['name'] for l in FIGURES[{i}].current_scene['layers']"
-        " if l['at'].get('op') == 'changed']"
-    )
     for name, layer in expected["layers"].items():
-        if name in changed:
-            continue
+        if name in expected["baseline"]:  # compared with the drag's start: only the page
+            continue  # holds it
         for key, values in layer.items():
             np.testing.assert_allclose(
                 drawn["layers"][name][key], values, rtol=1e-12, atol=1e-12 * scale,
@@ -158,6 +163,7 @@ def _drag_and_keys(page, kernel, i: int, free: list, rng) -> None:
     )
     label = canvas.get_attribute("aria-activedescendant")
     assert label, "no point is selected for a screen reader"
-    assert page.locator(f"#{label}").text_content().startswith("P")
+    # the point's name (P₀, a, q₁, …) and its coordinates
+    assert " at (" in page.locator(f"#{label}").text_content()
     page.keyboard.press("Escape")
     assert page.evaluate("() => document.activeElement?.tagName") != "CANVAS"

@@ -20,13 +20,14 @@ import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import (
     DRAG_NOTICE,
-    explore_linear,
     explore_polynomial,
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer
+
+# the generic kernel-drawn polygon explorer (lesson 01's figure is drawn in the page)
+from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer, explore_linear
 
 
 def explore_cardinal(points, **options):
