@@ -1,4 +1,5 @@
-"""splinelab.widgets lesson explorers (lessons 00 and 02): every figure draws what the core
+"""splinelab.widgets lesson explorers (lesson 00's; lesson 02's are drawn in the page,
+tested in test_live_polynomial.py): every figure draws what the core
 computes, after .set, .move_point and synthesized mouse drags; degenerate inputs end in
 the status line, never in an exception or a NaN on an artist."""
 
@@ -6,7 +7,6 @@ import io
 import warnings
 from contextlib import contextmanager
 
-import matplotlib
 import numpy as np
 import pytest
 from explorer_helpers import POINTS5, assert_artists_finite, drag, send_mouse
@@ -19,23 +19,17 @@ from splinelab.widgets import (
     Explorer,
     explore_continuity,
     explore_control,
-    explore_cubic_system,
     explore_extrapolation,
     explore_fit,
-    explore_point_count,
-    explore_runge,
     explore_shape,
-    explore_tangents,
 )
 from splinelab.widgets._lessons_base import (
     distance_to_polyline,
     moved_segments,
 )
 from splinelab.widgets.lessons_intro import ROUNDING_TOLERANCE, constrain_join
-from splinelab.widgets.lessons_polynomial import FAMILY_A3, runge_function, runge_points
 
 SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
-FIVE = np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5], [4, 0]], float)
 
 
 @pytest.fixture(autouse=True)
@@ -332,159 +326,6 @@ def test_continuity_degenerate_tangent_says_so():
     np.testing.assert_array_equal(p, np.arange(14.0).reshape(7, 2))
 
 
-# ====================================================================== cubic system
-def test_cubic_system_shows_the_live_solution():
-    explorer = explore_cubic_system(FIVE[:4], mode="agg")
-    drag(explorer, 0, (0.0, 1.0), steps=2)
-    points = explorer.points
-    matrix = sl.vandermonde(np.arange(4) / 3)
-    solution = np.linalg.solve(matrix, points)
-    np.testing.assert_allclose(explorer.readouts["coefficients X = [a_j, b_j]"], solution)
-    np.testing.assert_allclose(
-        drawn(explorer.drawings["curve"].line), samples_of(sl.interpolate_polynomial(points))
-    )
-    html = explorer.system_html.value
-    assert "a_j (x)" in html
-    assert "t³" in html
-    for table in (solution, matrix):  # rounding noise next to the entries shows as 0
-        shown = np.where(np.abs(table) <= 1e-12 * np.abs(table).max(), 0.0, table)
-        for value in shown.ravel():
-            assert sl.widgets.format_value(float(value)) in html
-    assert explorer.system_html in explorer.widget.children[1].children  # beside the figure
-    assert [t.get_text() for t in explorer.drawings["labels"].texts][1] == "$P_1$, $t = 1/3$"
-
-
-# ====================================================================== point count
-def test_point_count_three_points_give_a_family():
-    explorer = explore_point_count(FIVE, mode="agg")
-    explorer.set(a3=6.0)
-    used = FIVE[:3]
-    assert explorer.readouts["case"].startswith("more unknowns than equations")
-    curve = explorer.curve
-    np.testing.assert_allclose(curve.coefficients[3], [6.0, 6.0])
-    np.testing.assert_allclose(curve(np.array([0, 0.5, 1])), used, atol=1e-12)
-    members = explorer._family.get_segments()
-    assert len(members) == len(FAMILY_A3)  # the selected one is not among them
-    for member in members:  # sampled at 257 equal steps: 0, 1/2 and 1 are samples
-        np.testing.assert_allclose(member[[0, 128, 256]], used, atol=1e-9)
-    assert explorer.readouts["residual norm"] == pytest.approx(0.0, abs=1e-12)
-    assert explorer.controls["a3"].layout.display is None
-    np.testing.assert_array_equal(drawn(explorer.drawings["unused"].line), FIVE[3:])
-
-
-def test_point_count_four_and_five_points():
-    explorer = explore_point_count(FIVE, count=4, mode="agg")
-    assert explorer.readouts["case"].startswith("as many equations as unknowns")
-    cubic = sl.interpolate_polynomial(FIVE[:4])
-    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(cubic))
-    assert explorer.controls["a3"].layout.display == "none"
-    explorer.set(points=5)
-    explorer.move_point(2, (2.0, 0.5))
-    points = explorer.points
-    fit = sl.fit_polynomial(points, 3)
-    assert explorer.readouts["case"].startswith("over-determined")
-    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(fit))
-    quartic = sl.interpolate_polynomial(points)
-    np.testing.assert_allclose(drawn(explorer.drawings["quartic"].line), samples_of(quartic))
-    segments = np.array(explorer._residuals.get_segments())
-    np.testing.assert_allclose(segments[:, 0], points)
-    np.testing.assert_allclose(segments[:, 1], points + fit.residuals)
-    assert explorer.readouts["residual norm"] == pytest.approx(np.linalg.norm(fit.residuals))
-    with pytest.raises(ValueError, match="points must be one of 3, 4, 5; got 6"):
-        explorer.set(points=6)
-    with pytest.raises(ValueError, match="points must be one of"):
-        explore_point_count(FIVE, count=2, mode="agg")
-    explorer.reset()
-    assert explorer.params["points"] == 4
-
-
-# ====================================================================== tangents
-def test_tangents_hermite_handles_set_the_derivatives():
-    explorer = explore_tangents(display="agg")
-    drag(explorer, 2, (1.5, 2.5), steps=2)  # the tip of M_0's handle
-    p = explorer.points
-    m0, m1 = 3 * (p[2] - p[0]), 3 * (p[3] - p[1])
-    curve = sl.polynomial_from_constraints([(0, 0, p[0]), (1, 0, p[1]), (0, 1, m0), (1, 1, m1)])
-    np.testing.assert_allclose(explorer.readouts["coefficients [a_j, b_j]"], curve.coefficients)
-    np.testing.assert_allclose(curve.derivative(0.0), m0)
-    np.testing.assert_allclose(drawn(explorer.drawings["curve"].line), samples_of(curve))
-    quiver = explorer.drawings["tangents"].quiver
-    np.testing.assert_allclose(np.c_[quiver.U, quiver.V], [m0 / 3, m1 / 3])
-    np.testing.assert_allclose(
-        explorer.readouts["system rows"], [[1, 0, 0, 0], [1, 1, 1, 1], [0, 1, 0, 0], [0, 1, 2, 3]]
-    )
-
-
-def test_tangents_three_points_and_one_derivative():
-    explorer = explore_tangents(mode="hermite", display="agg")
-    explorer.move_point(1, (4.0, 1.0))
-    hermite = explorer.points
-    explorer.set(mode="3 points + 1 derivative")
-    np.testing.assert_allclose(explorer.readouts["system rows"][3], [0, 1, 1, 0.75])
-    p = explorer.points
-    m = 3 * (p[3] - p[1])
-    curve = sl.polynomial_from_constraints(
-        [(0, 0, p[0]), (0.5, 0, p[1]), (1, 0, p[2]), (0.5, 1, m)]
-    )
-    np.testing.assert_allclose(explorer.readouts["coefficients [a_j, b_j]"], curve.coefficients)
-    np.testing.assert_allclose(curve(0.5), p[1])
-    assert explorer.drawings["tangents"].quiver.N == 1
-    explorer.set(mode="hermite")  # each mode keeps its points
-    np.testing.assert_array_equal(explorer.points, hermite)
-    explorer.reset()
-    np.testing.assert_array_equal(explorer.points[1], [4.0, 0.0])
-    explorer = explore_tangents(mode="3 points + 1 derivative", points=FIVE[:4], display="agg")
-    np.testing.assert_array_equal(explorer.points, FIVE[:4])
-    assert repr(explorer).startswith("TangentsExplorer(4 points, mode='3 points + 1 derivative'")
-
-
-# ====================================================================== runge
-def test_runge_draws_the_interpolant_and_the_errors():
-    explorer = explore_runge(n=11, mode="agg")
-    grid = np.linspace(0, 1, 513)
-    points = runge_points(11)
-    np.testing.assert_allclose(explorer.points, points)
-    curve = sl.interpolate_polynomial(points, points[:, 0])
-    y = curve(grid)[:, 1]
-    np.testing.assert_allclose(drawn(explorer.drawings["interpolant"].line), np.c_[grid, y])
-    r = explorer.readouts
-    assert r["max error"] == pytest.approx(np.abs(y - runge_function(grid)).max())
-    assert r["cond(A)"] == pytest.approx(np.linalg.cond(sl.vandermonde(points[:, 0])))
-    assert r["max |vandermonde - barycentric|"] < 1e-6
-    np.testing.assert_allclose(drawn(explorer.drawings["current"].line), [[11, r["max error"]]])
-    errors = drawn(explorer.drawings["error barycentric"].line)
-    assert errors.shape == (59, 2)  # n = 2 … 60
-    assert errors[9, 0] == 11
-    assert errors[9, 1] == pytest.approx(r["max error"], rel=1e-6)
-    assert explorer.figure.axes[1].get_yscale() == "log"
-    drag(explorer, 3, (0.5, 0.5), steps=2)  # the nodes are samples of f: they do not move
-    np.testing.assert_allclose(explorer.points, points)
-
-
-def test_runge_chebyshev_tames_the_error():
-    explorer = explore_runge(n=21, nodes="uniform", method="barycentric", mode="agg")
-    uniform = explorer.readouts["max error"]
-    explorer.set(nodes="chebyshev")
-    np.testing.assert_allclose(explorer.points[:, 0], sl.chebyshev_nodes(21))
-    assert explorer.readouts["max error"] < uniform / 100
-    explorer.set(n=5)
-    assert explorer.points.shape == (5, 2)
-
-
-def test_runge_ill_conditioning_goes_to_the_status_line():
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")  # nothing may reach the notebook output
-        explorer = explore_runge(n=30, mode="agg")
-        assert explorer.status.startswith("Warning:")
-        assert "condition number" in explorer.status
-        assert explorer.error is None
-        explorer.set(method="barycentric")
-        assert explorer.status.startswith("(The Vandermonde comparison")
-        explorer.set(n=5)
-        assert explorer.status == ""
-    assert_artists_finite(explorer.figure)
-
-
 # ====================================================================== rendering
 def test_every_explorer_renders(monkeypatch):
     monkeypatch.undo()  # real renders and layout here
@@ -495,8 +336,6 @@ def test_every_explorer_renders(monkeypatch):
         image = Image.open(io.BytesIO(explorer.to_png()))
         assert image.size[0] > 500, name
         assert "image/png" in explorer._repr_mimebundle_()
-    explorer = explore_runge(mode="agg")
-    assert explorer.to_png().startswith(b"\x89PNG")
 
 
 # ====================================================================== degenerate input
@@ -548,13 +387,6 @@ FACTORIES = {
         7,
         {"mode": ["C0", "G1", "C1", "G2", "C2"]},
     ),
-    "cubic system": (lambda: explore_cubic_system(FIVE[:4], mode="agg"), 4, {}),
-    "point count": (lambda: explore_point_count(FIVE, mode="agg"), 5, {"points": [3, 4, 5]}),
-    "tangents": (
-        lambda: explore_tangents(display="agg"),
-        4,
-        {"mode": ["hermite", "3 points + 1 derivative"]},
-    ),
 }
 _made = {}
 
@@ -588,24 +420,6 @@ def test_degenerate_points_never_escape(name, data):
             assert np.isfinite(np.asarray(value, dtype=float)).all()
 
 
-def test_runge_every_n_and_choice_is_finite():
-    explorer = explore_runge(mode="agg")
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        for kind in ("uniform", "chebyshev"):
-            for method in ("vandermonde", "barycentric"):
-                for n in range(2, 31):
-                    frame = explorer._compute(
-                        runge_points(n, kind), {"n": n, "nodes": kind, "method": method}
-                    )
-                    for array in frame.data.values():
-                        arrays = array.values() if isinstance(array, dict) else [array]
-                        assert all(np.isfinite(a).all() for a in arrays)
-        explorer.set(n=2, nodes="chebyshev")
-    assert explorer.error is None
-    assert_artists_finite(explorer.figure)
-
-
 def test_a_failing_prepare_goes_to_the_status_line(monkeypatch):
     explorer = explore_continuity(display="agg")
     before = explorer.points
@@ -617,20 +431,6 @@ def test_a_failing_prepare_goes_to_the_status_line(monkeypatch):
     explorer.move_point(0, (1.0, 1.0))
     assert explorer.status.startswith("RuntimeError: no constraint")
     np.testing.assert_array_equal(explorer.points, before)
-
-
-def test_widget_mode_puts_the_system_beside_the_canvas():
-    backend = matplotlib.get_backend()
-    try:
-        from ipympl.backend_nbagg import Canvas  # importing it switches the backend
-
-        explorer = explore_cubic_system(FIVE[:4], mode="widget")
-        row = explorer.widget.children[1]
-        assert isinstance(row.children[0], Canvas)
-        assert row.children[1] is explorer.system_html
-        explorer.close()
-    finally:
-        matplotlib.use(backend)  # the other test modules expect Agg
 
 
 def test_control_of_a_bezier_curve_is_global_except_at_its_ends():
@@ -677,35 +477,3 @@ def test_continuity_legend_names_the_fixed_points_only_when_there_are_some(mode)
     fixed = list(explorer.fixed_indices(explorer.params))
     assert shown["set by the join condition"] == bool(fixed)
     assert shown["control points (drag)"]
-
-
-def _ring_marks_the_point_under(explorer, pointer) -> bool:
-    """The hover ring is on the point within the pick radius of ``pointer`` (pixels), or
-    hidden if none is; True if it is shown."""
-    ring = explorer._highlight
-    screen = explorer.figure.axes[0].transData.transform(explorer.points)
-    distance = np.hypot(*(screen - pointer).T)
-    if distance.min() > explorer.pick_radius:
-        assert not ring.get_visible()
-        return False
-    assert ring.get_visible()
-    np.testing.assert_allclose(ring.get_xydata(), [explorer.points[np.argmin(distance)]])
-    return True
-
-
-def test_tangents_a_mode_switch_moves_the_hover_ring_to_the_point_under_the_mouse():
-    explorer = explore_tangents(mode="hermite", display="agg")
-    explorer.VIEW_HOLDS = 0.0  # the view stays: only the points move under the mouse
-    pointer = send_mouse(explorer, "motion_notify_event", explorer.points[2])
-    pointer = np.array([pointer.x, pointer.y])
-    assert _ring_marks_the_point_under(explorer, pointer)
-    shown = []
-    for mode in ["3 points + 1 derivative", "hermite", "3 points + 1 derivative"]:
-        explorer.set(mode=mode)  # each mode its own points: index 1 is elsewhere now
-        shown.append(_ring_marks_the_point_under(explorer, pointer))
-        here = explorer.points[2]  # P_2 of this mode, under the mouse next
-        event = send_mouse(explorer, "motion_notify_event", here)
-        pointer = np.array([event.x, event.y])
-        assert _ring_marks_the_point_under(explorer, pointer)
-    assert True in shown  # a switch left a point under the mouse: the ring moved to it
-    assert False in shown  # and one left none: the ring went

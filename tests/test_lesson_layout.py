@@ -1,4 +1,5 @@
-"""The lessons' figures as a student sees them (lessons 00-02): legends outside the points'
+"""The lessons' figures as a student sees them (lessons 00-02; lesson 02's are drawn in
+the page, see test_live_polynomial.py): legends outside the points'
 way, a word when a locked point is clicked, figures that fit a laptop's window, the
 toolbar off the figure. Headless (Agg), with the lessons' own default arguments."""
 
@@ -10,24 +11,17 @@ from explorer_helpers import drag, send_mouse, texts_cut_off
 from splinelab.widgets import (
     explore_continuity,
     explore_control,
-    explore_cubic_system,
     explore_extrapolation,
     explore_fit,
     explore_lerp,
     explore_linear,
     explore_pieces,
-    explore_point_count,
-    explore_polynomial,
-    explore_runge,
     explore_shape,
     explore_speed_jump,
-    explore_tangents,
 )
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.5]])
 SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
-FIVE = np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5], [4, 0]], float)
-CUBIC = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
 
 #: The explorers of lessons 00-02, made as the lessons make them.
 LESSON_FIGURES = {
@@ -43,12 +37,7 @@ LESSON_FIGURES = {
     "speed jump": lambda: explore_speed_jump(
         np.array([[0, 0], [0.5, 1], [3, 2], [4, 0.5], [7, 1]], float), mode="agg"
     ),
-    "cubic system": lambda: explore_cubic_system(CUBIC, mode="agg"),
-    "point count": lambda: explore_point_count(FIVE, mode="agg"),
-    "polynomial": lambda: explore_polynomial(FIVE, mode="agg"),
-    "tangents": lambda: explore_tangents(mode="hermite", display="agg"),
     "control, polynomial": lambda: explore_control(SEVEN, families=("polynomial",), mode="agg"),
-    "runge": lambda: explore_runge(n=11, nodes="uniform", mode="agg"),
 }
 
 
@@ -107,12 +96,6 @@ def test_a_click_on_a_locked_point_says_why(join, locked, name):
     assert "locked" not in ex.status
 
 
-def test_a_click_on_a_runge_node_says_why():
-    ex = explore_runge(n=7, mode="agg")
-    send_mouse(ex, "button_press_event", ex.points[3])
-    assert "samples of f" in ex.status
-
-
 def test_a_click_beside_the_locked_point_says_nothing():
     ex = explore_continuity(mode="C1", display="agg")
     far = ex.points[4] + [0.0, 0.6]  # well outside the pick radius
@@ -120,7 +103,7 @@ def test_a_click_beside_the_locked_point_says_nothing():
     assert ex.status == ""
 
 
-@pytest.mark.parametrize("name", ["continuity", "runge"])
+@pytest.mark.parametrize("name", ["continuity"])
 def test_tall_figures_fit_a_laptop_window(name):
     """The figure leaves room in a 1000 px window for the controls and the readouts."""
     figure = LESSON_FIGURES[name]().figure
@@ -135,7 +118,6 @@ def test_the_toolbar_sits_above_the_figure_on_every_explorer():
         for make in (
             lambda: explore_linear(POINTS, mode="widget"),
             lambda: explore_continuity(display="widget"),
-            lambda: explore_runge(mode="widget"),
         ):
             explorer = make()
             canvas = explorer.figure.canvas

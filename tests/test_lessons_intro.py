@@ -5,7 +5,7 @@ or a closed form, after .set, .move_point and synthesized drags."""
 
 import numpy as np
 import pytest
-from explorer_helpers import assert_artists_finite, drag, send_mouse
+from explorer_helpers import assert_artists_finite, drag
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -16,7 +16,6 @@ from splinelab.widgets import (
     Explorer,
     explore_continuity,
     explore_control,
-    explore_cubic_system,
     explore_lerp,
     explore_pieces,
     explore_runge,
@@ -387,46 +386,11 @@ def test_condition_beyond_one_over_epsilon_is_said_not_printed():
     assert resolved_condition(12.5) == 12.5
     for value in (UNRESOLVED_CONDITION, 1.67e19, np.inf, np.nan):
         assert resolved_condition(value).startswith("≥ 1/ε ≈ 4.5e+15")
-    explorer = explore_runge(n=30, mode="agg")
-    assert explorer.readouts["cond(A)"].startswith("≥ 1/ε")
-    explorer.set(n=6)
+    figure = explore_runge(n=30)  # drawn in the page (tests/test_live_polynomial.py)
+    assert figure.all_readouts["cond(A)"].startswith("≥ 1/ε")
+    figure.set(n=6)
     cond = np.linalg.cond(sl.vandermonde(np.linspace(0, 1, 6)))
-    assert explorer.readouts["cond(A)"] == pytest.approx(cond, rel=1e-6)
-
-
-def test_runge_ring_lies_inside_the_panel_at_both_ends(monkeypatch):
-    monkeypatch.undo()  # a real layout: the ring's size in pixels against the panel's
-    explorer = explore_runge(n=60, nodes="chebyshev", mode="agg")
-    for n in (60, 2):
-        explorer.set(n=n)
-        explorer.figure.canvas.draw()
-        ring = explorer.drawings["current"].line
-        panel = explorer.figure.axes[1]
-        box = ring.get_window_extent(explorer.figure.canvas.get_renderer())
-        frame = panel.get_window_extent()
-        assert frame.x0 <= box.x0, n
-        assert box.x1 <= frame.x1, n
-        assert frame.y0 <= box.y0, n
-        assert box.y1 <= frame.y1, n
-
-
-def test_vertical_drag_keeps_x_and_the_x_column_of_x():
-    P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
-    explorer = explore_cubic_system(P, mode="agg")
-    explorer.set(vertical=True)
-    before = explorer.readouts["coefficients X = [a_j, b_j]"].copy()
-    drag(explorer, 0, (0.37, 1.0))  # a hand's drag: never exactly vertical
-    np.testing.assert_array_equal(explorer.points[:, 0], P[:, 0])
-    after = explorer.readouts["coefficients X = [a_j, b_j]"]
-    np.testing.assert_array_equal(after[:, 0], before[:, 0])
-    assert after[0, 1] == pytest.approx(1.0)  # b_0 = y(0) follows y_0
-    assert not np.allclose(after[1:, 1], before[1:, 1])
-    explorer.set(vertical=False)
-    send_mouse(explorer, "button_press_event", explorer.points[2])
-    send_mouse(explorer, "motion_notify_event", (3.4, 2.0))
-    send_mouse(explorer, "button_release_event", (3.4, 2.0))
-    assert explorer.points[2, 0] == pytest.approx(3.4)
-    assert not np.allclose(explorer.readouts["coefficients X = [a_j, b_j]"][:, 0], before[:, 0])
+    assert figure.all_readouts["cond(A)"] == pytest.approx(cond, rel=1e-6)
 
 
 # ====================================================================== rendering

@@ -22,17 +22,21 @@ from splinelab.widgets import (
     DRAG_NOTICE,
     explore_bezier,
     explore_linear,
-    explore_polynomial,
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.explorers import CardinalExplorer
+from splinelab.widgets.explorers import CardinalExplorer, PolynomialExplorer
 
 
 def explore_cardinal(points, **options):
     """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
     return CardinalExplorer(points, **options)
+
+
+def explore_polynomial(points, **options):
+    """The generic kernel-drawn polynomial explorer (lesson 02's is drawn in the page)."""
+    return PolynomialExplorer(points, **options)
 
 
 def core_curve(explorer):

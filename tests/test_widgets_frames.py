@@ -460,9 +460,7 @@ SETTLED = [
     *NEEDS_POINTS,
     "explore_lerp",
     "explore_continuity",
-    "explore_runge",
     "explore_bernstein",
-    "explore_tangents",
     *(name for name in lessons_c2.__all__ if name.startswith("explore_")),
 ]
 

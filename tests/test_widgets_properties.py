@@ -21,9 +21,8 @@ from splinelab.cardinal import ENDS
 from splinelab.widgets import (
     explore_bezier,
     explore_linear,
-    explore_polynomial,
 )
-from splinelab.widgets.explorers import CardinalExplorer
+from splinelab.widgets.explorers import CardinalExplorer, PolynomialExplorer
 
 SETTINGS = settings(
     max_examples=3,  # for each kind of point set: 15 examples per explorer
@@ -41,6 +40,11 @@ SCALES = {"huge": (1e40, 1e100, 1e149, 1e200, 1e300), "tiny": (1e-150, 1e-300, 1
 def explore_cardinal(points, **options):
     """The generic kernel-drawn cardinal explorer (lesson 04's figures are drawn in the page)."""
     return CardinalExplorer(points, **options)
+
+
+def explore_polynomial(points, **options):
+    """The generic kernel-drawn polynomial explorer (lesson 02's is drawn in the page)."""
+    return PolynomialExplorer(points, **options)
 
 
 @st.composite

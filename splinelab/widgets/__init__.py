@@ -37,7 +37,6 @@ from .explorers import LinearExplorer as LinearExplorer
 from .explorers import PolynomialExplorer as PolynomialExplorer
 from .explorers import (
     explore_linear,
-    explore_polynomial,
 )
 from .lessons_applications import CameraExplorer as CameraExplorer
 from .lessons_applications import JoinsExplorer as JoinsExplorer
@@ -120,11 +119,13 @@ from .lessons_linear import SpeedJumpExplorer as SpeedJumpExplorer
 from .lessons_linear import explore_lerp, explore_speed_jump
 from .lessons_polynomial import CubicSystemExplorer as CubicSystemExplorer
 from .lessons_polynomial import PointCountExplorer as PointCountExplorer
+from .lessons_polynomial import PolynomialFigure as PolynomialFigure
 from .lessons_polynomial import RungeExplorer as RungeExplorer
 from .lessons_polynomial import TangentsExplorer as TangentsExplorer
 from .lessons_polynomial import (
     explore_cubic_system,
     explore_point_count,
+    explore_polynomial,
     explore_runge,
     explore_tangents,
 )

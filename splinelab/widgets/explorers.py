@@ -1,6 +1,8 @@
 """The generic explorer of each curve family, all built on :class:`Explorer`.
 
-``explore_linear`` and ``explore_polynomial`` are here; ``explore_bezier`` and
+``explore_linear`` is here (lesson 02's ``explore_polynomial``, drawn in the page, is in
+``lessons_polynomial``; :class:`PolynomialExplorer` stays for the generic machinery's
+tests); ``explore_bezier`` and
 ``explore_cardinal`` live in ``lessons_bezier`` and ``lessons_cardinal``, which add the
 lessons' extras (a play button, Catmull-Rom marked) to the classes defined here. Each
 ``explore_*`` function takes the initial points and the family's parameters and returns an
@@ -27,7 +29,6 @@ __all__ = [
     "BezierExplorer",
     "CardinalExplorer",
     "explore_linear",
-    "explore_polynomial",
     "resolved_condition",
     "UNRESOLVED_CONDITION",
 ]
@@ -196,18 +197,6 @@ class PolynomialExplorer(Explorer):
             fit_panel(
                 panel.lines[0].axes, np.concatenate([d["samples"].ravel(), d["points"].ravel()])
             )
-
-
-def explore_polynomial(
-    points, t: float = 0.5, nodes: str = "uniform", method: str = "vandermonde", **options
-) -> PolynomialExplorer:
-    """Lesson 02: drag a point and watch the whole polynomial move (global control).
-
-    Click to add points (the degree rises: Runge's phenomenon), shift-click to remove;
-    ``nodes="chebyshev"`` tames the wiggles; the readouts show the coefficients and the
-    condition number of the Vandermonde matrix.
-    """
-    return PolynomialExplorer(points, t=t, nodes=nodes, method=method, **options)
 
 
 class BezierExplorer(Explorer):

@@ -1,20 +1,23 @@
-"""Lesson 02's explorers: the cubic's 4x4 system, how many points a cubic takes, tangent
-constraints, and Runge's phenomenon with the condition of the Vandermonde matrix.
+"""Lesson 02's figures, drawn in the page: the cubic's 4x4 system, how many points a cubic
+takes, the polynomial through N points (global control), tangent constraints, and Runge's
+phenomenon with the condition of the Vandermonde matrix.
 
-Each ``explore_*`` function returns an :class:`~splinelab.widgets.Explorer`; put it last
-in a cell to show it.
+Each is a :class:`~splinelab.widgets.live.LiveFigure`. At fixed nodes every polynomial
+here is linear in its points (interpolation, least squares, point and tangent
+constraints), so the core hands the page the curve as a matrix times the points and a
+drag is drawn in the page at once; the free coefficient ``a_3`` of a cubic through three
+points enters as ``a_3`` times the core's cubic through three zeros. Runge's figure has
+no points to drag: its arrays come from the kernel for each ``n``, node placement and
+method.
 """
 
 from __future__ import annotations
 
 import warnings
 
-import ipywidgets
-import matplotlib as mpl
 import numpy as np
 
 from .. import plotting
-from ..plotting import COLORS, PALETTE
 from ..polynomial import (
     IllConditionedWarning,
     chebyshev_nodes,
@@ -24,122 +27,173 @@ from ..polynomial import (
     vandermonde,
 )
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Frame
-from ._lessons_base import (
-    SAMPLES,
-    LessonExplorer,
-    PointLabels,
-    draw_line,
-    draw_segments,
-    extent_of,
-    fit_panel,
-    html_matrix,
-    legend_below,
-    legend_beside,
-    line_width,
-    place_beside,
-)
+from ._lessons_base import html_matrix
 from .explorers import UNRESOLVED_CONDITION, resolved_condition
+from .live import LiveFigure, curve_map, labels, line, linear_map, markers
+from .live._scene import encode
 
 __all__ = [
     "CubicSystemExplorer",
     "PointCountExplorer",
+    "PolynomialFigure",
     "TangentsExplorer",
     "RungeExplorer",
     "explore_cubic_system",
     "explore_point_count",
+    "explore_polynomial",
     "explore_tangents",
     "explore_runge",
     "TANGENT_MODES",
+    "FAMILY_A3",
     "runge_function",
+    "runge_points",
     "resolved_condition",
     "UNRESOLVED_CONDITION",
 ]
 
+C = plotting.COLORS
+PALETTE = plotting.PALETTE
+#: Samples of a drawn curve (t = 1/2 is one of them).
+SAMPLES = 256
+_GRID = np.linspace(0.0, 1.0, SAMPLES + 1)
 _T_NAMES = ("0", "1/3", "2/3", "1")
+_SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def _const(array) -> dict:
+    """A constant array of the scene (the kernel computed it)."""
+    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
+
+
+def _quiet(make):
+    """``make`` with the Vandermonde warnings silenced (the readouts say it instead)."""
+
+    def wrapped(*args, **kwargs):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", IllConditionedWarning)
+            return make(*args, **kwargs)
+
+    return wrapped
+
+
+def _samples(make, n: int) -> dict:
+    """``make(points)`` (a curve of the core) sampled on ``[0, 1]``, as a matrix times the
+    points."""
+    return linear_map(_quiet(lambda p: make(p)(_GRID)), n)
+
+
+def _graph(of: dict, coordinate: int, grid=_GRID) -> dict:
+    """The graph ``(t, coordinate of of(t))`` against ``t`` on ``grid``."""
+    ts = np.column_stack([grid, grid])
+    return {"op": "columns", "of": [_const(ts), of], "cols": [0, coordinate]}
+
+
+def _points_legend(label: str, color: str = C["points"]) -> dict:
+    return {"label": label, "color": color, "kind": "dot"}
 
 
 # ====================================================================== cubic system
-class CubicSystemExplorer(LessonExplorer):
-    """The cubic through 4 points at ``t_i = i/3`` and its system ``A X = P``, live."""
+class CubicSystemExplorer(LiveFigure):
+    """The cubic through 4 points at ``t_i = i/3`` and its system ``A X = P``, live.
+
+    The table beside the figure is the system (``figure.system_html``); with
+    ``vertical`` ("vertical drag only") a drag moves a point up and down only.
+    """
 
     parameters = (Toggle("vertical", False, "vertical drag only"),)
-    min_points = 4
-    max_points = 4
-    figsize = (6.5, 4.8)
+    page_parameters = ("vertical",)
+    min_points = max_points = 4
+    nodes = np.linspace(0.0, 1.0, 4)
 
-    def prepare(self, points, params):
-        """With ``vertical`` on, a point keeps its ``x``: only ``y`` follows the mouse."""
-        frame = getattr(self, "_frame", None)
-        if params["vertical"] and frame is not None and frame.points.shape == points.shape:
-            points = points.copy()
-            points[:, 0] = frame.points[:, 0]
-        return points
+    def _cubic(self, points):
+        return interpolate_polynomial(points, self.nodes)
 
-    def build(self, figure):
-        ax = figure.subplots()
-        ax.set_title("the cubic through 4 points")
-        frame = self._compute(self._points, self._params)
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES, label="$c(t)$"),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "labels": PointLabels(ax, 4),
+    def scene(self, n, params):
+        return {
+            "panels": [
+                {
+                    "title": "the cubic through 4 points",
+                    "aria": "the cubic through four points",
+                    "xlabel": "x",
+                    "ylabel": "y",
+                }
+            ],
+            "aspect": 0.6,
+            "keep_x_when": "vertical",
+            "curves": {"c": curve_map(self._cubic, n)},
+            "layers": [
+                line(
+                    "curve",
+                    {"op": "sample", "curve": "c", "per": SAMPLES},
+                    color=C["curve"],
+                    width=2.5,
+                    z=2,
+                ),
+                labels(
+                    "labels",
+                    {"op": "points"},
+                    [f"P{str(i).translate(_SUB)}, t = {name}" for i, name in enumerate(_T_NAMES)],
+                ),
+            ],
+            "legend": [
+                {"label": "c(t)", "color": C["curve"]},
+                _points_legend("Pᵢ = c(tᵢ) (drag)"),
+            ],
+            "readouts": [
+                {
+                    "name": "coefficients X = [a_j, b_j]",
+                    "value": linear_map(lambda p: self._cubic(p).coefficients, n),
+                },
+            ],
         }
-        self.drawings["points"].markers.set_label("$P_i = c(t_i)$ (drag)")
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        legend_below(figure)
-        self.system_html = ipywidgets.HTML()
-        self.system_html.add_class("splinelab-system")
 
-    def __init__(self, points, **options):
-        super().__init__(points, **options)
-        place_beside(self, self.system_html)
-
-    def compute(self, points, params):
-        nodes = np.linspace(0.0, 1.0, 4)
-        matrix = vandermonde(nodes)
-        curve = interpolate_polynomial(points, nodes)
-        readouts = {
-            "nodes t_i": nodes,
-            "coefficients X = [a_j, b_j]": curve.coefficients,
-            "condition number of A": curve.condition_number,
+    def readouts(self, points, params):
+        return {
+            "nodes t_i": self.nodes,
+            "condition number of A": self._cubic(points).condition_number,
         }
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        data = {"points": points, "matrix": matrix, "coefficients": curve.coefficients}
-        return Frame(curve, data, extent_of(points, samples), readouts)
 
-    def system_table(self, frame) -> str:
+    def side(self, points, params):
+        return self.system_table(points)
+
+    def system_table(self, points) -> str:
         """The system ``A X = P`` as three HTML tables side by side."""
-        d = frame.data
         a = html_matrix(
-            d["matrix"], columns=("1", "t", "t²", "t³"),
+            vandermonde(self.nodes), columns=("1", "t", "t²", "t³"),
             rows=[f"t = {name}" for name in _T_NAMES], caption="A",
         )  # fmt: skip
         x = html_matrix(
-            d["coefficients"], columns=("a_j (x)", "b_j (y)"),
+            self._cubic(points).coefficients, columns=("a_j (x)", "b_j (y)"),
             rows=[f"j = {j}" for j in range(4)], caption="X",
         )  # fmt: skip
         p = html_matrix(
-            d["points"], columns=("x_i", "y_i"), rows=[f"P_{i}" for i in range(4)], caption="P"
+            points, columns=("x_i", "y_i"), rows=[f"P_{i}" for i in range(4)], caption="P"
         )
         sign = '<span style="font-size: 1.6em; padding: 0 0.3em">{}</span>'
         return (
-            '<div style="display: flex; flex-wrap: wrap; align-items: center">'
-            f"{a}{sign.format('·')}{x}{sign.format('=')}{p}</div>"
+            '<div class="splinelab-system" style="display: flex; flex-wrap: wrap; '
+            f'align-items: center">{a}{sign.format("·")}{x}{sign.format("=")}{p}</div>'
             "<div style='margin-top: 0.5em'>Row <i>i</i> of <i>A</i> is "
             "[1, t<sub>i</sub>, t<sub>i</sub><sup>2</sup>, t<sub>i</sub><sup>3</sup>]; "
             "<i>X</i> is solved from <i>A X = P</i> (never by inverting <i>A</i>).</div>"
         )
 
-    def apply(self, frame):
-        d = frame.data
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["labels"].update(
-            d["points"], [f"$P_{i}$, $t = {name}$" for i, name in enumerate(_T_NAMES)]
-        )
-        self.system_html.value = self.system_table(frame)
+    @property
+    def system_html(self) -> str:
+        """The table beside the figure: ``A · X = P`` at the current points."""
+        return self.widget.side_html
+
+    @property
+    def curve(self):
+        """The cubic drawn, from the core."""
+        return self._cubic(self.points)
+
+    def move_point(self, i, xy) -> None:
+        """Move point ``i`` to ``xy`` as a drag would (with ``vertical``, only its y)."""
+        xy = np.asarray(xy, dtype=float)
+        if self.params["vertical"] and xy.shape == (2,):
+            xy = np.array([self.points[i][0], xy[1]]) if -4 <= int(i) < 4 else xy
+        super().move_point(i, xy)
 
 
 def explore_cubic_system(points, **options) -> CubicSystemExplorer:
@@ -148,9 +202,9 @@ def explore_cubic_system(points, **options) -> CubicSystemExplorer:
     The cubic ``c(t) = a_0 + a_1 t + a_2 t² + a_3 t³`` (``b_j`` for ``y``) passes through
     ``P_i`` at ``t_i = i/3``; each point is labelled with its node. ``A`` (rows
     ``[1, t_i, t_i², t_i³]``) stays constant; ``P`` and the solution ``X`` change as you drag.
-    The table is in ``explorer.system_html`` (an ``ipywidgets.HTML``). With the toggle
-    ``vertical`` ("vertical drag only") a drag moves a point up and down only, so that its
-    ``x`` and the whole ``x`` column of ``X`` stay exactly as they were.
+    The table is ``figure.system_html``. With the toggle ``vertical`` ("vertical drag
+    only") a drag moves a point up and down only, so that its ``x`` and the whole ``x``
+    column of ``X`` stay exactly as they were.
 
     Readouts: ``"nodes t_i"``, ``"coefficients X = [a_j, b_j]"`` (shape (4, 2): column 0 the
     ``a_j``, column 1 the ``b_j``), ``"condition number of A"``.
@@ -176,6 +230,11 @@ _CASES = {
         "the squared residuals, and the quartic (degree 4) interpolates them"
     ),
 }
+_TITLES = {
+    3: "3 points: a family of cubics",
+    4: "4 points: one cubic",
+    5: "5 points: least squares",
+}
 _A3 = Slider("a3", -20.0, 20.0, 0.5, 0.0, "a₃ = b₃")
 #: The family members drawn faintly when 3 points leave a_3 free.
 FAMILY_A3 = np.linspace(_A3.low, _A3.high, 9)
@@ -191,132 +250,145 @@ def _cubic_through_three(points: np.ndarray, a3: float):
     return polynomial_from_constraints(constraints, degree=3)
 
 
-class PointCountExplorer(LessonExplorer):
-    """A cubic and 3, 4 or 5 points: a family, the unique one, or least squares."""
+class _Count(Choice):
+    """The number of points used; the page's dropdown sends it as text."""
 
-    min_points = 5
-    max_points = 5
-    figsize = (8.0, 5.0)
+    def validate(self, value):
+        if isinstance(value, str) and value.strip().isdigit():
+            value = int(value)
+        return super().validate(value)
+
+
+class PointCountExplorer(LiveFigure):
+    """A cubic and 3, 4 or 5 points: a family, the unique one, or least squares.
+
+    With 3 points the cubic is the one through them with ``a_3 = b_3 = 0`` plus ``a_3``
+    times the cubic through three zeros with ``a_3 = 1``, ``t (t - 1/2) (t - 1)`` in both
+    coordinates (both from the core): the slider is drawn in the page.
+    """
+
+    page_parameters = ("a3",)
+    min_points = max_points = 5
 
     def __init__(self, points, count: int = 3, a3: float = 0.0, **options):
         # The choice is called "points", like the constructor's first argument, so its
         # initial value goes in through the defaults of this instance's parameters.
+        choice = _Count("points", (3, 4, 5), 3, "points")
         self.parameters = (
-            Choice("points", (3, 4, 5), Choice("points", (3, 4, 5), 3).validate(count), "points"),
+            _Count("points", (3, 4, 5), choice.validate(count), "points"),
             Slider(_A3.name, _A3.low, _A3.high, _A3.step, _A3.validate(a3), _A3.label),
         )
         super().__init__(points, **options)
 
-    def build(self, figure):
-        ax = figure.subplots()
-        frame = self._compute(self._points, self._params)
-        self._family = draw_segments(ax, COLORS["curve"], linewidths=line_width(0.8), alpha=0.45)
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES, label="cubic"),
-            "quartic": draw_line(
-                ax, "--", color=PALETTE["orange"], lw=line_width(0.8), label="quartic (degree 4)"
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-            "unused": draw_line(
-                ax,
-                "o",
-                mfc="white",
-                mec=COLORS["polygon"],
-                ms=float(mpl.rcParams["lines.markersize"]),
-                zorder=4,
-                label="not used (drag to prepare)",
-            ),
-            "fitted": draw_line(
-                ax, "x", color=PALETTE["vermillion"], ms=9, mew=2, zorder=6, label="$c(t_i)$"
-            ),
-            "labels": PointLabels(ax, 5),
-        }
-        self._residuals = draw_segments(ax, PALETTE["vermillion"], linewidths=line_width(0.8))
-        self._family.set_label("other cubics of the family")
-        self._residuals.set_label("residuals $c(t_i) - P_i$")
-        self.extra_artists = [self._family, self._residuals]
-        self.drawings["points"].markers.set_label("points used (drag)")
-        self._handles = {
-            "family": self._family,
-            "residuals": self._residuals,
-            "points": self.drawings["points"].markers,
-            "curve": self.drawings["curve"].line,
-            **{name: self.drawings[name].line for name in ("quartic", "unused", "fitted")},
-        }
-        self._legend_case = None
-        self._legend = None
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
+    def _control(self, parameter):
+        spec = super()._control(parameter)
+        if parameter.name == "a3":
+            spec["shown_when"] = ["points", 3]  # the slider only means something with 3
+        return spec
 
-    def compute(self, points, params):
-        n = int(params["points"])
-        used = points[:n]
-        nodes = np.linspace(0.0, 1.0, n)
-        a3 = params["a3"]
-        data = {"points": used, "unused": points[n:], "nodes": nodes}
-        family = []
-        if n == 3:
-            curve = _cubic_through_three(used, a3)
-            grid = np.linspace(0.0, 1.0, SAMPLES + 1)  # t = 1/2 is a sample
-            family = [
-                _cubic_through_three(used, value)(grid)
-                for value in FAMILY_A3
-                if not np.isclose(value, a3)
+    @staticmethod
+    def _curve(points: np.ndarray, count: int):
+        """The cubic of the case (with ``a_3 = 0`` for 3 points)."""
+        used = points[:count]
+        nodes = np.linspace(0.0, 1.0, count)
+        if count == 3:
+            return _cubic_through_three(used, 0.0)
+        if count == 4:
+            return interpolate_polynomial(used, nodes)
+        return fit_polynomial(used, 3, nodes)
+
+    def scene(self, n, params):
+        m = int(params["points"])
+        nodes = np.linspace(0.0, 1.0, m)
+        used = linear_map(lambda p: p[:m], n)
+        cubic = _samples(lambda p: self._curve(p, m), n)
+        coefficients = linear_map(lambda p: self._curve(p, m).coefficients, n)
+        fitted = linear_map(lambda p: self._curve(p, m)(nodes), n)
+        a3 = {"param": "a3"}
+        layers, legend = [], []
+        if m == 3:
+            free = _cubic_through_three(np.zeros((3, 2)), 1.0)  # t (t - 1/2) (t - 1)
+            shift = _const(free(_GRID))
+            family = {
+                "op": "add",
+                "of": [
+                    linear_map(lambda p: np.tile(self._curve(p, 3)(_GRID), (len(FAMILY_A3), 1)), n),
+                    _const(np.vstack([a * free(_GRID) for a in FAMILY_A3])),
+                ],
+            }
+            layers.append(line("family", family, group=_GRID.size, color=C["curve"], width=0.8,
+                               alpha=0.45, z=1))  # fmt: skip
+            cubic = {"op": "add", "of": [cubic, shift], "scale": [1, a3]}
+            coefficients = {
+                "op": "add",
+                "of": [coefficients, _const(free.coefficients)],
+                "scale": [1, a3],
+            }
+            legend.append({"label": "other cubics of the family", "color": C["curve"]})
+        layers.append(line("cubic", cubic, color=C["curve"], width=2.5, z=3))
+        legend.append({"label": "cubic", "color": C["curve"]})
+        if m == 5:
+            quartic = _samples(lambda p: interpolate_polynomial(p, nodes), n)
+            layers += [
+                line("quartic", quartic, color=PALETTE["orange"], width=1.8, dash=[6, 4], z=2),
+                line(
+                    "residuals",
+                    {"op": "interleave", "of": [used, fitted]},
+                    group=2,
+                    color=PALETTE["vermillion"],
+                    width=1.2,
+                    z=4,
+                ),
+                markers("fitted", fitted, marker="D", color=PALETTE["vermillion"], size=4, z=5),
             ]
-        elif n == 4:
-            curve = interpolate_polynomial(used, nodes)
-        else:
-            curve = fit_polynomial(used, 3, nodes)
-            quartic = interpolate_polynomial(used, nodes)
-            data["quartic"] = plotting.sample_curve(quartic, SAMPLES)[1]
-        fitted = curve(nodes)
-        residuals = fitted - used
-        data.update(
-            family=family,
-            fitted=fitted,
-            residuals=np.stack([used, fitted], axis=1),
-            samples=plotting.sample_curve(curve, SAMPLES)[1],
-        )
-        readouts = {
-            "case": _CASES[n],
-            "equations, unknowns per coordinate": f"{n}, 4",
-            "residual norm": float(np.linalg.norm(residuals)),
-            "coefficients [a_j, b_j] of the cubic": curve.coefficients,
+            legend += [
+                {"label": "quartic (degree 4)", "color": PALETTE["orange"], "dash": True},
+                {"label": "c(tᵢ)", "color": PALETTE["vermillion"], "kind": "dot"},
+                {"label": "residuals c(tᵢ) − Pᵢ", "color": PALETTE["vermillion"]},
+            ]
+        layers.append(labels("labels", used, [f"t = {t:.3g}" for t in nodes]))
+        legend.append(_points_legend("points used (drag)"))
+        if m < 5:
+            legend.append({"label": "not used (drag to prepare)", "color": C["points"],
+                           "kind": "ring"})  # fmt: skip
+        readouts = [{"name": "coefficients [a_j, b_j] of the cubic", "value": coefficients}]
+        if m == 3:
+            readouts.append({"name": "free coefficient a_3 = b_3", "param": "a3"})
+        return {
+            "panels": [
+                {
+                    "title": _TITLES[m],
+                    "aria": "a cubic and its points",
+                    "xlabel": "x",
+                    "ylabel": "y",
+                }
+            ],
+            "aspect": 0.6,
+            "point_style": {"color": C["points"], "hollow": list(range(m, n))},
+            "curves": {},
+            "layers": layers,
+            "legend": legend,
+            "readouts": readouts,
         }
-        if n == 3:
-            readouts["free coefficient a_3 = b_3"] = a3
-        extent = extent_of(points, data["samples"], *family, data.get("quartic", points))
-        return Frame(curve, data, extent, readouts)
 
-    def apply(self, frame):
-        d, n = frame.data, int(frame.params["points"])
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["points"].update(d["points"])
-        self.drawings["unused"].update(d["unused"])
-        self.drawings["quartic"].update(d.get("quartic", np.empty((0, 2))))
-        self._family.set_segments(d["family"])
-        self._residuals.set_segments(d["residuals"] if n == 5 else [])
-        self.drawings["fitted"].update(d["fitted"] if n == 5 else np.empty((0, 2)))
-        self.drawings["labels"].update(d["points"], [f"$t = {t:.3g}$" for t in d["nodes"]])
-        title = {
-            3: "3 points: a family of cubics",
-            4: "4 points: one cubic",
-            5: "5 points: least squares",
+    @property
+    def curve(self):
+        """The cubic drawn at the current state, from the core."""
+        m, a3 = int(self.params["points"]), self.params["a3"]
+        if m == 3:
+            return _cubic_through_three(self.points[:3], a3)
+        return self._curve(self.points, m)
+
+    def readouts(self, points, params):
+        m = int(params["points"])
+        used = points[:m]
+        nodes = np.linspace(0.0, 1.0, m)
+        cubic = _cubic_through_three(used, params["a3"]) if m == 3 else self._curve(points, m)
+        return {
+            "case": _CASES[m],
+            "equations, unknowns per coordinate": f"{m}, 4",
+            "residual norm": float(np.linalg.norm(cubic(nodes) - used)),
         }
-        ax = self.figure.axes[0]
-        ax.set_title(title[n])
-        if n != self._legend_case:  # only the entries this case draws
-            self._legend_case = n
-            shown = {3: ("family", "curve", "points", "unused"), 4: ("curve", "points", "unused")}
-            names = shown.get(n, ("curve", "quartic", "points", "fitted", "residuals"))
-            if self._legend is not None:
-                self._legend.remove()
-            # one row below the axes whatever the case: the layout's room for it holds
-            handles = [self._handles[name] for name in names]
-            self._legend = legend_below(self.figure, handles, ncols=len(handles))
-        control = getattr(self, "controls", {}).get("a3")
-        if control is not None:  # the slider only means something with 3 points
-            control.layout.display = None if n == 3 else "none"
 
 
 def explore_point_count(points, count: int = 3, a3: float = 0.0, **options):
@@ -327,7 +399,7 @@ def explore_point_count(points, count: int = 3, a3: float = 0.0, **options):
 
     * 3: infinitely many cubics pass through them. The slider sets the free coefficient,
       the same ``a_3 = b_3`` for both coordinates (the fourth equation is
-      ``c''' = 6 a_3``); faint lines are other members of the family (``FAMILY_A3``).
+      ``c''' = 6 a_3``); faint lines are members of the family (``FAMILY_A3``).
     * 4: the unique interpolating cubic.
     * 5: the least-squares cubic (``fit_polynomial``) with its residuals drawn from each
       point to ``c(t_i)``, and the interpolating quartic (dashed).
@@ -337,6 +409,147 @@ def explore_point_count(points, count: int = 3, a3: float = 0.0, **options):
     """
     options.setdefault("editable", False)
     return PointCountExplorer(points, count=count, a3=a3, **options)
+
+
+# ====================================================================== N points
+def _nodes(n: int, kind: str) -> np.ndarray:
+    return np.linspace(0.0, 1.0, n) if kind == "uniform" else chebyshev_nodes(n)
+
+
+class PolynomialFigure(LiveFigure):
+    """Lesson 02: the polynomial through N points; drag one and the whole curve moves.
+
+    Click on empty space to add a point (the degree rises), shift-click to remove one.
+    The right panel shows ``x(t)`` and ``y(t)`` against ``t`` with the nodes ``t_i``.
+    """
+
+    parameters = (
+        Slider("t", 0.0, 1.0, 0.01, 0.5, "t"),
+        Choice("nodes", ("uniform", "chebyshev"), "uniform", "nodes"),
+        Choice("method", ("vandermonde", "barycentric"), "vandermonde", "method"),
+    )
+    page_parameters = ("t",)
+    min_points = 2
+    max_points = 16
+
+    @staticmethod
+    def _polynomial(points, params):
+        nodes = _nodes(points.shape[0], params["nodes"])
+        return _quiet(interpolate_polynomial)(points, nodes, params["method"])
+
+    def scene(self, n, params):
+        nodes = _nodes(n, params["nodes"])
+        coefficients = _quiet(lambda p: interpolate_polynomial(p, nodes).coefficients)
+        at = {"op": "at", "curve": "c", "t": {"param": "t"}}
+        # the curve as the method evaluates it: Horner on the solved coefficients, or the
+        # barycentric form (its samples are a matrix times the points)
+        if params["method"] == "vandermonde":
+            curve = {"op": "sample", "curve": "c", "per": SAMPLES}
+        else:
+            curve = _samples(lambda p: self._polynomial(p, params), n)
+        t_here = {"op": "add", "of": [_const([[1.0, 1.0]])], "scale": [{"param": "t"}]}
+        node_ts = _const(np.column_stack([nodes, nodes]))
+        blue, red = PALETTE["blue"], PALETTE["vermillion"]
+        return {
+            "panels": [
+                {"title": "interpolating polynomial", "aria": "the interpolating polynomial"},
+                {
+                    "title": "x(t), y(t) and the nodes tᵢ",
+                    "equal": False,
+                    "limits": [-0.02, 1.02, None, None],
+                    "xlabel": "t",
+                },
+            ],
+            "cols": 2,
+            "aspect": 0.75,
+            "curves": {"c": curve_map(lambda p: _Coefficients(coefficients(p)), n)},
+            "layers": [
+                line("curve", curve, color=C["curve"], width=2.5, z=2),
+                markers("cursor", at, color=C["cursor"], edge="#000", size=6, z=6, extent=False),
+                line("x(t)", _graph(curve, 0), panel=1, color=blue, width=2),
+                line("y(t)", _graph(curve, 1), panel=1, color=red, width=2),
+                markers(
+                    "nodes x",
+                    {"op": "columns", "of": [node_ts, {"op": "points"}], "cols": [0, 0]},
+                    panel=1,
+                    color=blue,
+                    size=4,
+                    z=3,
+                ),
+                markers(
+                    "nodes y",
+                    {"op": "columns", "of": [node_ts, {"op": "points"}], "cols": [0, 1]},
+                    panel=1,
+                    color=red,
+                    size=4,
+                    z=3,
+                ),
+                markers(
+                    "x(t) at t",
+                    {"op": "columns", "of": [t_here, at], "cols": [0, 0]},
+                    panel=1,
+                    color=C["cursor"],
+                    edge="#000",
+                    size=5,
+                    z=5,
+                    extent=False,
+                ),
+                markers(
+                    "y(t) at t",
+                    {"op": "columns", "of": [t_here, at], "cols": [0, 1]},
+                    panel=1,
+                    color=C["cursor"],
+                    edge="#000",
+                    size=5,
+                    z=5,
+                    extent=False,
+                ),
+            ],
+            "legend": [
+                {"label": "c(t)", "color": C["curve"]},
+                _points_legend("points Pᵢ (drag; click adds, shift-click removes)"),
+                {"label": "c(t) at t", "color": C["cursor"], "kind": "dot"},
+                {"label": "x(t) and xᵢ at tᵢ", "color": blue},
+                {"label": "y(t) and yᵢ at tᵢ", "color": red},
+            ],
+            "readouts": [
+                {"name": "t", "param": "t"},
+                {"name": "c(t)", "value": at},
+                {"name": "coefficients a_0 … a_N-1", "value": linear_map(coefficients, n)},
+            ],
+        }
+
+    def readouts(self, points, params):
+        curve = self._polynomial(points, params)
+        return {
+            "degree": points.shape[0] - 1,
+            "nodes t_i": _nodes(points.shape[0], params["nodes"]),
+            "condition number": resolved_condition(curve.condition_number),
+        }
+
+    @property
+    def curve(self):
+        """The polynomial drawn, from the core."""
+        return self._polynomial(self.points, self.params)
+
+
+class _Coefficients:
+    """Monomial coefficients ``(N, d)`` as a curve of one segment for :func:`curve_map`."""
+
+    def __init__(self, coefficients):
+        self.coefficients = coefficients
+
+
+def explore_polynomial(
+    points, t: float = 0.5, nodes: str = "uniform", method: str = "vandermonde", **options
+) -> PolynomialFigure:
+    """Lesson 02: drag a point and watch the whole polynomial move (global control).
+
+    Click to add points (the degree rises: Runge's phenomenon), shift-click to remove;
+    ``nodes="chebyshev"`` tames the wiggles; the readouts show the coefficients and the
+    condition number of the Vandermonde matrix.
+    """
+    return PolynomialFigure(points, t=t, nodes=nodes, method=method, **options)
 
 
 # ====================================================================== tangents
@@ -357,117 +570,123 @@ _LAYOUT = {
     ),
 }
 _TANGENT_NAMES = {
-    "hermite": ("$P_0$", "$P_1$", "$P_0 + M_0/3$", "$P_1 + M_1/3$"),
-    "3 points + 1 derivative": ("$P_0$", "$P_1$", "$P_2$", "$P_1 + M/3$"),
+    "hermite": ("P₀", "P₁", "P₀ + M₀/3", "P₁ + M₁/3"),
+    "3 points + 1 derivative": ("P₀", "P₁", "P₂", "P₁ + M/3"),
 }
 _TANGENT_TITLES = {
     "hermite": "2 points + 2 derivatives (cubic Hermite)",
-    "3 points + 1 derivative": "3 points + 1 derivative (at $t = 1/2$)",
+    "3 points + 1 derivative": "3 points + 1 derivative (at t = 1/2)",
 }
+_DISPLAYS = ("auto", "widget", "inline", "agg")
 
 
-class TangentsExplorer(LessonExplorer):
-    """A cubic from point and tangent constraints, with draggable tangent handles."""
+def _constraints(points: np.ndarray, mode: str) -> list:
+    """The mode's constraints ``(t, order, value)``; a handle's tip is ``P + M/3``."""
+    out = []
+    for t, order, i, base in _LAYOUT[mode]:
+        value = points[i] if order == 0 else 3.0 * (points[i] - points[base])
+        out.append((t, order, value))
+    return out
 
-    min_points = 4
-    max_points = 4
-    figsize = (8.0, 5.0)
+
+class TangentsExplorer(LiveFigure):
+    """A cubic from point and tangent constraints, with draggable tangent handles; each
+    mode keeps its own points when you switch."""
+
+    min_points = max_points = 4
 
     def __init__(self, points=None, constraints: str = "hermite", **options):
-        # The lesson calls this choice "mode", like Explorer's display mode (the keyword
-        # ``mode`` of the constructor), so its initial value goes in through the defaults.
+        # The lesson calls this choice "mode"; its initial value goes in through the
+        # defaults of this instance's parameters.
         mode = Choice("mode", TANGENT_MODES, "hermite").validate(constraints)
         self.parameters = (Choice("mode", TANGENT_MODES, mode, "constraints"),)
-        self._initial_mode_points = {name: p.copy() for name, p in TANGENT_POINTS.items()}
+        self._first_points = {name: p.copy() for name, p in TANGENT_POINTS.items()}
         if points is not None:
-            self._initial_mode_points[mode] = np.array(points, dtype=float)
-        self._mode_points = {name: p.copy() for name, p in self._initial_mode_points.items()}
-        super().__init__(self._initial_mode_points[mode], **options)
+            self._first_points[mode] = np.array(points, dtype=float)
+        self._each_mode = {name: p.copy() for name, p in self._first_points.items()}
+        super().__init__(self._first_points[mode], **options)
 
-    def prepare(self, points, params):
-        current = getattr(self, "_params", None)
-        if current is not None and params["mode"] != current["mode"]:
-            return self._mode_points[params["mode"]].copy()  # each mode keeps its points
+    def arrange(self, points, params):
+        if not hasattr(self, "widget"):  # the figure is being made: its own points
+            return points
+        before = self.params["mode"]
+        if params["mode"] != before:  # each mode keeps its points
+            self._each_mode[before] = self.points
+            return self._each_mode[params["mode"]].copy()
         return points
 
-    def committed(self, frame):
-        self._mode_points[frame.params["mode"]] = frame.points.copy()
-
-    def reset(self):
-        self._mode_points = {name: p.copy() for name, p in self._initial_mode_points.items()}
+    def reset(self) -> None:
+        self._each_mode = {name: p.copy() for name, p in self._first_points.items()}
         super().reset()
 
-    def build(self, figure):
-        ax = figure.subplots()
-        frame = self._compute(self._points, self._params)
-        d = frame.data
-        self.drawings = {
-            "curve": plotting.draw_curve(ax, frame.curve, SAMPLES, label="$c(t)$"),
-            "tangents": plotting.draw_vectors(ax, d["bases"], d["tangents"], scale=1.0 / 3.0),
-            "points": draw_line(
-                ax,
-                "o",
-                color=COLORS["points"],
-                ms=float(mpl.rcParams["lines.markersize"]),
-                mec="white",
-                zorder=5,
-                label="points (drag)",
-            ),
-            "tips": draw_line(
-                ax,
-                "D",
-                color=COLORS["tangent"],
-                ms=float(mpl.rcParams["lines.markersize"]),
-                mec="white",
-                zorder=5,
-                label="tangent handles $P + M/3$ (drag)",
-            ),
-            "labels": PointLabels(ax, 4),
-        }
-        ax.set_xlabel("$x$")
-        ax.set_ylabel("$y$")
-        legend_beside(ax)
-
-    def compute(self, points, params):
+    def scene(self, n, params):
         mode = params["mode"]
-        constraints, bases, tangents, point_rows, tip_rows = [], [], [], [], []
-        for t, order, i, base in _LAYOUT[mode]:
-            if order == 0:
-                value = points[i]
-                point_rows.append(i)
-            else:
-                value = 3.0 * (points[i] - points[base])  # the handle tip is P + M/3
-                bases.append(points[base])
-                tangents.append(value)
-                tip_rows.append(i)
-            constraints.append((t, order, value))
-        curve = polynomial_from_constraints(constraints)
-        matrix = np.vstack([vandermonde([t], 3, derivative=order) for t, order, _ in constraints])
-        values = np.vstack([value for _, _, value in constraints])
-        readouts = {
-            "system rows": matrix,
-            "right-hand side": values,
-            "coefficients [a_j, b_j]": curve.coefficients,
-            "tangents M": np.array(tangents),
+        layout = _LAYOUT[mode]
+        tips = [i for _, order, i, _ in layout if order == 1]
+        bases = [base for _, order, _, base in layout if order == 1]
+        tangents = linear_map(lambda p: 3.0 * (p[tips] - p[bases]), n)
+        values = linear_map(lambda p: np.vstack([v for _, _, v in _constraints(p, mode)]), n)
+        make = lambda p: polynomial_from_constraints(_constraints(p, mode))  # noqa: E731
+        return {
+            "panels": [
+                {
+                    "title": _TANGENT_TITLES[mode],
+                    "aria": "a cubic from constraints",
+                    "xlabel": "x",
+                    "ylabel": "y",
+                }
+            ],
+            "aspect": 0.6,
+            "point_names": list(_TANGENT_NAMES[mode]),
+            "point_style": {
+                "color": C["points"],
+                "markers": ["D" if i in tips else "o" for i in range(n)],
+                "colors": [C["tangent"] if i in tips else C["points"] for i in range(n)],
+            },
+            "curves": {"c": curve_map(make, n)},
+            "layers": [
+                line(
+                    "curve",
+                    {"op": "sample", "curve": "c", "per": SAMPLES},
+                    color=C["curve"],
+                    width=2.5,
+                    z=2,
+                ),
+                {
+                    "name": "tangents",
+                    "kind": "arrows",
+                    "scale": 1 / 3,
+                    "from": linear_map(lambda p: p[bases], n),
+                    "at": tangents,
+                    "color": C["tangent"],
+                    "width": 1.8,
+                    "z": 4,
+                },
+                labels("labels", {"op": "points"}, _TANGENT_NAMES[mode]),
+            ],
+            "legend": [
+                {"label": "c(t)", "color": C["curve"]},
+                _points_legend("points (drag)"),
+                _points_legend("tangent handles P + M/3 (drag)", C["tangent"]),
+            ],
+            "readouts": [
+                {"name": "right-hand side", "value": values},
+                {
+                    "name": "coefficients [a_j, b_j]",
+                    "value": linear_map(lambda p: make(p).coefficients, n),
+                },
+                {"name": "tangents M", "value": tangents},
+            ],
         }
-        _, samples = plotting.sample_curve(curve, SAMPLES)
-        data = {
-            "points": points[point_rows],
-            "tips": points[tip_rows],
-            "all": points,
-            "bases": np.array(bases),
-            "tangents": np.array(tangents),
-        }
-        return Frame(curve, data, extent_of(points, samples), readouts)
 
-    def apply(self, frame):
-        d, mode = frame.data, frame.params["mode"]
-        self.drawings["curve"].update(frame.curve)
-        self.drawings["tangents"].update(d["bases"], d["tangents"])
-        self.drawings["points"].update(d["points"])
-        self.drawings["tips"].update(d["tips"])
-        self.drawings["labels"].update(d["all"], _TANGENT_NAMES[mode])
-        self.figure.axes[0].set_title(_TANGENT_TITLES[mode])
+    def readouts(self, points, params):
+        rows = [vandermonde([t], 3, derivative=order) for t, order, _, _ in _LAYOUT[params["mode"]]]
+        return {"system rows": np.vstack(rows)}
+
+    @property
+    def curve(self):
+        """The cubic drawn, from the core."""
+        return polynomial_from_constraints(_constraints(self.points, self.params["mode"]))
 
 
 def explore_tangents(
@@ -486,12 +705,16 @@ def explore_tangents(
     Readouts: ``"system rows"`` (e.g. ``[0, 1, 1, 0.75]`` for the tangent at ``t = 1/2``),
     ``"right-hand side"``, ``"coefficients [a_j, b_j]"``, ``"tangents M"``.
 
-    ``mode`` is the lesson's constraint mode (``explorer.set(mode=...)``); the display
-    mode of the other explorers (``"auto"``, ``"widget"``, ``"inline"``, ``"agg"``) is
-    ``display`` here.
+    ``mode`` is the lesson's constraint mode (``figure.set(mode=...)``); ``display`` was
+    the display mode of the kernel-drawn explorers, kept for old cells: the figure is
+    drawn in the page whatever it says.
     """
+    if display not in _DISPLAYS:
+        raise ValueError(
+            f"display must be one of {', '.join(map(repr, _DISPLAYS))}; got {display!r}"
+        )
     options.setdefault("editable", False)
-    return TangentsExplorer(points, constraints=mode, mode=display, **options)
+    return TangentsExplorer(points, constraints=mode, **options)
 
 
 # ====================================================================== runge
@@ -500,19 +723,15 @@ def runge_function(t):
     return 1.0 / (1.0 + 25.0 * (2.0 * np.asarray(t, dtype=float) - 1.0) ** 2)
 
 
-def _runge_nodes(n: int, kind: str) -> np.ndarray:
-    return np.linspace(0.0, 1.0, n) if kind == "uniform" else chebyshev_nodes(n)
-
-
 def runge_points(n: int, kind: str = "uniform") -> np.ndarray:
     """The points ``P_i = (t_i, f(t_i))`` at ``n`` uniform or Chebyshev nodes."""
-    t = _runge_nodes(int(n), kind)
+    t = _nodes(int(n), kind)
     return np.column_stack([t, runge_function(t)])
 
 
 _N = Slider("n", 2, 60, 1, 11, "n", integer=True)
-_GRID = np.linspace(0.0, 1.0, 2 * SAMPLES + 1)
-_F = runge_function(_GRID)
+_FINE = np.linspace(0.0, 1.0, 2 * SAMPLES + 1)
+_F = runge_function(_FINE)
 METHODS = ("vandermonde", "barycentric")
 
 
@@ -535,15 +754,16 @@ def _values(curves) -> dict:
     node's value there: the result is right, the RuntimeWarning on the way is noise.
     """
     with np.errstate(divide="ignore", invalid="ignore"):
-        return {name: curve(_GRID)[:, 1] for name, curve in curves.items()}
+        return {name: curve(_FINE)[:, 1] for name, curve in curves.items()}
 
 
 def _errors(values) -> dict:
     return {name: float(np.abs(y - _F).max()) for name, y in values.items()}
 
 
-class RungeExplorer(LessonExplorer):
-    """Runge's phenomenon: ``f`` sampled at ``n`` nodes and its interpolating polynomial."""
+class RungeExplorer(LiveFigure):
+    """Runge's phenomenon: ``f`` sampled at ``n`` nodes and its interpolating polynomial;
+    below, the max error against ``n`` for both methods (log scale), a ring at ``n``."""
 
     parameters = (
         _N,
@@ -552,77 +772,110 @@ class RungeExplorer(LessonExplorer):
     )
     min_points = 2
     max_points = 60  # Chebyshev + barycentric keeps converging long after Vandermonde stalls
-    figsize = (9.0, 6.0)
     #: The main panel's y-range is clipped to this, so that f stays readable.
     y_range = (-1.0, 2.0)
 
     def __init__(self, **options):
-        self._tables: dict = {}
-        defaults = self._defaults_with({k: v for k, v in options.items() if k in ("n", "nodes")})
-        super().__init__(runge_points(defaults["n"], defaults["nodes"]), **options)
+        self._error_tables: dict = {}
+        n = _N.validate(options.get("n", _N.default))
+        kind = options.get("nodes", "uniform")
+        kind = kind if kind in ("uniform", "chebyshev") else "uniform"  # the base says why
+        super().__init__(runge_points(n, kind), **options)
 
-    def prepare(self, points, params):
+    def arrange(self, points, params):
         return runge_points(params["n"], params["nodes"])
 
     def fixed_indices(self, params):
         return tuple(range(int(params["n"])))  # the points are f's samples: not draggable
 
-    def locked_message(self, i, params):
-        return (
-            "The nodes are samples of f and cannot be dragged: change n or the node "
-            "placement instead."
-        )
-
     def error_table(self, kind: str) -> dict:
         """Max error against ``n`` for both methods, computed once per node choice."""
-        table = self._tables.get(kind)
+        table = self._error_tables.get(kind)
         if table is None:
             n = np.arange(_N.low, _N.high + 1)
             rows = [_errors(_values(_interpolants(int(m), kind)[0])) for m in n]
             table = {"n": n.astype(float)}
             for name in METHODS:
                 table[name] = np.array([row[name] for row in rows])
-            self._tables[kind] = table
+            self._error_tables[kind] = table
         return table
 
-    def build(self, figure):
-        ax, panel = figure.subplots(2, 1, height_ratios=(3, 2))
-        ax.set_title("Runge's phenomenon: $f(t) = 1 / (1 + 25 (2t - 1)^2)$")
-        panel.set_title("max error $|p(t) - f(t)|$ against $n$")
-        self.drawings = {
-            "f": draw_line(ax, color="black", lw=line_width(0.6), label="$f(t)$"),
-            "interpolant": draw_line(
-                ax, color=COLORS["curve"], lw=line_width(), label="interpolant $p(t)$"
-            ),
-            "points": plotting.draw_control_polygon(ax, self._points, polygon=False),
-        }
-        self.drawings["points"].markers.set_label("nodes $(t_i, f(t_i))$")
-        for name, color in zip(METHODS, (PALETTE["vermillion"], PALETTE["blue"]), strict=True):
-            self.drawings[f"error {name}"] = draw_line(
-                panel, "-o", color=color, ms=3, lw=line_width(0.6), label=name
-            )
-        self.drawings["current"] = draw_line(
-            panel, "o", ms=12, mfc="none", mec=COLORS["cursor"], mew=2.5, zorder=6,
-            label="current $n$ and method",
-        )  # fmt: skip
-        ax.set_xlabel("$t$")
-        ax.set_ylabel("$y$")
-        legend_beside(ax)
-        panel.set_yscale("log")
-        panel.set_xlabel("$n$ (number of nodes)")
-        panel.set_xlim(_N.low - 1.5, _N.high + 1.5)  # room for the ring at either end
-        legend_beside(panel)
-        self._panel_kind = None
-
-    def compute(self, points, params):
-        n, kind, method = int(params["n"]), params["nodes"], params["method"]
-        curves, notes = _interpolants(n, kind)
+    def _state(self, params):
+        curves, notes = _interpolants(int(params["n"]), params["nodes"])
         values = _values(curves)
-        errors = _errors(values)
+        return curves, notes, values, _errors(values)
+
+    def scene(self, n, params):
+        count, kind, method = int(params["n"]), params["nodes"], params["method"]
+        _, _, values, errors = self._state(params)
         table = self.error_table(kind)
-        readouts = {
-            "n": n,
-            "nodes": kind,
+        interpolant = np.column_stack([_FINE, values[method]])
+        low, high = self.y_range
+        finite = interpolant[np.isfinite(interpolant[:, 1]), 1]
+        bottom = max(low, min(-0.1, float(finite.min(initial=0.0))))
+        top = min(high, max(1.1, float(finite.max(initial=1.0))))
+        colors = {"vandermonde": PALETTE["vermillion"], "barycentric": PALETTE["blue"]}
+        layers = [
+            line("f", _const(np.column_stack([_FINE, _F])), color="#000", width=1.4, z=1),
+            line(
+                "interpolant",
+                _const(np.clip(interpolant, -1e3, 1e3)),
+                color=C["curve"],
+                width=2.5,
+                z=2,
+                extent=False,
+            ),
+        ]
+        for name in METHODS:
+            log_error = np.log10(np.maximum(table[name], 1e-17))
+            graph = _const(np.column_stack([table["n"], log_error]))
+            layers.append(line(f"error {name}", graph, panel=1, color=colors[name], width=1.4))
+            layers.append(markers(f"error {name} points", graph, panel=1, color=colors[name],
+                                  size=2.5))  # fmt: skip
+        here = np.log10(max(errors[method], 1e-17))
+        layers.append(markers("current", _const([[count, here]]), panel=1, hollow=True,
+                              color=C["cursor"], size=9, z=6))  # fmt: skip
+        return {
+            "panels": [
+                {
+                    "title": "Runge's phenomenon: f(t) = 1 / (1 + 25 (2t − 1)²)",
+                    "aria": "Runge's function and its interpolating polynomial",
+                    "equal": False,
+                    "limits": [-0.03, 1.03, bottom - 0.05, top + 0.05],
+                    "xlabel": "t",
+                    "ylabel": "y",
+                },
+                {
+                    "title": f"max error |p(t) − f(t)| against n, {kind} nodes (log scale)",
+                    "equal": False,
+                    "limits": [_N.low - 1.5, _N.high + 1.5, None, None],
+                    "xlabel": "n (number of nodes)",
+                    "ylabel": "log₁₀ max error",
+                },
+            ],
+            "aspect": 0.36,
+            "locked_message": (
+                "The nodes are samples of f and cannot be dragged: change n or the node "
+                "placement instead."
+            ),
+            "curves": {},
+            "layers": layers,
+            "legend": [
+                {"label": "f(t)", "color": "#000"},
+                {"label": "interpolant p(t)", "color": C["curve"]},
+                _points_legend("nodes (tᵢ, f(tᵢ))", "#999"),
+                {"label": "error, vandermonde", "color": colors["vandermonde"]},
+                {"label": "error, barycentric", "color": colors["barycentric"]},
+                {"label": "current n and method", "color": C["cursor"], "kind": "ring"},
+            ],
+        }
+
+    def readouts(self, points, params):
+        curves, notes, values, errors = self._state(params)
+        method = params["method"]
+        out = {
+            "n": int(params["n"]),
+            "nodes": params["nodes"],
             "method": method,
             "cond(A)": resolved_condition(curves["vandermonde"].condition_number),
             "max error": errors[method],
@@ -630,48 +883,16 @@ class RungeExplorer(LessonExplorer):
                 np.abs(values["vandermonde"] - values["barycentric"]).max()
             ),
         }
-        messages = []
         if notes:
-            prefix = "Warning: " if method == "vandermonde" else "(The Vandermonde comparison: "
-            suffix = "" if method == "vandermonde" else ")"
-            messages.append(prefix + notes[0] + suffix)
-        interpolant = np.column_stack([_GRID, values[method]])
-        data = {
-            "points": points,
-            "f": np.column_stack([_GRID, _F]),
-            "interpolant": interpolant,
-            "errors": {name: np.column_stack([table["n"], table[name]]) for name in METHODS},
-            "current": np.array([[n, errors[method]]]),
-        }
-        extent = extent_of(points, interpolant)
-        return Frame(curves[method], data, extent, readouts, warnings=messages)
+            out["Vandermonde warning" if method == "vandermonde" else
+                "(the Vandermonde comparison)"] = notes[0]  # fmt: skip
+        return out
 
-    def apply(self, frame):
-        d = frame.data
-        for name in ("f", "interpolant", "current"):
-            self.drawings[name].update(d[name])
-        self.drawings["points"].update(d["points"])
-        for name in METHODS:
-            self.drawings[f"error {name}"].update(d["errors"][name])
-        kind = frame.params["nodes"]
-        if kind != self._panel_kind:  # the error curves change with the nodes only
-            self._panel_kind = kind
-            both = np.concatenate([d["errors"][name][:, 1] for name in METHODS])
-            fit_panel(self.figure.axes[1], np.maximum(both, 1e-17), log=True)
-            self.figure.axes[1].set_title(f"max error $|p(t) - f(t)|$ against $n$, {kind} nodes")
-
-    def fit_view(self, extent):
-        """Limits of the main panel: all of ``[0, 1]``, y clipped to :attr:`y_range`."""
-        ax = self.figure.axes[0]
-        low, high = self.y_range
-        bottom = max(low, min(-0.1, float(extent[:, 1].min())))
-        top = min(high, max(1.1, float(extent[:, 1].max())))
-        limits = (-0.03, 1.03, bottom - 0.05, top + 0.05)
-        if np.allclose((*ax.get_xlim(), *ax.get_ylim()), limits, rtol=1e-9, atol=0):
-            return False
-        ax.set_xlim(*limits[:2])
-        ax.set_ylim(*limits[2:])
-        return True
+    @property
+    def curve(self):
+        """The interpolant of the current method, from the core."""
+        curves, *_ = self._state(self.params)
+        return curves[self.params["method"]]
 
 
 def explore_runge(
@@ -689,8 +910,8 @@ def explore_runge(
     ring at the current ``n``. The points are samples of ``f``: they cannot be dragged.
 
     Readouts: ``"cond(A)"`` (of the Vandermonde matrix), ``"max error"`` (of the current
-    method), ``"max |vandermonde - barycentric|"``. An ``IllConditionedWarning`` of the
-    Vandermonde solution is shown in the status line, never printed.
+    method), ``"max |vandermonde - barycentric|"``; a warning of the Vandermonde
+    solution is a readout too, never printed.
     """
     options.setdefault("editable", False)
     return RungeExplorer(n=n, nodes=nodes, method=method, **options)

@@ -21,6 +21,10 @@ Hooks for a new figure (nothing else to override):
     HTML shown beside the figure (a table), or "";
 ``constraint(n, params)``
     an ``(n, n)`` matrix the points are kept at (``P ← C P``), or None;
+``arrange(points, params) -> points``
+    the points the figure takes for a new state, before the constraint (e.g. samples of a
+    function when a slider sets their number, or each mode's own points); the page adopts
+    them;
 ``minimum_points(params)``, ``needs(params)``, ``fixed_indices(params)``
     as for the kernel-drawn explorers.
 """
@@ -204,6 +208,9 @@ class LiveFigure:
     def constraint(self, n: int, params: dict):
         return None
 
+    def arrange(self, points: np.ndarray, params: dict) -> np.ndarray:
+        return points
+
     def minimum_points(self, params: dict) -> int:
         return self.min_points
 
@@ -295,6 +302,7 @@ class LiveFigure:
         return points.copy()
 
     def _prepare(self, points: np.ndarray, params: dict) -> np.ndarray:
+        points = np.asarray(self.arrange(points, params), dtype=float)
         matrix = self.constraint(points.shape[0], params)
         return points if matrix is None else np.asarray(matrix) @ points
 

@@ -19,7 +19,10 @@ Expressions (JSON objects with an ``op``):
     segment's start or end, as separate pieces, as Bézier control points, its
     curvature comb, the segments that changed;
 ``rows``, ``cat``, ``add``, ``interleave``, ``small``
-    slices, joins and sums of other expressions.
+    slices, joins and sums of other expressions;
+``columns``
+    a graph: ``{"op": "columns", "of": [a, b], "cols": [i, j]}`` has the rows
+    ``(a[:, i], b[:, j])`` (e.g. ``(t, y(t))`` from a grid of ``t`` and the curve).
 """
 
 from __future__ import annotations
@@ -358,6 +361,11 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         scale = drawing_scale(*(_evaluate(e, ctx) for e in expr["scale_of"]))
         keep = np.abs(values).max(axis=1) <= expr["tol"] * scale
         return at[keep]
+    if op == "columns":
+        a, b = (_evaluate(e, ctx) for e in expr["of"])
+        i, j = expr.get("cols", [0, 1])
+        count = min(a.shape[0], b.shape[0])
+        return np.column_stack([a[:count, i], b[:count, j]])
     raise ValueError(f"unknown scene operation {op!r}")
 
 

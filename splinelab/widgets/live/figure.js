@@ -189,6 +189,11 @@ class Figure {
       const disabled = c.disabled_by && this.params[c.disabled_by];
       input.disabled = Boolean(disabled);
       input.title = disabled ? c.disabled_reason || "" : "";
+      if (c.shown_when) {
+        // a control that means something in one case only ([param, value]) is hidden else
+        const label = input.closest("label");
+        if (label) label.style.display = String(this.params[c.shown_when[0]]) === String(c.shown_when[1]) ? "" : "none";
+      }
     }
   }
 
@@ -520,7 +525,9 @@ class Figure {
 
   movePoint(i, xy) {
     const P = { rows: this.P.rows, cols: 2, data: this.P.data.slice() };
-    P.data[2 * i] = xy[0];
+    // a toggle the scene names ("keep_x_when") keeps the point's x: a vertical drag only
+    const keepX = this.scene.keep_x_when && this.params[this.scene.keep_x_when];
+    P.data[2 * i] = keepX ? this.P.data[2 * i] : xy[0];
     P.data[2 * i + 1] = xy[1];
     this.P = applyConstraint(this.scene, P);
     this.draw();
@@ -1006,11 +1013,14 @@ class Figure {
     ctx.save();
     for (let i = 0; i < this.P.rows; i++) {
       const [x, y] = this.pixel(index, this.P.data[2 * i], this.P.data[2 * i + 1]);
-      this.marker(ctx, x, y, style.marker || "o", size);
-      ctx.fillStyle = fixed.has(i) ? "#999" : style.color || "#D55E00";
+      // per point (lists in point_style): "markers", "colors", "hollow" (indices)
+      this.marker(ctx, x, y, (style.markers && style.markers[i]) || style.marker || "o", size);
+      const color = (style.colors && style.colors[i]) || style.color || "#D55E00";
+      const hollow = style.hollow && style.hollow.includes(i);
+      ctx.fillStyle = hollow ? "#fff" : fixed.has(i) ? "#999" : color;
       ctx.fill();
-      ctx.strokeStyle = "#fff";
-      ctx.lineWidth = 1.5;
+      ctx.strokeStyle = hollow ? color : "#fff";
+      ctx.lineWidth = hollow ? 2 : 1.5;
       ctx.stroke();
     }
     const lit = this.drag ? this.drag.index : this.keyboard ? this.selected : this.hover;

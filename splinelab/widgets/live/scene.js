@@ -339,6 +339,18 @@ function evaluateUncached(expr, ctx) {
       }
       return out;
     }
+    case "columns": {
+      // a graph: rows (a[:, i], b[:, j]), e.g. (t, y(t)) from a grid of t and a curve
+      const a = evaluate(expr.of[0], ctx), b = evaluate(expr.of[1], ctx);
+      const [i, j] = expr.cols || [0, 1];
+      const rowsOut = Math.min(a.rows, b.rows);
+      const out = matrix(rowsOut, 2);
+      for (let r = 0; r < rowsOut; r++) {
+        out.data[2 * r] = a.data[r * a.cols + i];
+        out.data[2 * r + 1] = b.data[r * b.cols + j];
+      }
+      return out;
+    }
     case "small": {
       // the rows of "at" where the row of "values" is small against the drawing's size
       const values = evaluate(expr.values, ctx), at = evaluate(expr.at, ctx);

@@ -1,0 +1,343 @@
+"""The live figures of lesson 02: what the page draws is the core's polynomial.
+
+As for lesson 04 (``test_live_figures.py``): at random states of every figure the page's
+interpreter (``scene.js`` under Node.js) draws what the kernel's does, to 1e-12 relative,
+and the kernel's layers are the core's curves, checked against independent oracles
+(numpy's least squares and polynomial fits, closed forms, scipy's barycentric
+interpolator).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from live_helpers import page_evaluate
+
+import splinelab as sl
+from splinelab.widgets import lessons_polynomial as lp
+from splinelab.widgets.live import evaluate_scene
+from splinelab.widgets.live._scene import _Context, _evaluate, encode
+
+T = np.linspace(0.0, 1.0, 257)
+
+
+def random_points(n: int, rng) -> np.ndarray:
+    steps = np.column_stack([rng.uniform(0.3, 1.5, n), rng.normal(0, 1.0, n)])
+    return np.cumsum(steps, axis=0) * rng.choice([1e-3, 1.0, 50.0])
+
+
+def close(a, b, rtol=1e-12) -> bool:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    scale = max(1e-300, float(np.abs(a).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
+    return a.shape == b.shape and bool(np.abs(a - b).max(initial=0.0) <= rtol * scale)
+
+
+def monomials(coefficients, t) -> np.ndarray:
+    """An independent evaluation: ``Σ_j a_j t^j`` with numpy's polyval."""
+    coefficients = np.asarray(coefficients)
+    return np.column_stack([np.polynomial.polynomial.polyval(t, c) for c in coefficients.T])
+
+
+FACTORIES = {
+    "cubic system": lambda p, rng: lp.explore_cubic_system(
+        p[:4], vertical=bool(rng.random() < 0.5)
+    ),
+    "point count": lambda p, rng: lp.explore_point_count(
+        p[:5], count=int(rng.choice([3, 4, 5])), a3=float(rng.uniform(-20, 20))
+    ),
+    "polynomial": lambda p, rng: lp.explore_polynomial(
+        p[: int(rng.integers(2, 9))],
+        t=float(rng.uniform(0, 1)),
+        nodes=str(rng.choice(["uniform", "chebyshev"])),
+        method=str(rng.choice(["vandermonde", "barycentric"])),
+    ),
+    "tangents": lambda p, rng: lp.explore_tangents(
+        mode=str(rng.choice(lp.TANGENT_MODES)), points=p[:4]
+    ),
+    "runge": lambda p, rng: lp.explore_runge(
+        n=int(rng.integers(2, 61)),
+        nodes=str(rng.choice(["uniform", "chebyshev"])),
+        method=str(rng.choice(lp.METHODS)),
+    ),
+}
+
+
+def states(name: str, count: int = 16):
+    rng = np.random.default_rng(abs(hash(name)) % 2**32)
+    return [FACTORIES[name](random_points(10, rng), rng) for _ in range(count)]
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+def test_the_page_draws_what_the_kernel_computes(name):
+    figures = states(name, 6 if name == "runge" else 16)
+    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
+    for figure, drawn in zip(figures, page, strict=True):
+        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params)
+        assert close(drawn["points"], figure.points)
+        assert set(drawn["layers"]) == set(kernel["layers"])
+        for layer, arrays in kernel["layers"].items():
+            for key, array in arrays.items():
+                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (
+                    name, layer, key, figure.params,
+                )  # fmt: skip
+        for readout, value in kernel["readouts"].items():
+            if isinstance(value, np.ndarray):
+                assert close(drawn["readouts"][readout], value.reshape(-1, 2)), readout
+
+
+def test_the_columns_operation_makes_graphs_in_both_interpreters():
+    rng = np.random.default_rng(1)
+    a, b = rng.normal(size=(7, 2)), rng.normal(size=(9, 2))
+    expr = {"op": "columns", "of": [{"op": "const", "m": encode(a)},
+                                    {"op": "const", "m": encode(b)}], "cols": [1, 0]}  # fmt: skip
+    scene = {"curves": {}, "layers": [{"name": "g", "kind": "line", "at": expr}]}
+    kernel = _evaluate(expr, _Context(scene, np.zeros((2, 2)), {}, None))
+    assert close(kernel, np.column_stack([a[:, 1], b[:7, 0]]))  # as many rows as the shorter
+    drawn = page_evaluate([(scene, np.zeros((2, 2)), {}, None)])[0]
+    assert close(drawn["layers"]["g"]["at"], kernel)
+
+
+@pytest.mark.parametrize("trial", range(8))
+def test_the_cubic_system_draws_the_solution_of_a_x_equals_p(trial):
+    rng = np.random.default_rng(trial)
+    p = random_points(4, rng)
+    figure = lp.explore_cubic_system(p)
+    x = np.linalg.solve(np.vander(np.arange(4) / 3, 4, increasing=True), p)
+    assert close(figure.layer("curve"), monomials(x, T), 1e-10)
+    assert close(figure.all_readouts["coefficients X = [a_j, b_j]"], x, 1e-10)
+    assert close(figure.layer("curve")[[0, -1]], p[[0, 3]], 1e-10)  # c(t_i) = P_i
+    html = figure.system_html
+    assert html.count("<table") == 3
+    assert "A X = P" in html
+
+
+def test_vertical_drag_only_keeps_x_and_the_x_column():
+    p = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+    figure = lp.explore_cubic_system(p, vertical=True)
+    assert figure.current_scene["keep_x_when"] == "vertical"  # the page keeps x too
+    before = figure.all_readouts["coefficients X = [a_j, b_j]"][:, 0].copy()
+    figure.move_point(0, [2.5, 1.0])
+    assert figure.points[0].tolist() == [0.0, 1.0]
+    after = figure.all_readouts["coefficients X = [a_j, b_j]"]
+    np.testing.assert_array_equal(after[:, 0], before)
+    assert after[0, 1] == pytest.approx(1.0)  # b_0 = y(0) = y_0
+    figure.set(vertical=False)
+    figure.move_point(0, [2.5, 1.0])
+    assert figure.points[0].tolist() == [2.5, 1.0]
+
+
+@pytest.mark.parametrize("trial", range(10))
+def test_point_count_draws_the_family_the_cubic_and_least_squares(trial):
+    rng = np.random.default_rng(100 + trial)
+    p = random_points(5, rng)
+    a3 = float(rng.uniform(-20, 20))
+    three = lp.explore_point_count(p, count=3, a3=a3)
+    # the cubic through P_0, P_1, P_2 at 0, 1/2, 1 with a_3 = b_3 = a3, by hand
+    rows = np.vstack([np.vander([0.0, 0.5, 1.0], 4, increasing=True), [0, 0, 0, 1]])
+    coefficients = np.linalg.solve(rows, np.vstack([p[:3], [a3, a3]]))
+    assert close(three.layer("cubic"), monomials(coefficients, T), 1e-9)
+    assert close(three.all_readouts["coefficients [a_j, b_j] of the cubic"], coefficients, 1e-9)
+    family = three.layer("family").reshape(len(lp.FAMILY_A3), T.size, 2)
+    for a, member in zip(lp.FAMILY_A3, family, strict=True):
+        assert close(member[[0, 128, 256]], p[:3], 1e-9)  # every member passes the points
+        c = np.linalg.solve(rows, np.vstack([p[:3], [a, a]]))
+        assert close(member, monomials(c, T), 1e-9)
+    assert three.all_readouts["residual norm"] < 1e-9 * np.abs(p).max()
+    assert three.current_scene["point_style"]["hollow"] == [3, 4]
+
+    four = lp.explore_point_count(p, count=4)
+    x = np.linalg.solve(np.vander(np.arange(4) / 3, 4, increasing=True), p[:4])
+    assert close(four.layer("cubic"), monomials(x, T), 1e-9)
+
+    five = lp.explore_point_count(p, count=5)
+    nodes = np.linspace(0, 1, 5)
+    fit = np.linalg.lstsq(np.vander(nodes, 4, increasing=True), p, rcond=None)[0]
+    assert close(five.layer("cubic"), monomials(fit, T), 1e-9)
+    assert close(five.layer("fitted"), monomials(fit, nodes), 1e-9)
+    residuals = monomials(fit, nodes) - p
+    assert five.all_readouts["residual norm"] == pytest.approx(np.linalg.norm(residuals))
+    quartic = np.linalg.solve(np.vander(nodes, 5, increasing=True), p)
+    assert close(five.layer("quartic"), monomials(quartic, T), 1e-8)
+    assert close(five.layer("residuals"), np.stack([p, p + residuals], 1).reshape(-1, 2), 1e-9)
+
+
+def test_point_count_cases_title_legend_and_the_slider():
+    p = np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5], [4, 0]], float)
+    figure = lp.explore_point_count(p)
+    assert figure.current_scene["panels"][0]["title"] == "3 points: a family of cubics"
+    slider = next(c for c in figure.widget.controls if c.get("name") == "a3")
+    assert slider["page"]
+    assert slider["shown_when"] == ["points", 3]
+    figure.widget.params = {**figure.widget.params, "points": "5"}  # the page's dropdown
+    figure.widget.revision += 1
+    assert figure.params["points"] == 5
+    assert "least squares" in figure.current_scene["panels"][0]["title"]
+    labels = [item["label"] for item in figure.current_scene["legend"]]
+    assert "residuals c(tᵢ) − Pᵢ" in labels
+    assert "other cubics of the family" not in labels
+    assert figure.all_readouts["equations, unknowns per coordinate"] == "5, 4"
+    with pytest.raises(ValueError, match="points must be one of"):
+        lp.explore_point_count(p, count=2)
+
+
+@pytest.mark.parametrize("trial", range(10))
+def test_the_polynomial_figure_draws_the_interpolant_and_its_graphs(trial):
+    from scipy.interpolate import BarycentricInterpolator
+
+    rng = np.random.default_rng(200 + trial)
+    figure = FACTORIES["polynomial"](random_points(10, rng), rng)
+    p, params = figure.points, figure.params
+    n = p.shape[0]
+    nodes = np.linspace(0, 1, n) if params["nodes"] == "uniform" else sl.chebyshev_nodes(n)
+    oracle = BarycentricInterpolator(nodes, p)(T)
+    assert close(figure.layer("curve"), oracle, 1e-8)
+    assert close(figure.layer("cursor"), BarycentricInterpolator(nodes, p)([params["t"]]), 1e-8)
+    assert close(figure.layer("x(t)"), np.column_stack([T, figure.layer("curve")[:, 0]]))
+    assert close(figure.layer("y(t)"), np.column_stack([T, figure.layer("curve")[:, 1]]))
+    assert close(figure.layer("nodes y"), np.column_stack([nodes, p[:, 1]]))
+    assert close(figure.layer("y(t) at t"), [[params["t"], figure.layer("cursor")[0, 1]]])
+    readouts = figure.all_readouts
+    assert readouts["degree"] == n - 1
+    assert close(readouts["nodes t_i"], nodes)
+
+
+def test_adding_a_point_raises_the_degree():
+    figure = lp.explore_polynomial(np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5]], float))
+    assert figure.add_point([5.0, 1.0])
+    assert figure.all_readouts["degree"] == 4
+    assert figure.current_scene["curves"]["c"]["deg"] == 4
+    for _ in range(3):
+        assert figure.remove_point(0)
+    assert not figure.remove_point(0)
+    assert "at least 2 points" in figure.status
+
+
+@pytest.mark.parametrize("mode", lp.TANGENT_MODES)
+def test_tangents_draw_the_cubic_of_the_constraints(mode):
+    rng = np.random.default_rng(7)
+    p = random_points(4, rng)
+    figure = lp.explore_tangents(mode=mode, points=p)
+    if mode == "hermite":  # closed form: the Hermite basis
+        m0, m1 = 3 * (p[2] - p[0]), 3 * (p[3] - p[1])
+        t = T[:, None]
+        expected = (
+            (2 * t**3 - 3 * t**2 + 1) * p[0] + (t**3 - 2 * t**2 + t) * m0
+            + (-2 * t**3 + 3 * t**2) * p[1] + (t**3 - t**2) * m1
+        )  # fmt: skip
+        tangents = np.array([m0, m1])
+        bases = p[[0, 1]]
+    else:
+        rows = np.vstack([np.vander([0, 0.5, 1], 4, increasing=True), [0, 1, 1, 0.75]])
+        tangents = 3 * (p[3] - p[1])[None]
+        expected = monomials(np.linalg.solve(rows, np.vstack([p[:3], tangents])), T)
+        bases = p[[1]]
+    assert close(figure.layer("curve"), expected, 1e-9)
+    assert close(figure.layer("tangents"), tangents)
+    assert close(figure.layer("tangents", "from"), bases)
+    readouts = figure.all_readouts
+    assert close(readouts["tangents M"], tangents)
+    if mode != "hermite":
+        assert readouts["system rows"][3].tolist() == [0, 1, 1, 0.75]
+    markers = figure.current_scene["point_style"]["markers"]
+    assert markers == (["o", "o", "D", "D"] if mode == "hermite" else ["o", "o", "o", "D"])
+
+
+def test_each_tangent_mode_keeps_its_points():
+    figure = lp.explore_tangents(mode="hermite")
+    figure.move_point(2, [2.0, 3.0])
+    moved = figure.points
+    figure.set(mode="3 points + 1 derivative")
+    assert close(figure.points, lp.TANGENT_POINTS["3 points + 1 derivative"])
+    # from the page: the new mode with the old points; the page adopts the mode's own
+    view = figure.widget
+    epoch = view.epoch
+    view.params = {**view.params, "mode": "hermite"}
+    view.revision += 1
+    assert close(figure.points, moved)
+    assert view.epoch == epoch + 1
+    figure.reset()
+    assert close(figure.points, lp.TANGENT_POINTS["hermite"])
+    with pytest.raises(ValueError, match="display must be one of"):
+        lp.explore_tangents(display="png")
+    with pytest.raises(ValueError, match="mode must be one of"):
+        lp.explore_tangents(mode="bezier")
+
+
+def test_runge_draws_the_interpolant_the_errors_and_the_nodes():
+    figure = lp.explore_runge(n=11)
+    nodes = np.linspace(0, 1, 11)
+    f = lp.runge_function
+    assert close(figure.points, np.column_stack([nodes, f(nodes)]))
+    assert figure.current_scene["fixed"] == list(range(11))
+    grid = figure.layer("interpolant")[:, 0]
+    coefficients = np.polynomial.polynomial.polyfit(nodes, f(nodes), 10)
+    y = np.polynomial.polynomial.polyval(grid, coefficients)
+    assert close(figure.layer("interpolant")[:, 1], y, 1e-7)
+    readouts = figure.all_readouts
+    assert readouts["max error"] == pytest.approx(np.abs(y - f(grid)).max(), rel=1e-6)
+    assert readouts["cond(A)"] == pytest.approx(np.linalg.cond(np.vander(nodes, increasing=True)))
+    ring = figure.layer("current")
+    assert ring.tolist() == [[11.0, pytest.approx(np.log10(readouts["max error"]))]]
+    errors = figure.layer("error vandermonde")
+    assert errors.shape == (59, 2)
+    assert errors[9, 0] == 11
+    assert errors[9, 1] == pytest.approx(np.log10(readouts["max error"]))
+    assert "cannot be dragged" in figure.current_scene["locked_message"]
+
+
+def test_runge_n_from_the_page_moves_the_nodes_and_chebyshev_tames_the_error():
+    figure = lp.explore_runge(n=11)
+    view = figure.widget
+    epoch = view.epoch
+    view.params = {**view.params, "n": 21, "nodes": "chebyshev", "method": "barycentric"}
+    view.revision += 1
+    assert figure.points.shape == (21, 2)
+    assert view.epoch == epoch + 1
+    assert close(figure.points[:, 0], sl.chebyshev_nodes(21))
+    assert figure.all_readouts["max error"] < 0.02
+    figure.set(nodes="uniform", n=30, method="vandermonde")
+    readouts = figure.all_readouts
+    assert readouts["cond(A)"].startswith("≥ 1/ε")
+    assert "condition number" in readouts["Vandermonde warning"]
+    assert figure.status == ""  # a warning is a readout, not an error
+
+
+@pytest.mark.parametrize(
+    ("call", "error", "match"),
+    [
+        (lambda: lp.explore_cubic_system(np.zeros((3, 2))), ValueError, "at least 4"),
+        (lambda: lp.explore_cubic_system(np.zeros((5, 2))), ValueError, "at most 4"),
+        (lambda: lp.explore_point_count(np.zeros((4, 2))), ValueError, "at least 5"),
+        (lambda: lp.explore_point_count(np.eye(5, 2), a3=30), ValueError, "a3 must lie in"),
+        (lambda: lp.explore_polynomial(np.eye(3, 2), t=2), ValueError, "t must lie in"),
+        (lambda: lp.explore_polynomial(np.eye(3, 2), nodes="random"), ValueError, "nodes"),
+        (lambda: lp.explore_polynomial(np.eye(3, 2), q=1), TypeError, "no parameter 'q'"),
+        (lambda: lp.explore_runge(n=61), ValueError, "n must lie in"),
+        (lambda: lp.explore_runge(n=2.5), TypeError, "n"),
+        (lambda: lp.explore_runge(method="qr"), ValueError, "method must be one of"),
+        (lambda: lp.explore_tangents(points=np.zeros((3, 2))), ValueError, "at least 4"),
+    ],
+)
+def test_bad_input_is_a_clear_error(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+
+
+@pytest.mark.parametrize("name", sorted(FACTORIES))
+def test_static_image_and_repr(name):
+    figure = states(name, 1)[0]
+    bundle = figure._repr_mimebundle_()
+    assert bundle["image/png"]
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert repr(figure).startswith(type(figure).__name__)
+
+
+def test_the_module_uses_no_private_name_of_the_base():
+    import inspect
+    import re
+
+    from splinelab.widgets.live._figure import LiveFigure
+
+    base = set(re.findall(r"self\.(_\w+)", inspect.getsource(LiveFigure)))
+    used = set(re.findall(r"self\.(_\w+)", inspect.getsource(lp)))
+    assert not used & base, sorted(used & base)
