@@ -18,7 +18,7 @@ from browser_helpers import ROOT, open_in_lab, run_all, wait_idle
 pytestmark = pytest.mark.browser
 
 #: the lessons whose figures are all live (drawn in the page)
-LIVE_LESSONS = ["04_cardinal"]
+LIVE_LESSONS = ["02_polynomial", "04_cardinal"]
 
 FIGURES = "[...document.querySelectorAll('.splinelab-live')].map(e => e.__splinelab)"
 
@@ -50,10 +50,12 @@ def _lesson(lab, name: str) -> tuple:
     figures = [c for c in lesson.cells if c.cell_type == "code" and "sw.explore_" in c.source]
     for cell in figures:  # name each figure: the kernel is asked about it by name
         cell.source = cell.source.replace("sw.explore_", "figure = sw.explore_", 1)
-        cell.source += "\nFIGURES.append(figure)\nfigure"
+        # only the live figures (a lesson may show a figure another lesson owns)
+        cell.source += "\nif isinstance(figure, LiveFigure):\n    FIGURES.append(figure)\nfigure"
     setup = next(c for c in lesson.cells if c.cell_type == "code")
     setup.source += (
         "\nFIGURES = []\n"
+        "from splinelab.widgets.live import LiveFigure\n"
         "def drawn(f):\n"
         "    from splinelab.widgets.live import evaluate_scene\n"
         "    layers = evaluate_scene(f.current_scene, f.points, f.params)['layers']\n"
@@ -86,6 +88,14 @@ def _agree(page, kernel, i: int) -> None:
             )  # fmt: skip
 
 
+def _slider_step(page, i: int) -> None:
+    """A step of figure ``i``'s first visible slider, by the keyboard (if it has one)."""
+    sliders = page.locator(".splinelab-live").nth(i).locator("input[type=range]:visible")
+    if sliders.count():
+        sliders.first.focus()
+        page.keyboard.press("ArrowLeft")
+
+
 @pytest.mark.parametrize("name", LIVE_LESSONS)
 def test_every_figure_draws_the_kernels_state(lab, page, name):
     path, count = _lesson(lab, name)
@@ -94,6 +104,8 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
     kernel = lab.kernel(path)
     rng = np.random.default_rng(4)
     try:
+        count = kernel.value("len(FIGURES)")
+        assert count >= 1, "no live figure in the lesson"
         assert page.evaluate(f"() => {FIGURES}.length") == count
         # with a kernel, a figure waits for its answers: it never says it has none
         assert page.evaluate(f"() => {FIGURES}.map(f => f.offline)") == [False] * count
@@ -103,6 +115,10 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
             n = len(page.evaluate(DRAWN, i)["points"]) // 2
             fixed = set(kernel.value(f"list(FIGURES[{i}].current_scene['fixed'])"))
             free = [j for j in range(n) if j not in fixed]
+            if not free:  # no point to drag (samples of a function): its slider only
+                _slider_step(page, i)
+                _agree(page, kernel, i)
+                continue
             # a continuous drag of 30 pointer steps: every one is drawn
             j = int(rng.choice(free))
             start = page.evaluate(WHERE, [i, j])
@@ -134,11 +150,7 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
             assert page.locator(f"#{label}").text_content().startswith("P")
             page.keyboard.press("Escape")
             assert page.evaluate("() => document.activeElement?.tagName") != "CANVAS"
-            # a slider step, by the keyboard
-            sliders = page.locator(".splinelab-live").nth(i).locator("input[type=range]")
-            if sliders.count():
-                sliders.first.focus()
-                page.keyboard.press("ArrowLeft")
+            _slider_step(page, i)
             _agree(page, kernel, i)
         status = kernel.value("[f.status for f in FIGURES]")
         assert status == [""] * count, json.dumps(status)
