@@ -316,15 +316,15 @@ class PointCountExplorer(LiveFigure):
                     _const(np.vstack([a * free(_GRID) for a in FAMILY_A3])),
                 ],
             }
-            layers.append(line("family", family, group=_GRID.size, color=C["curve"], width=0.8,
-                               alpha=0.45, z=1))  # fmt: skip
+            layers.append(line("family", family, group=_GRID.size, color=C["comb"], width=0.9,
+                               alpha=0.7, z=1))  # fmt: skip
             cubic = {"op": "add", "of": [cubic, shift], "scale": [1, a3]}
             coefficients = {
                 "op": "add",
                 "of": [coefficients, _const(free.coefficients)],
                 "scale": [1, a3],
             }
-            legend.append({"label": "other cubics of the family", "color": C["curve"]})
+            legend.append({"label": "other cubics of the family", "color": C["comb"]})
         layers.append(line("cubic", cubic, color=C["curve"], width=2.5, z=3))
         legend.append({"label": "cubic", "color": C["curve"]})
         if m == 5:
@@ -335,16 +335,16 @@ class PointCountExplorer(LiveFigure):
                     "residuals",
                     {"op": "interleave", "of": [used, fitted]},
                     group=2,
-                    color=PALETTE["vermillion"],
+                    color=PALETTE["reddish_purple"],
                     width=1.2,
                     z=4,
                 ),
-                markers("fitted", fitted, marker="D", color=PALETTE["vermillion"], size=4, z=5),
+                markers("fitted", fitted, marker="D", color=PALETTE["reddish_purple"], size=4, z=5),
             ]
             legend += [
                 {"label": "quartic (degree 4)", "color": PALETTE["orange"], "dash": True},
-                {"label": "c(tᵢ)", "color": PALETTE["vermillion"], "kind": "dot"},
-                {"label": "residuals c(tᵢ) − Pᵢ", "color": PALETTE["vermillion"]},
+                {"label": "c(tᵢ)", "color": PALETTE["reddish_purple"], "kind": "dot"},
+                {"label": "residuals c(tᵢ) − Pᵢ", "color": PALETTE["reddish_purple"]},
             ]
         layers.append(labels("labels", used, [f"t = {t:.3g}" for t in nodes]))
         legend.append(_points_legend("points used (drag)"))
@@ -814,7 +814,7 @@ class RungeExplorer(LiveFigure):
         finite = interpolant[np.isfinite(interpolant[:, 1]), 1]
         bottom = max(low, min(-0.1, float(finite.min(initial=0.0))))
         top = min(high, max(1.1, float(finite.max(initial=1.0))))
-        colors = {"vandermonde": PALETTE["vermillion"], "barycentric": PALETTE["blue"]}
+        colors = {"vandermonde": PALETTE["vermillion"], "barycentric": PALETTE["reddish_purple"]}
         layers = [
             line("f", _const(np.column_stack([_FINE, _F])), color="#000", width=1.4, z=1),
             line(

@@ -321,7 +321,11 @@ class Figure {
         this.views = [];
         const rebuilt = this.panels.length !== this.scene.panels.length;
         if (rebuilt) this.buildPanels();
-        else this.renderLegend();
+        else {
+          // the same panels with a new spec (a title, axis names or limits of this case)
+          this.panels.forEach((panel, i) => (panel.spec = this.scene.panels[i]));
+          this.renderLegend();
+        }
         this.syncInputs();
         this.resize();
         this.draw();
