@@ -1,7 +1,8 @@
 """Lesson 02's live figures in JupyterLab in Chromium, where the page does more than draw:
 a vertical-only drag keeps x in the page, the a₃ slider shows with 3 points only and a
 new case brings its title, a click adds a point (the degree rises), and a switch of the
-tangents' mode brings that mode's points; the kernel ends with the page's state."""
+tangents' mode brings that mode's points, Runge's nodes stay where f puts them; the
+kernel ends with the page's state."""
 
 from __future__ import annotations
 
@@ -28,6 +29,7 @@ CELLS = [
     "count = sw.explore_point_count(five)\ncount",
     "poly = sw.explore_polynomial(five[:4])\npoly",
     "tangents = sw.explore_tangents()\ntangents",
+    "runge = sw.explore_runge(n=7)\nrunge",
 ]
 
 
@@ -49,7 +51,7 @@ def _drag(page, i: int, j: int, dx: float, dy: float) -> None:
 def test_lesson_02_figures_in_the_page(lab, page):
     path = notebook(lab.folder_for("live-02-extras") / "extras.ipynb", CELLS)
     open_in_lab(page, lab, path)
-    run_all(page, explorers=4)
+    run_all(page, explorers=5)
     kernel = lab.kernel(path)
     figures = page.locator(".splinelab-live")
     try:
@@ -103,6 +105,19 @@ def test_lesson_02_figures_in_the_page(lab, page):
         page.wait_for_function(f"(p) => {FIGURES}[3].P.data[2] === p", arg=hermite[2])
         _settle(page, 3)
         assert page.evaluate(POINTS, 3) == hermite
-        assert kernel.value("[f.status for f in (cubic, count, poly, tangents)]") == [""] * 4
+
+        # Runge's nodes are samples of f: a click says so, the keys move none of them
+        figures.nth(4).scroll_into_view_if_needed()
+        nodes = page.evaluate(POINTS, 4)
+        page.mouse.click(*page.evaluate(WHERE, [4, 3]))
+        status = figures.nth(4).locator(".splinelab-live-status")
+        assert "samples of f" in status.inner_text()
+        figures.nth(4).locator("canvas[tabindex]").first.focus()
+        for key in ("]", "ArrowUp", "Shift+ArrowRight"):
+            page.keyboard.press(key)
+        assert page.evaluate(POINTS, 4) == nodes
+        page.keyboard.press("Escape")
+        everything = "(cubic, count, poly, tangents, runge)"
+        assert kernel.value(f"[f.status for f in {everything}]") == [""] * 5
     finally:
         kernel.close()

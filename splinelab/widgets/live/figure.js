@@ -551,7 +551,7 @@ class Figure {
         i = (i + (e.key === "]" ? 1 : -1) + n) % n;
         if (!fixed.has(i)) break;
       }
-      this.selected = i;
+      this.selected = fixed.has(i) ? null : i; // every point fixed: none to pick
       this.announce();
       this.draw();
       e.preventDefault();
