@@ -1,7 +1,8 @@
 """The lessons' live figures in JupyterLab in Chromium: what the page drew is the core's.
 
-For every figure of every lesson in ``LIVE_LESSONS``: after mouse drags, keyboard moves and slider steps, the
-arrays the page drew equal the kernel's layers at the kernel's state to 1e-12 (relative),
+For every live figure of every lesson in ``LIVE_LESSONS``: after mouse drags, keyboard
+moves and slider steps (a slider step only, where no point can be dragged), the arrays the
+page drew equal the kernel's layers at the kernel's state to 1e-12 (relative),
 and the kernel ends with the page's points; every pointer event of a drag is drawn; the
 keyboard selects and moves points, Esc hands the keys back, a mouse drag takes no focus.
 """

@@ -577,7 +577,7 @@ class LiveFigure:
                         continue
                     _draw_static(ax, layer, values[layer["name"]])
                 if index in scene.get("drag_panels", [0]):
-                    ax.plot(*self._points.T, "o", color=COLORS["points"], zorder=8)
+                    _draw_points_static(ax, scene, self._points)
                 limits = panel.get("limits") or [None] * 4
                 if limits[0] is not None or limits[1] is not None:
                     ax.set_xlim(limits[0], limits[1])
@@ -627,6 +627,19 @@ def _title_text(title: dict, params: dict) -> str:
         if abs(value - case) < 1e-12:
             return text
     return title["format"].replace("{" + title["param"] + "}", format_readout(value))
+
+
+def _draw_points_static(ax, scene: dict, points: np.ndarray) -> None:
+    """The draggable points as the page draws them (``point_style``: per point
+    ``markers``, ``colors`` and ``hollow`` indices)."""
+    style = scene.get("point_style", {})
+    markers, colors = style.get("markers") or (), style.get("colors") or ()
+    hollow, fixed = set(style.get("hollow", ())), set(scene.get("fixed", ()))
+    for i, (x, y) in enumerate(points):
+        color = colors[i] if i < len(colors) else style.get("color", COLORS["points"])
+        face = "white" if i in hollow else "#999999" if i in fixed else color
+        marker = markers[i] if i < len(markers) else style.get("marker", "o")
+        ax.plot([x], [y], marker, color=color, mfc=face, mec=color, ls="none", zorder=8)
 
 
 def _draw_static(ax, layer: dict, value: dict) -> None:
