@@ -22,6 +22,7 @@ pytestmark = pytest.mark.browser
 LIVE_LESSONS = [
     "00_introduction",
     "01_linear",
+    "02_polynomial",
     "03_bezier",
     "04_cardinal",
     "05_applications",
@@ -99,6 +100,14 @@ def _agree(page, kernel, i: int) -> None:
             )  # fmt: skip
 
 
+def _slider_step(page, i: int) -> None:
+    """A step of figure ``i``'s first visible slider, by the keyboard (if it has one)."""
+    sliders = page.locator(".splinelab-live").nth(i).locator("input[type=range]:visible")
+    if sliders.count():
+        sliders.first.focus()
+        page.keyboard.press("ArrowLeft")
+
+
 @pytest.mark.parametrize("name", LIVE_LESSONS)
 def test_every_figure_draws_the_kernels_state(lab, page, name):
     path, count = _lesson(lab, name)
@@ -121,11 +130,7 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
             draggable = page.evaluate(f"(i) => {FIGURES}[i].panels.some(p => p.draggable)", i)
             if free and draggable:
                 _drag_and_keys(page, kernel, i, free, rng)
-            # a slider step, by the keyboard
-            sliders = page.locator(".splinelab-live").nth(i).locator("input[type=range]")
-            if sliders.count():
-                sliders.first.focus()
-                page.keyboard.press("ArrowLeft")
+            _slider_step(page, i)
             _agree(page, kernel, i)
         status = kernel.value("[f.status for f in FIGURES]")
         assert status == [""] * count, json.dumps(status)

@@ -20,14 +20,18 @@ import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import (
     DRAG_NOTICE,
-    explore_polynomial,
     format_value,
 )
 from splinelab.widgets import _explorer as explorer_module
 from splinelab.widgets._html import readout_name_html
 
-# the generic kernel-drawn polygon explorer (lesson 01's figure is drawn in the page)
-from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer, explore_linear
+# the generic kernel-drawn explorers (the lessons' figures are drawn in the page)
+from splinelab.widgets.explorers import (
+    BezierExplorer,
+    CardinalExplorer,
+    PolynomialExplorer,
+    explore_linear,
+)
 
 
 def explore_cardinal(points, **options):
@@ -38,6 +42,11 @@ def explore_cardinal(points, **options):
 def explore_bezier(points, t: float = 0.5, levels: bool = True, **options):
     """The generic kernel-drawn Bézier explorer (lesson 03's figures are drawn in the page)."""
     return BezierExplorer(points, t=t, levels=levels, **options)
+
+
+def explore_polynomial(points, **options):
+    """The generic kernel-drawn polynomial explorer (lesson 02's is drawn in the page)."""
+    return PolynomialExplorer(points, **options)
 
 
 def core_curve(explorer):

@@ -464,8 +464,6 @@ def test_no_explorer_overrides_a_private_method_of_the_base():
 NEEDS_POINTS = ("explore_linear",)
 SETTLED = [
     *NEEDS_POINTS,
-    "explore_runge",
-    "explore_tangents",
 ]
 
 

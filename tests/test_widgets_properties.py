@@ -18,12 +18,14 @@ from hypothesis.extra.numpy import arrays
 from test_widgets import assert_draws_core
 
 from splinelab.cardinal import ENDS
-from splinelab.widgets import (
-    explore_polynomial,
-)
 
-# the generic kernel-drawn polygon explorer (lesson 01's figure is drawn in the page)
-from splinelab.widgets.explorers import BezierExplorer, CardinalExplorer, explore_linear
+# the generic kernel-drawn explorers (the lessons' figures are drawn in the page)
+from splinelab.widgets.explorers import (
+    BezierExplorer,
+    CardinalExplorer,
+    PolynomialExplorer,
+    explore_linear,
+)
 
 SETTINGS = settings(
     max_examples=3,  # for each kind of point set: 15 examples per explorer
@@ -46,6 +48,11 @@ def explore_cardinal(points, **options):
 def explore_bezier(points, t: float = 0.5, levels: bool = True, **options):
     """The generic kernel-drawn Bézier explorer (lesson 03's figures are drawn in the page)."""
     return BezierExplorer(points, t=t, levels=levels, **options)
+
+
+def explore_polynomial(points, **options):
+    """The generic kernel-drawn polynomial explorer (lesson 02's is drawn in the page)."""
+    return PolynomialExplorer(points, **options)
 
 
 @st.composite

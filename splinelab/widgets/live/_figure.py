@@ -24,6 +24,10 @@ Hooks for a new figure (nothing else to override):
     HTML shown beside the figure (a table), or "";
 ``constraint(n, params)``
     an ``(n, n)`` matrix the points are kept at (``P ← C P``), or None;
+``arrange(points, params) -> points``
+    the points the figure takes for a new state, before the constraint (e.g. samples of a
+    function when a slider sets their number, or each mode's own points); the page adopts
+    them;
 ``minimum_points(params)``, ``needs(params)``, ``fixed_indices(params)``
     as for the kernel-drawn explorers;
 ``resolve(points, params) -> (points, params)``
@@ -219,6 +223,9 @@ class LiveFigure:
     def constraint(self, n: int, params: dict):
         return None
 
+    def arrange(self, points: np.ndarray, params: dict) -> np.ndarray:
+        return points
+
     def minimum_points(self, params: dict) -> int:
         return self.min_points
 
@@ -313,6 +320,7 @@ class LiveFigure:
         return points.copy()
 
     def _prepare(self, points: np.ndarray, params: dict) -> np.ndarray:
+        points = np.asarray(self.arrange(points, params), dtype=float)
         matrix = self.constraint(points.shape[0], params)
         if matrix is None:
             return points
@@ -607,7 +615,7 @@ class LiveFigure:
                         layer = {**layer, "text": label_texts(layer, self._params)}
                     _draw_static(ax, layer, values[layer["name"]])
                 if index in scene.get("drag_panels", [0]):
-                    ax.plot(*self._points.T, "o", color=COLORS["points"], zorder=8)
+                    _draw_points_static(ax, scene, self._points)
                 limits = panel.get("limits") or [None] * 4
                 if limits[0] is not None or limits[1] is not None:
                     ax.set_xlim(limits[0], limits[1])
@@ -657,6 +665,19 @@ def _title_text(title: dict, params: dict) -> str:
         if abs(value - case) < 1e-12:
             return text
     return title["format"].replace("{" + title["param"] + "}", format_readout(value))
+
+
+def _draw_points_static(ax, scene: dict, points: np.ndarray) -> None:
+    """The draggable points as the page draws them (``point_style``: per point
+    ``markers``, ``colors`` and ``hollow`` indices)."""
+    style = scene.get("point_style", {})
+    markers, colors = style.get("markers") or (), style.get("colors") or ()
+    hollow, fixed = set(style.get("hollow", ())), set(scene.get("fixed", ()))
+    for i, (x, y) in enumerate(points):
+        color = colors[i] if i < len(colors) else style.get("color", COLORS["points"])
+        face = "white" if i in hollow else "#999999" if i in fixed else color
+        marker = markers[i] if i < len(markers) else style.get("marker", "o")
+        ax.plot([x], [y], marker, color=color, mfc=face, mec=color, ls="none", zorder=8)
 
 
 def _draw_static(ax, layer: dict, value: dict) -> None:

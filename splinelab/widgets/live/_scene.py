@@ -517,7 +517,8 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return a if inside != bool(expr.get("outside", False)) else a[:0]
     if op == "columns":  # rows (x[i, xcol], y[i, ycol]): a graph of one coordinate
         x, y = _evaluate(expr["x"], ctx), _evaluate(expr["y"], ctx)
-        return np.column_stack([x[:, expr.get("xcol", 0)], y[:, expr.get("ycol", 0)]])
+        count = min(x.shape[0], y.shape[0])
+        return np.column_stack([x[:count, expr.get("xcol", 0)], y[:count, expr.get("ycol", 0)]])
     if op == "norm":  # the length of every row, as one column
         a = _evaluate(expr["of"], ctx)
         return np.hypot(a[:, 0], a[:, 1])[:, None]

@@ -418,8 +418,8 @@ function evaluateUncached(expr, ctx) {
       // rows (x[i, xcol], y[i, ycol]): one coordinate against another (a graph against t)
       const x = evaluate(expr.x, ctx), y = evaluate(expr.y, ctx);
       const xc = expr.xcol || 0, yc = expr.ycol || 0;
-      const out = matrix(x.rows, 2);
-      for (let i = 0; i < x.rows; i++) {
+      const out = matrix(Math.min(x.rows, y.rows), 2);
+      for (let i = 0; i < out.rows; i++) {
         out.data[2 * i] = x.data[i * x.cols + xc];
         out.data[2 * i + 1] = y.data[i * y.cols + yc];
       }
