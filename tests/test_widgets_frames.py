@@ -427,7 +427,7 @@ def test_explorers_carry_the_page_script_and_the_projector_style():
 
 
 def test_no_explorer_overrides_a_private_method_of_the_base():
-    """A lesson's explorer uses the base's public hooks, never its private methods."""
+    """An explorer drawn in the kernel uses the base's public hooks, never its private methods."""
     import inspect
 
     import splinelab.widgets as widgets
@@ -446,7 +446,7 @@ def test_no_explorer_overrides_a_private_method_of_the_base():
         if inspect.isclass(cls) and issubclass(cls, _explorer.Explorer)
     }
     explorers.discard(_explorer.Explorer)
-    assert len(explorers) >= 15  # every lesson's explorers are looked at
+    assert len(explorers) >= 4  # the generic explorers still drawn in the kernel are looked at
     overrides = sorted(
         f"{cls.__module__}.{cls.__name__}.{name}"
         for cls in explorers

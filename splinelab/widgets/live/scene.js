@@ -524,6 +524,10 @@ function casteljau(expr, a, params) {
     else if (expr.samples !== undefined)
       for (let j = 0; j < expr.samples; j++) o = cascade(a, g * group, group, j / (expr.samples - 1), out, o, false);
     else o = cascade(a, g * group, group, param(expr.t, params), out, o, false);
+  }
+  return out;
+}
+
 function nearestOn(A, B) {
   // each row of A's nearest point on the polyline B (its legs are segments)
   const out = matrix(A.rows, 2);
@@ -625,6 +629,9 @@ export function lineCrossings(points, line) {
   }
   const out = matrix(found.length, 2);
   found.forEach((p, i) => out.data.set(p, 2 * i));
+  return out;
+}
+
 function crossings(a, closed) {
   // where a polyline crosses itself: non-neighbouring edges, both parameters in [0, 1)
   // (geometry.self_crossings)
