@@ -29,7 +29,7 @@ from ..bezier import (
 from ..geometry import convex_hull, distance_outside, line_crossings
 from ..plotting import insertion_index
 from ._controls import Slider, Toggle
-from .live import LiveFigure, format_readout
+from .live import LiveFigure, const, format_readout
 from .live._scene import drawing_scale, encode
 
 __all__ = [
@@ -76,11 +76,6 @@ def _sub(i) -> str:
 
 def _sup(r) -> str:
     return "⁽" + str(r).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")) + "⁾"
-
-
-def const(array) -> dict:
-    """A constant expression (rows computed by the kernel)."""
-    return {"op": "const", "m": encode(np.asarray(array, dtype=float).reshape(-1, 2))}
 
 
 def apply(matrix, of: dict) -> dict:

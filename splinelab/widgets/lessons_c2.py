@@ -43,7 +43,7 @@ from .live import (
     multilinear_curve_map,
     multilinear_map,
 )
-from .live._scene import encode
+from .live import const as _const
 
 __all__ = [
     "TrilemmaExplorer",
@@ -923,11 +923,6 @@ class BasisExplorer(LiveFigure):
             "N_i,p(u) of those": at[j - p : j + 1],
             "knots": knots,
         }
-
-
-def _const(array) -> dict:
-    """A scene expression for an array the kernel computed (for the parameters now)."""
-    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
 
 
 def explore_bspline_basis(degree: int = 3, knots=None, t: float = 0.4, **options) -> BasisExplorer:

@@ -20,8 +20,7 @@ from ._lessons_base import (
     SAMPLES,
     distance_to_polyline,
 )
-from .live import LiveFigure, curve_map, evaluate_scene, linear_map
-from .live._scene import encode
+from .live import LiveFigure, const, curve_map, evaluate_scene, linear_map
 
 __all__ = [
     "FitExplorer",
@@ -890,11 +889,6 @@ class PiecesExplorer(LiveFigure):
 def _number(x: float) -> str:
     x = float(x) + 0.0
     return "0" if abs(x) < 1e-12 else f"{x:.4g}"
-
-
-def const(array) -> dict:
-    """A constant of the scene (the same for every state of the points)."""
-    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
 
 
 def _t_pair() -> dict:

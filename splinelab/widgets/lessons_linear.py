@@ -15,8 +15,7 @@ from ..geometry import continuity
 from ..linear import PiecewiseLinear, lerp
 from ..plotting import COLORS, PALETTE
 from ._controls import Slider
-from .live import LiveFigure, curve_map, linear_map
-from .live._scene import encode
+from .live import LiveFigure, const, curve_map, linear_map
 
 __all__ = [
     "LerpExplorer",
@@ -35,11 +34,6 @@ LERP_RANGE = (-0.5, 1.5)
 _WEIGHT_COLORS = {"a": PALETTE["sky_blue"], "b": PALETTE["bluish_green"]}
 #: Samples of the curve per segment at least (a polygon: its corners are its samples).
 SAMPLES = 256
-
-
-def const(array) -> dict:
-    """A constant of the scene (the same for every state of the points)."""
-    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
 
 
 def _rows(expr: dict, start: int, count: int) -> dict:

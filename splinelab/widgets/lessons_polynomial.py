@@ -30,7 +30,7 @@ from ._controls import Choice, Slider, Toggle
 from ._lessons_base import html_matrix
 from .explorers import UNRESOLVED_CONDITION, resolved_condition
 from .live import LiveFigure, curve_map, labels, line, linear_map, markers
-from .live._scene import encode
+from .live import const as _const
 
 __all__ = [
     "CubicSystemExplorer",
@@ -58,11 +58,6 @@ SAMPLES = 256
 _GRID = np.linspace(0.0, 1.0, SAMPLES + 1)
 _T_NAMES = ("0", "1/3", "2/3", "1")
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
-
-
-def _const(array) -> dict:
-    """A constant array of the scene (the kernel computed it)."""
-    return {"op": "const", "m": encode(np.asarray(array, dtype=float))}
 
 
 def _quiet(make):
