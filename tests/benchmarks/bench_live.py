@@ -1,6 +1,7 @@
-"""Benchmark: lesson 04's live figures in JupyterLab, against a bare ipympl figure.
+"""Benchmark: the lessons' live figures in JupyterLab, against a bare ipympl figure.
 
     python tests/benchmarks/bench_live.py [--rounds 15] [--drag-seconds 5]
+    python tests/benchmarks/bench_live.py --every-lesson [--rounds 15]
 
 One JupyterLab server and one headless Chromium (Debian's, as in the browser tests) run,
 in one page, in one session:
@@ -21,6 +22,10 @@ on a shared machine hits all alike): read the medians and the ratios to the bare
 Then each explorer is dragged continuously for ``--drag-seconds`` (pointer steps as fast
 as the browser takes them): the benchmark counts the pointer events and the frames drawn,
 and the CPU time the kernel spent meanwhile (its share of one core).
+
+``--every-lesson`` measures instead the heaviest figure of each lesson (``LESSONS``, as the
+lesson makes it) beside the bare figure, in the same way: a drag step, a key that moves a
+point and a step of a slider the page computes, each against the bare figure's press.
 
 Targets (issue 20): drag step, key press and slider step of the live figure at most 0.1×
 the bare figure's slider press; every pointer event of a drag drawn; the kernel at most
@@ -78,6 +83,24 @@ box"""
 
 SUBJECTS = {"live": ".bench-live", "kernel-drawn": ".bench-kernel", "bare": ".bench-bare"}
 
+_OVAL = (
+    "angle = np.array([0, 0.4, 1.0, 1.3, 2.1, 2.6, 3.0, 3.5, 4.3, 4.6, 5.2, 5.8])\n"
+    "radius = np.array([4, 3.6, 4.2, 3.0, 3.8, 4.4, 3.5, 4.0, 3.2, 4.5, 3.9, 4.1])\n"
+    "oval = np.column_stack([radius * np.cos(angle), 0.7 * radius * np.sin(angle)])\n"
+)
+_WAVE = "wave = np.array([[0, 0], [1, 1.6], [2, 0.6], [3, 2.2], [4, 1], [5, 2.4], [6, 0.8]])\n"
+#: the heaviest figure of each lesson, as the lesson makes it (the most panels and layers)
+LESSONS = {
+    "00 the G2 join": "sw.explore_continuity(mode='G2')",
+    "01 the speed's jumps": "sw.explore_speed_jump(np.array("
+    "[[0, 0], [0.5, 1], [3, 2], [4, 0.5], [7, 1]], float))",
+    "02 the polynomial, x(t), y(t)": "sw.explore_polynomial(points[:5])",
+    "03 de Casteljau": "sw.explore_bezier(points[:4], t=0.25)",
+    "04 cardinal with its comb": "sw.explore_cardinal(points, k=0.5, comb=True)",
+    "05 the rollercoaster": _OVAL + "sw.explore_rollercoaster(oval, comb=True)",
+    "06 the trilemma": _WAVE + "sw.explore_trilemma(wave)",
+}
+
 
 def _settle(page, selector: str) -> None:
     wait_idle(page)
@@ -95,13 +118,30 @@ def _measure(page, selector: str, events: list, act) -> float:
     return result["t1"] - result["t0"]
 
 
+def _is_live(selector: str) -> bool:
+    return selector.startswith(".bench-live")
+
+
+def _free_point(page, selector: str, i: int) -> int:
+    """The i-th point of a live figure that can be dragged (counting round)."""
+    return page.evaluate(
+        """([s, i]) => { const f = document.querySelector(s).__splinelab;
+            const fixed = new Set(f.scene.fixed || []);
+            const free = [...Array(f.P.rows).keys()].filter((j) => !fixed.has(j));
+            return free[i % free.length]; }""",
+        [selector, i],
+    )
+
+
 def _point_on_screen(page, kernel, selector: str, i: int) -> tuple:
-    if selector == ".bench-live":
+    if _is_live(selector):
+        point = _free_point(page, selector, i)
         return tuple(page.evaluate(
-            """(i) => { const f = document.querySelector('.bench-live').__splinelab;
-                const b = f.panels[0].canvas.getBoundingClientRect();
-                const [x, y] = f.pixel(0, f.P.data[2 * i], f.P.data[2 * i + 1]);
-                return [b.left + x, b.top + y]; }""", i))  # fmt: skip
+            """([s, i]) => { const f = document.querySelector(s).__splinelab;
+                const panel = (f.scene.drag_panels || [0])[0];
+                const b = f.panels[panel].canvas.getBoundingClientRect();
+                const [x, y] = f.pixel(panel, f.P.data[2 * i], f.P.data[2 * i + 1]);
+                return [b.left + x, b.top + y]; }""", [selector, point]))  # fmt: skip
     canvas = page.locator(f"{selector} .jupyter-matplotlib-canvas-div canvas").first
     box = canvas.bounding_box()
     x, y, width, height = kernel.value(
@@ -118,8 +158,8 @@ def drag_step(page, kernel, selector: str, step: int) -> float:
     page.mouse.down()
     page.mouse.move(start[0] + step / 2, start[1] - step / 2)
     _settle(page, selector)
-    if selector == ".bench-live" and not page.evaluate(
-        "() => document.querySelector('.bench-live').__splinelab.drag !== null"
+    if _is_live(selector) and not page.evaluate(
+        "(s) => document.querySelector(s).__splinelab.drag !== null", selector
     ):
         page.mouse.up()
         raise RuntimeError(f"the press at {start} took no point of the live figure")
@@ -136,17 +176,33 @@ def drag_step(page, kernel, selector: str, step: int) -> float:
 
 
 def slider_press(page, selector: str, key: str) -> float:
-    if selector == ".bench-live":
-        handle = page.locator(f"{selector} input[type=range]").first
+    if _is_live(selector):  # a slider the page computes (t, k, …)
+        slider = page.evaluate(
+            """(s) => { const f = document.querySelector(s).__splinelab;
+                const found = Object.values(f.inputs)
+                    .find(({c}) => c.kind === 'slider' && c.page);
+                return found ? found.input.id : null; }""",
+            selector,
+        )
+        if slider is None:
+            return math.nan
+        handle = page.locator(f"#{slider}")
     else:
         handle = page.locator(f"{selector} .noUi-handle").first
     handle.focus()
     return _measure(page, selector, ["keydown"], lambda: page.keyboard.press(key))
 
 
-def key_move(page, key: str) -> float:
-    page.locator(".bench-live canvas[tabindex]").focus()
-    return _measure(page, ".bench-live", ["keydown"], lambda: page.keyboard.press(key))
+def key_move(page, key: str, selector: str = ".bench-live") -> float:
+    page.locator(f"{selector} canvas[tabindex]").first.focus()
+    if page.evaluate("(s) => document.querySelector(s).__splinelab.selected === null", selector):
+        page.keyboard.press("]")  # every point fixed: no key moves one
+        if page.evaluate(
+            "(s) => document.querySelector(s).__splinelab.selected === null", selector
+        ):
+            return math.nan
+        _settle(page, selector)
+    return _measure(page, selector, ["keydown"], lambda: page.keyboard.press(key))
 
 
 def continuous_drag(page, kernel, selector: str, seconds: float) -> dict:
@@ -175,11 +231,74 @@ def continuous_drag(page, kernel, selector: str, seconds: float) -> dict:
     return {"steps": steps, "frames": drawn, "kernel_share": used / elapsed}
 
 
+def every_lesson(rounds: int) -> None:
+    """The heaviest figure of every lesson beside the bare figure, round after round."""
+    lab = SHARED.lab()
+    cells = [
+        SETUP,
+        "old = CardinalExplorer(points, k=0.5, comb=True)  # its size, for the bare figure",
+    ]
+    for k, make in enumerate(LESSONS.values()):
+        *before, last = make.split("\n")
+        cells.append(
+            "\n".join(
+                [*before, f"f{k} = {last}", f"f{k}.widget.add_class('bench-live-{k}')", f"f{k}"]
+            )
+        )
+    cells.append(BARE)
+    path = notebook(lab.folder_for("bench-lessons") / "bench.ipynb", cells)
+    page = SHARED.browser().new_context(viewport={"width": 1400, "height": 1000}).new_page()
+    subjects = {name: f".bench-live-{k}" for k, name in enumerate(LESSONS)}
+    try:
+        open_in_lab(page, lab, path)
+        page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
+        for selector in [*subjects.values(), ".bench-bare"]:
+            page.wait_for_selector(f"{selector} canvas", timeout=TIMEOUT_MS)
+        wait_idle(page)
+        page.wait_for_timeout(1500)
+        page.evaluate(PAGE_SCRIPT)
+        front(page)
+        kernel = lab.kernel(path)
+        times: dict[str, dict[str, list]] = {name: {} for name in [*subjects, "bare"]}
+        for r in range(rounds):
+            key = "ArrowRight" if r % 2 == 0 else "ArrowLeft"
+            page.evaluate("() => document.querySelector('.bench-bare').scrollIntoView()")
+            times["bare"].setdefault("slider", []).append(slider_press(page, ".bench-bare", key))
+            for name, selector in subjects.items():
+                page.evaluate("(s) => document.querySelector(s).scrollIntoView()", selector)
+                row = times[name]
+                row.setdefault("drag", []).append(
+                    drag_step(page, kernel, selector, 8 if r % 2 == 0 else -8)
+                )
+                row.setdefault("key", []).append(key_move(page, key, selector))
+                row.setdefault("slider", []).append(slider_press(page, selector, key))
+        kernel.close()
+    finally:
+        SHARED.close()
+    baseline = statistics.median(times["bare"]["slider"])
+    print(f"bare ipympl figure, slider press: {baseline:.1f} ms (median of {rounds})")
+    print(f"{'figure':32} {'drag step':>16} {'key moves a point':>20} {'slider step':>16}")
+    for name in subjects:
+        shown = []
+        for what in ("drag", "key", "slider"):
+            values = [v for v in times[name][what] if not math.isnan(v)]
+            if not values:
+                shown.append(f"{'—':>16}")
+                continue
+            median = statistics.median(values)
+            shown.append(f"{median:7.1f} ({median / baseline:5.3f}×)")
+        print(f"{name:32} {shown[0]:>16} {shown[1]:>20} {shown[2]:>16}")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--drag-seconds", type=float, default=5.0)
+    parser.add_argument("--every-lesson", action="store_true")
     args = parser.parse_args(argv)
+    if args.every_lesson:
+        every_lesson(args.rounds)
+        return 0
     lab = SHARED.lab()
     path = notebook(lab.folder_for("bench-live") / "bench.ipynb", [SETUP, LIVE, KERNEL, BARE])
     page = SHARED.browser().new_context(viewport={"width": 1400, "height": 1000}).new_page()
