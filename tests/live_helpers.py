@@ -109,3 +109,46 @@ def page_evaluate(cases) -> list[dict]:
             "points": np.array(item["points"]).reshape(-1, 2),
         })  # fmt: skip
     return out
+
+
+RNG = np.random.default_rng(20261223)
+
+
+def random_points(n: int, rng=RNG) -> np.ndarray:
+    """A wandering polygon of ``n`` points: distinct, mostly left to right, like a
+    student's, at a scale of 1e-3, 1 or 50."""
+    steps = np.column_stack([rng.uniform(0.3, 1.5, n), rng.normal(0, 1.0, n)])
+    return np.cumsum(steps, axis=0) * rng.choice([1e-3, 1.0, 50.0])
+
+
+def close(a, b, rtol=1e-12, size=1e-300) -> bool:
+    """``a`` equals ``b`` (same shape) to ``rtol`` of their largest entry (or of ``size``,
+    a drawing's)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    scale = max(size, float(np.abs(a).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
+    return a.shape == b.shape and bool(np.abs(a - b).max(initial=0.0) <= rtol * scale)
+
+
+def assert_page_draws_the_kernels(cases) -> list[dict]:
+    """Every case ``(figure, memory)``: what the page's interpreter draws (its points, every
+    layer, every array readout) is the kernel's, to 1e-12; returns the page's results."""
+    from splinelab.widgets.live import evaluate_scene
+
+    page = page_evaluate([(f.current_scene, f.points, f.params, memory) for f, memory in cases])
+    for (figure, memory), drawn in zip(cases, page, strict=True):
+        names = [layer["name"] for layer in figure.current_scene["layers"]]
+        assert len(names) == len(set(names)), names  # a layer hidden by its namesake
+        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params, memory)
+        assert close(drawn["points"], figure.points)  # a constraint keeps the kernel's points
+        assert set(drawn["layers"]) == set(kernel["layers"])
+        for layer, arrays in kernel["layers"].items():
+            for key, array in arrays.items():
+                expected = array.reshape(-1, array.shape[-1]) if array.ndim else array
+                assert close(drawn["layers"][layer][key], expected), (
+                    type(figure).__name__, layer, key, figure.params,
+                )  # fmt: skip
+        for readout, value in kernel["readouts"].items():
+            if isinstance(value, np.ndarray):
+                shown = drawn["readouts"][readout]
+                assert close(shown, value.reshape(np.shape(shown))), readout
+    return page

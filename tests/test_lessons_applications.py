@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from live_helpers import page_evaluate
+from live_helpers import assert_page_draws_the_kernels, close
 from scipy.integrate import quad
 from test_widgets_properties import point_sets
 
@@ -38,13 +38,6 @@ LESSON_SHARP = np.array([[2.4, -1.0], [2.7, 2.4], [2.9, 2.8], [-1.1, 2.1]])
 LESSON_POINTS = np.array([[0, 0], [1, 3], [1.3, 3], [2.5, 0], [4, 1]], float)
 #: times on the Play's steps (the tabulated carts and camera sit exactly there)
 TIMES = (0.0, 0.13, 0.5, 0.872, 1.0)
-
-
-def close(a, b, rtol=1e-12, size=1e-300) -> bool:
-    """``a`` equals ``b`` to ``rtol`` of their largest entry (or of ``size``, a drawing's)."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    scale = max(size, float(np.abs(a).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
-    return a.shape == b.shape and bool(np.abs(a - b).max(initial=0.0) <= rtol * scale)
 
 
 def length(curve, start=0.0, stop=1.0) -> float:
@@ -95,16 +88,8 @@ FACTORIES = {
 def test_the_page_draws_what_the_kernel_computes(name):
     rng = np.random.default_rng(abs(hash(name)) % 2**32)
     figures = [FACTORIES[name](random_track(rng), rng) for _ in range(10)]
-    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
-    for figure, drawn in zip(figures, page, strict=True):
-        assert figure.status == ""
-        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params)
-        assert set(drawn["layers"]) == set(kernel["layers"])
-        for layer, arrays in kernel["layers"].items():
-            for key, array in arrays.items():
-                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (
-                    name, layer, key, figure.params,
-                )  # fmt: skip
+    assert_page_draws_the_kernels([(f, None) for f in figures])
+    assert [f.status for f in figures] == [""] * len(figures)
 
 
 @pytest.mark.parametrize("name", sorted(FACTORIES))

@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from live_helpers import page_evaluate
-from test_live_figures import close, page_sends, random_points
+from live_helpers import assert_page_draws_the_kernels, close, page_evaluate, random_points
+from test_live_figures import page_sends
 
 import splinelab as sl
 from splinelab.bezier import bernstein_basis, de_casteljau, polygon_distance, subdivide
@@ -67,16 +67,7 @@ def states(name: str, count: int = 16):
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 def test_the_page_draws_what_the_kernel_computes(name):
     figures = states(name)
-    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
-    for figure, drawn in zip(figures, page, strict=True):
-        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params)
-        assert set(drawn["layers"]) == set(kernel["layers"])
-        for layer, arrays in kernel["layers"].items():
-            for key, array in arrays.items():
-                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (name, layer)
-        for readout, value in kernel["readouts"].items():
-            if isinstance(value, np.ndarray):
-                assert close(drawn["readouts"][readout], value.reshape(-1, 2)), readout
+    assert_page_draws_the_kernels([(f, None) for f in figures])
 
 
 @pytest.mark.parametrize("trial", range(8))

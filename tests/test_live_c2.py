@@ -13,13 +13,12 @@ import math
 import numpy as np
 import pytest
 import scipy.interpolate
-from live_helpers import page_evaluate
-from test_live_figures import close, random_points
+from live_helpers import assert_page_draws_the_kernels, close, random_points
 
 import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import lessons_c2 as c2
-from splinelab.widgets.live import evaluate_scene, multilinear_map
+from splinelab.widgets.live import multilinear_map
 from splinelab.widgets.live._scene import label_texts
 
 
@@ -73,21 +72,8 @@ def states(name: str, count: int = 16):
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 def test_the_page_draws_what_the_kernel_computes(name):
     cases = states(name)
-    page = page_evaluate([(f.current_scene, f.points, f.params, memory) for f, memory in cases])
-    for (figure, memory), drawn in zip(cases, page, strict=True):
-        assert figure.status == ""
-        names = [layer["name"] for layer in figure.current_scene["layers"]]
-        assert len(names) == len(set(names)), names  # a layer hidden by its namesake
-        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params, memory)
-        assert set(drawn["layers"]) == set(kernel["layers"])
-        for layer, arrays in kernel["layers"].items():
-            for key, array in arrays.items():
-                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (
-                    name, layer, key, figure.params,
-                )  # fmt: skip
-        for readout, value in kernel["readouts"].items():
-            if isinstance(value, np.ndarray):
-                assert close(drawn["readouts"][readout], value.reshape(-1, value.shape[-1]))
+    page = assert_page_draws_the_kernels(cases)
+    assert [f.status for f in [f for f, _ in cases]] == [""] * len(cases)
     if name == "trilemma":  # Catmull-Rom and the B-spline move locally, the natural one not
         moved = [d["changed"] for d in page]
         assert max(len(m["c1"]) for m in moved) >= 5

@@ -12,30 +12,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from live_helpers import page_evaluate
+from live_helpers import assert_page_draws_the_kernels, close, random_points
 
 import splinelab as sl
 from splinelab import plotting
 from splinelab.geometry import one_sided_derivatives
 from splinelab.widgets import lessons_cardinal as lc
 from splinelab.widgets.lessons_hermite import explore_hermite, hermite
-from splinelab.widgets.live import curve_map, evaluate_scene, linear_map
+from splinelab.widgets.live import curve_map, linear_map
 from splinelab.widgets.live._scene import coefficients
-
-RNG = np.random.default_rng(20261223)
-
-
-def random_points(n: int, rng=RNG) -> np.ndarray:
-    # a wandering polygon: distinct, mostly left to right, like a student's points
-    steps = np.column_stack([rng.uniform(0.3, 1.5, n), rng.normal(0, 1.0, n)])
-    return np.cumsum(steps, axis=0) * rng.choice([1e-3, 1.0, 50.0])
-
-
-def close(a, b, rtol=1e-12) -> bool:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    scale = max(1e-300, float(np.abs(a).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
-    return a.shape == b.shape and bool(np.abs(a - b).max(initial=0.0) <= rtol * scale)
-
 
 FACTORIES = {
     "hermite": lambda p, rng: explore_hermite(p[:4], t=float(rng.uniform(0, 1)), comb=True),
@@ -79,21 +64,7 @@ def states(name: str, count: int = 24):
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 def test_the_page_draws_what_the_kernel_computes(name):
     cases = states(name)
-    page = page_evaluate([(f.current_scene, f.points, f.params, memory) for f, memory in cases])
-    for (figure, memory), drawn in zip(cases, page):
-        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params, memory)
-        assert close(drawn["points"], figure.points)  # a constraint keeps the kernel's points
-        assert set(drawn["layers"]) == set(kernel["layers"])
-        for layer, arrays in kernel["layers"].items():
-            for key, array in arrays.items():
-                assert close(drawn["layers"][layer][key], array.reshape(-1, array.shape[-1])), (
-                    name, layer, key, figure.params,
-                )  # fmt: skip
-        for readout, value in kernel["readouts"].items():
-            if isinstance(value, np.ndarray):
-                assert close(
-                    drawn["readouts"][readout], value.reshape(drawn["readouts"][readout].shape)
-                )
+    page = assert_page_draws_the_kernels(cases)
     if name == "local":  # the drags reached segments that changed and ones that did not
         changed = [len(d["changed"]["c"]) for d in page]
         assert max(changed) >= 3

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from live_helpers import page_evaluate
+from live_helpers import assert_page_draws_the_kernels, close, random_points
 
 import splinelab as sl
 from splinelab.plotting import COLORS, PALETTE
@@ -19,17 +19,6 @@ from splinelab.widgets import lessons_linear as ll
 from splinelab.widgets.live import evaluate_scene
 
 UNEVEN = np.array([[0, 0], [0.5, 1], [3, 2], [4, 0.5], [7, 1]], float)
-
-
-def random_points(n: int, rng) -> np.ndarray:
-    steps = np.column_stack([rng.uniform(0.3, 1.5, n), rng.normal(0, 1.0, n)])
-    return np.cumsum(steps, axis=0) * rng.choice([1e-3, 1.0, 50.0])
-
-
-def close(a, b, rtol=1e-12) -> bool:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    scale = max(1e-300, float(np.abs(a).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
-    return a.shape == b.shape and bool(np.abs(a - b).max(initial=0.0) <= rtol * scale)
 
 
 FACTORIES = {
@@ -53,18 +42,7 @@ def states(name: str, count: int = 24) -> list:
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 def test_the_page_draws_what_the_kernel_computes(name):
     figures = states(name)
-    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
-    for figure, drawn in zip(figures, page, strict=True):
-        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params)
-        assert set(drawn["layers"]) == set(kernel["layers"])
-        for layer, arrays in kernel["layers"].items():
-            for key, array in arrays.items():
-                assert close(drawn["layers"][layer][key], array.reshape(-1, array.shape[-1])), (
-                    name, layer, key, figure.params,
-                )  # fmt: skip
-        for readout, value in kernel["readouts"].items():
-            shape = drawn["readouts"][readout].shape
-            assert close(drawn["readouts"][readout], value.reshape(shape))
+    assert_page_draws_the_kernels([(f, None) for f in figures])
 
 
 # ====================================================================== lerp

@@ -11,25 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from live_helpers import page_evaluate
+from live_helpers import assert_page_draws_the_kernels, close, page_evaluate, random_points
 
 import splinelab as sl
 from splinelab.widgets import lessons_polynomial as lp
-from splinelab.widgets.live import evaluate_scene
 from splinelab.widgets.live._scene import _Context, _evaluate, encode
 
 T = np.linspace(0.0, 1.0, 257)
-
-
-def random_points(n: int, rng) -> np.ndarray:
-    steps = np.column_stack([rng.uniform(0.3, 1.5, n), rng.normal(0, 1.0, n)])
-    return np.cumsum(steps, axis=0) * rng.choice([1e-3, 1.0, 50.0])
-
-
-def close(a, b, rtol=1e-12) -> bool:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    scale = max(1e-300, float(np.abs(a).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
-    return a.shape == b.shape and bool(np.abs(a - b).max(initial=0.0) <= rtol * scale)
 
 
 def monomials(coefficients, t) -> np.ndarray:
@@ -70,19 +58,7 @@ def states(name: str, count: int = 16):
 @pytest.mark.parametrize("name", sorted(FACTORIES))
 def test_the_page_draws_what_the_kernel_computes(name):
     figures = states(name, 6 if name == "runge" else 16)
-    page = page_evaluate([(f.current_scene, f.points, f.params, None) for f in figures])
-    for figure, drawn in zip(figures, page, strict=True):
-        kernel = evaluate_scene(figure.current_scene, figure.points, figure.params)
-        assert close(drawn["points"], figure.points)
-        assert set(drawn["layers"]) == set(kernel["layers"])
-        for layer, arrays in kernel["layers"].items():
-            for key, array in arrays.items():
-                assert close(drawn["layers"][layer][key], array.reshape(-1, 2)), (
-                    name, layer, key, figure.params,
-                )  # fmt: skip
-        for readout, value in kernel["readouts"].items():
-            if isinstance(value, np.ndarray):
-                assert close(drawn["readouts"][readout], value.reshape(-1, 2)), readout
+    assert_page_draws_the_kernels([(f, None) for f in figures])
 
 
 def test_the_columns_operation_makes_graphs_in_both_interpreters():
