@@ -110,15 +110,24 @@ def curve_map(
     parameters in ``linear`` (name → a value to check linearity at) become one term each.
     Each segment keeps only the points it depends on (local support).
     """
-    linear = linear or {}
+    return _segment_map(_terms(_coefficient_map(make, n), linear or {}), n, extra)
+
+
+def _coefficient_map(make: Callable[..., Any], n: int) -> Callable[..., np.ndarray]:
+    """``values ↦`` the coefficients of ``make``'s curve on the identity: ``(deg+1, S, n)``
+    (one polynomial, ``(deg+1, n)``, is a curve of one segment)."""
     eye = np.eye(n)
 
     def coefficient_map(**values):
         coefficients = np.asarray(make(eye, **values).coefficients, dtype=float)
-        # (deg+1, S, n); one polynomial, (deg+1, n), is a curve of one segment
         return coefficients[:, None, :] if coefficients.ndim == 2 else coefficients
 
-    terms = _terms(coefficient_map, linear)
+    return coefficient_map
+
+
+def _segment_map(terms: list, n: int, extra: dict) -> dict:
+    """A curve of the scene from its terms ``(matrix (deg+1, S, n), powers)``: each segment
+    keeps only the points it depends on (local support)."""
     degree = terms[0][0].shape[0] - 1
     segments = terms[0][0].shape[1]
     used = np.zeros((segments, n), dtype=bool)
@@ -193,36 +202,7 @@ def _multilinear_terms(make: Callable[..., np.ndarray], names) -> list:
 def multilinear_curve_map(make: Callable[..., Any], n: int, names, **extra) -> dict:
     """:func:`curve_map` for a curve linear in each page parameter of ``names``, with
     their products (one term per subset of ``names``)."""
-    eye = np.eye(n)
-
-    def coefficient_map(**values):
-        coefficients = np.asarray(make(eye, **values).coefficients, dtype=float)
-        return coefficients[:, None, :] if coefficients.ndim == 2 else coefficients
-
-    terms = _multilinear_terms(coefficient_map, names)
-    degree, segments = terms[0][0].shape[0] - 1, terms[0][0].shape[1]
-    used = np.zeros((segments, n), dtype=bool)
-    for matrix, _ in terms:
-        used |= np.abs(matrix).max(axis=0) > 0.0
-    width = max(1, int(used.sum(axis=1).max()))
-    idx = np.zeros((segments, width), dtype=int)
-    blocks = [np.zeros((segments, degree + 1, width)) for _ in terms]
-    for s in range(segments):
-        columns = np.flatnonzero(used[s])
-        idx[s, : columns.size] = columns
-        for block, (matrix, _) in zip(blocks, terms, strict=True):
-            block[s, :, : columns.size] = matrix[:, s, columns]
-    return {
-        "S": int(segments),
-        "deg": int(degree),
-        "w": width,
-        "idx": idx.ravel().tolist(),
-        "terms": [
-            {"m": encode(block.reshape(segments * (degree + 1), width)), "p": powers}
-            for block, (_, powers) in zip(blocks, terms, strict=True)
-        ],
-        **extra,
-    }
+    return _segment_map(_multilinear_terms(_coefficient_map(make, n), names), n, extra)
 
 
 def multilinear_map(make: Callable[..., Any], n: int, names) -> dict:
