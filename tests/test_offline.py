@@ -89,7 +89,7 @@ def test_the_runner_notices_a_network_that_answers(monkeypatch):
 
 @pytest.mark.browser
 def test_jupyterlab_runs_a_lesson_without_asking_the_network(lab, browser):
-    # The browser side of the classroom: JupyterLab, the widgets and ipympl come from the
+    # The browser side of the classroom: JupyterLab, the widgets and anywidget come from the
     # local server; every request to another host is recorded and refused.
     from browser_helpers import keep_failure, open_in_lab, run_all
 
@@ -117,7 +117,14 @@ def test_jupyterlab_runs_a_lesson_without_asking_the_network(lab, browser):
         except Exception:
             keep_failure(page, lab.folder, "offline-lab-failure")
             raise
-        drawn = page.locator(".splinelab-explorer .jupyter-matplotlib-figure").count()
+        # every figure drew its canvases, with ink on them (drawn in the page from what
+        # the local kernel sent)
+        drawn = page.evaluate(
+            """() => [...document.querySelectorAll('.splinelab-live')].filter((f) =>
+                [...f.querySelectorAll('canvas')].some((c) => c.width > 0 && c.getContext('2d')
+                    .getImageData(0, 0, c.width, c.height).data.some((v, i) => i % 4 === 3 && v))
+            ).length"""
+        )
         formulas = page.locator("mjx-container").count()
     finally:
         context.close()

@@ -62,7 +62,10 @@ def test_one_lesson_runs_alone_on_several_workers(tmp_path):
         **{name: str(tmp_path / name) for name in ("JUPYTER_CONFIG_DIR", "IPYTHONDIR")},
         "MPLCONFIGDIR": str(tmp_path / "mpl"),
     }
-    environment.pop("COV_CORE_SOURCE", None)  # not a part of this run's coverage
+    # not a part of this run's coverage: the run below keeps its data apart (it would erase
+    # this run's data files where they are)
+    environment.pop("COV_CORE_SOURCE", None)
+    environment["COVERAGE_FILE"] = str(tmp_path / "coverage")
     result = subprocess.run(
         [sys.executable, "-m", "pytest", str(lesson.relative_to(ROOT)), "-n", "2",
          "-p", "no:cacheprovider", "-q"],

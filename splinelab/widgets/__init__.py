@@ -1,8 +1,10 @@
-"""Interactive explorers: live figures with sliders and control points you drag.
+"""Interactive figures: live figures with sliders and control points you drag.
 
-The interactive layer: it wires :mod:`splinelab.plotting` to ipywidgets controls and owns
-all event handling. Use ``%matplotlib widget`` (ipympl) to drag points; under any other
-backend the explorers still work with their sliders and re-rendered images.
+The interactive layer, which owns all event handling. The lessons' figures are live
+figures (:mod:`splinelab.widgets.live`): drawn in the page from matrices the core
+computes, with their state in the kernel. The generic explorers of the curve families
+are drawn in the kernel (``%matplotlib widget``, ipympl, to drag their points; under any
+other backend they still work with their sliders and re-rendered images).
 
 Laid out like ``splinelab.exercises``, infrastructure apart from the lessons:
 
@@ -12,10 +14,12 @@ Laid out like ``splinelab.exercises``, infrastructure apart from the lessons:
     the canvas that owns frames and blitting, and everything specific to ipympl;
 ``_layout``
     fitting the page (the output area's width, the projector style, when to lay out);
-``_controls``, ``_labels``, ``_html``, ``_lessons_base``
-    controls as controls, labels that never overlap, readout names, shared drawing pieces;
+``_controls``, ``_html``, ``_lessons_base``
+    controls as controls, readout names, shared drawing pieces;
 ``explorers``
-    the generic explorer of each curve family (lessons 01, 02);
+    the generic explorer of each curve family (drawn in the kernel);
+``live``
+    live figures, drawn in the page: every lesson's figures are built on it;
 ``lessons_intro``, ``lessons_linear``, ``lessons_polynomial``, ``lessons_bezier``,
 ``lessons_cardinal``, ``lessons_applications``, ``lessons_c2``
     the figures of lessons 00 to 06, one module each; none imports another lesson's
