@@ -18,8 +18,9 @@ shared machine hits both alike. Read the ratios rather than the milliseconds.
   browser) while a frame is already asked for;
 * ``widget: frame on request``: the frame the browser then asks for (and its PNG).
 
-Lesson 06's figures, each against one full draw of its own figure in the same run
-(skipped in a tree that does not have them, e.g. an older ``--before``):
+Lesson 06's kernel-drawn figures, each against one full draw of its own figure in the
+same run (skipped in a tree that does not have them: an older ``--before``, or a tree
+where they are drawn in the page, which ``bench_live.py --every-lesson`` measures):
 
 * ``06 de Boor: slider t``: ``explore_de_boor().set(t=...)``, the cascade, its labels
   and the lit span;
@@ -168,7 +169,12 @@ def _lesson06_variants(repeat: int) -> dict:
         from splinelab.widgets import explore_de_boor, explore_trilemma
     except ImportError:
         return {}
+    from splinelab.widgets import Explorer
+
     ts = np.linspace(0.05, 0.95, repeat)
+    slider = explore_de_boor()
+    if not isinstance(slider, Explorer):  # drawn in the page: bench_live.py measures them
+        return {}
     slider = explore_de_boor(mode="agg")
     trilemma = explore_trilemma(mode="agg")
     ax = trilemma.figure.axes[1]  # a drag in the second panel: all three follow
