@@ -332,3 +332,21 @@ def test_a_constraint_ticked_in_the_page_moves_the_pages_points():
     assert "constraint" in figure.widget.scene
     readouts = dict(figure.widget.kernel_readouts)
     assert readouts["C² at"] == "P₂, P₃, P₄"  # every inner join but the two at the ends
+
+
+def test_the_readme_example_of_a_new_figure_runs_and_the_page_draws_it():
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    section = text.split("### Live figures: drawn in the page", 1)[1]
+    code = section.split("```python\n", 1)[1].split("```", 1)[0]
+    names: dict = {}
+    exec(compile(code, "README.md", "exec"), names)
+    figure = names["figure"]
+    figure.set(t=1.25)  # beyond b: extrapolation
+    assert close(figure.all_readouts["c(t)"], [[5.0, 2.5]])
+    figure.move_point(1, (5.0, 1.0))
+    assert close(figure.all_readouts["c(t)"], [[6.25, 1.25]])
+    assert figure.all_readouts["|b - a|"] == pytest.approx(np.hypot(5.0, 1.0))
+    assert figure.status == ""
+    assert_page_draws_the_kernels([(figure, None)])

@@ -758,21 +758,3 @@ def test_a_drag_past_the_canvas_follows_the_pointer_and_refits_once_at_the_relea
     assert y0 <= low[1]
     assert high[1] <= y1
     assert explorer.status == ""
-
-
-def test_the_readme_example_of_a_new_explorer_runs_and_follows_its_slider_and_points():
-    from pathlib import Path
-
-    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    section = text.split("### The widgets, and how to write a new explorer", 1)[1]
-    code = section.split("```python\n", 1)[1].split("```", 1)[0]
-    code = code.replace("]])  # show it", "]], mode='agg')  # show it")
-    names: dict = {}
-    exec(compile(code, "README.md", "exec"), names)
-    explorer = names["explorer"]
-    explorer.set(t=1.25)  # beyond b: extrapolation
-    np.testing.assert_allclose(explorer.readouts["c"], [5.0, 2.5])
-    explorer.move_point(1, (5.0, 1.0))
-    np.testing.assert_allclose(explorer.readouts["c"], [6.25, 1.25])
-    assert explorer.status == ""
-    assert explorer.blits + explorer.draws >= 2
