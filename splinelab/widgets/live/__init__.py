@@ -21,6 +21,7 @@ from ._scene import (
     arrows,
     bars,
     const,
+    curve_layer,
     curve_map,
     evaluate_scene,
     fill,
@@ -30,6 +31,8 @@ from ._scene import (
     markers,
     multilinear_curve_map,
     multilinear_map,
+    per_segment,
+    polygon_layer,
 )
 
 __all__ = [
@@ -42,6 +45,9 @@ __all__ = [
     "arrows",
     "labels",
     "bars",
+    "curve_layer",
+    "polygon_layer",
+    "per_segment",
     "fill",
     "linear_map",
     "const",
