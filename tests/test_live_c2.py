@@ -18,7 +18,7 @@ from live_helpers import assert_page_draws_the_kernels, close, random_points
 import splinelab as sl
 from splinelab import plotting
 from splinelab.widgets import lessons_c2 as c2
-from splinelab.widgets.live import multilinear_map, per_segment
+from splinelab.widgets.live import multilinear_map
 from splinelab.widgets.live._scene import label_texts
 
 
@@ -272,7 +272,7 @@ def test_knot_multiplicity_draws_the_core_b_spline(ends, m):
     low, high = spline.domain
     oracle = scipy.interpolate.BSpline(knots, p, 3)
     samples = figure.layer("curve")
-    grid = spline.sample_parameters(per_segment(spline.n_segments))
+    grid = spline.sample_parameters(c2._per_segment(spline.n_segments))
     assert close(samples, oracle(low + grid * (high - low)), rtol=1e-10)
     distinct = np.unique(knots[3:9])
     assert close(figure.layer("knots"), spline((distinct - low) / (high - low)))

@@ -37,14 +37,11 @@ from ._html import readout_name_html
 from .live import (
     Button,
     LiveFigure,
-    curve_layer,
     curve_map,
     format_readout,
     linear_map,
     multilinear_curve_map,
     multilinear_map,
-    per_segment,
-    polygon_layer,
 )
 from .live import const as _const
 
@@ -126,6 +123,8 @@ def chord_tangents(points) -> np.ndarray:
 
 
 C = COLORS
+#: Samples of a whole curve (shared by its segments).
+LIVE_SAMPLES = 256
 #: The colours of the levels of a cascade (as lesson 03's de Casteljau figure).
 LEVEL_COLORS = COLORS["levels"]
 
@@ -136,6 +135,27 @@ def _subscript(i: int) -> str:
 
 def _superscript(i: int) -> str:
     return str(i).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹"))
+
+
+def _per_segment(segments: int) -> int:
+    return max(1, -(-LIVE_SAMPLES // segments))
+
+
+def _points_layer(closed: bool = False, panel: int = 0) -> dict:
+    return {
+        "name": f"polygon {panel}", "kind": "line", "at": {"op": "points"}, "panel": panel,
+        "color": C["polygon"], "width": 1.2, "dash": [5, 4], "closed": closed, "z": 1,
+    }  # fmt: skip
+
+
+def _curve_layer(curve: str, segments: int, panel: int = 0, **style) -> dict:
+    layer = {
+        "name": f"curve {curve}", "kind": "line", "panel": panel, "color": C["curve"],
+        "width": 2.5, "z": 3,
+        "at": {"op": "sample", "curve": curve, "per": _per_segment(segments)},
+    }  # fmt: skip
+    layer.update(style)
+    return layer
 
 
 def _rounded(value, scale: float) -> np.ndarray:
@@ -198,7 +218,7 @@ class TrilemmaExplorer(LiveFigure):
             key = f"c{i}"
             curves[key] = curve_map(make, n)
             S = curves[key]["S"]
-            per = per_segment(S)
+            per = _per_segment(S)
             panels.append({"title": f"{name}: {properties}", "aria": name})
             layers += [
                 _comb_layer(key, i),
@@ -214,10 +234,10 @@ class TrilemmaExplorer(LiveFigure):
                     "extent": False,
                     "at": {"op": "changed", "curve": key, "per": per, "rtol": 1e-12},
                 },
-                curve_layer(key, S, panel=i),
+                _curve_layer(key, S, panel=i),
             ]
             if i == 2:
-                layers.append(polygon_layer(panel=i))
+                layers.append(_points_layer(panel=i))
             readouts.append({"name": f"{name}: segments moved", "changed_of": key, "as": "count"})
         return {
             "panels": panels,
@@ -350,7 +370,7 @@ class SplineSystemExplorer(LiveFigure):
             "aspect": 0.62,
             "curves": {"c": curve},
             "layers": [
-                curve_layer("c", curve["S"]),
+                _curve_layer("c", curve["S"]),
                 {
                     "name": "tangents",
                     "kind": "arrows",
@@ -455,7 +475,7 @@ class EndConditionsExplorer(LiveFigure):
             curves[name] = curve_map(
                 lambda p, tangent, ends=ends: _end_curve(ends)(p, tangent), n, {"tangent": 0.7}
             )
-            layer = curve_layer(name, curves[name]["S"], color=color, when=name)
+            layer = _curve_layer(name, curves[name]["S"], color=color, when=name)
             if dashed:
                 layer["dash"] = [7, 4]
             layers.append(layer)
@@ -622,13 +642,13 @@ class DeBoorExplorer(LiveFigure):
                 }
                 for r in range(p + 1)
             ]
-            samples = {"op": "sample", "curve": "c", "per": per_segment(S)}
+            samples = {"op": "sample", "curve": "c", "per": _per_segment(S)}
         else:  # the kernel's t: every level a linear map of the points at that t
             t = params["t"]
             level_of = [
                 linear_map(lambda P, r=r: self._spline(P).de_boor(t)[r], n) for r in range(p + 1)
             ]
-            grid = self._spline(np.eye(n)).sample_parameters(per_segment(S))
+            grid = self._spline(np.eye(n)).sample_parameters(_per_segment(S))
             samples = linear_map(lambda P: self._spline(P)(grid), n)
             del curves["c"]
         # which span t is in: the names of the cascade's points change with it
@@ -653,7 +673,7 @@ class DeBoorExplorer(LiveFigure):
                 "alpha": 0.35,
                 "z": 1,
             },
-            polygon_layer(),
+            _points_layer(),
             {
                 "name": "curve c",
                 "kind": "line",
@@ -963,7 +983,7 @@ class KnotMultiplicityExplorer(LiveFigure):
         star = float(knots[(p + n) // 2])
         low, high = spline.domain
         t_star = (star - low) / (high - low)
-        grid = spline.sample_parameters(per_segment(spline.n_segments))
+        grid = spline.sample_parameters(_per_segment(spline.n_segments))
         distinct, counts = np.unique(knots[p : n + 1], return_counts=True)
         inside = np.clip((distinct - low) / (high - low), 0.0, 1.0)
         repeated = [i for i, c in enumerate(counts) if c > 1]
@@ -980,7 +1000,7 @@ class KnotMultiplicityExplorer(LiveFigure):
             "aspect": 0.55,
             "curves": {},
             "layers": [
-                polygon_layer(),
+                _points_layer(),
                 {
                     "name": "curve",
                     "kind": "line",
@@ -1098,7 +1118,7 @@ class BSplineBezierExplorer(LiveFigure):
         pieces = {"op": "pieces", "curve": "c", "per": 64}
         bezier = {"op": "bezier", "curve": "c"}
         layers = [
-            polygon_layer(),
+            _points_layer(),
             {
                 "name": "thirds",
                 "kind": "markers",
@@ -1268,7 +1288,7 @@ class KochanekBartelsExplorer(LiveFigure):
             "aspect": 0.5,
             "curves": {"c": curve},
             "layers": [
-                curve_layer("c", curve["S"]),
+                _curve_layer("c", curve["S"]),
                 {
                     "name": "outgoing",
                     "kind": "arrows",

@@ -20,7 +20,7 @@ from ..cardinal import ENDS, CardinalSpline, phantom_points
 from ..geometry import continuity, one_sided_derivatives
 from ..polynomial import polynomial_from_constraints, vandermonde
 from ._controls import Choice, Slider, Toggle
-from .live import Button, LiveFigure, curve_layer, curve_map, linear_map, per_segment, polygon_layer
+from .live import Button, LiveFigure, curve_map, linear_map
 
 __all__ = [
     "CatmullRomExplorer",
@@ -41,6 +41,8 @@ __all__ = [
 ]
 
 CATMULL_ROM_K = 0.5
+#: Samples of a whole curve (shared by its segments, every join among them).
+SAMPLES = 256
 C = plotting.COLORS
 
 
@@ -67,6 +69,27 @@ def _name_readout(name: str = "spline") -> dict:
 def _cardinal(ends: str = "control", closed: bool = False):
     """``make(points, k)`` for :func:`curve_map`: the lesson's cardinal spline."""
     return lambda points, k: CardinalSpline(points, k, ends, closed)
+
+
+def _per_segment(segments: int) -> int:
+    return max(1, -(-SAMPLES // segments))
+
+
+def _points_layer(closed: bool = False, panel: int = 0) -> dict:
+    return {
+        "name": f"polygon {panel}", "kind": "line", "at": {"op": "points"}, "panel": panel,
+        "color": C["polygon"], "width": 1.2, "dash": [5, 4], "closed": closed, "z": 1,
+    }  # fmt: skip
+
+
+def _curve_layer(curve: str = "c", segments: int = 1, panel: int = 0, **style) -> dict:
+    layer = {
+        "name": f"curve {curve}", "kind": "line", "panel": panel, "color": C["curve"],
+        "width": 2.5, "z": 3,
+        "at": {"op": "sample", "curve": curve, "per": _per_segment(segments)},
+    }  # fmt: skip
+    layer.update(style)
+    return layer
 
 
 def _weakest_join(curve) -> str:
@@ -161,8 +184,8 @@ class CatmullRomExplorer(LiveFigure):
                     "z": 0,
                     "at": {"op": "comb", "curve": "c", "count": 121, "part": "tips"},
                 },
-                polygon_layer(params["closed"]),
-                curve_layer("c", S),
+                _points_layer(params["closed"]),
+                _curve_layer("c", S),
                 {
                     "name": "tangents",
                     "kind": "arrows",
@@ -291,7 +314,7 @@ class SegmentExplorer(LiveFigure):
                     "dash": [2, 3],
                     "z": 1,
                 },
-                curve_layer("c", 1, width=4.5),
+                _curve_layer("c", 1, width=4.5),
                 {
                     "name": "steering",
                     "kind": "markers",
@@ -405,7 +428,7 @@ class LocalControlExplorer(LiveFigure):
         make = _cardinal(params["ends"])
         S = make(np.eye(n), 0.5).n_segments
         first = 1 if params["ends"] == "control" else 0  # segment s starts at P_(s + first)
-        per = per_segment(S)
+        per = _per_segment(S)
         return {
             "panels": [
                 {"title": "local control: the highlighted segments moved", "aria": "local control"}
@@ -424,8 +447,8 @@ class LocalControlExplorer(LiveFigure):
                     "extent": False,
                     "at": {"op": "changed", "curve": "c", "per": per, "rtol": 1e-12},
                 },
-                polygon_layer(),
-                curve_layer("c", S),
+                _points_layer(),
+                _curve_layer("c", S),
                 {
                     "name": "numbers",
                     "kind": "labels",
@@ -522,7 +545,7 @@ class BezierEquivalenceExplorer(LiveFigure):
                     "size": 4,
                     "z": 4,
                 },
-                curve_layer("c", S),
+                _curve_layer("c", S),
                 {
                     "name": "labels",
                     "kind": "labels",
@@ -591,8 +614,8 @@ class EndsExplorer(LiveFigure):
             make = _cardinal(ends, closed)
             S = make(np.eye(n), 0.5).n_segments
             curves[name] = curve_map(make, n, {"k": 0.5})
-            layers.append(polygon_layer(closed, panel=i))
-            layers.append(curve_layer(name, S, panel=i))
+            layers.append(_points_layer(closed, panel=i))
+            layers.append(_curve_layer(name, S, panel=i))
             if not closed:
                 layers.append({
                     "name": f"phantoms {i}", "kind": "markers", "hollow": True, "panel": i,
@@ -717,7 +740,7 @@ class SecondDerivativeExplorer(LiveFigure):
                 "c": curve_map(lambda p, k: CardinalSpline(p, k, "duplicate"), n, {"k": 0.5})
             },
             "layers": [
-                curve_layer("c", S),
+                _curve_layer("c", S),
                 {
                     "name": "before",
                     "kind": "arrows",

@@ -15,7 +15,7 @@ from ..geometry import continuity
 from ..linear import PiecewiseLinear, lerp
 from ..plotting import COLORS, PALETTE
 from ._controls import Slider
-from .live import LiveFigure, const, curve_map, linear_map, per_segment
+from .live import LiveFigure, const, curve_map, linear_map
 
 __all__ = [
     "LerpExplorer",
@@ -32,6 +32,8 @@ LERP_RANGE = (-0.5, 1.5)
 #: The weight of ``a`` is drawn in this colour, on the bar and on the part of the segment
 #: it measures (from ``c(t)`` to ``b``); the weight of ``b`` likewise.
 _WEIGHT_COLORS = {"a": PALETTE["sky_blue"], "b": PALETTE["bluish_green"]}
+#: Samples of the curve per segment at least (a polygon: its corners are its samples).
+SAMPLES = 256
 
 
 def _rows(expr: dict, start: int, count: int) -> dict:
@@ -186,6 +188,8 @@ def explore_lerp(a=(0.0, 0.0), b=(4.0, 2.0), t: float = 0.3, **options) -> LerpE
 
 
 # ====================================================================== the polygon
+def _per(segments: int) -> int:
+    return max(1, -(-SAMPLES // segments))
 
 
 def _segment_readout(n: int, t: float) -> str:
@@ -234,7 +238,7 @@ class PolygonExplorer(LiveFigure):
         t = _t_pair()
         layers = [
             {"name": "curve", "kind": "line", "color": COLORS["curve"], "width": 2.5, "z": 3,
-             "at": {"op": "sample", "curve": "c", "per": per_segment(S)}},
+             "at": {"op": "sample", "curve": "c", "per": _per(S)}},
             {"name": "velocity", "kind": "arrows", "from": at, "at": velocity, "scale": 1 / S,
              "color": COLORS["tangent"], "width": 2, "z": 4},
             {"name": "cursor", "kind": "markers", "at": at, "color": COLORS["cursor"],
@@ -333,7 +337,7 @@ class SpeedJumpExplorer(LiveFigure):
         middles = linear_map(lambda p: 0.5 * (p[:-1] + p[1:]), n)
         layers = [
             {"name": "curve", "kind": "line", "color": COLORS["curve"], "width": 2.5, "z": 3,
-             "at": {"op": "sample", "curve": "c", "per": per_segment(S)}},
+             "at": {"op": "sample", "curve": "c", "per": _per(S)}},
             {"name": "cursor", "kind": "markers", "at": at, "color": COLORS["cursor"],
              "edge": "#000", "size": 7, "z": 6, "extent": False},
             {"name": "speed labels", "kind": "labels", "color": COLORS["curve"],

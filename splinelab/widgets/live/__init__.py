@@ -21,7 +21,6 @@ from ._scene import (
     arrows,
     bars,
     const,
-    curve_layer,
     curve_map,
     evaluate_scene,
     fill,
@@ -31,8 +30,6 @@ from ._scene import (
     markers,
     multilinear_curve_map,
     multilinear_map,
-    per_segment,
-    polygon_layer,
 )
 
 __all__ = [
@@ -45,9 +42,6 @@ __all__ = [
     "arrows",
     "labels",
     "bars",
-    "curve_layer",
-    "polygon_layer",
-    "per_segment",
     "fill",
     "linear_map",
     "const",

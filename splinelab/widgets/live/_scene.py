@@ -54,8 +54,6 @@ from typing import Any
 
 import numpy as np
 
-from ...plotting import COLORS
-
 __all__ = [
     "line",
     "markers",
@@ -235,33 +233,6 @@ def markers(name: str, at: dict, **style) -> dict:
 def arrows(name: str, base: dict, vectors: dict, scale: float = 1.0, **style) -> dict:
     """A layer of arrows from the rows of ``base`` to ``base + scale * vectors``."""
     return {"name": name, "kind": "arrows", "from": base, "at": vectors, "scale": scale, **style}
-
-
-#: Samples of a drawn curve, all segments together: smooth on a projector, cheap to draw.
-SAMPLES = 256
-
-
-def per_segment(segments: int) -> int:
-    """Samples per segment, so that ``segments`` of them hold about :data:`SAMPLES`."""
-    return max(1, -(-SAMPLES // segments))
-
-
-def polygon_layer(closed: bool = False, panel: int = 0) -> dict:
-    """The control polygon through the points, dashed, in the lessons' colour."""
-    return line(
-        f"polygon {panel}", {"op": "points"}, panel=panel, color=COLORS["polygon"],
-        width=1.2, dash=[5, 4], closed=closed, z=1,
-    )  # fmt: skip
-
-
-def curve_layer(curve: str = "c", segments: int = 1, panel: int = 0, **style) -> dict:
-    """The scene's curve ``curve`` (of ``segments`` segments) sampled and drawn bold."""
-    at = {"op": "sample", "curve": curve, "per": per_segment(segments)}
-    return line(
-        f"curve {curve}",
-        at,
-        **{"panel": panel, "color": COLORS["curve"], "width": 2.5, "z": 3, **style},
-    )
 
 
 def labels(name: str, at: dict, text, **style) -> dict:
