@@ -48,7 +48,13 @@ def test_ruff_is_clean(command):
     if not Path(ruff).exists():
         pytest.skip("ruff is not installed (it is in the test extra)")
     result = subprocess.run(
-        [ruff, *command, "."], cwd=ROOT, capture_output=True, text=True, check=False
+        # no cache: a cached verdict of an unchanged file can outlive a change that matters
+        # to it (a new module at the root changes how its imports sort), as on a clean clone
+        [ruff, *command, "--no-cache", "."],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
     )
     assert result.returncode == 0, result.stdout + result.stderr
 
