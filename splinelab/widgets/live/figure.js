@@ -665,8 +665,18 @@ class Figure {
     const others = this.root.getBoundingClientRect().height - drawn;
     // the least a panel gets: on a slide the figure must fit; in the notebook, a panel too
     // flat to read is worse than a scroll
-    const least = this.root.closest(".jp-Deck") ? 160 : 240;
-    const room = Math.max(least * rows, visible - others - 56);
+    const deck = this.root.closest(".jp-Deck");
+    const least = deck ? 160 : 240;
+    let free = visible - 56;
+    if (deck) {
+      // on a slide the figure stays where the slide puts it: it fits from its own top to
+      // the bottom of what the slide shows (whatever sits above it in the cell, whatever
+      // fonts make of the readouts below it)
+      const seen = this.seenArea();
+      const top = Math.max(seen.top, this.root.getBoundingClientRect().top);
+      if (seen.bottom > top) free = Math.min(free, seen.bottom - top - 24);
+    }
+    const room = Math.max(least * rows, free - others);
     const h = Math.floor(Math.max(160, Math.min(w * (scene.aspect || 0.6), room / rows)));
     const ratio = window.devicePixelRatio || 1;
     const projector = this.model.get("look") === "projector";
@@ -705,12 +715,33 @@ class Figure {
   }
 
   scroller() {
-    const output = this.root.closest(".jp-OutputArea, .output_area");
-    for (let a = (output || this.root).parentElement; a !== null; a = a.parentElement) {
+    for (let a = this.outside(); a !== null; a = a.parentElement) {
       const style = getComputedStyle(a);
       if (["auto", "scroll"].includes(style.overflowY) && a.clientHeight > 0) return a;
     }
     return null;
+  }
+
+  outside() {
+    // the first element outside the figure's cell: the cell's own boxes (an output area
+    // that scrolls, as the slideshow makes it) are as tall as the figure, so they cannot
+    // say how much room it has
+    const cell = this.root.closest(".jp-Cell, .cell, .jp-OutputArea, .output_area");
+    return (cell || this.root).parentElement;
+  }
+
+  seenArea() {
+    // the window cut by every ancestor that clips the figure vertically (a slide, the
+    // notebook): where the figure can be seen
+    const area = { top: 0, bottom: window.innerHeight };
+    for (let a = this.outside(); a !== null; a = a.parentElement) {
+      if (a === document.body || a === document.documentElement) break;
+      if (getComputedStyle(a).overflowY === "visible") continue;
+      const b = a.getBoundingClientRect();
+      area.top = Math.max(area.top, b.top + a.clientTop);
+      area.bottom = Math.min(area.bottom, b.top + a.clientTop + a.clientHeight);
+    }
+    return area;
   }
 
   visibleHeight() {
