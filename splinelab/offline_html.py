@@ -4,11 +4,11 @@
 
 runs each lesson top to bottom in a fresh kernel, saves the widgets' state with it, and
 writes ``OUTPUT/<lesson>.html`` (default ``build/offline-html``) with an ``index.html``.
-The pages show every figure and every control as the lesson left them. The live figures
-(``splinelab.widgets.live``, anywidget widgets) carry their own code and state and keep
-recomputing in the page as points are dragged and sliders moved; the ipympl figures' sliders
-can be moved but nothing recomputes, since there is no kernel. The JavaScript the pages need
-(the widget renderer, anywidget's and ipympl's front ends, RequireJS and MathJax) is copied
+The pages show every figure and every control as the lesson left them. Every figure is a
+live figure (``splinelab.widgets.live``, an anywidget widget) that carries its own code and
+state and keeps recomputing in the page as points are dragged and sliders moved; a readout
+only Python can compute says it is from the saved state. The JavaScript the pages need
+(the widget renderer, anywidget's front end, RequireJS and MathJax) is copied
 beside them into ``_static/``, so the folder can be zipped, copied to a USB stick or put on
 any static web server, and opened with no network at all.
 
@@ -84,14 +84,6 @@ ASSETS = (
         ),
     ),
     Asset(
-        # ipympl's front end: ipympl 0.10 asks for jupyter-matplotlib ^0.12.
-        "jupyter-matplotlib",
-        "0.12.0",
-        "sha512-0t1KY7psLrHVjIYnHmfzA5GZ1H7mBrLwTwEuTntsJlTSISvXkAAILC6zCZXcnAYqVzffiOIynB/P0dAWinoTfw==",
-        "BSD-3-Clause",
-        (("dist/index.js", "jupyter-matplotlib"), ("LICENSE", "jupyter-matplotlib")),
-    ),
-    Asset(
         # anywidget's front end (an AMD module), for the live figures (splinelab.widgets.live):
         # the Python package asks for the same version (anywidget._version), and the figure's
         # own JavaScript travels in the saved widget state (_esm), loaded from a blob: URL.
@@ -114,11 +106,10 @@ ASSETS = (
 TEMPLATE = Path(__file__).with_name("_offline_html")
 LESSON = re.compile(r"^\d\d_[\w-]+\.ipynb$")
 BANNER = (
-    "Offline edition, with no Python kernel behind the page. Figures drawn in the page "
-    "(lesson 04's so far) recompute here as you drag their points, press keys or move their "
-    "sliders; only their readouts that need Python keep the saved state. The other "
-    "figures show the state the lesson left them in: to explore them, open the lesson in "
-    "JupyterLab or on Binder."
+    "Offline edition, with no Python kernel behind the page. Every figure recomputes here "
+    "as you drag its points, press keys or move its sliders; what only Python can compute "
+    "(some readouts and choices) keeps the saved state. To explore those too, open the "
+    "lesson in JupyterLab or on Binder."
 )
 
 

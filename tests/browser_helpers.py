@@ -396,8 +396,7 @@ def open_in_lab(page, lab: JupyterLab, path) -> None:
 RAN_ALL = """(n) => {
     const prompts = [...document.querySelectorAll('.jp-Notebook .jp-InputPrompt')];
     const drawn = [...document.querySelectorAll('.splinelab-explorer')]
-        .filter(e => e.querySelector(
-            '.jupyter-matplotlib-canvas-div canvas, .splinelab-live-canvas') !== null);
+        .filter(e => e.querySelector('.splinelab-live-canvas') !== null);
     return !prompts.some(p => p.innerText.includes('*')) && drawn.length >= n;
 }"""
 
@@ -474,11 +473,10 @@ def set_kernel(nb, kernel: str = "python3") -> None:
 #: The visible area of a box is the viewport cut by every ancestor that clips it (its
 #: overflow is not "visible"), following the containing blocks (an absolutely positioned
 #: box is clipped only by positioned ancestors). For each explorer: its canvas (the
-#: figure; ipympl's second canvas is for the zoom rectangle), its controls (ipywidgets and
-#: ipympl's toolbar), its readouts (the table and every cell), any element from the
-#: canvas up to the document that scrolls sideways or can, the smallest text of the
-#: controls and readouts, and the slide (the slideshow's panel, else the notebook's, as
-#: far as it is on screen).
+#: figure's panels), its controls (the figure's own and any ipywidgets beside it), its
+#: readouts (the table and every cell), any element from the canvas up to the document
+#: that scrolls sideways or can, the smallest text of the controls and readouts, and the
+#: slide (the slideshow's panel, else the notebook's, as far as it is on screen).
 MEASURE_EXPLORERS = """() => {
     const rect = (e) => {
         const b = e.getBoundingClientRect();
@@ -551,16 +549,12 @@ MEASURE_EXPLORERS = """() => {
     };
     const boxOf = (label, e) => ({what: label, ...rect(e), area: visibleArea(e)});
     const CONTROLS = '.widget-inline-hbox, .widget-button, .widget-toggle-buttons, '
-        + '.widget-play, .jupyter-matplotlib-toolbar, '
-        + '.splinelab-live-control, .splinelab-live-button';
+        + '.widget-play, .splinelab-live-control, .splinelab-live-button';
     return [...document.querySelectorAll('.splinelab-explorer')].map((root, index) => {
         if (!shown(root)) return null;
-        const canvas = root.querySelector('.jupyter-matplotlib-canvas-div canvas')
-            ?? root.querySelector('.splinelab-live-panels')  // a live figure's panels
+        const canvas = root.querySelector('.splinelab-live-panels')  // a live figure's panels
             ?? root.querySelector('canvas');
-        const controls = [...root.querySelectorAll(CONTROLS)].filter(shown)
-            .filter(e => e.closest('.jupyter-matplotlib-toolbar') === e
-                || e.closest('.jupyter-matplotlib-toolbar') === null);
+        const controls = [...root.querySelectorAll(CONTROLS)].filter(shown);
         const readouts = [...root.querySelectorAll('.splinelab-readouts')].filter(shown);
         const cells = readouts.flatMap(r => [...r.querySelectorAll('td, th')]).filter(shown);
         const cell = root.closest('.jp-Cell');
@@ -589,8 +583,7 @@ MEASURE_EXPLORERS = """() => {
                 ...scrollsSideways(canvas ?? root),
                 ...inside.map(overflow),
             ],
-            text: smallestText([...controls.filter(e =>
-                !e.classList.contains('jupyter-matplotlib-toolbar')), ...readouts]),
+            text: smallestText([...controls, ...readouts]),
             viewport: {width: innerWidth, height: innerHeight},
         };
     }).filter(e => e !== null);

@@ -34,21 +34,6 @@ settings.register_profile(
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "splinelab"))
 
 
-def _agg_after_importing_ipympl() -> None:
-    """Importing ipympl switches matplotlib to its backend: do it once, now, and go back to
-    Agg, so that no test finds the backend changed by whichever test happened to import
-    ipympl first on its worker."""
-    import contextlib
-
-    import matplotlib
-
-    with contextlib.suppress(ImportError):
-        import ipympl.backend_nbagg  # noqa: F401
-    matplotlib.use("agg")
-
-
-_agg_after_importing_ipympl()
-
 #: Coordinates of generated points: moderate magnitudes, so that tolerances relative to
 #: ``max |P|`` are meaningful (subnormal and tiny values are still generated).
 coordinate = st.floats(-10.0, 10.0, allow_nan=False, allow_infinity=False, width=64)
@@ -76,6 +61,33 @@ def affine_maps(draw, dimension: int):
     matrix = draw(arrays(np.float64, (dimension, dimension), elements=st.floats(-3.0, 3.0)))
     shift = draw(arrays(np.float64, (dimension,), elements=coordinate))
     return matrix, shift
+
+
+#: the kinds of degenerate point sets a figure must survive, and the scales of the extreme ones
+KINDS = ("random", "coincident", "collinear", "huge", "tiny")
+SCALES = {"huge": (1e40, 1e100, 1e149, 1e200, 1e300), "tiny": (1e-150, 1e-300, 1e-310)}
+
+
+@st.composite
+def point_sets(draw, minimum, maximum=7, kind=None):
+    """``n`` points in the plane, ``minimum <= n <= maximum``, of ``kind`` (one of
+    ``KINDS``, drawn if None)."""
+    n = draw(st.integers(minimum, maximum))
+    if kind is None:
+        kind = draw(st.sampled_from(KINDS))
+    unit = arrays(float, (n, 2), elements=st.floats(-1.0, 1.0, allow_nan=False))
+    if kind == "random":
+        return draw(arrays(float, (n, 2), elements=st.floats(-1e3, 1e3, allow_nan=False)))
+    if kind == "coincident":
+        point = draw(arrays(float, (2,), elements=st.floats(-10, 10, allow_nan=False)))
+        points = np.tile(point, (n, 1))
+        if draw(st.booleans()):  # all but one in the same place
+            points[draw(st.integers(0, n - 1))] += 1.0
+        return points
+    if kind == "collinear":
+        s = draw(arrays(float, (n, 1), elements=st.floats(-2.0, 2.0, allow_nan=False)))
+        return np.array([1.0, -2.0]) + s * np.array([3.0, 0.5])
+    return draw(unit) * draw(st.sampled_from(SCALES[kind]))
 
 
 def scale_of(*arrays_) -> float:

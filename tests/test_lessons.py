@@ -123,10 +123,17 @@ def test_every_explorer_cell_ignores_its_output_and_leaves_a_picture(lesson):
         assert "image/png" in kinds, f"no static picture for GitHub/nbviewer: {text(cell)}"
 
 
-def test_the_first_code_cell_turns_on_the_interactive_backend(lesson):
+def test_no_lesson_draws_a_figure_in_the_kernel(lesson):
+    """Every figure is drawn in the page: no ipympl backend, no matplotlib canvas widget."""
     _, nb = lesson
-    first = next(c for c in nb["cells"] if c["cell_type"] == "code")
-    assert text(first).startswith("%matplotlib widget")
+    for cell in nb["cells"]:
+        if cell["cell_type"] != "code":
+            continue
+        assert "%matplotlib" not in text(cell), text(cell)
+        assert "ipympl" not in text(cell), text(cell)
+    widgets = nb["metadata"].get("widgets", {}).get("application/vnd.jupyter.widget-state+json")
+    names = {m["model_module"] for m in (widgets or {}).get("state", {}).values()}
+    assert "jupyter-matplotlib" not in names, names
 
 
 def test_the_index_lists_every_lesson():

@@ -13,11 +13,11 @@ import re
 
 import numpy as np
 import pytest
+from conftest import point_sets
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from live_helpers import assert_page_draws_the_kernels, close
 from scipy.integrate import quad
-from test_widgets_properties import point_sets
 
 import splinelab as sl
 from splinelab.widgets import (

@@ -1,6 +1,6 @@
 """The figures added to lessons 00 and 02: the G² join, cond(A) past 1/ε, the
-vertical-only drag. Each is checked against the core or a closed form, after .set,
-.move_point and synthesized drags. (The figures drawn in the page: ``test_live_linear``
+vertical-only drag. Each is checked against the core or a closed form, after .set
+and .move_point. (The figures drawn in the page: ``test_live_linear``
 and ``test_live_intro``.)"""
 
 import numpy as np
@@ -10,27 +10,12 @@ from hypothesis import strategies as st
 
 import splinelab as sl
 from splinelab.bezier import match_curvature
-from splinelab.widgets import (
-    Explorer,
-    explore_runge,
-)
-from splinelab.widgets.explorers import UNRESOLVED_CONDITION, resolved_condition
+from splinelab.widgets import explore_runge
+from splinelab.widgets.lessons_polynomial import UNRESOLVED_CONDITION, resolved_condition
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.5]])
 SEVEN = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
 UNEVEN = np.array([[0, 0], [0.5, 1], [3, 2], [4, 0.5], [7, 1]], float)
-
-
-@pytest.fixture(autouse=True)
-def no_full_renders(monkeypatch):
-    """The artists' data is set by ``apply`` before any render: skip the renders here
-    (``test_every_new_figure_renders`` renders each figure in full)."""
-    monkeypatch.setattr(Explorer, "_request_frame", lambda self, **kw: None)
-    monkeypatch.setattr(Explorer, "_relayout", lambda self: None)
-
-
-def drawn(line):
-    return np.asarray(line.get_xydata(), dtype=float)
 
 
 def cross(a, b):

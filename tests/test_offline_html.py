@@ -103,16 +103,6 @@ def test_links_between_lessons_point_at_the_pages(edition):
             assert (page.parent / target).exists(), f"{page.name} links {target}"
 
 
-def test_the_pinned_canvas_front_end_is_the_one_ipympl_asks_for():
-    from ipympl._version import js_semver
-
-    (asset,) = [a for a in offline_html.ASSETS if a.name == "jupyter-matplotlib"]
-    major, minor, _ = asset.version.split(".")
-    assert js_semver.startswith("^")
-    wanted = js_semver[1:].split(".")
-    assert [major, minor] == wanted[:2], f"ipympl asks for {js_semver}, pinned {asset.version}"
-
-
 def test_the_pinned_live_figure_front_end_is_the_one_anywidget_asks_for():
     import anywidget
     from anywidget._version import _ANYWIDGET_SEMVER_VERSION as wanted
@@ -191,8 +181,7 @@ def test_no_lessons_is_a_clear_error(tmp_path):
 
 
 # ------------------------------------------------------------- in the browser, offline
-# The share of a figure's canvas pixels that are ink: ipympl's figures (the first canvas of
-# each; the second is for zooming) and the live figures (all their panels' canvases).
+# The share of a figure's canvas pixels that are ink (all its panels' canvases).
 INK = """(canvases) => {
     let ink = 0, area = 0;
     for (const c of canvases) {
@@ -206,16 +195,12 @@ INK = """(canvases) => {
 }"""
 FIGURES = f"""() => {{
     const ink = {INK};
-    const canvas = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div')]
-        .map(div => ink([div.querySelector('canvas')]));
-    const live = [...document.querySelectorAll('.splinelab-live')]
+    return [...document.querySelectorAll('.splinelab-live')]
         .map(figure => ink([...figure.querySelectorAll('canvas')]));
-    return canvas.concat(live);
 }}"""
-# Every figure there: ipympl's canvases, and live figures that drew a frame
+# Every figure there that drew a frame
 DRAWN = (
-    "document.querySelectorAll('.jupyter-matplotlib').length"
-    " + [...document.querySelectorAll('.splinelab-live')]"
+    "[...document.querySelectorAll('.splinelab-live')]"
     "     .filter(f => f.__splinelab && f.__splinelab.frames > 0 && f.querySelector('canvas'))"
     "     .length"
 )

@@ -3,11 +3,12 @@
 import matplotlib as mpl
 import numpy as np
 import pytest
-from explorer_helpers import POINTS5
 from matplotlib.figure import Figure
 
 import splinelab as sl
 from splinelab import plotting
+
+POINTS5 = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0]])
 
 
 @pytest.fixture
@@ -202,18 +203,18 @@ def test_derivative_panel_labels_high_orders(ax):
     assert drawing.lines[0].get_label() == "$x^{(4)}(t)$"
 
 
-def test_use_style_switches_the_explorers_made_afterwards():
-    from splinelab.widgets.explorers import explore_linear  # the kernel-drawn explorer
+def test_use_style_switches_the_figures_made_afterwards():
+    from splinelab.widgets import explore_linear  # a live figure: its look is the page's
 
     points = [[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]]
     try:
         plotting.use_style("notebook")
-        notebook = explore_linear(points, mode="agg").figure.axes[0].title.get_fontsize()
+        notebook = explore_linear(points)
         plotting.use_style("projector")
         assert plotting.current_style() == "projector"
-        projector = explore_linear(points, mode="agg").figure.axes[0].title.get_fontsize()
-        explicit = explore_linear(points, mode="agg", style="notebook")
+        projector = explore_linear(points)
+        explicit = explore_linear(points, style="notebook")
     finally:
         plotting.use_style("notebook")
-    assert projector > notebook
-    assert explicit.figure.axes[0].title.get_fontsize() == notebook
+    assert (notebook.widget.look, projector.widget.look) == ("notebook", "projector")
+    assert explicit.widget.look == "notebook"

@@ -21,9 +21,9 @@ def isolated(tmp_path, monkeypatch):
     return tmp_path
 
 
-def _run(backend: str, path):
+def _run(backend: str | None, path):
     cells = [
-        f"%matplotlib {backend}",
+        f"%matplotlib {backend}" if backend else "# the lessons' setup: no backend chosen",
         "import numpy as np\nfrom splinelab.widgets import explore_bezier\n"
         "explore_bezier(np.array([[0, 0], [1, 2], [3, 3], [4, 0]]), t=0.25)",
     ]
@@ -42,7 +42,7 @@ def _run(backend: str, path):
     return notebook
 
 
-@pytest.mark.parametrize("backend", ["widget", "inline"])
+@pytest.mark.parametrize("backend", [None, "inline"])
 def test_executed_notebook_keeps_a_png_and_html_shows_it(isolated, backend):
     notebook = _run(backend, isolated)
     outputs = notebook.cells[1].outputs

@@ -10,8 +10,8 @@ is made of exactly those cells, so there is no second copy to keep in step:
 - the check cell keeps the line the student runs in the lesson, so the student sees the
   same verdict, and becomes a locked, graded cell whose hidden test asserts that the same
   check passes (its message is the feedback); it is worth the exercise's points;
-- the lesson's setup cell (imports) comes first, locked, without ``%matplotlib widget``
-  and the widgets' import: the live figures stay in the lesson, so grading needs no
+- the lesson's setup cell (imports) comes first, locked, without the widgets' import
+  (and any ``%matplotlib`` line): the live figures stay in the lesson, so grading needs no
   widget front end (and each graded kernel starts faster).
 
 Cells that use the lesson's own curves after an exercise, the figures and the

@@ -1,44 +1,26 @@
 """Interactive figures: live figures with sliders and control points you drag.
 
-The interactive layer, which owns all event handling. The lessons' figures are live
-figures (:mod:`splinelab.widgets.live`): drawn in the page from matrices the core
-computes, with their state in the kernel. The generic explorers of the curve families
-are drawn in the kernel (``%matplotlib widget``, ipympl, to drag their points; under any
-other backend they still work with their sliders and re-rendered images).
+The interactive layer, which owns all event handling. Every lesson's figure is a live
+figure (:mod:`splinelab.widgets.live`): drawn in the page from matrices the core
+computes, with its state in the kernel; nothing is drawn in the kernel.
 
-Laid out like ``splinelab.exercises``, infrastructure apart from the lessons:
-
-``_explorer``
-    :class:`Explorer`, the base, with its public hooks, and :class:`Frame`;
-``_canvas``
-    the canvas that owns frames and blitting, and everything specific to ipympl;
-``_layout``
-    fitting the page (the output area's width, the projector style, when to lay out);
-``_controls``, ``_html``, ``_lessons_base``
-    controls as controls, readout names, shared drawing pieces;
-``explorers``
-    the generic explorer of each curve family (drawn in the kernel);
 ``live``
-    live figures, drawn in the page: every lesson's figures are built on it;
+    the base, :class:`~splinelab.widgets.live.LiveFigure`, and its layers: a new figure
+    is one class that declares its layers and what each is computed from;
+``_controls``, ``_html``, ``_lessons_base``
+    controls as controls, readout names, shared tools (distances to a sampled curve, a
+    matrix as a table);
 ``lessons_intro``, ``lessons_linear``, ``lessons_polynomial``, ``lessons_bezier``,
-``lessons_cardinal``, ``lessons_applications``, ``lessons_c2``
-    the figures of lessons 00 to 06, one module each; none imports another lesson's
-    private names.
+``lessons_cardinal``, ``lessons_applications``, ``lessons_c2``, ``lessons_hermite``
+    the figures of lessons 00 to 06 (and a Hermite segment), one module each; none
+    imports another lesson's private names.
 
 ``__all__`` holds what a lesson calls (the ``explore_*`` functions) and what a new
-explorer is built from (:class:`Explorer`, :class:`Frame` and the controls); the
-explorer classes are importable from here too.
+figure is built from (:class:`~splinelab.widgets.live.LiveFigure` and the controls);
+the figure classes are importable from here too.
 """
 
 from ._controls import Choice, Slider, Toggle
-from ._explorer import DRAG_NOTICE as DRAG_NOTICE
-from ._explorer import MODES as MODES
-from ._explorer import Explorer, Frame
-from ._explorer import format_value as format_value
-from .explorers import BezierExplorer as BezierExplorer
-from .explorers import CardinalExplorer as CardinalExplorer
-from .explorers import LinearExplorer as LinearExplorer
-from .explorers import PolynomialExplorer as PolynomialExplorer
 from .lessons_applications import CameraExplorer as CameraExplorer
 from .lessons_applications import JoinsExplorer as JoinsExplorer
 from .lessons_applications import ParametrizationExplorer as ParametrizationExplorer
@@ -131,11 +113,11 @@ from .lessons_polynomial import (
     explore_runge,
     explore_tangents,
 )
+from .live import LiveFigure as LiveFigure
 
 __all__ = [
     # the base and its controls
-    "Explorer",
-    "Frame",
+    "LiveFigure",
     "Slider",
     "Choice",
     "Toggle",

@@ -32,7 +32,6 @@ from ..plotting import COLORS, PALETTE, extent_of
 from ..polynomial import vandermonde
 from ..rational import RationalBezierCurve
 from ._controls import Choice, Slider, Toggle
-from ._explorer import format_value
 from ._html import readout_name_html
 from .live import (
     Button,
@@ -287,7 +286,7 @@ def cubic_spline(points, ends: str) -> CubicSpline:
 
 
 def _entry(x: float) -> str:
-    return format_value(float(x))
+    return format_readout(float(x))
 
 
 def system_html(system, ends: str) -> str:
@@ -320,7 +319,7 @@ def system_html(system, ends: str) -> str:
             f'<td style="{cell}">=</td>'
             f'<td style="{cell}" data-rhs="{i},0">{_entry(rhs[i, 0])}</td>'
             f'<td style="{cell}" data-rhs="{i},1">{_entry(rhs[i, 1])}</td>'
-            f'<td style="{cell}">{escape(format_value(m[i]))}</td></tr>'
+            f'<td style="{cell}">{escape(format_readout(m[i]))}</td></tr>'
         )
     kind = "cyclic tridiagonal (corners from the wrap-around)" if system.cyclic else "tridiagonal"
     rows = (

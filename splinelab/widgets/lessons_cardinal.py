@@ -132,8 +132,8 @@ class CatmullRomExplorer(LiveFigure):
 
     def needs(self, params):
         if params["closed"]:
-            return "a closed CardinalExplorer"
-        return f"CardinalExplorer with ends={params['ends']!r}"
+            return f"a closed {type(self).__name__}"
+        return f"{type(self).__name__} with ends={params['ends']!r}"
 
     def _control(self, parameter):
         spec = super()._control(parameter)

@@ -16,10 +16,7 @@ from ..geometry import arc_length, continuity, curvature, self_crossings
 from ..plotting import COLORS, PALETTE
 from ..polynomial import interpolate_polynomial
 from ._controls import Choice, Slider, Toggle
-from ._lessons_base import (
-    SAMPLES,
-    distance_to_polyline,
-)
+from ._lessons_base import distance_to_polyline
 from .live import LiveFigure, const, curve_map, evaluate_scene, linear_map
 
 __all__ = [
@@ -38,6 +35,9 @@ __all__ = [
     "FAMILIES",
     "CONTINUITY_MODES",
 ]
+
+#: Samples of every drawn curve: smooth on a projector, cheap to recompute.
+SAMPLES = 256
 
 #: The curve families :func:`explore_control` can compare.
 FAMILIES = ("polynomial", "cardinal", "bezier")

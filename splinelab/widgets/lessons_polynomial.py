@@ -28,7 +28,6 @@ from ..polynomial import (
 )
 from ._controls import Choice, Slider, Toggle
 from ._lessons_base import html_matrix
-from .explorers import UNRESOLVED_CONDITION, resolved_condition
 from .live import LiveFigure, curve_map, labels, line, linear_map, markers
 from .live import const as _const
 
@@ -57,6 +56,19 @@ PALETTE = plotting.PALETTE
 SAMPLES = 256
 _GRID = np.linspace(0.0, 1.0, SAMPLES + 1)
 _T_NAMES = ("0", "1/3", "2/3", "1")
+
+#: 1/ε: a condition number at or above it is beyond what a float resolves (every digit
+#: of the solution may be lost, and the computed number itself is rounding noise).
+UNRESOLVED_CONDITION = 1.0 / np.finfo(float).eps
+
+
+def resolved_condition(value: float):
+    """``cond(A)`` as a readout: the number, or "≥ 1/ε ≈ 4.5e15" where floats cannot tell."""
+    if not value < UNRESOLVED_CONDITION:  # also inf and nan
+        return f"≥ 1/ε ≈ {UNRESOLVED_CONDITION:.2g} (beyond what floating point resolves)"
+    return float(value)
+
+
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
 

@@ -1,5 +1,6 @@
 """Benchmark: the lessons' live figures in JupyterLab, against a bare ipympl figure.
 
+    python -m pip install -e ".[bench]"  # ipympl, for the bare baseline
     python tests/benchmarks/bench_live.py [--rounds 15] [--drag-seconds 5]
     python tests/benchmarks/bench_live.py --every-lesson [--rounds 15]
 
@@ -8,8 +9,6 @@ in one page, in one session:
 
 * ``live``: lesson 04's cardinal explorer as the lesson makes it, with its curvature comb
   on (the heaviest of the lesson's figures: curve, comb, tangents, handles, cursor);
-* ``kernel-drawn``: the same curve in the kernel-drawn explorer (``explorers.
-  CardinalExplorer``, ipympl), what lesson 04 showed before;
 * ``bare``: an ipympl figure of the same curve, a FloatSlider whose observer calls
   ``set_data`` and ``draw_idle``: the baseline.
 
@@ -44,28 +43,24 @@ from pathlib import Path
 TESTS = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(TESTS))
 sys.path.insert(0, str(TESTS / "benchmarks"))
-from bench_browser import PAGE_SCRIPT, front  # noqa: E402
 from browser_helpers import SHARED, TIMEOUT_MS, notebook, open_in_lab, wait_idle  # noqa: E402
+from page_timing import PAGE_SCRIPT, front  # noqa: E402
 
 POINTS = [[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1.5], [7, 0]]
 
 SETUP = (
     "%matplotlib widget\nimport os\nimport ipywidgets as w\nimport matplotlib.pyplot as plt\n"
     "import numpy as np\nimport splinelab as sl\nfrom splinelab import widgets as sw\n"
-    "from splinelab.widgets.explorers import CardinalExplorer\n"
     f"points = np.array({POINTS}, float)"
 )
 LIVE = (
     "live = sw.explore_cardinal(points, k=0.5, comb=True)\n"
     "live.widget.add_class('bench-live')\nlive"
 )
-KERNEL = (
-    "old = CardinalExplorer(points, k=0.5, comb=True)\nold.widget.add_class('bench-kernel')\nold"
-)
 BARE = """\
 u = np.linspace(0, 1, 256)
 with plt.ioff():
-    figure, axes = plt.subplots(figsize=old.figure.get_size_inches())
+    figure, axes = plt.subplots(figsize=(9, 5.4))  # as wide as a lesson's figure
 (line,) = axes.plot(*sl.CardinalSpline(points, k=0.5)(u).T)
 axes.plot(*points.T, "o")
 bare = w.FloatSlider(value=0.5, min=-0.5, max=1.5, step=0.05, description="bare k")
@@ -81,7 +76,7 @@ box = w.VBox([bare, figure.canvas])
 box.add_class("bench-bare")
 box"""
 
-SUBJECTS = {"live": ".bench-live", "kernel-drawn": ".bench-kernel", "bare": ".bench-bare"}
+SUBJECTS = {"live": ".bench-live", "bare": ".bench-bare"}
 
 _OVAL = (
     "angle = np.array([0, 0.4, 1.0, 1.3, 2.1, 2.6, 3.0, 3.5, 4.3, 4.6, 5.2, 5.8])\n"
@@ -234,10 +229,7 @@ def continuous_drag(page, kernel, selector: str, seconds: float) -> dict:
 def every_lesson(rounds: int) -> None:
     """The heaviest figure of every lesson beside the bare figure, round after round."""
     lab = SHARED.lab()
-    cells = [
-        SETUP,
-        "old = CardinalExplorer(points, k=0.5, comb=True)  # its size, for the bare figure",
-    ]
+    cells = [SETUP]
     for k, make in enumerate(LESSONS.values()):
         *before, last = make.split("\n")
         cells.append(
@@ -300,7 +292,7 @@ def main(argv=None) -> int:
         every_lesson(args.rounds)
         return 0
     lab = SHARED.lab()
-    path = notebook(lab.folder_for("bench-live") / "bench.ipynb", [SETUP, LIVE, KERNEL, BARE])
+    path = notebook(lab.folder_for("bench-live") / "bench.ipynb", [SETUP, LIVE, BARE])
     page = SHARED.browser().new_context(viewport={"width": 1400, "height": 1000}).new_page()
     try:
         open_in_lab(page, lab, path)
@@ -332,7 +324,7 @@ def main(argv=None) -> int:
         for what, values in times.items():
             median = statistics.median(values)
             print(f"{what:34} {median:10.1f} {median / baseline:13.3f}")
-        for name in ("live", "kernel-drawn"):
+        for name in ("live",):
             selector = SUBJECTS[name]
             page.evaluate("(s) => document.querySelector(s).scrollIntoView()", selector)
             drag = continuous_drag(page, kernel, selector, args.drag_seconds)
