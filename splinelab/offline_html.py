@@ -204,11 +204,21 @@ def _need_offline_extra() -> None:
         ) from None
 
 
+#: Run after a lesson for the offline edition (its widget state keeps what it sets).
+OFFLINE_CELL = (
+    "import splinelab.widgets.live as _splinelab_live\n"
+    "_splinelab_live.save_offline_variants()\n"
+    "del _splinelab_live"
+)
+
+
 def execute_lesson(path: Path | str, timeout: int = 600, widget_state: bool = False) -> Any:
     """Run a lesson top to bottom in a fresh kernel, in its own folder; the executed notebook.
 
     What "Restart kernel and run all" does, with the widgets' state saved into the
-    notebook's metadata when ``widget_state`` is true. An error in a cell raises nbclient's
+    notebook's metadata when ``widget_state`` is true (after the lesson, every live
+    figure saves its scenes at the other values of its discrete parameters:
+    :func:`splinelab.widgets.live.save_offline_variants`). An error in a cell raises nbclient's
     ``CellExecutionError``, naming the cell.
     """
     _need_offline_extra()
@@ -217,6 +227,11 @@ def execute_lesson(path: Path | str, timeout: int = 600, widget_state: bool = Fa
 
     path = Path(path)
     notebook = nbformat.read(path, as_version=4)
+    cells = list(notebook.cells)
+    if widget_state:
+        # once the lesson has run: every live figure saves its scenes at the other values
+        # of its discrete parameters, so that the page without a kernel can switch them
+        notebook.cells.append(nbformat.v4.new_code_cell(OFFLINE_CELL))
     client = NotebookClient(
         notebook,
         timeout=timeout,
@@ -225,6 +240,7 @@ def execute_lesson(path: Path | str, timeout: int = 600, widget_state: bool = Fa
         store_widget_state=widget_state,
     )
     client.execute()
+    notebook.cells = cells  # the lesson as it is, with the saved state of every widget
     return notebook
 
 

@@ -16,6 +16,7 @@ from live_helpers import assert_page_draws_the_kernels, close, random_points
 
 import splinelab as sl
 from splinelab import plotting
+from splinelab import widgets as sw
 from splinelab.geometry import one_sided_derivatives
 from splinelab.widgets import lessons_cardinal as lc
 from splinelab.widgets.lessons_hermite import explore_hermite, hermite
@@ -350,3 +351,65 @@ def test_the_readme_example_of_a_new_figure_runs_and_the_page_draws_it():
     assert figure.all_readouts["|b - a|"] == pytest.approx(np.hypot(5.0, 1.0))
     assert figure.status == ""
     assert_page_draws_the_kernels([(figure, None)])
+
+
+# ------------------------------------------------------------- saved for a page offline
+_P = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5]], float)
+_TRACK = np.array([[4, 0], [3, 2], [0, 3], [-3, 2], [-4, 0], [-2, -2], [2, -2.5]], float)
+#: a figure of every lesson with parameters the kernel computes, as the lessons make them
+WITH_KERNEL_CHOICES = {
+    "00 shape": lambda: sw.explore_shape(_TRACK),
+    "00 continuity": lambda: sw.explore_continuity(mode="G1"),
+    "02 point count": lambda: sw.explore_point_count(_TRACK[:5]),
+    "02 polynomial": lambda: sw.explore_polynomial(_TRACK[:5]),
+    "02 tangents": lambda: sw.explore_tangents(mode="hermite"),
+    "02 runge": lambda: sw.explore_runge(n=11),
+    "03 subdivision": lambda: sw.explore_subdivision(_P),
+    "03 hull": lambda: sw.explore_hull(_P),
+    "04 cardinal": lambda: lc.explore_cardinal(random_points(6, np.random.default_rng(3)), k=0.3),
+    "04 local control": lambda: sw.explore_local_control(_TRACK),
+    "04 second derivative": lambda: sw.explore_second_derivative(_TRACK),
+    "05 joins": lambda: sw.explore_joins(_TRACK),
+    "05 camera": lambda: sw.explore_camera(_TRACK),
+    "05 parametrization": lambda: sw.explore_parametrization(_TRACK[:4]),
+    "06 system": lambda: sw.explore_spline_system(),
+    "06 knot multiplicity": lambda: sw.explore_knot_multiplicity(),
+    "06 kochanek-bartels": lambda: sw.explore_kochanek_bartels(),
+    "06 rational arc": lambda: sw.explore_rational_arc(),
+}
+
+
+@pytest.mark.parametrize("make", WITH_KERNEL_CHOICES.values(), ids=WITH_KERNEL_CHOICES.keys())
+def test_each_saved_variant_is_the_state_the_kernel_would_take(make):
+    figure = make()
+    variants = figure.offline_variants()
+    assert variants, "nothing saved"
+    params, points = figure.params, figure.points
+    for variant in variants:
+        again = make()
+        again.set(**{variant["param"]: variant["value"]})
+        assert again.status == "", again.status
+        assert variant["params"] == again.params
+        assert variant["scene"] == again.current_scene
+        expected_points = variant["points"] if variant["points"] is not None else points
+        np.testing.assert_array_equal(np.array(expected_points), again.points)
+        kernel = again.widget.kernel_readouts
+        assert variant["readouts"] == kernel
+    assert (figure.params, figure.points.tolist()) == (params, points.tolist())  # untouched
+
+
+def test_saved_variants_keep_to_the_budget_and_leave_long_sliders_to_the_kernel():
+    arc = sw.explore_rational_arc()  # theta and the weight: hundreds of values each
+    saved = {v["param"] for v in arc.offline_variants()}
+    assert saved == {"weight_end"}, saved
+    figure = lc.explore_cardinal(random_points(6, np.random.default_rng(4)))
+    everything = figure.offline_variants()
+    assert {v["param"] for v in everything} == {"ends", "closed"}
+    # all of a parameter's values or none: a budget for the smaller one only
+    closed = [v for v in everything if v["param"] == "closed"]
+    import json
+
+    small = figure.offline_variants(budget=len(json.dumps(closed)))
+    assert [v["param"] for v in small] == ["closed"]
+    assert figure.offline_variants(budget=10) == []
+    assert figure.save_offline_variants() == len(everything) == len(figure.widget.variants)

@@ -21,9 +21,12 @@ import sys
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pytest
 
 from splinelab import offline_html
+from splinelab import widgets as sw
+from splinelab.widgets.live import _figure as live_figure
 
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
@@ -135,6 +138,29 @@ def test_live_figures_carry_their_code_in_the_saved_state_and_blob_urls_are_allo
         assert "blob:" in policy, policy
     assert (output / "_static" / "anywidget" / "index.js").is_file()
     assert "anywidget` 0.11.0 (MIT)" in (output / "_static" / "THIRD-PARTY.md").read_text()
+
+
+def test_live_figures_save_their_states_at_each_value_of_a_choice_small(edition):
+    """The scenes at the other values of the kernel's discrete parameters, at most 100 KB
+    of JSON per figure, each at the points it was computed from."""
+    output, *_ = edition
+    saved = {}
+    for lesson in LESSONS:
+        state = json.loads(_saved_state((output / lesson.with_suffix(".html").name).read_text()))
+        for model in state["state"].values():
+            if model["model_module"] != "anywidget":
+                continue
+            variants = model["state"].get("variants", [])
+            assert len(json.dumps(variants)) <= live_figure.OFFLINE_BUDGET, lesson.name
+            for variant in variants:
+                assert variant["value"] != model["state"]["params"][variant["param"]]
+                assert variant["params"][variant["param"]] == variant["value"]
+                assert variant["scene"]["layers"], lesson.name
+            saved.setdefault(lesson.stem, set()).update(v["param"] for v in variants)
+    # lesson 04's ends and closed, lesson 06's end conditions and knot multiplicity, ...
+    assert {"ends", "closed"} <= saved["04_cardinal"], saved
+    assert {"ends", "multiplicity"} <= saved["06_c2_splines"], saved
+    assert sum(map(len, saved.values())) >= 15, saved
 
 
 def _saved_state(text: str) -> str:
@@ -286,6 +312,21 @@ LIVE = """() => {
             selected: figure.selected, params: figure.params};
 }"""
 SAVED_STATE_NOTE = "from the saved state (no Python here)"
+# Set a control of the page's first live figure as a student would; what it drew then
+SET_CONTROL = """([name, value]) => {
+    const figure = document.querySelector('.splinelab-live').__splinelab;
+    const {input, c} = figure.inputs[name];
+    if (c.kind === 'toggle') input.checked = value; else input.value = value;
+    input.dispatchEvent(new Event('change'));
+    let hash = 0;
+    for (const canvas of figure.root.querySelectorAll('canvas')) {
+        const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+        for (let i = 0; i < data.length; i++) hash = (Math.imul(hash, 31) + data[i]) | 0;
+    }
+    return {params: figure.params, status: figure.statusBox.textContent, hash,
+            points: Array.from(figure.P.data),
+            curve: Array.from(figure.result.layers['curve c'].at.data)};
+}"""
 
 
 @pytest.mark.browser
@@ -364,6 +405,30 @@ def test_live_figures_recompute_in_the_page_with_the_network_blocked(browser, ed
         assert keyed["points"][2 * picked] > slid["points"][2 * picked], "→ did not move it"
         assert keyed["points"][2 * picked + 1] == pytest.approx(slid["points"][2 * picked + 1])
         assert keyed["hash"] != slid["hash"]
+
+        # a choice the kernel computes (the ends): the saved page holds the figure at each
+        # value, drawn at the points the student left, as the kernel draws it there
+        switched = page.evaluate(SET_CONTROL, ["ends", "reflect"])
+        assert switched["params"]["ends"] == "reflect"
+        assert switched["status"] == "", switched["status"]
+        assert switched["hash"] != keyed["hash"], "the figure did not change with its ends"
+        points = np.array(switched["points"]).reshape(-1, 2)
+        params = {k: v for k, v in switched["params"].items() if k != "comb"}
+        kernel = sw.explore_cardinal(points, **params)
+        np.testing.assert_allclose(
+            np.array(switched["curve"]).reshape(-1, 2),
+            kernel.layer("curve c"),
+            rtol=1e-12,
+            atol=1e-12 * np.abs(points).max(),
+        )
+        # two of the kernel's parameters away from the saved state: the page says so
+        closed = page.evaluate(SET_CONTROL, ["closed", True])
+        assert "needs Python" in closed["status"], closed["status"]
+        assert closed["params"]["closed"] is False, "the toggle shows what is not drawn"
+        assert closed["hash"] == switched["hash"], "a state the page cannot compute was drawn"
+        back = page.evaluate(SET_CONTROL, ["ends", "control"])
+        assert back["params"]["ends"] == "control"
+        assert back["status"] == ""
 
         # the readouts only Python computes say where their values come from
         note = figure.locator(".splinelab-live-note").first

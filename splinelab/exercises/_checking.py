@@ -142,6 +142,11 @@ def show(value, digits: int = 6) -> str:
         return f"{float(array):.{digits}g}"
     if array.size > 16:  # too long to read in a verdict
         return f"<array of shape {array.shape}>"
+    if digits <= 6:
+        # fixed point at this precision: what rounds to zero prints as 0, never as "-0."
+        # (whether a solver leaves -1e-17 or 0 there depends on the CPU's kernels)
+        with np.errstate(all="ignore"):
+            array = np.round(array, max(digits - 2, 4)) + 0.0
     text = np.array2string(
         array, precision=max(digits - 2, 4), suppress_small=digits <= 6, separator=", "
     )

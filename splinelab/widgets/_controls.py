@@ -1,24 +1,15 @@
-"""The lesson parameters an explorer offers, and the ipywidgets control of each."""
+"""The parameters a figure offers: each is drawn as a control in the page (a slider, a
+dropdown, a checkbox) and checked here when it is set."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import ipywidgets
 import numpy as np
 
 from .._validation import as_int, as_real
 
 __all__ = ["Slider", "Choice", "Toggle"]
-
-#: The longest description that fits the controls' fixed label column (80 px); a longer
-#: one gets the width it needs instead of an ellipsis ("view angl…").
-LABEL_COLUMN = 10
-
-
-def _description(label: str) -> dict:
-    style = {"description_width": "initial"} if len(label) > LABEL_COLUMN else {}
-    return {"description": label, "style": style}
 
 
 @dataclass(frozen=True)
@@ -39,19 +30,6 @@ class Slider:
             raise ValueError(f"{self.name} must lie in [{self.low}, {self.high}], got {value!r}")
         return value
 
-    def make_widget(self, value) -> ipywidgets.Widget:
-        kind = ipywidgets.IntSlider if self.integer else ipywidgets.FloatSlider
-        options = {} if self.integer else {"readout_format": ".2f"}
-        return kind(
-            value=value,
-            min=self.low,
-            max=self.high,
-            step=self.step,
-            continuous_update=True,
-            **_description(self.label or self.name),
-            **options,
-        )
-
 
 @dataclass(frozen=True)
 class Choice:
@@ -68,11 +46,6 @@ class Choice:
             raise ValueError(f"{self.name} must be one of {options}; got {value!r}")
         return value
 
-    def make_widget(self, value) -> ipywidgets.Widget:
-        return ipywidgets.Dropdown(
-            options=list(self.options), value=value, **_description(self.label or self.name)
-        )
-
 
 @dataclass(frozen=True)
 class Toggle:
@@ -86,6 +59,3 @@ class Toggle:
         if not isinstance(value, bool | np.bool_):
             raise TypeError(f"{self.name} must be True or False, got {value!r}")
         return bool(value)
-
-    def make_widget(self, value) -> ipywidgets.Widget:
-        return ipywidgets.Checkbox(value=value, description=self.label or self.name, indent=False)

@@ -294,7 +294,8 @@ class ShapeExplorer(LiveFigure):
         curve = catmull_rom(points, ends="duplicate", closed=closed)
         # the crossings of the polyline the page draws (a crossing at a sample is counted
         # by the same rounding as the page's)
-        samples = evaluate_scene(self.current_scene, points, params)["layers"]["curve"]["at"]
+        scene = self.scene_for(points, params)
+        samples = evaluate_scene(scene, points, params)["layers"]["curve"]["at"]
         return {
             "shape": "closed" if closed else "open",
             "self-intersections": int(self_crossings(samples, closed=closed).shape[0]),

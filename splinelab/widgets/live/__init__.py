@@ -16,7 +16,7 @@ A panel is drawn at equal scale unless it says ``"equal": False`` (a graph again
 data), ``"xlabel"`` and ``"ylabel"`` name its axes.
 """
 
-from ._figure import Button, LiveFigure, LiveView, format_readout
+from ._figure import Button, LiveFigure, LiveView, format_readout, save_offline_variants
 from ._scene import (
     arrows,
     bars,
@@ -49,4 +49,5 @@ __all__ = [
     "multilinear_map",
     "evaluate_scene",
     "format_readout",
+    "save_offline_variants",
 ]

@@ -39,8 +39,10 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import math
 import time
+import weakref
 from html import escape
 from pathlib import Path
 
@@ -93,6 +95,28 @@ class LiveView(anywidget.AnyWidget):
     look = traitlets.Unicode("notebook").tag(sync=True)
     #: What answering one state costs the kernel (ms): the page spaces its updates by it.
     cost = traitlets.Float(0.0).tag(sync=True)
+    #: For a page with no kernel (the offline edition): the scenes at the other values of
+    #: the parameters the kernel computes, one changed at a time from the saved state
+    #: (:meth:`LiveFigure.save_offline_variants`); empty in a notebook with its kernel.
+    variants = traitlets.List().tag(sync=True)
+
+
+#: Every live figure made in this kernel, while it lives: :func:`save_offline_variants`
+#: prepares them all for a page without a kernel.
+_FIGURES: weakref.WeakSet = weakref.WeakSet()
+
+#: At most this many bytes of JSON of saved variants per figure (its saved state stays small).
+OFFLINE_BUDGET = 100_000
+#: A slider with more values than this is not saved value by value (the kernel computes it).
+OFFLINE_MAX_VALUES = 12
+
+
+def save_offline_variants(budget: int = OFFLINE_BUDGET) -> int:
+    """Prepare every live figure of this kernel for a page with no kernel: each saves the
+    scenes at the other values of its discrete parameters (see
+    :meth:`LiveFigure.save_offline_variants`). The offline edition calls it after running
+    a lesson; returns how many variants were saved."""
+    return sum(figure.save_offline_variants(budget) for figure in list(_FIGURES))
 
 
 class Button:
@@ -204,6 +228,7 @@ class LiveFigure:
         self._publish(readouts=True)
         self.widget.observe(self._on_page, names="revision")
         self.widget.on_msg(self._on_message)
+        _FIGURES.add(self)
 
     # ----------------------------------------------------------------- hooks
     def scene(self, n: int, params: dict) -> dict:  # pragma: no cover - abstract
@@ -253,6 +278,12 @@ class LiveFigure:
     def current_scene(self) -> dict:
         """The scene the page draws now."""
         return self._scene_of(self._points.shape[0], self._params, self._points)
+
+    def scene_for(self, points, params: dict) -> dict:
+        """The scene the page draws at ``points`` and ``params`` (for a hook such as
+        :meth:`readouts`, which must depend on its arguments only, not on the state)."""
+        points = np.asarray(points, dtype=float)
+        return self._scene_of(points.shape[0], params, points)
 
     def layer(self, name: str, key: str = "at") -> np.ndarray:
         """The array layer ``name`` draws now (``key="from"``: an arrow layer's bases)."""
@@ -401,32 +432,106 @@ class LiveFigure:
             view.computed = view.revision
             view.epoch = view.epoch + 1
 
+    def _state_for(self, points: np.ndarray, params: dict) -> tuple:
+        """The state ``points`` and ``params`` lead to (after ``resolve``, the minimum,
+        the constraint) and its scene; raises if the figure cannot draw it."""
+        points, params = self.resolve(points, params)
+        minimum = self.minimum_points(params)
+        if points.shape[0] < minimum:
+            raise ValueError(
+                f"{self.needs(params)} needs at least {minimum} points, got {points.shape[0]}"
+            )
+        points = self._prepare(points, params)
+        scene = self._scene_of(points.shape[0], params, points)
+        values = evaluate_scene(scene, points, params)
+        for name, arrays in values["layers"].items():
+            for array in arrays.values():
+                if not np.isfinite(array).all():
+                    raise ValueError(
+                        f"the figure's {name} came out not finite; try other points or parameters"
+                    )
+        return points, dict(params), scene
+
     def _try_state(self, points: np.ndarray, params: dict) -> bool:
         """Accept ``points`` and ``params`` if the figure can draw them; else say why."""
         try:
-            points, params = self.resolve(points, params)
-            minimum = self.minimum_points(params)
-            if points.shape[0] < minimum:
-                raise ValueError(
-                    f"{self.needs(params)} needs at least {minimum} points, got {points.shape[0]}"
-                )
-            points = self._prepare(points, params)
-            scene = self._scene_of(points.shape[0], params, points)
-            values = evaluate_scene(scene, points, params)
-            for name, arrays in values["layers"].items():
-                for array in arrays.values():
-                    if not np.isfinite(array).all():
-                        raise ValueError(
-                            f"the figure's {name} came out not finite; try other points or "
-                            "parameters"
-                        )
+            points, params, _ = self._state_for(points, params)
         except (ValueError, TypeError, ArithmeticError) as exc:
             self._report(exc)
             return False
-        self._points, self._params = points, dict(params)
+        self._points, self._params = points, params
         self.error = None
         self._set_status("")
         return True
+
+    # ----------------------------------------------------------------- offline
+    def offline_values(self, parameter) -> tuple:
+        """The values of a parameter the kernel computes that a page without a kernel can
+        be given in advance: a choice's options, a toggle's two states, a slider's steps
+        (at most :data:`OFFLINE_MAX_VALUES`); none for a parameter the page computes."""
+        if parameter.name in self.page_parameters:
+            return ()
+        if isinstance(parameter, Choice):
+            return tuple(parameter.options)
+        if isinstance(parameter, Toggle):
+            return (False, True)
+        count = round((parameter.high - parameter.low) / parameter.step) + 1
+        if count > OFFLINE_MAX_VALUES:
+            return ()
+        values = [parameter.low + i * parameter.step for i in range(count)]
+        if parameter.integer:
+            return tuple(round(v) for v in values)
+        return tuple(float(round(v, 12)) for v in values)
+
+    def offline_variants(self, budget: int = OFFLINE_BUDGET) -> list[dict]:
+        """The states at the other values of each parameter the kernel computes, one
+        parameter changed at a time from the state now: for each, the parameter, its
+        value, the state's parameters, its points (where they change, or where the scene
+        depends on them), its scene and its kernel readouts. Parameters with the fewest
+        values first; a parameter's variants all or none, within ``budget`` bytes of JSON.
+        A value the figure cannot draw is left out (the page says it needs Python)."""
+        parameters = sorted(
+            (p for p in self.parameters if self.offline_values(p)),
+            key=lambda p: len(self.offline_values(p)),
+        )
+        saved: list[dict] = []
+        used = 0
+        for parameter in parameters:
+            batch = []
+            for value in self.offline_values(parameter):
+                if value == self._params[parameter.name]:
+                    continue
+                try:
+                    points, params, scene = self._state_for(
+                        self._points.copy(), {**self._params, parameter.name: value}
+                    )
+                    readouts = self.readouts(points, params)
+                except (ValueError, TypeError, ArithmeticError):
+                    continue
+                moved = points.shape != self._points.shape or not np.array_equal(
+                    points, self._points
+                )
+                batch.append({
+                    "param": parameter.name,
+                    "value": value,
+                    "params": _jsonable(params),
+                    "points": points.tolist() if moved or self.points_in_scene else None,
+                    "at_points": bool(self.points_in_scene),
+                    "scene": scene,
+                    "readouts": [[k, format_readout(v)] for k, v in readouts.items()],
+                })  # fmt: skip
+            size = len(json.dumps(batch))
+            if batch and used + size <= budget:
+                saved += batch
+                used += size
+        return saved
+
+    def save_offline_variants(self, budget: int = OFFLINE_BUDGET) -> int:
+        """Keep :meth:`offline_variants` in the figure's saved state, for a page with no
+        kernel (the offline edition); returns how many."""
+        variants = self.offline_variants(budget)
+        self.widget.variants = variants
+        return len(variants)
 
     def _report(self, exc: Exception) -> None:
         self.error = exc

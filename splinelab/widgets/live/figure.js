@@ -320,8 +320,10 @@ class Figure {
         this.scene = m.get("scene");
         this.views = [];
         const rebuilt = this.panels.length !== this.scene.panels.length;
-        if (rebuilt) this.buildPanels();
-        else {
+        if (rebuilt) {
+          this.buildPanels();
+          for (const panel of this.panels) this.listenPanel(panel);
+        } else {
           // the same panels with a new spec (a title, axis names or limits of this case)
           this.panels.forEach((panel, i) => (panel.spec = this.scene.panels[i]));
           this.renderLegend();
@@ -596,15 +598,73 @@ class Figure {
   }
 
   setParam(control, value) {
+    const before = this.params[control.name];
     this.params = { ...this.params, [control.name]: value };
     this.memory = null;
     if (control.page) {
       this.draw();
       this.changed();
+    } else if (this.offline) {
+      // no kernel: the state the saved page holds for this value, if it holds one
+      if (this.useVariant(control.name, value)) this.setStatus("");
+      else {
+        // the control goes back to what the figure shows
+        this.params = { ...this.params, [control.name]: before };
+        this.syncInputs();
+        this.setStatus(`${control.label || control.name} = ${value} needs Python: open the lesson in JupyterLab or on Binder to compute it.`);
+      }
     } else {
       this.setStatus("");
       this.changed({ immediate: true }); // new matrices come from the kernel
     }
+  }
+
+  useVariant(name, value) {
+    // the saved state (the kernel's last) with one of the kernel's parameters changed,
+    // from the variants it saved (splinelab.widgets.live.save_offline_variants): valid
+    // while every other parameter the kernel computes has its saved value, and, for a
+    // figure whose scene depends on where the points are, while they are where they were
+    const saved = this.model.get("params") || {};
+    const savedPoints = this.model.get("points") || [];
+    const variants = this.model.get("variants") || [];
+    const controls = this.model.get("controls") || [];
+    const same = (a, b) => (typeof a === "number" && typeof b === "number" ? Math.abs(a - b) < 1e-9 : a === b);
+    for (const c of controls) {
+      if (!c.name || c.page || c.name === name) continue;
+      if (c.name in saved && !same(this.params[c.name], saved[c.name])) return false;
+    }
+    const atSaved = this.P.rows === savedPoints.length
+      && savedPoints.every((p, i) => p[0] === this.P.data[2 * i] && p[1] === this.P.data[2 * i + 1]);
+    if (variants.some((v) => v.at_points) && !atSaved) return false;
+    let state;
+    if (same(value, saved[name])) {
+      const moved = this.variant && this.variant.points !== null;
+      state = { scene: this.model.get("scene"), params: saved, points: moved ? savedPoints : null, readouts: null };
+    } else {
+      state = variants.find((v) => v.param === name && same(v.value, value));
+      if (!state) return false;
+    }
+    const pageParams = {};
+    for (const c of controls) if (c.page && c.name in this.params) pageParams[c.name] = this.params[c.name];
+    this.variant = state.readouts === null ? null : state;
+    if (state.points) this.P = { rows: state.points.length, cols: 2, data: new Float64Array(state.points.flat()) };
+    this.params = { ...state.params, ...pageParams };
+    this.scene = state.scene;
+    this.views = [];
+    this.memory = null;
+    if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
+    if (this.panels.length !== this.scene.panels.length) {
+      this.buildPanels();
+      for (const panel of this.panels) this.listenPanel(panel);
+    } else {
+      this.panels.forEach((panel, i) => (panel.spec = this.scene.panels[i]));
+      this.renderLegend();
+    }
+    this.syncInputs();
+    this.resize();
+    this.draw();
+    this.renderReadouts();
+    return true;
   }
 
   setStatus(text) {
@@ -1185,7 +1245,8 @@ class Figure {
       rows.push([readout.name, text, ""]);
     }
     const pending = this.pending();
-    for (const [name, text] of this.model.get("kernel_readouts") || []) {
+    const kernelReadouts = this.offline && this.variant ? this.variant.readouts : this.model.get("kernel_readouts");
+    for (const [name, text] of kernelReadouts || []) {
       const note = pending ? (this.offline ? "from the saved state (no Python here)" : "computing…") : "";
       rows.push([name, text, note]);
     }
