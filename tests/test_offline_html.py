@@ -437,6 +437,62 @@ def test_live_figures_recompute_in_the_page_with_the_network_blocked(browser, ed
     _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 
+# Every slider of every live figure on the page: [figure, name, computed in the page?, key]
+SLIDERS = """() => [...document.querySelectorAll('.splinelab-live')].flatMap((root, i) =>
+    Object.entries(root.__splinelab.inputs)
+        .filter(([, {c}]) => c.kind === 'slider')
+        .map(([name, {input, c}]) => [i, name, Boolean(c.page),
+            Number(input.value) < Number(input.max) ? 'ArrowRight' : 'ArrowLeft']))"""
+# What figure i shows: a hash of its pixels, its frames, its parameters and status
+SHOWS = """(i) => {
+    const figure = [...document.querySelectorAll('.splinelab-live')][i].__splinelab;
+    let hash = 0;
+    for (const canvas of figure.root.querySelectorAll('canvas')) {
+        const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+        for (let k = 0; k < data.length; k += 3) hash = (Math.imul(hash, 31) + data[k]) | 0;
+    }
+    return {hash, frames: figure.frames, params: figure.params,
+            status: figure.statusBox.textContent};
+}"""
+
+
+@pytest.mark.browser
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_every_slider_recomputes_its_figure_or_says_it_needs_python(browser, edition, lesson):
+    output, *_ = edition
+    figures = _explorer_outputs(lesson)
+    with _offline_page(browser, output / lesson.with_suffix(".html").name, figures) as (page, seen):
+        sliders = page.evaluate(SLIDERS)
+        assert sliders, f"{lesson.stem} has no slider"
+        computed = 0
+        for i, name, in_page, key in sliders:
+            figure = page.locator(".splinelab-live").nth(i)
+            figure.scroll_into_view_if_needed()
+            before = page.evaluate(SHOWS, i)
+            slider = page.evaluate(
+                "([i, name]) => [...document.querySelectorAll('.splinelab-live')][i]"
+                ".__splinelab.inputs[name].input.id",
+                [i, name],
+            )
+            figure.locator(f"#{slider}").focus()
+            page.keyboard.press(key)
+            page.wait_for_timeout(150)
+            after = page.evaluate(SHOWS, i)
+            where = f"{lesson.stem}, figure {i}, slider {name}"
+            moved = after["params"][name] != before["params"][name]
+            if in_page or moved:  # the page computes it, or holds its state for the value
+                computed += in_page
+                assert moved, where
+                assert after["frames"] > before["frames"], f"{where}: not redrawn"
+                assert after["hash"] != before["hash"], f"{where}: the figure did not change"
+                assert after["status"] == "", f"{where}: {after['status']!r}"
+            else:  # the kernel's: its value goes back, and the page says why
+                assert "needs Python" in after["status"], f"{where}: {after['status']!r}"
+                assert after["hash"] == before["hash"], f"{where}: drew what it cannot compute"
+        assert computed, f"{lesson.stem}: no slider the page computes"
+    _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
+
+
 @pytest.mark.browser
 def test_index_page_links_every_lesson_with_the_network_blocked(browser, edition):
     output, *_ = edition

@@ -30,7 +30,7 @@ from ..geometry import convex_hull, distance_outside, line_crossings
 from ..plotting import insertion_index
 from ._controls import Slider, Toggle
 from .live import LiveFigure, const, format_readout
-from .live._scene import drawing_scale, encode
+from .live._scene import affine_matrix, drawing_scale, encode
 
 __all__ = [
     "DeCasteljauExplorer",
@@ -768,17 +768,16 @@ def explore_hodograph(points, t: float = 0.5, **options) -> HodographExplorer:
 
 # --------------------------------------------------------------------------- 5. affine
 def affine_map(angle: float, scale_x: float, scale_y: float, shear: float) -> np.ndarray:
-    """``A = R(angle) · [[1, shear], [0, 1]] · diag(scale_x, scale_y)`` (angle in degrees)."""
-    a = np.radians(angle)
-    rotation = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
-    return rotation @ np.array([[1.0, shear], [0.0, 1.0]]) @ np.diag([scale_x, scale_y])
+    """``A = R(angle) · [[1, shear], [0, 1]] · diag(scale_x, scale_y)`` (angle in degrees),
+    as the page computes it from the sliders."""
+    return affine_matrix(angle, scale_x, scale_y, shear)
 
 
 class AffineExplorer(LiveFigure):
     """Lesson 03 §5: affine invariance, demonstrated.
 
     ``x ↦ A x + b`` with ``A`` from the rotation, scale and shear sliders and
-    ``b = (tx, ty)`` (computed in the kernel; a drag is drawn in the page). The solid
+    ``b = (tx, ty)``, computed in the page as the sliders move (and a drag). The solid
     curve is built from the transformed control points; the dots on it are the original
     curve's points, transformed. The readout is the largest distance between the two.
     """
@@ -791,6 +790,7 @@ class AffineExplorer(LiveFigure):
         Slider("tx", -8.0, 8.0, 0.1, 5.0, "move x"),
         Slider("ty", -8.0, 8.0, 0.1, 0.0, "move y"),
     )
+    page_parameters = ("angle", "scale_x", "scale_y", "shear", "tx", "ty")
     min_points = 2
     max_points = MAX_DEGREE + 1
     #: Every how many samples of the original curve a transformed dot is drawn.
@@ -806,10 +806,13 @@ class AffineExplorer(LiveFigure):
         return matrix, np.array([params["tx"], params["ty"]], dtype=float)
 
     def scene(self, n, params):
-        matrix, offset = self.transform(params)
-
         def moved(of):
-            return {"op": "affine", "of": of, "A": matrix.tolist(), "b": offset.tolist()}
+            # the map as the page computes it from the sliders
+            return {
+                "op": "affine",
+                "of": of,
+                "map": {k: {"param": k} for k in self.page_parameters},
+            }
 
         dots = samples(count=(SAMPLES - 1) // self.dot_every + 1)
         return {

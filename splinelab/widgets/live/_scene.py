@@ -261,6 +261,16 @@ def _weight(powers: dict, params: dict) -> float:
     return w
 
 
+def affine_matrix(angle: float, scale_x: float, scale_y: float, shear: float) -> np.ndarray:
+    """``A = R(angle) · [[1, shear], [0, 1]] · diag(scale_x, scale_y)``, the angle in
+    degrees: the linear part of a scene's ``affine`` map (``scene.js``: ``affineMatrix``)."""
+    a = math.radians(angle)
+    c, s = math.cos(a), math.sin(a)
+    return np.array(
+        [[c * scale_x, (c * shear - s) * scale_y], [s * scale_x, (s * shear + c) * scale_y]]
+    )
+
+
 def _param(spec, params: dict) -> float:
     if isinstance(spec, int | float):
         return float(spec)
@@ -451,8 +461,15 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return _casteljau(expr, _evaluate(expr["of"], ctx), params)
     if op == "affine":
         a = _evaluate(expr["of"], ctx)
-        (a00, a01), (a10, a11) = expr["A"]
-        b0, b1 = expr.get("b", (0.0, 0.0))
+        if "map" in expr:  # a rotation, shear and scale of parameters, and a shift
+            spec = expr["map"]
+            (a00, a01), (a10, a11) = affine_matrix(
+                *(_param(spec[k], params) for k in ("angle", "scale_x", "scale_y", "shear"))
+            )
+            b0, b1 = _param(spec["tx"], params), _param(spec["ty"], params)
+        else:
+            (a00, a01), (a10, a11) = expr["A"]
+            b0, b1 = expr.get("b", (0.0, 0.0))
         return np.column_stack(
             [a00 * a[:, 0] + a01 * a[:, 1] + b0, a10 * a[:, 0] + a11 * a[:, 1] + b1]
         )

@@ -602,6 +602,7 @@ class Figure {
     this.params = { ...this.params, [control.name]: value };
     this.memory = null;
     if (control.page) {
+      if (this.offlineNote) this.setStatus(""); // what needed Python is no longer asked
       this.draw();
       this.changed();
     } else if (this.offline) {
@@ -612,6 +613,7 @@ class Figure {
         this.params = { ...this.params, [control.name]: before };
         this.syncInputs();
         this.setStatus(`${control.label || control.name} = ${value} needs Python: open the lesson in JupyterLab or on Binder to compute it.`);
+        this.offlineNote = true;
       }
     } else {
       this.setStatus("");
@@ -668,6 +670,7 @@ class Figure {
   }
 
   setStatus(text) {
+    this.offlineNote = false;
     this.statusBox.textContent = text;
     this.statusBox.classList.remove(`${NS}-error`);
   }

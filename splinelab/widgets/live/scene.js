@@ -40,6 +40,15 @@ export function param(spec, params) {
   return value;
 }
 
+export function affineMatrix(map, params) {
+  // A = R(angle) · [[1, shear], [0, 1]] · diag(scale_x, scale_y), the angle in degrees
+  // (the kernel's: _scene.affine_matrix)
+  const angle = (param(map.angle, params) * Math.PI) / 180;
+  const c = Math.cos(angle), s = Math.sin(angle);
+  const sx = param(map.scale_x, params), sy = param(map.scale_y, params), h = param(map.shear, params);
+  return [[c * sx, (c * h - s) * sy], [s * sx, (s * h + c) * sy]];
+}
+
 function termWeight(powers, params) {
   let w = 1.0;
   for (const name in powers) w *= Math.pow(Number(params[name]), powers[name]);
@@ -304,10 +313,11 @@ function evaluateUncached(expr, ctx) {
     case "casteljau":
       return casteljau(expr, evaluate(expr.of, ctx), params);
     case "affine": {
-      // x -> A x + b on every row (A and b computed by the kernel)
+      // x -> A x + b on every row: A and b given (computed by the kernel), or "map", a
+      // rotation, shear and scale of page parameters (affineMatrix)
       const a = evaluate(expr.of, ctx);
-      const [[a00, a01], [a10, a11]] = expr.A;
-      const [b0, b1] = expr.b || [0, 0];
+      const [[a00, a01], [a10, a11]] = expr.map ? affineMatrix(expr.map, ctx.params) : expr.A;
+      const [b0, b1] = expr.map ? [param(expr.map.tx, ctx.params), param(expr.map.ty, ctx.params)] : expr.b || [0, 0];
       const out = matrix(a.rows, 2);
       for (let i = 0; i < a.rows; i++) {
         const x = a.data[2 * i], y = a.data[2 * i + 1];
