@@ -141,17 +141,15 @@ def _notebook_style_after_each_test():
 
 # ------------------------------------------------------------------ the real browser
 # One JupyterLab server and one Chromium per worker (tests/browser_helpers.py), shared by
-# the browser tests of its group. pytest-xdist hands out the largest groups first, one to
-# each worker, each worker with its server and browser: the lessons' layout and
-# hidden-notes tests in two halves of about equal time ("browser-lessons-0" and "-1",
-# lesson by lesson, the lessons split by size), and the other browser tests ("browser");
-# within a group they run one after another. Each lesson notebook's cells stay together
-# on one worker, in order (nbval runs them in one kernel), and so do the tests of a
-# module that share a module-scoped fixture.
+# the browser tests of its group. The browser tests run in two groups, which pytest-xdist
+# runs side by side on two workers, each worker with its server and browser: the lessons'
+# layout and hidden-notes tests, lesson by lesson ("browser-lessons"), and the others
+# ("browser"); within a group they run one after another. Each lesson notebook's cells
+# stay together on one worker, in order (nbval runs them in one kernel), and so do the
+# tests of a module that share a module-scoped fixture.
 BROWSER_GROUP = "browser"
-#: browser modules whose tests run in groups of their own, by lesson: the module's name
-#: and how many groups (each a worker's, with its own server and browser, at once)
-BROWSER_GROUPS_BY_LESSON = {"test_browser_lessons.py": ("browser-lessons", 2)}
+#: browser modules with a group (so a worker, a server and a browser) of their own
+BROWSER_GROUP_OF = {"test_browser_lessons.py": "browser-lessons"}
 
 
 def _is_browser_test(item) -> bool:
@@ -159,31 +157,7 @@ def _is_browser_test(item) -> bool:
 
 
 def _is_browser_group(group) -> bool:
-    return group is not None and (
-        group == BROWSER_GROUP
-        or any(group.startswith(name + "-") for name, _ in BROWSER_GROUPS_BY_LESSON.values())
-    )
-
-
-def _server_of(group):
-    """The groups that one server and browser serve in turn, in one process (-n0): a
-    module's groups by lesson share them, as they share the module's fixtures."""
-    for name, _ in BROWSER_GROUPS_BY_LESSON.values():
-        if group is not None and group.startswith(name + "-"):
-            return name
-    return group
-
-
-def _halves(lessons, count: int) -> dict:
-    """The lessons in ``count`` groups of about equal size (the largest first, each to
-    the group with the least so far): lesson path -> group index."""
-    load = [0] * count
-    out = {}
-    for path in sorted(lessons, key=lambda p: (-p.stat().st_size, p.name)):
-        k = load.index(min(load))
-        out[path] = k
-        load[k] += path.stat().st_size
-    return out
+    return group is not None and (group == BROWSER_GROUP or group in BROWSER_GROUP_OF.values())
 
 
 def _shares_a_wider_fixture(item) -> bool:
@@ -220,17 +194,9 @@ def pytest_collection_modifyitems(config, items):
     _run_by_lesson(items)
     browser_modules = {item.path for item in items if _is_browser_test(item)}
     shared_modules = {item.path for item in items if _shares_a_wider_fixture(item)}
-    by_lesson = {}
-    for name, (group, count) in BROWSER_GROUPS_BY_LESSON.items():
-        lessons = {item.callspec.params["lesson"] for item in items if item.path.name == name}
-        by_lesson[name] = (group, _halves(lessons, count))
     for item in items:
         if item.path in browser_modules and (_is_browser_test(item) or item.path in shared_modules):
-            if item.path.name in by_lesson:
-                name, halves = by_lesson[item.path.name]
-                group = f"{name}-{halves[item.callspec.params['lesson']]}"
-            else:
-                group = BROWSER_GROUP
+            group = BROWSER_GROUP_OF.get(item.path.name, BROWSER_GROUP)
         elif item.path.suffix == ".ipynb" or item.path in shared_modules:
             group = item.path.name
         else:
@@ -263,9 +229,7 @@ def pytest_runtest_teardown(item, nextitem):
     from browser_helpers import SHARED
 
     # the group's last test: its server and browser stop (the next group starts its own)
-    if SHARED.running and (
-        nextitem is None or _server_of(_group(nextitem)) != _server_of(_group(item))
-    ):
+    if SHARED.running and (nextitem is None or _group(nextitem) != _group(item)):
         SHARED.close()
 
 
