@@ -14,10 +14,13 @@ from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-# A deadline makes numerical tests flaky on a loaded machine; 60 examples per property keep
-# the whole suite well under a minute on two cores. The default profile is derandomized, so
-# that CI runs the same examples every time; HYPOTHESIS_PROFILE=thorough explores afresh
-# with 1000 examples per property (a few minutes).
+# Hypothesis profiles, not counts in code. A deadline makes numerical tests flaky on a
+# loaded machine. The default profile ("splinelab", the test command) is quick and
+# derandomized: CI and laptops run the same examples every time, 60 per property unless a
+# test asks for fewer or more with ``examples(n)``. ``HYPOTHESIS_PROFILE=thorough`` (CI
+# runs it as a step of its own, after the test command) explores afresh with ten times
+# as many, at least 1000 per property.
+THOROUGH = os.environ.get("HYPOTHESIS_PROFILE") == "thorough"
 settings.register_profile(
     "splinelab",
     deadline=None,
@@ -31,6 +34,14 @@ settings.register_profile(
     max_examples=1000,
     derandomize=False,
 )
+
+
+def examples(count: int) -> int:
+    """The examples a property test asks for: ``count`` in the test command, ten times as
+    many (at least 1000) in the thorough profile."""
+    return max(10 * count, 1000) if THOROUGH else count
+
+
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "splinelab"))
 
 

@@ -5,6 +5,7 @@ spline takes) over many inputs."""
 
 import numpy as np
 import pytest
+from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -22,7 +23,7 @@ def polygons(low=2, high=7):
 
 
 # ------------------------------------------------------------------ subdivision
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(points=polygons(2, 7), t=st.floats(0.0, 1.0), depth=st.integers(0, 3))
 def test_subdivided_pieces_trace_the_curve(points, t, depth):
     curve = sl.BezierCurve(points)
@@ -72,7 +73,7 @@ def test_subdivide_refuses_bad_input_clearly(arguments, error, match):
 
 
 # ------------------------------------------------------------------ phantom points
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(points=polygons(3, 7), k=st.floats(-1.0, 1.0))
 def test_phantom_points_are_where_the_end_tangents_come_from(points, k):
     # the oracle: a spline with ends="control" through [phantom, P..., phantom] has the
@@ -98,7 +99,7 @@ def test_phantom_points_refuse_bad_input_clearly():
 
 
 # ------------------------------------------------------------------ curvature at the joins
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(points=polygons(3, 7), k=st.floats(-0.5, 1.0))
 def test_one_sided_curvatures_are_each_segments_curvature(points, k):
     spline = sl.CardinalSpline(points, k, closed=True)

@@ -10,7 +10,7 @@ from fractions import Fraction
 import numpy as np
 import numpy.polynomial.polynomial as npoly
 import pytest
-from conftest import assert_close, coordinate, point_arrays, scale_of
+from conftest import assert_close, coordinate, examples, point_arrays, scale_of
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -424,7 +424,7 @@ def test_self_crossings_of_a_figure_eight_and_of_a_simple_polygon():
     assert geometry.self_crossings(square).shape == (0, 2)
 
 
-@settings(max_examples=60)
+@settings(max_examples=examples(60))
 @given(st.integers(3, 12), st.integers(0, 2**32 - 1))
 def test_self_crossings_lie_on_two_non_adjacent_edges(n, seed):
     polyline = np.random.default_rng(seed).uniform(-1, 1, (n, 2))
@@ -476,7 +476,7 @@ def _brute_force_crossings(polyline, closed=False):
     return np.array(found).reshape(-1, 2)
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=examples(80), deadline=None)
 @given(st.integers(2, 14), st.booleans(), st.integers(0, 2**32 - 1))
 def test_self_crossings_agree_with_a_brute_force_oracle(n, closed, seed):
     polyline = np.random.default_rng(seed).uniform(-1, 1, (n, 2))

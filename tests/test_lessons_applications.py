@@ -13,7 +13,7 @@ import re
 
 import numpy as np
 import pytest
-from conftest import point_sets
+from conftest import examples, point_sets
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from live_helpers import assert_page_draws_the_kernels, close
@@ -482,11 +482,10 @@ def test_the_lesson_module_uses_no_private_name_of_the_base():
 
 # --------------------------------------------------------------------------- degenerate input
 SETTINGS = settings(
-    max_examples=12,
+    max_examples=examples(12),
     phases=[Phase.explicit, Phase.reuse, Phase.generate],
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-    derandomize=True,
 )
 ALLOWED = ("too large", "not finite", "coincide")
 PROPERTIES = {

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from live_helpers import assert_page_draws_the_kernels, close, page_evaluate, random_points
@@ -178,7 +179,7 @@ def test_hodograph_is_the_derivative_curve_from_the_origin():
     assert close(figure.layer("arrow", "from"), [[0.0, 0.0]])
 
 
-@settings(max_examples=10, deadline=None, derandomize=True)
+@settings(max_examples=examples(10), deadline=None)
 @given(
     angle=st.floats(-180, 180),
     scale=st.floats(0.25, 2.5),
@@ -233,7 +234,7 @@ def test_variation_marks_the_cores_crossings_and_keeps_its_handles():
     assert "coincide" in figure.all_readouts["line"]
 
 
-@settings(max_examples=40, deadline=None, derandomize=True)
+@settings(max_examples=examples(40), deadline=None)
 @given(
     line=st.lists(st.floats(-4, 6, allow_nan=False), min_size=4, max_size=4),
     wiggle=st.lists(st.floats(-3, 3, allow_nan=False), min_size=5, max_size=5),

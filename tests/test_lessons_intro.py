@@ -5,6 +5,7 @@ and ``test_live_intro``.)"""
 
 import numpy as np
 import pytest
+from conftest import examples
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -39,7 +40,7 @@ SIGNS: set = set()
 point = st.tuples(coordinate, coordinate).map(np.array)
 
 
-@settings(max_examples=60, deadline=None, derandomize=True)
+@settings(max_examples=examples(60), deadline=None)
 @given(
     left=st.lists(point, min_size=3, max_size=5).map(np.array),
     rest=st.lists(point, min_size=2, max_size=4).map(np.array),

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -125,7 +126,7 @@ def test_the_classic_configuration_loops_when_uniform_but_not_when_centripetal()
 coordinates = st.floats(-10, 10, allow_nan=False, allow_infinity=False)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(arrays(np.float64, (4, 2), elements=coordinates))
 def test_centripetal_has_no_cusp_or_self_intersection_inside_a_segment(points):
     chords = np.linalg.norm(np.diff(points, axis=0), axis=1)

@@ -5,7 +5,7 @@ derivatives."""
 
 import numpy as np
 import pytest
-from conftest import point_arrays
+from conftest import examples, point_arrays
 from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.distance import directed_hausdorff
@@ -29,7 +29,7 @@ def dense_hausdorff(curve: sl.BezierCurve) -> float:
 # ---------------------------------------------------------------- polygon_distance
 @given(planar)
 @example(np.array([[0.0, 0.0], [0, 0], [-2, 0], [0, 0], [-1, 0]]))  # nearest: the end, c(1)
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 def test_polygon_distance_is_the_hausdorff_distance(points):
     curve = sl.BezierCurve(points)
     size = float(np.ptp(points, axis=0).max())
@@ -39,14 +39,14 @@ def test_polygon_distance_is_the_hausdorff_distance(points):
 
 
 @given(st.floats(0.01, 100.0), st.floats(-5.0, 5.0), st.floats(-5.0, 5.0))
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 def test_the_symmetric_quadratic_is_half_its_height_from_its_polygon(height, dx, dy):
     points = np.array([[-1.0, 0.0], [0.0, height], [1.0, 0.0]]) + [dx, dy]
     assert polygon_distance(sl.BezierCurve(points)) == pytest.approx(height / 2, rel=1e-4)
 
 
 @given(planar, st.floats(-np.pi, np.pi), st.floats(0.1, 10.0))
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 def test_polygon_distance_moves_with_rigid_maps_and_scales_with_the_points(points, angle, scale):
     rotation = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
     before = polygon_distance(sl.BezierCurve(points))
@@ -62,7 +62,7 @@ def test_a_polygon_evenly_spaced_on_a_line_is_the_curve():
 
 
 @given(point_arrays(min_points=3, max_points=6, dimension=2))
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 def test_each_halving_divides_the_distance_by_about_four(points):
     curve = sl.BezierCurve(points)
     size = float(np.ptp(points, axis=0).max())
@@ -111,7 +111,7 @@ def cardinal_jump(points, j, k):
 
 
 @given(point_arrays(min_points=5, max_points=9, dimension=2), st.floats(-0.5, 1.5))
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 def test_the_jump_of_c2_at_a_cardinal_join_is_the_closed_form(points, k):
     spline = sl.CardinalSpline(points, k)  # ends="control": segment s from P_s+1 to P_s+2
     left, right = one_sided_derivatives(spline)
@@ -122,7 +122,7 @@ def test_the_jump_of_c2_at_a_cardinal_join_is_the_closed_form(points, k):
 
 
 @given(point_arrays(min_points=4, max_points=8, dimension=2), st.floats(0.0, 1.0))
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 def test_one_sided_derivatives_are_the_one_sided_differences_of_the_velocity(points, k):
     # c' is quadratic on each segment and continuous at a join (C^1): the three-point
     # one-sided difference of c' is exact there, up to rounding
@@ -148,7 +148,7 @@ def test_one_sided_derivatives_are_the_one_sided_differences_of_the_velocity(poi
     st.booleans(),
     st.integers(0, 2**32 - 1),
 )
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 def test_one_sided_derivatives_are_the_segments_own(
     degree, segments, dimension, order, closed, seed
 ):

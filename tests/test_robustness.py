@@ -19,6 +19,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from conftest import examples
 from hypothesis import HealthCheck, event, example, given, settings, target
 from hypothesis import strategies as st
 from scipy.integrate import quad
@@ -77,7 +78,7 @@ def _exposed_arrays(curve) -> dict[str, np.ndarray]:
     return found
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(
     family=st.sampled_from(sorted(FAMILIES)),
     seed=st.integers(0, 2**16),
@@ -147,7 +148,7 @@ def _quad_length(curve, t0: float, t1: float, splits) -> float:
     return total
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(150), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     coefficients=st.lists(
         st.lists(st.floats(-3, 3), min_size=2, max_size=2), min_size=4, max_size=6
@@ -237,7 +238,7 @@ def test_the_work_limit_is_said_not_hidden(monkeypatch):
 SCALE = st.integers(-300, 300)
 
 
-@settings(max_examples=120, deadline=None)
+@settings(max_examples=examples(120), deadline=None)
 @given(exponent=SCALE, alpha=st.sampled_from([0.0, 0.5, 1.0]), seed=st.integers(0, 1000))
 @example(exponent=154, alpha=0.5, seed=0)
 @example(exponent=-300, alpha=0.5, seed=0)
@@ -296,7 +297,7 @@ def _join(kind: str, left: np.ndarray, free: np.ndarray, ratio: float):
     return left, np.array([q0, q1, q2, free[2]])
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(
     kind=st.sampled_from(JOINS),
     seed=st.integers(0, 10**6),
@@ -318,7 +319,7 @@ def test_continuity_is_the_same_at_any_scale_and_place(kind, seed, exponent, shi
     assert (found.parametric, found.geometric) == EXPECTED[kind], (kind, str(found))
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(exponent=st.integers(-300, 300), gap=st.floats(1e-6, 1e3), seed=st.integers(0, 100))
 def test_ends_apart_by_more_than_tol_of_the_drawing_do_not_meet(exponent, gap, seed):
     s = 10.0**exponent
@@ -371,7 +372,7 @@ FLAGGED = {
 }
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(flag=st.sampled_from(sorted(FLAGGED)), value=NOT_A_BOOL)
 @example(flag="closed", value="no")
 @example(flag="extrapolate", value="no")
@@ -398,7 +399,7 @@ ORDERED = {
 }
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(family=st.sampled_from(sorted(ORDERED)), extra=st.integers(1, 10**5))
 @example(family="PiecewiseLinear", extra=599)
 def test_derivatives_above_the_degree_are_zero(family, extra):
@@ -411,7 +412,7 @@ def test_derivatives_above_the_degree_are_zero(family, extra):
         np.testing.assert_array_equal(curve.sample(2, order), 0.0)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 @given(degree=st.integers(1000, 3000), seed=st.integers(0, 100), t=st.floats(0, 1))
 @example(degree=1100, seed=0, t=0.3)
 def test_bezier_curves_of_any_degree_agree_with_de_casteljau(degree, seed, t):
@@ -423,7 +424,7 @@ def test_bezier_curves_of_any_degree_agree_with_de_casteljau(degree, seed, t):
     assert np.abs(curve(t) - reference).max() <= 1e-12 * degree * scale
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(n=st.integers(1001, 400_000), t=st.floats(0, 1))
 def test_the_bernstein_basis_of_a_huge_degree_sums_to_one(n, t):
     basis = sl.bernstein_basis(n, t)
@@ -448,7 +449,7 @@ def test_huge_requests_are_refused_clearly_not_hung():
         sl.vandermonde([2.0], degree=1000, derivative=999)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=examples(150), deadline=None)
 @given(
     exponent=st.floats(0, 300),
     side=st.sampled_from([-1.0, 1.0]),
@@ -477,7 +478,7 @@ def test_far_extrapolation_continues_the_end_segment(exponent, side, family):
 
 
 # -------------------------------------------------------------------- messages
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(
     values=st.lists(
         st.tuples(st.fractions(max_denominator=1000), st.decimals(-100, 100, places=3)),
@@ -501,7 +502,7 @@ def test_object_arrays_that_are_not_numbers_name_what_they_hold():
     assert sl.PiecewiseLinear([[Fraction(1, 3), Decimal("2.5")], [1, 2]])(0.0)[1] == 2.5
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(
     n=st.integers(4, 8),
     where=st.integers(0, 7),
