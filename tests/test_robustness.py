@@ -175,7 +175,15 @@ def test_arc_length_is_accurate_across_a_cusp_or_a_turn_back(
     t0, t1 = sorted(bounds)
     if t1 - t0 < 1e-3 or np.abs(a[2:]).max() < 1e-2:
         return
-    reference = _quad_length(curve, t0, t1, [cusp])
+    # the speed's kinks: the cusp, and where a coordinate turns back (on the line, every
+    # zero of x' is one; in the plane, a near-zero of the speed is hard for quad too)
+    turns = [
+        float(r.real)
+        for column in a.T
+        for r in np.roots(np.polyder(np.poly1d(column[::-1])))
+        if abs(r.imag) < 1e-12
+    ]
+    reference = _quad_length(curve, t0, t1, [cusp, *turns])
     if reference < 1e-6:
         return
     error = abs(sl.arc_length(curve, t0, t1) - reference) / reference
