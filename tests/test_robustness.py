@@ -18,6 +18,7 @@ from decimal import Decimal
 from fractions import Fraction
 
 import numpy as np
+import numpy.polynomial.polynomial as P
 import pytest
 from conftest import examples
 from hypothesis import HealthCheck, event, example, given, settings, target
@@ -177,12 +178,12 @@ def test_arc_length_is_accurate_across_a_cusp_or_a_turn_back(
         return
     # the speed's kinks: the cusp, and where a coordinate turns back (on the line, every
     # zero of x' is one; in the plane, a near-zero of the speed is hard for quad too)
-    turns = [
-        float(r.real)
-        for column in a.T
-        for r in np.roots(np.polyder(np.poly1d(column[::-1])))
-        if abs(r.imag) < 1e-12
-    ]
+    turns = []
+    for column in a.T:  # low to high powers; the negligible highest ones dropped
+        d = P.polyder(column)
+        d = P.polytrim(d, 1e-12 * np.abs(d).max(initial=0.0))
+        if d.size > 1 and d[-1] != 0.0:
+            turns += [float(r.real) for r in P.polyroots(d) if abs(r.imag) < 1e-12]
     reference = _quad_length(curve, t0, t1, [cusp, *turns])
     if reference < 1e-6:
         return
