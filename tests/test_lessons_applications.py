@@ -556,3 +556,17 @@ def test_a_scene_of_the_points_is_rebuilt_when_they_move_and_only_then():
     scene = cardinal.current_scene
     cardinal.move_point(1, [1.0, 2.0])
     assert cardinal.current_scene is scene
+
+
+def test_a_state_the_figure_cannot_draw_is_refused_when_it_is_made():
+    """Two coincident points and a third 1e-302 from the origin: the comb's teeth divide
+    by a speed that underflows (found by the thorough profile). The figure says so when
+    it is made, as it does when a drag leads there, instead of sending NaN to the page."""
+    points = np.array([[1.40435085e-302, -6.66281607e-001], [0, 0], [0, 0]])
+    with pytest.raises(ValueError, match="comb teeth came out not finite"):
+        explore_joins(points, family="cardinal k = 0", comb=False)
+    figure = explore_joins(np.array([[0.0, 0.0], [2.0, 0.0], [1.0, 1.5]]), family="cardinal k = 0")
+    for i in range(3):
+        figure.move_point(i, points[i])
+    assert "not finite" in figure.status
+    assert np.isfinite(figure.points).all()

@@ -216,8 +216,8 @@ class LiveFigure:
         points = self._validate_points(points, defaults)
         self._scene_key = None
         self._scene_cache: dict = {}
-        points = self._prepare(points, defaults)
-        self._scene_of(points.shape[0], defaults, points)  # a bad configuration raises here
+        # a bad configuration raises here, and so does a state the figure cannot draw
+        points, defaults, _ = self._state_for(points, defaults)
         self._initial = (points.copy(), dict(defaults))
         self._points, self._params = points, dict(defaults)
         self._memory = None
