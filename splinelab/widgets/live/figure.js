@@ -786,11 +786,11 @@ class Figure {
   }
 
   outside() {
-    // the first element outside the figure's cell: the cell's own boxes (an output area
-    // that scrolls, as the slideshow makes it) are as tall as the figure, so they cannot
-    // say how much room it has
-    const cell = this.root.closest(".jp-Cell, .cell, .jp-OutputArea, .output_area");
-    return (cell || this.root).parentElement;
+    // the first element outside the figure's output area: the output area's own boxes
+    // (which scroll, as the slideshow makes them) are as tall as the figure, so they
+    // cannot say how much room it has
+    const output = this.root.closest(".jp-OutputArea, .output_area");
+    return (output || this.root).parentElement;
   }
 
   seenArea() {
