@@ -38,6 +38,9 @@ __all__ = ["Curve", "PolynomialCurve", "PiecewisePolynomial"]
 _SMALL = 4096
 #: Parameter values per block when evaluating piecewise curves (256 KiB per temporary).
 _CHUNK = 1 << 15
+#: How close to a node ``i/S``, relative to ``S``, a ``t·S`` is the node itself (a few
+#: roundings): ``t = i/S`` as written always starts segment ``i``.
+NODE_SLACK = 8 * float(np.finfo(float).eps)
 
 
 class Curve:
@@ -448,8 +451,11 @@ class PiecewisePolynomial(Curve):
         The index is clipped to the segments while still a float, so that a ``t`` far
         outside ``[0, 1]`` (``t·S`` past ``2⁶³``) still picks the end segment.
         """
-        scaled = t * self.n_segments
-        clipped = np.minimum(scaled, self.n_segments - 1)
+        S = self.n_segments
+        scaled = t * S
+        # within rounding of a node, t is at the node: t = i/S as written can scale to
+        # just below i, and segment i starts there (u may come out a rounding below 0)
+        clipped = np.minimum(scaled + NODE_SLACK * S, S - 1)
         if self._extrapolate:
             np.maximum(clipped, 0.0, out=clipped)
         index = clipped.astype(np.intp)  # truncation: floor, as clipped >= 0

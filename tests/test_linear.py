@@ -190,3 +190,26 @@ def test_piecewise_polynomial_from_coefficients_and_its_repr():
     assert_close(curve.derivative(0.25, 2), [0.0, 8.0], 1e-14)
     assert_close(curve.derivative(0.25, 3), [0.0, 0.0], 0.0)
     assert repr(sl.PiecewiseLinear([[0], [1], [2]])).startswith("PiecewiseLinear(degree=1")
+
+
+def test_at_a_node_as_written_the_segment_that_starts_there_is_used():
+    """t = i/S belongs to segment i (its velocity is that segment's), even where t·S rounds
+    to just below i (15/22 · 22 = 14.999999999999998); the kernel's scene interpreter
+    finds the same segment as the core."""
+    from splinelab.widgets.live._scene import segment_at, segments_at
+
+    rounded_down = 0
+    for n in range(2, 120):
+        points = np.c_[np.arange(float(n)), (np.arange(float(n)) ** 2) % 7]
+        S = n - 1
+        nodes = np.arange(S) / S
+        rounded_down += int((np.floor(nodes * S) < np.arange(S)).sum())
+        velocity = sl.PiecewiseLinear(points).derivative(nodes)
+        np.testing.assert_array_equal(velocity, S * np.diff(points, axis=0))
+        s, u = segments_at(S, nodes)
+        np.testing.assert_array_equal(s, np.arange(S))
+        assert np.abs(u).max() <= 1e-12
+        assert [segment_at(S, t)[0] for t in nodes] == list(range(S))
+    assert rounded_down > 10  # the cases this is about were reached
+    # t just past a node by more than rounding stays in the segment it is in
+    assert segment_at(22, 15 / 22 - 1e-9)[0] == 14

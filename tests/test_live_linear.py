@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from live_helpers import assert_page_draws_the_kernels, close, random_points
+from live_helpers import assert_page_draws_the_kernels, close, page_evaluate, random_points
 
 import splinelab as sl
 from splinelab.plotting import COLORS, PALETTE
@@ -221,3 +221,27 @@ def test_degenerate_points_draw_finite_arrays(make, kind):
     assert figure.status == ""
     if kind == "coincident" and isinstance(figure, ll.SpeedJumpExplorer):  # no speed at all
         assert close(figure.all_readouts["jumps at the inner knots"], np.zeros(3))
+
+
+def test_the_page_finds_the_segment_at_a_node_as_the_core_does():
+    """t = 15/22 on 22 segments: t·S rounds to just below 15; the page's velocity there
+    is segment 15's, the core's and the kernel interpreter's."""
+    from splinelab.widgets.live import curve_map, markers
+
+    points = np.c_[np.arange(23.0), (np.arange(23.0) ** 2) % 7]
+    cases = []
+    for i in (3, 15, 19):
+        at = {"op": "at", "curve": "c", "t": i / 22, "order": 1}
+        scene = {
+            "panels": [{}],
+            "curves": {"c": curve_map(sl.PiecewiseLinear, 23)},
+            "layers": [markers("velocity", at)],
+        }
+        cases.append((scene, points, {}, None))
+    drawn = page_evaluate(cases)
+    for (scene, *_), page, i in zip(cases, drawn, (3, 15, 19), strict=True):
+        expected = 22 * (points[i + 1] - points[i])
+        kernel = evaluate_scene(scene, points, {})["layers"]["velocity"]["at"]
+        np.testing.assert_allclose(np.reshape(page["layers"]["velocity"]["at"], (1, 2)), [expected])
+        np.testing.assert_allclose(kernel, [expected])
+        np.testing.assert_allclose(sl.PiecewiseLinear(points).derivative(i / 22), expected)

@@ -54,6 +54,8 @@ from typing import Any
 
 import numpy as np
 
+from ...curve import NODE_SLACK
+
 __all__ = [
     "line",
     "markers",
@@ -313,15 +315,23 @@ def _segment_value(coef: np.ndarray, s, u, order: int) -> np.ndarray:
 
 
 def segment_at(S: int, t: float) -> tuple[int, float]:
-    """The segment that holds ``t`` and its local parameter (as the page finds them)."""
-    s = min(max(math.floor(t * S), 0), S - 1)
+    """The segment that holds ``t`` and its local parameter (as the page finds them):
+    ``t`` in ``[s/S, (s+1)/S)``, the last segment closed, and within rounding of a node
+    ``t`` is at the node (``t = i/S`` as written starts segment ``i``), as
+    :mod:`splinelab.curve` finds it."""
+    s = min(max(math.floor(t * S + NODE_SLACK * S), 0), S - 1)
+    return s, t * S - s
+
+
+def segments_at(S: int, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`segment_at` of every ``t``."""
+    s = np.minimum(np.maximum(np.floor(t * S + NODE_SLACK * S), 0), S - 1).astype(int)
     return s, t * S - s
 
 
 def _comb(coef: np.ndarray, S: int, count: int, part: str) -> np.ndarray:
     t = np.arange(count) / (count - 1)
-    s = np.minimum(np.maximum(np.floor(t * S), 0), S - 1).astype(int)
-    u = t * S - s
+    s, u = segments_at(S, t)
     base = _segment_value(coef, s, u, 0)
     v = _segment_value(coef, s, u, 1) * S
     a = _segment_value(coef, s, u, 2) * S**2

@@ -107,9 +107,14 @@ function segmentValue(coef, curve, s, u, order, out, o) {
   out[o + 1] = y;
 }
 
+// how close to a node, relative to the number of segments, a t·S is the node itself
+const NODE_SLACK = 8 * 2.220446049250313e-16;
+
 export function segmentAt(S, t) {
-  // the segment that holds t and the local parameter: t in [s/S, (s+1)/S), the last closed
-  const s = Math.min(Math.max(Math.floor(t * S), 0), S - 1);
+  // the segment that holds t and the local parameter: t in [s/S, (s+1)/S), the last closed;
+  // t = i/S as written (t·S may round to just below i) is where segment i starts: within
+  // rounding of a node, t is at the node (as splinelab.curve finds it)
+  const s = Math.min(Math.max(Math.floor(t * S + NODE_SLACK * S), 0), S - 1);
   return [s, t * S - s];
 }
 
