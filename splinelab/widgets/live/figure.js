@@ -612,7 +612,8 @@ class Figure {
         // the control goes back to what the figure shows
         this.params = { ...this.params, [control.name]: before };
         this.syncInputs();
-        this.setStatus(`${control.label || control.name} = ${value} needs Python: open the lesson in JupyterLab or on Binder to compute it.`);
+        const asked = control.kind === "toggle" ? `${control.label || control.name} ${value ? "on" : "off"}` : `${control.label || control.name} = ${value}`;
+        this.setStatus(`${asked} needs Python: open the lesson in JupyterLab or on Binder to compute it.`);
         this.offlineNote = true;
       }
     } else {
