@@ -263,19 +263,24 @@ def _offline_page(browser, page_path: Path, figures: int):
         context.close()
 
 
+def _shown(page, seen: dict) -> dict:
+    """What an offline page shows: its figures' ink, formulas, sliders and links."""
+    return {
+        **seen,
+        "ink": page.evaluate(FIGURES),
+        "formulas": page.locator("mjx-container").count(),
+        "math_errors": page.locator("mjx-merror").count(),
+        "sliders": page.locator(
+            ".widget-slider, .widget-hslider, .splinelab-live input[type=range]"
+        ).count(),
+        "links": page.eval_on_selector_all("a[href]", "a => a.map(e => e.href)"),
+    }
+
+
 def _open_offline(browser, page_path: Path, explorers: int) -> dict:
     """Open a page from disk with every non-file request aborted; what it drew."""
     with _offline_page(browser, page_path, explorers) as (page, seen):
-        return {
-            **seen,
-            "ink": page.evaluate(FIGURES),
-            "formulas": page.locator("mjx-container").count(),
-            "math_errors": page.locator("mjx-merror").count(),
-            "sliders": page.locator(
-                ".widget-slider, .widget-hslider, .splinelab-live input[type=range]"
-            ).count(),
-            "links": page.eval_on_selector_all("a[href]", "a => a.map(e => e.href)"),
-        }
+        return _shown(page, seen)
 
 
 def _assert_nothing_left_the_machine(seen: dict) -> None:
@@ -288,16 +293,27 @@ def _assert_nothing_left_the_machine(seen: dict) -> None:
 
 @pytest.mark.browser
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_page_shows_every_figure_with_the_network_blocked(browser, edition, lesson):
+def test_page_shows_every_figure_and_moves_every_slider_with_the_network_blocked(
+    browser, edition, lesson
+):
+    """Every figure drawn with ink; then every slider of every figure recomputes it,
+    switches it to a state the page saved, or says that it needs Python (and draws
+    nothing it cannot compute)."""
     output, *_ = edition
     explorers = _explorer_outputs(lesson)
-    seen = _open_offline(browser, output / lesson.with_suffix(".html").name, explorers)
-    _assert_nothing_left_the_machine(seen)
-    ink = seen["ink"]
-    assert len(ink) == explorers, f"{len(ink)} canvases drawn, {explorers} explorers saved"
-    assert all(share > 0.005 for share in ink), f"blank figures: {ink}"
-    if explorers:
-        assert seen["sliders"] > 0
+    with _offline_page(browser, output / lesson.with_suffix(".html").name, explorers) as (
+        page,
+        seen,
+    ):
+        shown = _shown(page, seen)
+        _assert_nothing_left_the_machine(shown)
+        ink = shown["ink"]
+        assert len(ink) == explorers, f"{len(ink)} canvases drawn, {explorers} explorers saved"
+        assert all(share > 0.005 for share in ink), f"blank figures: {ink}"
+        if explorers:
+            assert shown["sliders"] > 0
+            _every_slider_recomputes_or_says_it_needs_python(page, lesson)
+    _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 
 # What the page's first live figure drew: its points, frames, selected point and pixels
@@ -456,41 +472,38 @@ SHOWS = """(i) => {
 }"""
 
 
-@pytest.mark.browser
-@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_every_slider_recomputes_its_figure_or_says_it_needs_python(browser, edition, lesson):
-    output, *_ = edition
-    figures = _explorer_outputs(lesson)
-    with _offline_page(browser, output / lesson.with_suffix(".html").name, figures) as (page, seen):
-        sliders = page.evaluate(SLIDERS)
-        assert sliders, f"{lesson.stem} has no slider"
-        computed = 0
-        for i, name, in_page, key in sliders:
-            figure = page.locator(".splinelab-live").nth(i)
-            figure.scroll_into_view_if_needed()
-            before = page.evaluate(SHOWS, i)
-            slider = page.evaluate(
-                "([i, name]) => [...document.querySelectorAll('.splinelab-live')][i]"
-                ".__splinelab.inputs[name].input.id",
-                [i, name],
-            )
-            figure.locator(f"#{slider}").focus()
-            page.keyboard.press(key)
-            page.wait_for_timeout(150)
-            after = page.evaluate(SHOWS, i)
-            where = f"{lesson.stem}, figure {i}, slider {name}"
-            moved = after["params"][name] != before["params"][name]
-            if in_page or moved:  # the page computes it, or holds its state for the value
-                computed += in_page
-                assert moved, where
-                assert after["frames"] > before["frames"], f"{where}: not redrawn"
-                assert after["hash"] != before["hash"], f"{where}: the figure did not change"
-                assert after["status"] == "", f"{where}: {after['status']!r}"
-            else:  # the kernel's: its value goes back, and the page says why
-                assert "needs Python" in after["status"], f"{where}: {after['status']!r}"
-                assert after["hash"] == before["hash"], f"{where}: drew what it cannot compute"
-        assert computed, f"{lesson.stem}: no slider the page computes"
-    _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
+def _every_slider_recomputes_or_says_it_needs_python(page, lesson: Path) -> None:
+    """A key on every slider of every live figure on ``page``: a slider the page computes
+    redraws its figure, one the kernel computes switches to a saved state or says that it
+    needs Python and goes back."""
+    sliders = page.evaluate(SLIDERS)
+    assert sliders, f"{lesson.stem} has no slider"
+    computed = 0
+    for i, name, in_page, key in sliders:
+        figure = page.locator(".splinelab-live").nth(i)
+        figure.scroll_into_view_if_needed()
+        before = page.evaluate(SHOWS, i)
+        slider = page.evaluate(
+            "([i, name]) => [...document.querySelectorAll('.splinelab-live')][i]"
+            ".__splinelab.inputs[name].input.id",
+            [i, name],
+        )
+        figure.locator(f"#{slider}").focus()
+        page.keyboard.press(key)
+        page.wait_for_timeout(150)
+        after = page.evaluate(SHOWS, i)
+        where = f"{lesson.stem}, figure {i}, slider {name}"
+        moved = after["params"][name] != before["params"][name]
+        if in_page or moved:  # the page computes it, or holds its state for the value
+            computed += in_page
+            assert moved, where
+            assert after["frames"] > before["frames"], f"{where}: not redrawn"
+            assert after["hash"] != before["hash"], f"{where}: the figure did not change"
+            assert after["status"] == "", f"{where}: {after['status']!r}"
+        else:  # the kernel's: its value goes back, and the page says why
+            assert "needs Python" in after["status"], f"{where}: {after['status']!r}"
+            assert after["hash"] == before["hash"], f"{where}: drew what it cannot compute"
+    assert computed, f"{lesson.stem}: no slider the page computes"
 
 
 @pytest.mark.browser
