@@ -426,7 +426,7 @@ class LiveFigure:
             view.scene = self.current_scene
             view.params = _jsonable(self._params)
             view.points = self._points.tolist()
-            view.kernel_readouts = [[k, format_readout(v)] for k, v in self._readouts.items()]
+            view.kernel_readouts = _readout_rows(self._readouts)
             view.side_html = self._side
             view.cost = self._cost
             view.computed = view.revision
@@ -518,7 +518,7 @@ class LiveFigure:
                     "points": points.tolist() if moved or self.points_in_scene else None,
                     "at_points": bool(self.points_in_scene),
                     "scene": scene,
-                    "readouts": [[k, format_readout(v)] for k, v in readouts.items()],
+                    "readouts": _readout_rows(readouts),
                 })  # fmt: skip
             size = len(json.dumps(batch))
             if batch and used + size <= budget:
@@ -576,7 +576,7 @@ class LiveFigure:
         with view.hold_sync():
             if rebuild:
                 view.scene = self.current_scene
-            view.kernel_readouts = [[k, format_readout(v)] for k, v in self._readouts.items()]
+            view.kernel_readouts = _readout_rows(self._readouts)
             view.side_html = self._side
             # the whole answer, checks and messages included: the page spaces its updates
             # by it, so that a dragging student keeps the kernel busy 5 % of the time
@@ -747,6 +747,11 @@ class LiveFigure:
 
 def _subscript(i: int) -> str:
     return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+def _readout_rows(readouts: dict) -> list:
+    """The kernel's readouts as the page shows them: ``[name, text]`` rows."""
+    return [[name, format_readout(value)] for name, value in readouts.items()]
 
 
 def _jsonable(params: dict) -> dict:

@@ -317,20 +317,7 @@ class Figure {
     const m = this.model;
     this.handlers = [
       ["change:scene", () => {
-        this.scene = m.get("scene");
-        this.views = [];
-        const rebuilt = this.panels.length !== this.scene.panels.length;
-        if (rebuilt) {
-          this.buildPanels();
-          for (const panel of this.panels) this.listenPanel(panel);
-        } else {
-          // the same panels with a new spec (a title, axis names or limits of this case)
-          this.panels.forEach((panel, i) => (panel.spec = this.scene.panels[i]));
-          this.renderLegend();
-        }
-        this.syncInputs();
-        this.resize();
-        this.draw();
+        this.showScene(m.get("scene"));
       }],
       ["change:epoch", () => {
         if (m.get("epoch") === this.epoch) return;
@@ -652,22 +639,28 @@ class Figure {
     this.variant = state.readouts === null ? null : state;
     if (state.points) this.P = { rows: state.points.length, cols: 2, data: new Float64Array(state.points.flat()) };
     this.params = { ...state.params, ...pageParams };
-    this.scene = state.scene;
-    this.views = [];
     this.memory = null;
     if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
-    if (this.panels.length !== this.scene.panels.length) {
+    this.showScene(state.scene);
+    this.renderReadouts();
+    return true;
+  }
+
+  showScene(scene) {
+    // draw a new scene: new panels if their number changed, else the same panels with a
+    // new spec (a title, axis names or limits of this case)
+    this.scene = scene;
+    this.views = [];
+    if (this.panels.length !== scene.panels.length) {
       this.buildPanels();
       for (const panel of this.panels) this.listenPanel(panel);
     } else {
-      this.panels.forEach((panel, i) => (panel.spec = this.scene.panels[i]));
+      this.panels.forEach((panel, i) => (panel.spec = scene.panels[i]));
       this.renderLegend();
     }
     this.syncInputs();
     this.resize();
     this.draw();
-    this.renderReadouts();
-    return true;
   }
 
   setStatus(text) {
