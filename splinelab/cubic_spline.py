@@ -126,8 +126,9 @@ def solve_tridiagonal(
     ``upper[-1]`` multiplies ``x_0`` (the corners of the matrix); solved by the
     Sherman–Morrison formula as an open system with a rank-one correction.
 
-    Elimination without pivoting (odd-even reduction): meant for diagonally dominant
-    matrices such as the cubic spline's.
+    Elimination without pivoting (odd-even reduction), fast for diagonally dominant
+    matrices such as the cubic spline's; where its residual shows it unreliable, an open
+    system is solved again with partial pivoting, and a cyclic one raises.
 
     Parameters
     ----------
@@ -145,7 +146,8 @@ def solve_tridiagonal(
     ------
     ValueError
         For mismatched shapes, non-finite entries, a non-zero ``lower[0]`` or
-        ``upper[-1]`` in an open system, or a matrix that is singular (or needs pivoting).
+        ``upper[-1]`` in an open system, or a matrix that is singular to working precision
+        (or, cyclic, needs pivoting).
 
     Examples
     --------
@@ -177,8 +179,16 @@ def solve_tridiagonal(
 
 
 def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: bool) -> np.ndarray:
-    """:func:`solve_tridiagonal` on checked arrays, ``d`` of shape ``(n, k)``."""
+    """:func:`solve_tridiagonal` on checked arrays, ``d`` of shape ``(n, k)``.
+
+    Every row is first scaled by a power of two (exact) so that its largest entry lies in
+    ``[1, 2)``: no product of two entries overflows at 1e160 or underflows at 1e-170. The
+    fast reduction without pivoting is kept when its residual shows it backward stable;
+    otherwise an open system is solved again with partial pivoting, and a cyclic one
+    raises. A matrix singular to working precision raises as well.
+    """
     n = b.shape[0]
+    a, b, c, d = _equilibrate(a, b, c, d)
     with np.errstate(all="ignore"):
         if cyclic and n > 2:
             x = _solve_cyclic(a, b, c, d)
@@ -191,13 +201,110 @@ def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: b
                 else:
                     b += a + c
                 a[0] = c[-1] = 0.0
+                cyclic = False
             x = _eliminate(a, b, c, d)
-    if not np.isfinite(x).all():
+        stable = _backward_stable(a, b, c, d, x, cyclic)
+        if not stable and not cyclic:
+            x = _eliminate_pivoting(a, b, c, d)
+            stable = x is not None
+    if not stable or x is None:
+        if cyclic:
+            raise ValueError(
+                "the cyclic tridiagonal system is singular, or needs pivoting, which the "
+                "cyclic solver (Sherman-Morrison on elimination without pivoting) does not do"
+            )
         raise ValueError(
-            "the tridiagonal system is singular, or needs pivoting, which this solver "
-            "(elimination without pivoting, for diagonally dominant matrices) does not do"
+            "the tridiagonal system is singular to working precision: no reliable solution"
         )
     return x
+
+
+def _equilibrate(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The rows scaled by powers of two so that each one's largest entry is in ``[1, 2)``."""
+    largest = np.maximum(np.maximum(np.abs(a), np.abs(b)), np.abs(c))
+    exponent = np.frexp(largest)[1]
+    if not (largest > 0.0).all():  # a zero row: singular, the solver reports it
+        exponent = np.where(largest > 0.0, exponent, 1)
+    if (exponent == 1).all():
+        return a, b, c, d
+    scale = np.ldexp(1.0, 1 - exponent)
+    with np.errstate(over="ignore", under="ignore"):
+        return a * scale, b * scale, c * scale, d * scale[:, None]
+
+
+def _residual_parts(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, x: np.ndarray, cyclic: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``A x`` and ``|A| |x|`` row by row (the corners included for a cyclic system)."""
+    before = np.roll(x, 1, axis=0) if cyclic else np.vstack([np.zeros_like(x[:1]), x[:-1]])
+    after = np.roll(x, -1, axis=0) if cyclic else np.vstack([x[1:], np.zeros_like(x[:1])])
+    product = a[:, None] * before + b[:, None] * x + c[:, None] * after
+    size = np.abs(a)[:, None] * np.abs(before) + np.abs(b)[:, None] * np.abs(x)
+    size += np.abs(c)[:, None] * np.abs(after)
+    return product, size
+
+
+#: The largest backward error ``max |A x - d| / max (|A| |x| + |d|)`` accepted.
+_BACKWARD_TOLERANCE = 2.0**-40
+
+
+def _backward_stable(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, x: np.ndarray, cyclic: bool
+) -> bool:
+    """Whether ``x`` is finite and solves a system within ``2^-40`` of ``A x = d``."""
+    if not np.isfinite(x).all():
+        return False
+    product, size = _residual_parts(a, b, c, x, cyclic)
+    residual = np.abs(product - d).max(axis=0)
+    bound = (size + np.abs(d)).max(axis=0)
+    return bool((residual <= _BACKWARD_TOLERANCE * bound).all())
+
+
+def _eliminate_pivoting(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray
+) -> np.ndarray | None:
+    """Gaussian elimination with partial pivoting (LAPACK's ``gtsv``), or ``None`` if singular.
+
+    Row by row in Python, so slower than :func:`_eliminate`; only used where that one is
+    not backward stable. A swap of rows ``i`` and ``i + 1`` fills in a second
+    superdiagonal. The matrix counts as singular when a pivot is below
+    ``n·ε·max |A|``.
+    """
+    n = b.shape[0]
+    diag, upper, second = b.tolist(), c.tolist(), [0.0] * n
+    lower = a.tolist()  # lower[i + 1] is the entry below diag[i]
+    rhs = d.astype(float, copy=True)
+    for i in range(n - 1):
+        below = lower[i + 1]
+        if abs(diag[i]) >= abs(below):
+            if diag[i] == 0.0:
+                return None
+            factor = below / diag[i]
+            diag[i + 1] -= factor * upper[i]
+            rhs[i + 1] -= factor * rhs[i]
+        else:
+            factor = diag[i] / below
+            diag[i], kept = below, diag[i + 1]
+            diag[i + 1] = upper[i] - factor * kept
+            if i < n - 2:
+                second[i] = upper[i + 1]
+                upper[i + 1] = -factor * second[i]
+            upper[i] = kept
+            top = rhs[i].copy()
+            rhs[i] = rhs[i + 1]
+            rhs[i + 1] = top - factor * rhs[i + 1]
+    largest = max(max(map(abs, diag)), max(map(abs, upper)), max(map(abs, second)))
+    if min(map(abs, diag)) <= n * np.finfo(float).eps * largest:
+        return None
+    x = np.empty_like(rhs)
+    x[-1] = rhs[-1] / diag[-1]
+    if n > 1:
+        x[-2] = (rhs[-2] - upper[-2] * x[-1]) / diag[-2]
+    for i in range(n - 3, -1, -1):
+        x[i] = (rhs[i] - upper[i] * x[i + 1] - second[i] * x[i + 2]) / diag[i]
+    return x if np.isfinite(x).all() else None
 
 
 def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray:
@@ -205,22 +312,25 @@ def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) ->
 
     ``u = (γ, 0, …, 0, c_{n-1})``, ``v = (1, 0, …, 0, a_0 / γ)`` put the corners back,
     ``γ = -b_0`` keeps ``T`` as dominant as ``A``. Then ``x = y - z (v·y) / (1 + v·z)``
-    with ``T y = d`` and ``T z = u``: one elimination with two right-hand sides.
+    with ``T y = d`` and ``T z = u``: one elimination with two right-hand sides. The
+    corner term is ``c_{n-1} (a_0 / γ)``, never the product ``c_{n-1} a_0`` (which
+    overflows or underflows where the entries are extreme).
     """
     n = b.shape[0]
     top, bottom = a[0], c[-1]  # row 0 reaches x_{n-1}; row n-1 reaches x_0
     gamma = -b[0] if b[0] != 0.0 else -1.0
+    ratio = top / gamma
     t_b = b.copy()
     t_b[0] -= gamma
-    t_b[-1] -= bottom * top / gamma
+    t_b[-1] -= bottom * ratio
     t_a, t_c = a.copy(), c.copy()
     t_a[0] = t_c[-1] = 0.0
     u = np.zeros((n, 1))
     u[0], u[-1] = gamma, bottom
     both = _eliminate(t_a, t_b, t_c, np.hstack([d, u]))
     y, z = both[:, :-1], both[:, -1:]
-    v_y = y[0] + (top / gamma) * y[-1]
-    v_z = z[0, 0] + (top / gamma) * z[-1, 0]
+    v_y = y[0] + ratio * y[-1]
+    v_z = z[0, 0] + ratio * z[-1, 0]
     return y - z * (v_y / (1.0 + v_z))
 
 

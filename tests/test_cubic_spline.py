@@ -199,12 +199,84 @@ def test_cyclic_systems_of_one_and_two_unknowns_wrap_onto_the_band():
     assert_close(one, np.array([[1.0, 2.0]]), 1e-15)
 
 
+@st.composite
+def any_systems(draw):
+    """Tridiagonal systems with small integer entries, dominant or not (zeros too)."""
+    n = draw(st.integers(2, 40))
+    entry = st.integers(-4, 4).map(float)
+    lower, diagonal, upper = (
+        np.array(draw(st.lists(entry, min_size=n, max_size=n))) for _ in range(3)
+    )
+    rhs = np.array(draw(st.lists(entry, min_size=n, max_size=n)))
+    return lower, diagonal, upper, rhs
+
+
+def _dense(lower, diagonal, upper, cyclic):
+    n = diagonal.shape[0]
+    matrix = np.diag(diagonal) + np.diag(lower[1:], -1) + np.diag(upper[:-1], 1)
+    if cyclic:
+        matrix[0, -1] += lower[0]
+        matrix[-1, 0] += upper[-1]
+    return matrix
+
+
+def test_solve_tridiagonal_pivots_where_elimination_without_pivoting_fails():
+    # the fuzz case of the issue: the odd-even reduction without pivoting gave 1, 1.33, 4, 4.33
+    x = sl.solve_tridiagonal([0, 1, 2, 1], [-3, -3, 1, -3], [2, -2, 1, 0], [1, -11, 11, -9])
+    assert_close(x, np.array([1.0, 2.0, 3.0, 4.0]), 1e-13)
+
+
+@given(any_systems())
+def test_open_systems_are_solved_right_or_refused_as_singular(system):
+    lower, diagonal, upper, rhs = system
+    lower[0] = upper[-1] = 0.0
+    matrix = _dense(lower, diagonal, upper, False)
+    condition = np.linalg.cond(matrix)
+    try:
+        x = sl.solve_tridiagonal(lower, diagonal, upper, rhs)
+    except ValueError as error:  # only for a matrix singular to working precision
+        assert "singular" in str(error)
+        assert condition > 1e12, condition
+        return
+    assert condition < 1e15, condition
+    expected = np.linalg.solve(matrix, rhs)
+    assert_close(x, expected, 1e-14 * condition, scale_of(expected))
+
+
+@given(any_systems())
+def test_cyclic_systems_are_solved_right_or_refused(system):
+    lower, diagonal, upper, rhs = system
+    if diagonal.shape[0] < 3:
+        return
+    matrix = _dense(lower, diagonal, upper, True)
+    condition = np.linalg.cond(matrix)
+    try:
+        x = sl.solve_tridiagonal(lower, diagonal, upper, rhs, cyclic=True)
+    except ValueError as error:
+        assert "singular, or needs pivoting" in str(error)
+        return
+    assert condition < 1e15, condition
+    expected = np.linalg.solve(matrix, rhs)
+    assert_close(x, expected, 1e-9 * condition, scale_of(expected))
+
+
+@given(st.integers(-300, 300), st.integers(3, 12))
+def test_cyclic_solver_is_exact_at_any_scale(exponent, n):
+    # 1e160 made the corner product overflow, 1e-170 made it underflow: [1.2, 1.2, 0]
+    scale = 10.0**exponent
+    ones = np.ones(n)
+    x = sl.solve_tridiagonal(
+        ones * scale, 4 * ones * scale, ones * scale, 6 * ones * scale, cyclic=True
+    )
+    assert_close(x, ones, 1e-14)
+
+
 SOLVER_ERRORS = [
     (([0, 1], [4, 4, 4], [1, 0], [1, 1, 1]), ValueError, r"lower must be a 1-D array of 3"),
     (([0, 1, 1], [4, 4, 4], [1, 1, 0], [1, 1]), ValueError, r"rhs must have shape \(3,\) or"),
     (([1, 1, 1], [4, 4, 4], [1, 1, 0], [1, 1, 1]), ValueError, r"lower\[0\] and upper\[-1\]"),
     (([0, 1, 1], [4, np.nan, 4], [1, 1, 0], [1, 1, 1]), ValueError, r"diagonal must be finite"),
-    (([0, 1], [1, 1], [1, 0], [1, 1]), ValueError, r"singular, or needs pivoting"),
+    (([0, 1], [1, 1], [1, 0], [1, 1]), ValueError, r"system is singular to working"),
     (([], [], [], []), ValueError, r"diagonal must hold at least one value"),
     (([0], [["a"]], [0], [1]), TypeError, r"diagonal must contain real numbers"),
 ]
