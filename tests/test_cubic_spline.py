@@ -212,12 +212,18 @@ def any_systems(draw):
 
 
 def _dense(lower, diagonal, upper, cyclic):
-    n = diagonal.shape[0]
     matrix = np.diag(diagonal) + np.diag(lower[1:], -1) + np.diag(upper[:-1], 1)
     if cyclic:
         matrix[0, -1] += lower[0]
         matrix[-1, 0] += upper[-1]
     return matrix
+
+
+def _solution_or_message(lower, diagonal, upper, rhs, cyclic):
+    try:
+        return sl.solve_tridiagonal(lower, diagonal, upper, rhs, cyclic=cyclic), ""
+    except ValueError as error:
+        return None, str(error)
 
 
 def test_solve_tridiagonal_pivots_where_elimination_without_pivoting_fails():
@@ -232,10 +238,9 @@ def test_open_systems_are_solved_right_or_refused_as_singular(system):
     lower[0] = upper[-1] = 0.0
     matrix = _dense(lower, diagonal, upper, False)
     condition = np.linalg.cond(matrix)
-    try:
-        x = sl.solve_tridiagonal(lower, diagonal, upper, rhs)
-    except ValueError as error:  # only for a matrix singular to working precision
-        assert "singular" in str(error)
+    x, message = _solution_or_message(lower, diagonal, upper, rhs, False)
+    if x is None:  # only for a matrix singular to working precision
+        assert "singular to working precision" in message
         assert condition > 1e12, condition
         return
     assert condition < 1e15, condition
@@ -250,10 +255,9 @@ def test_cyclic_systems_are_solved_right_or_refused(system):
         return
     matrix = _dense(lower, diagonal, upper, True)
     condition = np.linalg.cond(matrix)
-    try:
-        x = sl.solve_tridiagonal(lower, diagonal, upper, rhs, cyclic=True)
-    except ValueError as error:
-        assert "singular, or needs pivoting" in str(error)
+    x, message = _solution_or_message(lower, diagonal, upper, rhs, True)
+    if x is None:
+        assert "singular, or needs pivoting" in message
         return
     assert condition < 1e15, condition
     expected = np.linalg.solve(matrix, rhs)
