@@ -127,15 +127,44 @@ def _log_space(log_comb: np.ndarray, i: np.ndarray, n: float, column: np.ndarray
     return np.exp(exponent).astype(float)
 
 
+def _bernstein_rows(n: int, u: np.ndarray) -> np.ndarray:
+    """``B_i^n(u)`` for ``i = 0 … n`` as rows, shape ``(n + 1, m)``, for ``n <= 1000``.
+
+    The one computation of the Bernstein weights from exact binomials: the powers of
+    ``u`` and ``1 - u`` by repeated multiplication (no ``pow``), each weight a product of
+    non-negative factors on ``[0, 1]``, so relative accuracy ~``n`` ulps. For ``n > 1000``
+    the binomials overflow; :func:`_basis` then works in logarithms.
+    """
+    rows = np.empty((n + 1, u.shape[0]))
+    rows[0] = 1.0
+    if n == 0:
+        return rows
+    rows[1] = u
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):  # callers report
+        for i in range(2, n + 1):  # rows[i] = u^i
+            np.multiply(rows[i - 1], u, out=rows[i])
+        v = 1.0 - u
+        falling = v.copy()  # (1 - u)^(n - i) for the row i
+        for i in range(n - 1, -1, -1):
+            rows[i] *= falling
+            if i:
+                falling *= v
+        if n > 1:
+            rows[1:n] *= _binomials(n)[1:n, None]
+    return rows
+
+
 def _basis(n: int, t: np.ndarray) -> np.ndarray:
-    powers = np.arange(n + 1)
-    column = t[:, None]
     inside = bool(((t >= 0.0) & (t <= 1.0)).all())
-    if n <= _DIRECT_MAX_DEGREE or not inside:
+    if n <= _DIRECT_MAX_DEGREE:
+        return _bernstein_rows(n, t).T
+    if not inside:
         with np.errstate(over="ignore", invalid="ignore"):  # callers report overflow
-            binomials = _binomials(n) if n <= 1000 else np.exp(_log_binomials(n)).astype(float)
+            powers = np.arange(n + 1)
+            column = t[:, None]
+            binomials = np.exp(_log_binomials(n)).astype(float)
             return binomials * column**powers * (1.0 - column) ** (n - powers)
-    return _log_space(_log_binomials(n), powers.astype(float), float(n), column)
+    return _log_space(_log_binomials(n), np.arange(n + 1).astype(float), float(n), t[:, None])
 
 
 def bernstein_basis(n: int, t: npt.ArrayLike, *, extrapolate: bool = False) -> np.ndarray:

@@ -19,12 +19,18 @@ curve is ``C^{p-k}``.
 As for every curve in splinelab the parameter is ``t ∈ [0, 1]``; here it runs over the
 domain ``[u_p, u_n]`` linearly, ``u = u_p + t (u_n - u_p)``. Knots lie in ``[0, 1]``; with
 the default clamped knots (``p + 1`` equal knots at each end) the domain is ``[0, 1]`` and
-``u = t``. The curve is evaluated as the piecewise polynomial of its Bézier segments
-(:meth:`BSpline.to_bezier`); de Boor's cascade (:func:`de_boor`) gives the same points
-with every intermediate level, as de Casteljau's does for a Bézier curve.
+``u = t``. The curve is evaluated from the Bézier control points of its segments
+(:meth:`BSpline.to_bezier`) in the Bernstein basis, whose non-negative weights keep the
+error at a few ulps of the control points at any degree (monomial coefficients would
+cancel catastrophically: a relative error of 1e2 at degree 40). de Boor's cascade
+(:func:`de_boor`) gives the same points with every intermediate level, as de
+Casteljau's does for a Bézier curve.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
+from functools import lru_cache
 
 import numpy as np
 import numpy.typing as npt
@@ -41,8 +47,8 @@ from ._validation import (
     owned,
     read_only,
 )
-from .bezier import _monomial_from_bezier
-from .curve import PiecewisePolynomial
+from .bezier import _basis, _monomial_from_bezier
+from .curve import _CHUNK, PiecewisePolynomial, _derivative_factors, sample_matrix
 
 __all__ = ["KNOT_KINDS", "bspline_knots", "bspline_basis", "de_boor", "BSpline"]
 
@@ -270,6 +276,57 @@ def _blossoms(
     return levels
 
 
+def _bernstein_derivatives(degree: int, u: np.ndarray, order: int) -> np.ndarray:
+    """Rows ``d^order/du^order [B_0^p(u) … B_p^p(u)]``, shape ``(m, p + 1)``.
+
+    The ``order``-th derivative of a Bézier polynomial is ``p!/(p - order)!`` times the
+    Bernstein polynomial of degree ``p - order`` of the ``order``-th differences of its
+    points: the lower basis times the difference matrix.
+    """
+    lower = _basis(degree - order, u)
+    if not order:
+        return lower
+    difference = np.diff(np.eye(degree + 1), n=order, axis=0)
+    return (lower @ difference) * _derivative_factors(degree, order)[-1]
+
+
+@lru_cache(maxsize=64)
+def _bernstein_sample_matrix(
+    degree: int, dimension: int, per_segment: int, order: int
+) -> np.ndarray:
+    u = np.arange(per_segment) / per_segment
+    return sample_matrix(_bernstein_derivatives(degree, u, order), dimension)
+
+
+def _bernstein_values(
+    table: np.ndarray, locate: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], t: np.ndarray
+) -> np.ndarray:
+    """``Σ_i B_i^n(u) b_{i,s}`` at every ``t`` for a table ``(d, n + 1, S)`` of segment points.
+
+    ``locate`` gives the segment ``s`` and local ``u`` of each ``t``. Gathers of one
+    coordinate and index at a time, in blocks that stay in cache (as the monomial engine
+    of :class:`~splinelab.curve.PiecewisePolynomial` does); shape ``(m, d)``.
+    """
+    dimension, count = table.shape[0], table.shape[1]
+    out = np.empty((dimension, t.shape[0]))
+    scratch = np.empty(min(t.shape[0], _CHUNK))
+    with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow
+        for start in range(0, t.shape[0], _CHUNK):
+            stop = min(start + _CHUNK, t.shape[0])
+            index, u = locate(t[start:stop])
+            weights = _basis(count - 1, u).T  # (n + 1, block)
+            gathered = scratch[: stop - start]
+            for c in range(dimension):
+                rows, value = table[c], out[c, start:stop]
+                np.take(rows[0], index, out=value, mode="clip")  # indices are in range
+                value *= weights[0]
+                for i in range(1, count):
+                    np.take(rows[i], index, out=gathered, mode="clip")
+                    gathered *= weights[i]
+                    value += gathered
+    return out.T
+
+
 class BSpline(PiecewisePolynomial):
     """The B-spline curve of degree ``p`` with ``n`` control points and a knot vector.
 
@@ -373,6 +430,7 @@ class BSpline(PiecewisePolynomial):
         )
         self._spans = _nonempty_span(self._knots, distinct[:-1], low, high)
         self._bezier: np.ndarray | None = None
+        self._bernstein: dict[int, np.ndarray] = {}
         self._init_pieces(segments, degree, points.shape[1], extrapolate=extrapolate)
 
     @property
@@ -420,10 +478,45 @@ class BSpline(PiecewisePolynomial):
         return self._bezier_points().copy()
 
     def _compute_table(self) -> np.ndarray:  # (S, p + 1, d), monomial in the local u
+        # for coefficients, segment() and extrapolation; curve(t) and sample() use Bernstein
         matrix = _monomial_from_bezier(np.eye(self.degree + 1))
-        return np.ascontiguousarray(
-            np.matmul(matrix, self._bezier_points())
-        )  # every segment at once
+        return np.ascontiguousarray(np.matmul(matrix, self._bezier_points()))
+
+    def _chain_factor(self, order: int) -> np.ndarray | float:
+        """``d^order u / dt^order`` of every segment: ``S^order``, or ``1 / w_i^order``."""
+        if self._uniform:
+            return float(self.n_segments) ** order
+        return (1.0 / np.diff(self._breaks)) ** order
+
+    def _bernstein_table(self, order: int) -> np.ndarray:
+        """The Bézier points of every segment's ``order``-th derivative in ``t``.
+
+        Shape ``(d, p + 1 - order, S)``, one contiguous row per coordinate and index:
+        ``p!/(p - order)!`` times the ``order``-th differences, times the chain rule.
+        """
+        cached = self._bernstein.get(order)
+        if cached is None:
+            points = self._bezier_points()
+            with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow
+                if order:
+                    factor = _derivative_factors(self.degree, order)[-1]
+                    factor = factor * np.broadcast_to(self._chain_factor(order), points.shape[:1])
+                    points = np.diff(points, n=order, axis=1) * factor[:, None, None]
+            cached = np.ascontiguousarray(points.transpose(2, 1, 0))
+            self._bernstein[order] = cached
+        return cached
+
+    def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
+        if order > self.degree:
+            return np.zeros((t.shape[0], self._dimension))
+        if self._extrapolate:  # past the ends: the end pieces' monomials continue
+            outside = (t < 0.0) | (t > 1.0)
+            if outside.any():
+                out = np.empty((t.shape[0], self._dimension))
+                out[outside] = super()._evaluate(t[outside], order)
+                out[~outside] = self._evaluate(t[~outside], order)
+                return out
+        return _bernstein_values(self._bernstein_table(order), self._locate, t)
 
     # -- segments of unequal length (a general knot vector) --------------------------------
 
@@ -467,7 +560,11 @@ class BSpline(PiecewisePolynomial):
     def _sample_parts(
         self, per_segment: int, order: int
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        geometry, matrix, end = super()._sample_parts(per_segment, order)
+        # The Bézier points with the Bernstein sample matrix (what curve(t) computes too).
+        points = self._bezier_points()
+        matrix = _bernstein_sample_matrix(self.degree, self._dimension, per_segment, order)
+        end = _bernstein_derivatives(self.degree, np.ones(1), order)[0] @ points[-1]
+        geometry = points.reshape(self.n_segments, -1)
         if order and not self._uniform:
             factor = self._factor(order)
             geometry, end = geometry * factor[:, None], end * factor[-1]
