@@ -38,6 +38,8 @@ __all__ = ["Curve", "PolynomialCurve", "PiecewisePolynomial"]
 _SMALL = 4096
 #: Parameter values per block when evaluating piecewise curves (256 KiB per temporary).
 _CHUNK = 1 << 15
+#: ``1 + 4ε``: ``t·S`` times this reaches ``i`` for every rounded node ``t = i / S``.
+_NODE_ROUNDING = 1.0 + 4.0 * np.finfo(float).eps
 
 
 class Curve:
@@ -445,15 +447,37 @@ class PiecewisePolynomial(Curve):
     def _locate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Segment index and local parameter of each ``t``; t = 1 belongs to the last one.
 
-        The index is clipped to the segments while still a float, so that a ``t`` far
-        outside ``[0, 1]`` (``t·S`` past ``2⁶³``) still picks the end segment.
+        A node ``t = i / S`` belongs to segment ``i`` (the one it starts), even where the
+        rounded product ``t·S`` falls an ulp short of ``i``: the index comes from ``t·S``
+        raised by 4 ulps (a ``t`` that close below a node gets ``u`` of about ``-4e-16``
+        in the next segment, the same point to rounding). The index is clipped to the
+        segments while still a float, so that a ``t`` far outside ``[0, 1]`` (``t·S``
+        past ``2⁶³``) still picks the end segment.
         """
         scaled = t * self.n_segments
-        clipped = np.minimum(scaled, self.n_segments - 1)
+        clipped = np.multiply(t, self.n_segments * _NODE_ROUNDING)
+        np.minimum(clipped, self.n_segments - 1, out=clipped)
         if self._extrapolate:
             np.maximum(clipped, 0.0, out=clipped)
         index = clipped.astype(np.intp)  # truncation: floor, as clipped >= 0
         return index, np.subtract(scaled, index, out=scaled)
+
+    def locate(self, t: float) -> tuple[int, float]:
+        """The segment ``i`` that holds ``t`` and the local parameter ``u = S t - i`` there.
+
+        A node ``t = i / S`` starts segment ``i``; ``t = 1`` is the end of the last one.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.PiecewiseLinear([[0, 0], [1, 0], [1, 1]]).locate(0.75)
+        (1, 0.5)
+        """
+        array, _ = as_parameter(t, extrapolate=self._extrapolate)
+        if array.shape != (1,):
+            raise ValueError(f"t must be one number, got {array.shape[0]} values")
+        index, u = self._locate(array)
+        return int(index[0]), float(u[0])
 
     def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
         if order > self.degree:

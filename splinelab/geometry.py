@@ -1145,9 +1145,11 @@ def one_sided_derivatives(
     """The ``order``-th derivative on both sides of every join of a piecewise curve.
 
     A piecewise curve is ``C^order`` at a join where the two sides agree; ``right - left``
-    is the jump. Derivatives are taken in each segment's own parameter ``u ∈ [0, 1]``
-    (the curve's ``t = (i + u) / S`` multiplies both sides by ``S**order``, so a jump in
-    ``u`` is a jump in ``t``).
+    is the jump. Derivatives are taken in the curve's parameter ``t`` and divided by
+    ``S**order``: for segments of equal width ``1/S`` that is each segment's own
+    parameter ``u ∈ [0, 1]``; for segments of unequal widths ``w_i`` (a B-spline on
+    general knots) each side is ``(S w_i)^-order`` times its derivative in ``u``, so that
+    both sides of a join are in the same units.
 
     Parameters
     ----------
@@ -1205,6 +1207,10 @@ def one_sided_derivatives(
     )
     end = np.einsum("j,jsd->sd", falling, a)
     start = falling[order] * a[order] if order < a.shape[0] else np.zeros(a.shape[1:])
+    if order:  # d/dt = (1 / w_i) d/du in segment i; in units of the equal width 1 / S
+        widths = np.diff(np.asarray(curve.breakpoints, dtype=float)) * a.shape[1]
+        factor = (1.0 / widths[:, None]) ** order
+        end, start = end * factor, start * factor
     if closed:
         return end, np.roll(start, -1, axis=0)
     return end[:-1], start[1:]

@@ -62,12 +62,6 @@ def _weakest_join(curve) -> str:
     return f"{levels[i]} (the weakest join, at t = {(i + 1) / curve.n_segments:.3g})"
 
 
-def _segment_at(curve, t: float) -> tuple[int, float]:
-    scaled = t * curve.n_segments
-    i = min(int(np.floor(scaled)), curve.n_segments - 1)
-    return i, scaled - i
-
-
 class LinearExplorer(Explorer):
     """Lesson 01: the polygon through the points, ``c(t)`` and the jumping derivative."""
 
@@ -95,7 +89,7 @@ class LinearExplorer(Explorer):
         t = params["t"]
         grid, samples = plotting.sample_curve(curve, SAMPLES)
         position, velocity = curve(t), curve.derivative(t)
-        i, u = _segment_at(curve, t)
+        i, u = curve.locate(t)
         readouts = {
             "t": t,
             "segment": f"{i} (P_{i} to P_{i + 1}), u = {u:.3g}",
@@ -311,7 +305,7 @@ class CardinalExplorer(Explorer):
         curve = CardinalSpline(points, params["k"], params["ends"], params["closed"])
         t = params["t"]
         _, samples = plotting.sample_curve(curve, SAMPLES)
-        i, _ = _segment_at(curve, t)
+        i, _ = curve.locate(t)
         bezier = curve.to_bezier()[i]
         position = curve(t)
         readouts = {

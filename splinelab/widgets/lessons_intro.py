@@ -823,8 +823,7 @@ class PiecesExplorer(LessonExplorer):
         per = max(2, SAMPLES // count)
         pieces = [curve(np.linspace(knots[i], knots[i + 1], per + 1)) for i in range(count)]
         t = params["t"]
-        i = min(int(np.floor(t * count)), count - 1)
-        u = t * count - i
+        i, u = curve.locate(t)
         joins = {str(continuity(curve.segment(k), curve.segment(k + 1))) for k in range(count - 1)}
         readouts = {
             "pieces": count,
