@@ -597,10 +597,12 @@ class BSpline(PiecewisePolynomial):
         """
         x, scalar = self._knot_values(t)
         basis = _cox_de_boor(self.knots, self.degree, x)
-        if self.closed:
+        if self.closed:  # wrapped column j is control point j mod n (p may exceed n)
             n = self.control_points.shape[0]
-            folded = basis[:, :n].copy()
-            folded[:, : self.degree] += basis[:, n:]
+            folded = np.zeros((basis.shape[0], n))
+            for start in range(0, basis.shape[1], n):
+                block = basis[:, start : start + n]
+                folded[:, : block.shape[1]] += block
             basis = folded
         return basis[0] if scalar else basis
 

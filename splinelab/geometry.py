@@ -55,6 +55,11 @@ _MAX_INTERVALS_PER_START = 64
 #: the eigenvalues of companion matrices of its monomial coefficients.
 _COMPANION_MAX_DEGREE = 12
 _EPS = np.finfo(float).eps
+#: How many ulps of its coordinates a curve's points are taken to be known to, for the
+#: floor of the arc length's accuracy (a length below that is mostly rounding).
+_POSITION_ULPS = 4.0
+#: A curve shorter than this many times that rounding counts as tiny.
+_TINY_CURVE = 2.0**20
 
 
 class ArcLengthWarning(RuntimeWarning):
@@ -357,7 +362,14 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
     lo, hi = edges[:-1], edges[1:]
     whole = _gauss(curve, lo, hi)
     scale = max(float(np.sum(whole)), np.finfo(float).tiny)
-    per_width = scale / (t1 - t0)
+    # The points themselves are known to an ulp of their coordinates: a curve not much
+    # longer than those ulps (a tiny arc far from the origin) may have a speed that is
+    # mostly rounding, which no halving resolves; its length is known to about that much.
+    magnitude = float(np.abs(curve._evaluate(edges, 0)).max())
+    rounding = _POSITION_ULPS * _EPS * magnitude
+    if scale > _TINY_CURVE * rounding:
+        rounding = 0.0
+    per_width = max(_ARC_RTOL * scale, rounding) / (t1 - t0)
     budget = max(_MAX_INTERVALS, _MAX_INTERVALS_PER_START * lo.size)
     done_lo: list[np.ndarray] = []
     done_len: list[np.ndarray] = []
@@ -373,7 +385,7 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
         # the rounding floor: t itself is known to an ulp, a noticeable share of a tiny
         # interval (1e-11 of a segment of a 60,000-segment spline)
         floor = 16.0 * _EPS * reach / width
-        converged = error <= (_ARC_RTOL + floor) * np.abs(halves) + _ARC_RTOL * per_width * width
+        converged = error <= (_ARC_RTOL + floor) * np.abs(halves) + per_width * width
         # an interval a few ulps wide cannot be halved further
         converged |= width <= 8.0 * _EPS * reach
         if done + 2 * lo.size > budget:
@@ -386,7 +398,16 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
         lo = np.concatenate([lo[keep], mid[keep]])
         hi = np.concatenate([mid[keep], hi[keep]])
         whole = np.concatenate([left[keep], right[keep]])
-    if unresolved > _ARC_RTOL * scale:
+    if rounding > _ARC_RTOL * scale:
+        warnings.warn(
+            f"arc length: the curve is only about {scale / (_EPS * magnitude):.3g} ulps of "
+            f"its coordinates ({magnitude:.3g}) long, so rounding of its points alone makes "
+            f"the result uncertain by about {rounding / scale:.1e} of the length (move the "
+            "curve nearer the origin, or scale it up, to measure it)",
+            ArcLengthWarning,
+            stacklevel=3,
+        )
+    elif unresolved > _ARC_RTOL * scale:
         warnings.warn(
             f"arc length: stopped halving at {done:,} intervals before all of them met "
             f"the tolerance; the result may be off by up to about {unresolved / scale:.1e} "

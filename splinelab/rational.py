@@ -43,6 +43,11 @@ __all__ = ["RationalBezierCurve", "circular_arc"]
 MAX_ORDER = 64
 
 
+#: The binary exponent the largest weight is scaled to (headroom below 2^1024 for the
+#: derivatives' factors N!/(N - k)!, room above 2^-1074 for the smallest weights).
+_LARGEST_WEIGHT_EXPONENT = 900
+
+
 class RationalBezierCurve(Curve):
     """The rational Bézier curve of ``N + 1`` control points with weights.
 
@@ -110,10 +115,12 @@ class RationalBezierCurve(Curve):
         self._weights = owned(weights)
         self._degree = count - 1
         self._dimension = points.shape[1]
-        # The homogeneous curve (w P, w), scaled near 1 by powers of two (exact): the
-        # curve does not change, and w P neither overflows nor underflows.
+        # The homogeneous curve (w P, w), scaled by powers of two (exact): the points near
+        # 1 and the largest weight at 2^900, so that w P does not overflow and weights
+        # spanning up to 2^1970 (a float's whole range, nearly) do not underflow to 0.
         self._scale = power_of_two_scale(points)
-        w = weights * power_of_two_scale(weights)
+        top = int(np.frexp(weights.max())[1])
+        w = np.ldexp(weights, _LARGEST_WEIGHT_EXPONENT - top)
         self._homogeneous = BezierCurve(np.column_stack([points * self._scale * w[:, None], w]))
 
     @property
@@ -149,6 +156,13 @@ class RationalBezierCurve(Curve):
         w = values[0][:, -1:]
         if not (w != 0).all():
             bad = float(t[np.flatnonzero(w[:, 0] == 0)[0]])
+            if 0.0 <= bad <= 1.0:  # Σ w_i B_i(t) > 0 on [0, 1]: only underflow gives 0
+                raise ValueError(
+                    f"the weights span too many orders of magnitude (from "
+                    f"{float(self._weights[self._weights > 0].min())!r} to "
+                    f"{float(self._weights.max())!r}): the denominator underflows at "
+                    f"t = {bad!r}; bring the weights closer together"
+                )
             raise ValueError(
                 f"t = {bad!r} is a pole of this rational curve: its denominator "
                 "Σ w_i B_i(t) is zero there"
@@ -233,5 +247,13 @@ def circular_arc(
     directions = np.array([start, start + half, start + angle])
     unit = np.column_stack([np.cos(directions), np.sin(directions)])
     distance = np.array([radius, radius / math.cos(half), radius])
-    points = center + distance[:, None] * unit
+    with np.errstate(over="ignore", invalid="ignore"):
+        points = center + distance[:, None] * unit
+    if not np.isfinite(points).all():
+        raise ValueError(
+            f"radius={radius!r} with angle={angle!r} and center={center.tolist()!r} puts a "
+            f"control point beyond the largest float (the middle one lies radius / "
+            f"cos(angle / 2) = {distance[1]:.3g} from the centre); use a smaller radius or "
+            "angle, or a centre nearer the origin"
+        )
     return RationalBezierCurve(points, [1.0, math.cos(half), 1.0])
