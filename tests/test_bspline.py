@@ -487,3 +487,74 @@ BAD = [
 def test_bad_input_names_the_argument(call, error, match):
     with pytest.raises(error, match=match):
         call()
+
+
+# -- exact at any degree (the Bernstein form of every segment) ----------------------------
+
+
+@st.composite
+def high_degree_splines(draw):
+    """Degree 1 … 60, a few more control points than the degree, random inner knots."""
+    degree = draw(st.integers(1, 60))
+    n = degree + 1 + draw(st.integers(0, 4))
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = np.random.default_rng(seed)
+    points = rng.normal(size=(n, 2))
+    if draw(st.booleans()):  # alternating points: the worst case for monomial coefficients
+        points[:, 0] = (-1.0) ** np.arange(n)
+    inner = np.sort(rng.uniform(0.0, 1.0, n - degree - 1))
+    knots = np.concatenate([np.zeros(degree + 1), inner, np.ones(degree + 1)])
+    return points, degree, knots, rng.random(50)
+
+
+@given(high_degree_splines(), st.integers(0, 2))
+def test_bspline_values_and_derivatives_are_exact_at_any_degree(case, order):
+    points, degree, knots, t = case
+    spline = sl.BSpline(points, degree, knots)
+    oracle = ScipyBSpline(knots, points, degree)  # de Boor's recursion: stable
+    order = min(order, degree)
+    derived = oracle.derivative(order) if order else oracle
+    # a few ulps of the Bézier points of the order-th derivative, per unit of degree
+    size = max(float(np.abs(derived.c).max()), 1e-300)
+    assert_close(spline.derivative(t, order), derived(t), 64 * (degree + 1) * 2.2e-16, size)
+    samples = spline.sample(3, order)
+    expected = derived(spline.sample_parameters(3))
+    assert_close(samples, expected, 64 * (degree + 1) * 2.2e-16, size)
+
+
+def test_bspline_of_degree_60_matches_its_bezier_curve():
+    # monomial coefficients gave [164.6, 6.4]; the exact value is [0, 1]
+    points = [[(-1.0) ** i, 1.0] for i in range(61)]
+    assert_close(sl.BSpline(points, 60)(0.5), np.array([0.0, 1.0]), 1e-13)
+    assert_close(sl.BSpline(points, 60)(0.5), sl.BezierCurve(points)(0.5), 1e-13)
+
+
+@given(st.integers(1, 9), st.integers(3, 5), st.integers(0, 2**32 - 1))
+def test_closed_bspline_basis_reproduces_the_curve_at_any_degree(degree, n, seed):
+    # degree > n failed with a bare numpy broadcast error in basis()
+    points = np.random.default_rng(seed).normal(size=(n, 2))
+    spline = sl.BSpline(points, degree, closed=True)
+    t = np.linspace(0.0, 1.0, 11)
+    basis = spline.basis(t)
+    assert basis.shape == (11, n)
+    assert_close(basis.sum(axis=1), np.ones(11), 1e-14)
+    assert_close(basis @ points, spline(t), 1e-13, scale_of(points))
+
+
+@given(st.lists(st.integers(1, 19), min_size=1, max_size=5, unique=True), st.integers(0, 99))
+def test_one_sided_derivatives_see_a_c2_spline_as_c2_on_any_knots(twentieths, seed):
+    # on knots [0,0,0,0,0.2,0.7,1,1,1,1] it reported second-derivative jumps of 7.97
+    inner = np.sort(twentieths) / 20.0
+    knots = np.concatenate([np.zeros(4), inner, np.ones(4)])
+    points = np.random.default_rng(seed).normal(size=(inner.size + 4, 2))
+    spline = sl.BSpline(points, 3, knots)
+    for order in (1, 2):
+        left, right = sl.geometry.one_sided_derivatives(spline, order)
+        assert_close(right, left, 1e-9, scale_of(left, right))
+    # and the third derivative does jump: the sides are measured, not made equal
+    left, right = sl.geometry.one_sided_derivatives(spline, 3)
+    oracle = ScipyBSpline(knots, points, 3).derivative(3)
+    segments = spline.n_segments  # one_sided_derivatives divides by S^order
+    for j, u in enumerate(inner):  # the domain is [0, 1]: u = t
+        jump = oracle(u + 1e-9) - oracle(u - 1e-9)
+        assert_close((right[j] - left[j]) * segments**3, jump, 1e-6, scale_of(jump))

@@ -565,3 +565,17 @@ def test_segment_defects_name_the_bad_argument(call, error, message):
 
 
 _CR = sl.catmull_rom([[0, 0], [1, 1], [2, 0], [3, 1]])
+
+
+@pytest.mark.parametrize("radius", [3e-16, 1e-14, 1e-13])
+def test_arc_length_of_an_arc_below_the_rounding_of_its_centre_warns_at_once(radius):
+    # it halved intervals for 4-16 s before warning
+    import time
+
+    arc = sl.circular_arc(1.0, radius, center=(1.0, 1.0))
+    start = time.perf_counter()
+    with pytest.warns(sl.geometry.ArcLengthWarning, match=r"ulps of its coordinates"):
+        length = sl.arc_length(arc)
+    assert time.perf_counter() - start < 1.0
+    # within the uncertainty the warning gives: a few ulps of the coordinates
+    assert abs(length - radius) <= 16 * 2.2e-16

@@ -190,3 +190,14 @@ def test_piecewise_polynomial_from_coefficients_and_its_repr():
     assert_close(curve.derivative(0.25, 2), [0.0, 8.0], 1e-14)
     assert_close(curve.derivative(0.25, 3), [0.0, 0.0], 0.0)
     assert repr(sl.PiecewiseLinear([[0], [1], [2]])).startswith("PiecewiseLinear(degree=1")
+
+
+@given(st.integers(1, 400), st.data())
+def test_a_node_starts_its_segment_however_t_times_s_rounds(segments, data):
+    # at t = 15/22 the product t·22 rounds to 14.999…: segment 14's velocity was reported
+    i = data.draw(st.integers(0, segments - 1))
+    x = np.arange(segments + 1.0)
+    curve = sl.PiecewiseLinear(np.column_stack([x, x**2]))  # segment k has velocity (1, 2k+1)·S
+    velocity = curve.derivative(i / segments) / segments
+    assert velocity.tolist() == [1.0, 2.0 * i + 1.0]
+    assert curve.locate(i / segments)[0] == i

@@ -281,3 +281,41 @@ BAD = [
 def test_bad_input_names_the_argument(call, error, match):
     with pytest.raises(error, match=match):
         call()
+
+
+@given(st.integers(-300, 300), st.integers(-300, 300), st.floats(0.0, 1.0))
+def test_weights_spanning_any_float_range_give_no_false_pole(low, high, t):
+    # with weights spanning more than about 1e300 the scaled denominator underflowed to 0
+    weights = [10.0**low, 1.0, 10.0**high]
+    points = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
+    value = sl.RationalBezierCurve(points, weights)(t)
+    exact = [
+        Fraction(w) * Fraction(math.comb(2, i)) * Fraction(t) ** i * (1 - Fraction(t)) ** (2 - i)
+        for i, w in enumerate(weights)
+    ]
+    expected = [
+        float(sum(e * Fraction(p[k]) for e, p in zip(exact, points)) / sum(exact)) for k in range(2)
+    ]
+    assert_close(value, np.array(expected), 1e-14, 2.0)
+
+
+@given(st.integers(4, 40), st.integers(0, 2**32 - 1), st.floats(0.0, 1.0))
+def test_rational_curves_of_high_degree_are_exact(degree, seed, t):
+    rng = np.random.default_rng(seed)
+    points = rng.normal(size=(degree + 1, 2))
+    points[:, 0] = (-1.0) ** np.arange(degree + 1)
+    weights = rng.uniform(0.5, 2.0, degree + 1)
+    exact = [
+        Fraction(w) * math.comb(degree, i) * Fraction(t) ** i * (1 - Fraction(t)) ** (degree - i)
+        for i, w in enumerate(weights)
+    ]
+    expected = [
+        float(sum(e * Fraction(p[k]) for e, p in zip(exact, points)) / sum(exact)) for k in range(2)
+    ]
+    value = sl.RationalBezierCurve(points, weights)(t)
+    assert_close(value, np.array(expected), 64 * degree * 2.2e-16, 4.0)
+
+
+def test_circular_arc_too_large_names_the_radius_and_the_angle():
+    with pytest.raises(ValueError, match=r"radius=1e\+308 with angle=3\.1 .*smaller radius"):
+        sl.circular_arc(3.1, 1e308)
