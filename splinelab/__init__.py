@@ -21,7 +21,7 @@ from .geometry import (
     unit_normal,
     unit_tangent,
 )
-from .hermite import CubicHermite, hermite_basis
+from .hermite import CubicHermite, CubicHermiteSpline, hermite_basis
 from .kochanek_bartels import KochanekBartels
 from .linear import PiecewiseLinear, lerp
 from .polynomial import (
@@ -46,6 +46,7 @@ __all__ = [
     "CatmullRomSpline",
     "Continuity",
     "CubicHermite",
+    "CubicHermiteSpline",
     "Curve",
     "IllConditionedWarning",
     "PiecewiseLinear",

@@ -17,15 +17,14 @@ Its Bézier control points are::
 
 from __future__ import annotations
 
-from functools import lru_cache
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from ._validation import as_choice, as_flag, as_points, as_real, owned
-from .curve import PiecewisePolynomial, row_norms, sample_matrix
-from .hermite import CubicHermite, hermite_to_bezier, hermite_weights
+from .curve import row_norms
+from .hermite import CubicHermiteSpline, _finite
 
 __all__ = [
     "ENDS",
@@ -38,47 +37,6 @@ __all__ = [
 
 #: How an open spline treats its first and last points.
 ENDS = ("control", "duplicate", "reflect")
-
-
-def _hermite_coefficients(
-    p0: np.ndarray, p1: np.ndarray, m0: np.ndarray, m1: np.ndarray, axis: int
-) -> np.ndarray:
-    """Monomial coefficients ``a_0 … a_3`` of Hermite segments from ``p0`` to ``p1``.
-
-    ``a_0 = p_i``, ``a_1 = m_i``, ``a_2 = 3 (p_{i+1} - p_i) - 2 m_i - m_{i+1}``,
-    ``a_3 = 2 (p_i - p_{i+1}) + m_i + m_{i+1}``: ``HERMITE_MATRIX`` applied to every
-    segment. The powers go on ``axis`` of the result. Filled in place with one temporary:
-    for 1e5 segments the temporaries of plain expressions cost more than the arithmetic.
-    """
-    shape = list(p0.shape)
-    shape.insert(axis, 4)
-    out = np.empty(shape)
-    a0, a1, a2, a3 = (out[(slice(None),) * axis + (k,)] for k in range(4))  # views
-    a0[...] = p0
-    a1[...] = m0
-    chord = np.subtract(p1, p0)
-    np.multiply(chord, 3.0, out=a2)
-    a2 -= m0
-    a2 -= m0
-    a2 -= m1
-    np.add(m0, m1, out=a3)
-    a3 -= chord
-    a3 -= chord
-    return out
-
-
-@lru_cache(maxsize=64)
-def _hermite_sample_matrix(dimension: int, per_segment: int, order: int) -> np.ndarray:
-    return sample_matrix(hermite_weights(np.arange(per_segment) / per_segment, order), dimension)
-
-
-def _finite(array: np.ndarray, what: str, points: np.ndarray) -> np.ndarray:
-    if not np.isfinite(array).all():
-        raise ValueError(
-            f"points are too large: the {what} overflow a float (the largest coordinate is "
-            f"{float(np.abs(points).max()):.3g}); scale the points down"
-        )
-    return array
 
 
 def cardinal_tangents(points: npt.ArrayLike, k: float = 0.5, *, closed: bool = False) -> np.ndarray:
@@ -113,39 +71,56 @@ def cardinal_tangents(points: npt.ArrayLike, k: float = 0.5, *, closed: bool = F
     """
     points = as_points(points, minimum=3, needs="cardinal_tangents")
     k = as_real(k, "k")
-    with np.errstate(over="ignore", invalid="ignore"):
-        if as_flag(closed, "closed"):
-            tangents = k * (np.roll(points, -1, axis=0) - np.roll(points, 1, axis=0))
-        else:
-            tangents = k * (points[2:] - points[:-2])
-    return _finite(tangents, "tangents", points)
+    if as_flag(closed, "closed"):
+        points_around = np.vstack([points[-1:], points, points[:1]])
+        return _finite(_uniform_tangents(points_around, k), "tangents", points)
+    return _finite(_uniform_tangents(points, k), "tangents", points)
 
 
-def _extended_points(
-    points: npt.ArrayLike, ends: str, closed: bool, family: str
-) -> tuple[np.ndarray, np.ndarray]:
-    """The points with the phantom neighbours the end tangents need: ``(points, extended)``.
+def _through_points(
+    points: npt.ArrayLike, ends: Any, closed: Any, family: str
+) -> tuple[str, bool, np.ndarray, np.ndarray]:
+    """Check ``ends`` and ``closed`` and add the phantom neighbours the end tangents need.
 
-    The curve runs through ``extended[1:-1]``; the outermost points only set tangents.
+    Returns ``(ends, closed, points, extended)``: the curve runs through
+    ``extended[1:-1]``; the outermost points only set tangents.
     """
+    ends = as_choice(ends, "ends", ENDS)
+    closed = as_flag(closed, "closed")
     if closed:
         points = as_points(points, minimum=3, needs=f"a closed {family}")
-        return points, np.vstack([points[-1:], points, points[:2]])
+        return ends, closed, points, np.vstack([points[-1:], points, points[:2]])
     minimum = 4 if ends == "control" else 2
     points = as_points(points, minimum=minimum, needs=f"{family} with ends={ends!r}")
     first, last = points[:1], points[-1:]
     if ends == "control":
-        return points, points
+        return ends, closed, points, points
     if ends == "duplicate":
-        return points, np.vstack([first, points, last])
+        return ends, closed, points, np.vstack([first, points, last])
     # reflect: phantom points mirror the neighbour through the end point
     with np.errstate(over="ignore", invalid="ignore"):
         extended = np.vstack([2 * first - points[1:2], points, 2 * last - points[-2:-1]])
-    return points, _finite(extended, "mirror points 2 P_0 - P_1", points)
+    return ends, closed, points, _finite(extended, "mirror points 2 P_0 - P_1", points)
 
 
-class CardinalSpline(PiecewisePolynomial):
-    """A cardinal spline through ``points`` with strain ``k``.
+def _uniform_tangents(extended: np.ndarray, k: float) -> np.ndarray:
+    """``k (P_{i+1} - P_{i-1})`` at every knot ``extended[1:-1]``: the cardinal tangents."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return k * (extended[2:] - extended[:-2])
+
+
+def _describe(curve: CubicHermiteSpline, parameter: str, ends: str) -> str:
+    """The ``repr`` of a Hermite family through points."""
+    shape = "closed" if curve.closed else f"ends={ends!r}"
+    return (
+        f"{type(curve).__name__}({parameter}, {shape}, points={curve.points.shape[0]}, "
+        f"segments={curve.n_segments}, dimension={curve.dimension})"
+    )
+
+
+class CardinalSpline(CubicHermiteSpline):
+    """A cardinal spline through ``points`` with strain ``k``: a :class:`CubicHermiteSpline`
+    with the tangents ``m_i = k (P_{i+1} - P_{i-1})``.
 
     Parameters
     ----------
@@ -204,54 +179,15 @@ class CardinalSpline(PiecewisePolynomial):
         extrapolate: bool = False,
     ):
         self._k = as_real(k, "k")
-        self._build(points, ends, closed, extrapolate)
-
-    def _build(self, points: npt.ArrayLike, ends: str, closed: bool, extrapolate: bool) -> None:
-        """Check the flags, add the phantom points, and build the segments' Hermite data.
-
-        Shared by every cardinal family; ``_knot_tangents`` is the one thing a family
-        decides: the tangents from the extended points.
-        """
-        self._ends = as_choice(ends, "ends", ENDS)
-        self._closed = as_flag(closed, "closed")
         extrapolate = as_flag(extrapolate, "extrapolate")
-        self._check_ends()
-        given, extended = _extended_points(points, self._ends, self._closed, type(self).__name__)
+        self._ends, self._closed, given, extended = _through_points(
+            points, ends, closed, "CardinalSpline"
+        )
         self._points = owned(given)
-        tangents, start, end = self._knot_tangents(extended)
-        self._set_hermite(extended[1:-1], tangents, start, end, extrapolate=extrapolate)
-
-    def _set_hermite(
-        self,
-        knots: np.ndarray,
-        tangents: np.ndarray,
-        start: np.ndarray,
-        end: np.ndarray,
-        *,
-        extrapolate: bool,
-    ) -> None:
-        """Keep the Hermite data of the segments and set up the pieces.
-
-        ``knots`` and ``tangents`` are the points the curve passes through and the tangent
-        at each; ``start`` and ``end`` the tangents at the start and end of every segment
-        (in its local parameter). Every Hermite family (cardinal, Catmull-Rom, the C²
-        cubic spline, Kochanek–Bartels) ends its constructor here, once ``_points`` is set.
-        """
-        self._knots = owned(knots)
-        self._tangents = owned(_finite(tangents, "tangents", self._points))
-        self._segment_m0 = owned(_finite(start, "tangents", self._points))
-        self._segment_m1 = owned(_finite(end, "tangents", self._points))
-        knots = self._knots
-        self._init_pieces(knots.shape[0] - 1, 3, knots.shape[1], extrapolate=extrapolate)
-
-    def _check_ends(self) -> None:
-        """Refuse an ``ends`` the family cannot use (every one works for cardinal splines)."""
-
-    def _knot_tangents(self, extended: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The tangent at every knot and those at the start and end of every segment."""
-        with np.errstate(over="ignore", invalid="ignore"):
-            tangents = self._k * (extended[2:] - extended[:-2])
-        return tangents, tangents[:-1], tangents[1:]
+        tangents = _uniform_tangents(extended, self._k)
+        self._set_hermite(
+            extended[1:-1], tangents, tangents[:-1], tangents[1:], extrapolate=extrapolate
+        )
 
     @property
     def k(self) -> float:
@@ -263,124 +199,16 @@ class CardinalSpline(PiecewisePolynomial):
         """How an open spline treats its end points (one of ``ENDS``)."""
         return self._ends
 
-    @property
-    def closed(self) -> bool:
-        """Whether the spline wraps around back to ``P_0``."""
-        return self._closed
-
-    @property
-    def points(self) -> np.ndarray:
-        """The points given, shape ``(n, d)`` (read-only)."""
-        return self._points
-
-    @property
-    def knots(self) -> np.ndarray:
-        """The points the curve passes through, shape ``(segments + 1, d)`` (read-only)."""
-        return self._knots
-
-    @property
-    def tangents(self) -> np.ndarray:
-        """The tangent at every knot, shape ``(segments + 1, d)`` (read-only)."""
-        return self._tangents
-
-    def _segment_tangents(self) -> tuple[np.ndarray, np.ndarray]:
-        """The tangents at the start and at the end of every segment, in its local parameter."""
-        return self._segment_m0, self._segment_m1
-
-    def _sample_parts(
-        self, per_segment: int, order: int
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        # From the Hermite geometry [p_i, p_{i+1}, m_i, m_{i+1}] of every segment: a copy of
-        # the data, without the arithmetic and temporaries of the monomial coefficients.
-        p = self._knots
-        m0, m1 = self._segment_tangents()
-        geometry = np.hstack([p[:-1], p[1:], m0, m1])
-        matrix = _hermite_sample_matrix(self._dimension, per_segment, order)
-        end = hermite_weights(np.ones(1), order)[0] @ geometry[-1].reshape(4, -1)
-        return geometry, matrix, end
-
-    def _compute_table(self) -> np.ndarray:  # (S, 4, d)
-        p = self._knots
-        with np.errstate(over="ignore", invalid="ignore"):
-            table = _hermite_coefficients(p[:-1], p[1:], *self._segment_tangents(), axis=1)
-        return _finite(table, "coefficients", self._points)
-
-    def _compute_by_coordinate(self) -> np.ndarray:  # (d, 4, S), built from transposed inputs
-        p = np.ascontiguousarray(self._knots.T)
-        m0, m1 = (np.ascontiguousarray(m.T) for m in self._segment_tangents())
-        with np.errstate(over="ignore", invalid="ignore"):
-            table = _hermite_coefficients(p[:, :-1], p[:, 1:], m0, m1, axis=1)
-        return _finite(table, "coefficients", self._points)
-
-    def segment(self, i: int) -> CubicHermite:
-        """Segment ``i`` as a :class:`CubicHermite` in its local parameter ``u ∈ [0, 1]``.
-
-        Parameters
-        ----------
-        i : int
-            The segment's index, negative from the end (``-1`` is the last).
-
-        Returns
-        -------
-        CubicHermite
-
-        Raises
-        ------
-        ValueError
-            If there is no segment ``i``.
-
-        Examples
-        --------
-        >>> import splinelab as sl
-        >>> sl.CardinalSpline([[0, 0], [1, 1], [2, 0], [3, 1]]).segment(0).m0
-        array([1., 0.])
-        """
-        i = self._segment_index(i)
-        m0, m1 = self._segment_tangents()
-        return CubicHermite(self._knots[i], self._knots[i + 1], m0[i], m1[i])
-
-    def to_bezier(self) -> np.ndarray:
-        """The Bézier control points of every segment, shape ``(segments, 4, d)``::
-
-            q_0 = p_i,  q_1 = p_i + m_i / 3,  q_2 = p_{i+1} - m_{i+1} / 3,  q_3 = p_{i+1}
-
-        with ``m_i = k (p_{i+1} - p_{i-1})`` (the Bézier end tangents ``3(q_1 - q_0)`` and
-        ``3(q_3 - q_2)`` are the spline's tangents).
-
-        Returns
-        -------
-        ndarray, shape ``(segments, 4, d)``
-
-        Examples
-        --------
-        >>> import splinelab as sl
-        >>> sl.CardinalSpline([[0, 0], [1, 1], [2, 0], [3, 1]]).to_bezier()[0]
-        array([[1.        , 1.        ],
-               [1.33333333, 1.        ],
-               [1.66666667, 0.        ],
-               [2.        , 0.        ]])
-        """
-        p = self._knots
-        m0, m1 = self._segment_tangents()
-        return hermite_to_bezier(p[:-1], p[1:], m0, m1, axis=1)
-
     def __repr__(self) -> str:
-        shape = "closed" if self._closed else f"ends={self._ends!r}"
-        return (
-            f"{type(self).__name__}({self._describe_parameter()}, {shape}, "
-            f"points={self._points.shape[0]}, segments={self.n_segments}, "
-            f"dimension={self._dimension})"
-        )
-
-    def _describe_parameter(self) -> str:
-        return f"k={self._k:g}"
+        return _describe(self, f"k={self._k:g}", self._ends)
 
 
-class CatmullRomSpline(CardinalSpline):
+class CatmullRomSpline(CubicHermiteSpline):
     """A Catmull-Rom spline with knot spacing ``|P_{i+1} - P_i|^alpha`` (Barry-Goldman).
 
-    ``alpha = 0`` (default) is uniform: the cardinal spline with ``k = 1/2``, the same
-    numbers as ``CardinalSpline(points)``; ``1/2`` centripetal, ``1`` chordal. With knot
+    A :class:`CubicHermiteSpline` that computes its tangents from the points and their
+    knot spacing. ``alpha = 0`` (default) is uniform: the cardinal spline with ``k = 1/2``,
+    the same numbers as ``CardinalSpline(points)``; ``1/2`` centripetal, ``1`` chordal. With knot
     intervals ``Δ_i = |P_{i+1} - P_i|^alpha`` the tangent at ``P_i`` (per unit of the knot
     parameter) is Barry and Goldman's::
 
@@ -442,23 +270,29 @@ class CatmullRomSpline(CardinalSpline):
                 "alpha must lie in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), "
                 f"got {self._alpha!r}"
             )
-        self._k = 0.5
-        self._build(points, ends, closed, extrapolate)
-
-    def _check_ends(self) -> None:
+        extrapolate = as_flag(extrapolate, "extrapolate")
+        self._ends, self._closed, given, extended = _through_points(
+            points, ends, closed, "CatmullRomSpline"
+        )
         if self._ends == "duplicate" and not self._closed and self._alpha > 0:
             raise ValueError(
                 "ends='duplicate' repeats the end points, which gives a zero knot interval "
                 f"|P_1 - P_0|^alpha = 0 for alpha={self._alpha:g}; use ends='reflect' or "
                 "'control'"
             )
-
-    def _knot_tangents(self, extended: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        self._points = owned(given)
         count = extended.shape[0] - 2  # knots
         if self._alpha == 0.0:  # uniform: exactly the cardinal spline with k = 1/2
             self._intervals = owned(np.ones(count - 1))
             self._knot_values = owned(np.arange(count, dtype=float))
-            return super()._knot_tangents(extended)
+            tangents = _uniform_tangents(extended, 0.5)
+            start, end = tangents[:-1], tangents[1:]
+        else:
+            tangents, start, end = self._barry_goldman(extended)
+        self._set_hermite(extended[1:-1], tangents, start, end, extrapolate=extrapolate)
+
+    def _barry_goldman(self, extended: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The knot-parameter tangents at every knot and the segments' tangents in ``u``."""
         steps = np.diff(extended, axis=0)
         chords = row_norms(steps)  # no overflow at 1e154, no underflow at 1e-300
         intervals = chords**self._alpha
@@ -512,8 +346,18 @@ class CatmullRomSpline(CardinalSpline):
         """The cumulative knots ``0, Δ_0, Δ_0 + Δ_1, …`` at the knots (read-only)."""
         return self._knot_values
 
-    def _describe_parameter(self) -> str:
-        return f"alpha={self._alpha:g}"
+    @property
+    def k(self) -> float:
+        """``1/2``: the strain of the uniform case (``alpha = 0``), a cardinal spline."""
+        return 0.5
+
+    @property
+    def ends(self) -> str:
+        """How an open spline treats its end points (one of ``ENDS``)."""
+        return self._ends
+
+    def __repr__(self) -> str:
+        return _describe(self, f"alpha={self._alpha:g}", self._ends)
 
 
 def catmull_rom(
@@ -541,7 +385,8 @@ def catmull_rom(
     Returns
     -------
     CatmullRomSpline
-        A :class:`CardinalSpline` with ``k = 1/2`` (and ``alpha`` for its knots).
+        A :class:`~splinelab.CubicHermiteSpline` with the tangents of Catmull-Rom (for
+        ``alpha = 0`` those of the cardinal spline with ``k = 1/2``).
 
     Raises
     ------

@@ -44,7 +44,7 @@ from ._validation import (
     read_only,
     scale_if_extreme,
 )
-from .cardinal import CardinalSpline
+from .hermite import CubicHermiteSpline
 
 __all__ = ["CUBIC_ENDS", "TridiagonalSystem", "solve_tridiagonal", "CubicSpline"]
 
@@ -203,11 +203,10 @@ def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: b
                 a[0] = c[-1] = 0.0
                 cyclic = False
             x = _eliminate(a, b, c, d)
-        stable = _backward_stable(a, b, c, d, x, cyclic)
-        if not stable and not cyclic:
-            x = _eliminate_pivoting(a, b, c, d)
-            stable = x is not None
-    if not stable or x is None:
+        solution: np.ndarray | None = x
+        if not _backward_stable(a, b, c, d, x, cyclic):
+            solution = None if cyclic else _eliminate_pivoting(a, b, c, d)
+    if solution is None:
         if cyclic:
             raise ValueError(
                 "the cyclic tridiagonal system is singular, or needs pivoting, which the "
@@ -216,7 +215,7 @@ def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: b
         raise ValueError(
             "the tridiagonal system is singular to working precision: no reliable solution"
         )
-    return x
+    return solution
 
 
 def _equilibrate(
@@ -475,8 +474,9 @@ def _system(
     )
 
 
-class CubicSpline(CardinalSpline):
-    """The C² interpolating cubic spline through ``points``.
+class CubicSpline(CubicHermiteSpline):
+    """The C² interpolating cubic spline through ``points``: a :class:`CubicHermiteSpline`
+    whose tangents solve one tridiagonal system.
 
     Cubic Hermite segments from ``P_i`` to ``P_{i+1}``, sharing ``t ∈ [0, 1]`` uniformly
     (segment ``i`` covers ``[i/S, (i+1)/S]``), whose tangents solve the tridiagonal
@@ -595,17 +595,9 @@ class CubicSpline(CardinalSpline):
         return owned(end_tangents)
 
     @property
-    def k(self) -> float:
-        """Not defined: a cubic spline has no strain ``k``; raises ``AttributeError``.
-
-        Its tangents are not ``k (P_{i+1} - P_{i-1})`` (the cardinal spline's, whose
-        ``k`` this property is in :class:`CardinalSpline`): they solve :meth:`system`.
-        """
-        raise AttributeError(
-            "a CubicSpline has no strain k: its tangents are not k (P_{i+1} - P_{i-1}) but "
-            "the solution of its tridiagonal system (see system() and tangents); k belongs "
-            "to CardinalSpline"
-        )
+    def ends(self) -> str:
+        """The end conditions of an open spline (one of ``CUBIC_ENDS``)."""
+        return self._ends
 
     @property
     def end_tangents(self) -> np.ndarray | None:

@@ -366,7 +366,7 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
     # longer than those ulps (a tiny arc far from the origin) may have a speed that is
     # mostly rounding, which no halving resolves; its length is known to about that much.
     magnitude = float(np.abs(curve._evaluate(edges, 0)).max())
-    rounding = _POSITION_ULPS * _EPS * magnitude
+    rounding = float(_POSITION_ULPS * _EPS * magnitude)
     if scale > _TINY_CURVE * rounding:
         rounding = 0.0
     per_width = max(_ARC_RTOL * scale, rounding) / (t1 - t0)

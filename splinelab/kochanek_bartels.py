@@ -21,14 +21,16 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from ._validation import as_per_point, owned, scale_if_extreme
-from .cardinal import CardinalSpline
+from ._validation import as_flag, as_per_point, owned, scale_if_extreme
+from .cardinal import _describe, _through_points
+from .hermite import CubicHermiteSpline
 
 __all__ = ["KochanekBartels"]
 
 
-class KochanekBartels(CardinalSpline):
-    """The Kochanek–Bartels spline through ``points``.
+class KochanekBartels(CubicHermiteSpline):
+    """The Kochanek–Bartels spline through ``points``: a :class:`CubicHermiteSpline` with
+    two tangents at each point, from tension, continuity and bias.
 
     Parameters
     ----------
@@ -38,7 +40,7 @@ class KochanekBartels(CardinalSpline):
         ``ends="control"`` the values of the two end points are not used, as those points
         only steer).
     ends : {"control", "duplicate", "reflect"}
-        As for :class:`CardinalSpline`: ``"control"`` runs from ``P_1`` to ``P_{n-2}``
+        As for :class:`~splinelab.CardinalSpline`: ``"control"`` runs from ``P_1`` to ``P_{n-2}``
         (``n >= 4``), ``"duplicate"`` repeats each end point and ``"reflect"`` mirrors its
         neighbour through it (both through all points, ``n >= 2``).
     closed : bool
@@ -88,27 +90,37 @@ class KochanekBartels(CardinalSpline):
         *,
         extrapolate: bool = False,
     ):
-        self._parameters = (tension, continuity, bias)  # checked once the points are known
-        self._build(points, ends, closed, extrapolate)
-
-    def _knot_tangents(self, extended: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Both tangents at every knot: segment i leaves P_i along ``m_i⁺`` and arrives at
-        P_{i+1} along ``m_{i+1}⁻``."""
-        n = self._points.shape[0]
-        given, names = self._parameters, ("tension", "continuity", "bias")
-        del self._parameters  # the curve keeps only its own checked copies
-        tension, continuity, bias = (
-            owned(as_per_point(value, name, n)) for value, name in zip(given, names, strict=True)
+        extrapolate = as_flag(extrapolate, "extrapolate")
+        self._ends, self._closed, given, extended = _through_points(
+            points, ends, closed, "KochanekBartels"
         )
-        self._tension, self._continuity, self._bias = tension, continuity, bias
-        # the parameters of every knot, extended[1:-1]
-        if self._closed:
+        self._points = owned(given)
+        n = given.shape[0]
+        self._tension, self._continuity, self._bias = (
+            owned(as_per_point(value, name, n))
+            for value, name in (
+                (tension, "tension"),
+                (continuity, "continuity"),
+                (bias, "bias"),
+            )
+        )
+        outgoing, incoming = self._tcb_tangents(extended)
+        self._incoming = owned(incoming)
+        self._set_hermite(
+            extended[1:-1], outgoing, outgoing[:-1], incoming[1:], extrapolate=extrapolate
+        )
+
+    def _tcb_tangents(self, extended: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``m_i⁺`` and ``m_i⁻`` at every knot ``extended[1:-1]``: segment i leaves P_i
+        along ``m_i⁺`` and arrives at P_{i+1} along ``m_{i+1}⁻``."""
+        n = self._points.shape[0]
+        if self._closed:  # the parameters of every knot
             at = np.arange(n + 1) % n
         elif self._ends == "control":
             at = np.arange(1, n - 1)
         else:
             at = np.arange(n)
-        t, c, b = (x[at][:, None] for x in (tension, continuity, bias))
+        t, c, b = (x[at][:, None] for x in (self._tension, self._continuity, self._bias))
         scale = scale_if_extreme(extended)  # so that chords neither overflow nor underflow
         scaled = extended * scale if scale != 1.0 else extended
         before, after = scaled[1:-1] - scaled[:-2], scaled[2:] - scaled[1:-1]
@@ -117,8 +129,7 @@ class KochanekBartels(CardinalSpline):
             incoming = (1 - t) * ((1 + b) * (1 - c) * before + (1 - b) * (1 + c) * after) / 2
             outgoing /= scale
             incoming /= scale
-        self._incoming = owned(incoming)
-        return outgoing, outgoing[:-1], incoming[1:]
+        return outgoing, incoming
 
     @property
     def tension(self) -> np.ndarray:
@@ -177,11 +188,17 @@ class KochanekBartels(CardinalSpline):
         """``m_i⁻``, the tangent arriving at every knot, shape ``(segments + 1, d)`` (read-only)."""
         return self._incoming
 
-    def _describe_parameter(self) -> str:
+    @property
+    def ends(self) -> str:
+        """How an open spline treats its end points (one of ``ENDS``)."""
+        return self._ends
+
+    def __repr__(self) -> str:
         def one(values: np.ndarray) -> str:
             return f"{values[0]:g}" if (values == values[0]).all() else "per point"
 
-        return (
+        parameters = (
             f"tension={one(self._tension)}, continuity={one(self._continuity)}, "
             f"bias={one(self._bias)}"
         )
+        return _describe(self, parameters, self._ends)

@@ -114,3 +114,67 @@ def test_zero_tangents_and_coincident_points_stay_finite():
     for order in range(1, 4):
         assert_close(curve.derivative(T, order), np.zeros((T.size, 2)), 0.0)
     assert np.isfinite(curve.to_bezier()).all()
+
+
+# -- the Hermite family: one piecewise cubic Hermite base, each family its tangents ------
+
+
+FAMILIES = {
+    "cardinal": lambda p: sl.CardinalSpline(p, 0.3, "reflect"),
+    "catmull-rom": lambda p: sl.catmull_rom(p, alpha=0.5, ends="reflect"),
+    "kochanek-bartels": lambda p: sl.KochanekBartels(p, 0.2, -0.4, 0.3, "duplicate"),
+    "cubic": lambda p: sl.CubicSpline(p, "not-a-knot"),
+    "closed cubic": lambda p: sl.CubicSpline(p, closed=True),
+}
+
+
+def test_no_family_is_another_one():
+    points = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0]])
+    for make in FAMILIES.values():
+        assert isinstance(make(points), sl.CubicHermiteSpline)
+    assert not isinstance(sl.CubicSpline(points), sl.CardinalSpline)
+    assert not isinstance(sl.KochanekBartels(points), sl.CardinalSpline)
+    assert not hasattr(sl.CubicSpline(points), "k")
+
+
+@given(st.sampled_from(sorted(FAMILIES)), st.integers(5, 12), st.integers(0, 2**32 - 1))
+def test_every_family_is_the_hermite_spline_of_its_tangents(family, n, seed):
+    points = np.random.default_rng(seed).normal(size=(n, 2))
+    curve = FAMILIES[family](points)
+    incoming = getattr(curve, "incoming_tangents", None)
+    if family == "catmull-rom":  # tangents per unit of knot parameter: Δ_i m_i in u
+        segments = [curve.segment(i) for i in range(curve.n_segments)]
+        leaving = np.vstack([[s.m0 for s in segments], segments[-1].m1])
+        incoming = np.vstack([segments[0].m0, [s.m1 for s in segments]])
+    else:
+        leaving = curve.tangents
+    hermite = sl.CubicHermiteSpline(curve.knots, leaving, incoming)
+    t = np.linspace(0.0, 1.0, 97)
+    for order in range(4):
+        assert_close(
+            hermite.derivative(t, order),
+            curve.derivative(t, order),
+            1e-12,
+            scale_of(curve.derivative(t, order)),
+        )
+
+
+@given(st.integers(2, 10), st.integers(0, 2**32 - 1))
+def test_cubic_hermite_spline_matches_scipy(n, seed):
+    rng = np.random.default_rng(seed)
+    knots, tangents = rng.normal(size=(n, 2)), rng.normal(size=(n, 2))
+    curve = sl.CubicHermiteSpline(knots, tangents)
+    oracle = CubicHermiteSpline(np.arange(n), knots, tangents)  # x = segment index: dc/dx = dc/du
+    t = np.linspace(0.0, 1.0, 41)
+    segments = n - 1
+    for order in range(4):
+        expected = oracle(t * segments, order) * float(segments) ** order
+        assert_close(curve.derivative(t, order), expected, 1e-12, scale_of(expected))
+    assert_close(curve.sample(5), oracle(curve.sample_parameters(5) * segments), 1e-12)
+
+
+def test_cubic_hermite_spline_refuses_mismatched_tangents():
+    with pytest.raises(ValueError, match=r"tangents must have the shape of knots, \(3, 2\)"):
+        sl.CubicHermiteSpline([[0, 0], [1, 1], [2, 0]], [[1, 0], [1, 0]])
+    with pytest.raises(ValueError, match=r"knots needs at least 2 points|at least 2"):
+        sl.CubicHermiteSpline([[0, 0]], [[1, 0]])

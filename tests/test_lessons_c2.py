@@ -439,7 +439,7 @@ def test_the_strain_k_of_the_c2_families_is_clear():
         _ = sl.KochanekBartels(points, bias=0.1).k
     with pytest.raises(AttributeError, match="differs from point to point"):
         _ = sl.KochanekBartels(points, tension=np.linspace(0, 0.5, 6)).k
-    with pytest.raises(AttributeError, match="CubicSpline has no strain k"):
+    with pytest.raises(AttributeError, match=r"has no attribute .k."):
         _ = sl.CubicSpline(points).k
     assert not hasattr(sl.CubicSpline(points), "k")
 

@@ -72,7 +72,8 @@ def test_uniform_is_the_cardinal_spline_with_k_one_half():
     for closed in (False, True):
         uniform = sl.catmull_rom(points, closed=closed)  # alpha = 0 by default
         assert type(uniform) is sl.CatmullRomSpline
-        assert isinstance(uniform, sl.CardinalSpline)
+        assert isinstance(uniform, sl.CubicHermiteSpline)
+        assert not isinstance(uniform, sl.CardinalSpline)  # a family of its own
         assert uniform.alpha == sl.CatmullRomSpline(points).alpha == 0.0
         same = sl.CatmullRomSpline(points, closed=closed)
         cardinal = sl.CardinalSpline(points, k=0.5, closed=closed)
