@@ -100,7 +100,8 @@ def test_slider_and_drag_in_jupyterlab(lab, page):
         page.wait_for_timeout(500)
         moved = np.array(kernel.value("ex.points.tolist()"))
         assert not np.allclose(moved[2], POINTS[2]), "the drag did not reach the kernel"
-        expected = kernel.value("ex.readout_text('c(t)')")
+        kernel.run("from splinelab.widgets._explorer import format_value")
+        expected = kernel.value("format_value(ex.readouts['c(t)'])")
         assert expected != c_before
         _wait_for_readout(page, "c(t)", expected)
         after_drag = _pixels(canvas)

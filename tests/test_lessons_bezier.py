@@ -231,15 +231,21 @@ def test_quadratic_axes_fit_the_points_and_the_curve():
 
 
 # ----------------------------------------------------------------------- Bernstein
+def bar_heights(e) -> np.ndarray:
+    """The heights of the bars the figure shows (the weights ``B_i^N(t)`` drawn)."""
+    patches = e.drawings["bars"].items[:-1]
+    return np.array([p.get_height() for p in patches if p.get_visible()])
+
+
 def test_bernstein_bars_are_the_basis_and_sum_to_one():
     e = explore_bernstein(degree=3, t=0.3, mode="agg")
-    np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(3, 0.3))
-    assert e.readout_text("sum of weights") == "1"
+    np.testing.assert_allclose(bar_heights(e), sl.bernstein_basis(3, 0.3))
+    assert e.readouts["sum of weights"] == pytest.approx(1.0)
     for degree in (1, 5, 8):
         e.set(degree=degree, t=0.7)
         assert e.points.shape == (degree + 1, 2)
-        np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(degree, 0.7))
-        assert e.bar_heights.sum() == pytest.approx(1.0)
+        np.testing.assert_allclose(bar_heights(e), sl.bernstein_basis(degree, 0.7))
+        assert bar_heights(e).sum() == pytest.approx(1.0)
         np.testing.assert_allclose(
             e.drawings["cursor"].marker.get_xydata(), [sl.BezierCurve(e.points)(0.7)]
         )
@@ -258,7 +264,7 @@ def test_bernstein_keeps_each_degrees_polygon_and_clicks_change_the_degree():
     assert e.add_point((2.0, 0.5))
     assert e.params["degree"] == 4
     assert e.controls["degree"].value == 4
-    np.testing.assert_allclose(e.bar_heights, sl.bernstein_basis(4, e.params["t"]))
+    np.testing.assert_allclose(bar_heights(e), sl.bernstein_basis(4, e.params["t"]))
     assert e.remove_point(0)
     assert e.params["degree"] == 3
     halo = e.drawings["halo"].items[0]

@@ -25,7 +25,13 @@ from splinelab.widgets import (
     explore_trilemma,
 )
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.lessons_c2 import CONTROL, WAVE, chord_tangents, multiplicity_knots
+from splinelab.widgets.lessons_c2 import (
+    CONTROL,
+    TRILEMMA,
+    WAVE,
+    chord_tangents,
+    multiplicity_knots,
+)
 
 FACTORIES = {
     "trilemma": explore_trilemma,
@@ -79,6 +85,16 @@ def test_every_explorer_builds_on_the_ipympl_canvas(name):
 
 
 # ----------------------------------------------------------------------- 1. trilemma
+def moved_shares(e) -> dict:
+    """Each curve's share of samples moved in the last drag, as its readout shows (None
+    before any drag)."""
+    shares = (e.readouts[f"{name}: share moved"] for name, _ in TRILEMMA)
+    return {
+        name: (None if isinstance(v, str) else v)
+        for (name, _), v in zip(TRILEMMA, shares, strict=True)
+    }
+
+
 def test_trilemma_draws_the_three_curves_of_the_core():
     e = explore_trilemma(mode="agg")
     t = e.curves  # Catmull-Rom, natural, uniform B-spline
@@ -92,7 +108,7 @@ def test_trilemma_draws_the_three_curves_of_the_core():
     oracle = scipy.interpolate.BSpline(knots, WAVE, 3)
     u = np.linspace(knots[3], knots[len(WAVE)], 50)
     np.testing.assert_allclose(t[2]((u - u[0]) / (u[-1] - u[0])), oracle(u), atol=1e-12)
-    assert e.moved_shares == dict.fromkeys(e.moved_shares)  # no drag yet
+    assert moved_shares(e) == dict.fromkeys(moved_shares(e))  # no drag yet
     assert "1e-09 of the figure's size" in e.readouts["share moved counts"]
 
 
@@ -114,7 +130,7 @@ def test_a_drag_in_any_panel_moves_the_point_in_all_three(panel):
     for i in range(3):
         np.testing.assert_allclose(e.drawings[f"points {i}"].markers.get_xydata(), e.points)
     assert any(not np.array_equal(a, b) for a, b in zip(before, all_line_data(e.figure)))
-    shares = e.moved_shares
+    shares = moved_shares(e)
     assert shares["uniform cubic B-spline"] < shares["natural cubic spline"]
     assert shares["Catmull-Rom"] < shares["natural cubic spline"]
 
@@ -130,7 +146,7 @@ def test_trilemma_moved_share_counts_the_samples_that_moved_in_the_whole_drag():
         )
     )
     for (name, share), old, new in zip(
-        e.moved_shares.items(), curves_before, e.curves, strict=True
+        moved_shares(e).items(), curves_before, e.curves, strict=True
     ):
         a, b = plotting.sample_curve(old, 256)[1], plotting.sample_curve(new, 256)[1]
         expected = float((np.hypot(*(a - b).T) > 1e-9 * size).mean())
@@ -138,15 +154,15 @@ def test_trilemma_moved_share_counts_the_samples_that_moved_in_the_whole_drag():
     # a natural spline is global: all of it moves but the points it passes through (the
     # samples at the other eight points stay); the local curves move a part
     samples = len(plotting.sample_curve(e.curves[1], 256)[1])  # 8 segments × 32 + 1
-    assert e.moved_shares["natural cubic spline"] == pytest.approx(1 - 8 / samples)
-    assert 0.0 < e.moved_shares["uniform cubic B-spline"] < 1.0
+    assert moved_shares(e)["natural cubic spline"] == pytest.approx(1 - 8 / samples)
+    assert 0.0 < moved_shares(e)["uniform cubic B-spline"] < 1.0
     # a toggle keeps the last drag's shares; the next drag starts afresh
-    shares = e.moved_shares
+    shares = moved_shares(e)
     e.set(comb=False)
-    assert e.moved_shares == shares
+    assert moved_shares(e) == shares
     assert not e.drawings["comb 0"].items[0].get_visible()
     drag(e, 0, e.points[0] + [0.0, 0.5])
-    assert e.moved_shares["uniform cubic B-spline"] < shares["uniform cubic B-spline"]
+    assert moved_shares(e)["uniform cubic B-spline"] < shares["uniform cubic B-spline"]
 
 
 def test_trilemma_combs_share_one_scale():

@@ -421,7 +421,7 @@ def test_format_value():
 def test_readout_html_holds_the_kernel_values(explorer):
     explorer.move_point(1, (1.25, 2.5))
     html = explorer._readout_html.value
-    assert f'data-readout="c(t)"><code>{explorer.readout_text("c(t)")}</code>' in html
+    assert f'data-readout="c(t)"><code>{format_value(explorer.readouts["c(t)"])}</code>' in html
     assert "splinelab-readouts" in explorer._readout_html._dom_classes
 
 
@@ -534,11 +534,11 @@ def test_a_burst_of_motion_keeps_one_frame_in_flight(widget_explorer, monkeypatc
     compute = explorer.compute
     monkeypatch.setattr(explorer, "compute", lambda *a: computed.append(1) or compute(*a))
     readouts = explorer._readout_html.value
-    coalesced = explorer.redraws_coalesced
+    coalesced = explorer.canvas.frames_coalesced
     for s in range(1, 51):
         send_mouse(explorer, "motion_notify_event", start + np.array([0.02, 0.01]) * s)
     assert sent == []  # a frame is in flight: nothing is drawn or sent
-    assert explorer.redraws_coalesced == coalesced + 50
+    assert explorer.canvas.frames_coalesced == coalesced + 50
     assert computed == []  # latest wins: nothing is computed before the frame is due
     np.testing.assert_array_equal(explorer.points[1], start)
     assert explorer._readout_html.value == readouts  # readouts wait for the figure

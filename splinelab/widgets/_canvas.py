@@ -195,10 +195,6 @@ class FrameCanvas:
         """Drop the kept background: the next frame is drawn in full."""
         self._background = None
 
-    @property
-    def has_background(self) -> bool:
-        return self._background is not None
-
     # ---------------------------------------------------------------- frames
     def request_frame(self, *, force: bool = False) -> None:
         """Ask for a frame: drawn now on Agg; under ipympl when the browser asks for it."""

@@ -574,18 +574,6 @@ class Explorer:
         """Frames drawn over the kept background."""
         return self.canvas.blits
 
-    @property
-    def redraw_requests(self) -> int:
-        return self.canvas.frame_requests
-
-    @property
-    def redraws_coalesced(self) -> int:
-        return self.canvas.frames_coalesced
-
-    def readout_text(self, name: str) -> str:
-        """A readout as the explorer prints it."""
-        return format_value(self._frame.readouts[name])
-
     def set(self, **params) -> None:
         """Change parameters, e.g. ``explorer.set(t=0.25, k=0.0)``.
 

@@ -1,13 +1,4 @@
-"""What the lesson explorers share: a base with fixed or derived points, and polyline tools.
-
-:class:`LessonExplorer` adds two hooks to :class:`Explorer` for figures whose draggable
-points are not simply "the points of the curve":
-
-* ``prepare(points, params) -> points`` normalises every new state before it is computed
-  (a constrained control point is put where its constraint says, the points of a
-  function sampled at ``n`` nodes are regenerated when ``n`` changes);
-* ``fixed_indices(params)`` lists the points the mouse may not grab (they are drawn, but
-  set by the explorer).
+"""What the lesson explorers share: polyline tools, labels and line artists.
 
 The polyline tools measure a *sampled* curve, i.e. what the figure draws: distances of
 points from it, the parts that moved between two states, where it crosses itself.
@@ -21,11 +12,10 @@ import ipywidgets
 import numpy as np
 
 from ..plotting import extent_of, fit_panel, legend_below, legend_beside, line_width, set_line
-from ._explorer import Explorer, format_value
+from ._explorer import format_value
 
 __all__ = [
     "SAMPLES",
-    "LessonExplorer",
     "extent_of",
     "fit_panel",
     "legend_beside",
@@ -46,11 +36,6 @@ __all__ = [
 
 #: Samples of every drawn curve: smooth on a projector, cheap to recompute.
 SAMPLES = 256
-
-
-class LessonExplorer(Explorer):
-    """An :class:`Explorer` (kept as a name: the hooks ``prepare``, ``fixed_indices`` and
-    ``locked_message`` it once added are the base's now)."""
 
 
 def distance_to_polyline(points, polyline) -> tuple[np.ndarray, np.ndarray]:

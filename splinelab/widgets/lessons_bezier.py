@@ -529,12 +529,6 @@ class BernsteinExplorer(Explorer):
             columnspacing=1.2,
         )
 
-    @property
-    def bar_heights(self) -> np.ndarray:
-        """The heights of the visible bars (the weights ``B_i^N(t)`` drawn)."""
-        patches = self.drawings["bars"].items[:-1]
-        return np.array([p.get_height() for p in patches if p.get_visible()])
-
 
 def explore_bernstein(degree: int = 3, t: float = 0.3, points=None, **options):
     """Lesson 03 §3: the Bernstein basis of degree ``degree`` with a cursor at ``t``.

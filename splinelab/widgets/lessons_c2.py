@@ -286,16 +286,6 @@ class TrilemmaExplorer(Explorer):
         """Catmull-Rom, the natural spline and the uniform cubic B-spline drawn now."""
         return trilemma_curves(self._points)
 
-    @property
-    def moved_shares(self) -> dict:
-        """Each curve's share of samples moved in the last drag (None before any)."""
-        return {
-            name: (None if isinstance(v, str) else v)
-            for (name, _), v in zip(
-                TRILEMMA, (self.readouts[f"{n}: share moved"] for n, _ in TRILEMMA), strict=True
-            )
-        }
-
 
 def explore_trilemma(points=None, comb: bool = True, **options) -> TrilemmaExplorer:
     """Lesson 06 §1: drag a point in any panel; see which curve passes through it, which

@@ -19,10 +19,9 @@ from ..geometry import arc_length, continuity, curvature, self_crossings
 from ..plotting import COLORS, PALETTE
 from ..polynomial import interpolate_polynomial
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Frame
+from ._explorer import Explorer, Frame
 from ._lessons_base import (
     SAMPLES,
-    LessonExplorer,
     PointLabels,
     distance_to_polyline,
     draw_line,
@@ -71,7 +70,7 @@ def _diagonal(extent: np.ndarray) -> float:
 
 
 # ====================================================================== explore_fit
-class FitExplorer(LessonExplorer):
+class FitExplorer(Explorer):
     """Interpolation (Catmull-Rom) and approximation (Bézier) of the same points."""
 
     min_points = 2
@@ -155,7 +154,7 @@ def explore_fit(points, **options) -> FitExplorer:
 
 
 # ====================================================================== extrapolation
-class ExtrapolationExplorer(LessonExplorer):
+class ExtrapolationExplorer(Explorer):
     """The cubic through 4 points, continued past ``[0, 1]``."""
 
     parameters = (Slider("t", -0.5, 1.5, 0.05, 1.2, "t"),)
@@ -249,7 +248,7 @@ def explore_extrapolation(points, t: float = 1.2, **options) -> ExtrapolationExp
 
 
 # ====================================================================== explore_shape
-class ShapeExplorer(LessonExplorer):
+class ShapeExplorer(Explorer):
     """Global properties of a Catmull-Rom curve: open or closed, crossings, length."""
 
     parameters = (Toggle("closed", False, "closed"),)
@@ -333,7 +332,7 @@ _FAMILY_TITLES = {
 }
 
 
-class ControlExplorer(LessonExplorer):
+class ControlExplorer(Explorer):
     """Local vs global control: what part of each curve moves when one point moves.
 
     The shading compares each curve with the curve *before the current drag began* (for
@@ -536,7 +535,7 @@ def _curvatures(curve, u: np.ndarray) -> np.ndarray:
     return kappa
 
 
-class ContinuityExplorer(LessonExplorer):
+class ContinuityExplorer(Explorer):
     """Two cubic Bézier pieces joined at ``p_3 = q_0`` with a chosen continuity."""
 
     min_points = 7
@@ -766,7 +765,7 @@ def _fraction(t: float) -> str:
     return str(value) if abs(float(value) - t) < 1e-12 else f"{t:.3g}"
 
 
-class PiecesExplorer(LessonExplorer):
+class PiecesExplorer(Explorer):
     """A Catmull-Rom spline drawn piece by piece, its knots marked, ``t`` on the knot line."""
 
     parameters = (Slider("t", 0.0, 1.0, 0.01, 0.3, "t"),)

@@ -14,10 +14,9 @@ from .. import plotting
 from ..linear import PiecewiseLinear, lerp
 from ..plotting import COLORS, PALETTE
 from ._controls import Slider
-from ._explorer import Frame
+from ._explorer import Explorer, Frame
 from ._lessons_base import (
     ArtistGroup,
-    LessonExplorer,
     PointLabels,
     draw_line,
     draw_segments,
@@ -37,7 +36,7 @@ _WEIGHT_COLORS = {"a": PALETTE["sky_blue"], "b": PALETTE["bluish_green"]}
 
 
 # ====================================================================== one lerp
-class LerpExplorer(LessonExplorer):
+class LerpExplorer(Explorer):
     """``c(t) = (1 - t) a + t b`` for draggable ``a``, ``b`` and ``t`` in ``[-0.5, 1.5]``."""
 
     parameters = (Slider("t", *LERP_RANGE, 0.01, 0.3, "t"),)
@@ -185,7 +184,7 @@ def explore_lerp(a=(0.0, 0.0), b=(4.0, 2.0), t: float = 0.3, **options) -> LerpE
 
 
 # ====================================================================== speed jump
-class SpeedJumpExplorer(LessonExplorer):
+class SpeedJumpExplorer(Explorer):
     """The polygon through the points, each piece's speed, and its jumps at the knots."""
 
     parameters = (Slider("t", 0.0, 1.0, 0.01, 0.3, "t"),)

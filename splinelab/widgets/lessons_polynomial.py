@@ -24,10 +24,9 @@ from ..polynomial import (
     vandermonde,
 )
 from ._controls import Choice, Slider, Toggle
-from ._explorer import Frame
+from ._explorer import Explorer, Frame
 from ._lessons_base import (
     SAMPLES,
-    LessonExplorer,
     PointLabels,
     draw_line,
     draw_segments,
@@ -60,7 +59,7 @@ _T_NAMES = ("0", "1/3", "2/3", "1")
 
 
 # ====================================================================== cubic system
-class CubicSystemExplorer(LessonExplorer):
+class CubicSystemExplorer(Explorer):
     """The cubic through 4 points at ``t_i = i/3`` and its system ``A X = P``, live."""
 
     parameters = (Toggle("vertical", False, "vertical drag only"),)
@@ -191,7 +190,7 @@ def _cubic_through_three(points: np.ndarray, a3: float):
     return polynomial_from_constraints(constraints, degree=3)
 
 
-class PointCountExplorer(LessonExplorer):
+class PointCountExplorer(Explorer):
     """A cubic and 3, 4 or 5 points: a family, the unique one, or least squares."""
 
     min_points = 5
@@ -366,7 +365,7 @@ _TANGENT_TITLES = {
 }
 
 
-class TangentsExplorer(LessonExplorer):
+class TangentsExplorer(Explorer):
     """A cubic from point and tangent constraints, with draggable tangent handles."""
 
     min_points = 4
@@ -542,7 +541,7 @@ def _errors(values) -> dict:
     return {name: float(np.abs(y - _F).max()) for name, y in values.items()}
 
 
-class RungeExplorer(LessonExplorer):
+class RungeExplorer(Explorer):
     """Runge's phenomenon: ``f`` sampled at ``n`` nodes and its interpolating polynomial."""
 
     parameters = (
