@@ -127,38 +127,42 @@ def _log_space(log_comb: np.ndarray, i: np.ndarray, n: float, column: np.ndarray
     return np.exp(exponent).astype(float)
 
 
-def _bernstein_rows(n: int, u: np.ndarray) -> np.ndarray:
+def _bernstein_rows(
+    n: int, u: np.ndarray, out: np.ndarray | None = None, *, binomials: bool = True
+) -> np.ndarray:
     """``B_i^n(u)`` for ``i = 0 … n`` as rows, shape ``(n + 1, m)``, for ``n <= 1000``.
 
-    The one computation of the Bernstein weights from exact binomials: the powers of
-    ``u`` and ``1 - u`` by repeated multiplication (no ``pow``), each weight a product of
-    non-negative factors on ``[0, 1]``, so relative accuracy ~``n`` ulps. For ``n > 1000``
-    the binomials overflow; :func:`_basis` then works in logarithms.
+    The one computation of the Bernstein weights: the powers of ``u`` and ``1 - u`` by
+    repeated multiplication (no ``pow``), each weight a product of non-negative factors
+    on ``[0, 1]``, so relative accuracy ~``n`` ulps. With ``binomials=False`` the rows are
+    ``u^i (1 - u)^(n - i)`` (the caller folds the binomials ``C(n, i)`` into its
+    coefficients). ``out`` is an optional ``(n + 1, m)`` buffer. For ``n > 1000`` the
+    binomials overflow; :func:`_basis` then works in logarithms.
     """
-    rows = np.empty((n + 1, u.shape[0]))
-    rows[0] = 1.0
+    rows = np.empty((n + 1, u.shape[0])) if out is None else out
     if n == 0:
+        rows[0] = 1.0
         return rows
-    rows[1] = u
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):  # callers report
+        rows[1] = u
         for i in range(2, n + 1):  # rows[i] = u^i
             np.multiply(rows[i - 1], u, out=rows[i])
-        v = 1.0 - u
-        falling = v.copy()  # (1 - u)^(n - i) for the row i
-        for i in range(n - 1, -1, -1):
-            rows[i] *= falling
-            if i:
-                falling *= v
+        np.subtract(1.0, u, out=rows[0])  # rows[0]: (1 - u)^(n - i), raised as i falls
         if n > 1:
+            v = rows[0].copy()
+            for i in range(n - 1, 0, -1):
+                rows[i] *= rows[0]
+                rows[0] *= v  # ends at (1 - u)^n
+        if binomials and n > 1:
             rows[1:n] *= _binomials(n)[1:n, None]
     return rows
 
 
 def _basis(n: int, t: np.ndarray) -> np.ndarray:
-    inside = bool(((t >= 0.0) & (t <= 1.0)).all())
+    """The Bernstein basis of degree ``n`` at checked ``t``, shape ``(m, n + 1)``."""
     if n <= _DIRECT_MAX_DEGREE:
         return _bernstein_rows(n, t).T
-    if not inside:
+    if not ((t >= 0.0) & (t <= 1.0)).all():
         with np.errstate(over="ignore", invalid="ignore"):  # callers report overflow
             powers = np.arange(n + 1)
             column = t[:, None]

@@ -47,7 +47,7 @@ from ._validation import (
     owned,
     read_only,
 )
-from .bezier import _basis, _monomial_from_bezier
+from .bezier import _basis, _bernstein_rows, _binomials, _monomial_from_bezier
 from .curve import _CHUNK, PiecewisePolynomial, _derivative_factors, sample_matrix
 
 __all__ = ["KNOT_KINDS", "bspline_knots", "bspline_basis", "de_boor", "BSpline"]
@@ -298,23 +298,35 @@ def _bernstein_sample_matrix(
     return sample_matrix(_bernstein_derivatives(degree, u, order), dimension)
 
 
+#: Up to this degree the binomials ``C(n, i)`` (at most 1.8e18) are folded into the
+#: segments' points, which saves a pass per weight; above it the weights carry them.
+_FOLD_MAX_DEGREE = 64
+
+
 def _bernstein_values(
     table: np.ndarray, locate: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], t: np.ndarray
 ) -> np.ndarray:
     """``Σ_i B_i^n(u) b_{i,s}`` at every ``t`` for a table ``(d, n + 1, S)`` of segment points.
 
-    ``locate`` gives the segment ``s`` and local ``u`` of each ``t``. Gathers of one
-    coordinate and index at a time, in blocks that stay in cache (as the monomial engine
-    of :class:`~splinelab.curve.PiecewisePolynomial` does); shape ``(m, d)``.
+    Up to degree ``_FOLD_MAX_DEGREE`` the table holds ``C(n, i) b_{i,s}`` (see
+    :meth:`BSpline._bernstein_table`). ``locate`` gives the segment ``s`` and local ``u``
+    of each ``t``. Gathers of one coordinate and index at a time, in blocks that stay in
+    cache (as the monomial engine of :class:`~splinelab.curve.PiecewisePolynomial`);
+    shape ``(m, d)``.
     """
     dimension, count = table.shape[0], table.shape[1]
+    degree = count - 1
     out = np.empty((dimension, t.shape[0]))
-    scratch = np.empty(min(t.shape[0], _CHUNK))
+    block = min(t.shape[0], _CHUNK)
+    scratch, buffer = np.empty(block), np.empty((count, block))
     with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow
         for start in range(0, t.shape[0], _CHUNK):
             stop = min(start + _CHUNK, t.shape[0])
             index, u = locate(t[start:stop])
-            weights = _basis(count - 1, u).T  # (n + 1, block)
+            if degree <= _FOLD_MAX_DEGREE:
+                weights = _bernstein_rows(degree, u, buffer[:, : stop - start], binomials=False)
+            else:
+                weights = _basis(degree, u).T
             gathered = scratch[: stop - start]
             for c in range(dimension):
                 rows, value = table[c], out[c, start:stop]
@@ -492,7 +504,8 @@ class BSpline(PiecewisePolynomial):
         """The Bézier points of every segment's ``order``-th derivative in ``t``.
 
         Shape ``(d, p + 1 - order, S)``, one contiguous row per coordinate and index:
-        ``p!/(p - order)!`` times the ``order``-th differences, times the chain rule.
+        ``p!/(p - order)!`` times the ``order``-th differences, times the chain rule, and
+        up to degree ``_FOLD_MAX_DEGREE`` times the binomials of the weights.
         """
         cached = self._bernstein.get(order)
         if cached is None:
@@ -502,6 +515,8 @@ class BSpline(PiecewisePolynomial):
                     factor = _derivative_factors(self.degree, order)[-1]
                     factor = factor * np.broadcast_to(self._chain_factor(order), points.shape[:1])
                     points = np.diff(points, n=order, axis=1) * factor[:, None, None]
+                if self.degree - order <= _FOLD_MAX_DEGREE:
+                    points = points * _binomials(self.degree - order)[None, :, None]
             cached = np.ascontiguousarray(points.transpose(2, 1, 0))
             self._bernstein[order] = cached
         return cached
