@@ -47,7 +47,7 @@ from ._validation import (
     owned,
     read_only,
 )
-from .bezier import _basis, _bernstein_rows, _binomials, _monomial_from_bezier
+from .bezier import BezierCurve, _basis, _bernstein_rows, _binomials, _monomial_from_bezier
 from .curve import _CHUNK, PiecewisePolynomial, _derivative_factors, sample_matrix
 
 __all__ = ["KNOT_KINDS", "bspline_knots", "bspline_basis", "de_boor", "BSpline"]
@@ -488,6 +488,14 @@ class BSpline(PiecewisePolynomial):
         inner two are at the thirds of the control polygon's middle leg.
         """
         return self._bezier_points().copy()
+
+    def segment(self, i: int) -> BezierCurve:
+        """Segment ``i`` as the :class:`BezierCurve` of its control points, in ``u ∈ [0, 1]``.
+
+        (A Bézier curve rather than monomial coefficients: exact at any degree.) Negative
+        ``i`` counts from the end; ``ValueError`` if there is no segment ``i``.
+        """
+        return BezierCurve(self._bezier_points()[self._segment_index(i)])
 
     def _compute_table(self) -> np.ndarray:  # (S, p + 1, d), monomial in the local u
         # for coefficients, segment() and extrapolation; curve(t) and sample() use Bernstein

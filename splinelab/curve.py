@@ -583,7 +583,7 @@ class PiecewisePolynomial(Curve):
             )
         return int(i % self.n_segments)
 
-    def segment(self, i: int) -> PolynomialCurve:
+    def segment(self, i: int) -> Curve:
         """Segment ``i`` as a curve of its own local parameter ``u ∈ [0, 1]``.
 
         Parameters
@@ -593,8 +593,10 @@ class PiecewisePolynomial(Curve):
 
         Returns
         -------
-        PolynomialCurve
-            The segment's polynomial in ``u`` (a ``CubicHermite`` for cardinal splines).
+        Curve
+            The segment's polynomial in ``u``: a ``PolynomialCurve`` of its coefficients
+            here, a ``CubicHermite`` for the Hermite splines, a ``BezierCurve`` of its
+            control points for a B-spline.
 
         Raises
         ------

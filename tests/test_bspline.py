@@ -527,6 +527,8 @@ def test_bspline_of_degree_60_matches_its_bezier_curve():
     points = [[(-1.0) ** i, 1.0] for i in range(61)]
     assert_close(sl.BSpline(points, 60)(0.5), np.array([0.0, 1.0]), 1e-13)
     assert_close(sl.BSpline(points, 60)(0.5), sl.BezierCurve(points)(0.5), 1e-13)
+    # its one segment too (monomial coefficients were off by 4 at degree 40)
+    assert_close(sl.BSpline(points, 60).segment(0)(0.5), np.array([0.0, 1.0]), 1e-13)
 
 
 @given(st.integers(1, 9), st.integers(3, 5), st.integers(0, 2**32 - 1))
