@@ -31,6 +31,7 @@ from splinelab.widgets.lessons_c2 import (
     WAVE,
     chord_tangents,
     multiplicity_knots,
+    trilemma_curves,
 )
 
 FACTORIES = {
@@ -97,7 +98,7 @@ def moved_shares(e) -> dict:
 
 def test_trilemma_draws_the_three_curves_of_the_core():
     e = explore_trilemma(mode="agg")
-    t = e.curves  # Catmull-Rom, natural, uniform B-spline
+    t = trilemma_curves(e.points)  # Catmull-Rom, natural, uniform B-spline
     assert isinstance(t[1], sl.CubicSpline)
     assert isinstance(t[2], sl.BSpline)
     for i, curve in enumerate(t):
@@ -137,23 +138,27 @@ def test_a_drag_in_any_panel_moves_the_point_in_all_three(panel):
 
 def test_trilemma_moved_share_counts_the_samples_that_moved_in_the_whole_drag():
     e = explore_trilemma(mode="agg")
-    curves_before = e.curves
+    curves_before = trilemma_curves(e.points)
     drag(e, 4, e.points[4] + [0.0, 1.0], steps=4)
     size = np.hypot(
         *np.ptp(
-            plotting.extent_of(e.points, *(plotting.sample_curve(c, 256)[1] for c in e.curves)),
+            plotting.extent_of(
+                e.points, *(plotting.sample_curve(c, 256)[1] for c in trilemma_curves(e.points))
+            ),
             axis=0,
         )
     )
     for (name, share), old, new in zip(
-        moved_shares(e).items(), curves_before, e.curves, strict=True
+        moved_shares(e).items(), curves_before, trilemma_curves(e.points), strict=True
     ):
         a, b = plotting.sample_curve(old, 256)[1], plotting.sample_curve(new, 256)[1]
         expected = float((np.hypot(*(a - b).T) > 1e-9 * size).mean())
         assert share == pytest.approx(expected), name
     # a natural spline is global: all of it moves but the points it passes through (the
     # samples at the other eight points stay); the local curves move a part
-    samples = len(plotting.sample_curve(e.curves[1], 256)[1])  # 8 segments × 32 + 1
+    samples = len(
+        plotting.sample_curve(trilemma_curves(e.points)[1], 256)[1]
+    )  # 8 segments × 32 + 1
     assert moved_shares(e)["natural cubic spline"] == pytest.approx(1 - 8 / samples)
     assert 0.0 < moved_shares(e)["uniform cubic B-spline"] < 1.0
     # a toggle keeps the last drag's shares; the next drag starts afresh
@@ -169,7 +174,7 @@ def test_trilemma_combs_share_one_scale():
     e = explore_trilemma(mode="agg")
     lengths = []
     t = np.linspace(0, 1, 121)
-    for i, curve in enumerate(e.curves):
+    for i, curve in enumerate(trilemma_curves(e.points)):
         teeth = np.array(e.drawings[f"comb {i}"].items[0].get_segments())
         length = np.hypot(*(teeth[:, 1] - teeth[:, 0]).T)
         kappa = np.abs(sl.curvature(curve, t))

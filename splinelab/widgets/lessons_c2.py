@@ -281,11 +281,6 @@ class TrilemmaExplorer(Explorer):
                 "drag a point" if isinstance(share, str) else f"moved: {100 * share:.0f} %"
             )
 
-    @property
-    def curves(self) -> list:
-        """Catmull-Rom, the natural spline and the uniform cubic B-spline drawn now."""
-        return trilemma_curves(self._points)
-
 
 def explore_trilemma(points=None, comb: bool = True, **options) -> TrilemmaExplorer:
     """Lesson 06 §1: drag a point in any panel; see which curve passes through it, which
