@@ -24,7 +24,7 @@ from ._validation import (
     check_finite_result,
     owned,
 )
-from .curve import Curve, _derivative_factors, _monomial_values
+from .curve import _MONOMIAL_MAX_DEGREE, Curve, _derivative_factors, _monomial_values
 
 __all__ = [
     "bernstein",
@@ -37,10 +37,6 @@ __all__ = [
     "match_curvature",
 ]
 
-#: Up to this degree curves are evaluated from monomial coefficients by Horner's rule
-#: (fast, and accurate to a few ulps for such low degrees); above it, through the
-#: Bernstein basis, whose non-negative weights keep the error at ~N ulps of max |P_i|.
-_HORNER_MAX_DEGREE = 3
 _CHUNK = 1 << 20  # basis entries per block when evaluating a curve (8 MiB)
 #: Up to this degree the basis is ``C(n, i) t^i (1 - t)^(n - i)`` with exact binomials
 #: (near the mode neither power underflows); above it, the same product in logarithms
@@ -354,7 +350,7 @@ class BezierCurve(Curve):
         self._extrapolate = extrapolate
         self._hodographs: dict[int, BezierCurve] = {0: self}
         self._monomial: np.ndarray | None = None
-        if self.degree <= _HORNER_MAX_DEGREE:
+        if self.degree <= _MONOMIAL_MAX_DEGREE:
             self._monomial = np.ascontiguousarray(_monomial_from_bezier(points).T)
 
     @property

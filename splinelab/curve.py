@@ -36,6 +36,11 @@ __all__ = ["Curve", "PolynomialCurve", "PiecewisePolynomial"]
 #: Below this many parameter values a polynomial is evaluated as one small matrix product
 #: (fewer numpy calls); above it by Horner's rule per coordinate (less memory traffic).
 _SMALL = 4096
+#: Up to this degree monomial coefficients of a Bézier segment (``C(N, j) Δ^j P_0``, at
+#: most ``3^N max |P_i|``) lose only a few ulps; above it curves that have control points
+#: are evaluated through the Bernstein basis, whose non-negative weights keep the error
+#: at ~N ulps of max |P_i| at any degree.
+_MONOMIAL_MAX_DEGREE = 3
 #: Parameter values per block when evaluating piecewise curves (256 KiB per temporary).
 _CHUNK = 1 << 15
 #: ``1 + 4ε``: ``t·S`` times this reaches ``i`` for every rounded node ``t = i / S``.

@@ -19,7 +19,14 @@ import numpy as np
 import numpy.typing as npt
 
 from ._validation import as_flag, as_int, as_parameter, as_points, as_real, as_vector
-from .curve import Curve, PiecewisePolynomial, PolynomialCurve, row_norms
+from .curve import (
+    _MONOMIAL_MAX_DEGREE,
+    Curve,
+    PiecewisePolynomial,
+    PolynomialCurve,
+    _derivative_factors,
+    row_norms,
+)
 
 __all__ = [
     "unit_tangent",
@@ -1160,6 +1167,19 @@ def one_sided_curvatures(curve: Curve) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return left / scale, right / scale, left_ok & right_ok
 
 
+def _monomial_end_derivatives(a: np.ndarray, order: int) -> tuple[np.ndarray, np.ndarray]:
+    """``c_i^(order)(1)`` and ``c_i^(order)(0)`` of monomial coefficients ``(degree + 1, S, d)``."""
+    powers = np.arange(a.shape[0])
+    # d^order/du^order of u^j is j!/(j - order)! u^(j - order): at u = 0 only j = order
+    # survives, at u = 1 every j >= order adds j!/(j - order)!
+    falling = np.array(
+        [float(np.prod(np.arange(j - order + 1, j + 1))) if j >= order else 0.0 for j in powers]
+    )
+    end = np.einsum("j,jsd->sd", falling, a)
+    start = falling[order] * a[order] if order < a.shape[0] else np.zeros(a.shape[1:])
+    return end, start
+
+
 def one_sided_derivatives(
     curve: Curve, order: int = 2, *, closed: bool | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -1219,17 +1239,20 @@ def one_sided_derivatives(
     if closed is None:
         closed = bool(getattr(curve, "closed", False))
     closed = as_flag(closed, "closed")
-    a = np.asarray(curve.coefficients, dtype=float)  # (degree + 1, S, d)
-    powers = np.arange(a.shape[0])
-    # d^order/du^order of u^j is j!/(j - order)! u^(j - order): at u = 0 only j = order
-    # survives, at u = 1 every j >= order adds j!/(j - order)!
-    falling = np.array(
-        [float(np.prod(np.arange(j - order + 1, j + 1))) if j >= order else 0.0 for j in powers]
-    )
-    end = np.einsum("j,jsd->sd", falling, a)
-    start = falling[order] * a[order] if order < a.shape[0] else np.zeros(a.shape[1:])
+    bezier = getattr(curve, "to_bezier", None)
+    if curve.degree > _MONOMIAL_MAX_DEGREE and callable(bezier):
+        # N!/(N - order)! times the order-th differences of the first and last points of
+        # every segment's Bézier polygon: exact at any degree, where monomials are not
+        q = np.asarray(bezier(), dtype=float)  # (S, degree + 1, d)
+        if order > curve.degree:
+            end = start = np.zeros((q.shape[0], q.shape[2]))
+        else:
+            differences = np.diff(q, n=order, axis=1) * _derivative_factors(curve.degree, order)[-1]
+            end, start = differences[:, -1], differences[:, 0]
+    else:
+        end, start = _monomial_end_derivatives(np.asarray(curve.coefficients, dtype=float), order)
     if order:  # d/dt = (1 / w_i) d/du in segment i; in units of the equal width 1 / S
-        widths = np.diff(np.asarray(curve.breakpoints, dtype=float)) * a.shape[1]
+        widths = np.diff(np.asarray(curve.breakpoints, dtype=float)) * curve.n_segments
         factor = (1.0 / widths[:, None]) ** order
         end, start = end * factor, start * factor
     if closed:

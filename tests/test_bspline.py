@@ -560,3 +560,18 @@ def test_one_sided_derivatives_see_a_c2_spline_as_c2_on_any_knots(twentieths, se
     for j, u in enumerate(inner):  # the domain is [0, 1]: u = t
         jump = oracle(u + 1e-9) - oracle(u - 1e-9)
         assert_close((right[j] - left[j]) * segments**3, jump, 1e-6, scale_of(jump))
+
+
+@given(st.integers(4, 40), st.integers(0, 2**32 - 1))
+def test_one_sided_derivatives_are_exact_at_high_degree(degree, seed):
+    # from monomial coefficients the sides of a C^(p-1) join differed at degree 20 and up
+    points = np.random.default_rng(seed).normal(size=(degree + 2, 2))
+    knots = np.concatenate([np.zeros(degree + 1), [0.5], np.ones(degree + 1)])
+    spline = sl.BSpline(points, degree, knots)
+    oracle = ScipyBSpline(knots, points, degree)
+    for order in (1, 2):
+        left, right = sl.geometry.one_sided_derivatives(spline, order)
+        expected = oracle(0.5, order) / spline.n_segments**order  # in units of 1 / S
+        size = float(np.abs(oracle.derivative(order).c).max()) / spline.n_segments**order
+        assert_close(left[0], expected, 64 * degree * 2.2e-16, size)
+        assert_close(right[0], expected, 64 * degree * 2.2e-16, size)

@@ -165,7 +165,8 @@ def main() -> None:
     print(f"this: {Path(sl.__file__).parent}, previous: {Path(previous.__file__).parent}\n")
     results = bench_catmull_rom(previous, args.repeat, rng)
     results += bench_bezier(previous, args.repeat, rng)
-    results += bench_bspline(previous, args.repeat, rng)
+    if hasattr(previous, "BSpline"):  # an older commit may have none
+        results += bench_bspline(previous, args.repeat, rng)
     print(f"\ntargets met: {sum(results)} of {len(results)}")
 
 
