@@ -140,15 +140,20 @@ def _bernstein_rows(
         rows[0] = 1.0
         return rows
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):  # callers report
-        rows[1] = u
-        for i in range(2, n + 1):  # rows[i] = u^i
+        if n == 1:
+            rows[1] = u
+        else:
+            np.multiply(u, u, out=rows[2])
+        for i in range(3, n + 1):  # rows[i] = u^i
             np.multiply(rows[i - 1], u, out=rows[i])
         np.subtract(1.0, u, out=rows[0])  # rows[0]: (1 - u)^(n - i), raised as i falls
         if n > 1:
             v = rows[0].copy()
-            for i in range(n - 1, 0, -1):
+            for i in range(n - 1, 1, -1):
                 rows[i] *= rows[0]
-                rows[0] *= v  # ends at (1 - u)^n
+                rows[0] *= v
+            np.multiply(u, rows[0], out=rows[1])  # u (1 - u)^(n - 1)
+            rows[0] *= v  # (1 - u)^n
         if binomials and n > 1:
             rows[1:n] *= _binomials(n)[1:n, None]
     return rows
