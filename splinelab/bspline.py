@@ -548,6 +548,9 @@ class BSpline(PiecewisePolynomial):
         """The parameter values where segments meet, ends included."""
         return self._breaks
 
+    def _width_factor(self, order: int) -> np.ndarray | None:
+        return None if self._uniform else self._factor(order)
+
     def _factor(self, order: int) -> np.ndarray:
         """``(1 / (S w_i))^order``: the engine's chain rule ``S^order`` made ``1 / w_i^order``."""
         return (1.0 / (np.diff(self._breaks) * self.n_segments)) ** order

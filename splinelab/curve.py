@@ -434,6 +434,15 @@ class PiecewisePolynomial(Curve):
         """The parameter values ``i / S`` where segments meet, ends included (read-only)."""
         return read_only(np.linspace(0.0, 1.0, self.n_segments + 1))
 
+    def _width_factor(self, order: int) -> np.ndarray | None:
+        """``(1 / (S w_i))^order`` for segments of unequal widths ``w_i``; ``None`` here.
+
+        The factor that turns a derivative in a segment's ``u`` into one in ``t``
+        divided by ``S^order``: 1 for the equal segments of this engine (``None``, no
+        arithmetic), not for a B-spline on general knots.
+        """
+        return None
+
     def _coefficients_by_coordinate(self, order: int) -> np.ndarray:
         """Coefficients of the ``order``-th derivative in ``u``, shape ``(d, degree+1-order, S)``.
 

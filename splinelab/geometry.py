@@ -1251,10 +1251,9 @@ def one_sided_derivatives(
             end, start = differences[:, -1], differences[:, 0]
     else:
         end, start = _monomial_end_derivatives(np.asarray(curve.coefficients, dtype=float), order)
-    if order:  # d/dt = (1 / w_i) d/du in segment i; in units of the equal width 1 / S
-        widths = np.diff(np.asarray(curve.breakpoints, dtype=float)) * curve.n_segments
-        factor = (1.0 / widths[:, None]) ** order
-        end, start = end * factor, start * factor
+    factor = curve._width_factor(order) if order else None
+    if factor is not None:  # d/dt = (1 / w_i) d/du in segment i, in units of 1 / S
+        end, start = end * factor[:, None], start * factor[:, None]
     if closed:
         return end, np.roll(start, -1, axis=0)
     return end[:-1], start[1:]
