@@ -447,8 +447,6 @@ def phantom_points(points: npt.ArrayLike, ends: str) -> np.ndarray:
     >>> phantom_points([[0.0, 0.0], [1.0, 1.0]], "control").shape
     (0, 2)
     """
-    from ._validation import as_choice, as_points
-
     points = as_points(points, minimum=2)
     ends = as_choice(ends, "ends", ENDS)
     if ends == "duplicate":
