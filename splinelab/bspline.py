@@ -498,7 +498,7 @@ class BSpline(PiecewisePolynomial):
         return BezierCurve(self._bezier_points()[self._segment_index(i)])
 
     def _compute_table(self) -> np.ndarray:  # (S, p + 1, d), monomial in the local u
-        # for coefficients, segment() and extrapolation; curve(t) and sample() use Bernstein
+        # for coefficients and extrapolation; curve(t), sample() and segment() use Bernstein
         matrix = _monomial_from_bezier(np.eye(self.degree + 1))
         return np.ascontiguousarray(np.matmul(matrix, self._bezier_points()))
 
