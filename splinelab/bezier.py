@@ -370,6 +370,15 @@ class BezierCurve(Curve):
             return self._derived(order)._evaluate(t, 0)
         if self._monomial is not None:
             return _monomial_values(self._monomial, t)
+        return self._bernstein_values(t)
+
+    def _bernstein_values(self, t: np.ndarray) -> np.ndarray:
+        """``Σ_i B_i^N(t) P_i`` through the Bernstein basis, at any degree.
+
+        Each value is a combination of the points with non-negative weights, so a curve
+        of positive numbers (a rational curve's denominator) is accurate relative to its
+        own size, not only to ``max |P_i|`` as the monomial route of low degrees is.
+        """
         out = np.empty((t.shape[0], self._dimension))
         chunk = max(1, _CHUNK // (self.degree + 1))
         with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow

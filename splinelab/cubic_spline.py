@@ -127,8 +127,8 @@ def solve_tridiagonal(
     Sherman–Morrison formula as an open system with a rank-one correction.
 
     Elimination without pivoting (odd-even reduction), fast for diagonally dominant
-    matrices such as the cubic spline's; where its residual shows it unreliable, an open
-    system is solved again with partial pivoting, and a cyclic one raises.
+    matrices such as the cubic spline's; where its residual shows it unreliable, the
+    system is solved again with partial pivoting.
 
     Parameters
     ----------
@@ -147,7 +147,7 @@ def solve_tridiagonal(
     ValueError
         For mismatched shapes, non-finite entries, a non-zero ``lower[0]`` or
         ``upper[-1]`` in an open system, or a matrix that is singular to working precision
-        (or, cyclic, needs pivoting).
+        (for a cyclic one: or whose tridiagonal part, without its corners, is).
 
     Examples
     --------
@@ -182,16 +182,14 @@ def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: b
     """:func:`solve_tridiagonal` on checked arrays, ``d`` of shape ``(n, k)``.
 
     Every row is first scaled by a power of two (exact) so that its largest entry lies in
-    ``[1, 2)``: no product of two entries overflows at 1e160 or underflows at 1e-170. The
-    fast reduction without pivoting is kept when its residual shows it backward stable;
-    otherwise an open system is solved again with partial pivoting, and a cyclic one
-    raises. A matrix singular to working precision raises as well.
+    ``[1, 2)``: no product of two entries overflows at 1e160 or underflows at 1e-170. A
+    matrix singular to working precision raises.
     """
     n = b.shape[0]
     a, b, c, d = _equilibrate(a, b, c, d)
     with np.errstate(all="ignore"):
         if cyclic and n > 2:
-            x = _solve_cyclic(a, b, c, d)
+            solution = _solve_cyclic(a, b, c, d)
         else:
             if cyclic:  # n <= 2: the corners fall on the band
                 a, b, c = a.copy(), b.copy(), c.copy()
@@ -201,21 +199,20 @@ def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: b
                 else:
                     b += a + c
                 a[0] = c[-1] = 0.0
-                cyclic = False
-            x = _eliminate(a, b, c, d)
-        solution: np.ndarray | None = x
-        if not _backward_stable(a, b, c, d, x, cyclic):
-            solution = None if cyclic else _eliminate_pivoting(a, b, c, d)
+            solution = _solve_open(a, b, c, d)
     if solution is None:
-        if cyclic:
-            raise ValueError(
-                "the cyclic tridiagonal system is singular, or needs pivoting, which the "
-                "cyclic solver (Sherman-Morrison on elimination without pivoting) does not do"
-            )
-        raise ValueError(
-            "the tridiagonal system is singular to working precision: no reliable solution"
-        )
+        what = "cyclic tridiagonal system" if cyclic else "tridiagonal system"
+        raise ValueError(f"the {what} is singular to working precision: no reliable solution")
     return solution
+
+
+def _solve_open(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray | None:
+    """An open system by the fast reduction, kept where its residual shows it backward
+    stable, else by partial pivoting; ``None`` for a singular matrix."""
+    x = _eliminate(a, b, c, d)
+    if _backward_stable(a, b, c, d, x, False):
+        return x
+    return _eliminate_pivoting(a, b, c, d)
 
 
 def _equilibrate(
@@ -306,14 +303,15 @@ def _eliminate_pivoting(
     return x if np.isfinite(x).all() else None
 
 
-def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray:
+def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray | None:
     """Cyclic system ``A x = d`` as ``(T + u vᵀ) x = d`` with ``T`` tridiagonal (n >= 3).
 
     ``u = (γ, 0, …, 0, c_{n-1})``, ``v = (1, 0, …, 0, a_0 / γ)`` put the corners back,
     ``γ = -b_0`` keeps ``T`` as dominant as ``A``. Then ``x = y - z (v·y) / (1 + v·z)``
-    with ``T y = d`` and ``T z = u``: one elimination with two right-hand sides. The
-    corner term is ``c_{n-1} (a_0 / γ)``, never the product ``c_{n-1} a_0`` (which
-    overflows or underflows where the entries are extreme).
+    with ``T y = d`` and ``T z = u``: one open solve with two right-hand sides (pivoting
+    where ``T`` needs it). The corner term is ``c_{n-1} (a_0 / γ)``, never the product
+    ``c_{n-1} a_0`` (which overflows or underflows where the entries are extreme).
+    ``None`` where ``T`` is singular or ``x`` does not solve ``A x = d`` (``A`` singular).
     """
     n = b.shape[0]
     top, bottom = a[0], c[-1]  # row 0 reaches x_{n-1}; row n-1 reaches x_0
@@ -326,11 +324,14 @@ def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) ->
     t_a[0] = t_c[-1] = 0.0
     u = np.zeros((n, 1))
     u[0], u[-1] = gamma, bottom
-    both = _eliminate(t_a, t_b, t_c, np.hstack([d, u]))
+    both = _solve_open(t_a, t_b, t_c, np.hstack([d, u]))
+    if both is None:
+        return None
     y, z = both[:, :-1], both[:, -1:]
     v_y = y[0] + ratio * y[-1]
     v_z = z[0, 0] + ratio * z[-1, 0]
-    return y - z * (v_y / (1.0 + v_z))
+    x = y - z * (v_y / (1.0 + v_z))
+    return x if _backward_stable(a, b, c, d, x, True) else None
 
 
 @dataclass(frozen=True, eq=False)

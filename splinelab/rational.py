@@ -152,7 +152,14 @@ class RationalBezierCurve(Curve):
                 f"order must be at most {MAX_ORDER} for a rational curve (its derivatives "
                 f"do not vanish; each order costs more than the last), got {order}"
             )
-        values = [self._homogeneous._evaluate(t, k) for k in range(order + 1)]
+        # the Bernstein route at every degree: the denominator Σ w_i B_i(t) is a positive
+        # combination, accurate relative to itself however small some weights are
+        values = [
+            self._homogeneous._derived(k)._bernstein_values(t)
+            if k <= self._degree
+            else np.zeros((t.shape[0], self._dimension + 1))
+            for k in range(order + 1)
+        ]
         w = values[0][:, -1:]
         if not (w != 0).all():
             bad = float(t[np.flatnonzero(w[:, 0] == 0)[0]])

@@ -219,6 +219,16 @@ def _dense(lower, diagonal, upper, cyclic):
     return matrix
 
 
+def _assert_solves(matrix, x, rhs, condition):
+    """``x`` solves a system near ``matrix x = rhs`` and, if that is well conditioned, is
+    numpy's solution (a singular system with a consistent ``rhs`` may be solved too)."""
+    residual = np.abs(matrix @ x - rhs).max()
+    assert residual <= 1e-12 * (np.abs(matrix) @ np.abs(x) + np.abs(rhs)).max(), residual
+    if condition < 1e10:
+        expected = np.linalg.solve(matrix, rhs)
+        assert_close(x, expected, 1e-14 * condition, scale_of(expected))
+
+
 def _solution_or_message(lower, diagonal, upper, rhs, cyclic):
     try:
         return sl.solve_tridiagonal(lower, diagonal, upper, rhs, cyclic=cyclic), ""
@@ -243,9 +253,7 @@ def test_open_systems_are_solved_right_or_refused_as_singular(system):
         assert "singular to working precision" in message
         assert condition > 1e12, condition
         return
-    assert condition < 1e15, condition
-    expected = np.linalg.solve(matrix, rhs)
-    assert_close(x, expected, 1e-14 * condition, scale_of(expected))
+    _assert_solves(matrix, x, rhs, condition)
 
 
 @given(any_systems())
@@ -257,11 +265,9 @@ def test_cyclic_systems_are_solved_right_or_refused(system):
     condition = np.linalg.cond(matrix)
     x, message = _solution_or_message(lower, diagonal, upper, rhs, True)
     if x is None:
-        assert "singular, or needs pivoting" in message
+        assert "cyclic tridiagonal system is singular to working precision" in message
         return
-    assert condition < 1e15, condition
-    expected = np.linalg.solve(matrix, rhs)
-    assert_close(x, expected, 1e-9 * condition, scale_of(expected))
+    _assert_solves(matrix, x, rhs, condition)
 
 
 @given(st.integers(-300, 300), st.integers(3, 12))

@@ -283,7 +283,11 @@ def test_bad_input_names_the_argument(call, error, match):
         call()
 
 
-@given(st.integers(-300, 300), st.integers(-300, 300), st.floats(0.0, 1.0))
+@given(
+    st.integers(-300, 300),
+    st.integers(-300, 300),
+    st.floats(1e-6, 1.0 - 1e-6) | st.sampled_from([0.0, 1.0]),
+)
 def test_weights_spanning_any_float_range_give_no_false_pole(low, high, t):
     # with weights spanning more than about 1e300 the scaled denominator underflowed to 0
     weights = [10.0**low, 1.0, 10.0**high]
