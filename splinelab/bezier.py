@@ -24,7 +24,7 @@ from ._validation import (
     check_finite_result,
     owned,
 )
-from .curve import Curve, _derivative_factors, _monomial_values
+from .curve import _MONOMIAL_MAX_DEGREE, Curve, _derivative_factors, _monomial_values
 
 __all__ = [
     "bernstein",
@@ -37,10 +37,6 @@ __all__ = [
     "match_curvature",
 ]
 
-#: Up to this degree curves are evaluated from monomial coefficients by Horner's rule
-#: (fast, and accurate to a few ulps for such low degrees); above it, through the
-#: Bernstein basis, whose non-negative weights keep the error at ~N ulps of max |P_i|.
-_HORNER_MAX_DEGREE = 3
 _CHUNK = 1 << 20  # basis entries per block when evaluating a curve (8 MiB)
 #: Up to this degree the basis is ``C(n, i) t^i (1 - t)^(n - i)`` with exact binomials
 #: (near the mode neither power underflows); above it, the same product in logarithms
@@ -127,15 +123,53 @@ def _log_space(log_comb: np.ndarray, i: np.ndarray, n: float, column: np.ndarray
     return np.exp(exponent).astype(float)
 
 
+def _bernstein_rows(
+    n: int, u: np.ndarray, out: np.ndarray | None = None, *, binomials: bool = True
+) -> np.ndarray:
+    """``B_i^n(u)`` for ``i = 0 … n`` as rows, shape ``(n + 1, m)``, for ``n <= 1000``.
+
+    The one computation of the Bernstein weights: the powers of ``u`` and ``1 - u`` by
+    repeated multiplication (no ``pow``), each weight a product of non-negative factors
+    on ``[0, 1]``, so relative accuracy ~``n`` ulps. With ``binomials=False`` the rows are
+    ``u^i (1 - u)^(n - i)`` (the caller folds the binomials ``C(n, i)`` into its
+    coefficients). ``out`` is an optional ``(n + 1, m)`` buffer. For ``n > 1000`` the
+    binomials overflow; :func:`_basis` then works in logarithms.
+    """
+    rows = np.empty((n + 1, u.shape[0])) if out is None else out
+    if n == 0:
+        rows[0] = 1.0
+        return rows
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):  # callers report
+        if n == 1:
+            rows[1] = u
+        else:
+            np.multiply(u, u, out=rows[2])
+        for i in range(3, n + 1):  # rows[i] = u^i
+            np.multiply(rows[i - 1], u, out=rows[i])
+        np.subtract(1.0, u, out=rows[0])  # rows[0]: (1 - u)^(n - i), raised as i falls
+        if n > 1:
+            v = rows[0].copy()
+            for i in range(n - 1, 1, -1):
+                rows[i] *= rows[0]
+                rows[0] *= v
+            np.multiply(u, rows[0], out=rows[1])  # u (1 - u)^(n - 1)
+            rows[0] *= v  # (1 - u)^n
+        if binomials and n > 1:
+            rows[1:n] *= _binomials(n)[1:n, None]
+    return rows
+
+
 def _basis(n: int, t: np.ndarray) -> np.ndarray:
-    powers = np.arange(n + 1)
-    column = t[:, None]
-    inside = bool(((t >= 0.0) & (t <= 1.0)).all())
-    if n <= _DIRECT_MAX_DEGREE or not inside:
+    """The Bernstein basis of degree ``n`` at checked ``t``, shape ``(m, n + 1)``."""
+    if n <= _DIRECT_MAX_DEGREE:
+        return _bernstein_rows(n, t).T
+    if not ((t >= 0.0) & (t <= 1.0)).all():
         with np.errstate(over="ignore", invalid="ignore"):  # callers report overflow
-            binomials = _binomials(n) if n <= 1000 else np.exp(_log_binomials(n)).astype(float)
+            powers = np.arange(n + 1)
+            column = t[:, None]
+            binomials = np.exp(_log_binomials(n)).astype(float)
             return binomials * column**powers * (1.0 - column) ** (n - powers)
-    return _log_space(_log_binomials(n), powers.astype(float), float(n), column)
+    return _log_space(_log_binomials(n), np.arange(n + 1).astype(float), float(n), t[:, None])
 
 
 def bernstein_basis(n: int, t: npt.ArrayLike, *, extrapolate: bool = False) -> np.ndarray:
@@ -321,7 +355,7 @@ class BezierCurve(Curve):
         self._extrapolate = extrapolate
         self._hodographs: dict[int, BezierCurve] = {0: self}
         self._monomial: np.ndarray | None = None
-        if self.degree <= _HORNER_MAX_DEGREE:
+        if self.degree <= _MONOMIAL_MAX_DEGREE:
             self._monomial = np.ascontiguousarray(_monomial_from_bezier(points).T)
 
     @property
@@ -336,6 +370,15 @@ class BezierCurve(Curve):
             return self._derived(order)._evaluate(t, 0)
         if self._monomial is not None:
             return _monomial_values(self._monomial, t)
+        return self._bernstein_values(t)
+
+    def _bernstein_values(self, t: np.ndarray) -> np.ndarray:
+        """``Σ_i B_i^N(t) P_i`` through the Bernstein basis, at any degree.
+
+        Each value is a combination of the points with non-negative weights, so a curve
+        of positive numbers (a rational curve's denominator) is accurate relative to its
+        own size, not only to ``max |P_i|`` as the monomial route of low degrees is.
+        """
         out = np.empty((t.shape[0], self._dimension))
         chunk = max(1, _CHUNK // (self.degree + 1))
         with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow

@@ -44,7 +44,7 @@ from ._validation import (
     read_only,
     scale_if_extreme,
 )
-from .cardinal import CardinalSpline
+from .hermite import CubicHermiteSpline
 
 __all__ = ["CUBIC_ENDS", "TridiagonalSystem", "solve_tridiagonal", "CubicSpline"]
 
@@ -126,8 +126,9 @@ def solve_tridiagonal(
     ``upper[-1]`` multiplies ``x_0`` (the corners of the matrix); solved by the
     Sherman–Morrison formula as an open system with a rank-one correction.
 
-    Elimination without pivoting (odd-even reduction): meant for diagonally dominant
-    matrices such as the cubic spline's.
+    Elimination without pivoting (odd-even reduction), fast for diagonally dominant
+    matrices such as the cubic spline's; where its residual shows it unreliable, the
+    system is solved again with partial pivoting.
 
     Parameters
     ----------
@@ -145,7 +146,8 @@ def solve_tridiagonal(
     ------
     ValueError
         For mismatched shapes, non-finite entries, a non-zero ``lower[0]`` or
-        ``upper[-1]`` in an open system, or a matrix that is singular (or needs pivoting).
+        ``upper[-1]`` in an open system, or a matrix that is singular to working precision
+        (for a cyclic one: or whose tridiagonal part, without its corners, is).
 
     Examples
     --------
@@ -177,11 +179,17 @@ def solve_tridiagonal(
 
 
 def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: bool) -> np.ndarray:
-    """:func:`solve_tridiagonal` on checked arrays, ``d`` of shape ``(n, k)``."""
+    """:func:`solve_tridiagonal` on checked arrays, ``d`` of shape ``(n, k)``.
+
+    Every row is first scaled by a power of two (exact) so that its largest entry lies in
+    ``[1, 2)``: no product of two entries overflows at 1e160 or underflows at 1e-170. A
+    matrix singular to working precision raises.
+    """
     n = b.shape[0]
+    a, b, c, d = _equilibrate(a, b, c, d)
     with np.errstate(all="ignore"):
         if cyclic and n > 2:
-            x = _solve_cyclic(a, b, c, d)
+            solution = _solve_cyclic(a, b, c, d)
         else:
             if cyclic:  # n <= 2: the corners fall on the band
                 a, b, c = a.copy(), b.copy(), c.copy()
@@ -191,37 +199,139 @@ def _solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: b
                 else:
                     b += a + c
                 a[0] = c[-1] = 0.0
-            x = _eliminate(a, b, c, d)
+            solution = _solve_open(a, b, c, d)
+    if solution is None:
+        what = "cyclic tridiagonal system" if cyclic else "tridiagonal system"
+        raise ValueError(f"the {what} is singular to working precision: no reliable solution")
+    return solution
+
+
+def _solve_open(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray | None:
+    """An open system by the fast reduction, kept where its residual shows it backward
+    stable, else by partial pivoting; ``None`` for a singular matrix."""
+    x = _eliminate(a, b, c, d)
+    if _backward_stable(a, b, c, d, x, False):
+        return x
+    return _eliminate_pivoting(a, b, c, d)
+
+
+def _equilibrate(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The rows scaled by powers of two so that each one's largest entry is in ``[1, 2)``."""
+    largest = np.maximum(np.maximum(np.abs(a), np.abs(b)), np.abs(c))
+    exponent = np.frexp(largest)[1]
+    if not (largest > 0.0).all():  # a zero row: singular, the solver reports it
+        exponent = np.where(largest > 0.0, exponent, 1)
+    if (exponent == 1).all():
+        return a, b, c, d
+    scale = np.ldexp(1.0, 1 - exponent)
+    with np.errstate(over="ignore", under="ignore"):
+        return a * scale, b * scale, c * scale, d * scale[:, None]
+
+
+def _residual_parts(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, x: np.ndarray, cyclic: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``A x`` and ``|A| |x|`` row by row (the corners included for a cyclic system)."""
+    before = np.roll(x, 1, axis=0) if cyclic else np.vstack([np.zeros_like(x[:1]), x[:-1]])
+    after = np.roll(x, -1, axis=0) if cyclic else np.vstack([x[1:], np.zeros_like(x[:1])])
+    product = a[:, None] * before + b[:, None] * x + c[:, None] * after
+    size = np.abs(a)[:, None] * np.abs(before) + np.abs(b)[:, None] * np.abs(x)
+    size += np.abs(c)[:, None] * np.abs(after)
+    return product, size
+
+
+#: The largest backward error ``max |A x - d| / max (|A| |x| + |d|)`` accepted.
+_BACKWARD_TOLERANCE = 2.0**-40
+
+
+def _backward_stable(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, x: np.ndarray, cyclic: bool
+) -> bool:
+    """Whether ``x`` is finite and solves a system within ``2^-40`` of ``A x = d``."""
     if not np.isfinite(x).all():
-        raise ValueError(
-            "the tridiagonal system is singular, or needs pivoting, which this solver "
-            "(elimination without pivoting, for diagonally dominant matrices) does not do"
-        )
-    return x
+        return False
+    product, size = _residual_parts(a, b, c, x, cyclic)
+    residual = np.abs(product - d).max(axis=0)
+    bound = (size + np.abs(d)).max(axis=0)
+    return bool((residual <= _BACKWARD_TOLERANCE * bound).all())
 
 
-def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray:
+def _eliminate_pivoting(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray
+) -> np.ndarray | None:
+    """Gaussian elimination with partial pivoting (LAPACK's ``gtsv``), or ``None`` if singular.
+
+    Row by row in Python, so slower than :func:`_eliminate`; only used where that one is
+    not backward stable. A swap of rows ``i`` and ``i + 1`` fills in a second
+    superdiagonal. The matrix counts as singular when a pivot is below
+    ``n·ε·max |A|``.
+    """
+    n = b.shape[0]
+    diag, upper, second = b.tolist(), c.tolist(), [0.0] * n
+    lower = a.tolist()  # lower[i + 1] is the entry below diag[i]
+    rhs = d.astype(float, copy=True)
+    for i in range(n - 1):
+        below = lower[i + 1]
+        if abs(diag[i]) >= abs(below):
+            if diag[i] == 0.0:
+                return None
+            factor = below / diag[i]
+            diag[i + 1] -= factor * upper[i]
+            rhs[i + 1] -= factor * rhs[i]
+        else:
+            factor = diag[i] / below
+            diag[i], kept = below, diag[i + 1]
+            diag[i + 1] = upper[i] - factor * kept
+            if i < n - 2:
+                second[i] = upper[i + 1]
+                upper[i + 1] = -factor * second[i]
+            upper[i] = kept
+            top = rhs[i].copy()
+            rhs[i] = rhs[i + 1]
+            rhs[i + 1] = top - factor * rhs[i + 1]
+    largest = max(max(map(abs, diag)), max(map(abs, upper)), max(map(abs, second)))
+    if min(map(abs, diag)) <= n * np.finfo(float).eps * largest:
+        return None
+    x = np.empty_like(rhs)
+    x[-1] = rhs[-1] / diag[-1]
+    if n > 1:
+        x[-2] = (rhs[-2] - upper[-2] * x[-1]) / diag[-2]
+    for i in range(n - 3, -1, -1):
+        x[i] = (rhs[i] - upper[i] * x[i + 1] - second[i] * x[i + 2]) / diag[i]
+    return x if np.isfinite(x).all() else None
+
+
+def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray | None:
     """Cyclic system ``A x = d`` as ``(T + u vᵀ) x = d`` with ``T`` tridiagonal (n >= 3).
 
     ``u = (γ, 0, …, 0, c_{n-1})``, ``v = (1, 0, …, 0, a_0 / γ)`` put the corners back,
     ``γ = -b_0`` keeps ``T`` as dominant as ``A``. Then ``x = y - z (v·y) / (1 + v·z)``
-    with ``T y = d`` and ``T z = u``: one elimination with two right-hand sides.
+    with ``T y = d`` and ``T z = u``: one open solve with two right-hand sides (pivoting
+    where ``T`` needs it). The corner term is ``c_{n-1} (a_0 / γ)``, never the product
+    ``c_{n-1} a_0`` (which overflows or underflows where the entries are extreme).
+    ``None`` where ``T`` is singular or ``x`` does not solve ``A x = d`` (``A`` singular).
     """
     n = b.shape[0]
     top, bottom = a[0], c[-1]  # row 0 reaches x_{n-1}; row n-1 reaches x_0
     gamma = -b[0] if b[0] != 0.0 else -1.0
+    ratio = top / gamma
     t_b = b.copy()
     t_b[0] -= gamma
-    t_b[-1] -= bottom * top / gamma
+    t_b[-1] -= bottom * ratio
     t_a, t_c = a.copy(), c.copy()
     t_a[0] = t_c[-1] = 0.0
     u = np.zeros((n, 1))
     u[0], u[-1] = gamma, bottom
-    both = _eliminate(t_a, t_b, t_c, np.hstack([d, u]))
+    both = _solve_open(t_a, t_b, t_c, np.hstack([d, u]))
+    if both is None:
+        return None
     y, z = both[:, :-1], both[:, -1:]
-    v_y = y[0] + (top / gamma) * y[-1]
-    v_z = z[0, 0] + (top / gamma) * z[-1, 0]
-    return y - z * (v_y / (1.0 + v_z))
+    v_y = y[0] + ratio * y[-1]
+    v_z = z[0, 0] + ratio * z[-1, 0]
+    x = y - z * (v_y / (1.0 + v_z))
+    return x if _backward_stable(a, b, c, d, x, True) else None
 
 
 @dataclass(frozen=True, eq=False)
@@ -365,8 +475,9 @@ def _system(
     )
 
 
-class CubicSpline(CardinalSpline):
-    """The C² interpolating cubic spline through ``points``.
+class CubicSpline(CubicHermiteSpline):
+    """The C² interpolating cubic spline through ``points``: a :class:`CubicHermiteSpline`
+    whose tangents solve one tridiagonal system.
 
     Cubic Hermite segments from ``P_i`` to ``P_{i+1}``, sharing ``t ∈ [0, 1]`` uniformly
     (segment ``i`` covers ``[i/S, (i+1)/S]``), whose tangents solve the tridiagonal
@@ -485,17 +596,9 @@ class CubicSpline(CardinalSpline):
         return owned(end_tangents)
 
     @property
-    def k(self) -> float:
-        """Not defined: a cubic spline has no strain ``k``; raises ``AttributeError``.
-
-        Its tangents are not ``k (P_{i+1} - P_{i-1})`` (the cardinal spline's, whose
-        ``k`` this property is in :class:`CardinalSpline`): they solve :meth:`system`.
-        """
-        raise AttributeError(
-            "a CubicSpline has no strain k: its tangents are not k (P_{i+1} - P_{i-1}) but "
-            "the solution of its tridiagonal system (see system() and tangents); k belongs "
-            "to CardinalSpline"
-        )
+    def ends(self) -> str:
+        """The end conditions of an open spline (one of ``CUBIC_ENDS``)."""
+        return self._ends
 
     @property
     def end_tangents(self) -> np.ndarray | None:

@@ -36,6 +36,11 @@ __all__ = ["Curve", "PolynomialCurve", "PiecewisePolynomial"]
 #: Below this many parameter values a polynomial is evaluated as one small matrix product
 #: (fewer numpy calls); above it by Horner's rule per coordinate (less memory traffic).
 _SMALL = 4096
+#: Up to this degree monomial coefficients of a Bézier segment (``C(N, j) Δ^j P_0``, at
+#: most ``3^N max |P_i|``) lose only a few ulps; above it curves that have control points
+#: are evaluated through the Bernstein basis, whose non-negative weights keep the error
+#: at ~N ulps of max |P_i| at any degree.
+_MONOMIAL_MAX_DEGREE = 3
 #: Parameter values per block when evaluating piecewise curves (256 KiB per temporary).
 _CHUNK = 1 << 15
 #: How close to a node ``i/S``, relative to ``S``, a ``t·S`` is the node itself (a few
@@ -430,6 +435,15 @@ class PiecewisePolynomial(Curve):
         """The parameter values ``i / S`` where segments meet, ends included (read-only)."""
         return read_only(np.linspace(0.0, 1.0, self.n_segments + 1))
 
+    def _width_factor(self, order: int) -> np.ndarray | None:
+        """``(1 / (S w_i))^order`` for segments of unequal widths ``w_i``; ``None`` here.
+
+        The factor that turns a derivative in a segment's ``u`` into one in ``t``
+        divided by ``S^order``: 1 for the equal segments of this engine (``None``, no
+        arithmetic), not for a B-spline on general knots.
+        """
+        return None
+
     def _coefficients_by_coordinate(self, order: int) -> np.ndarray:
         """Coefficients of the ``order``-th derivative in ``u``, shape ``(d, degree+1-order, S)``.
 
@@ -448,8 +462,12 @@ class PiecewisePolynomial(Curve):
     def _locate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Segment index and local parameter of each ``t``; t = 1 belongs to the last one.
 
-        The index is clipped to the segments while still a float, so that a ``t`` far
-        outside ``[0, 1]`` (``t·S`` past ``2⁶³``) still picks the end segment.
+        A node ``t = i / S`` belongs to segment ``i`` (the one it starts), even where the
+        rounded product ``t·S`` falls an ulp short of ``i``: within ``NODE_SLACK`` of a
+        node (relative to ``S``), ``t`` is the node (``u`` may then come out a rounding
+        below 0: the same point). The index is clipped to the segments while still a
+        float, so that a ``t`` far outside ``[0, 1]`` (``t·S`` past ``2⁶³``) still picks
+        the end segment.
         """
         S = self.n_segments
         scaled = t * S
@@ -460,6 +478,23 @@ class PiecewisePolynomial(Curve):
             np.maximum(clipped, 0.0, out=clipped)
         index = clipped.astype(np.intp)  # truncation: floor, as clipped >= 0
         return index, np.subtract(scaled, index, out=scaled)
+
+    def locate(self, t: float) -> tuple[int, float]:
+        """The segment ``i`` that holds ``t`` and the local parameter ``u = S t - i`` there.
+
+        A node ``t = i / S`` starts segment ``i``; ``t = 1`` is the end of the last one.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.PiecewiseLinear([[0, 0], [1, 0], [1, 1]]).locate(0.75)
+        (1, 0.5)
+        """
+        array, _ = as_parameter(t, extrapolate=self._extrapolate)
+        if array.shape != (1,):
+            raise ValueError(f"t must be one number, got {array.shape[0]} values")
+        index, u = self._locate(array)
+        return int(index[0]), float(u[0])
 
     def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
         if order > self.degree:
@@ -565,7 +600,7 @@ class PiecewisePolynomial(Curve):
             )
         return int(i % self.n_segments)
 
-    def segment(self, i: int) -> PolynomialCurve:
+    def segment(self, i: int) -> Curve:
         """Segment ``i`` as a curve of its own local parameter ``u ∈ [0, 1]``.
 
         Parameters
@@ -575,8 +610,10 @@ class PiecewisePolynomial(Curve):
 
         Returns
         -------
-        PolynomialCurve
-            The segment's polynomial in ``u`` (a ``CubicHermite`` for cardinal splines).
+        Curve
+            The segment's polynomial in ``u``: a ``PolynomialCurve`` of its coefficients
+            here, a ``CubicHermite`` for the Hermite splines, a ``BezierCurve`` of its
+            control points for a B-spline.
 
         Raises
         ------

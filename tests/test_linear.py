@@ -213,3 +213,14 @@ def test_at_a_node_as_written_the_segment_that_starts_there_is_used():
     assert rounded_down > 10  # the cases this is about were reached
     # t just past a node by more than rounding stays in the segment it is in
     assert segment_at(22, 15 / 22 - 1e-9)[0] == 14
+
+
+@given(st.integers(1, 400), st.data())
+def test_a_node_starts_its_segment_however_t_times_s_rounds(segments, data):
+    # at t = 15/22 the product t·22 rounds to 14.999…: segment 14's velocity was reported
+    i = data.draw(st.integers(0, segments - 1))
+    x = np.arange(segments + 1.0)
+    curve = sl.PiecewiseLinear(np.column_stack([x, x**2]))  # segment k has velocity (1, 2k+1)·S
+    velocity = curve.derivative(i / segments) / segments
+    assert velocity.tolist() == [1.0, 2.0 * i + 1.0]
+    assert curve.locate(i / segments)[0] == i
