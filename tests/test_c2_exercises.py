@@ -14,7 +14,7 @@ import pytest
 from scipy import interpolate
 
 from splinelab import exercises as ex
-from splinelab.exercises import c2
+from splinelab.exercises import _checking, c2
 from splinelab.exercises._checking import reset_hints
 from splinelab.exercises.quiz import quiz
 from splinelab.exercises.solutions import c2 as solutions
@@ -37,7 +37,8 @@ def _fresh_hints():
 
 
 def _case_args(check):
-    """The arguments of every case a check makes: the reference, recorded as it runs."""
+    """The arguments of every case a check makes: the reference, recorded as it runs (in
+    this process: in the child process a check forks, the record would be lost)."""
     seen = []
     reference = CHECKS[check]
 
@@ -45,7 +46,9 @@ def _case_args(check):
         seen.append(args)
         return reference(*args)
 
-    assert check(recording), "the reference passes while recorded"
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(_checking, "FORK", False)
+        assert check(recording), "the reference passes while recorded"
     return seen
 
 

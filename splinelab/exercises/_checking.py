@@ -19,8 +19,12 @@ from __future__ import annotations
 
 import html
 import importlib
+import io
+import json
 import os
+import select
 import signal
+import sys
 import threading
 import time
 import traceback
@@ -28,8 +32,9 @@ import warnings
 import weakref
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 
@@ -125,10 +130,23 @@ def _shorten(text: str, limit: int = QUOTE) -> str:
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
+def _number(x: float, digits: int = 6, scale: float = 0.0) -> str:
+    """``x`` to ``digits`` significant digits; rounding noise next to ``scale`` is ``0``.
+
+    Python formats a float the same way on every machine, so a verdict does too; a value
+    below ``1e-12 · scale`` (``-0.0``, a ``2e-17`` left by one machine's BLAS and not by
+    another's) is shown as ``0``.
+    """
+    if x == 0 or abs(x) <= 1e-12 * scale:
+        return "0"
+    return f"{x:.{digits}g}"
+
+
 def show(value, digits: int = 6) -> str:
-    """A compact, deterministic rendering of a number, array or string for a verdict."""
+    """A compact rendering of a number, array or string for a verdict, the same on every
+    machine (never numpy's printing, whose last digits depend on the CPU)."""
     if isinstance(value, str):
-        return _shorten(repr(value), 60)
+        return _shorten(repr(str.__str__(value)), 60)
     if isinstance(value, bool | np.bool_):
         return str(bool(value))
     try:
@@ -136,23 +154,21 @@ def show(value, digits: int = 6) -> str:
             array = np.asarray(value, dtype=float)
     except (_TimeUp, KeyboardInterrupt):
         raise
-    except BaseException:  # any object a student returns
-        return _safe_repr(value)
+    except BaseException:  # any other object
+        return f"<{_type_name(value)} object>"
     if array.ndim == 0:
-        return f"{float(array):.{digits}g}"
+        return _number(float(array), digits)
     if array.size > 16:  # too long to read in a verdict
         return f"<array of shape {array.shape}>"
-    text = np.array2string(
-        array, precision=max(digits - 2, 4), suppress_small=digits <= 6, separator=", "
-    )
-    return _shorten(" ".join(text.split()))
+    finite = np.abs(array[np.isfinite(array)])
+    scale = float(finite.max()) if finite.size else 0.0
 
+    def nested(part) -> str:
+        if part.ndim == 1:
+            return "[" + ", ".join(_number(float(x), digits, scale) for x in part) + "]"
+        return "[" + ", ".join(nested(row) for row in part) + "]"
 
-def _safe_repr(value) -> str:
-    try:
-        return _shorten(repr(value), 60)
-    except BaseException:  # a __repr__ that raises
-        return f"<{type(value).__name__} object>"
+    return _shorten(nested(array))
 
 
 def _where(error: BaseException) -> str:
@@ -190,11 +206,13 @@ def _quiet():
 
 
 def _with_time_limit(work: Callable, seconds: float):
-    """``work()``, stopped with :class:`_TimeUp` after ``seconds``.
+    """``work()``, stopped with :class:`_TimeUp` after ``seconds`` (the fallback without fork).
 
     In the main thread of a POSIX system an interval timer interrupts even a plain
     ``while True: pass``; elsewhere (Windows, a worker thread) the work runs in a thread of
-    its own that is abandoned, still running, when the time is up.
+    its own that is abandoned, still running, when the time is up. Neither can stop code
+    that swallows the exception or a long call into compiled code: the child process of
+    :func:`_attempts_in_child` can, and is used wherever the platform forks.
     """
     if hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread():
 
@@ -230,79 +248,280 @@ def _with_time_limit(work: Callable, seconds: float):
 
 @dataclass
 class _Attempt:
-    """What one call of the student's function gave: an answer, or why there is none."""
+    """What one call of the student's function gave: an answer, or why there is none.
 
-    value: object = None
+    Only plain data: ``answer`` is a ``float`` array, an exact ``str`` or a ``bool`` made
+    from what the student returned, never the returned object itself, so no ``__eq__`` or
+    ``__str__`` of the student's is run by the comparison or the verdict.
+    """
+
     answer: object = None
     problem: str | None = None  # the value could not be read as an answer: why
     error: str | None = None  # the call failed: how, in one line
     none: bool = False
 
 
-class _Caller:
-    """Calls the student's function within the time limits, with forbidden calls watched."""
+def _type_name(value) -> str:
+    """The name of ``value``'s class, read past any ``__name__`` a metaclass defines."""
+    name = type.__dict__["__name__"].__get__(type(value))
+    return name if type(name) is str else "object"
 
-    def __init__(self, student, forbid: Mapping[str, str]):
-        self.student = student
-        self.forbid = dict(forbid)
-        self.spent = 0.0
-        self.used: list[str] = []  # the forbidden functions the student called
 
-    @contextmanager
-    def _watching(self):
-        patched = []
-        for dotted in self.forbid:
-            module_name, attribute = dotted.rsplit(".", 1)
-            try:
-                module = importlib.import_module(module_name)
-                original = getattr(module, attribute)
-            except (ImportError, AttributeError):
-                continue
+def _plain(answer):
+    """A copy of a read answer in the plain types the comparison trusts."""
+    if isinstance(answer, str):
+        return str.__str__(answer)  # an exact str, whatever the subclass says
+    if isinstance(answer, bool | np.bool_):
+        return bool(answer)
+    return np.array(answer, dtype=float, copy=True, subok=False)
 
-            def spy(*args, _original=original, _dotted=dotted, **kwargs):
-                self.used.append(_dotted)
-                return _original(*args, **kwargs)
 
-            setattr(module, attribute, spy)
-            patched.append((module, attribute, original))
-        try:
-            yield
-        finally:
-            for module, attribute, original in patched:
-                setattr(module, attribute, original)
+def _attempt(student, case: Case) -> _Attempt:
+    """Call the student's function once and read what it returned, all of it guarded.
 
-    def __call__(self, case: Case) -> _Attempt:
-        remaining = TOTAL_TIME_LIMIT - self.spent
-        if remaining <= 0:
-            return _Attempt(error="took too long")
-        limit = min(TIME_LIMIT, remaining)
-        args = [np.array(a, copy=True) if isinstance(a, np.ndarray) else a for a in case.args]
-        start = time.perf_counter()
-
-        def work():
-            value = self.student(*args)
+    Describing an error and reading the value run the student's code too (``__str__``,
+    ``__array__``, ``__float__`` …), so they are inside the same ``try`` as the call.
+    """
+    args = [np.array(a, copy=True) if isinstance(a, np.ndarray) else a for a in case.args]
+    try:
+        with _quiet():
+            value = student(*args)
             if value is None:
-                return value, None, None
+                return _Attempt(none=True)
             answer, problem = _as_answer(value, case.expected)
-            return value, answer, problem
-
+            if problem is not None:
+                return _Attempt(problem=_shorten(str.__str__(problem), 2 * QUOTE))
+            return _Attempt(answer=_plain(answer))
+    except _TimeUp:
+        raise
+    except KeyboardInterrupt:
+        return _Attempt(error=_INTERRUPTED)
+    except BaseException as error:  # the student's code, SystemExit too
         try:
-            with self._watching(), _quiet():
-                value, answer, problem = _with_time_limit(work, limit)
+            with _quiet():
+                text = f"raised {_describe(error)}{_where(error)}"
+            return _Attempt(error=_shorten(str.__str__(text), 2 * QUOTE))
         except _TimeUp:
-            return _Attempt(
-                error=f"did not return within {limit:.0g} seconds and was stopped "
-                "(an endless loop? a loop whose condition never changes?)"
-            )
+            raise
+        except BaseException:  # an error whose message cannot be read
+            return _Attempt(error=f"raised {_type_name(error)} (its message could not be shown)")
+
+
+_INTERRUPTED = "was interrupted (Kernel → Interrupt) before it returned"
+
+
+def _too_slow(seconds: float) -> str:
+    return (
+        f"did not return within {seconds:.2g} seconds and was stopped "
+        "(an endless loop? a loop whose condition never changes?)"
+    )
+
+
+@contextmanager
+def _watching(forbid: Mapping[str, str], used: list[str]):
+    """While it is active, a call of a forbidden function is noted in ``used``."""
+    patched = []
+    for dotted in forbid:
+        module_name, attribute = dotted.rsplit(".", 1)
+        try:
+            module = importlib.import_module(module_name)
+            original = getattr(module, attribute)
+        except (ImportError, AttributeError):
+            continue
+
+        def spy(*args, _original=original, _dotted=dotted, **kwargs):
+            used.append(_dotted)
+            return _original(*args, **kwargs)
+
+        setattr(module, attribute, spy)
+        patched.append((module, attribute, original))
+    try:
+        yield
+    finally:
+        for module, attribute, original in patched:
+            setattr(module, attribute, original)
+
+
+#: Whether the student's function runs in a child process (Linux: fork is cheap and safe
+#: there); elsewhere it runs in this process under :func:`_with_time_limit`.
+FORK = hasattr(os, "fork") and sys.platform.startswith("linux")
+#: The most a child may send back about one call, in bytes (a verdict quotes little of it).
+_MESSAGE_LIMIT = 1 << 22
+
+
+def _attempts(student, cases: Sequence[Case], forbid: Mapping[str, str]):
+    """The student's attempt at every case, the forbidden functions it used and its output.
+
+    Each call may take :data:`TIME_LIMIT` seconds and all of them :data:`TOTAL_TIME_LIMIT`;
+    a call that is stopped leaves the later cases without an attempt (``None``).
+    """
+    if FORK:
+        try:
+            return _attempts_in_child(student, cases, forbid)
+        except OSError:  # no more processes allowed: this process will do
+            pass
+    return _attempts_here(student, cases, forbid)
+
+
+def _attempts_here(student, cases, forbid):
+    attempts: list[_Attempt | None] = [None] * len(cases)
+    used: list[str] = []
+    start = time.perf_counter()
+    for number, case in enumerate(cases):
+        limit = min(TIME_LIMIT, TOTAL_TIME_LIMIT - (time.perf_counter() - start))
+        if limit <= 0:
+            attempts[number] = _Attempt(error="was not run: the check's time was up")
+            break
+        try:
+            with _watching(forbid, used):
+                attempts[number] = _with_time_limit(partial(_attempt, student, case), limit)
+        except _TimeUp:
+            attempts[number] = _Attempt(error=_too_slow(limit))
+            break
         except KeyboardInterrupt:
-            return _Attempt(error="was interrupted (Kernel → Interrupt) before it returned")
-        except BaseException as error:  # the student's code, SystemExit too
-            return _Attempt(error=f"raised {_describe(error)}{_where(error)}")
+            attempts[number] = _Attempt(error=_INTERRUPTED)
+            break
+    return attempts, used, ""
+
+
+def _child(student, cases, forbid, pipe: int) -> None:
+    """The child process: every case, each attempt sent as one line of JSON."""
+    captured = io.StringIO()
+    sys.stdout = sys.stderr = captured
+    sys.stdin = io.StringIO()
+    used: list[str] = []
+    with _watching(forbid, used):
+        for number, case in enumerate(cases):
+            attempt = _attempt(student, case)
+            answer = attempt.answer
+            if isinstance(answer, np.ndarray):
+                answer = {"shape": list(answer.shape), "values": answer.ravel().tolist()}
+            message = {
+                "case": number,
+                "answer": answer,
+                "problem": attempt.problem,
+                "error": attempt.error,
+                "none": attempt.none,
+                "used": list(used),
+                "output": captured.getvalue()[-QUOTE * 10 :],
+            }
+            captured.seek(0)
+            captured.truncate()
+            data = (json.dumps(message) + "\n").encode()
+            while data:
+                data = data[os.write(pipe, data) :]
+
+
+def _read_attempt(line: bytes, number: int, expected) -> tuple[_Attempt, list[str], str]:
+    """The attempt a child sent, checked to hold plain data of the expected kinds only."""
+    broken = _Attempt(error="sent back something the check cannot read (it wrote to its pipe?)")
+    try:
+        message = json.loads(line)
+    except ValueError:
+        return broken, [], ""
+    if not isinstance(message, dict) or message.get("case") != number:
+        return broken, [], ""
+    used = message.get("used")
+    output = message.get("output")
+    if not (isinstance(used, list) and all(type(u) is str for u in used)):
+        return broken, [], ""
+    output = output if type(output) is str else ""
+    texts = [message.get(key) for key in ("problem", "error")]
+    if not all(text is None or type(text) is str for text in texts):
+        return broken, used, output
+    problem, error = texts
+    answer = message.get("answer")
+    if isinstance(answer, dict) and not isinstance(expected, str | bool):
+        try:
+            answer = np.array(answer["values"], dtype=float).reshape(answer["shape"])
+        except (KeyError, TypeError, ValueError):
+            return broken, used, output
+    elif answer is not None and type(answer) is not type(expected):
+        return broken, used, output
+    return _Attempt(answer, problem, error, message.get("none") is True), used, output
+
+
+def _attempts_in_child(student, cases, forbid):
+    """:func:`_attempts` in a forked child, killed when a call takes too long.
+
+    A child can be stopped whatever the student's code does: ignore or cancel signals,
+    catch every exception, run a long call into compiled code. It sends back plain data
+    only (JSON), so nothing the student's code returned is ever touched here.
+    """
+    read, write = os.pipe()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "this process is multi-threaded" (a kernel is)
+        pid = os.fork()
+    if pid == 0:  # the child: never returns, never runs this process's exit handlers
+        try:
+            os.close(read)
+            os.setpgid(0, 0)  # a group of its own: whatever it starts is stopped with it
+            signal.signal(signal.SIGALRM, signal.SIG_DFL)
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            _child(student, cases, forbid, write)
         finally:
-            self.spent += time.perf_counter() - start
-        if value is None:
-            return _Attempt(none=True)
-        return _Attempt(value=value, answer=answer, problem=problem)
+            os._exit(0)
+    os.close(write)
+    with suppress(OSError):  # set on both sides: the group exists before either goes on
+        os.setpgid(pid, pid)
+    attempts: list[_Attempt | None] = [None] * len(cases)
+    used: list[str] = []
+    outputs: list[str] = []
+    buffer = b""
+    start = case_start = time.perf_counter()
+    number = 0
+    try:
+        while number < len(cases):
+            now = time.perf_counter()
+            limit = min(TIME_LIMIT, TOTAL_TIME_LIMIT - (case_start - start))
+            if limit <= 0:
+                attempts[number] = _Attempt(error="was not run: the check's time was up")
+                break
+            left = case_start + limit - now
+            if b"\n" not in buffer:
+                if left <= 0 or not select.select([read], [], [], left)[0]:
+                    attempts[number] = _Attempt(error=_too_slow(limit))
+                    break
+                chunk = os.read(read, 1 << 16)
+                if not chunk:  # the child is gone before it answered
+                    attempts[number] = _Attempt(error=_ended(pid))
+                    pid = 0
+                    break
+                buffer += chunk
+                if len(buffer) > _MESSAGE_LIMIT:
+                    attempts[number] = _Attempt(error="returned more than the check can read")
+                    break
+                continue
+            line, buffer = buffer.split(b"\n", 1)
+            attempts[number], used, output = _read_attempt(line, number, cases[number].expected)
+            outputs.append(output)
+            number += 1
+            case_start = time.perf_counter()
+    except KeyboardInterrupt:
+        attempts[number] = _Attempt(error=_INTERRUPTED)
+    finally:
+        os.close(read)
+        if pid:
+            with suppress(ProcessLookupError, PermissionError):
+                os.killpg(pid, signal.SIGKILL)
+            with suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+            with suppress(ChildProcessError):
+                os.waitpid(pid, 0)
+    return attempts, used, "".join(outputs)
+
+
+def _ended(pid: int) -> str:
+    """What became of a child that closed its pipe before it answered."""
+    try:
+        _, status = os.waitpid(pid, 0)
+    except ChildProcessError:
+        status = 0
+    if os.WIFSIGNALED(status):
+        name = signal.Signals(os.WTERMSIG(status)).name
+        return f"crashed the Python process it ran in ({name}): a fault in compiled code?"
+    code = os.WEXITSTATUS(status) if os.WIFEXITED(status) else status
+    return f"ended the Python process it ran in (exit status {code}; os._exit?)"
 
 
 # -- reading and comparing answers -----------------------------------------------------------
@@ -375,7 +594,7 @@ def _made(mistake: Mistake, case: Case, answer, rtol: float, atol: float) -> boo
     return wrong is not None and _matches(answer, wrong, rtol, atol)
 
 
-def _diagnose(caller, first: _Attempt, failed: Case, cases, mistakes, rtol, atol):
+def _diagnose(attempts, failed: int, cases, mistakes, rtol, atol):
     """The typical mistake that explains the student's answers, if one does.
 
     A mistake must give the failed case's answer, and the answers of at least half of the
@@ -383,18 +602,18 @@ def _diagnose(caller, first: _Attempt, failed: Case, cases, mistakes, rtol, atol
     cubic that starts at the origin) is not a diagnosis. Of several, the one that explains
     the most cases wins.
     """
-    candidates = [m for m in mistakes if _made(m, failed, first.answer, rtol, atol)]
+    first = attempts[failed].answer
+    candidates = [m for m in mistakes if _made(m, cases[failed], first, rtol, atol)]
     if not candidates:
         return None
-    wrong = []
-    for case in cases:
-        if case is failed:
-            continue
-        attempt = caller(case)
-        if attempt.answer is None:
-            continue
-        if not _matches(attempt.answer, case.expected, rtol, atol):
-            wrong.append((case, attempt.answer))
+    wrong = [
+        (case, attempt.answer)
+        for number, (case, attempt) in enumerate(zip(cases, attempts, strict=True))
+        if number != failed
+        and attempt is not None
+        and attempt.answer is not None
+        and not _matches(attempt.answer, case.expected, rtol, atol)
+    ]
     best, best_score = None, -1
     for mistake in candidates:
         score = sum(_made(mistake, c, a, rtol, atol) for c, a in wrong)
@@ -403,16 +622,34 @@ def _diagnose(caller, first: _Attempt, failed: Case, cases, mistakes, rtol, atol
     return best
 
 
+def _near(answer, expected) -> bool:
+    """Whether ``answer`` is a near miss: off by at most 1e-3 of the expected values' size."""
+    expected = np.asarray(expected, dtype=float)
+    if answer.shape != expected.shape or answer.size == 0:
+        return False
+    if not (np.all(np.isfinite(answer)) and np.all(np.isfinite(expected))):
+        return False
+    scale = max(1.0, float(np.abs(expected).max()))
+    return bool(np.abs(answer - expected).max() <= 1e-3 * scale)
+
+
 def _difference(answer, expected) -> str:
-    """How far a near miss is, when the rounded values look alike."""
+    """Where a near miss is furthest off, with just enough digits to see the difference."""
     expected = np.asarray(expected, dtype=float)
     if answer.shape != expected.shape or not np.all(np.isfinite(answer)):
         return ""
+    if not np.all(np.isfinite(expected)) or answer.size == 0:
+        return ""
     gap = np.abs(answer - expected)
     index = np.unravel_index(int(np.argmax(gap)), gap.shape) if gap.ndim else ()
-    where = f" at index {tuple(int(i) for i in index)}" if gap.ndim else ""
     got, want = float(answer[index]), float(expected[index])
-    return f" (the largest difference is {gap.max():.2g}{where}: {got!r} vs {want!r})"
+    scale = float(np.abs(expected).max())
+    for digits in range(6, 18):
+        shown = _number(got, digits, scale), _number(want, digits, scale)
+        if shown[0] != shown[1]:
+            break
+    where = f" at index {tuple(int(i) for i in index)}" if gap.ndim else ""
+    return f" (the largest difference is {gap.max():.2g}{where}: {shown[0]} vs {shown[1]})"
 
 
 # -- the check ---------------------------------------------------------------------------------
@@ -465,10 +702,13 @@ def run_check(
         return Verdict(
             False,
             f"✘ check_{name} needs your function itself, e.g. check_{name}({name}); "
-            f"got {type(student).__name__} {show(student)}",
+            f"got a {_type_name(student)}",
         )
     argument_names = signature[signature.index("(") + 1 : signature.rindex(")")].split(", ")
-    caller = _Caller(student, forbid or {})
+    forbid = dict(forbid or {})
+    attempts, used, output = _attempts(student, cases, forbid)
+    if output:  # what the student's function printed (it ran in a child process)
+        print(output, end="" if output.endswith("\n") else "\n")
 
     def fail(text: str, number: int, mistake: Mistake | None = None) -> Verdict:
         _passed.pop(name, None)
@@ -491,7 +731,9 @@ def run_check(
         )
         call = f"{name}({shown})"
         where = f" ({case.note})" if case.note else ""
-        attempt = caller(case)
+        attempt = attempts[number - 1]
+        if attempt is None:  # not run: an earlier call was stopped (never reached)
+            attempt = _Attempt(error="was not run")
         if attempt.error is not None:
             return fail(f"✘ {call}{where} {attempt.error}.", number)
         if attempt.none:
@@ -507,7 +749,7 @@ def run_check(
             continue
         expected = case.expected
         if problem is None:
-            mistake = _diagnose(caller, attempt, case, cases, mistakes, rtol, atol)
+            mistake = _diagnose(attempts, number - 1, cases, mistakes, rtol, atol)
             if mistake is not None:
                 message = f"✘ {call}{where} returned {show(answer)}, expected {show(expected)}."
                 return fail(message, number, mistake)
@@ -520,19 +762,19 @@ def run_check(
                 )
         if problem is None:
             got, want = show(answer), show(expected)
-            if got == want and not isinstance(expected, str | bool):
-                if np.ndim(expected) == 0:
-                    got, want = show(answer, 12), show(expected, 12)
-                problem = f"returned {got}, expected {want}{_difference(answer, expected)}"
-            else:
-                problem = f"returned {got}, expected {want}"
+            numbers = not isinstance(expected, str | bool)
+            if numbers and got == want and np.ndim(expected) == 0:
+                got, want = show(answer, 12), show(expected, 12)
+            problem = f"returned {got}, expected {want}"
+            if numbers and (got == want or _near(answer, expected)):
+                problem += _difference(answer, expected)
         return fail(f"✘ {call}{where} {problem}.", number)
-    if caller.used:
-        used = caller.used[0]
+    if used:
+        used = used[0]
         return fail(
             f"✘ {signature} gives the right numbers, but calls {used}.",
             len(cases),
-            Mistake(None, caller.forbid[used]),
+            Mistake(None, forbid[used]),
         )
     _wrong_answers.pop(name, None)
     try:
