@@ -3,6 +3,7 @@ student's function does, and the catalogue finds every exercise with its referen
 
 (The catalogue of typical wrong answers and their hints is in test_exercise_mistakes.py.)"""
 
+import contextlib
 import json
 import os
 import re
@@ -337,9 +338,35 @@ def test_a_near_miss_shows_enough_digits_to_see_the_difference():
     first = _verdict_lines(verdict)[0]
     got, want = re.search(r"returned (\S+), expected (\S+?)[ .]", first).groups()
     assert got != want, first
-    assert "the largest difference is 5e-07" in first
-    row = ex.check_cubic_coefficients(lambda p: cubic_coefficients(p) + 1e-6 * np.eye(4, 2))
-    assert "at index (1, 1)" in _verdict_lines(row)[0]
+    assert "(5.000001 vs 5, a difference of 5e-07)" in first
+    off = np.zeros((4, 2))
+    off[1, 1] = 1e-6
+    row = _verdict_lines(ex.check_cubic_coefficients(lambda p: cubic_coefficients(p) + off))[0]
+    assert "(first off at index (1, 1): 3.000001 vs 3, a difference of 1e-06)" in row, row
+
+
+@pytest.mark.parametrize("noise", [0.0, -0.0, 2e-17, -3e-17, 4.4e-16])
+def test_a_verdict_reads_the_same_whatever_rounding_the_machine_left(noise):
+    """One CPU's BLAS leaves -0 or 2e-17 where another's leaves 0: the verdict is the same."""
+    from splinelab.exercises._checking import Case, run_check
+
+    clean = np.array([[0.0, 0.0], [3.0, 3.0], [0.0, 0.0], [0.0, 0.0]])
+    noisy = clean.copy()
+    noisy[2] = noise
+    noisy[1, 0] += noise * 3
+
+    def check(expected):
+        case = Case((np.arange(4.0),), expected)
+        return run_check(
+            "f",
+            lambda p: clean + 1e-6 * (np.arange(8.0).reshape(4, 2) == 3),
+            [case],
+            signature="f(p)",
+        ).message
+
+    assert check(noisy) == check(clean)
+    assert "first off at index (1, 1): 3.000001 vs 3" in check(noisy)
+    assert _checking.show(noisy) == "[[0, 0], [3, 3], [0, 0], [0, 0]]"
 
 
 def test_right_numbers_through_a_forbidden_function_are_told_so():
@@ -400,3 +427,204 @@ def test_in_a_jupyter_kernel_an_endless_loop_is_stopped(tmp_path):
     verdict = notebook.cells[2].outputs[0]["data"]["text/plain"]
     assert "did not return within 1 seconds and was stopped" in verdict
     assert json.loads(notebook.cells[3].outputs[0]["data"]["text/plain"].lower()) is True
+
+
+# -- a check that cannot be hung, fooled or broken -----------------------------------------
+
+
+def _bare_except_loop(a, b, t):
+    while True:
+        try:
+            while True:
+                pass
+        except BaseException:  # swallows the check's time-up exception, and anything else
+            pass
+
+
+def _ignores_the_alarm(a, b, t):
+    import signal
+
+    signal.signal(signal.SIGALRM, signal.SIG_IGN)
+    signal.setitimer(signal.ITIMER_REAL, 0)
+    while True:
+        pass
+
+
+def _long_call_in_c(a, b, t):
+    return sum(range(10**11))  # one call into C: no Python code runs until it returns
+
+
+class _MessageLoops(Exception):
+    def __str__(self):
+        while True:
+            pass
+
+
+class _MessageRaises(Exception):
+    def __str__(self):
+        raise RuntimeError("no message for you")
+
+
+def _raises(error_class):
+    def lerp(a, b, t):
+        raise error_class()
+
+    return lerp
+
+
+@pytest.mark.parametrize(
+    "student",
+    [_bare_except_loop, _ignores_the_alarm, _long_call_in_c, _raises(_MessageLoops)],
+    ids=["bare-except", "ignores-SIGALRM", "long-C-call", "__str__-loops"],
+)
+def test_what_no_signal_stops_is_stopped_at_the_limit(monkeypatch, student):
+    monkeypatch.setattr(_checking, "TIME_LIMIT", 0.5)
+    start = time.perf_counter()
+    first = _verdict_lines(ex.check_lerp(student))[0]
+    assert time.perf_counter() - start < 1.5
+    assert "did not return within 0.5 seconds and was stopped" in first
+    assert ex.check_lerp(lerp).passed, "the check still works after it"
+
+
+def test_an_error_whose_message_raises_is_named_not_raised():
+    first = _verdict_lines(ex.check_lerp(_raises(_MessageRaises)))[0]
+    assert "raised _MessageRaises (its message could not be shown)" in first
+
+
+def test_a_function_that_ends_or_crashes_the_process_gets_a_verdict():
+    import ctypes
+
+    first = _verdict_lines(ex.check_lerp(lambda a, b, t: os._exit(3)))[0]
+    assert "ended the Python process it ran in (exit status 3" in first
+    first = _verdict_lines(ex.check_lerp(lambda a, b, t: ctypes.string_at(0)))[0]
+    assert "crashed the Python process it ran in (SIGSEGV)" in first
+    assert ex.check_lerp(lerp).passed
+
+
+def test_what_the_students_function_prints_is_shown(capsys):
+    def lerp(a, b, t):
+        print("t is", t)
+        return (1 - t) * a + t * b
+
+    assert ex.check_lerp(lerp).passed
+    assert "t is 0.25" in capsys.readouterr().out
+
+
+class _AlwaysEqual(str):
+    def __eq__(self, other):
+        return True
+
+    __hash__ = str.__hash__
+
+    def __str__(self):
+        return "C1"
+
+
+class _EqualArray(np.ndarray):
+    def __eq__(self, other):
+        return np.ones(np.shape(other), bool)
+
+
+@pytest.mark.parametrize(
+    ("check", "student"),
+    [
+        (ex.check_classify_join, lambda left, right: _AlwaysEqual("whatever")),
+        (ex.check_lerp, lambda a, b, t: np.zeros(2).view(_EqualArray)),
+    ],
+    ids=["str-subclass", "ndarray-subclass"],
+)
+def test_no_eq_or_str_of_an_answer_is_trusted(check, student):
+    assert not check(student).passed
+
+
+def test_a_forged_line_on_the_checks_pipe_does_not_read_as_an_answer():
+    import fcntl
+
+    def lerp(a, b, t):
+        for name in os.listdir("/proc/self/fd"):  # the pipes this process may write to
+            fd = int(name)
+            with contextlib.suppress(OSError):
+                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:") and (
+                    fcntl.fcntl(fd, fcntl.F_GETFL) & os.O_ACCMODE == os.O_WRONLY
+                ):
+                    os.write(fd, b'{"case": 99}\n')
+        return (1 - t) * a + t * b
+
+    if not (_checking.FORK and os.path.isdir("/proc/self/fd")):
+        pytest.skip("the check runs in a child process on Linux only")
+    verdict = ex.check_lerp(lerp)
+    assert not verdict.passed
+    assert "sent back something the check cannot read" in verdict.message
+
+
+def test_without_fork_the_thread_fallback_still_stops_a_loop(monkeypatch):
+    monkeypatch.setattr(_checking, "FORK", False)
+    monkeypatch.setattr(_checking, "TIME_LIMIT", 0.5)
+
+    def lerp(a, b, t):
+        while True:
+            pass
+
+    assert "did not return within 0.5 seconds" in _verdict_lines(ex.check_lerp(lerp))[0]
+    assert ex.check_lerp(_raises(_MessageRaises)).message.startswith("✘")
+    assert ex.check_lerp(globals()["lerp"]).passed
+
+
+def test_the_child_process_is_gone_after_a_check(monkeypatch):
+    monkeypatch.setattr(_checking, "TIME_LIMIT", 0.3)
+    before = set(os.listdir("/proc")) if os.path.isdir("/proc") else set()
+
+    def lerp(a, b, t):
+        import subprocess
+
+        subprocess.Popen(["sleep", "30"])  # a grandchild, in the child's process group
+        while True:
+            pass
+
+    ex.check_lerp(lerp)
+    time.sleep(0.2)
+    if before:
+        sleepers = []
+        for pid in set(os.listdir("/proc")) - before:
+            try:
+                cmdline = Path(f"/proc/{pid}/cmdline").read_bytes()
+            except OSError:
+                continue
+            if cmdline.startswith(b"sleep\x0030"):
+                sleepers.append(pid)
+        assert not sleepers, "the grandchild was stopped with the child"
+
+
+MOVED_ONLY_X = lambda b, a: float(np.mean(np.abs(a - b)[:, 0] > 1e-9))
+
+
+def _distance(b, a):
+    return np.linalg.norm(a - b, axis=1)
+
+
+def _de_boor_side_left(control_points, knots, degree, u):
+    p = degree
+    j = int(np.searchsorted(knots, u, side="left")) - 1
+    level = control_points[j - p : j + 1]
+    for r in range(1, p + 1):
+        i = np.arange(j - p + r, j + 1)
+        alpha = (u - knots[i]) / (knots[i + p + 1 - r] - knots[i])
+        level = (1 - alpha[:, None]) * level[:-1] + alpha[:, None] * level[1:]
+    return level[0]
+
+
+@pytest.mark.parametrize(
+    ("check", "student"),
+    [
+        (ex.check_moved_fraction, MOVED_ONLY_X),
+        (ex.check_moved_fraction, lambda b, a: float(np.mean(np.abs(a - b)[:, 1] > 1e-9))),
+        (ex.check_moved_fraction, lambda b, a: float(np.mean(_distance(b, a) > 1e-6))),
+        (ex.check_moved_fraction, lambda b, a: float(np.mean(_distance(b, a) ** 2 > 1e-9))),
+        (ex.check_de_boor_point, _de_boor_side_left),
+        (ex.check_de_boor_point, lambda c, k, p, u: __import__("splinelab").BSpline(c, p, k)(u)),
+        (ex.check_classify_join, lambda left, right: _AlwaysEqual("C0")),
+    ],
+    ids=["x-only", "y-only", "tol-1e-6", "squared-1e-9", "side-left", "no-domain-map", "str-eq"],
+)
+def test_the_wrong_answers_that_used_to_pass_fail(check, student):
+    assert not check(student).passed

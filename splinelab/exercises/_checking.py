@@ -633,23 +633,25 @@ def _near(answer, expected) -> bool:
     return bool(np.abs(answer - expected).max() <= 1e-3 * scale)
 
 
-def _difference(answer, expected) -> str:
-    """Where a near miss is furthest off, with just enough digits to see the difference."""
+def _difference(answer, expected, rtol: float, atol: float) -> str:
+    """Where a near miss is first off, with just enough digits to see the difference.
+
+    The first index outside the tolerance, not the largest difference: two differences
+    of the same size may compare either way by a rounding that depends on the machine.
+    """
     expected = np.asarray(expected, dtype=float)
-    if answer.shape != expected.shape or not np.all(np.isfinite(answer)):
+    off = ~np.isclose(answer, expected, rtol=rtol, atol=atol)
+    if not off.any():
         return ""
-    if not np.all(np.isfinite(expected)) or answer.size == 0:
-        return ""
-    gap = np.abs(answer - expected)
-    index = np.unravel_index(int(np.argmax(gap)), gap.shape) if gap.ndim else ()
+    index = tuple(int(i) for i in np.argwhere(off)[0]) if off.ndim else ()
     got, want = float(answer[index]), float(expected[index])
     scale = float(np.abs(expected).max())
     for digits in range(6, 18):
         shown = _number(got, digits, scale), _number(want, digits, scale)
         if shown[0] != shown[1]:
             break
-    where = f" at index {tuple(int(i) for i in index)}" if gap.ndim else ""
-    return f" (the largest difference is {gap.max():.2g}{where}: {shown[0]} vs {shown[1]})"
+    where = f"first off at index {index}: " if index else ""
+    return f" ({where}{shown[0]} vs {shown[1]}, a difference of {abs(got - want):.2g})"
 
 
 # -- the check ---------------------------------------------------------------------------------
@@ -767,7 +769,7 @@ def run_check(
                 got, want = show(answer, 12), show(expected, 12)
             problem = f"returned {got}, expected {want}"
             if numbers and (got == want or _near(answer, expected)):
-                problem += _difference(answer, expected)
+                problem += _difference(answer, expected, rtol, atol)
         return fail(f"✘ {call}{where} {problem}.", number)
     if used:
         used = used[0]

@@ -274,6 +274,17 @@ def _de_boor_cases(seed: int) -> list[Case]:
             "degree 2, uniform unclamped knots",
         ),
         Case((seven, clamped7, 3, 1.0), _curve_point(seven, clamped7, 3, 1.0), "u = 1, the end"),
+        Case((seven, clamped7, 3, 0.0), _curve_point(seven, clamped7, 3, 0.0), "u = u_p = 0"),
+    ]
+    # unclamped, an uneven domain [u_p, u_n] that is not [0, 1], and u where it starts
+    six, skewed = seven[:6], np.array([0.0, 0.05, 0.1, 0.2, 0.3, 0.35, 0.6, 0.7, 0.8, 1.0])
+    cases += [
+        Case((six, skewed, 3, u), _curve_point(six, skewed, 3, u), note)
+        for u, note in [
+            (0.2, "unclamped: u = u_p, where the domain starts"),
+            (0.47, "unclamped, a domain that is not [0, 1]"),
+            (0.6, "unclamped: u = u_n, where the domain ends"),
+        ]
     ]
     for _ in range(5):
         p = int(rng.integers(2, 4))
@@ -293,6 +304,11 @@ def check_de_boor_point(student):
     (the last span holds ``u_n`` too) the cascade starts from ``P_{j-p} … P_j``.
     """
     mistakes = [
+        Mistake(
+            lambda c, k, p, u: BSpline(c, p, k)(u),
+            "BSpline's own parameter runs over [0, 1] whatever the knots are; the exercise's "
+            "u is a knot value in the domain [u_p, u_n]. Compute the cascade at u itself.",
+        ),
         Mistake(
             lambda c, k, p, u: _cascade(c, k, p, u, alpha_is_u=True),
             "that is de Casteljau's lerp with u itself; in de Boor's cascade each lerp's "

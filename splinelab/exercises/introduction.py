@@ -202,6 +202,16 @@ def check_moved_fraction(student):
     after = before.copy()
     after[:10, 0] += 1.0
     cases.append(Case((before, after), _moved_fraction(before, after), "moved along x only"))
+    before = rng.normal(size=(40, 2))
+    after = before.copy()
+    after[5:17, 1] -= 0.5
+    cases.append(Case((before, after), _moved_fraction(before, after), "moved along y only"))
+    before = rng.normal(size=(48, 2))
+    after = before + 1e-13 * rng.normal(size=(48, 2))
+    angles = rng.uniform(0, 2 * np.pi, 16)
+    steps = np.logspace(-8.5, -5, 16)[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+    after[::3] += steps
+    cases.append(Case((before, after), _moved_fraction(before, after), "tiny moves, 3e-9 to 1e-5"))
     for _ in range(3):
         m = int(rng.integers(10, 60))
         before = rng.normal(size=(m, 2))
@@ -231,6 +241,28 @@ def check_moved_fraction(student):
             lambda b, a: float(np.mean(np.linalg.norm(np.subtract(a, b), axis=1))),
             "you returned how far the samples moved on average; count the samples that "
             "moved at all instead.",
+        ),
+        Mistake(
+            lambda b, a: float(np.mean(np.abs(np.subtract(a, b))[:, 0] > 1e-9)),
+            "you looked at x only: a sample that moves along y has moved too. Measure the "
+            "distance between the whole points.",
+        ),
+        Mistake(
+            lambda b, a: float(np.mean(np.sum(np.subtract(a, b) ** 2, axis=1) > 1e-9)),
+            "you compared the squared distance with 1e-9, which lets moves of up to 3e-5 "
+            "pass as noise: compare the distance itself with 1e-9.",
+        ),
+        Mistake(
+            None,
+            "your tolerance is too large: a move of 1e-7 is still a move; only what is "
+            "below 1e-9 is rounding noise.",
+            when=lambda answer, b, a: (
+                any(
+                    np.isclose(answer, np.mean(np.linalg.norm(np.subtract(a, b), axis=1) > tol))
+                    for tol in (1e-8, 1e-7, 1e-6, 1e-5)
+                )
+                and not np.isclose(answer, _moved_fraction(b, a))
+            ),
         ),
         Mistake(
             lambda b, a: float(np.mean(np.abs(np.subtract(a, b)) > 1e-9)),
