@@ -7,12 +7,23 @@ scipy.integrate); the helpers here only build inputs and compare arrays.
 from __future__ import annotations
 
 import os
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+
+# The lecturer's package (course/: the reference solutions and the hidden tests) is not
+# part of the students' splinelab; the tests use it from the checkout when it is not
+# installed.
+_COURSE = Path(__file__).resolve().parents[1] / "course"
+try:
+    import splinelab_course  # noqa: F401
+except ImportError:
+    sys.path.insert(0, str(_COURSE))
 
 # A deadline makes numerical tests flaky on a loaded machine; 60 examples per property keep
 # the whole suite well under a minute on two cores. The default profile is derandomized, so

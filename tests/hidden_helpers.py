@@ -140,7 +140,7 @@ def assert_the_students_functions_were_used(page, kernel, path: Path, where: str
         source = kernel.value(f"__import__('inspect').getsource({name})")
         assert "# your code here" in source, f"{where}: {name} is not the student's stub"
         assert kernel.value(f"ex.has_passed({name})") is False
-    assert kernel.value("'splinelab.exercises.solutions' in __import__('sys').modules") is False
+    assert kernel.value("'splinelab_course' in __import__('sys').modules") is False
     for i, cell in enumerate(cells):  # later cells built on the student's functions say so
         if cell.cell_type == "code" and "ex.ready(" in cell.source:
             assert "This cell uses your" in outputs[i], f"{where}: cell {i}"

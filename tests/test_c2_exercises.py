@@ -17,7 +17,7 @@ from splinelab import exercises as ex
 from splinelab.exercises import _checking, c2
 from splinelab.exercises._checking import reset_hints
 from splinelab.exercises.quiz import quiz
-from splinelab.exercises.solutions import c2 as solutions
+from splinelab_course.references import c2 as solutions
 
 RNG = np.random.default_rng(606)
 CHECKS = {

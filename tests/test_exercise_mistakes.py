@@ -16,7 +16,7 @@ import pytest
 
 import splinelab as sl
 from splinelab import exercises as ex
-from splinelab.exercises import solutions
+from splinelab_course import references as solutions
 from splinelab.exercises._checking import reset_hints
 
 S = solutions  # the references, to build wrong answers from right ones

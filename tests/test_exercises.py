@@ -14,13 +14,13 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
+from splinelab_course.references.introduction import polyline_length
+from splinelab_course.references.linear import lerp
+from splinelab_course.references.polynomial import cubic_coefficients, vandermonde_matrix
 
 from splinelab import exercises as ex
 from splinelab.exercises import _checking
 from splinelab.exercises._checking import reset_hints
-from splinelab.exercises.solutions.introduction import polyline_length
-from splinelab.exercises.solutions.linear import lerp
-from splinelab.exercises.solutions.polynomial import cubic_coefficients, vandermonde_matrix
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -33,7 +33,7 @@ def _fresh_hints():
 
 
 # -- every exercise of the catalogue, with its reference solution ------------------------
-# (splinelab/exercises/solutions holds them; the tests below try each check with them and
+# (course/splinelab_course/references holds them; the tests below try each check with them and
 # with the ways a student's function fails)
 
 REFERENCE = {exercise.check: exercise.solution for exercise in ex.catalogue()}
@@ -124,11 +124,15 @@ def test_every_exercise_is_a_stub_and_a_check_cell_in_its_lesson(exercise):
     assert cells[i + 1].source.strip() == f"ex.check_{exercise.name}({exercise.name})"
 
 
+def check_orphan(student):  # a check whose exercise has no reference solution
+    return ex.check_lerp(student)
+
+
 def test_a_check_without_a_reference_is_a_clear_error(monkeypatch):
     from splinelab.exercises import _catalogue, linear
 
-    monkeypatch.setattr(ex, "check_orphan", linear.check_lerp, raising=False)
-    monkeypatch.setattr(ex, "__all__", [*ex.__all__, "check_orphan"])
+    monkeypatch.setattr(linear, "check_orphan", check_orphan, raising=False)
+    monkeypatch.setattr(linear, "__all__", [*linear.__all__, "check_orphan"])
     _catalogue._catalogue.cache_clear()
     try:
         with pytest.raises(LookupError, match=r"check_orphan has no reference solution: define "):
@@ -137,6 +141,93 @@ def test_a_check_without_a_reference_is_a_clear_error(monkeypatch):
         monkeypatch.undo()
         _catalogue._catalogue.cache_clear()
     assert len(ex.catalogue()) == len(REFERENCE)
+
+
+NEW_LESSON = """\
+LESSON = "07_extra"
+__all__ = ["check_double"]
+
+from splinelab.exercises._checking import Case, run_check
+
+
+def check_double(student):
+    cases = [Case((x,), 2.0 * x) for x in (1.0, 2.5)]
+    return run_check("double", student, cases, signature="double(x)", idea="twice x")
+"""
+
+
+def test_a_new_lessons_check_module_is_found_without_a_list(tmp_path, monkeypatch):
+    """A new lesson is one new module with ``LESSON``: no registry is edited."""
+    from splinelab.exercises import _catalogue
+
+    (tmp_path / "zz_extra.py").write_text(NEW_LESSON)
+    monkeypatch.setattr(ex, "__path__", [*ex.__path__, str(tmp_path)])
+    _catalogue.check_modules.cache_clear()
+    _catalogue._catalogue.cache_clear()
+    try:
+        exercise = ex.catalogue()[-1]
+        assert (exercise.name, exercise.lesson, exercise.solution) == ("double", "07_extra", None)
+        assert exercise.check(lambda x: x + x).passed
+        with pytest.raises(LookupError, match="not installed here"):
+            ex.solution_source("double")
+    finally:
+        monkeypatch.undo()
+        _catalogue.check_modules.cache_clear()
+        _catalogue._catalogue.cache_clear()
+    assert len(ex.catalogue()) == len(REFERENCE)
+
+
+def test_the_students_package_holds_no_reference_solution():
+    import importlib.util
+
+    assert importlib.util.find_spec("splinelab.exercises.solutions") is None
+    assert not (ROOT / "splinelab" / "exercises" / "solutions").exists()
+    for exercise in ex.catalogue():  # each reference is the lecturer's, in one place
+        assert exercise.solution.__module__ == f"splinelab_course.references.{exercise.module}"
+
+
+def test_the_quiz_and_its_questions_do_not_import_each_other():
+    import ast
+
+    def imported(module):
+        tree = ast.parse((ROOT / "splinelab" / "exercises" / f"{module}.py").read_text())
+        return {
+            node.module
+            for node in ast.walk(tree)
+            if isinstance(node, ast.ImportFrom) and node.module
+        }
+
+    assert "quiz" not in imported("questions")
+    assert "questions" in imported("quiz")
+
+
+def test_in_a_graded_course_no_solution_and_no_formula_is_shown(monkeypatch, capsys):
+    monkeypatch.setenv("SPLINELAB_GRADED", "1")
+    ex.solution("lerp")
+    assert "off in this graded course" in capsys.readouterr().out
+    with pytest.raises(LookupError, match="off in this graded course"):
+        ex.solution_source("lerp")
+    wrong = lambda a, b, t: a + t * b
+    ex.check_lerp(wrong)
+    second = ex.check_lerp(wrong).message
+    assert "Formula: off in this graded course" in second
+    assert "(1 - t)" not in second
+    monkeypatch.setenv("SPLINELAB_GRADED", "0")
+    assert "Formula: a + t·(b - a)" in ex.check_lerp(wrong).message
+
+
+def test_without_the_lecturers_package_solution_says_where_they_are(monkeypatch, capsys):
+    from splinelab.exercises import _catalogue
+
+    monkeypatch.setattr(_catalogue, "REFERENCES", "no_such_package.references")
+    _catalogue._catalogue.cache_clear()
+    try:
+        ex.solution("lerp")
+        assert "not installed here" in capsys.readouterr().out
+        assert "splinelab-course" in _catalogue._NOT_INSTALLED
+    finally:
+        monkeypatch.undo()
+        _catalogue._catalogue.cache_clear()
 
 
 def test_solution_shows_the_source_and_runs_nothing(capsys):
@@ -544,7 +635,7 @@ def test_a_forged_line_on_the_checks_pipe_does_not_read_as_an_answer():
         for name in os.listdir("/proc/self/fd"):  # the pipes this process may write to
             fd = int(name)
             with contextlib.suppress(OSError):
-                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:") and (
+                if fd > 2 and os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:") and (
                     fcntl.fcntl(fd, fcntl.F_GETFL) & os.O_ACCMODE == os.O_WRONLY
                 ):
                     os.write(fd, b'{"case": 99}\n')

@@ -38,7 +38,7 @@ from functools import partial
 
 import numpy as np
 
-__all__ = ["Case", "Mistake", "Verdict", "run_check", "reset_hints", "TIME_LIMIT"]
+__all__ = ["Case", "Mistake", "Verdict", "run_check", "reset_hints", "graded", "TIME_LIMIT"]
 
 #: Seconds one call of the student's function may take before the check stops it.
 TIME_LIMIT = 3.0
@@ -108,6 +108,16 @@ class Verdict:
 
 _wrong_answers: Counter = Counter()
 _passed: dict[str, weakref.ref] = {}  # exercise name -> the function that last passed
+
+
+def graded() -> bool:
+    """Whether this is a graded course: ``SPLINELAB_GRADED`` is set (and not ``0``).
+
+    The hub's and the grader's environments set it; then a second wrong answer gets no
+    formula and ``ex.solution`` shows no reference (the students' environment has none
+    installed anyway: they are the lecturer's, see ``splinelab_course``).
+    """
+    return os.environ.get("SPLINELAB_GRADED", "").strip() not in ("", "0")
 
 
 def reset_hints() -> None:
@@ -722,7 +732,11 @@ def run_check(
             lines.append(f"  Hint: {advice}")
         more = (mistake.formula if mistake is not None else "") or full_formula
         if repeated and more and more != advice:
-            lines.append(f"  Formula: {more}")
+            lines.append(
+                "  Formula: off in this graded course (the hint above is yours)."
+                if graded()
+                else f"  Formula: {more}"
+            )
         tier = "formula" if repeated else "idea"
         return Verdict(False, "\n".join(lines), {"case": number, "tier": tier})
 

@@ -8,6 +8,9 @@ from ..bezier import BezierCurve
 from ..hermite import CubicHermite
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "05_applications"
+
 __all__ = [
     "check_segment_length",
     "check_constant_speed_parameters",

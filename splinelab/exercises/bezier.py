@@ -8,6 +8,9 @@ import numpy as np
 
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "03_bezier"
+
 __all__ = [
     "check_de_casteljau_step",
     "check_de_casteljau_point",

@@ -8,6 +8,9 @@ from ..bspline import BSpline, bspline_knots
 from ..cubic_spline import CubicSpline
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "06_c2_splines"
+
 __all__ = [
     "check_natural_tangents",
     "check_basis_value",

@@ -6,6 +6,9 @@ import numpy as np
 
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "04_cardinal"
+
 __all__ = [
     "check_cardinal_tangents",
     "check_hermite_weights",

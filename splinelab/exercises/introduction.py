@@ -6,6 +6,9 @@ import numpy as np
 
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "00_introduction"
+
 __all__ = ["check_polyline_length", "check_classify_join", "check_moved_fraction"]
 
 

@@ -6,6 +6,9 @@ import numpy as np
 
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "01_linear"
+
 __all__ = ["check_lerp", "check_piecewise_linear", "check_polyline_velocity"]
 
 

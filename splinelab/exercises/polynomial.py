@@ -6,6 +6,9 @@ import numpy as np
 
 from ._checking import Case, Mistake, run_check
 
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "02_polynomial"
+
 __all__ = [
     "check_vandermonde_matrix",
     "check_cubic_coefficients",

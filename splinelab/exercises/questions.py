@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from math import sqrt
 
-from .quiz import Choice, Number
+from ._kinds import Choice, Number
 
 QUESTIONS = {
     # -- 00 What is a spline? -----------------------------------------------------------
