@@ -16,8 +16,8 @@ import pytest
 
 import splinelab as sl
 from splinelab import exercises as ex
-from splinelab_course import references as solutions
 from splinelab.exercises._checking import reset_hints
+from splinelab_course import references as solutions
 
 S = solutions  # the references, to build wrong answers from right ones
 

@@ -14,13 +14,13 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
-from splinelab_course.references.introduction import polyline_length
-from splinelab_course.references.linear import lerp
-from splinelab_course.references.polynomial import cubic_coefficients, vandermonde_matrix
 
 from splinelab import exercises as ex
 from splinelab.exercises import _checking
 from splinelab.exercises._checking import reset_hints
+from splinelab_course.references.introduction import polyline_length
+from splinelab_course.references.linear import lerp
+from splinelab_course.references.polynomial import cubic_coefficients, vandermonde_matrix
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -635,8 +635,10 @@ def test_a_forged_line_on_the_checks_pipe_does_not_read_as_an_answer():
         for name in os.listdir("/proc/self/fd"):  # the pipes this process may write to
             fd = int(name)
             with contextlib.suppress(OSError):
-                if fd > 2 and os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:") and (
-                    fcntl.fcntl(fd, fcntl.F_GETFL) & os.O_ACCMODE == os.O_WRONLY
+                if (
+                    fd > 2
+                    and os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:")
+                    and (fcntl.fcntl(fd, fcntl.F_GETFL) & os.O_ACCMODE == os.O_WRONLY)
                 ):
                     os.write(fd, b'{"case": 99}\n')
         return (1 - t) * a + t * b

@@ -19,11 +19,11 @@ from splinelab import exercises as ex
 from splinelab.bezier import BezierCurve
 from splinelab.exercises import applications, bezier, cardinal, polynomial, questions
 from splinelab.exercises.quiz import Choice, Number, quiz
+from splinelab.hermite import CubicHermite
 from splinelab_course.references import applications as _applications_extra
 from splinelab_course.references import bezier as _bezier_extra
 from splinelab_course.references import cardinal as _cardinal_extra
 from splinelab_course.references import polynomial as _polynomial_extra
-from splinelab.hermite import CubicHermite
 
 RNG = np.random.default_rng(1212)
 
