@@ -15,7 +15,7 @@ import os
 import re
 import subprocess
 import sys
-from collections import namedtuple
+from dataclasses import dataclass
 from pathlib import Path
 
 import nbformat
@@ -35,6 +35,8 @@ from splinelab.classroom import (
     nbgrader_config,
     reference_solution,
 )
+from splinelab.exercises import _grading
+from splinelab_course import grading
 
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
@@ -53,7 +55,9 @@ def _environment(state: Path) -> dict[str, str]:
         MPLCONFIGDIR=str(state / "matplotlib"),
         # nbgrader runs alembic, installed beside this Python; kernels import this splinelab
         PATH=os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")]),
-        PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")])),
+        PYTHONPATH=os.pathsep.join(
+            filter(None, [str(ROOT), str(ROOT / "course"), env.get("PYTHONPATH")])
+        ),
     )
     return env
 
@@ -208,7 +212,10 @@ def test_a_cell_that_raises_or_never_returns_is_graded_not_hung(graded):
     assert grades["check_piecewise_linear"] == grades["check_polyline_velocity"] == 0
     feedback = _feedback(course, "stuck")
     assert "RuntimeError: not finished" in feedback
-    assert "CellTimeoutError" in feedback
+    # the hidden test stops the endless loop itself (a child process, killed at the limit):
+    # the cell ends in time, so no other exercise of the notebook waits on it
+    assert "did not return within" in feedback
+    assert "CellTimeoutError" not in feedback
 
 
 # ---- every lesson, in-process ------------------------------------------------------------
@@ -223,38 +230,49 @@ def _setup(notebook) -> str:
 
 
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_every_reference_solution_passes_its_check(lesson):
-    assignment = assignment_notebook(lesson)
+def test_every_reference_solution_passes_its_hidden_tests(lesson):
+    """In-process: each solution cell, run as the grader's kernel runs it, records answers
+    that the grader's comparison accepts (seeded afresh, as a course would be)."""
+    specs = {
+        e.name: grading.hidden_tests(e.name, 2026)
+        for e in lesson_exercises(nbformat.read(lesson, as_version=4))
+    }
+    inputs = {name: grading.record_inputs(spec) for name, spec in specs.items()}
+    assignment = assignment_notebook(lesson, inputs)
     namespace = {}
     exec(_setup(assignment), namespace)
     graded = [c for c in assignment.cells if c.metadata.get("nbgrader", {}).get("grade")]
-    assert graded, "an assignment with nothing to grade"
+    assert len(graded) == len(specs), "one graded cell per exercise"
     for cell in assignment.cells:
         meta = cell.metadata.get("nbgrader", {})
         if meta.get("solution"):
             exec(cell.source, namespace)
         elif meta.get("grade"):
             assert meta["points"] > 0
-            exec(cell.source, namespace)  # the hidden test asserts that the check passes
-            assert namespace["_verdict"].passed, namespace["_verdict"].message
+            name = meta["grade_id"].removeprefix("check_")
+            assert f"_record({name!r}, {name}, {inputs[name]!r}, ex.check_{name})" in cell.source
+            data = _grading.answers(name, namespace[name], inputs[name])
+            passed, text = grading.compare(specs[name], data)
+            assert passed, text
 
 
 def test_the_catalogue_gives_solutions_and_points_when_the_package_has_one(monkeypatch):
-    # the exercise catalogue (splinelab.exercises.catalogue / solution_source) wins over
-    # the lesson's solution cells
-    Exercise = namedtuple("Exercise", "name lesson check solution points")
-    entries = (
-        Exercise("lerp", "01_linear", exercises.check_lerp, None, 2),
-        Exercise("piecewise_linear", "01_linear", exercises.check_piecewise_linear, None, 3),
-        Exercise("polyline_velocity", "01_linear", exercises.check_polyline_velocity, None, 1),
-    )
-    sources = {"lerp": "def lerp(a, b, t):\n    return a + t * (b - a)"}
+    # the exercise catalogue (the lecturer's references) wins over the lesson's cells
+    @dataclass
+    class Exercise:
+        name: str
+        points: int
+        source: str = ""
+        solution: object = None
+
     lesson = nbformat.read(LESSON, as_version=4)
-    fallback = {e.name: reference_solution(e.name, lesson) for e in entries}
-    monkeypatch.setattr(exercises, "catalogue", lambda: entries, raising=False)
-    monkeypatch.setattr(
-        exercises, "solution_source", lambda name: sources.get(name, fallback[name]), raising=False
+    fallback = {e.name: reference_solution(e.name, lesson) for e in lesson_exercises(lesson)}
+    entries = (
+        Exercise("lerp", 2, "def lerp(a, b, t):\n    return a + t * (b - a)", object()),
+        Exercise("piecewise_linear", 3, fallback["piecewise_linear"], object()),
+        Exercise("polyline_velocity", 1, fallback["polyline_velocity"], object()),
     )
+    monkeypatch.setattr(exercises, "catalogue", lambda: entries, raising=False)
     assignment = assignment_notebook(LESSON)
     cells = {
         c.metadata["nbgrader"]["grade_id"]: c for c in assignment.cells if "nbgrader" in c.metadata
@@ -330,22 +348,18 @@ def test_bad_course_settings_are_refused(arguments, message):
 
 
 def test_the_course_config_is_what_nbgrader_reads(tmp_path):
-    text = nbgrader_config("splines-101", timeout=12)
-    namespace = {"get_config": lambda: namespace.setdefault("c", _Config())}
-    exec(text, namespace)
-    c = namespace["c"]
+    from nbgrader.preprocessors import Execute
+    from traitlets.config.loader import PyFileConfigLoader
+
+    (tmp_path / "nbgrader_config.py").write_text(nbgrader_config("splines-101", timeout=12))
+    c = PyFileConfigLoader("nbgrader_config.py", path=str(tmp_path)).load_config()
     assert c.CourseDirectory.course_id == "splines-101"
     assert c.Execute.timeout == 12
     assert c.ClearSolutions.code_stub == {"python": assignments.CODE_STUB}
-
-
-class _Config:
-    """Attribute access like traitlets' Config: c.Section.option = value."""
-
-    def __getattr__(self, name):
-        section = type("Section", (), {})()
-        setattr(self, name, section)
-        return section
+    steps = c.Autograde.autograde_preprocessors
+    assert steps[:2] == [Execute, grading.CompareAnswers], "compared right after running"
+    assert c.CompareAnswers.grading_directory == str(tmp_path / "grading")
+    assert os.environ.pop("SPLINELAB_GRADED") == "1"
 
 
 def test_the_command_builds_every_lesson(tmp_path, capsys):

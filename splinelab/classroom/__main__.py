@@ -23,6 +23,12 @@ def main(argv: list[str] | None = None) -> int:
     build.add_argument(
         "--timeout", type=int, default=DEFAULT_TIMEOUT, help="seconds a cell may run when grading"
     )
+    build.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="the hidden cases' random seed (default: the course's own, kept in grading/seed)",
+    )
     link = commands.add_parser("link", help="print the nbgitpuller link for a JupyterHub")
     link.add_argument("hub", help="the hub's address, e.g. https://hub.example.edu")
     link.add_argument("--repo", default=REPOSITORY)
@@ -32,13 +38,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "build-course":
             for path in build_course(
-                args.directory, args.lessons or None, args.course_id, args.timeout
+                args.directory, args.lessons or None, args.course_id, args.timeout, args.seed
             ):
                 print(path)
             print(f"nbgrader course folder: {args.directory} (run nbgrader inside it)")
         else:
             print(nbgitpuller_link(args.hub, args.repo, args.branch, args.lesson))
-    except ValueError as error:
+    except (ValueError, ImportError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     return 0

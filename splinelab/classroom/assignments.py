@@ -8,16 +8,19 @@ is made of exactly those cells, so there is no second copy to keep in step:
   ``### BEGIN SOLUTION`` and ``### END SOLUTION``; nbgrader puts the lesson's stub text
   (``# your code here`` / ``...``) back in the student version;
 - the check cell keeps the line the student runs in the lesson, so the student sees the
-  same verdict, and becomes a locked, graded cell whose hidden test asserts that the same
-  check passes (its message is the feedback); it is worth the exercise's points;
+  same verdict, and becomes a locked, graded cell worth the exercise's points. Its hidden
+  test does not re-run that check: it records what the student's function returns on the
+  hidden cases (``splinelab.exercises._grading.record``), and the grader compares those
+  answers, outside the student's kernel, with expected values computed when the course
+  was built (``splinelab_course.grading``);
 - the lesson's setup cell (imports) comes first, locked, without ``%matplotlib widget``
   and the widgets' import: the live figures stay in the lesson, so grading needs no
   widget front end (and each graded kernel starts faster).
 
 Cells that use the lesson's own curves after an exercise, the figures and the
-lecturer's notes are left out. The reference solutions and points come from the
-exercise catalogue (``splinelab.exercises.catalogue`` and ``solution_source``) when the
-package has one, otherwise from the lesson's cells tagged ``solution``.
+lecturer's notes are left out. The reference solutions come from the lecturer's package
+(``splinelab_course.references``, through the exercise catalogue) where it is installed,
+otherwise from the lesson's cells tagged ``solution``; the points from the catalogue.
 """
 
 from __future__ import annotations
@@ -90,12 +93,13 @@ def _catalogue() -> dict:
 def reference_solution(name: str, notebook) -> str:
     """The reference solution of exercise ``name``: its source, without the check call.
 
-    Taken from ``splinelab.exercises.solution_source`` when the package has it, otherwise
-    from the lesson's code cell tagged ``solution`` that defines ``name``.
+    Taken from the lecturer's reference solutions (the catalogue's entry) where they are
+    installed, otherwise from the lesson's code cell tagged ``solution`` that defines
+    ``name``.
     """
-    solution_source = getattr(exercises, "solution_source", None)
-    if solution_source is not None:
-        source = solution_source(name)
+    entry = _catalogue().get(name)
+    if entry is not None and getattr(entry, "solution", None) is not None:
+        source = entry.source
     else:
         defines = re.compile(rf"^def {re.escape(name)}\s*\(", re.MULTILINE)
         cells = [
@@ -113,6 +117,12 @@ def reference_solution(name: str, notebook) -> str:
         source = cells[0]
     kept = [line for line in source.splitlines() if not _CHECK.match(line)]
     return "\n".join(kept).strip("\n")
+
+
+def _default_inputs(exercise: LessonExercise) -> str:
+    from splinelab_course.grading import hidden_tests, record_inputs
+
+    return record_inputs(hidden_tests(exercise.name, 0))
 
 
 def lesson_exercises(notebook) -> list[LessonExercise]:
@@ -192,13 +202,14 @@ def _solution_cell_source(name: str, solution: str) -> str:
     return "\n".join(out)
 
 
-def _test_cell_source(check_line: str, name: str) -> str:
+def _test_cell_source(check_line: str, name: str, inputs: str) -> str:
+    """The check the student runs, then (hidden) the recording of the hidden cases."""
     return "\n".join(
         [
             check_line.strip(),
             BEGIN_HIDDEN,
-            f"_verdict = ex.check_{name}({name})",
-            "assert _verdict.passed, _verdict.message",
+            "from splinelab.exercises._grading import record as _record",
+            f"_record({name!r}, {name}, {inputs!r}, ex.check_{name})",
             END_HIDDEN,
         ]
     )
@@ -247,9 +258,11 @@ def assignment_name(lesson: Path) -> str:
     return Path(lesson).stem
 
 
-def assignment_notebook(lesson: Path):
+def assignment_notebook(lesson: Path, inputs: dict[str, str] | None = None):
     """The nbgrader source notebook (solutions and hidden tests in it) of one lesson.
 
+    ``inputs`` gives each exercise's hidden cases (JSON, see
+    ``splinelab_course.grading.record_inputs``); by default they are made with seed 0.
     Raises ValueError if the lesson has no exercises or its exercises do not follow the
     pattern (statement, stub ``def <name>(...)``, check ``ex.check_<name>(<name>)``).
     """
@@ -296,7 +309,11 @@ def assignment_notebook(lesson: Path):
         )
         cells.append(
             nbformat.v4.new_code_cell(
-                _test_cell_source(notebook.cells[exercise.check].source, exercise.name),
+                _test_cell_source(
+                    notebook.cells[exercise.check].source,
+                    exercise.name,
+                    inputs[exercise.name] if inputs is not None else _default_inputs(exercise),
+                ),
                 metadata=_nbgrader(
                     f"check_{exercise.name}", grade=True, locked=True, points=exercise.points
                 ),

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import secrets
 from pathlib import Path
 
 import nbformat
 
-from .assignments import CODE_STUB, assignment_name, assignment_notebook
+from .assignments import CODE_STUB, assignment_name, assignment_notebook, lesson_exercises
 
 __all__ = ["DEFAULT_TIMEOUT", "LESSONS", "build_course", "nbgrader_config"]
 
@@ -42,6 +43,22 @@ c.ClearSolutions.code_stub = {{"python": {CODE_STUB!r}}}
 # on to the next cell).
 c.Execute.timeout = {timeout}
 c.Execute.interrupt_on_timeout = True
+
+# The hidden tests only record the students' answers; right after the notebook has run,
+# CompareAnswers (here, in nbgrader's process, never in a student's kernel) compares them
+# with the expected values in grading/ and decides each exercise's points.
+import os  # noqa: E402
+
+from nbgrader.converters.autograde import Autograde  # noqa: E402
+from splinelab_course.grading import CompareAnswers  # noqa: E402
+
+_steps = list(Autograde.class_traits()["autograde_preprocessors"].default())
+c.Autograde.autograde_preprocessors = [_steps[0], CompareAnswers, *_steps[1:]]
+c.CompareAnswers.grading_directory = os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "grading"
+)
+# the kernels that grade are a graded course's: no reference solution, no formula tier
+os.environ["SPLINELAB_GRADED"] = "1"
 '''
 
 
@@ -50,14 +67,32 @@ def build_course(
     lessons: list[Path] | None = None,
     course_id: str = "splinelab",
     timeout: int = DEFAULT_TIMEOUT,
+    seed: int | None = None,
 ) -> list[Path]:
     """Write ``nbgrader_config.py`` and ``source/<lesson>/<lesson>_exercises.ipynb`` for
     every lesson with exercises into ``directory``; return the notebooks written.
 
-    The folder is ready for ``nbgrader generate_assignment <lesson>`` (run inside it).
-    Files already there are replaced; nbgrader's own folders are left alone.
+    Each exercise's hidden cases are drawn with the course's ``seed`` (a random one, kept
+    in ``grading/seed``, when none is given); their expected values are computed with the
+    lecturer's reference solutions (``splinelab_course``, which must be installed) and
+    written to ``grading/<lesson>.json``, outside every notebook. The folder is ready for
+    ``nbgrader generate_assignment <lesson>`` (run inside it). Files already there are
+    replaced; nbgrader's own folders are left alone.
     """
+    try:
+        from splinelab_course.grading import hidden_tests, record_inputs, write_expected
+    except ImportError as error:
+        raise ImportError(
+            "build-course needs the lecturer's package with the reference solutions: "
+            "pip install splinelab-course (never in the students' environment)"
+        ) from error
     directory = Path(directory)
+    grading = directory / "grading"
+    if seed is None:
+        kept = grading / "seed"
+        seed = int(kept.read_text()) if kept.is_file() else secrets.randbelow(2**32)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"seed: expected a whole number >= 0, got {seed!r}")
     if lessons is None:
         lessons = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
         if not lessons:
@@ -67,11 +102,18 @@ def build_course(
     for lesson in map(Path, lessons):
         if not lesson.is_file():
             raise ValueError(f"lessons: expected lesson notebooks, {str(lesson)!r} is not a file")
-        notebook = assignment_notebook(lesson)
         name = assignment_name(lesson)
+        specs = [
+            hidden_tests(exercise.name, seed)
+            for exercise in lesson_exercises(nbformat.read(lesson, as_version=4))
+        ]
+        notebook = assignment_notebook(lesson, {s["name"]: record_inputs(s) for s in specs})
+        write_expected(grading, name, specs)
         target = directory / "source" / name / f"{name}_exercises.ipynb"
         target.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(notebook, target)
         written.append(target)
     (directory / "nbgrader_config.py").write_text(config)
+    (grading / "seed").write_text(f"{seed}\n")
+    grading.chmod(0o700)  # the expected values are the lecturer's alone
     return written

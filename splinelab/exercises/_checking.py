@@ -28,6 +28,7 @@ import sys
 import threading
 import time
 import traceback
+import types
 import warnings
 import weakref
 from collections import Counter
@@ -328,10 +329,21 @@ def _too_slow(seconds: float) -> str:
 
 
 @contextmanager
-def _watching(forbid: Mapping[str, str], used: list[str]):
-    """While it is active, a call of a forbidden function is noted in ``used``."""
+def _watching(forbid: Mapping[str, str], used: list[str], strict: bool = False):
+    """While it is active, a call of a forbidden function is noted in ``used``.
+
+    ``strict`` (graded answers): an inverting call also raises, so no number comes of it.
+    """
+
+    def inverted(name: str) -> None:
+        used.append(name)
+        if strict:
+            raise RuntimeError(f"calls {name}: the rule is solve, never invert")
+
     patched = []
     for dotted in forbid:
+        if dotted == INVERSE:  # every way of inverting, below
+            continue
         module_name, attribute = dotted.rsplit(".", 1)
         try:
             module = importlib.import_module(module_name)
@@ -346,10 +358,191 @@ def _watching(forbid: Mapping[str, str], used: list[str]):
         setattr(module, attribute, spy)
         patched.append((module, attribute, original))
     try:
-        yield
+        if INVERSE in forbid:
+            with suppress(ImportError):  # imported first, so that its inverses are guarded
+                importlib.import_module("scipy.linalg")
+            with _inversions(inverted):
+                yield
+        else:
+            yield
     finally:
         for module, attribute, original in patched:
             setattr(module, attribute, original)
+
+
+# -- what a graded answer may not call: an inverse, or the library that has the answer ------
+
+#: The forbid key that stands for every way of inverting a matrix, not one function.
+INVERSE = "numpy.linalg.inv"
+#: What a sealed library function says when a graded answer calls it.
+SEALED = (
+    "is splinelab's own, not available to a graded answer: the exercise asks you to "
+    "compute it yourself"
+)
+#: Modules that stay callable when the library is sealed: the check's own machinery.
+_UNSEALED = ("splinelab.exercises._checking", "splinelab.exercises._grading")
+_GUARD = "__splinelab_guard_{}__"
+#: (module, function, which argument is a right-hand side) of every inverting call.
+_INVERTING = [
+    ("numpy.linalg", "inv", None),
+    ("numpy.linalg", "pinv", None),
+    ("numpy.linalg", "tensorinv", None),
+    ("numpy.linalg", "matrix_power", "power"),
+    ("numpy.linalg", "solve", 1),
+    ("numpy.linalg", "lstsq", 1),
+    ("scipy.linalg", "inv", None),
+    ("scipy.linalg", "pinv", None),
+    ("scipy.linalg", "pinvh", None),
+    ("scipy.linalg", "solve", 1),
+    ("scipy.linalg", "lstsq", 1),
+    ("scipy.linalg", "lu_solve", 1),
+    ("scipy.linalg", "cho_solve", 1),
+    ("scipy.linalg", "solve_triangular", 1),
+]
+
+
+def _innermost(function):
+    """The plain Python function behind numpy's dispatchers and scipy's decorators."""
+    seen = 0
+    while seen < 8:
+        seen += 1
+        inner = getattr(function, "_implementation", None) or getattr(function, "__wrapped__", None)
+        if inner is None:
+            break
+        function = inner
+    return function if isinstance(function, types.FunctionType) else None
+
+
+def _is_identity(value) -> bool:
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return (
+        array.ndim >= 2
+        and array.shape[-1] == array.shape[-2]
+        and bool(np.allclose(array, np.eye(array.shape[-1])))
+    )
+
+
+def _replace_code(function, code) -> Callable[[], None]:
+    """Give ``function`` the body ``code``; return what puts the old one back."""
+    original = function.__code__
+    function.__code__ = code
+    return lambda: setattr(function, "__code__", original)
+
+
+def _guard(function, check: Callable) -> Callable[[], None] | None:
+    """Every call of ``function``, through any name it is known by, runs ``check`` first."""
+    if function.__code__.co_freevars:
+        return None
+    copy = types.FunctionType(
+        function.__code__, function.__globals__, function.__name__, function.__defaults__
+    )
+    copy.__kwdefaults__ = function.__kwdefaults__
+    key = _GUARD.format(id(function))
+    function.__globals__[key] = (copy, check)
+    source = (
+        "def guard(*args, **kwargs):\n"
+        f"    original, check = {key}\n"
+        "    check(args, kwargs)\n"
+        "    return original(*args, **kwargs)\n"
+    )
+    namespace: dict = {}
+    exec(compile(source, "<splinelab guard>", "exec"), namespace)
+    restore = _replace_code(function, namespace["guard"].__code__)
+
+    def undo():
+        restore()
+        function.__globals__.pop(key, None)
+
+    return undo
+
+
+@contextmanager
+def _inversions(on_use: Callable[[str], None]):
+    """While active, every way of inverting a matrix calls ``on_use(name)`` first.
+
+    ``inv`` and ``pinv`` however they were imported (numpy's, scipy's, ``np.matrix.I``,
+    ``matrix_power(A, -1)``), and solving with the identity as right-hand side.
+    """
+    undo = []
+    for module_name, name, rhs in _INVERTING:
+        module = sys.modules.get(module_name)
+        target = _innermost(getattr(module, name, None)) if module else None
+        if target is None:
+            continue
+        dotted = f"{module_name}.{name}"
+
+        def check(args, kwargs, _dotted=dotted, _rhs=rhs):
+            if _rhs is None:
+                on_use(_dotted)
+            elif _rhs == "power":
+                power = args[1] if len(args) > 1 else kwargs.get("n", 0)
+                if isinstance(power, int | np.integer) and power < 0:
+                    on_use(f"{_dotted} with a negative power")
+            else:
+                b = args[_rhs] if len(args) > _rhs else kwargs.get("b")
+                if b is not None and _is_identity(b):
+                    on_use(f"{_dotted} with the identity (an inverse)")
+
+        restore = _guard(target, check)
+        if restore is not None:
+            undo.append(restore)
+    try:
+        yield
+    finally:
+        for restore in reversed(undo):
+            restore()
+
+
+def _blocker(freevars: tuple[str, ...], name: str):
+    """The body of a sealed function: it raises, whatever it is called with."""
+    message = f"{name} {SEALED}"
+    lines = ["def outer():", *(f"    {v} = None" for v in freevars)]
+    lines += ["    def sealed(*args, **kwargs):"]
+    if freevars:
+        lines.append(f"        ({', '.join(freevars)},)")
+    lines += [f"        raise RuntimeError({message!r})", "    return sealed"]
+    namespace: dict = {}
+    exec(compile("\n".join(lines), "<splinelab seal>", "exec"), namespace)
+    return namespace["outer"]().__code__
+
+
+def _library_functions():
+    """Every function defined in splinelab (and the lecturer's package), methods too."""
+    for module_name, module in list(sys.modules.items()):
+        if module is None or module_name in _UNSEALED:
+            continue
+        if not (
+            module_name in ("splinelab", "splinelab_course")
+            or module_name.startswith(("splinelab.", "splinelab_course."))
+        ):
+            continue
+        for value in list(vars(module).values()):
+            if isinstance(value, type) and value.__module__ == module_name:
+                for member in list(vars(value).values()):
+                    if isinstance(member, staticmethod | classmethod):
+                        member = member.__func__
+                    if isinstance(member, property):
+                        yield from (f for f in (member.fget, member.fset) if f is not None)
+                    elif isinstance(member, types.FunctionType):
+                        yield member
+            else:
+                function = _innermost(value) if callable(value) else None
+                if function is not None and function.__module__ == module_name:
+                    yield function
+
+
+def _seal() -> None:
+    """Make every splinelab function raise (in a child process only: it is never undone)."""
+    for function in _library_functions():
+        name = f"splinelab's {function.__qualname__}"
+        with suppress(ValueError, TypeError):
+            function.__code__ = _blocker(function.__code__.co_freevars, name)
+    for name in ("scipy.linalg",):  # imported now, so that its inverses are guarded
+        with suppress(ImportError):
+            importlib.import_module(name)
 
 
 #: Whether the student's function runs in a child process (Linux: fork is cheap and safe
@@ -359,17 +552,21 @@ FORK = hasattr(os, "fork") and sys.platform.startswith("linux")
 _MESSAGE_LIMIT = 1 << 22
 
 
-def _attempts(student, cases: Sequence[Case], forbid: Mapping[str, str]):
+def _attempts(student, cases: Sequence[Case], forbid: Mapping[str, str], seal: bool = False):
     """The student's attempt at every case, the forbidden functions it used and its output.
 
     Each call may take :data:`TIME_LIMIT` seconds and all of them :data:`TOTAL_TIME_LIMIT`;
-    a call that is stopped leaves the later cases without an attempt (``None``).
+    a call that is stopped leaves the later cases without an attempt (``None``). With
+    ``seal`` (a graded answer, in a child process) splinelab's own functions raise and
+    so does every inverting call where ``forbid`` has :data:`INVERSE`.
     """
     if FORK:
         try:
-            return _attempts_in_child(student, cases, forbid)
+            return _attempts_in_child(student, cases, forbid, seal)
         except OSError:  # no more processes allowed: this process will do
             pass
+    if seal:
+        raise RuntimeError("a graded answer runs in a child process; this platform has none")
     return _attempts_here(student, cases, forbid)
 
 
@@ -394,13 +591,15 @@ def _attempts_here(student, cases, forbid):
     return attempts, used, ""
 
 
-def _child(student, cases, forbid, pipe: int) -> None:
+def _child(student, cases, forbid, pipe: int, seal: bool = False) -> None:
     """The child process: every case, each attempt sent as one line of JSON."""
     captured = io.StringIO()
     sys.stdout = sys.stderr = captured
     sys.stdin = io.StringIO()
     used: list[str] = []
-    with _watching(forbid, used):
+    if seal:
+        _seal()
+    with _watching(forbid, used, strict=seal):
         for number, case in enumerate(cases):
             attempt = _attempt(student, case)
             answer = attempt.answer
@@ -451,7 +650,7 @@ def _read_attempt(line: bytes, number: int, expected) -> tuple[_Attempt, list[st
     return _Attempt(answer, problem, error, message.get("none") is True), used, output
 
 
-def _attempts_in_child(student, cases, forbid):
+def _attempts_in_child(student, cases, forbid, seal=False):
     """:func:`_attempts` in a forked child, killed when a call takes too long.
 
     A child can be stopped whatever the student's code does: ignore or cancel signals,
@@ -468,7 +667,7 @@ def _attempts_in_child(student, cases, forbid):
             os.setpgid(0, 0)  # a group of its own: whatever it starts is stopped with it
             signal.signal(signal.SIGALRM, signal.SIG_DFL)
             signal.setitimer(signal.ITIMER_REAL, 0)
-            _child(student, cases, forbid, write)
+            _child(student, cases, forbid, write, seal)
         finally:
             os._exit(0)
     os.close(write)
@@ -790,7 +989,7 @@ def run_check(
         return fail(
             f"✘ {signature} gives the right numbers, but calls {used}.",
             len(cases),
-            Mistake(None, forbid[used]),
+            Mistake(None, forbid.get(used) or forbid.get(INVERSE, "")),
         )
     _wrong_answers.pop(name, None)
     try:
