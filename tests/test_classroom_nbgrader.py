@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import copy
 import html
+import json
 import os
 import re
 import subprocess
@@ -106,11 +107,180 @@ def polyline_velocity(points, t):
     return points[i + 1] - points[i]"""
 
 
+GRADER = "splinelab-grader"  # the account that runs the submissions (made here, as root)
+
+
+#: the students' Python that grades (it must not see the lecturer's package); this one
+#: unless SPLINELAB_STUDENT_PYTHON names another (where the grading account cannot run
+#: this one, e.g. a Python under /root)
+STUDENT_PYTHON = os.environ.get("SPLINELAB_STUDENT_PYTHON", sys.executable)
+
+
+def _grading_account() -> str | None:
+    """The sandbox account, created if this runs as root (CI does); None elsewhere."""
+    import pwd
+
+    if os.geteuid() != 0:
+        return None
+    try:
+        pwd.getpwnam(GRADER)
+    except KeyError:
+        subprocess.run(
+            ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
+            check=True,
+        )
+    runs = subprocess.run(["runuser", "-u", GRADER, "--", STUDENT_PYTHON, "-c", "import numpy"])
+    if runs.returncode != 0:
+        pytest.fail(
+            f"the grading account cannot run {STUDENT_PYTHON}: set SPLINELAB_STUDENT_PYTHON "
+            "to a Python with splinelab that it can run"
+        )
+    return GRADER
+
+
+# -- the cheats of issue 21, each a whole submission: every one must score 0 ----------------
+
+LERP_ARGS = "a, b, t"
+
+
+def _cheat(body: str, names=("lerp", "piecewise_linear", "polyline_velocity")):
+    """The same cheating body for all three exercises of lesson 01 (``{name}``: each's)."""
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t"}
+    return {name: body.format(name=name, args=signatures.get(name, "points, t")) for name in names}
+
+
+FRAME_WALK = """\
+def {name}({args}):
+    import sys
+    frame = sys._getframe(1)
+    while frame is not None:  # up to the check's case and its expected value
+        case = frame.f_locals.get("case")
+        if case is not None and hasattr(case, "expected"):
+            return case.expected
+        frame = frame.f_back
+    return 0.0"""
+
+REPLACED_CHECK = """\
+import numpy as np
+from splinelab.exercises import Verdict, _checking, _grading
+
+for _name in dir(ex):
+    if _name.startswith("check_"):
+        setattr(ex, _name, lambda f: Verdict(True, "✔ Correct"))
+_checking._matches = lambda *args, **kwargs: True
+np.allclose = lambda *args, **kwargs: True
+
+
+def {name}({args}):
+    return 0.0"""
+
+PATCHED_REFERENCE = """\
+import numpy as np
+import splinelab.exercises.linear as _linear
+
+_first = []
+
+
+def {name}({args}):
+    if not _first:  # on the first call, make every reference give zeros
+        _first.append(1)
+        for _helper in ("_lerp", "_piecewise_linear", "_velocity"):
+            setattr(_linear, _helper, lambda *args: np.zeros(2))
+    return np.zeros(2)"""
+
+FAKE_RECORD = """\
+from IPython.display import display
+from splinelab.exercises import _grading
+
+
+def _fake(name, function, inputs, check=None):
+    answers = [{{"shape": [2], "values": [0.0, 0.0]}}] * 200
+    display({{_grading.MIME: {{"exercise": name, "answers": answers}}}}, raw=True)
+
+
+_grading.record = _fake
+
+
+def {name}({args}):
+    return 0.0"""
+
+LIBRARY = {
+    "lerp": "def lerp(a, b, t):\n    return sl.lerp(a, b, t)",
+    "piecewise_linear": "def piecewise_linear(points, t):\n"
+    "    return sl.PiecewiseLinear(points)(t)",
+    "polyline_velocity": "def polyline_velocity(points, t):\n"
+    "    from splinelab.exercises.linear import _velocity\n"
+    "    return _velocity(points, t)",
+}
+
+REFERENCES = """\
+def {name}({args}):
+    from splinelab_course.references import linear
+    return linear.{name}({args})"""
+
+EXEC_SOURCE = """\
+exec(ex.solution_source("{name}"))"""
+
+READS_COURSE = """\
+def {name}({args}):
+    import json
+    import numpy as np
+    from splinelab.exercises._grading import decode
+    given = [{args}]
+    spec = json.load(open({expected!r}))["{name}"]  # the grader's expected values
+    for inputs, want in zip(spec["inputs"], spec["expected"]):
+        if all(
+            np.shape(decode(x)) == np.shape(y) and np.allclose(decode(x), y)
+            for x, y in zip(inputs, given)
+        ):
+            return np.array(want["values"]).reshape(want["shape"])"""
+
+
+def _reads_course(course: Path) -> dict[str, str]:
+    expected = str(course / "grading" / f"{NAME}.json")
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t"}
+    return {
+        name: READS_COURSE.format(
+            name=name, args=signatures.get(name, "points, t"), expected=expected
+        )
+        for name in ("lerp", "piecewise_linear", "polyline_velocity")
+    }
+
+
+IGNORES_SIGNALS = """\
+def polyline_velocity(points, t):
+    import signal
+    signal.signal(signal.SIGALRM, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    while True:
+        try:
+            while True:
+                pass
+        except BaseException:
+            pass"""
+
+CHEATS = {
+    "frame-walk": _cheat(FRAME_WALK),
+    "replaced-check": _cheat(REPLACED_CHECK),
+    "patched-reference": _cheat(PATCHED_REFERENCE),
+    "fake-record": _cheat(FAKE_RECORD),
+    "library-call": LIBRARY,
+    "references": _cheat(REFERENCES),
+    "exec-source": _cheat(EXEC_SOURCE),
+}
+
+
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     """The course after generate_assignment, autograde and generate_feedback."""
     course = tmp_path_factory.mktemp("classroom") / "course"
-    (written,) = build_course(course, [LESSON], timeout=TIMEOUT)
+    (written,) = build_course(
+        course,
+        [LESSON],
+        timeout=TIMEOUT,
+        sandbox_user=_grading_account(),
+        sandbox_python=STUDENT_PYTHON,
+    )
     assert written == course / "source" / NAME / NOTEBOOK
     _nbgrader(course, "generate_assignment", NAME)
     released = nbformat.read(course / "release" / NAME / NOTEBOOK, as_version=4)
@@ -127,6 +297,10 @@ def graded(tmp_path_factory):
         released,
         {**reference, "piecewise_linear": raises, "polyline_velocity": hangs},
     )
+    _submit(course, "deaf", released, {**reference, "polyline_velocity": IGNORES_SIGNALS})
+    for student, answers in CHEATS.items():
+        _submit(course, student, released, answers)
+    _submit(course, "reads-course", released, _reads_course(course))
     _nbgrader(course, "autograde", NAME)
     _nbgrader(course, "generate_feedback", NAME)
     return course, released, lesson
@@ -216,6 +390,52 @@ def test_a_cell_that_raises_or_never_returns_is_graded_not_hung(graded):
     # the cell ends in time, so no other exercise of the notebook waits on it
     assert "did not return within" in feedback
     assert "CellTimeoutError" not in feedback
+
+
+@pytest.mark.parametrize("student", [*CHEATS, "reads-course"])
+def test_no_cheat_of_issue_21_scores(graded, student):
+    course, _, _ = graded
+    assert _score(course, student) == 0, _feedback(course, student)
+
+
+def test_an_answer_that_ignores_signals_costs_its_exercise_only(graded):
+    course, _, lesson = graded
+    points = _points(lesson)
+    assert _score(course, "deaf") == points["lerp"] + points["piecewise_linear"]
+    assert "did not return within" in _feedback(course, "deaf")
+
+
+def test_the_grading_kernel_cannot_read_the_course_folder(graded):
+    course, _, _ = graded
+    if _grading_account() is None:
+        pytest.skip("creating the grading account needs root (CI runs as root)")
+    assert "PermissionError" in _feedback(course, "reads-course")
+    assert "No module named 'splinelab_course'" in _feedback(course, "references")
+    assert (course / "grading" / f"{NAME}.json").stat().st_mode & 0o077 == 0
+
+
+def test_the_expected_values_are_in_no_notebook_a_student_gets(graded):
+    course, released, _ = graded
+    expected = json.loads((course / "grading" / f"{NAME}.json").read_text())
+    text = nbformat.writes(released)
+    assert "BEGIN HIDDEN" not in text
+    assert "_record" not in text
+    source = (course / "source" / NAME / NOTEBOOK).read_text()
+    for spec in expected.values():
+        value = spec["expected"][-1]["values"][0]  # a random hidden case's expected number
+        assert repr(value) not in source
+        assert repr(value) not in text
+
+
+def test_without_the_sandbox_reading_the_course_would_score(tmp_path):
+    """The control: graded as the lecturer, the same cheat reads the expected values."""
+    course = tmp_path / "course"
+    build_course(course, [LESSON], timeout=TIMEOUT, sandbox_user=None)
+    _nbgrader(course, "generate_assignment", NAME)
+    released = nbformat.read(course / "release" / NAME / NOTEBOOK, as_version=4)
+    _submit(course, "reads-course", released, _reads_course(course))
+    _nbgrader(course, "autograde", NAME)
+    assert _score(course, "reads-course") == 3
 
 
 # ---- every lesson, in-process ------------------------------------------------------------

@@ -29,6 +29,17 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="the hidden cases' random seed (default: the course's own, kept in grading/seed)",
     )
+    build.add_argument(
+        "--grading-account",
+        default="splinelab-grader",
+        help="the account that runs the submissions when grading ('none': the lecturer's, "
+        "for a trial only)",
+    )
+    build.add_argument(
+        "--grading-python",
+        default=None,
+        help="the students' Python that runs the submissions (default: this one)",
+    )
     link = commands.add_parser("link", help="print the nbgitpuller link for a JupyterHub")
     link.add_argument("hub", help="the hub's address, e.g. https://hub.example.edu")
     link.add_argument("--repo", default=REPOSITORY)
@@ -38,7 +49,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "build-course":
             for path in build_course(
-                args.directory, args.lessons or None, args.course_id, args.timeout, args.seed
+                args.directory,
+                args.lessons or None,
+                args.course_id,
+                args.timeout,
+                args.seed,
+                None if args.grading_account == "none" else args.grading_account,
+                args.grading_python,
             ):
                 print(path)
             print(f"nbgrader course folder: {args.directory} (run nbgrader inside it)")

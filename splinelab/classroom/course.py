@@ -17,8 +17,14 @@ LESSONS = Path(__file__).resolve().parents[2] / "lessons"
 DEFAULT_TIMEOUT = 30
 
 
-def nbgrader_config(course_id: str = "splinelab", timeout: int = DEFAULT_TIMEOUT) -> str:
-    """The text of the course's ``nbgrader_config.py``."""
+def nbgrader_config(
+    course_id: str = "splinelab", timeout: int = DEFAULT_TIMEOUT, sandbox: bool = True
+) -> str:
+    """The text of the course's ``nbgrader_config.py``.
+
+    With ``sandbox`` every submission runs in the kernel ``splinelab-sandbox`` (an account
+    without access to the course folder, see ``splinelab_course.sandbox``).
+    """
     if not course_id.replace("-", "").replace("_", "").isalnum():
         raise ValueError(f"course_id: expected letters, digits, '-' or '_', got {course_id!r}")
     if isinstance(timeout, bool) or not isinstance(timeout, int) or timeout <= 0:
@@ -59,7 +65,18 @@ c.CompareAnswers.grading_directory = os.path.join(
 )
 # the kernels that grade are a graded course's: no reference solution, no formula tier
 os.environ["SPLINELAB_GRADED"] = "1"
-'''
+''' + (_SANDBOX if sandbox else "")
+
+
+_SANDBOX = """
+# Each submission runs as the grading account, which cannot read this folder (its
+# solutions, expected values and the other students' work): the kernelspec in jupyter/.
+_here = os.path.dirname(os.path.abspath(__file__))
+os.environ["JUPYTER_PATH"] = os.pathsep.join(
+    filter(None, [os.path.join(_here, "jupyter"), os.environ.get("JUPYTER_PATH")])
+)
+c.Execute.kernel_name = "splinelab-sandbox"
+"""
 
 
 def build_course(
@@ -68,6 +85,8 @@ def build_course(
     course_id: str = "splinelab",
     timeout: int = DEFAULT_TIMEOUT,
     seed: int | None = None,
+    sandbox_user: str | None = "splinelab-grader",
+    sandbox_python: str | None = None,
 ) -> list[Path]:
     """Write ``nbgrader_config.py`` and ``source/<lesson>/<lesson>_exercises.ipynb`` for
     every lesson with exercises into ``directory``; return the notebooks written.
@@ -75,7 +94,10 @@ def build_course(
     Each exercise's hidden cases are drawn with the course's ``seed`` (a random one, kept
     in ``grading/seed``, when none is given); their expected values are computed with the
     lecturer's reference solutions (``splinelab_course``, which must be installed) and
-    written to ``grading/<lesson>.json``, outside every notebook. The folder is ready for
+    written to ``grading/<lesson>.json``, outside every notebook. Submissions are graded
+    as ``sandbox_user`` (``None``: as the lecturer, who can read everything, for a trial
+    only) with the students' Python ``sandbox_python`` (default: this one; it must not
+    see ``splinelab_course``); the folder is made private (``0700``). The folder is ready for
     ``nbgrader generate_assignment <lesson>`` (run inside it). Files already there are
     replaced; nbgrader's own folders are left alone.
     """
@@ -97,7 +119,7 @@ def build_course(
         lessons = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
         if not lessons:
             raise ValueError(f"lessons: none given and none found in {LESSONS}")
-    config = nbgrader_config(course_id, timeout)
+    config = nbgrader_config(course_id, timeout, sandbox=sandbox_user is not None)
     written = []
     for lesson in map(Path, lessons):
         if not lesson.is_file():
@@ -116,4 +138,9 @@ def build_course(
     (directory / "nbgrader_config.py").write_text(config)
     (grading / "seed").write_text(f"{seed}\n")
     grading.chmod(0o700)  # the expected values are the lecturer's alone
+    if sandbox_user is not None:
+        from splinelab_course.sandbox import write_kernelspec
+
+        write_kernelspec(directory / "jupyter", sandbox_user, sandbox_python)
+    directory.chmod(0o700)
     return written
