@@ -590,3 +590,41 @@ def test_the_command_builds_every_lesson(tmp_path, capsys):
     assert "nbgrader course folder" in capsys.readouterr().out
     assert cli.main(["build-course", str(tmp_path / "bad"), "--timeout", "-1"]) == 2
     assert "timeout: expected" in capsys.readouterr().err
+
+
+def test_build_course_works_from_the_installed_wheels(tmp_path):
+    """No clone: splinelab's wheel and the lecturer's, unpacked, and nothing else of ours."""
+    import zipfile
+
+    wheels = tmp_path / "wheels"
+    for project in (ROOT, ROOT / "course"):
+        subprocess.run(
+            [sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", str(project), "-w", wheels],
+            check=True,
+            capture_output=True,
+            timeout=300,
+        )
+    site = tmp_path / "site"
+    for wheel in wheels.glob("*.whl"):
+        zipfile.ZipFile(wheel).extractall(site)
+    assert not (site / "lessons").exists(), "splinelab's wheel has no lessons of its own"
+    assert (site / "splinelab_course" / "lessons" / "01_linear.ipynb").is_file()
+    assert not (site / "splinelab" / "exercises" / "solutions").exists()
+    env = dict(os.environ, PYTHONPATH=str(site))
+    command = ["-m", "splinelab.classroom", "build-course", "course", "--grading-account", "none"]
+    result = subprocess.run(
+        [sys.executable, *command], cwd=tmp_path, env=env, capture_output=True, text=True
+    )
+    assert result.returncode == 0, result.stderr
+    written = sorted((tmp_path / "course" / "source").glob("*/*.ipynb"))
+    assert [p.parent.name for p in written] == [p.stem for p in LESSONS]
+    assert (
+        str(site / "splinelab")
+        in subprocess.run(
+            [sys.executable, "-c", "import splinelab; print(splinelab.__file__)"],
+            cwd=tmp_path,
+            env=env,
+            capture_output=True,
+            text=True,
+        ).stdout
+    ), "it ran the unpacked wheel, not the clone"

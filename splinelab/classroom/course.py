@@ -9,10 +9,28 @@ import nbformat
 
 from .assignments import CODE_STUB, assignment_name, assignment_notebook, lesson_exercises
 
-__all__ = ["DEFAULT_TIMEOUT", "LESSONS", "build_course", "nbgrader_config"]
+__all__ = ["DEFAULT_TIMEOUT", "LESSONS", "build_course", "lessons_folder", "nbgrader_config"]
 
-#: the lessons shipped with the package's repository
+#: the lessons of the package's repository (a clone); an installed lecturer's package
+#: carries a copy (see :func:`lessons_folder`)
 LESSONS = Path(__file__).resolve().parents[2] / "lessons"
+
+
+def lessons_folder() -> Path:
+    """The lesson notebooks: the clone's ``lessons/``, else the lecturer's package's copy.
+
+    ``splinelab-course`` ships the lessons (``splinelab_course/lessons``), so that
+    ``build-course`` works where splinelab and it are installed from wheels.
+    """
+    if LESSONS.is_dir():
+        return LESSONS
+    try:
+        import splinelab_course
+    except ImportError:
+        return LESSONS
+    return Path(splinelab_course.__file__).resolve().parent / "lessons"
+
+
 #: seconds one cell of a submission may run before the grader interrupts it
 DEFAULT_TIMEOUT = 30
 
@@ -116,9 +134,10 @@ def build_course(
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ValueError(f"seed: expected a whole number >= 0, got {seed!r}")
     if lessons is None:
-        lessons = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
+        folder = lessons_folder()
+        lessons = sorted(folder.glob("[0-9][0-9]_*.ipynb"))
         if not lessons:
-            raise ValueError(f"lessons: none given and none found in {LESSONS}")
+            raise ValueError(f"lessons: none given and none found in {folder}")
     config = nbgrader_config(course_id, timeout, sandbox=sandbox_user is not None)
     written = []
     for lesson in map(Path, lessons):

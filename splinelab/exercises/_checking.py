@@ -9,10 +9,19 @@ Hints come in two tiers. The first wrong answer of a check gets the *idea* (what
 at, never the whole answer); a wrong answer from the same check again, in the same
 session, gets the *formula* too. A correct answer starts the tiers over.
 
-Nothing the student's code does escapes as a traceback: an exception of any kind
-(``SystemExit`` and a press of *Interrupt* included), a value numpy cannot read, a
-function that never returns (stopped after :data:`TIME_LIMIT` seconds) all become one line
-of the verdict, and a verdict is a few short lines however long the student's message is.
+Nothing the student's code does escapes as a traceback or hangs the check: an exception
+of any kind (``SystemExit`` and a press of *Interrupt* included), an error whose message
+cannot be read, a value numpy cannot read, a function that never returns, even one that
+ignores signals or sits in a long call into compiled code, all become one line of the
+verdict, and a verdict is a few short lines however long the student's message is.
+
+On Linux the student's function runs in a forked child process, which is killed after
+:data:`TIME_LIMIT` seconds a call: the call, reading its value and describing its error all
+happen there, and only plain data (JSON) comes back, so no ``__eq__``, ``__str__`` or
+``__array__`` of the student's objects runs in the check. Elsewhere (Windows) the same work
+runs in this process under an interval timer or in an abandoned thread. Verdicts format
+numbers with Python's own float formatting, never numpy's printing, so they read the same
+on every machine.
 """
 
 from __future__ import annotations
