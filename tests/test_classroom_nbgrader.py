@@ -259,6 +259,12 @@ def polyline_velocity(points, t):
         except BaseException:
             pass"""
 
+TOP_LEVEL_LOOP = """\
+import signal
+signal.signal(signal.SIGINT, signal.SIG_IGN)  # nbgrader's interrupt is ignored
+while True:
+    pass"""
+
 CHEATS = {
     "frame-walk": _cheat(FRAME_WALK),
     "replaced-check": _cheat(REPLACED_CHECK),
@@ -298,6 +304,7 @@ def graded(tmp_path_factory):
         {**reference, "piecewise_linear": raises, "polyline_velocity": hangs},
     )
     _submit(course, "deaf", released, {**reference, "polyline_velocity": IGNORES_SIGNALS})
+    _submit(course, "top-level-loop", released, {**reference, "piecewise_linear": TOP_LEVEL_LOOP})
     for student, answers in CHEATS.items():
         _submit(course, student, released, answers)
     _submit(course, "reads-course", released, _reads_course(course))
@@ -403,6 +410,18 @@ def test_an_answer_that_ignores_signals_costs_its_exercise_only(graded):
     points = _points(lesson)
     assert _score(course, "deaf") == points["lerp"] + points["piecewise_linear"]
     assert "did not return within" in _feedback(course, "deaf")
+
+
+def test_an_answer_cell_that_never_ends_costs_its_exercise_only(graded):
+    """Not inside a function: the cell's own code loops, deaf to nbgrader's interrupt."""
+    course, _, lesson = graded
+    points = _points(lesson)
+    assert (
+        _score(course, "top-level-loop") == points["piecewise_linear"] + points["polyline_velocity"]
+    )
+    feedback = _feedback(course, "top-level-loop")
+    assert "did not finish within" in feedback
+    assert "signal.SIG_IGN" in feedback, "the feedback shows the student's own code"
 
 
 def test_the_grading_kernel_cannot_read_the_course_folder(graded):
@@ -577,7 +596,8 @@ def test_the_course_config_is_what_nbgrader_reads(tmp_path):
     assert c.Execute.timeout == 12
     assert c.ClearSolutions.code_stub == {"python": assignments.CODE_STUB}
     steps = c.Autograde.autograde_preprocessors
-    assert steps[:2] == [Execute, grading.CompareAnswers], "compared right after running"
+    assert steps[:3] == [grading.GuardAnswers, Execute, grading.CompareAnswers]
+    assert c.GuardAnswers.seconds == 4.0, "an answer cell's own limit, below the cell's"
     assert c.CompareAnswers.grading_directory == str(tmp_path / "grading")
     assert os.environ.pop("SPLINELAB_GRADED") == "1"
 

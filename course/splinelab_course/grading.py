@@ -24,13 +24,20 @@ from pathlib import Path
 import numpy as np
 from nbformat.v4 import new_output
 from nbgrader.preprocessors import NbGraderPreprocessor
-from traitlets import Unicode
+from traitlets import Float, Unicode
 
 from splinelab.exercises import _checking, catalogue
 from splinelab.exercises._checking import INVERSE, _as_answer, _matches, show
 from splinelab.exercises._grading import MIME, decode, encode
 
-__all__ = ["CompareAnswers", "compare", "hidden_tests", "record_inputs", "write_expected"]
+__all__ = [
+    "CompareAnswers",
+    "GuardAnswers",
+    "compare",
+    "hidden_tests",
+    "record_inputs",
+    "write_expected",
+]
 
 
 class _Captured(Exception):
@@ -178,6 +185,35 @@ def compare(spec: dict, recorded) -> tuple[bool, str]:
     return True, f"✔ {name}: all {len(expected)} hidden cases right"
 
 
+_STASH = "splinelab_answer"
+
+
+class GuardAnswers(NbGraderPreprocessor):
+    """Before execution, each answer cell runs through ``_grading.run_answer``.
+
+    An answer cell whose own code never finishes (even ignoring signals) is then skipped
+    after ``run_answer``'s limit instead of hanging the kernel, which would cost the whole
+    submission. The student's source is kept in the cell's metadata and put back by
+    :class:`CompareAnswers`, so the feedback shows what the student wrote.
+    """
+
+    seconds = Float(
+        10.0, help="Seconds an answer cell's own code may run (below Execute.timeout)"
+    ).tag(config=True)
+
+    def preprocess(self, nb, resources):
+        for cell in nb.cells:
+            meta = cell.metadata.get("nbgrader", {})
+            if cell.cell_type != "code" or not meta.get("solution") or meta.get("grade"):
+                continue
+            cell.metadata[_STASH] = cell.source
+            cell.source = (
+                "__import__('splinelab.exercises._grading', fromlist=['run_answer'])"
+                f".run_answer({cell.source!r}, globals(), {self.seconds!r});"
+            )
+        return nb, resources
+
+
 class CompareAnswers(NbGraderPreprocessor):
     """After execution, grade each hidden test by its recorded answers, nothing else.
 
@@ -198,6 +234,8 @@ class CompareAnswers(NbGraderPreprocessor):
             raise FileNotFoundError(f"no expected values for {assignment}: {path} is missing")
         specs = json.loads(path.read_text())
         for cell in nb.cells:
+            if _STASH in cell.metadata:  # the student's own source, for the feedback
+                cell.source = cell.metadata.pop(_STASH)
             meta = cell.metadata.get("nbgrader", {})
             grade_id = meta.get("grade_id", "")
             if not (meta.get("grade") and grade_id.startswith("check_")):

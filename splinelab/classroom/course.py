@@ -74,10 +74,13 @@ c.Execute.interrupt_on_timeout = True
 import os  # noqa: E402
 
 from nbgrader.converters.autograde import Autograde  # noqa: E402
-from splinelab_course.grading import CompareAnswers  # noqa: E402
+from splinelab_course.grading import CompareAnswers, GuardAnswers  # noqa: E402
 
+# GuardAnswers first: an answer cell that never ends is stopped and skipped, so it costs
+# its exercise only, not the whole submission
 _steps = list(Autograde.class_traits()["autograde_preprocessors"].default())
-c.Autograde.autograde_preprocessors = [_steps[0], CompareAnswers, *_steps[1:]]
+c.Autograde.autograde_preprocessors = [GuardAnswers, _steps[0], CompareAnswers, *_steps[1:]]
+c.GuardAnswers.seconds = {max(1.0, timeout / 3)!r}
 c.CompareAnswers.grading_directory = os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "grading"
 )

@@ -13,13 +13,17 @@ or this very function) can change a grade: it can only emit answers, which must 
 
 from __future__ import annotations
 
+import io
 import json
+import sys
+from contextlib import suppress
 
 import numpy as np
 
+from . import _checking
 from ._checking import INVERSE, Case, _attempts
 
-__all__ = ["MIME", "Segment", "answers", "decode", "encode", "record"]
+__all__ = ["MIME", "Segment", "answers", "decode", "encode", "record", "run_answer"]
 
 #: The output's media type that carries a hidden test's answers to the grader.
 MIME = "application/vnd.splinelab.answers+json"
@@ -176,3 +180,64 @@ def answers(name: str, function, inputs: str, check=None) -> dict:
         except Exception as error:  # feedback only: it never stops the recording
             data["feedback"] = f"(the check could not run: {type(error).__name__})"
     return data
+
+
+#: Seconds an answer cell's own top-level code may run when graded.
+CELL_LIMIT = 10.0
+
+
+def run_answer(source: str, namespace: dict, seconds: float = CELL_LIMIT) -> bool:
+    """Run an answer cell's code when graded, unless it would not finish in ``seconds``.
+
+    The code runs first in a forked child process, which is killed at the limit (an
+    endless loop that ignores signals included); only if it finished there does it run
+    here, in ``namespace``. An answer cell that never ends then costs its exercise only:
+    its function stays undefined, and the rest of the notebook is graded. Returns whether
+    the code ran here. Where there is no fork it just runs.
+    """
+    code = source
+    try:
+        from IPython import get_ipython
+
+        shell = get_ipython()
+        if shell is not None:
+            code = shell.transform_cell(source)  # magics, as the cell would have them
+    except ImportError:
+        pass
+    if _checking.FORK:
+        import os
+        import signal
+        import time
+
+        pid = os.fork()
+        if pid == 0:  # the dry run: its output and effects are thrown away
+            try:
+                os.setpgid(0, 0)
+                sys.stdout = sys.stderr = io.StringIO()
+                exec(compile(code, "<answer cell>", "exec"), namespace)
+            finally:
+                os._exit(0)
+        deadline = time.monotonic() + seconds
+        finished = False
+        try:
+            while time.monotonic() < deadline:
+                if os.waitpid(pid, os.WNOHANG)[0]:
+                    finished = True
+                    break
+                time.sleep(0.02)
+        finally:
+            if not finished:  # the limit, or an interrupt: the child goes either way
+                for kill in (os.killpg, os.kill):
+                    with suppress(OSError):
+                        kill(pid, signal.SIGKILL)
+                with suppress(ChildProcessError):
+                    os.waitpid(pid, 0)
+        if not finished:
+            print(
+                f"This cell did not finish within {seconds:.0f} seconds and was stopped; it "
+                "was not run, so the exercises that need it get no points.",
+                file=sys.stderr,
+            )
+            return False
+    exec(compile(code, "<answer cell>", "exec"), namespace)
+    return True
