@@ -94,6 +94,39 @@ def test_an_answer_that_is_one_library_call_is_refused(specs, name):
     assert "is splinelab's own, not available to a graded answer" in text
 
 
+def _split_by_library(points, t):
+    left, right = sl.BezierCurve(points).split(t)
+    return np.array([left.control_points, right.control_points])
+
+
+def _de_boor_by_library(control_points, knots, degree, u):
+    spline = sl.BSpline(control_points, degree, knots)
+    low, high = spline.domain
+    return spline((u - low) / (high - low))
+
+
+ISSUE_LIBRARY_CALLS = {  # the one-call answers that issue 21 saw get their points
+    "natural_tangents": lambda points: sl.CubicSpline(points).tangents,
+    "split_bezier": _split_by_library,
+    "de_boor_point": _de_boor_by_library,
+    "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
+}
+
+
+@pytest.mark.parametrize("name", ISSUE_LIBRARY_CALLS)
+def test_the_one_call_answers_of_issue_21_pass_the_lesson_but_get_no_points(name):
+    from splinelab import exercises as ex
+
+    answer = ISSUE_LIBRARY_CALLS[name]
+    visible = getattr(ex, f"check_{name}")(answer)
+    spec = grading.hidden_tests(name, SEED)
+    passed, text = _grade(spec, answer)
+    assert not passed
+    assert "not available to a graded answer" in text
+    if name != "de_boor_point":  # the lesson's check takes these for right answers
+        assert visible.passed, visible.message
+
+
 def test_the_checks_own_helpers_are_sealed_too(specs):
     from splinelab.exercises.linear import _lerp
 
