@@ -721,3 +721,92 @@ def _de_boor_side_left(control_points, knots, degree, u):
 )
 def test_the_wrong_answers_that_used_to_pass_fail(check, student):
     assert not check(student).passed
+
+
+# -- the child's side, run here: what it sends back, how the library is sealed --------------
+
+
+def test_the_child_sends_one_line_of_plain_data_per_case():
+    from splinelab.exercises._checking import Case
+
+    def student(x):
+        print("working on", x)
+        if x == 2:
+            raise ValueError("two")
+        return "text" if x == 3 else [x, x]
+
+    cases = [Case((1,), np.zeros(2)), Case((2,), np.zeros(2)), Case((3,), np.zeros(2))]
+    read, write = os.pipe()
+    try:
+        _checking._child(student, cases, {}, write)
+        os.close(write)
+        lines = os.read(read, 1 << 16).decode().splitlines()
+    finally:
+        os.close(read)
+    messages = [json.loads(line) for line in lines]
+    assert messages[0]["answer"] == {"shape": [2], "values": [1.0, 1.0]}
+    assert messages[0]["output"] == "working on 1\n"
+    assert messages[1]["error"].startswith("raised ValueError: two")
+    assert "text" in messages[2]["problem"]
+    attempt, used, output = _checking._read_attempt(lines[0].encode(), 0, 0.0)
+    assert attempt.answer.tolist() == [1.0, 1.0]
+    assert (used, output) == ([], "working on 1\n")
+    for broken in (b"not json", b'{"case": 5}', b'{"case": 0, "used": "x"}'):
+        assert "cannot read" in _checking._read_attempt(broken, 0, 0.0)[0].error
+    forged = b'{"case": 0, "used": [], "answer": {"shape": [2], "values": [1, 1]}}'
+    assert "cannot read" in _checking._read_attempt(forged, 0, "C1")[0].error
+
+
+def test_a_sealed_function_raises_whatever_it_is_given():
+    def outer():
+        captured = 3
+
+        def inner(x):
+            return x + captured
+
+        return inner
+
+    inner = outer()
+    code = _checking._blocker(inner.__code__.co_freevars, "splinelab's inner")
+    original = inner.__code__
+    inner.__code__ = code
+    try:
+        with pytest.raises(RuntimeError, match="splinelab's inner is splinelab's own"):
+            inner(1)
+    finally:
+        inner.__code__ = original
+    assert inner(1) == 4
+    names = {f.__qualname__ for f in _checking._library_functions()}
+    assert {"BezierCurve.split", "check_lerp", "_lerp"} <= names
+    assert "run_check" not in names, "the check's own machinery stays callable"
+
+
+def test_without_fork_every_inverse_is_still_seen(monkeypatch):
+    import scipy.linalg
+
+    monkeypatch.setattr(_checking, "FORK", False)
+    a = vandermonde_matrix(np.arange(4) / 3)
+    for invert in (
+        lambda m: scipy.linalg.inv(m),
+        lambda m: np.linalg.matrix_power(m, -1),
+        lambda m: np.linalg.solve(m, np.eye(4)),
+    ):
+        verdict = ex.check_cubic_coefficients(lambda p, invert=invert: invert(a) @ p)
+        assert "gives the right numbers, but calls" in verdict.message
+    assert ex.check_cubic_coefficients(cubic_coefficients).passed
+    assert np.linalg.inv._implementation.__code__.co_name == "inv", "the guards are gone"
+    with pytest.raises(RuntimeError, match="has none"):
+        _checking._attempts(lerp, [], {}, seal=True)
+
+
+def test_an_answer_cell_that_never_ends_is_stopped_and_skipped(capsys):
+    from splinelab.exercises import _grading
+
+    namespace = {}
+    assert _grading.run_answer("def f(x):\n    return 2 * x", namespace, 2.0)
+    assert namespace["f"](3) == 6
+    start = time.perf_counter()
+    assert not _grading.run_answer("while True:\n    pass\ndef g(): ...", namespace, 0.5)
+    assert time.perf_counter() - start < 2
+    assert "g" not in namespace
+    assert "did not finish within" in capsys.readouterr().err

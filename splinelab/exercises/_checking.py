@@ -603,8 +603,16 @@ def _attempts_here(student, cases, forbid):
 def _child(student, cases, forbid, pipe: int, seal: bool = False) -> None:
     """The child process: every case, each attempt sent as one line of JSON."""
     captured = io.StringIO()
+    streams = sys.stdout, sys.stderr, sys.stdin
     sys.stdout = sys.stderr = captured
     sys.stdin = io.StringIO()
+    try:
+        _child_cases(student, cases, forbid, pipe, seal, captured)
+    finally:
+        sys.stdout, sys.stderr, sys.stdin = streams
+
+
+def _child_cases(student, cases, forbid, pipe: int, seal: bool, captured: io.StringIO) -> None:
     used: list[str] = []
     if seal:
         _seal()
