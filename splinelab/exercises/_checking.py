@@ -174,8 +174,8 @@ def show(value, digits: int = 6) -> str:
             array = np.asarray(value, dtype=float)
     except (_TimeUp, KeyboardInterrupt):
         raise
-    except BaseException:  # any other object
-        return f"<{_type_name(value)} object>"
+    except BaseException:  # any other object: one of the check's own (a curve), never
+        return _safe_repr(value)  # the student's (their answers arrive as plain data)
     if array.ndim == 0:
         return _number(float(array), digits)
     if array.size > 16:  # too long to read in a verdict
@@ -189,6 +189,13 @@ def show(value, digits: int = 6) -> str:
         return "[" + ", ".join(nested(row) for row in part) + "]"
 
     return _shorten(nested(array))
+
+
+def _safe_repr(value) -> str:
+    try:
+        return _shorten(repr(value), 60)
+    except Exception:  # a __repr__ that raises
+        return f"<{_type_name(value)} object>"
 
 
 def _where(error: BaseException) -> str:
