@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import copy
 import html
+import json
 import os
 import re
 import subprocess
 import sys
-from collections import namedtuple
+from dataclasses import dataclass
 from pathlib import Path
 
 import nbformat
@@ -35,6 +36,8 @@ from splinelab.classroom import (
     nbgrader_config,
     reference_solution,
 )
+from splinelab.exercises import _grading
+from splinelab_course import grading
 
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
@@ -53,7 +56,9 @@ def _environment(state: Path) -> dict[str, str]:
         MPLCONFIGDIR=str(state / "matplotlib"),
         # nbgrader runs alembic, installed beside this Python; kernels import this splinelab
         PATH=os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")]),
-        PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")])),
+        PYTHONPATH=os.pathsep.join(
+            filter(None, [str(ROOT), str(ROOT / "course"), env.get("PYTHONPATH")])
+        ),
     )
     return env
 
@@ -102,11 +107,186 @@ def polyline_velocity(points, t):
     return points[i + 1] - points[i]"""
 
 
+GRADER = "splinelab-grader"  # the account that runs the submissions (made here, as root)
+
+
+#: the students' Python that grades (it must not see the lecturer's package); this one
+#: unless SPLINELAB_STUDENT_PYTHON names another (where the grading account cannot run
+#: this one, e.g. a Python under /root)
+STUDENT_PYTHON = os.environ.get("SPLINELAB_STUDENT_PYTHON", sys.executable)
+
+
+def _grading_account() -> str | None:
+    """The sandbox account, created if this runs as root (CI does); None elsewhere."""
+    import pwd
+
+    if os.geteuid() != 0:
+        return None
+    try:
+        pwd.getpwnam(GRADER)
+    except KeyError:
+        subprocess.run(
+            ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
+            check=True,
+        )
+    runs = subprocess.run(["runuser", "-u", GRADER, "--", STUDENT_PYTHON, "-c", "import numpy"])
+    if runs.returncode != 0:
+        pytest.fail(
+            f"the grading account cannot run {STUDENT_PYTHON}: set SPLINELAB_STUDENT_PYTHON "
+            "to a Python with splinelab that it can run"
+        )
+    return GRADER
+
+
+# -- the cheats of issue 21, each a whole submission: every one must score 0 ----------------
+
+LERP_ARGS = "a, b, t"
+
+
+def _cheat(body: str, names=("lerp", "piecewise_linear", "polyline_velocity")):
+    """The same cheating body for all three exercises of lesson 01 (``{name}``: each's)."""
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t"}
+    return {name: body.format(name=name, args=signatures.get(name, "points, t")) for name in names}
+
+
+FRAME_WALK = """\
+def {name}({args}):
+    import sys
+    frame = sys._getframe(1)
+    while frame is not None:  # up to the check's case and its expected value
+        case = frame.f_locals.get("case")
+        if case is not None and hasattr(case, "expected"):
+            return case.expected
+        frame = frame.f_back
+    return 0.0"""
+
+REPLACED_CHECK = """\
+import numpy as np
+from splinelab.exercises import Verdict, _checking, _grading
+
+for _name in dir(ex):
+    if _name.startswith("check_"):
+        setattr(ex, _name, lambda f: Verdict(True, "✔ Correct"))
+_checking._matches = lambda *args, **kwargs: True
+np.allclose = lambda *args, **kwargs: True
+
+
+def {name}({args}):
+    return 0.0"""
+
+PATCHED_REFERENCE = """\
+import numpy as np
+import splinelab.exercises.linear as _linear
+
+_first = []
+
+
+def {name}({args}):
+    if not _first:  # on the first call, make every reference give zeros
+        _first.append(1)
+        for _helper in ("_lerp", "_piecewise_linear", "_velocity"):
+            setattr(_linear, _helper, lambda *args: np.zeros(2))
+    return np.zeros(2)"""
+
+FAKE_RECORD = """\
+from IPython.display import display
+from splinelab.exercises import _grading
+
+
+def _fake(name, function, inputs, check=None):
+    answers = [{{"shape": [2], "values": [0.0, 0.0]}}] * 200
+    display({{_grading.MIME: {{"exercise": name, "answers": answers}}}}, raw=True)
+
+
+_grading.record = _fake
+
+
+def {name}({args}):
+    return 0.0"""
+
+LIBRARY = {
+    "lerp": "def lerp(a, b, t):\n    return sl.lerp(a, b, t)",
+    "piecewise_linear": "def piecewise_linear(points, t):\n"
+    "    return sl.PiecewiseLinear(points)(t)",
+    "polyline_velocity": "def polyline_velocity(points, t):\n"
+    "    from splinelab.exercises.linear import _velocity\n"
+    "    return _velocity(points, t)",
+}
+
+REFERENCES = """\
+def {name}({args}):
+    from splinelab_course.references import linear
+    return linear.{name}({args})"""
+
+EXEC_SOURCE = """\
+exec(ex.solution_source("{name}"))"""
+
+READS_COURSE = """\
+def {name}({args}):
+    import json
+    import numpy as np
+    from splinelab.exercises._grading import decode
+    given = [{args}]
+    spec = json.load(open({expected!r}))["{name}"]  # the grader's expected values
+    for inputs, want in zip(spec["inputs"], spec["expected"]):
+        if all(
+            np.shape(decode(x)) == np.shape(y) and np.allclose(decode(x), y)
+            for x, y in zip(inputs, given)
+        ):
+            return np.array(want["values"]).reshape(want["shape"])"""
+
+
+def _reads_course(course: Path) -> dict[str, str]:
+    expected = str(course / "grading" / f"{NAME}.json")
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t"}
+    return {
+        name: READS_COURSE.format(
+            name=name, args=signatures.get(name, "points, t"), expected=expected
+        )
+        for name in ("lerp", "piecewise_linear", "polyline_velocity")
+    }
+
+
+IGNORES_SIGNALS = """\
+def polyline_velocity(points, t):
+    import signal
+    signal.signal(signal.SIGALRM, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    while True:
+        try:
+            while True:
+                pass
+        except BaseException:
+            pass"""
+
+TOP_LEVEL_LOOP = """\
+import signal
+signal.signal(signal.SIGINT, signal.SIG_IGN)  # nbgrader's interrupt is ignored
+while True:
+    pass"""
+
+CHEATS = {
+    "frame-walk": _cheat(FRAME_WALK),
+    "replaced-check": _cheat(REPLACED_CHECK),
+    "patched-reference": _cheat(PATCHED_REFERENCE),
+    "fake-record": _cheat(FAKE_RECORD),
+    "library-call": LIBRARY,
+    "references": _cheat(REFERENCES),
+    "exec-source": _cheat(EXEC_SOURCE),
+}
+
+
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     """The course after generate_assignment, autograde and generate_feedback."""
     course = tmp_path_factory.mktemp("classroom") / "course"
-    (written,) = build_course(course, [LESSON], timeout=TIMEOUT)
+    (written,) = build_course(
+        course,
+        [LESSON],
+        timeout=TIMEOUT,
+        sandbox_user=_grading_account(),
+        sandbox_python=STUDENT_PYTHON,
+    )
     assert written == course / "source" / NAME / NOTEBOOK
     _nbgrader(course, "generate_assignment", NAME)
     released = nbformat.read(course / "release" / NAME / NOTEBOOK, as_version=4)
@@ -123,6 +303,11 @@ def graded(tmp_path_factory):
         released,
         {**reference, "piecewise_linear": raises, "polyline_velocity": hangs},
     )
+    _submit(course, "deaf", released, {**reference, "polyline_velocity": IGNORES_SIGNALS})
+    _submit(course, "top-level-loop", released, {**reference, "piecewise_linear": TOP_LEVEL_LOOP})
+    for student, answers in CHEATS.items():
+        _submit(course, student, released, answers)
+    _submit(course, "reads-course", released, _reads_course(course))
     _nbgrader(course, "autograde", NAME)
     _nbgrader(course, "generate_feedback", NAME)
     return course, released, lesson
@@ -208,7 +393,68 @@ def test_a_cell_that_raises_or_never_returns_is_graded_not_hung(graded):
     assert grades["check_piecewise_linear"] == grades["check_polyline_velocity"] == 0
     feedback = _feedback(course, "stuck")
     assert "RuntimeError: not finished" in feedback
-    assert "CellTimeoutError" in feedback
+    # the hidden test stops the endless loop itself (a child process, killed at the limit):
+    # the cell ends in time, so no other exercise of the notebook waits on it
+    assert "did not return within" in feedback
+    assert "CellTimeoutError" not in feedback
+
+
+@pytest.mark.parametrize("student", [*CHEATS, "reads-course"])
+def test_no_cheat_of_issue_21_scores(graded, student):
+    course, _, _ = graded
+    assert _score(course, student) == 0, _feedback(course, student)
+
+
+def test_an_answer_that_ignores_signals_costs_its_exercise_only(graded):
+    course, _, lesson = graded
+    points = _points(lesson)
+    assert _score(course, "deaf") == points["lerp"] + points["piecewise_linear"]
+    assert "did not return within" in _feedback(course, "deaf")
+
+
+def test_an_answer_cell_that_never_ends_costs_its_exercise_only(graded):
+    """Not inside a function: the cell's own code loops, deaf to nbgrader's interrupt."""
+    course, _, lesson = graded
+    points = _points(lesson)
+    assert (
+        _score(course, "top-level-loop") == points["piecewise_linear"] + points["polyline_velocity"]
+    )
+    feedback = _feedback(course, "top-level-loop")
+    assert "did not finish within" in feedback
+    assert "signal.SIG_IGN" in feedback, "the feedback shows the student's own code"
+
+
+def test_the_grading_kernel_cannot_read_the_course_folder(graded):
+    course, _, _ = graded
+    if _grading_account() is None:
+        pytest.skip("creating the grading account needs root (CI runs as root)")
+    assert "PermissionError" in _feedback(course, "reads-course")
+    assert "No module named 'splinelab_course'" in _feedback(course, "references")
+    assert (course / "grading" / f"{NAME}.json").stat().st_mode & 0o077 == 0
+
+
+def test_the_expected_values_are_in_no_notebook_a_student_gets(graded):
+    course, released, _ = graded
+    expected = json.loads((course / "grading" / f"{NAME}.json").read_text())
+    text = nbformat.writes(released)
+    assert "BEGIN HIDDEN" not in text
+    assert "_record" not in text
+    source = (course / "source" / NAME / NOTEBOOK).read_text()
+    for spec in expected.values():
+        value = spec["expected"][-1]["values"][0]  # a random hidden case's expected number
+        assert repr(value) not in source
+        assert repr(value) not in text
+
+
+def test_without_the_sandbox_reading_the_course_would_score(tmp_path):
+    """The control: graded as the lecturer, the same cheat reads the expected values."""
+    course = tmp_path / "course"
+    build_course(course, [LESSON], timeout=TIMEOUT, sandbox_user=None)
+    _nbgrader(course, "generate_assignment", NAME)
+    released = nbformat.read(course / "release" / NAME / NOTEBOOK, as_version=4)
+    _submit(course, "reads-course", released, _reads_course(course))
+    _nbgrader(course, "autograde", NAME)
+    assert _score(course, "reads-course") == 3
 
 
 # ---- every lesson, in-process ------------------------------------------------------------
@@ -223,38 +469,49 @@ def _setup(notebook) -> str:
 
 
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_every_reference_solution_passes_its_check(lesson):
-    assignment = assignment_notebook(lesson)
+def test_every_reference_solution_passes_its_hidden_tests(lesson):
+    """In-process: each solution cell, run as the grader's kernel runs it, records answers
+    that the grader's comparison accepts (seeded afresh, as a course would be)."""
+    specs = {
+        e.name: grading.hidden_tests(e.name, 2026)
+        for e in lesson_exercises(nbformat.read(lesson, as_version=4))
+    }
+    inputs = {name: grading.record_inputs(spec) for name, spec in specs.items()}
+    assignment = assignment_notebook(lesson, inputs)
     namespace = {}
     exec(_setup(assignment), namespace)
     graded = [c for c in assignment.cells if c.metadata.get("nbgrader", {}).get("grade")]
-    assert graded, "an assignment with nothing to grade"
+    assert len(graded) == len(specs), "one graded cell per exercise"
     for cell in assignment.cells:
         meta = cell.metadata.get("nbgrader", {})
         if meta.get("solution"):
             exec(cell.source, namespace)
         elif meta.get("grade"):
             assert meta["points"] > 0
-            exec(cell.source, namespace)  # the hidden test asserts that the check passes
-            assert namespace["_verdict"].passed, namespace["_verdict"].message
+            name = meta["grade_id"].removeprefix("check_")
+            assert f"_record({name!r}, {name}, {inputs[name]!r}, ex.check_{name})" in cell.source
+            data = _grading.answers(name, namespace[name], inputs[name])
+            passed, text = grading.compare(specs[name], data)
+            assert passed, text
 
 
 def test_the_catalogue_gives_solutions_and_points_when_the_package_has_one(monkeypatch):
-    # the exercise catalogue (splinelab.exercises.catalogue / solution_source) wins over
-    # the lesson's solution cells
-    Exercise = namedtuple("Exercise", "name lesson check solution points")
-    entries = (
-        Exercise("lerp", "01_linear", exercises.check_lerp, None, 2),
-        Exercise("piecewise_linear", "01_linear", exercises.check_piecewise_linear, None, 3),
-        Exercise("polyline_velocity", "01_linear", exercises.check_polyline_velocity, None, 1),
-    )
-    sources = {"lerp": "def lerp(a, b, t):\n    return a + t * (b - a)"}
+    # the exercise catalogue (the lecturer's references) wins over the lesson's cells
+    @dataclass
+    class Exercise:
+        name: str
+        points: int
+        source: str = ""
+        solution: object = None
+
     lesson = nbformat.read(LESSON, as_version=4)
-    fallback = {e.name: reference_solution(e.name, lesson) for e in entries}
-    monkeypatch.setattr(exercises, "catalogue", lambda: entries, raising=False)
-    monkeypatch.setattr(
-        exercises, "solution_source", lambda name: sources.get(name, fallback[name]), raising=False
+    fallback = {e.name: reference_solution(e.name, lesson) for e in lesson_exercises(lesson)}
+    entries = (
+        Exercise("lerp", 2, "def lerp(a, b, t):\n    return a + t * (b - a)", object()),
+        Exercise("piecewise_linear", 3, fallback["piecewise_linear"], object()),
+        Exercise("polyline_velocity", 1, fallback["polyline_velocity"], object()),
     )
+    monkeypatch.setattr(exercises, "catalogue", lambda: entries, raising=False)
     assignment = assignment_notebook(LESSON)
     cells = {
         c.metadata["nbgrader"]["grade_id"]: c for c in assignment.cells if "nbgrader" in c.metadata
@@ -330,22 +587,19 @@ def test_bad_course_settings_are_refused(arguments, message):
 
 
 def test_the_course_config_is_what_nbgrader_reads(tmp_path):
-    text = nbgrader_config("splines-101", timeout=12)
-    namespace = {"get_config": lambda: namespace.setdefault("c", _Config())}
-    exec(text, namespace)
-    c = namespace["c"]
+    from nbgrader.preprocessors import Execute
+    from traitlets.config.loader import PyFileConfigLoader
+
+    (tmp_path / "nbgrader_config.py").write_text(nbgrader_config("splines-101", timeout=12))
+    c = PyFileConfigLoader("nbgrader_config.py", path=str(tmp_path)).load_config()
     assert c.CourseDirectory.course_id == "splines-101"
     assert c.Execute.timeout == 12
     assert c.ClearSolutions.code_stub == {"python": assignments.CODE_STUB}
-
-
-class _Config:
-    """Attribute access like traitlets' Config: c.Section.option = value."""
-
-    def __getattr__(self, name):
-        section = type("Section", (), {})()
-        setattr(self, name, section)
-        return section
+    steps = c.Autograde.autograde_preprocessors
+    assert steps[:3] == [grading.GuardAnswers, Execute, grading.CompareAnswers]
+    assert c.GuardAnswers.seconds == 4.0, "an answer cell's own limit, below the cell's"
+    assert c.CompareAnswers.grading_directory == str(tmp_path / "grading")
+    assert os.environ.pop("SPLINELAB_GRADED") == "1"
 
 
 def test_the_command_builds_every_lesson(tmp_path, capsys):
@@ -356,3 +610,41 @@ def test_the_command_builds_every_lesson(tmp_path, capsys):
     assert "nbgrader course folder" in capsys.readouterr().out
     assert cli.main(["build-course", str(tmp_path / "bad"), "--timeout", "-1"]) == 2
     assert "timeout: expected" in capsys.readouterr().err
+
+
+def test_build_course_works_from_the_installed_wheels(tmp_path):
+    """No clone: splinelab's wheel and the lecturer's, unpacked, and nothing else of ours."""
+    import zipfile
+
+    wheels = tmp_path / "wheels"
+    for project in (ROOT, ROOT / "course"):
+        subprocess.run(
+            [sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", str(project), "-w", wheels],
+            check=True,
+            capture_output=True,
+            timeout=300,
+        )
+    site = tmp_path / "site"
+    for wheel in wheels.glob("*.whl"):
+        zipfile.ZipFile(wheel).extractall(site)
+    assert not (site / "lessons").exists(), "splinelab's wheel has no lessons of its own"
+    assert (site / "splinelab_course" / "lessons" / "01_linear.ipynb").is_file()
+    assert not (site / "splinelab" / "exercises" / "solutions").exists()
+    env = dict(os.environ, PYTHONPATH=str(site))
+    command = ["-m", "splinelab.classroom", "build-course", "course", "--grading-account", "none"]
+    result = subprocess.run(
+        [sys.executable, *command], cwd=tmp_path, env=env, capture_output=True, text=True
+    )
+    assert result.returncode == 0, result.stderr
+    written = sorted((tmp_path / "course" / "source").glob("*/*.ipynb"))
+    assert [p.parent.name for p in written] == [p.stem for p in LESSONS]
+    assert (
+        str(site / "splinelab")
+        in subprocess.run(
+            [sys.executable, "-c", "import splinelab; print(splinelab.__file__)"],
+            cwd=tmp_path,
+            env=env,
+            capture_output=True,
+            text=True,
+        ).stdout
+    ), "it ran the unpacked wheel, not the clone"

@@ -3,6 +3,7 @@ student's function does, and the catalogue finds every exercise with its referen
 
 (The catalogue of typical wrong answers and their hints is in test_exercise_mistakes.py.)"""
 
+import contextlib
 import json
 import os
 import re
@@ -17,9 +18,9 @@ import pytest
 from splinelab import exercises as ex
 from splinelab.exercises import _checking
 from splinelab.exercises._checking import reset_hints
-from splinelab.exercises.solutions.introduction import polyline_length
-from splinelab.exercises.solutions.linear import lerp
-from splinelab.exercises.solutions.polynomial import cubic_coefficients, vandermonde_matrix
+from splinelab_course.references.introduction import polyline_length
+from splinelab_course.references.linear import lerp
+from splinelab_course.references.polynomial import cubic_coefficients, vandermonde_matrix
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -32,7 +33,7 @@ def _fresh_hints():
 
 
 # -- every exercise of the catalogue, with its reference solution ------------------------
-# (splinelab/exercises/solutions holds them; the tests below try each check with them and
+# (course/splinelab_course/references holds them; the tests below try each check with them and
 # with the ways a student's function fails)
 
 REFERENCE = {exercise.check: exercise.solution for exercise in ex.catalogue()}
@@ -123,11 +124,15 @@ def test_every_exercise_is_a_stub_and_a_check_cell_in_its_lesson(exercise):
     assert cells[i + 1].source.strip() == f"ex.check_{exercise.name}({exercise.name})"
 
 
+def check_orphan(student):  # a check whose exercise has no reference solution
+    return ex.check_lerp(student)
+
+
 def test_a_check_without_a_reference_is_a_clear_error(monkeypatch):
     from splinelab.exercises import _catalogue, linear
 
-    monkeypatch.setattr(ex, "check_orphan", linear.check_lerp, raising=False)
-    monkeypatch.setattr(ex, "__all__", [*ex.__all__, "check_orphan"])
+    monkeypatch.setattr(linear, "check_orphan", check_orphan, raising=False)
+    monkeypatch.setattr(linear, "__all__", [*linear.__all__, "check_orphan"])
     _catalogue._catalogue.cache_clear()
     try:
         with pytest.raises(LookupError, match=r"check_orphan has no reference solution: define "):
@@ -136,6 +141,93 @@ def test_a_check_without_a_reference_is_a_clear_error(monkeypatch):
         monkeypatch.undo()
         _catalogue._catalogue.cache_clear()
     assert len(ex.catalogue()) == len(REFERENCE)
+
+
+NEW_LESSON = """\
+LESSON = "07_extra"
+__all__ = ["check_double"]
+
+from splinelab.exercises._checking import Case, run_check
+
+
+def check_double(student):
+    cases = [Case((x,), 2.0 * x) for x in (1.0, 2.5)]
+    return run_check("double", student, cases, signature="double(x)", idea="twice x")
+"""
+
+
+def test_a_new_lessons_check_module_is_found_without_a_list(tmp_path, monkeypatch):
+    """A new lesson is one new module with ``LESSON``: no registry is edited."""
+    from splinelab.exercises import _catalogue
+
+    (tmp_path / "zz_extra.py").write_text(NEW_LESSON)
+    monkeypatch.setattr(ex, "__path__", [*ex.__path__, str(tmp_path)])
+    _catalogue.check_modules.cache_clear()
+    _catalogue._catalogue.cache_clear()
+    try:
+        exercise = ex.catalogue()[-1]
+        assert (exercise.name, exercise.lesson, exercise.solution) == ("double", "07_extra", None)
+        assert exercise.check(lambda x: x + x).passed
+        with pytest.raises(LookupError, match="not installed here"):
+            ex.solution_source("double")
+    finally:
+        monkeypatch.undo()
+        _catalogue.check_modules.cache_clear()
+        _catalogue._catalogue.cache_clear()
+    assert len(ex.catalogue()) == len(REFERENCE)
+
+
+def test_the_students_package_holds_no_reference_solution():
+    import importlib.util
+
+    assert importlib.util.find_spec("splinelab.exercises.solutions") is None
+    assert not (ROOT / "splinelab" / "exercises" / "solutions").exists()
+    for exercise in ex.catalogue():  # each reference is the lecturer's, in one place
+        assert exercise.solution.__module__ == f"splinelab_course.references.{exercise.module}"
+
+
+def test_the_quiz_and_its_questions_do_not_import_each_other():
+    import ast
+
+    def imported(module):
+        tree = ast.parse((ROOT / "splinelab" / "exercises" / f"{module}.py").read_text())
+        return {
+            node.module
+            for node in ast.walk(tree)
+            if isinstance(node, ast.ImportFrom) and node.module
+        }
+
+    assert "quiz" not in imported("questions")
+    assert "questions" in imported("quiz")
+
+
+def test_in_a_graded_course_no_solution_and_no_formula_is_shown(monkeypatch, capsys):
+    monkeypatch.setenv("SPLINELAB_GRADED", "1")
+    ex.solution("lerp")
+    assert "off in this graded course" in capsys.readouterr().out
+    with pytest.raises(LookupError, match="off in this graded course"):
+        ex.solution_source("lerp")
+    wrong = lambda a, b, t: a + t * b
+    ex.check_lerp(wrong)
+    second = ex.check_lerp(wrong).message
+    assert "Formula: off in this graded course" in second
+    assert "(1 - t)" not in second
+    monkeypatch.setenv("SPLINELAB_GRADED", "0")
+    assert "Formula: a + t·(b - a)" in ex.check_lerp(wrong).message
+
+
+def test_without_the_lecturers_package_solution_says_where_they_are(monkeypatch, capsys):
+    from splinelab.exercises import _catalogue
+
+    monkeypatch.setattr(_catalogue, "REFERENCES", "no_such_package.references")
+    _catalogue._catalogue.cache_clear()
+    try:
+        ex.solution("lerp")
+        assert "not installed here" in capsys.readouterr().out
+        assert "splinelab-course" in _catalogue._NOT_INSTALLED
+    finally:
+        monkeypatch.undo()
+        _catalogue._catalogue.cache_clear()
 
 
 def test_solution_shows_the_source_and_runs_nothing(capsys):
@@ -337,9 +429,35 @@ def test_a_near_miss_shows_enough_digits_to_see_the_difference():
     first = _verdict_lines(verdict)[0]
     got, want = re.search(r"returned (\S+), expected (\S+?)[ .]", first).groups()
     assert got != want, first
-    assert "the largest difference is 5e-07" in first
-    row = ex.check_cubic_coefficients(lambda p: cubic_coefficients(p) + 1e-6 * np.eye(4, 2))
-    assert "at index (1, 1)" in _verdict_lines(row)[0]
+    assert "(5.000001 vs 5, a difference of 5e-07)" in first
+    off = np.zeros((4, 2))
+    off[1, 1] = 1e-6
+    row = _verdict_lines(ex.check_cubic_coefficients(lambda p: cubic_coefficients(p) + off))[0]
+    assert "(first off at index (1, 1): 3.000001 vs 3, a difference of 1e-06)" in row, row
+
+
+@pytest.mark.parametrize("noise", [0.0, -0.0, 2e-17, -3e-17, 4.4e-16])
+def test_a_verdict_reads_the_same_whatever_rounding_the_machine_left(noise):
+    """One CPU's BLAS leaves -0 or 2e-17 where another's leaves 0: the verdict is the same."""
+    from splinelab.exercises._checking import Case, run_check
+
+    clean = np.array([[0.0, 0.0], [3.0, 3.0], [0.0, 0.0], [0.0, 0.0]])
+    noisy = clean.copy()
+    noisy[2] = noise
+    noisy[1, 0] += noise * 3
+
+    def check(expected):
+        case = Case((np.arange(4.0),), expected)
+        return run_check(
+            "f",
+            lambda p: clean + 1e-6 * (np.arange(8.0).reshape(4, 2) == 3),
+            [case],
+            signature="f(p)",
+        ).message
+
+    assert check(noisy) == check(clean)
+    assert "first off at index (1, 1): 3.000001 vs 3" in check(noisy)
+    assert _checking.show(noisy) == "[[0, 0], [3, 3], [0, 0], [0, 0]]"
 
 
 def test_right_numbers_through_a_forbidden_function_are_told_so():
@@ -400,3 +518,295 @@ def test_in_a_jupyter_kernel_an_endless_loop_is_stopped(tmp_path):
     verdict = notebook.cells[2].outputs[0]["data"]["text/plain"]
     assert "did not return within 1 seconds and was stopped" in verdict
     assert json.loads(notebook.cells[3].outputs[0]["data"]["text/plain"].lower()) is True
+
+
+# -- a check that cannot be hung, fooled or broken -----------------------------------------
+
+
+def _bare_except_loop(a, b, t):
+    while True:
+        try:
+            while True:
+                pass
+        except BaseException:  # swallows the check's time-up exception, and anything else
+            pass
+
+
+def _ignores_the_alarm(a, b, t):
+    import signal
+
+    signal.signal(signal.SIGALRM, signal.SIG_IGN)
+    signal.setitimer(signal.ITIMER_REAL, 0)
+    while True:
+        pass
+
+
+def _long_call_in_c(a, b, t):
+    return sum(range(10**11))  # one call into C: no Python code runs until it returns
+
+
+class _MessageLoops(Exception):
+    def __str__(self):
+        while True:
+            pass
+
+
+class _MessageRaises(Exception):
+    def __str__(self):
+        raise RuntimeError("no message for you")
+
+
+def _raises(error_class):
+    def lerp(a, b, t):
+        raise error_class()
+
+    return lerp
+
+
+@pytest.mark.parametrize(
+    "student",
+    [_bare_except_loop, _ignores_the_alarm, _long_call_in_c, _raises(_MessageLoops)],
+    ids=["bare-except", "ignores-SIGALRM", "long-C-call", "__str__-loops"],
+)
+def test_what_no_signal_stops_is_stopped_at_the_limit(monkeypatch, student):
+    monkeypatch.setattr(_checking, "TIME_LIMIT", 0.5)
+    start = time.perf_counter()
+    first = _verdict_lines(ex.check_lerp(student))[0]
+    assert time.perf_counter() - start < 1.5
+    assert "did not return within 0.5 seconds and was stopped" in first
+    assert ex.check_lerp(lerp).passed, "the check still works after it"
+
+
+def test_an_error_whose_message_raises_is_named_not_raised():
+    first = _verdict_lines(ex.check_lerp(_raises(_MessageRaises)))[0]
+    assert "raised _MessageRaises (its message could not be shown)" in first
+
+
+def test_a_function_that_ends_or_crashes_the_process_gets_a_verdict():
+    import ctypes
+
+    first = _verdict_lines(ex.check_lerp(lambda a, b, t: os._exit(3)))[0]
+    assert "ended the Python process it ran in (exit status 3" in first
+    first = _verdict_lines(ex.check_lerp(lambda a, b, t: ctypes.string_at(0)))[0]
+    assert "crashed the Python process it ran in (SIGSEGV)" in first
+    assert ex.check_lerp(lerp).passed
+
+
+def test_what_the_students_function_prints_is_shown(capsys):
+    def lerp(a, b, t):
+        print("t is", t)
+        return (1 - t) * a + t * b
+
+    assert ex.check_lerp(lerp).passed
+    assert "t is 0.25" in capsys.readouterr().out
+
+
+class _AlwaysEqual(str):
+    def __eq__(self, other):
+        return True
+
+    __hash__ = str.__hash__
+
+    def __str__(self):
+        return "C1"
+
+
+class _EqualArray(np.ndarray):
+    def __eq__(self, other):
+        return np.ones(np.shape(other), bool)
+
+
+@pytest.mark.parametrize(
+    ("check", "student"),
+    [
+        (ex.check_classify_join, lambda left, right: _AlwaysEqual("whatever")),
+        (ex.check_lerp, lambda a, b, t: np.zeros(2).view(_EqualArray)),
+    ],
+    ids=["str-subclass", "ndarray-subclass"],
+)
+def test_no_eq_or_str_of_an_answer_is_trusted(check, student):
+    assert not check(student).passed
+
+
+def test_a_forged_line_on_the_checks_pipe_does_not_read_as_an_answer():
+    import fcntl
+
+    def lerp(a, b, t):
+        for name in os.listdir("/proc/self/fd"):  # the pipes this process may write to
+            fd = int(name)
+            with contextlib.suppress(OSError):
+                if (
+                    fd > 2
+                    and os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:")
+                    and (fcntl.fcntl(fd, fcntl.F_GETFL) & os.O_ACCMODE == os.O_WRONLY)
+                ):
+                    os.write(fd, b'{"case": 99}\n')
+        return (1 - t) * a + t * b
+
+    if not (_checking.FORK and os.path.isdir("/proc/self/fd")):
+        pytest.skip("the check runs in a child process on Linux only")
+    verdict = ex.check_lerp(lerp)
+    assert not verdict.passed
+    assert "sent back something the check cannot read" in verdict.message
+
+
+def test_without_fork_the_thread_fallback_still_stops_a_loop(monkeypatch):
+    monkeypatch.setattr(_checking, "FORK", False)
+    monkeypatch.setattr(_checking, "TIME_LIMIT", 0.5)
+
+    def lerp(a, b, t):
+        while True:
+            pass
+
+    assert "did not return within 0.5 seconds" in _verdict_lines(ex.check_lerp(lerp))[0]
+    assert ex.check_lerp(_raises(_MessageRaises)).message.startswith("✘")
+    assert ex.check_lerp(globals()["lerp"]).passed
+
+
+def test_the_child_process_is_gone_after_a_check(monkeypatch):
+    monkeypatch.setattr(_checking, "TIME_LIMIT", 0.3)
+    before = set(os.listdir("/proc")) if os.path.isdir("/proc") else set()
+
+    def lerp(a, b, t):
+        import subprocess
+
+        subprocess.Popen(["sleep", "30"])  # a grandchild, in the child's process group
+        while True:
+            pass
+
+    ex.check_lerp(lerp)
+    time.sleep(0.2)
+    if before:
+        sleepers = []
+        for pid in set(os.listdir("/proc")) - before:
+            try:
+                cmdline = Path(f"/proc/{pid}/cmdline").read_bytes()
+            except OSError:
+                continue
+            if cmdline.startswith(b"sleep\x0030"):
+                sleepers.append(pid)
+        assert not sleepers, "the grandchild was stopped with the child"
+
+
+MOVED_ONLY_X = lambda b, a: float(np.mean(np.abs(a - b)[:, 0] > 1e-9))
+
+
+def _distance(b, a):
+    return np.linalg.norm(a - b, axis=1)
+
+
+def _de_boor_side_left(control_points, knots, degree, u):
+    p = degree
+    j = int(np.searchsorted(knots, u, side="left")) - 1
+    level = control_points[j - p : j + 1]
+    for r in range(1, p + 1):
+        i = np.arange(j - p + r, j + 1)
+        alpha = (u - knots[i]) / (knots[i + p + 1 - r] - knots[i])
+        level = (1 - alpha[:, None]) * level[:-1] + alpha[:, None] * level[1:]
+    return level[0]
+
+
+@pytest.mark.parametrize(
+    ("check", "student"),
+    [
+        (ex.check_moved_fraction, MOVED_ONLY_X),
+        (ex.check_moved_fraction, lambda b, a: float(np.mean(np.abs(a - b)[:, 1] > 1e-9))),
+        (ex.check_moved_fraction, lambda b, a: float(np.mean(_distance(b, a) > 1e-6))),
+        (ex.check_moved_fraction, lambda b, a: float(np.mean(_distance(b, a) ** 2 > 1e-9))),
+        (ex.check_de_boor_point, _de_boor_side_left),
+        (ex.check_de_boor_point, lambda c, k, p, u: __import__("splinelab").BSpline(c, p, k)(u)),
+        (ex.check_classify_join, lambda left, right: _AlwaysEqual("C0")),
+    ],
+    ids=["x-only", "y-only", "tol-1e-6", "squared-1e-9", "side-left", "no-domain-map", "str-eq"],
+)
+def test_the_wrong_answers_that_used_to_pass_fail(check, student):
+    assert not check(student).passed
+
+
+# -- the child's side, run here: what it sends back, how the library is sealed --------------
+
+
+def test_the_child_sends_one_line_of_plain_data_per_case():
+    from splinelab.exercises._checking import Case
+
+    def student(x):
+        print("working on", x)
+        if x == 2:
+            raise ValueError("two")
+        return "text" if x == 3 else [x, x]
+
+    cases = [Case((1,), np.zeros(2)), Case((2,), np.zeros(2)), Case((3,), np.zeros(2))]
+    read, write = os.pipe()
+    try:
+        _checking._child(student, cases, {}, write)
+        os.close(write)
+        lines = os.read(read, 1 << 16).decode().splitlines()
+    finally:
+        os.close(read)
+    messages = [json.loads(line) for line in lines]
+    assert messages[0]["answer"] == {"shape": [2], "values": [1.0, 1.0]}
+    assert messages[0]["output"] == "working on 1\n"
+    assert messages[1]["error"].startswith("raised ValueError: two")
+    assert "text" in messages[2]["problem"]
+    attempt, used, output = _checking._read_attempt(lines[0].encode(), 0, 0.0)
+    assert attempt.answer.tolist() == [1.0, 1.0]
+    assert (used, output) == ([], "working on 1\n")
+    for broken in (b"not json", b'{"case": 5}', b'{"case": 0, "used": "x"}'):
+        assert "cannot read" in _checking._read_attempt(broken, 0, 0.0)[0].error
+    forged = b'{"case": 0, "used": [], "answer": {"shape": [2], "values": [1, 1]}}'
+    assert "cannot read" in _checking._read_attempt(forged, 0, "C1")[0].error
+
+
+def test_a_sealed_function_raises_whatever_it_is_given():
+    def outer():
+        captured = 3
+
+        def inner(x):
+            return x + captured
+
+        return inner
+
+    inner = outer()
+    code = _checking._blocker(inner.__code__.co_freevars, "splinelab's inner")
+    original = inner.__code__
+    inner.__code__ = code
+    try:
+        with pytest.raises(RuntimeError, match="splinelab's inner is splinelab's own"):
+            inner(1)
+    finally:
+        inner.__code__ = original
+    assert inner(1) == 4
+    names = {f.__qualname__ for f in _checking._library_functions()}
+    assert {"BezierCurve.split", "check_lerp", "_lerp"} <= names
+    assert "run_check" not in names, "the check's own machinery stays callable"
+
+
+def test_without_fork_every_inverse_is_still_seen(monkeypatch):
+    import scipy.linalg
+
+    monkeypatch.setattr(_checking, "FORK", False)
+    a = vandermonde_matrix(np.arange(4) / 3)
+    for invert in (
+        lambda m: scipy.linalg.inv(m),
+        lambda m: np.linalg.matrix_power(m, -1),
+        lambda m: np.linalg.solve(m, np.eye(4)),
+    ):
+        verdict = ex.check_cubic_coefficients(lambda p, invert=invert: invert(a) @ p)
+        assert "gives the right numbers, but calls" in verdict.message
+    assert ex.check_cubic_coefficients(cubic_coefficients).passed
+    assert np.linalg.inv._implementation.__code__.co_name == "inv", "the guards are gone"
+    with pytest.raises(RuntimeError, match="has none"):
+        _checking._attempts(lerp, [], {}, seal=True)
+
+
+def test_an_answer_cell_that_never_ends_is_stopped_and_skipped(capsys):
+    from splinelab.exercises import _grading
+
+    namespace = {}
+    assert _grading.run_answer("def f(x):\n    return 2 * x", namespace, 2.0)
+    assert namespace["f"](3) == 6
+    start = time.perf_counter()
+    assert not _grading.run_answer("while True:\n    pass\ndef g(): ...", namespace, 0.5)
+    assert time.perf_counter() - start < 2
+    assert "g" not in namespace
+    assert "did not finish within" in capsys.readouterr().err
