@@ -19,7 +19,14 @@ import numpy as np
 import numpy.typing as npt
 
 from ._validation import as_flag, as_int, as_parameter, as_points, as_real, as_vector
-from .curve import Curve, PiecewisePolynomial, PolynomialCurve, row_norms
+from .curve import (
+    _MONOMIAL_MAX_DEGREE,
+    Curve,
+    PiecewisePolynomial,
+    PolynomialCurve,
+    _derivative_factors,
+    row_norms,
+)
 
 __all__ = [
     "unit_tangent",
@@ -55,6 +62,11 @@ _MAX_INTERVALS_PER_START = 64
 #: the eigenvalues of companion matrices of its monomial coefficients.
 _COMPANION_MAX_DEGREE = 12
 _EPS = np.finfo(float).eps
+#: How many ulps of its coordinates a curve's points are taken to be known to, for the
+#: floor of the arc length's accuracy (a length below that is mostly rounding).
+_POSITION_ULPS = 4.0
+#: A curve shorter than this many times that rounding counts as tiny.
+_TINY_CURVE = 2.0**20
 
 
 class ArcLengthWarning(RuntimeWarning):
@@ -357,7 +369,14 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
     lo, hi = edges[:-1], edges[1:]
     whole = _gauss(curve, lo, hi)
     scale = max(float(np.sum(whole)), np.finfo(float).tiny)
-    per_width = scale / (t1 - t0)
+    # The points themselves are known to an ulp of their coordinates: a curve not much
+    # longer than those ulps (a tiny arc far from the origin) may have a speed that is
+    # mostly rounding, which no halving resolves; its length is known to about that much.
+    magnitude = float(np.abs(curve._evaluate(edges, 0)).max())
+    rounding = float(_POSITION_ULPS * _EPS * magnitude)
+    if scale > _TINY_CURVE * rounding:
+        rounding = 0.0
+    per_width = max(_ARC_RTOL * scale, rounding) / (t1 - t0)
     budget = max(_MAX_INTERVALS, _MAX_INTERVALS_PER_START * lo.size)
     done_lo: list[np.ndarray] = []
     done_len: list[np.ndarray] = []
@@ -373,7 +392,7 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
         # the rounding floor: t itself is known to an ulp, a noticeable share of a tiny
         # interval (1e-11 of a segment of a 60,000-segment spline)
         floor = 16.0 * _EPS * reach / width
-        converged = error <= (_ARC_RTOL + floor) * np.abs(halves) + _ARC_RTOL * per_width * width
+        converged = error <= (_ARC_RTOL + floor) * np.abs(halves) + per_width * width
         # an interval a few ulps wide cannot be halved further
         converged |= width <= 8.0 * _EPS * reach
         if done + 2 * lo.size > budget:
@@ -386,7 +405,16 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
         lo = np.concatenate([lo[keep], mid[keep]])
         hi = np.concatenate([mid[keep], hi[keep]])
         whole = np.concatenate([left[keep], right[keep]])
-    if unresolved > _ARC_RTOL * scale:
+    if rounding > _ARC_RTOL * scale:
+        warnings.warn(
+            f"arc length: the curve is only about {scale / (_EPS * magnitude):.3g} ulps of "
+            f"its coordinates ({magnitude:.3g}) long, so rounding of its points alone makes "
+            f"the result uncertain by about {rounding / scale:.1e} of the length (move the "
+            "curve nearer the origin, or scale it up, to measure it)",
+            ArcLengthWarning,
+            stacklevel=3,
+        )
+    elif unresolved > _ARC_RTOL * scale:
         warnings.warn(
             f"arc length: stopped halving at {done:,} intervals before all of them met "
             f"the tolerance; the result may be off by up to about {unresolved / scale:.1e} "
@@ -1139,15 +1167,30 @@ def one_sided_curvatures(curve: Curve) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return left / scale, right / scale, left_ok & right_ok
 
 
+def _monomial_end_derivatives(a: np.ndarray, order: int) -> tuple[np.ndarray, np.ndarray]:
+    """``c_i^(order)(1)`` and ``c_i^(order)(0)`` of monomial coefficients ``(degree + 1, S, d)``."""
+    powers = np.arange(a.shape[0])
+    # d^order/du^order of u^j is j!/(j - order)! u^(j - order): at u = 0 only j = order
+    # survives, at u = 1 every j >= order adds j!/(j - order)!
+    falling = np.array(
+        [float(np.prod(np.arange(j - order + 1, j + 1))) if j >= order else 0.0 for j in powers]
+    )
+    end = np.einsum("j,jsd->sd", falling, a)
+    start = falling[order] * a[order] if order < a.shape[0] else np.zeros(a.shape[1:])
+    return end, start
+
+
 def one_sided_derivatives(
     curve: Curve, order: int = 2, *, closed: bool | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """The ``order``-th derivative on both sides of every join of a piecewise curve.
 
     A piecewise curve is ``C^order`` at a join where the two sides agree; ``right - left``
-    is the jump. Derivatives are taken in each segment's own parameter ``u ∈ [0, 1]``
-    (the curve's ``t = (i + u) / S`` multiplies both sides by ``S**order``, so a jump in
-    ``u`` is a jump in ``t``).
+    is the jump. Derivatives are taken in the curve's parameter ``t`` and divided by
+    ``S**order``: for segments of equal width ``1/S`` that is each segment's own
+    parameter ``u ∈ [0, 1]``; for segments of unequal widths ``w_i`` (a B-spline on
+    general knots) each side is ``(S w_i)^-order`` times its derivative in ``u``, so that
+    both sides of a join are in the same units.
 
     Parameters
     ----------
@@ -1196,15 +1239,21 @@ def one_sided_derivatives(
     if closed is None:
         closed = bool(getattr(curve, "closed", False))
     closed = as_flag(closed, "closed")
-    a = np.asarray(curve.coefficients, dtype=float)  # (degree + 1, S, d)
-    powers = np.arange(a.shape[0])
-    # d^order/du^order of u^j is j!/(j - order)! u^(j - order): at u = 0 only j = order
-    # survives, at u = 1 every j >= order adds j!/(j - order)!
-    falling = np.array(
-        [float(np.prod(np.arange(j - order + 1, j + 1))) if j >= order else 0.0 for j in powers]
-    )
-    end = np.einsum("j,jsd->sd", falling, a)
-    start = falling[order] * a[order] if order < a.shape[0] else np.zeros(a.shape[1:])
+    bezier = getattr(curve, "to_bezier", None)
+    if curve.degree > _MONOMIAL_MAX_DEGREE and callable(bezier):
+        # N!/(N - order)! times the order-th differences of the first and last points of
+        # every segment's Bézier polygon: exact at any degree, where monomials are not
+        q = np.asarray(bezier(), dtype=float)  # (S, degree + 1, d)
+        if order > curve.degree:
+            end = start = np.zeros((q.shape[0], q.shape[2]))
+        else:
+            differences = np.diff(q, n=order, axis=1) * _derivative_factors(curve.degree, order)[-1]
+            end, start = differences[:, -1], differences[:, 0]
+    else:
+        end, start = _monomial_end_derivatives(np.asarray(curve.coefficients, dtype=float), order)
+    factor = curve._width_factor(order) if order else None
+    if factor is not None:  # d/dt = (1 / w_i) d/du in segment i, in units of 1 / S
+        end, start = end * factor[:, None], start * factor[:, None]
     if closed:
         return end, np.roll(start, -1, axis=0)
     return end[:-1], start[1:]

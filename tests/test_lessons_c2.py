@@ -25,7 +25,14 @@ from splinelab.widgets import (
     explore_trilemma,
 )
 from splinelab.widgets._html import readout_name_html
-from splinelab.widgets.lessons_c2 import CONTROL, WAVE, chord_tangents, multiplicity_knots
+from splinelab.widgets.lessons_c2 import (
+    CONTROL,
+    TRILEMMA,
+    WAVE,
+    chord_tangents,
+    multiplicity_knots,
+    trilemma_curves,
+)
 
 FACTORIES = {
     "trilemma": explore_trilemma,
@@ -79,9 +86,19 @@ def test_every_explorer_builds_on_the_ipympl_canvas(name):
 
 
 # ----------------------------------------------------------------------- 1. trilemma
+def moved_shares(e) -> dict:
+    """Each curve's share of samples moved in the last drag, as its readout shows (None
+    before any drag)."""
+    shares = (e.readouts[f"{name}: share moved"] for name, _ in TRILEMMA)
+    return {
+        name: (None if isinstance(v, str) else v)
+        for (name, _), v in zip(TRILEMMA, shares, strict=True)
+    }
+
+
 def test_trilemma_draws_the_three_curves_of_the_core():
     e = explore_trilemma(mode="agg")
-    t = e.curves  # Catmull-Rom, natural, uniform B-spline
+    t = trilemma_curves(e.points)  # Catmull-Rom, natural, uniform B-spline
     assert isinstance(t[1], sl.CubicSpline)
     assert isinstance(t[2], sl.BSpline)
     for i, curve in enumerate(t):
@@ -92,7 +109,7 @@ def test_trilemma_draws_the_three_curves_of_the_core():
     oracle = scipy.interpolate.BSpline(knots, WAVE, 3)
     u = np.linspace(knots[3], knots[len(WAVE)], 50)
     np.testing.assert_allclose(t[2]((u - u[0]) / (u[-1] - u[0])), oracle(u), atol=1e-12)
-    assert e.moved_shares == dict.fromkeys(e.moved_shares)  # no drag yet
+    assert moved_shares(e) == dict.fromkeys(moved_shares(e))  # no drag yet
     assert "1e-09 of the figure's size" in e.readouts["share moved counts"]
 
 
@@ -114,46 +131,50 @@ def test_a_drag_in_any_panel_moves_the_point_in_all_three(panel):
     for i in range(3):
         np.testing.assert_allclose(e.drawings[f"points {i}"].markers.get_xydata(), e.points)
     assert any(not np.array_equal(a, b) for a, b in zip(before, all_line_data(e.figure)))
-    shares = e.moved_shares
+    shares = moved_shares(e)
     assert shares["uniform cubic B-spline"] < shares["natural cubic spline"]
     assert shares["Catmull-Rom"] < shares["natural cubic spline"]
 
 
 def test_trilemma_moved_share_counts_the_samples_that_moved_in_the_whole_drag():
     e = explore_trilemma(mode="agg")
-    curves_before = e.curves
+    curves_before = trilemma_curves(e.points)
     drag(e, 4, e.points[4] + [0.0, 1.0], steps=4)
     size = np.hypot(
         *np.ptp(
-            plotting.extent_of(e.points, *(plotting.sample_curve(c, 256)[1] for c in e.curves)),
+            plotting.extent_of(
+                e.points, *(plotting.sample_curve(c, 256)[1] for c in trilemma_curves(e.points))
+            ),
             axis=0,
         )
     )
     for (name, share), old, new in zip(
-        e.moved_shares.items(), curves_before, e.curves, strict=True
+        moved_shares(e).items(), curves_before, trilemma_curves(e.points), strict=True
     ):
         a, b = plotting.sample_curve(old, 256)[1], plotting.sample_curve(new, 256)[1]
         expected = float((np.hypot(*(a - b).T) > 1e-9 * size).mean())
         assert share == pytest.approx(expected), name
     # a natural spline is global: all of it moves but the points it passes through (the
     # samples at the other eight points stay); the local curves move a part
-    samples = len(plotting.sample_curve(e.curves[1], 256)[1])  # 8 segments × 32 + 1
-    assert e.moved_shares["natural cubic spline"] == pytest.approx(1 - 8 / samples)
-    assert 0.0 < e.moved_shares["uniform cubic B-spline"] < 1.0
+    samples = len(
+        plotting.sample_curve(trilemma_curves(e.points)[1], 256)[1]
+    )  # 8 segments × 32 + 1
+    assert moved_shares(e)["natural cubic spline"] == pytest.approx(1 - 8 / samples)
+    assert 0.0 < moved_shares(e)["uniform cubic B-spline"] < 1.0
     # a toggle keeps the last drag's shares; the next drag starts afresh
-    shares = e.moved_shares
+    shares = moved_shares(e)
     e.set(comb=False)
-    assert e.moved_shares == shares
+    assert moved_shares(e) == shares
     assert not e.drawings["comb 0"].items[0].get_visible()
     drag(e, 0, e.points[0] + [0.0, 0.5])
-    assert e.moved_shares["uniform cubic B-spline"] < shares["uniform cubic B-spline"]
+    assert moved_shares(e)["uniform cubic B-spline"] < shares["uniform cubic B-spline"]
 
 
 def test_trilemma_combs_share_one_scale():
     e = explore_trilemma(mode="agg")
     lengths = []
     t = np.linspace(0, 1, 121)
-    for i, curve in enumerate(e.curves):
+    for i, curve in enumerate(trilemma_curves(e.points)):
         teeth = np.array(e.drawings[f"comb {i}"].items[0].get_segments())
         length = np.hypot(*(teeth[:, 1] - teeth[:, 0]).T)
         kappa = np.abs(sl.curvature(curve, t))
@@ -439,7 +460,7 @@ def test_the_strain_k_of_the_c2_families_is_clear():
         _ = sl.KochanekBartels(points, bias=0.1).k
     with pytest.raises(AttributeError, match="differs from point to point"):
         _ = sl.KochanekBartels(points, tension=np.linspace(0, 0.5, 6)).k
-    with pytest.raises(AttributeError, match="CubicSpline has no strain k"):
+    with pytest.raises(AttributeError, match=r"has no attribute .k."):
         _ = sl.CubicSpline(points).k
     assert not hasattr(sl.CubicSpline(points), "k")
 
