@@ -347,3 +347,17 @@ def test_lesson_modules_use_no_private_name_of_the_base(module):
     source = inspect.getsource(importlib.import_module(f"splinelab.widgets.{module}"))
     used = set(re.findall(r"self\.(_\w+)", source))
     assert not used & base, sorted(used & base)
+
+
+def test_a_constraint_ticked_in_the_page_moves_the_pages_points():
+    """Ticking "equal steps on a parabola" in the page: the kernel puts the points on the
+    parabola and the page adopts them (a new epoch), with the constraint in the scene."""
+    p = random_points(7)
+    figure = lc.explore_second_derivative(p, k=0.5)
+    epoch = figure.widget.epoch
+    page_sends(figure, p, parabola=True)
+    assert figure.widget.epoch == epoch + 1
+    assert close(figure.widget.points, lc.parabola_steps(p))
+    assert "constraint" in figure.widget.scene
+    readouts = dict(figure.widget.kernel_readouts)
+    assert readouts["C² at"] == "P₂, P₃, P₄"  # every inner join but the two at the ends

@@ -831,10 +831,10 @@ class SecondDerivativeExplorer(LiveFigure):
             )
         largest = int(np.argmax(size))
         where = ", ".join(_point_name(j + 1) for j in np.flatnonzero(smooth))
-        readouts["largest |jump|; C² at"] = (
-            f"{_number(np.hypot(*jumps[largest]))} at {_point_name(largest + 1)}; "
-            f"C² at {where or 'no join'}"
+        readouts["largest |jump|"] = (
+            f"{_number(np.hypot(*jumps[largest]))} at {_point_name(largest + 1)}"
         )
+        readouts["C² at"] = where or "no join"
         readouts["one-sided differences of c′(t) agree to"] = agree
         return readouts
 

@@ -420,6 +420,9 @@ class LiveFigure:
         if not self._try_state(points, params):
             self._publish(readouts=False)  # the page goes back to the last valid state
             return
+        if rebuild and not np.array_equal(self._points, points):
+            self._publish(readouts=True)  # a new constraint moved the points: the page adopts
+            return
         self._compute_readouts()
         with view.hold_sync():
             if rebuild:

@@ -338,6 +338,18 @@ class Figure {
       if (this.resize()) this.draw();
     });
     this.observer.observe(this.root);
+    // the slideshow shows and hides cells by their classes, and the area a figure can
+    // be seen in changes with them: fit again then (once the page has laid it out)
+    this.cellWatch = new MutationObserver(() => requestAnimationFrame(() => {
+      this.watchArea();
+      if (this.resize()) this.draw();
+    }));
+    requestAnimationFrame(() => {
+      const cell = this.root.closest(".jp-Cell");
+      if (cell) this.cellWatch.observe(cell, { attributes: true, attributeFilter: ["class"] });
+      this.watchArea();
+      if (this.resize()) this.draw();
+    });
     this.onWindowResize = () => {
       if (this.resize()) this.draw();
     };
@@ -368,7 +380,6 @@ class Figure {
       });
       canvas.addEventListener("blur", () => {
         this.keyboard = false;
-        this.memory = null;
         this.draw();
       });
     }
@@ -382,6 +393,7 @@ class Figure {
   destroy() {
     for (const [name, fn] of this.handlers) this.model.off(name, fn);
     this.observer.disconnect();
+    this.cellWatch.disconnect();
     window.removeEventListener("resize", this.onWindowResize);
     if (this.playing) cancelAnimationFrame(this.playing.frame);
   }
@@ -486,8 +498,7 @@ class Figure {
 
   onPointerUp(e, panel) {
     if (!this.drag || e.pointerId !== this.drag.pointerId) return;
-    this.drag = null;
-    this.memory = null;
+    this.drag = null; // the drag's baseline stays: what changed stays lit until the next
     try {
       panel.canvas.releasePointerCapture(e.pointerId);
     } catch (_) {
@@ -567,6 +578,7 @@ class Figure {
 
   setParam(control, value) {
     this.params = { ...this.params, [control.name]: value };
+    this.memory = null;
     if (control.page) {
       this.draw();
       this.changed();
@@ -632,7 +644,7 @@ class Figure {
     const visible = this.visibleHeight();
     const drawn = this.panels.reduce((sum, p, i) => sum + (i % cols === 0 ? p.canvas.getBoundingClientRect().height : 0), 0);
     const others = this.root.getBoundingClientRect().height - drawn;
-    const room = Math.max(200 * rows, visible - others - 40);
+    const room = Math.max(200 * rows, visible - others - 56);
     const h = Math.floor(Math.max(160, Math.min(w * (scene.aspect || 0.6), room / rows)));
     const ratio = window.devicePixelRatio || 1;
     const projector = this.model.get("look") === "projector";
@@ -660,16 +672,33 @@ class Figure {
     return changed;
   }
 
-  visibleHeight() {
-    // the scrolling area the figure sits in (the notebook's, a slide's), else the window
+  watchArea() {
+    // the scrolling area the figure is seen in: its size decides the figure's height
+    const area = this.scroller();
+    if (area && area !== this.area) {
+      if (this.area) this.observer.unobserve(this.area);
+      this.area = area;
+      this.observer.observe(area);
+    }
+  }
+
+  scroller() {
     const output = this.root.closest(".jp-OutputArea, .output_area");
     for (let a = (output || this.root).parentElement; a !== null; a = a.parentElement) {
       const style = getComputedStyle(a);
-      // (from outside the output area, which is only as tall as the figure)
-      if (["auto", "scroll"].includes(style.overflowY) && a.clientHeight > 0)
-        return Math.min(a.clientHeight, window.innerHeight);
+      if (["auto", "scroll"].includes(style.overflowY) && a.clientHeight > 0) return a;
     }
-    return window.innerHeight;
+    return null;
+  }
+
+  visibleHeight() {
+    // the scrolling area the figure sits in (the notebook's, a slide's), else the window
+    // (from outside the output area, which is only as tall as the figure); on a slide,
+    // the slide's height
+    const deck = this.root.closest(".jp-Deck");
+    const area = this.scroller();
+    const height = area ? Math.min(area.clientHeight, window.innerHeight) : window.innerHeight;
+    return deck ? Math.min(height, deck.clientHeight) : height;
   }
 
   fitView(index, box, w, h, margins) {
@@ -921,8 +950,11 @@ class Figure {
       const [x, y] = this.pixel(index, this.P.data[2 * lit], this.P.data[2 * lit + 1]);
       ctx.beginPath();
       ctx.arc(x, y, size * 2.1, 0, 2 * Math.PI);
+      ctx.strokeStyle = "#fff";
+      ctx.lineWidth = 5.5;
+      ctx.stroke();
       ctx.strokeStyle = this.scene.highlight || "#F0E442";
-      ctx.lineWidth = 3;
+      ctx.lineWidth = 3.5;
       ctx.stroke();
       if (this.keyboard) {
         ctx.setLineDash([3, 3]);
