@@ -644,7 +644,10 @@ class Figure {
     const visible = this.visibleHeight();
     const drawn = this.panels.reduce((sum, p, i) => sum + (i % cols === 0 ? p.canvas.getBoundingClientRect().height : 0), 0);
     const others = this.root.getBoundingClientRect().height - drawn;
-    const room = Math.max(200 * rows, visible - others - 56);
+    // the least a panel gets: on a slide the figure must fit; in the notebook, a panel too
+    // flat to read is worse than a scroll
+    const least = this.root.closest(".jp-Deck") ? 160 : 240;
+    const room = Math.max(least * rows, visible - others - 56);
     const h = Math.floor(Math.max(160, Math.min(w * (scene.aspect || 0.6), room / rows)));
     const ratio = window.devicePixelRatio || 1;
     const projector = this.model.get("look") === "projector";
