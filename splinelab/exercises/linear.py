@@ -1,9 +1,16 @@
-"""Checks for the exercises of lesson 01, *Linear interpolation*."""
+"""Checks for the exercises of lesson 01, *Linear interpolation*.
+
+The expected values come from the core: :func:`splinelab.lerp` and
+:class:`splinelab.PiecewiseLinear` (its value and its derivative). The lecturer's
+``splinelab_course.references.linear`` holds the student-style solutions that
+``ex.solution`` shows; they do not grade.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..linear import PiecewiseLinear, lerp
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -12,26 +19,22 @@ LESSON = "01_linear"
 __all__ = ["check_lerp", "check_piecewise_linear", "check_polyline_velocity"]
 
 
-def _lerp(a, b, t):
-    return (1.0 - t) * np.asarray(a, float) + t * np.asarray(b, float)
-
-
 def check_lerp(student):
     """Check ``lerp(a, b, t) = (1 - t) a + t b`` for numbers and points, any real t."""
     rng = np.random.default_rng(10)
     a, b = np.array([0.0, 0.0]), np.array([2.0, 4.0])
     cases = [
-        Case((a, b, 0.0), _lerp(a, b, 0.0), "t = 0 gives a"),
-        Case((a, b, 1.0), _lerp(a, b, 1.0), "t = 1 gives b"),
-        Case((a, b, 0.25), _lerp(a, b, 0.25)),
-        Case((3.0, 7.0, 0.5), _lerp(3.0, 7.0, 0.5), "numbers"),
-        Case((a, b, 1.5), _lerp(a, b, 1.5), "t > 1 extrapolates"),
+        Case((a, b, 0.0), lerp(a, b, 0.0), "t = 0 gives a"),
+        Case((a, b, 1.0), lerp(a, b, 1.0), "t = 1 gives b"),
+        Case((a, b, 0.25), lerp(a, b, 0.25)),
+        Case((3.0, 7.0, 0.5), float(lerp(3.0, 7.0, 0.5)), "numbers"),
+        Case((a, b, 1.5), lerp(a, b, 1.5), "t > 1 extrapolates"),
     ]
     for _ in range(5):
         p, q, t = rng.normal(size=2), rng.normal(size=2), float(rng.uniform(-0.5, 1.5))
-        cases.append(Case((p, q, t), _lerp(p, q, t)))
+        cases.append(Case((p, q, t), lerp(p, q, t)))
     mistakes = [
-        Mistake(lambda a, b, t: _lerp(b, a, t), "a and b are swapped: at t = 0 lerp must give a."),
+        Mistake(lambda a, b, t: lerp(b, a, t), "a and b are swapped: at t = 0 lerp must give a."),
         Mistake(
             lambda a, b, t: np.asarray(a, float) + t * np.asarray(b, float),
             "a + t·b moves in the direction of b, not towards b: at t = 1 you must land on b.",
@@ -69,29 +72,21 @@ def check_lerp(student):
     )
 
 
-def _piecewise_linear(points, t):
-    points = np.asarray(points, float)
-    segments = len(points) - 1
-    i = min(int(np.floor(t * segments)), segments - 1)
-    u = t * segments - i
-    return (1 - u) * points[i] + u * points[i + 1]
-
-
 def check_piecewise_linear(student):
     """Check ``piecewise_linear(points, t)``: the polygon through ``points`` at nodes i/(n-1)."""
     rng = np.random.default_rng(11)
     square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
     cases = [
-        Case((square, 0.0), _piecewise_linear(square, 0.0), "t = 0, the first point"),
-        Case((square, 1 / 3), _piecewise_linear(square, 1 / 3), "t = 1/3, a node"),
-        Case((square, 0.5), _piecewise_linear(square, 0.5), "half-way along the middle side"),
-        Case((square, 1.0), _piecewise_linear(square, 1.0), "t = 1, the last point"),
-        Case((square, 0.9), _piecewise_linear(square, 0.9)),
+        Case((square, 0.0), PiecewiseLinear(square)(0.0), "t = 0, the first point"),
+        Case((square, 1 / 3), PiecewiseLinear(square)(1 / 3), "t = 1/3, a node"),
+        Case((square, 0.5), PiecewiseLinear(square)(0.5), "half-way along the middle side"),
+        Case((square, 1.0), PiecewiseLinear(square)(1.0), "t = 1, the last point"),
+        Case((square, 0.9), PiecewiseLinear(square)(0.9)),
     ]
     for _ in range(6):
         points = rng.normal(size=(int(rng.integers(2, 7)), 2))
         t = float(rng.random())
-        cases.append(Case((points, t), _piecewise_linear(points, t)))
+        cases.append(Case((points, t), PiecewiseLinear(points)(t)))
 
     def nodes_over_n(points, t):  # t_i = i / n instead of i / (n - 1)
         points = np.asarray(points, float)
@@ -152,34 +147,37 @@ def check_piecewise_linear(student):
     )
 
 
-def _velocity(points, t):
-    points = np.asarray(points, float)
-    segments = len(points) - 1
-    i = min(int(np.floor(t * segments)), segments - 1)
-    return segments * (points[i + 1] - points[i])
-
-
 def check_polyline_velocity(student):
     """Check ``polyline_velocity(points, t)``: ``dc/dt = (n - 1)(P_{i+1} - P_i)`` in segment i."""
     rng = np.random.default_rng(12)
     points = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
     cases = [
-        Case((points, 0.25), _velocity(points, 0.25), "inside the first segment"),
-        Case((points, 0.75), _velocity(points, 0.75), "inside the second segment"),
-        Case((points, 1.0), _velocity(points, 1.0), "t = 1 belongs to the last segment"),
+        Case((points, 0.25), PiecewiseLinear(points).derivative(0.25), "inside the first segment"),
+        Case((points, 0.75), PiecewiseLinear(points).derivative(0.75), "inside the second segment"),
         Case(
-            (points, 0.5), _velocity(points, 0.5), "t = 1/2, the inner node: the segment after it"
+            (points, 1.0),
+            PiecewiseLinear(points).derivative(1.0),
+            "t = 1 belongs to the last segment",
+        ),
+        Case(
+            (points, 0.5),
+            PiecewiseLinear(points).derivative(0.5),
+            "t = 1/2, the inner node: the segment after it",
         ),
     ]
     five = np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 1.0], [3.0, 4.0], [5.0, 4.0]])
     cases += [
-        Case((five, t), _velocity(five, t), f"t = {t}, an inner node: the segment after it")
+        Case(
+            (five, t),
+            PiecewiseLinear(five).derivative(t),
+            f"t = {t}, an inner node: the segment after it",
+        )
         for t in (0.25, 0.75)
     ]
     for _ in range(6):
         p = rng.normal(size=(int(rng.integers(2, 7)), 2))
         t = float(rng.random())
-        cases.append(Case((p, t), _velocity(p, t)))
+        cases.append(Case((p, t), PiecewiseLinear(p).derivative(t)))
 
     def before_node(p, t):  # the segment that ends at a node, not the one that starts there
         segments = len(p) - 1
@@ -195,16 +193,16 @@ def check_polyline_velocity(student):
             "i = floor((n - 1)·t), so at t_i = i / (n - 1) the segment is i (the last at t = 1).",
         ),
         Mistake(
-            lambda p, t: _velocity(p, t) / (len(p) - 1),
+            lambda p, t: PiecewiseLinear(p).derivative(t) / (len(p) - 1),
             "P_{i+1} - P_i is the velocity per unit of the local parameter u; with "
             "u = (n - 1)·t the chain rule multiplies it by n - 1.",
         ),
         Mistake(
-            lambda p, t: -_velocity(p, t),
+            lambda p, t: -PiecewiseLinear(p).derivative(t),
             "the velocity points from P_i towards P_{i+1}: P_{i+1} - P_i, not P_i - P_{i+1}.",
         ),
         Mistake(
-            lambda p, t: _velocity(p, t) * len(p) / (len(p) - 1),
+            lambda p, t: PiecewiseLinear(p).derivative(t) * len(p) / (len(p) - 1),
             "the factor is the number of segments, n - 1, not the number of points.",
         ),
     ]
