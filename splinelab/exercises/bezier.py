@@ -1,4 +1,11 @@
-"""Checks for the exercises of lesson 03, *Bézier curves*."""
+"""Checks for the exercises of lesson 03, *Bézier curves*.
+
+The expected values come from the core: :func:`splinelab.de_casteljau` (one step, the
+point, the levels), :func:`splinelab.bernstein`, and :class:`splinelab.BezierCurve`
+(``derivative``, ``split``, ``hodograph``). The lecturer's
+``splinelab_course.references.bezier`` holds the student-style solutions that
+``ex.solution`` shows; they do not grade. ``_control_polygons`` only builds test inputs.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +13,7 @@ from math import comb
 
 import numpy as np
 
+from ..bezier import BezierCurve, bernstein, de_casteljau
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -21,18 +29,6 @@ __all__ = [
 ]
 
 
-def _step(points, t):
-    points = np.asarray(points, float)
-    return (1 - t) * points[:-1] + t * points[1:]
-
-
-def _point(points, t):
-    level = np.asarray(points, float)
-    while len(level) > 1:
-        level = _step(level, t)
-    return level[0]
-
-
 def _control_polygons(seed: int, count: int = 5):
     rng = np.random.default_rng(seed)
     return [rng.normal(size=(int(rng.integers(2, 7)), 2)) for _ in range(count)], rng
@@ -45,13 +41,14 @@ def check_de_casteljau_step(student):
     """
     quad = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]])
     cases = [
-        Case((quad, 0.5), _step(quad, 0.5), "three points, t = 1/2"),
-        Case((quad, 0.25), _step(quad, 0.25)),
-        Case((quad[:2], 0.3), _step(quad[:2], 0.3), "two points give one"),
+        Case((quad, 0.5), de_casteljau(quad, 0.5)[1], "three points, t = 1/2"),
+        Case((quad, 0.25), de_casteljau(quad, 0.25)[1]),
+        Case((quad[:2], 0.3), de_casteljau(quad[:2], 0.3)[1], "two points give one"),
     ]
     polygons, rng = _control_polygons(30)
     cases += [
-        Case((p, float(t)), _step(p, t)) for p, t in zip(polygons, rng.random(5), strict=True)
+        Case((p, float(t)), de_casteljau(p, t)[1])
+        for p, t in zip(polygons, rng.random(5), strict=True)
     ]
     mistakes = [
         Mistake(
@@ -60,16 +57,16 @@ def check_de_casteljau_step(student):
             "keeps the first point.",
         ),
         Mistake(
-            lambda p, t: np.vstack([_step(p, t), np.asarray(p)[-1:]]),
+            lambda p, t: np.vstack([de_casteljau(p, t)[1], np.asarray(p)[-1:]]),
             "a level has one point fewer than the one before: n points give n - 1.",
         ),
         Mistake(
-            lambda p, t: _point(p, t),
+            lambda p, t: de_casteljau(p, t)[-1][0],
             "that is the end of the whole cascade; one step only lerps each pair of "
             "neighbours once.",
         ),
         Mistake(
-            lambda p, t: _step(p, t).T,
+            lambda p, t: de_casteljau(p, t)[1].T,
             "return one row per point: shape (n - 1, 2).",
         ),
         Mistake(
@@ -93,14 +90,15 @@ def check_de_casteljau_point(student):
     """Check ``de_casteljau_point(points, t)``: repeat the step until one point is left."""
     cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
     cases = [
-        Case((cubic, 0.0), _point(cubic, 0.0), "t = 0 gives P_0"),
-        Case((cubic, 1.0), _point(cubic, 1.0), "t = 1 gives P_N"),
-        Case((cubic, 0.5), _point(cubic, 0.5)),
-        Case((cubic, 0.2), _point(cubic, 0.2), "not symmetric"),
+        Case((cubic, 0.0), de_casteljau(cubic, 0.0)[-1][0], "t = 0 gives P_0"),
+        Case((cubic, 1.0), de_casteljau(cubic, 1.0)[-1][0], "t = 1 gives P_N"),
+        Case((cubic, 0.5), de_casteljau(cubic, 0.5)[-1][0]),
+        Case((cubic, 0.2), de_casteljau(cubic, 0.2)[-1][0], "not symmetric"),
     ]
     polygons, rng = _control_polygons(31)
     cases += [
-        Case((p, float(t)), _point(p, t)) for p, t in zip(polygons, rng.random(5), strict=True)
+        Case((p, float(t)), de_casteljau(p, t)[-1][0])
+        for p, t in zip(polygons, rng.random(5), strict=True)
     ]
 
     def degree_is_count(p, t):  # Bernstein form with n = len(points) instead of len - 1
@@ -117,15 +115,15 @@ def check_de_casteljau_point(student):
             "B(t) = Σ_{i=0}^{N} C(N, i)(1 - t)^(N-i) t^i P_i with N = len(points) - 1.",
         ),
         Mistake(
-            lambda p, t: _point(p, t)[None, :],
+            lambda p, t: de_casteljau(p, t)[-1][0][None, :],
             "return the point itself, shape (2,), not a level holding one point: level[0].",
         ),
         Mistake(
-            lambda p, t: _step(p, t),
+            lambda p, t: de_casteljau(p, t)[1],
             "keep going: repeat the step on each new level until a single point is left.",
         ),
         Mistake(
-            lambda p, t: _point(p, 1 - t),
+            lambda p, t: de_casteljau(p, 1 - t)[-1][0],
             "your curve runs backwards: at t = 0 it must start at P_0. Check the weights of "
             "the lerp.",
         ),
@@ -135,7 +133,11 @@ def check_de_casteljau_point(student):
             "curve through the intermediate levels.",
         ),
         Mistake(
-            lambda p, t: _step(_step(p, t), t)[0] if len(p) > 2 else _step(p, t)[0],
+            lambda p, t: (
+                de_casteljau(de_casteljau(p, t)[1], t)[1][0]
+                if len(p) > 2
+                else de_casteljau(p, t)[1][0]
+            ),
             "two steps only work for three points: loop until one point is left.",
         ),
         Mistake(
@@ -156,20 +158,16 @@ def check_de_casteljau_point(student):
     )
 
 
-def _bernstein(n, i, t):
-    return comb(n, i) * (1 - t) ** (n - i) * t**i
-
-
 def check_bernstein_value(student):
     """Check ``bernstein_value(n, i, t) = C(n, i) (1 - t)^(n-i) t^i``."""
     rng = np.random.default_rng(32)
     fixed = [(3, 1, 0.5, "B_1^3 at t = 1/2"), (5, 2, 0.7, "degree 5"), (2, 2, 0.3, "")]
     fixed += [(3, 0, 0.0, "B_0^3 at t = 0"), (1, 0, 0.25, "degree 1 is lerp's weight")]
-    cases = [Case((n, i, t), _bernstein(n, i, t), note) for n, i, t, note in fixed]
+    cases = [Case((n, i, t), bernstein(n, i, t), note) for n, i, t, note in fixed]
     for _ in range(5):
         n = int(rng.integers(1, 9))
         i, t = int(rng.integers(0, n + 1)), float(rng.random())
-        cases.append(Case((n, i, t), _bernstein(n, i, t)))
+        cases.append(Case((n, i, t), bernstein(n, i, t)))
     mistakes = [
         Mistake(
             lambda n, i, t: (comb(n, i - 1) if i >= 1 else 0) * (1 - t) ** (n - i) * t**i,
@@ -205,29 +203,23 @@ def check_bernstein_value(student):
     )
 
 
-def _end_tangents(points):
-    points = np.asarray(points, float)
-    n = len(points) - 1
-    return np.array([n * (points[1] - points[0]), n * (points[-1] - points[-2])])
-
-
 def check_bezier_end_tangents(student):
     """Check ``bezier_end_tangents(points)``: ``[N (P_1 - P_0), N (P_N - P_{N-1})]``, (2, 2)."""
     cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
-    cases = [Case((cubic,), _end_tangents(cubic), "a cubic: N = 3")]
+    cases = [Case((cubic,), BezierCurve(cubic).derivative(np.array([0.0, 1.0])), "a cubic: N = 3")]
     polygons, _ = _control_polygons(33, 6)
-    cases += [Case((p,), _end_tangents(p)) for p in polygons]
+    cases += [Case((p,), BezierCurve(p).derivative(np.array([0.0, 1.0]))) for p in polygons]
     mistakes = [
         Mistake(
-            lambda p: _end_tangents(p) / (len(p) - 1),
+            lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) / (len(p) - 1),
             "the derivative carries the degree N as a factor: N (P_1 - P_0).",
         ),
         Mistake(
-            lambda p: _end_tangents(p) * len(p) / (len(p) - 1),
+            lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) * len(p) / (len(p) - 1),
             "N is the degree, one less than the number of control points.",
         ),
         Mistake(
-            lambda p: _end_tangents(p) * np.array([[1.0], [-1.0]]),
+            lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) * np.array([[1.0], [-1.0]]),
             "at the end the curve arrives from P_{N-1}: N (P_N - P_{N-1}), not P_{N-1} - P_N.",
         ),
         Mistake(
@@ -250,18 +242,6 @@ def check_bezier_end_tangents(student):
 # -- exercises 5 and 6: subdivision, and the second derivative's control points -------------
 
 
-def _levels(points, t):
-    levels = [np.asarray(points, float)]
-    while len(levels[-1]) > 1:
-        levels.append(_step(levels[-1], t))
-    return levels
-
-
-def _split(points, t):
-    levels = _levels(points, t)
-    return np.array([[level[0] for level in levels], [level[-1] for level in levels[::-1]]])
-
-
 def check_split_bezier(student):
     """Check ``split_bezier(points, t)``: the control polygons of the parts [0, t] and [t, 1].
 
@@ -270,31 +250,52 @@ def check_split_bezier(student):
     """
     cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
     cases = [
-        Case((cubic, 0.5), _split(cubic, 0.5), "a cubic at its middle"),
-        Case((cubic, 0.25), _split(cubic, 0.25), "not symmetric"),
-        Case((cubic[:2], 0.3), _split(cubic[:2], 0.3), "a segment splits into two segments"),
+        Case(
+            (cubic, 0.5),
+            np.array([part.control_points for part in BezierCurve(cubic).split(0.5)]),
+            "a cubic at its middle",
+        ),
+        Case(
+            (cubic, 0.25),
+            np.array([part.control_points for part in BezierCurve(cubic).split(0.25)]),
+            "not symmetric",
+        ),
+        Case(
+            (cubic[:2], 0.3),
+            np.array([part.control_points for part in BezierCurve(cubic[:2]).split(0.3)]),
+            "a segment splits into two segments",
+        ),
     ]
     polygons, rng = _control_polygons(34)
     cases += [
-        Case((p, float(t)), _split(p, t)) for p, t in zip(polygons, rng.random(5), strict=True)
+        Case((p, float(t)), np.array([part.control_points for part in BezierCurve(p).split(t)]))
+        for p, t in zip(polygons, rng.random(5), strict=True)
     ]
     mistakes = [
         Mistake(
-            lambda p, t: np.array([_split(p, t)[0], _split(p, t)[1][::-1]]),
+            lambda p, t: np.array(
+                [
+                    np.array([part.control_points for part in BezierCurve(p).split(t)])[0],
+                    np.array([part.control_points for part in BezierCurve(p).split(t)])[1][::-1],
+                ]
+            ),
             "your right polygon runs backwards: the part [t, 1] starts at c(t) and ends at P_N.",
         ),
         Mistake(
-            lambda p, t: _split(p, t)[::-1],
+            lambda p, t: np.array([part.control_points for part in BezierCurve(p).split(t)])[::-1],
             "the two parts are swapped: the left one, [0, t], starts at P_0.",
         ),
         Mistake(
             lambda p, t: np.array(
-                [[level[0] for level in _levels(p, t)], [level[0] for level in _levels(p, t)][::-1]]
+                [
+                    [level[0] for level in de_casteljau(p, t)],
+                    [level[0] for level in de_casteljau(p, t)][::-1],
+                ]
             ),
             "the right part is made of the last points of the levels, not the first ones.",
         ),
         Mistake(
-            lambda p, t: _split(p, 0.5),
+            lambda p, t: np.array([part.control_points for part in BezierCurve(p).split(0.5)]),
             "split at the given t: the cascade must run with that t, not with ½.",
         ),
     ]
@@ -309,12 +310,6 @@ def check_split_bezier(student):
     )
 
 
-def _second_points(points):
-    points = np.asarray(points, float)
-    n = len(points) - 1
-    return n * (n - 1) * np.diff(points, n=2, axis=0)
-
-
 def check_second_derivative_points(student):
     """Check ``second_derivative_points(points)``: the control points of ``c″(t)``.
 
@@ -324,12 +319,28 @@ def check_second_derivative_points(student):
     cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
     line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0]])
     cases = [
-        Case((cubic,), _second_points(cubic), "a cubic: c″ is a line"),
-        Case((line,), _second_points(line), "evenly spaced on a line: no acceleration"),
-        Case((cubic[:3],), _second_points(cubic[:3]), "a quadratic: c″ is constant"),
+        Case(
+            (cubic,),
+            BezierCurve(cubic).hodograph().hodograph().control_points,
+            "a cubic: c″ is a line",
+        ),
+        Case(
+            (line,),
+            BezierCurve(line).hodograph().hodograph().control_points,
+            "evenly spaced on a line: no acceleration",
+        ),
+        Case(
+            (cubic[:3],),
+            BezierCurve(cubic[:3]).hodograph().hodograph().control_points,
+            "a quadratic: c″ is constant",
+        ),
     ]
     polygons, _ = _control_polygons(35, 6)
-    cases += [Case((p,), _second_points(p)) for p in polygons if len(p) >= 3]
+    cases += [
+        Case((p,), BezierCurve(p).hodograph().hodograph().control_points)
+        for p in polygons
+        if len(p) >= 3
+    ]
     mistakes = [
         Mistake(
             lambda p: np.diff(np.asarray(p, float), n=2, axis=0),
