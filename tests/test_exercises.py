@@ -777,7 +777,7 @@ def test_a_sealed_function_raises_whatever_it_is_given():
         inner.__code__ = original
     assert inner(1) == 4
     names = {f.__qualname__ for f in _checking._library_functions()}
-    assert {"BezierCurve.split", "check_lerp", "_lerp"} <= names
+    assert {"BezierCurve.split", "check_lerp", "_control_polygons"} <= names
     assert "run_check" not in names, "the check's own machinery stays callable"
 
 

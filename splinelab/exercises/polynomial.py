@@ -1,9 +1,22 @@
-"""Checks for the exercises of lesson 02, *Polynomial interpolation*."""
+"""Checks for the exercises of lesson 02, *Polynomial interpolation*.
+
+The expected values come from the core: :func:`splinelab.vandermonde` (the matrix and its
+derivative row), :func:`splinelab.interpolate_polynomial`,
+:func:`splinelab.polynomial_from_constraints` and :func:`splinelab.fit_polynomial` (their
+``coefficients``). The lecturer's ``splinelab_course.references.polynomial`` holds the
+student-style solutions that ``ex.solution`` shows; they do not grade.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..polynomial import (
+    fit_polynomial,
+    interpolate_polynomial,
+    polynomial_from_constraints,
+    vandermonde,
+)
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -18,11 +31,6 @@ __all__ = [
 ]
 
 
-def _vandermonde(nodes):
-    nodes = np.asarray(nodes, float)
-    return nodes[:, None] ** np.arange(len(nodes))
-
-
 def check_vandermonde_matrix(student):
     """Check ``vandermonde_matrix(nodes)``: row i is ``[1, t_i, t_i², …, t_i^(n-1)]``."""
     rng = np.random.default_rng(20)
@@ -32,7 +40,7 @@ def check_vandermonde_matrix(student):
         Case((np.array([0.25]),), None, "a single node"),
     ]
     cases += [Case((np.sort(rng.random(int(rng.integers(2, 7)))),), None) for _ in range(4)]
-    cases = [Case(c.args, _vandermonde(*c.args), c.note) for c in cases]
+    cases = [Case(c.args, vandermonde(*c.args), c.note) for c in cases]
     mistakes = [
         Mistake(
             lambda t: np.vander(t),
@@ -48,7 +56,7 @@ def check_vandermonde_matrix(student):
             lambda t: np.asarray(t, float)[:, None] * np.arange(len(t)),
             "entry (i, j) is t_i to the power j, not t_i times j.",
         ),
-        Mistake(lambda t: _vandermonde(t).T, "that is the transpose: one row per node."),
+        Mistake(lambda t: vandermonde(t).T, "that is the transpose: one row per node."),
         Mistake(
             lambda t: np.asarray(t, float)[:, None] ** np.arange(1, len(t) + 1),
             "the first column is t⁰ = 1: the powers run 0, 1, …, n - 1.",
@@ -69,11 +77,6 @@ def check_vandermonde_matrix(student):
     )
 
 
-def _cubic(points):
-    nodes = np.arange(4) / 3
-    return np.linalg.solve(_vandermonde(nodes), np.asarray(points, float))
-
-
 def check_cubic_coefficients(student):
     """Check ``cubic_coefficients(points)``: ``[a_0; a_1; a_2; a_3]`` of the cubic through 4 points.
 
@@ -83,27 +86,35 @@ def check_cubic_coefficients(student):
     rng = np.random.default_rng(21)
     line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0]])
     arch = np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0]])
-    cases = [Case((line,), _cubic(line), "points on a line"), Case((arch,), _cubic(arch))]
-    cases += [Case((p,), _cubic(p)) for p in rng.normal(size=(4, 4, 2))]
+    cases = [
+        Case((line,), interpolate_polynomial(line).coefficients, "points on a line"),
+        Case((arch,), interpolate_polynomial(arch).coefficients),
+    ]
+    cases += [
+        Case((p,), interpolate_polynomial(p).coefficients) for p in rng.normal(size=(4, 4, 2))
+    ]
     mistakes = [
         Mistake(
-            lambda p: np.linalg.solve(_vandermonde(np.arange(4) / 4), np.asarray(p, float)),
+            lambda p: np.linalg.solve(vandermonde(np.arange(4) / 4), np.asarray(p, float)),
             "the nodes of 4 points are 0, 1/3, 2/3, 1 (t_i = i / (n - 1)), not i / 4.",
         ),
-        Mistake(lambda p: _cubic(p).T, "return one row per power of t: shape (4, 2), not (2, 4)."),
         Mistake(
-            lambda p: _cubic(p)[::-1],
+            lambda p: interpolate_polynomial(p).coefficients.T,
+            "return one row per power of t: shape (4, 2), not (2, 4).",
+        ),
+        Mistake(
+            lambda p: interpolate_polynomial(p).coefficients[::-1],
             "your rows run from a_3 down to a_0 (np.polyfit's order); the lesson's order is "
             "a_0, a_1, a_2, a_3.",
         ),
         Mistake(
-            lambda p: _vandermonde(np.arange(4) / 3) @ np.asarray(p, float),
+            lambda p: vandermonde(np.arange(4) / 3) @ np.asarray(p, float),
             "you multiplied A by the points; the coefficients are what A must be multiplied "
             "by to give the points.",
             "X solves A X = P: np.linalg.solve(A, points).",
         ),
         Mistake(
-            lambda p: np.linalg.solve(_vandermonde(np.arange(4.0)), np.asarray(p, float)),
+            lambda p: np.linalg.solve(vandermonde(np.arange(4.0)), np.asarray(p, float)),
             "the nodes are t_i = i / 3 in [0, 1], not the indices 0, 1, 2, 3.",
         ),
     ]
@@ -127,13 +138,6 @@ def check_cubic_coefficients(student):
     )
 
 
-def _derivative_row(t, degree=3):
-    powers = np.arange(degree + 1)
-    row = np.zeros(degree + 1)
-    row[1:] = powers[1:] * float(t) ** (powers[1:] - 1)
-    return row
-
-
 def check_derivative_row(student):
     """Check ``derivative_row(t, degree)``: ``d/dt [1, t, …, t^degree]``.
 
@@ -141,17 +145,17 @@ def check_derivative_row(student):
     """
     rng = np.random.default_rng(22)
     cases = [
-        Case((0.5, 3), _derivative_row(0.5, 3), "the lecture's row at t = 1/2"),
-        Case((0.0, 3), _derivative_row(0.0, 3), "t = 0"),
-        Case((1.0, 3), _derivative_row(1.0, 3), "t = 1"),
-        Case((0.3, 1), _derivative_row(0.3, 1), "a line"),
+        Case((0.5, 3), vandermonde([0.5], 3, derivative=1)[0], "the lecture's row at t = 1/2"),
+        Case((0.0, 3), vandermonde([0.0], 3, derivative=1)[0], "t = 0"),
+        Case((1.0, 3), vandermonde([1.0], 3, derivative=1)[0], "t = 1"),
+        Case((0.3, 1), vandermonde([0.3], 1, derivative=1)[0], "a line"),
     ]
     for _ in range(4):
         t, degree = float(rng.random()), int(rng.integers(2, 7))
-        cases.append(Case((t, degree), _derivative_row(t, degree)))
+        cases.append(Case((t, degree), vandermonde([t], degree, derivative=1)[0]))
     mistakes = [
         Mistake(
-            lambda t, n: _derivative_row(t, n)[1:],
+            lambda t, n: vandermonde([t], n, derivative=1)[0][1:],
             "keep the leading 0: the derivative of the constant column belongs in the row, "
             "so that it lines up with a_0 … a_n (a full 4-column row is [0, 1, 2t, 3t²]).",
         ),
@@ -164,7 +168,7 @@ def check_derivative_row(student):
             "d/dt t^j = j·t^(j-1): the power drops by one.",
         ),
         Mistake(
-            lambda t, n: _derivative_row(t, n - 1),
+            lambda t, n: vandermonde([t], n - 1, derivative=1)[0],
             "a polynomial of degree n has n + 1 coefficients a_0 … a_n, so the row has "
             "degree + 1 entries.",
         ),
@@ -189,14 +193,6 @@ def check_derivative_row(student):
 # -- exercises 4 and 5: the 3 + 1 system, and the least-squares cubic -----------------------
 
 
-def _three_plus_one(points, velocity, s, point_nodes=(0.0, 0.5, 1.0), slope_row=None):
-    point_rows = np.asarray(point_nodes, float)[:, None] ** np.arange(4)
-    slope_row = _derivative_row(s, 3) if slope_row is None else slope_row
-    rows = np.vstack([point_rows, slope_row])
-    values = np.vstack([np.asarray(points, float), np.asarray(velocity, float)])
-    return np.linalg.solve(rows, values)
-
-
 def check_three_plus_one(student):
     """Check ``three_plus_one(points, velocity, s)``: the cubic with c(0), c(½), c(1) and c′(s).
 
@@ -213,10 +209,23 @@ def check_three_plus_one(student):
     ]
     for s in (0.1, 0.6, 0.95):  # away from the two values of s where the system is singular
         cases.append(Case((rng.normal(size=(3, 2)), rng.normal(size=2), s), None))
-    cases = [Case(c.args, _three_plus_one(*c.args), c.note) for c in cases]
+    cases = [
+        Case(
+            (p, v, s),
+            polynomial_from_constraints(
+                [(0.0, 0, p[0]), (0.5, 0, p[1]), (1.0, 0, p[2]), (s, 1, v)]
+            ).coefficients,
+            note,
+        )
+        for (p, v, s), note in ((c.args, c.note) for c in cases)
+    ]
+
+    def system(p, v, point_rows, slope_row):  # a wrong 4 × 4 system, solved
+        rows = np.vstack([point_rows, slope_row])
+        return np.linalg.solve(rows, np.vstack([np.asarray(p, float), np.asarray(v, float)]))
 
     def shifted(p, v, s):
-        return _three_plus_one(p, v, s, slope_row=[1, 2 * s, 3 * s**2, 0])
+        return system(p, v, vandermonde([0.0, 0.5, 1.0], 3), [1, 2 * s, 3 * s**2, 0])
 
     mistakes = [
         Mistake(
@@ -225,25 +234,29 @@ def check_three_plus_one(student):
             "its entry in the row is 0 (see the errata of the lecture).",
         ),
         Mistake(
-            lambda p, v, s: _three_plus_one(p, v, s, slope_row=_vandermonde([s, 0, 0, 0])[0]),
+            lambda p, v, s: system(p, v, vandermonde([0.0, 0.5, 1.0], 3), vandermonde([s], 3)),
             "the fourth row is a point row at s; a velocity needs the derivative of "
             "[1, t, t², t³] there.",
         ),
         Mistake(
-            lambda p, v, s: _three_plus_one(p, v, 0.5),
+            lambda p, v, s: system(
+                p, v, vandermonde([0.0, 0.5, 1.0], 3), vandermonde([0.5], 3, derivative=1)
+            ),
             "the derivative row must be taken at s, where the velocity is given, not at ½.",
         ),
         Mistake(
-            lambda p, v, s: _three_plus_one(p, v, s, point_nodes=(0, 1 / 3, 2 / 3)),
+            lambda p, v, s: system(
+                p, v, vandermonde([0, 1 / 3, 2 / 3], 3), vandermonde([s], 3, derivative=1)
+            ),
             "the three points sit at t = 0, ½, 1 here, not at i/3.",
         ),
         Mistake(
             lambda p, v, s: np.linalg.solve(
                 np.vstack(
                     [
-                        _vandermonde(np.array([0, 0.5, 0, 1]))[[0, 1]],
-                        _derivative_row(s, 3),
-                        _vandermonde(np.array([1.0, 0, 0, 0]))[0],
+                        vandermonde(np.array([0, 0.5, 0, 1]))[[0, 1]],
+                        vandermonde([s], 3, derivative=1)[0],
+                        vandermonde(np.array([1.0, 0, 0, 0]))[0],
                     ]
                 ),
                 np.vstack([np.asarray(p, float), np.asarray(v, float)]),
@@ -252,7 +265,9 @@ def check_three_plus_one(student):
             "the conditions and their values in the same order.",
         ),
         Mistake(
-            lambda p, v, s: _three_plus_one(p, v, s).T,
+            lambda p, v, s: (
+                system(p, v, vandermonde([0.0, 0.5, 1.0], 3), vandermonde([s], 3, derivative=1)).T
+            ),
             "return one row per power of t: shape (4, 2).",
         ),
     ]
@@ -267,12 +282,6 @@ def check_three_plus_one(student):
     )
 
 
-def _least_squares(points, nodes=None):
-    points = np.asarray(points, float)
-    nodes = np.linspace(0.0, 1.0, len(points)) if nodes is None else nodes
-    return np.linalg.lstsq(nodes[:, None] ** np.arange(4), points, rcond=None)[0]
-
-
 def check_least_squares_cubic(student):
     """Check ``least_squares_cubic(points)``: the cubic that minimises ``Σ |c(t_i) − P_i|²``.
 
@@ -281,30 +290,40 @@ def check_least_squares_cubic(student):
     rng = np.random.default_rng(24)
     five = np.array([[0, 0], [1, 2], [2, 1.5], [3, 2.5], [4, 0]], float)
     cases = [
-        Case((five,), _least_squares(five), "the lesson's five points"),
-        Case((five[:4],), _least_squares(five[:4]), "four points: the interpolating cubic"),
+        Case((five,), fit_polynomial(five, 3).coefficients, "the lesson's five points"),
+        Case(
+            (five[:4],),
+            fit_polynomial(five[:4], 3).coefficients,
+            "four points: the interpolating cubic",
+        ),
     ]
-    cases += [Case((p,), _least_squares(p)) for p in (rng.normal(size=(n, 2)) for n in (6, 9, 5))]
+    cases += [
+        Case((p,), fit_polynomial(p, 3).coefficients)
+        for p in (rng.normal(size=(n, 2)) for n in (6, 9, 5))
+    ]
     mistakes = [
         Mistake(
-            lambda p: np.linalg.solve(_vandermonde(np.arange(4) / 3), np.asarray(p, float)[:4]),
+            lambda p: np.linalg.solve(vandermonde(np.arange(4) / 3), np.asarray(p, float)[:4]),
             "that cubic interpolates the first four points and ignores the others; use all "
             "n rows of the (n × 4) system and minimise the residual.",
         ),
         Mistake(
-            lambda p: _least_squares(p)[::-1],
+            lambda p: fit_polynomial(p, 3).coefficients[::-1],
             "your rows run from t³ down to 1 (np.polyfit's order); the lesson's order is "
             "a_0, a_1, a_2, a_3.",
         ),
         Mistake(
-            lambda p: _least_squares(p, np.arange(len(p)) / len(p)),
+            lambda p: fit_polynomial(p, 3, np.arange(len(p)) / len(p)).coefficients,
             "the nodes of n points are t_i = i/(n − 1): the last point sits at t = 1.",
         ),
         Mistake(
-            lambda p: _least_squares(p, np.arange(len(p), dtype=float)),
+            lambda p: np.linalg.lstsq(vandermonde(np.arange(len(p)), 3), p, rcond=None)[0],
             "the nodes run over [0, 1], t_i = i/(n − 1), not 0, 1, 2, …",
         ),
-        Mistake(lambda p: _least_squares(p).T, "return one row per power of t: shape (4, 2)."),
+        Mistake(
+            lambda p: fit_polynomial(p, 3).coefficients.T,
+            "return one row per power of t: shape (4, 2).",
+        ),
     ]
     return run_check(
         "least_squares_cubic",
