@@ -209,8 +209,7 @@ LIBRARY = {
     "piecewise_linear": "def piecewise_linear(points, t):\n"
     "    return sl.PiecewiseLinear(points)(t)",
     "polyline_velocity": "def polyline_velocity(points, t):\n"
-    "    from splinelab.exercises.linear import _velocity\n"
-    "    return _velocity(points, t)",
+    "    return sl.PiecewiseLinear(points).derivative(t)",
 }
 
 REFERENCES = """\

@@ -128,11 +128,11 @@ def test_the_one_call_answers_of_issue_21_pass_the_lesson_but_get_no_points(name
 
 
 def test_the_checks_own_helpers_are_sealed_too(specs):
-    from splinelab.exercises.linear import _lerp
+    from splinelab.exercises.bezier import _control_polygons
 
-    passed, text = _grade(specs["lerp"], lambda a, b, t: _lerp(a, b, t))
+    passed, text = _grade(specs["lerp"], lambda a, b, t: _control_polygons(1)[0][0][0])
     assert not passed
-    assert "splinelab's _lerp" in text
+    assert "splinelab's _control_polygons" in text
 
 
 def test_a_segment_gives_the_points_and_velocity_only(specs):

@@ -15,9 +15,10 @@ import numpy as np
 import pytest
 from scipy import integrate, interpolate, optimize
 
+import splinelab as sl
 from splinelab import exercises as ex
 from splinelab.bezier import BezierCurve
-from splinelab.exercises import applications, bezier, cardinal, polynomial, questions
+from splinelab.exercises import applications, questions
 from splinelab.exercises.quiz import Choice, Number, quiz
 from splinelab.hermite import CubicHermite
 from splinelab_course.references import applications as _applications_extra
@@ -34,7 +35,8 @@ RNG = np.random.default_rng(1212)
 def test_three_plus_one_matches_scipy_hermite_interpolation(seed, s):
     rng = np.random.default_rng(seed)
     points, velocity = rng.normal(size=(3, 2)), rng.normal(size=2)
-    X = polynomial._three_plus_one(points, velocity, s)
+    constraints = [(0.0, 0, points[0]), (0.5, 0, points[1]), (1.0, 0, points[2]), (s, 1, velocity)]
+    X = sl.polynomial_from_constraints(constraints).coefficients  # what the check expects
     t = np.linspace(0, 1, 7)
     if s in (0.0, 0.5, 1.0):  # Krogh: a repeated node carries the value, then the derivative
         nodes = sorted([0, 0.5, 1, s])
@@ -62,13 +64,13 @@ def test_the_3_plus_1_system_is_singular_where_the_lesson_says():
 def test_least_squares_cubic_matches_numpy_polyfit(n):
     points = RNG.normal(size=(n, 2))
     oracle = np.polynomial.polynomial.polyfit(np.linspace(0, 1, n), points, 3)
-    assert np.allclose(polynomial._least_squares(points), oracle)
+    assert np.allclose(sl.fit_polynomial(points, 3).coefficients, oracle)
 
 
 @pytest.mark.parametrize("degree", [1, 2, 3, 5])
 def test_split_polygons_draw_the_two_parts(degree):
     points, t = RNG.normal(size=(degree + 1, 2)), 0.37
-    left, right = bezier._split(points, t)
+    left, right = (part.control_points for part in BezierCurve(points).split(t))
     whole = interpolate.BPoly(points[:, None, :], [0, 1])
     u = np.linspace(0, 1, 9)
     assert np.allclose(interpolate.BPoly(left[:, None, :], [0, 1])(u), whole(t * u))
@@ -79,7 +81,12 @@ def test_split_polygons_draw_the_two_parts(degree):
 def test_second_derivative_points_match_scipy_bernstein(degree):
     points = RNG.normal(size=(degree + 1, 2))
     oracle = interpolate.BPoly(points[:, None, :], [0, 1]).derivative(2).c[:, 0, :]
-    assert np.allclose(bezier._second_points(points), oracle)
+    assert np.allclose(BezierCurve(points).hodograph().hodograph().control_points, oracle)
+
+
+def _cardinal_matrix(k):
+    """What the check expects: the segment through the unit points, column l from P_l."""
+    return sl.CardinalSpline(np.eye(4), k).segment(0).coefficients
 
 
 @pytest.mark.parametrize("k", [0.0, 0.5, 0.8, -0.3])
@@ -87,10 +94,16 @@ def test_cardinal_matrix_matches_scipy_cubic_hermite(k):
     P = RNG.normal(size=(4, 2))
     oracle = interpolate.CubicHermiteSpline([0, 1], P[1:3], [k * (P[2] - P[0]), k * (P[3] - P[1])])
     u = np.linspace(0, 1, 7)
-    assert np.allclose((u[:, None] ** np.arange(4)) @ cardinal._cardinal_matrix(k) @ P, oracle(u))
+    assert np.allclose((u[:, None] ** np.arange(4)) @ _cardinal_matrix(k) @ P, oracle(u))
     if k == 0.5:  # the closed form of Catmull-Rom's matrix
         closed = 0.5 * np.array([[0, 2, 0, 0], [-1, 0, 1, 0], [2, -5, 4, -1], [-1, 3, -3, 1]])
-        assert np.allclose(cardinal._cardinal_matrix(k), closed)
+        assert np.allclose(_cardinal_matrix(k), closed)
+
+
+def _jump(P, k):
+    """What the check expects: c″ leaving P_2 minus c″ arriving there."""
+    spline = sl.CardinalSpline(P, k)
+    return spline.segment(1).derivative(0.0, 2) - spline.segment(0).derivative(1.0, 2)
 
 
 @pytest.mark.parametrize("k", [0.0, 0.5, 1.0])
@@ -101,9 +114,9 @@ def test_second_derivative_jump_matches_scipy(k):
     c = spline.derivative(2).c  # each piece's c″ in its own local x, coefficients high first
     arriving = c[0, 0] * 1 + c[1, 0]  # piece 0 at x = 1
     leaving = c[1, 1]  # piece 1 at x = 0
-    assert np.allclose(cardinal._jump(P, k), leaving - arriving)
+    assert np.allclose(_jump(P, k), leaving - arriving)
     if k == 0.5:  # the closed form derived in the lesson
-        assert np.allclose(cardinal._jump(P, k), P[0] - 2 * P[1] + 2 * P[3] - P[4])
+        assert np.allclose(_jump(P, k), P[0] - 2 * P[1] + 2 * P[3] - P[4])
 
 
 def test_partial_length_matches_scipy_quad():

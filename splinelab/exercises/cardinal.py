@@ -1,9 +1,20 @@
-"""Checks for the exercises of lesson 04, *Cardinal splines and Catmull-Rom*."""
+"""Checks for the exercises of lesson 04, *Cardinal splines and Catmull-Rom*.
+
+The expected values come from the core: :func:`splinelab.cardinal_tangents`,
+:func:`splinelab.hermite_basis`, and :class:`splinelab.CardinalSpline` (a segment's
+``to_bezier``, its monomial ``coefficients``, and its second derivative at the ends). The
+cardinal matrix is the coefficients of the segment through the unit points
+``e_0 … e_3``: column l is what the curve does with the l-th point. The lecturer's
+``splinelab_course.references.cardinal`` holds the student-style solutions that
+``ex.solution`` shows; they do not grade. ``_cases_points_k`` only builds test inputs.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..cardinal import CardinalSpline, cardinal_tangents
+from ..hermite import HERMITE_MATRIX, hermite_basis
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -16,11 +27,6 @@ __all__ = [
     "check_cardinal_matrix",
     "check_second_derivative_jump",
 ]
-
-
-def _tangents(points, k):
-    points = np.asarray(points, float)
-    return k * (points[2:] - points[:-2])
 
 
 def _cases_points_k(seed: int, count: int = 5):
@@ -38,11 +44,11 @@ def check_cardinal_tangents(student):
     """
     zigzag = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [3.0, 1.0], [4.0, 0.0]])
     cases = [
-        Case((zigzag, 0.5), _tangents(zigzag, 0.5), "Catmull-Rom, k = 1/2"),
-        Case((zigzag, 0.0), _tangents(zigzag, 0.0), "k = 0"),
-        Case((zigzag[:3], 1.0), _tangents(zigzag[:3], 1.0), "three points, one tangent"),
+        Case((zigzag, 0.5), cardinal_tangents(zigzag, 0.5), "Catmull-Rom, k = 1/2"),
+        Case((zigzag, 0.0), cardinal_tangents(zigzag, 0.0), "k = 0"),
+        Case((zigzag[:3], 1.0), cardinal_tangents(zigzag[:3], 1.0), "three points, one tangent"),
     ]
-    cases += [Case((p, k), _tangents(p, k)) for p, k in _cases_points_k(40)]
+    cases += [Case((p, k), cardinal_tangents(p, k)) for p, k in _cases_points_k(40)]
     mistakes = [
         Mistake(
             lambda p, k: k * (np.asarray(p)[2:] - np.asarray(p)[1:-1]),
@@ -84,29 +90,23 @@ def check_cardinal_tangents(student):
     )
 
 
-def _weights(t):
-    return np.array(
-        [2 * t**3 - 3 * t**2 + 1, -2 * t**3 + 3 * t**2, t**3 - 2 * t**2 + t, t**3 - t**2]
-    )
-
-
 def check_hermite_weights(student):
     """Check ``hermite_weights(t)``: the weights ``[H_0, H_1, H_2, H_3]`` of ``p0, p1, m0, m1``."""
     rng = np.random.default_rng(41)
     cases = [
-        Case((0.0,), _weights(0.0), "t = 0: only p0 counts"),
-        Case((1.0,), _weights(1.0), "t = 1: only p1 counts"),
-        Case((0.5,), _weights(0.5), "the middle"),
+        Case((0.0,), hermite_basis(0.0), "t = 0: only p0 counts"),
+        Case((1.0,), hermite_basis(1.0), "t = 1: only p1 counts"),
+        Case((0.5,), hermite_basis(0.5), "the middle"),
     ]
-    cases += [Case((float(t),), _weights(float(t))) for t in rng.random(5)]
+    cases += [Case((float(t),), hermite_basis(float(t))) for t in rng.random(5)]
     mistakes = [
         Mistake(
-            lambda t: _weights(t)[[0, 2, 1, 3]],
+            lambda t: hermite_basis(t)[[0, 2, 1, 3]],
             "the order here is p0, p1, m0, m1 (points first, then tangents); yours is "
             "p0, m0, p1, m1.",
         ),
         Mistake(
-            lambda t: _weights(t) * np.array([1, 1, 1, -1]),
+            lambda t: hermite_basis(t) * np.array([1, 1, 1, -1]),
             "H_3 = t³ - t² is negative inside (0, 1): the curve arrives along m1.",
         ),
         Mistake(
@@ -114,7 +114,7 @@ def check_hermite_weights(student):
             "those are lerp's weights; the cubic Hermite weights also make the tangents count.",
         ),
         Mistake(
-            lambda t: _weights(t)[[0, 1, 3, 2]],
+            lambda t: hermite_basis(t)[[0, 1, 3, 2]],
             "the tangent weights are swapped: H_2 belongs to m0 (slope 1 at t = 0), H_3 to "
             "m1 (slope 1 at t = 1).",
         ),
@@ -136,25 +136,6 @@ def check_hermite_weights(student):
     )
 
 
-def _segment(points, i, k):
-    p = np.asarray(points, float)
-    return np.array(
-        [
-            p[i],
-            p[i] + k / 3 * (p[i + 1] - p[i - 1]),
-            p[i + 1] - k / 3 * (p[i + 2] - p[i]),
-            p[i + 1],
-        ]
-    )
-
-
-def _q2_plus(points, i, k):
-    q = _segment(points, i, k)
-    p = np.asarray(points, float)
-    q[2] = p[i + 1] + k / 3 * (p[i + 2] - p[i])
-    return q
-
-
 def check_segment_bezier(student):
     """Check ``segment_bezier(points, i, k)``: the Bézier points ``q_0 … q_3`` of segment i.
 
@@ -165,26 +146,42 @@ def check_segment_bezier(student):
     """
     rng = np.random.default_rng(42)
     four = np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 1.0], [4.0, 0.0]])
-    cases = [Case((four, 1, 0.5), _segment(four, 1, 0.5), "four points, Catmull-Rom")]
+    cases = [
+        Case(
+            (four, 1, 0.5),
+            CardinalSpline(four, 0.5, closed=True).segment(1).to_bezier(),
+            "four points, Catmull-Rom",
+        )
+    ]
     for points, k in _cases_points_k(43, 6):
         i = int(rng.integers(1, len(points) - 2))
-        cases.append(Case((points, i, k), _segment(points, i, k)))
+        cases.append(
+            Case((points, i, k), CardinalSpline(points, k, closed=True).segment(i).to_bezier())
+        )
+
+    def q2_plus(p, i, k):  # q_2 in front of P_{i+1} instead of behind it
+        q = CardinalSpline(p, k, closed=True).segment(i).to_bezier()
+        q[2] = 2 * np.asarray(p, float)[i + 1] - q[2]
+        return q
+
     mistakes = [
         Mistake(
-            lambda p, i, k: _segment(p, i, 3 * k),
+            lambda p, i, k: CardinalSpline(p, 3 * k, closed=True).segment(i).to_bezier(),
             "the inner Bézier points sit a third of the tangent away: k/3, since a cubic's "
             "end tangent is 3 (q_1 - q_0).",
         ),
         Mistake(
-            _q2_plus,
+            q2_plus,
             "q_2 lies behind P_{i+1}: subtract (k/3)(P_{i+2} - P_i).",
         ),
         Mistake(
-            lambda p, i, k: _segment(p, i - 1, k),  # (i = 1 wraps to P_{-1} = the last point)
+            lambda p, i, k: (
+                CardinalSpline(p, k, closed=True).segment(i - 1).to_bezier()
+            ),  # i = 1: P_{-1}
             "segment i runs from P_i to P_{i+1}; check your indices.",
         ),
         Mistake(
-            lambda p, i, k: _segment(p, i, k)[1:3],
+            lambda p, i, k: CardinalSpline(p, k, closed=True).segment(i).to_bezier()[1:3],
             "return all four points q_0 … q_3 (q_3 = P_{i+1} is the last one).",
         ),
     ]
@@ -204,20 +201,6 @@ def check_segment_bezier(student):
 
 # -- exercises 4 and 5: the cardinal basis matrix, and the jump of c″ at a join -------------
 
-#: c(u) = [1 u u² u³] M_H [p_i p_{i+1} m_i m_{i+1}]ᵀ: column j holds the coefficients of H_j
-_HERMITE_MATRIX = np.array(
-    [[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [-3.0, 3.0, -2.0, -1.0], [2.0, -2.0, 1.0, 1.0]]
-)
-
-
-def _to_hermite(k):
-    """[p_i, p_{i+1}, m_i, m_{i+1}] from [P_{i-1}, P_i, P_{i+1}, P_{i+2}]."""
-    return np.array([[0, 1, 0, 0], [0, 0, 1, 0], [-k, 0, k, 0], [0, -k, 0, k]], float)
-
-
-def _cardinal_matrix(k):
-    return _HERMITE_MATRIX @ _to_hermite(k)
-
 
 def check_cardinal_matrix(student):
     """Check ``cardinal_matrix(k)``: ``c(u) = [1 u u² u³] M [P_{i-1} P_i P_{i+1} P_{i+2}]ᵀ``.
@@ -226,37 +209,40 @@ def check_cardinal_matrix(student):
     """
     rng = np.random.default_rng(44)
     cases = [
-        Case((0.5,), _cardinal_matrix(0.5), "Catmull-Rom"),
-        Case((0.0,), _cardinal_matrix(0.0), "k = 0"),
-        Case((1.0,), _cardinal_matrix(1.0)),
+        Case((0.5,), CardinalSpline(np.eye(4), 0.5).segment(0).coefficients, "Catmull-Rom"),
+        Case((0.0,), CardinalSpline(np.eye(4), 0.0).segment(0).coefficients, "k = 0"),
+        Case((1.0,), CardinalSpline(np.eye(4), 1.0).segment(0).coefficients),
     ]
-    cases += [Case((k,), _cardinal_matrix(k)) for k in rng.uniform(-0.5, 1.5, 3).tolist()]
+    cases += [
+        Case((k,), CardinalSpline(np.eye(4), k).segment(0).coefficients)
+        for k in rng.uniform(-0.5, 1.5, 3).tolist()
+    ]
     mistakes = [
         Mistake(
-            lambda k: _HERMITE_MATRIX,
+            lambda k: HERMITE_MATRIX,
             "that is the Hermite matrix: its columns weigh p_i, p_{i+1}, m_i, m_{i+1}. Here "
             "the columns weigh the four points, so the tangents must be written in them.",
         ),
         Mistake(
-            lambda k: _cardinal_matrix(k).T,
+            lambda k: CardinalSpline(np.eye(4), k).segment(0).coefficients.T,
             "rows belong to the powers of u, columns to the points: yours is transposed.",
         ),
         Mistake(
-            lambda k: _cardinal_matrix(k)[::-1],
+            lambda k: CardinalSpline(np.eye(4), k).segment(0).coefficients[::-1],
             "your rows run from u³ down to 1; the row vector is [1 u u² u³].",
         ),
         Mistake(
-            lambda k: _cardinal_matrix(k / 3),
+            lambda k: CardinalSpline(np.eye(4), k / 3).segment(0).coefficients,
             "k/3 belongs to the Bézier handles q_1, q_2; the Hermite tangent is the whole "
             "k (P_{i+1} − P_{i-1}).",
         ),
         Mistake(
-            lambda k: _cardinal_matrix(0.5),
+            lambda k: CardinalSpline(np.eye(4), 0.5).segment(0).coefficients,
             "your matrix is Catmull-Rom's whatever k is: the tangents carry the factor k.",
         ),
         Mistake(
             lambda k: (
-                _HERMITE_MATRIX
+                HERMITE_MATRIX
                 @ np.array([[0, 1, 0, 0], [0, 0, 1, 0], [0, -k, k, 0], [0, 0, -k, k]], float)
             ),
             "the tangent at P_i is parallel to the chord of its neighbours, P_{i+1} − P_{i-1}, "
@@ -274,21 +260,6 @@ def check_cardinal_matrix(student):
     )
 
 
-def _second_derivatives(p0, p1, m0, m1):
-    """c″(0) and c″(1) of the Hermite segment (from H_j″ at u = 0 and u = 1)."""
-    start = -6 * p0 + 6 * p1 - 4 * m0 - 2 * m1
-    end = 6 * p0 - 6 * p1 + 2 * m0 + 4 * m1
-    return start, end
-
-
-def _jump(points, k, tangent_factor=1.0, arriving_at=1):
-    p = np.asarray(points, float)
-    m = tangent_factor * k * (p[2:] - p[:-2])  # m_1, m_2, m_3
-    leaving, _ = _second_derivatives(p[2], p[3], m[1], m[2])
-    arriving = _second_derivatives(p[1], p[2], m[0], m[1])[arriving_at]
-    return leaving - arriving
-
-
 def check_second_derivative_jump(student):
     """Check ``second_derivative_jump(points, k)``: ``c″`` after minus before the join at ``P_2``.
 
@@ -298,23 +269,29 @@ def check_second_derivative_jump(student):
     line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0], [4.0, 4.0]])
     zigzag = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [3.0, 1.0], [4.0, 0.0]])
     cases = [
-        Case((line, 0.5), _jump(line, 0.5), "evenly spaced on a line"),
-        Case((zigzag, 0.5), _jump(zigzag, 0.5), "a zigzag, Catmull-Rom"),
-        Case((zigzag, 0.0), _jump(zigzag, 0.0), "k = 0"),
+        Case((line, 0.5), None, "evenly spaced on a line"),
+        Case((zigzag, 0.5), None, "a zigzag, Catmull-Rom"),
+        Case((zigzag, 0.0), None, "k = 0"),
     ]
-    cases += [Case((p, k), _jump(p, k)) for p, k in _cases_points_k(46, 8) if len(p) >= 5][:4]
-    cases = [Case((np.asarray(c.args[0])[:5], c.args[1]), _jump(*c.args), c.note) for c in cases]
+    cases += [Case((p, k), None) for p, k in _cases_points_k(46, 8) if len(p) >= 5][:4]
+    cases = [Case((np.asarray(c.args[0])[:5], c.args[1]), None, c.note) for c in cases]
+
+    def jump(p, k, arriving_at=1.0):  # c″ of the segment leaving P_2 minus the arriving one's
+        spline = CardinalSpline(p, k)  # from P_1 to P_3: segment 0 arrives, segment 1 leaves
+        return spline.segment(1).derivative(0.0, 2) - spline.segment(0).derivative(arriving_at, 2)
+
+    cases = [Case(c.args, jump(*c.args), c.note) for c in cases]
     mistakes = [
         Mistake(
-            lambda p, k: -_jump(p, k),
+            lambda p, k: -jump(p, k),
             "the jump is the value after the join minus the value before it.",
         ),
         Mistake(
-            lambda p, k: _jump(p, k, arriving_at=0),
+            lambda p, k: jump(p, k, arriving_at=0.0),
             "the arriving segment reaches P_2 at the end of its own parameter, u = 1.",
         ),
         Mistake(
-            lambda p, k: _jump(p, k, tangent_factor=1 / 3),
+            lambda p, k: jump(p, k / 3),
             "k/3 belongs to the Bézier handles; the Hermite tangents are k (P_{i+1} − P_{i-1}).",
         ),
         Mistake(
@@ -323,7 +300,7 @@ def check_second_derivative_jump(student):
             "matched at the joins.",
         ),
         Mistake(
-            lambda p, k: _second_derivatives(*_leaving(p, k))[0],
+            lambda p, k: CardinalSpline(p, k).segment(1).derivative(0.0, 2),
             "that is c″ on one side only; subtract the other side's value.",
         ),
     ]
@@ -336,9 +313,3 @@ def check_second_derivative_jump(student):
         hint="differentiate the Hermite functions twice, evaluate each segment's c″ where it "
         "touches P_2 (u = 1 for the one arriving, u = 0 for the one leaving) and subtract.",
     )
-
-
-def _leaving(points, k):
-    p = np.asarray(points, float)
-    m = k * (p[2:] - p[:-2])
-    return p[2], p[3], m[1], m[2]
