@@ -1,10 +1,25 @@
-"""Checks for the exercises of lesson 05, *Applications*."""
+"""Checks for the exercises of lesson 05, *Applications*.
+
+Where the core computes the answer the expected values come from it: the knots from
+:class:`splinelab.CatmullRomSpline`'s ``knot_values``, the true length (to tell a more
+accurate answer from a wrong one) from :func:`splinelab.arc_length`. The exercises
+prescribe their own rules, which the core does not use: 5- and 10-point Gauss-Legendre
+(``_gauss_length``, ``_length_to``), Newton's method on that partial length started at
+``s / L`` (``_parameter``), and the inverse table lookup (``_parameters``). Those
+helpers are the one implementation that grades; the lecturer's
+``splinelab_course.references.applications`` holds the student-style solutions that
+``ex.solution`` shows, not a second reference. ``_tame_segments`` only builds test
+inputs, ``_newton_steps`` and ``_chord_parameter`` build wrong answers and
+``_more_accurate`` diagnoses one.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
 from ..bezier import BezierCurve
+from ..cardinal import CatmullRomSpline
+from ..geometry import arc_length
 from ..hermite import CubicHermite
 from ._checking import Case, Mistake, run_check
 
@@ -26,13 +41,9 @@ def _gauss_length(segment, nodes: int = 5) -> float:
     return float(np.sum(w / 2 * speed))
 
 
-def _true_length(segment) -> float:
-    return _gauss_length(segment, 64)  # converged to rounding for a cubic's speed
-
-
 def _more_accurate(answer, segment) -> bool:
     """Closer to the true length than the 5-point rule is: a finer rule or sl.arc_length."""
-    true, five = _true_length(segment), _gauss_length(segment)
+    true, five = arc_length(segment), _gauss_length(segment)
     return bool(abs(float(answer) - true) < 0.5 * abs(five - true))
 
 
@@ -154,27 +165,26 @@ def check_constant_speed_parameters(student):
     )
 
 
-def _knots(points, alpha):
-    steps = np.linalg.norm(np.diff(np.asarray(points, float), axis=0), axis=1) ** alpha
-    return np.concatenate([[0.0], np.cumsum(steps)])
-
-
 def check_knot_values(student):
     """Check ``knot_values(points, alpha)``: ``t_0 = 0, t_{i+1} = t_i + |P_{i+1} - P_i|^alpha``."""
     rng = np.random.default_rng(52)
     square = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0]])
     cases = [
-        Case((square, 0.0), _knots(square, 0.0), "uniform"),
-        Case((square, 0.5), _knots(square, 0.5), "centripetal"),
-        Case((square, 1.0), _knots(square, 1.0), "chordal"),
+        Case((square, 0.0), CatmullRomSpline(square, 0.0, ends="reflect").knot_values, "uniform"),
+        Case(
+            (square, 0.5), CatmullRomSpline(square, 0.5, ends="reflect").knot_values, "centripetal"
+        ),
+        Case((square, 1.0), CatmullRomSpline(square, 1.0, ends="reflect").knot_values, "chordal"),
     ]
     for _ in range(4):
         points = rng.normal(size=(int(rng.integers(3, 8)), 2)) * 3
         alpha = float(rng.choice([0.0, 0.5, 1.0]))
-        cases.append(Case((points, alpha), _knots(points, alpha)))
+        cases.append(
+            Case((points, alpha), CatmullRomSpline(points, alpha, ends="reflect").knot_values)
+        )
     mistakes = [
         Mistake(
-            lambda p, a: _knots(p, a)[1:],
+            lambda p, a: CatmullRomSpline(p, a, ends="reflect").knot_values[1:],
             "start with t_0 = 0: N points have N knots.",
         ),
         Mistake(
@@ -191,7 +201,9 @@ def check_knot_values(student):
             "the knots accumulate: t_{i+1} = t_i + step, so take np.cumsum of the steps.",
         ),
         Mistake(
-            lambda p, a: np.concatenate([[0.0], _knots(p, 1.0)[1:] ** a]),
+            lambda p, a: np.concatenate(
+                [[0.0], CatmullRomSpline(p, 1.0, ends="reflect").knot_values[1:] ** a]
+            ),
             "raise each step to alpha before adding the steps up: (Σ d)^α is not Σ d^α.",
         ),
     ]

@@ -1,9 +1,21 @@
-"""Checks for the exercises of lesson 00, *What is a spline?*"""
+"""Checks for the exercises of lesson 00, *What is a spline?*
+
+The polygon's length comes from the core, :func:`splinelab.arc_length` of a
+:class:`splinelab.PiecewiseLinear`. The other two exercises define their own rule, which
+the core does not share: ``_classify_join`` compares two end velocities to an absolute
+``1e-9`` (:func:`splinelab.continuity` is relative to the curves' size) and
+``_moved_fraction`` counts samples moved by more than ``1e-9``. Those two helpers are
+the one implementation that grades; the lecturer's
+``splinelab_course.references.introduction`` holds the student-style solutions that
+``ex.solution`` shows, not a second reference. ``_rng`` only seeds the test inputs.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..geometry import arc_length
+from ..linear import PiecewiseLinear
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -19,10 +31,6 @@ def _rng(seed: int) -> np.random.Generator:
 # -- the length of a polygon (a global property) -------------------------------------------
 
 
-def _polyline_length(points):
-    return float(np.linalg.norm(np.diff(np.asarray(points, float), axis=0), axis=1).sum())
-
-
 def check_polyline_length(student):
     """Check ``polyline_length(points)``: the total length of the polygon through ``points``."""
     rng = _rng(0)
@@ -33,8 +41,10 @@ def check_polyline_length(student):
     ]
     notes = ["one segment", "three sides of a square", "two coincident points"]
     randoms = [rng.normal(size=(int(rng.integers(2, 8)), 2)) * 3 for _ in range(5)]
-    cases = [Case((p,), _polyline_length(p), n) for p, n in zip(fixed, notes, strict=True)]
-    cases += [Case((p,), _polyline_length(p)) for p in randoms]
+    cases = [
+        Case((p,), arc_length(PiecewiseLinear(p)), n) for p, n in zip(fixed, notes, strict=True)
+    ]
+    cases += [Case((p,), arc_length(PiecewiseLinear(p))) for p in randoms]
     points = lambda p: np.asarray(p, float)  # noqa: E731
     mistakes = [
         Mistake(
@@ -49,7 +59,10 @@ def check_polyline_length(student):
             "the straight one, the square root of dx² + dy².",
         ),
         Mistake(
-            lambda p: _polyline_length(points(p)[:-1]),
+            lambda p: (
+                arc_length(PiecewiseLinear(p))
+                - float(np.linalg.norm(points(p)[-1] - points(p)[-2]))
+            ),
             "you left out the last segment: n points make n - 1 segments, all of them count.",
         ),
         Mistake(
@@ -58,7 +71,7 @@ def check_polyline_length(student):
             "distances between consecutive points.",
         ),
         Mistake(
-            lambda p: _polyline_length(np.vstack([points(p), points(p)[:1]])),
+            lambda p: arc_length(PiecewiseLinear(np.vstack([points(p), points(p)[:1]]))),
             "you closed the polygon back to the first point; the curve is open.",
         ),
         Mistake(
