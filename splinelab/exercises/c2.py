@@ -1,11 +1,27 @@
-"""Checks for the exercises of lesson 06, *C² curves*."""
+"""Checks for the exercises of lesson 06, *C² curves*.
+
+The expected values come from the core wherever it computes them, through thin adapters:
+the natural tangents from :class:`splinelab.CubicSpline` (``_natural``), the curve point
+at a knot value from :class:`splinelab.BSpline` (``_curve_point`` maps ``u`` to its
+``[0, 1]``), the two tangents from :class:`splinelab.KochanekBartels` (``_kb``), the
+uniform segment from ``BSpline.to_bezier`` (``_uniform_bezier``). One exercise has its own
+rule: ``basis_value`` asks for one ``N_{i,p}(u)`` on any knot vector, degree 0 and knots
+repeated more than ``p + 1`` times included, which :func:`splinelab.bspline_basis`
+refuses; ``_basis`` is the one implementation that grades it. The lecturer's
+``splinelab_course.references.c2`` holds the student-style solutions that ``ex.solution``
+shows, not a second reference. ``_basis_cases`` and ``_de_boor_cases`` build the test
+inputs; ``_tangents``, ``_zero_ends``, ``_span``, ``_cascade`` and the switches of
+``_basis`` build wrong answers.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
 from ..bspline import BSpline, bspline_knots
+from ..cardinal import CardinalSpline
 from ..cubic_spline import CubicSpline
+from ..kochanek_bartels import KochanekBartels
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -357,11 +373,9 @@ def check_de_boor_point(student):
 
 
 def _kb(points, T, C, B):
-    p = np.asarray(points, float)
-    before, after = p[1] - p[0], p[2] - p[1]
-    incoming = (1 - T) * ((1 + B) * (1 - C) * before + (1 - B) * (1 + C) * after) / 2
-    outgoing = (1 - T) * ((1 + B) * (1 + C) * before + (1 - B) * (1 - C) * after) / 2
-    return np.array([incoming, outgoing])
+    """``[m⁻, m⁺]`` at ``P_1`` of the three points."""
+    spline = KochanekBartels(points, T, C, B, ends="duplicate")
+    return np.array([spline.incoming_tangents[1], spline.outgoing_tangents[1]])
 
 
 def check_kb_tangents(student):
@@ -430,11 +444,6 @@ def _uniform_bezier(points):
     return BSpline(points, 3, knots).to_bezier()[0]
 
 
-def _catmull_rom_bezier(points):
-    p = np.asarray(points, float)
-    return np.array([p[1], p[1] + (p[2] - p[0]) / 6, p[2] - (p[3] - p[1]) / 6, p[2]])
-
-
 def check_uniform_segment_bezier(student):
     """Check ``uniform_segment_bezier(points)``: Bézier ``q_0 … q_3`` of one uniform segment.
 
@@ -472,7 +481,7 @@ def check_uniform_segment_bezier(student):
             "the two thirds-points on either side of P_1.",
         ),
         Mistake(
-            _catmull_rom_bezier,
+            lambda p: CardinalSpline(p).to_bezier()[0],
             "that is the Catmull-Rom segment, which interpolates P_1 and P_2; the B-spline "
             "segment only approaches them.",
         ),
