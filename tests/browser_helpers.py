@@ -16,6 +16,7 @@ except in CI (the environment variable ``CI`` set, as ``.ci/run`` does), where i
 from __future__ import annotations
 
 import atexit
+import importlib.util
 import io
 import json
 import os
@@ -159,6 +160,11 @@ class JupyterLab:
         env = {**os.environ, **{k: str(v) for k, v in self.state.items()}}
         env.pop("MPLBACKEND", None)
         env.pop("SPLINELAB_STYLE", None)
+        # the lessons' kernels see the lecturer's package (the reference solutions behind
+        # ex.solution) as the tests do: from the checkout when it is not installed
+        course = str(ROOT / "course")
+        if importlib.util.find_spec("splinelab_course") is None or course in sys.path:
+            env["PYTHONPATH"] = os.pathsep.join(filter(None, [course, env.get("PYTHONPATH")]))
         command = [
             sys.executable,
             "-m",
