@@ -674,6 +674,25 @@ def _read_attempt(line: bytes, number: int, expected) -> tuple[_Attempt, list[st
     return _Attempt(answer, problem, error, message.get("none") is True), used, output
 
 
+def _keep_only(pipe: int) -> None:
+    """In the child, close every file descriptor but ``pipe`` and point 0-2 at /dev/null.
+
+    The student's code then reaches none of the parent's channels: a kernel's sockets, a
+    test runner's pipes (a line written into xdist's channel hangs the whole run).
+    """
+    null = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        if fd != pipe:
+            os.dup2(null, fd)
+    limit = os.sysconf("SC_OPEN_MAX") if hasattr(os, "sysconf") else 4096
+    limit = min(limit if limit > 0 else 4096, 65536)
+    os.closerange(3, pipe)
+    os.closerange(pipe + 1, limit)
+    if null > 2 and null != pipe:
+        with suppress(OSError):
+            os.close(null)
+
+
 def _attempts_in_child(student, cases, forbid, seal=False):
     """:func:`_attempts` in a forked child, killed when a call takes too long.
 
@@ -688,6 +707,7 @@ def _attempts_in_child(student, cases, forbid, seal=False):
     if pid == 0:  # the child: never returns, never runs this process's exit handlers
         try:
             os.close(read)
+            _keep_only(write)
             os.setpgid(0, 0)  # a group of its own: whatever it starts is stopped with it
             signal.signal(signal.SIGALRM, signal.SIG_DFL)
             signal.setitimer(signal.ITIMER_REAL, 0)
