@@ -7,6 +7,8 @@ scipy.integrate); the helpers here only build inputs and compare arrays.
 from __future__ import annotations
 
 import os
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,11 +16,20 @@ from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+# The lecturer's package (course/: the reference solutions and the hidden tests) is not
+# part of the students' splinelab; the tests use it from the checkout when it is not
+# installed.
+_COURSE = Path(__file__).resolve().parents[1] / "course"
+try:
+    import splinelab_course  # noqa: F401
+except ImportError:
+    sys.path.insert(0, str(_COURSE))
+
 # Hypothesis profiles, not counts in code. A deadline makes numerical tests flaky on a
 # loaded machine. The default profile ("splinelab", the test command) is quick and
 # derandomized: CI and laptops run the same examples every time, 60 per property unless a
-# test asks for fewer or more with ``examples(n)``. ``HYPOTHESIS_PROFILE=thorough`` (CI
-# runs it as a step of its own, after the test command) explores afresh with ten times
+# test asks for fewer or more with ``examples(n)``. ``HYPOTHESIS_PROFILE=thorough`` (run on
+# its own, apart from the test command) explores afresh with ten times
 # as many, at least 1000 per property.
 THOROUGH = os.environ.get("HYPOTHESIS_PROFILE") == "thorough"
 settings.register_profile(

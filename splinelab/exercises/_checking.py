@@ -9,31 +9,46 @@ Hints come in two tiers. The first wrong answer of a check gets the *idea* (what
 at, never the whole answer); a wrong answer from the same check again, in the same
 session, gets the *formula* too. A correct answer starts the tiers over.
 
-Nothing the student's code does escapes as a traceback: an exception of any kind
-(``SystemExit`` and a press of *Interrupt* included), a value numpy cannot read, a
-function that never returns (stopped after :data:`TIME_LIMIT` seconds) all become one line
-of the verdict, and a verdict is a few short lines however long the student's message is.
+Nothing the student's code does escapes as a traceback or hangs the check: an exception
+of any kind (``SystemExit`` and a press of *Interrupt* included), an error whose message
+cannot be read, a value numpy cannot read, a function that never returns, even one that
+ignores signals or sits in a long call into compiled code, all become one line of the
+verdict, and a verdict is a few short lines however long the student's message is.
+
+On Linux the student's function runs in a forked child process, which is killed after
+:data:`TIME_LIMIT` seconds a call: the call, reading its value and describing its error all
+happen there, and only plain data (JSON) comes back, so no ``__eq__``, ``__str__`` or
+``__array__`` of the student's objects runs in the check. Elsewhere (Windows) the same work
+runs in this process under an interval timer or in an abandoned thread. Verdicts format
+numbers with Python's own float formatting, never numpy's printing, so they read the same
+on every machine.
 """
 
 from __future__ import annotations
 
 import html
 import importlib
+import io
+import json
 import os
+import select
 import signal
+import sys
 import threading
 import time
 import traceback
+import types
 import warnings
 import weakref
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 
-__all__ = ["Case", "Mistake", "Verdict", "run_check", "reset_hints", "TIME_LIMIT"]
+__all__ = ["Case", "Mistake", "Verdict", "run_check", "reset_hints", "graded", "TIME_LIMIT"]
 
 #: Seconds one call of the student's function may take before the check stops it.
 TIME_LIMIT = 3.0
@@ -105,6 +120,16 @@ _wrong_answers: Counter = Counter()
 _passed: dict[str, weakref.ref] = {}  # exercise name -> the function that last passed
 
 
+def graded() -> bool:
+    """Whether this is a graded course: ``SPLINELAB_GRADED`` is set (and not ``0``).
+
+    The hub's and the grader's environments set it; then a second wrong answer gets no
+    formula and ``ex.solution`` shows no reference (the students' environment has none
+    installed anyway: they are the lecturer's, see ``splinelab_course``).
+    """
+    return os.environ.get("SPLINELAB_GRADED", "").strip() not in ("", "0")
+
+
 def reset_hints() -> None:
     """Forget earlier wrong answers: the next wrong answer of every check gets the idea."""
     _wrong_answers.clear()
@@ -125,10 +150,23 @@ def _shorten(text: str, limit: int = QUOTE) -> str:
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
+def _number(x: float, digits: int = 6, scale: float = 0.0) -> str:
+    """``x`` to ``digits`` significant digits; rounding noise next to ``scale`` is ``0``.
+
+    Python formats a float the same way on every machine, so a verdict does too; a value
+    below ``1e-12 · scale`` (``-0.0``, a ``2e-17`` left by one machine's BLAS and not by
+    another's) is shown as ``0``.
+    """
+    if x == 0 or abs(x) <= 1e-12 * scale:
+        return "0"
+    return f"{x:.{digits}g}"
+
+
 def show(value, digits: int = 6) -> str:
-    """A compact, deterministic rendering of a number, array or string for a verdict."""
+    """A compact rendering of a number, array or string for a verdict, the same on every
+    machine (never numpy's printing, whose last digits depend on the CPU)."""
     if isinstance(value, str):
-        return _shorten(repr(value), 60)
+        return _shorten(repr(str.__str__(value)), 60)
     if isinstance(value, bool | np.bool_):
         return str(bool(value))
     try:
@@ -136,28 +174,28 @@ def show(value, digits: int = 6) -> str:
             array = np.asarray(value, dtype=float)
     except (_TimeUp, KeyboardInterrupt):
         raise
-    except BaseException:  # any object a student returns
-        return _safe_repr(value)
+    except BaseException:  # any other object: one of the check's own (a curve), never
+        return _safe_repr(value)  # the student's (their answers arrive as plain data)
     if array.ndim == 0:
-        return f"{float(array):.{digits}g}"
+        return _number(float(array), digits)
     if array.size > 16:  # too long to read in a verdict
         return f"<array of shape {array.shape}>"
-    if digits <= 6:
-        # fixed point at this precision: what rounds to zero prints as 0, never as "-0."
-        # (whether a solver leaves -1e-17 or 0 there depends on the CPU's kernels)
-        with np.errstate(all="ignore"):
-            array = np.round(array, max(digits - 2, 4)) + 0.0
-    text = np.array2string(
-        array, precision=max(digits - 2, 4), suppress_small=digits <= 6, separator=", "
-    )
-    return _shorten(" ".join(text.split()))
+    finite = np.abs(array[np.isfinite(array)])
+    scale = float(finite.max()) if finite.size else 0.0
+
+    def nested(part) -> str:
+        if part.ndim == 1:
+            return "[" + ", ".join(_number(float(x), digits, scale) for x in part) + "]"
+        return "[" + ", ".join(nested(row) for row in part) + "]"
+
+    return _shorten(nested(array))
 
 
 def _safe_repr(value) -> str:
     try:
         return _shorten(repr(value), 60)
-    except BaseException:  # a __repr__ that raises
-        return f"<{type(value).__name__} object>"
+    except Exception:  # a __repr__ that raises
+        return f"<{_type_name(value)} object>"
 
 
 def _where(error: BaseException) -> str:
@@ -195,11 +233,13 @@ def _quiet():
 
 
 def _with_time_limit(work: Callable, seconds: float):
-    """``work()``, stopped with :class:`_TimeUp` after ``seconds``.
+    """``work()``, stopped with :class:`_TimeUp` after ``seconds`` (the fallback without fork).
 
     In the main thread of a POSIX system an interval timer interrupts even a plain
     ``while True: pass``; elsewhere (Windows, a worker thread) the work runs in a thread of
-    its own that is abandoned, still running, when the time is up.
+    its own that is abandoned, still running, when the time is up. Neither can stop code
+    that swallows the exception or a long call into compiled code: the child process of
+    :func:`_attempts_in_child` can, and is used wherever the platform forks.
     """
     if hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread():
 
@@ -235,79 +275,506 @@ def _with_time_limit(work: Callable, seconds: float):
 
 @dataclass
 class _Attempt:
-    """What one call of the student's function gave: an answer, or why there is none."""
+    """What one call of the student's function gave: an answer, or why there is none.
 
-    value: object = None
+    Only plain data: ``answer`` is a ``float`` array, an exact ``str`` or a ``bool`` made
+    from what the student returned, never the returned object itself, so no ``__eq__`` or
+    ``__str__`` of the student's is run by the comparison or the verdict.
+    """
+
     answer: object = None
     problem: str | None = None  # the value could not be read as an answer: why
     error: str | None = None  # the call failed: how, in one line
     none: bool = False
 
 
-class _Caller:
-    """Calls the student's function within the time limits, with forbidden calls watched."""
+def _type_name(value) -> str:
+    """The name of ``value``'s class, read past any ``__name__`` a metaclass defines."""
+    name = type.__dict__["__name__"].__get__(type(value))
+    return name if type(name) is str else "object"
 
-    def __init__(self, student, forbid: Mapping[str, str]):
-        self.student = student
-        self.forbid = dict(forbid)
-        self.spent = 0.0
-        self.used: list[str] = []  # the forbidden functions the student called
 
-    @contextmanager
-    def _watching(self):
-        patched = []
-        for dotted in self.forbid:
-            module_name, attribute = dotted.rsplit(".", 1)
-            try:
-                module = importlib.import_module(module_name)
-                original = getattr(module, attribute)
-            except (ImportError, AttributeError):
-                continue
+def _plain(answer):
+    """A copy of a read answer in the plain types the comparison trusts."""
+    if isinstance(answer, str):
+        return str.__str__(answer)  # an exact str, whatever the subclass says
+    if isinstance(answer, bool | np.bool_):
+        return bool(answer)
+    return np.array(answer, dtype=float, copy=True, subok=False)
 
-            def spy(*args, _original=original, _dotted=dotted, **kwargs):
-                self.used.append(_dotted)
-                return _original(*args, **kwargs)
 
-            setattr(module, attribute, spy)
-            patched.append((module, attribute, original))
-        try:
-            yield
-        finally:
-            for module, attribute, original in patched:
-                setattr(module, attribute, original)
+def _attempt(student, case: Case) -> _Attempt:
+    """Call the student's function once and read what it returned, all of it guarded.
 
-    def __call__(self, case: Case) -> _Attempt:
-        remaining = TOTAL_TIME_LIMIT - self.spent
-        if remaining <= 0:
-            return _Attempt(error="took too long")
-        limit = min(TIME_LIMIT, remaining)
-        args = [np.array(a, copy=True) if isinstance(a, np.ndarray) else a for a in case.args]
-        start = time.perf_counter()
-
-        def work():
-            value = self.student(*args)
+    Describing an error and reading the value run the student's code too (``__str__``,
+    ``__array__``, ``__float__`` …), so they are inside the same ``try`` as the call.
+    """
+    args = [np.array(a, copy=True) if isinstance(a, np.ndarray) else a for a in case.args]
+    try:
+        with _quiet():
+            value = student(*args)
             if value is None:
-                return value, None, None
+                return _Attempt(none=True)
             answer, problem = _as_answer(value, case.expected)
-            return value, answer, problem
-
+            if problem is not None:
+                return _Attempt(problem=_shorten(str.__str__(problem), 2 * QUOTE))
+            return _Attempt(answer=_plain(answer))
+    except _TimeUp:
+        raise
+    except KeyboardInterrupt:
+        return _Attempt(error=_INTERRUPTED)
+    except BaseException as error:  # the student's code, SystemExit too
         try:
-            with self._watching(), _quiet():
-                value, answer, problem = _with_time_limit(work, limit)
+            with _quiet():
+                text = f"raised {_describe(error)}{_where(error)}"
+            return _Attempt(error=_shorten(str.__str__(text), 2 * QUOTE))
         except _TimeUp:
-            return _Attempt(
-                error=f"did not return within {limit:.0g} seconds and was stopped "
-                "(an endless loop? a loop whose condition never changes?)"
-            )
+            raise
+        except BaseException:  # an error whose message cannot be read
+            return _Attempt(error=f"raised {_type_name(error)} (its message could not be shown)")
+
+
+_INTERRUPTED = "was interrupted (Kernel → Interrupt) before it returned"
+
+
+def _too_slow(seconds: float) -> str:
+    return (
+        f"did not return within {seconds:.2g} seconds and was stopped "
+        "(an endless loop? a loop whose condition never changes?)"
+    )
+
+
+@contextmanager
+def _watching(forbid: Mapping[str, str], used: list[str], strict: bool = False):
+    """While it is active, a call of a forbidden function is noted in ``used``.
+
+    ``strict`` (graded answers): an inverting call also raises, so no number comes of it.
+    """
+
+    def inverted(name: str) -> None:
+        used.append(name)
+        if strict:
+            raise RuntimeError(f"calls {name}: the rule is solve, never invert")
+
+    patched = []
+    for dotted in forbid:
+        if dotted == INVERSE:  # every way of inverting, below
+            continue
+        module_name, attribute = dotted.rsplit(".", 1)
+        try:
+            module = importlib.import_module(module_name)
+            original = getattr(module, attribute)
+        except (ImportError, AttributeError):
+            continue
+
+        def spy(*args, _original=original, _dotted=dotted, **kwargs):
+            used.append(_dotted)
+            return _original(*args, **kwargs)
+
+        setattr(module, attribute, spy)
+        patched.append((module, attribute, original))
+    try:
+        if INVERSE in forbid:
+            with suppress(ImportError):  # imported first, so that its inverses are guarded
+                importlib.import_module("scipy.linalg")
+            with _inversions(inverted):
+                yield
+        else:
+            yield
+    finally:
+        for module, attribute, original in patched:
+            setattr(module, attribute, original)
+
+
+# -- what a graded answer may not call: an inverse, or the library that has the answer ------
+
+#: The forbid key that stands for every way of inverting a matrix, not one function.
+INVERSE = "numpy.linalg.inv"
+#: What a sealed library function says when a graded answer calls it.
+SEALED = (
+    "is splinelab's own, not available to a graded answer: the exercise asks you to "
+    "compute it yourself"
+)
+#: Modules that stay callable when the library is sealed: the check's own machinery.
+_UNSEALED = ("splinelab.exercises._checking", "splinelab.exercises._grading")
+_GUARD = "__splinelab_guard_{}__"
+#: (module, function, which argument is a right-hand side) of every inverting call.
+_INVERTING = [
+    ("numpy.linalg", "inv", None),
+    ("numpy.linalg", "pinv", None),
+    ("numpy.linalg", "tensorinv", None),
+    ("numpy.linalg", "matrix_power", "power"),
+    ("numpy.linalg", "solve", 1),
+    ("numpy.linalg", "lstsq", 1),
+    ("scipy.linalg", "inv", None),
+    ("scipy.linalg", "pinv", None),
+    ("scipy.linalg", "pinvh", None),
+    ("scipy.linalg", "solve", 1),
+    ("scipy.linalg", "lstsq", 1),
+    ("scipy.linalg", "lu_solve", 1),
+    ("scipy.linalg", "cho_solve", 1),
+    ("scipy.linalg", "solve_triangular", 1),
+]
+
+
+def _innermost(function):
+    """The plain Python function behind numpy's dispatchers and scipy's decorators."""
+    seen = 0
+    while seen < 8:
+        seen += 1
+        inner = getattr(function, "_implementation", None) or getattr(function, "__wrapped__", None)
+        if inner is None:
+            break
+        function = inner
+    return function if isinstance(function, types.FunctionType) else None
+
+
+def _is_identity(value) -> bool:
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return (
+        array.ndim >= 2
+        and array.shape[-1] == array.shape[-2]
+        and bool(np.allclose(array, np.eye(array.shape[-1])))
+    )
+
+
+def _replace_code(function, code) -> Callable[[], None]:
+    """Give ``function`` the body ``code``; return what puts the old one back."""
+    original = function.__code__
+    function.__code__ = code
+    return lambda: setattr(function, "__code__", original)
+
+
+def _guard(function, check: Callable) -> Callable[[], None] | None:
+    """Every call of ``function``, through any name it is known by, runs ``check`` first."""
+    if function.__code__.co_freevars:
+        return None
+    copy = types.FunctionType(
+        function.__code__, function.__globals__, function.__name__, function.__defaults__
+    )
+    copy.__kwdefaults__ = function.__kwdefaults__
+    key = _GUARD.format(id(function))
+    function.__globals__[key] = (copy, check)
+    source = (
+        "def guard(*args, **kwargs):\n"
+        f"    original, check = {key}\n"
+        "    check(args, kwargs)\n"
+        "    return original(*args, **kwargs)\n"
+    )
+    namespace: dict = {}
+    exec(compile(source, "<splinelab guard>", "exec"), namespace)
+    restore = _replace_code(function, namespace["guard"].__code__)
+
+    def undo():
+        restore()
+        function.__globals__.pop(key, None)
+
+    return undo
+
+
+@contextmanager
+def _inversions(on_use: Callable[[str], None]):
+    """While active, every way of inverting a matrix calls ``on_use(name)`` first.
+
+    ``inv`` and ``pinv`` however they were imported (numpy's, scipy's, ``np.matrix.I``,
+    ``matrix_power(A, -1)``), and solving with the identity as right-hand side.
+    """
+    undo = []
+    for module_name, name, rhs in _INVERTING:
+        module = sys.modules.get(module_name)
+        target = _innermost(getattr(module, name, None)) if module else None
+        if target is None:
+            continue
+        dotted = f"{module_name}.{name}"
+
+        def check(args, kwargs, _dotted=dotted, _rhs=rhs):
+            if _rhs is None:
+                on_use(_dotted)
+            elif _rhs == "power":
+                power = args[1] if len(args) > 1 else kwargs.get("n", 0)
+                if isinstance(power, int | np.integer) and power < 0:
+                    on_use(f"{_dotted} with a negative power")
+            else:
+                b = args[_rhs] if len(args) > _rhs else kwargs.get("b")
+                if b is not None and _is_identity(b):
+                    on_use(f"{_dotted} with the identity (an inverse)")
+
+        restore = _guard(target, check)
+        if restore is not None:
+            undo.append(restore)
+    try:
+        yield
+    finally:
+        for restore in reversed(undo):
+            restore()
+
+
+def _blocker(freevars: tuple[str, ...], name: str):
+    """The body of a sealed function: it raises, whatever it is called with."""
+    message = f"{name} {SEALED}"
+    lines = ["def outer():", *(f"    {v} = None" for v in freevars)]
+    lines += ["    def sealed(*args, **kwargs):"]
+    if freevars:
+        lines.append(f"        ({', '.join(freevars)},)")
+    lines += [f"        raise RuntimeError({message!r})", "    return sealed"]
+    namespace: dict = {}
+    exec(compile("\n".join(lines), "<splinelab seal>", "exec"), namespace)
+    return namespace["outer"]().__code__
+
+
+def _library_functions():
+    """Every function defined in splinelab (and the lecturer's package), methods too."""
+    for module_name, module in list(sys.modules.items()):
+        if module is None or module_name in _UNSEALED:
+            continue
+        if not (
+            module_name in ("splinelab", "splinelab_course")
+            or module_name.startswith(("splinelab.", "splinelab_course."))
+        ):
+            continue
+        for value in list(vars(module).values()):
+            if isinstance(value, type) and value.__module__ == module_name:
+                for member in list(vars(value).values()):
+                    if isinstance(member, staticmethod | classmethod):
+                        member = member.__func__
+                    if isinstance(member, property):
+                        yield from (f for f in (member.fget, member.fset) if f is not None)
+                    elif isinstance(member, types.FunctionType):
+                        yield member
+            else:
+                function = _innermost(value) if callable(value) else None
+                if function is not None and function.__module__ == module_name:
+                    yield function
+
+
+def _seal() -> None:
+    """Make every splinelab function raise (in a child process only: it is never undone)."""
+    for function in _library_functions():
+        name = f"splinelab's {function.__qualname__}"
+        with suppress(ValueError, TypeError):
+            function.__code__ = _blocker(function.__code__.co_freevars, name)
+    for name in ("scipy.linalg",):  # imported now, so that its inverses are guarded
+        with suppress(ImportError):
+            importlib.import_module(name)
+
+
+#: Whether the student's function runs in a child process (Linux: fork is cheap and safe
+#: there); elsewhere it runs in this process under :func:`_with_time_limit`.
+FORK = hasattr(os, "fork") and sys.platform.startswith("linux")
+#: The most a child may send back about one call, in bytes (a verdict quotes little of it).
+_MESSAGE_LIMIT = 1 << 22
+
+
+def _attempts(student, cases: Sequence[Case], forbid: Mapping[str, str], seal: bool = False):
+    """The student's attempt at every case, the forbidden functions it used and its output.
+
+    Each call may take :data:`TIME_LIMIT` seconds and all of them :data:`TOTAL_TIME_LIMIT`;
+    a call that is stopped leaves the later cases without an attempt (``None``). With
+    ``seal`` (a graded answer, in a child process) splinelab's own functions raise and
+    so does every inverting call where ``forbid`` has :data:`INVERSE`.
+    """
+    if FORK:
+        try:
+            return _attempts_in_child(student, cases, forbid, seal)
+        except OSError:  # no more processes allowed: this process will do
+            pass
+    if seal:
+        raise RuntimeError("a graded answer runs in a child process; this platform has none")
+    return _attempts_here(student, cases, forbid)
+
+
+def _attempts_here(student, cases, forbid):
+    attempts: list[_Attempt | None] = [None] * len(cases)
+    used: list[str] = []
+    start = time.perf_counter()
+    for number, case in enumerate(cases):
+        limit = min(TIME_LIMIT, TOTAL_TIME_LIMIT - (time.perf_counter() - start))
+        if limit <= 0:
+            attempts[number] = _Attempt(error="was not run: the check's time was up")
+            break
+        try:
+            with _watching(forbid, used):
+                attempts[number] = _with_time_limit(partial(_attempt, student, case), limit)
+        except _TimeUp:
+            attempts[number] = _Attempt(error=_too_slow(limit))
+            break
         except KeyboardInterrupt:
-            return _Attempt(error="was interrupted (Kernel → Interrupt) before it returned")
-        except BaseException as error:  # the student's code, SystemExit too
-            return _Attempt(error=f"raised {_describe(error)}{_where(error)}")
+            attempts[number] = _Attempt(error=_INTERRUPTED)
+            break
+    return attempts, used, ""
+
+
+def _child(student, cases, forbid, pipe: int, seal: bool = False) -> None:
+    """The child process: every case, each attempt sent as one line of JSON."""
+    captured = io.StringIO()
+    streams = sys.stdout, sys.stderr, sys.stdin
+    sys.stdout = sys.stderr = captured
+    sys.stdin = io.StringIO()
+    try:
+        _child_cases(student, cases, forbid, pipe, seal, captured)
+    finally:
+        sys.stdout, sys.stderr, sys.stdin = streams
+
+
+def _child_cases(student, cases, forbid, pipe: int, seal: bool, captured: io.StringIO) -> None:
+    used: list[str] = []
+    if seal:
+        _seal()
+    with _watching(forbid, used, strict=seal):
+        for number, case in enumerate(cases):
+            attempt = _attempt(student, case)
+            answer = attempt.answer
+            if isinstance(answer, np.ndarray):
+                answer = {"shape": list(answer.shape), "values": answer.ravel().tolist()}
+            message = {
+                "case": number,
+                "answer": answer,
+                "problem": attempt.problem,
+                "error": attempt.error,
+                "none": attempt.none,
+                "used": list(used),
+                "output": captured.getvalue()[-QUOTE * 10 :],
+            }
+            captured.seek(0)
+            captured.truncate()
+            data = (json.dumps(message) + "\n").encode()
+            while data:
+                data = data[os.write(pipe, data) :]
+
+
+def _read_attempt(line: bytes, number: int, expected) -> tuple[_Attempt, list[str], str]:
+    """The attempt a child sent, checked to hold plain data of the expected kinds only."""
+    broken = _Attempt(error="sent back something the check cannot read (it wrote to its pipe?)")
+    try:
+        message = json.loads(line)
+    except ValueError:
+        return broken, [], ""
+    if not isinstance(message, dict) or message.get("case") != number:
+        return broken, [], ""
+    used = message.get("used")
+    output = message.get("output")
+    if not (isinstance(used, list) and all(type(u) is str for u in used)):
+        return broken, [], ""
+    output = output if type(output) is str else ""
+    texts = [message.get(key) for key in ("problem", "error")]
+    if not all(text is None or type(text) is str for text in texts):
+        return broken, used, output
+    problem, error = texts
+    answer = message.get("answer")
+    if isinstance(answer, dict) and not isinstance(expected, str | bool):
+        try:
+            answer = np.array(answer["values"], dtype=float).reshape(answer["shape"])
+        except (KeyError, TypeError, ValueError):
+            return broken, used, output
+    elif answer is not None and type(answer) is not type(expected):
+        return broken, used, output
+    return _Attempt(answer, problem, error, message.get("none") is True), used, output
+
+
+def _keep_only(pipe: int) -> None:
+    """In the child, close every file descriptor but ``pipe`` and point 0-2 at /dev/null.
+
+    The student's code then reaches none of the parent's channels: a kernel's sockets, a
+    test runner's pipes (a line written into xdist's channel hangs the whole run).
+    """
+    null = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        if fd != pipe:
+            os.dup2(null, fd)
+    limit = os.sysconf("SC_OPEN_MAX") if hasattr(os, "sysconf") else 4096
+    limit = min(limit if limit > 0 else 4096, 65536)
+    os.closerange(3, pipe)
+    os.closerange(pipe + 1, limit)
+    if null > 2 and null != pipe:
+        with suppress(OSError):
+            os.close(null)
+
+
+def _attempts_in_child(student, cases, forbid, seal=False):
+    """:func:`_attempts` in a forked child, killed when a call takes too long.
+
+    A child can be stopped whatever the student's code does: ignore or cancel signals,
+    catch every exception, run a long call into compiled code. It sends back plain data
+    only (JSON), so nothing the student's code returned is ever touched here.
+    """
+    read, write = os.pipe()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "this process is multi-threaded" (a kernel is)
+        pid = os.fork()
+    if pid == 0:  # the child: never returns, never runs this process's exit handlers
+        try:
+            os.close(read)
+            _keep_only(write)
+            os.setpgid(0, 0)  # a group of its own: whatever it starts is stopped with it
+            signal.signal(signal.SIGALRM, signal.SIG_DFL)
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            _child(student, cases, forbid, write, seal)
         finally:
-            self.spent += time.perf_counter() - start
-        if value is None:
-            return _Attempt(none=True)
-        return _Attempt(value=value, answer=answer, problem=problem)
+            os._exit(0)
+    os.close(write)
+    with suppress(OSError):  # set on both sides: the group exists before either goes on
+        os.setpgid(pid, pid)
+    attempts: list[_Attempt | None] = [None] * len(cases)
+    used: list[str] = []
+    outputs: list[str] = []
+    buffer = b""
+    start = case_start = time.perf_counter()
+    number = 0
+    try:
+        while number < len(cases):
+            now = time.perf_counter()
+            limit = min(TIME_LIMIT, TOTAL_TIME_LIMIT - (case_start - start))
+            if limit <= 0:
+                attempts[number] = _Attempt(error="was not run: the check's time was up")
+                break
+            left = case_start + limit - now
+            if b"\n" not in buffer:
+                if left <= 0 or not select.select([read], [], [], left)[0]:
+                    attempts[number] = _Attempt(error=_too_slow(limit))
+                    break
+                chunk = os.read(read, 1 << 16)
+                if not chunk:  # the child is gone before it answered
+                    attempts[number] = _Attempt(error=_ended(pid))
+                    pid = 0
+                    break
+                buffer += chunk
+                if len(buffer) > _MESSAGE_LIMIT:
+                    attempts[number] = _Attempt(error="returned more than the check can read")
+                    break
+                continue
+            line, buffer = buffer.split(b"\n", 1)
+            attempts[number], used, output = _read_attempt(line, number, cases[number].expected)
+            outputs.append(output)
+            number += 1
+            case_start = time.perf_counter()
+    except KeyboardInterrupt:
+        attempts[number] = _Attempt(error=_INTERRUPTED)
+    finally:
+        os.close(read)
+        if pid:
+            with suppress(ProcessLookupError, PermissionError):
+                os.killpg(pid, signal.SIGKILL)
+            with suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+            with suppress(ChildProcessError):
+                os.waitpid(pid, 0)
+    return attempts, used, "".join(outputs)
+
+
+def _ended(pid: int) -> str:
+    """What became of a child that closed its pipe before it answered."""
+    try:
+        _, status = os.waitpid(pid, 0)
+    except ChildProcessError:
+        status = 0
+    if os.WIFSIGNALED(status):
+        name = signal.Signals(os.WTERMSIG(status)).name
+        return f"crashed the Python process it ran in ({name}): a fault in compiled code?"
+    code = os.WEXITSTATUS(status) if os.WIFEXITED(status) else status
+    return f"ended the Python process it ran in (exit status {code}; os._exit?)"
 
 
 # -- reading and comparing answers -----------------------------------------------------------
@@ -380,7 +847,7 @@ def _made(mistake: Mistake, case: Case, answer, rtol: float, atol: float) -> boo
     return wrong is not None and _matches(answer, wrong, rtol, atol)
 
 
-def _diagnose(caller, first: _Attempt, failed: Case, cases, mistakes, rtol, atol):
+def _diagnose(attempts, failed: int, cases, mistakes, rtol, atol):
     """The typical mistake that explains the student's answers, if one does.
 
     A mistake must give the failed case's answer, and the answers of at least half of the
@@ -388,18 +855,18 @@ def _diagnose(caller, first: _Attempt, failed: Case, cases, mistakes, rtol, atol
     cubic that starts at the origin) is not a diagnosis. Of several, the one that explains
     the most cases wins.
     """
-    candidates = [m for m in mistakes if _made(m, failed, first.answer, rtol, atol)]
+    first = attempts[failed].answer
+    candidates = [m for m in mistakes if _made(m, cases[failed], first, rtol, atol)]
     if not candidates:
         return None
-    wrong = []
-    for case in cases:
-        if case is failed:
-            continue
-        attempt = caller(case)
-        if attempt.answer is None:
-            continue
-        if not _matches(attempt.answer, case.expected, rtol, atol):
-            wrong.append((case, attempt.answer))
+    wrong = [
+        (case, attempt.answer)
+        for number, (case, attempt) in enumerate(zip(cases, attempts, strict=True))
+        if number != failed
+        and attempt is not None
+        and attempt.answer is not None
+        and not _matches(attempt.answer, case.expected, rtol, atol)
+    ]
     best, best_score = None, -1
     for mistake in candidates:
         score = sum(_made(mistake, c, a, rtol, atol) for c, a in wrong)
@@ -408,16 +875,36 @@ def _diagnose(caller, first: _Attempt, failed: Case, cases, mistakes, rtol, atol
     return best
 
 
-def _difference(answer, expected) -> str:
-    """How far a near miss is, when the rounded values look alike."""
+def _near(answer, expected) -> bool:
+    """Whether ``answer`` is a near miss: off by at most 1e-3 of the expected values' size."""
     expected = np.asarray(expected, dtype=float)
-    if answer.shape != expected.shape or not np.all(np.isfinite(answer)):
+    if answer.shape != expected.shape or answer.size == 0:
+        return False
+    if not (np.all(np.isfinite(answer)) and np.all(np.isfinite(expected))):
+        return False
+    scale = max(1.0, float(np.abs(expected).max()))
+    return bool(np.abs(answer - expected).max() <= 1e-3 * scale)
+
+
+def _difference(answer, expected, rtol: float, atol: float) -> str:
+    """Where a near miss is first off, with just enough digits to see the difference.
+
+    The first index outside the tolerance, not the largest difference: two differences
+    of the same size may compare either way by a rounding that depends on the machine.
+    """
+    expected = np.asarray(expected, dtype=float)
+    off = ~np.isclose(answer, expected, rtol=rtol, atol=atol)
+    if not off.any():
         return ""
-    gap = np.abs(answer - expected)
-    index = np.unravel_index(int(np.argmax(gap)), gap.shape) if gap.ndim else ()
-    where = f" at index {tuple(int(i) for i in index)}" if gap.ndim else ""
+    index = tuple(int(i) for i in np.argwhere(off)[0]) if off.ndim else ()
     got, want = float(answer[index]), float(expected[index])
-    return f" (the largest difference is {gap.max():.2g}{where}: {got!r} vs {want!r})"
+    scale = float(np.abs(expected).max())
+    for digits in range(6, 18):
+        shown = _number(got, digits, scale), _number(want, digits, scale)
+        if shown[0] != shown[1]:
+            break
+    where = f"first off at index {index}: " if index else ""
+    return f" ({where}{shown[0]} vs {shown[1]}, a difference of {abs(got - want):.2g})"
 
 
 # -- the check ---------------------------------------------------------------------------------
@@ -470,10 +957,13 @@ def run_check(
         return Verdict(
             False,
             f"✘ check_{name} needs your function itself, e.g. check_{name}({name}); "
-            f"got {type(student).__name__} {show(student)}",
+            f"got a {_type_name(student)}",
         )
     argument_names = signature[signature.index("(") + 1 : signature.rindex(")")].split(", ")
-    caller = _Caller(student, forbid or {})
+    forbid = dict(forbid or {})
+    attempts, used, output = _attempts(student, cases, forbid)
+    if output:  # what the student's function printed (it ran in a child process)
+        print(output, end="" if output.endswith("\n") else "\n")
 
     def fail(text: str, number: int, mistake: Mistake | None = None) -> Verdict:
         _passed.pop(name, None)
@@ -485,7 +975,11 @@ def run_check(
             lines.append(f"  Hint: {advice}")
         more = (mistake.formula if mistake is not None else "") or full_formula
         if repeated and more and more != advice:
-            lines.append(f"  Formula: {more}")
+            lines.append(
+                "  Formula: off in this graded course (the hint above is yours)."
+                if graded()
+                else f"  Formula: {more}"
+            )
         tier = "formula" if repeated else "idea"
         return Verdict(False, "\n".join(lines), {"case": number, "tier": tier})
 
@@ -496,7 +990,9 @@ def run_check(
         )
         call = f"{name}({shown})"
         where = f" ({case.note})" if case.note else ""
-        attempt = caller(case)
+        attempt = attempts[number - 1]
+        if attempt is None:  # not run: an earlier call was stopped (never reached)
+            attempt = _Attempt(error="was not run")
         if attempt.error is not None:
             return fail(f"✘ {call}{where} {attempt.error}.", number)
         if attempt.none:
@@ -512,7 +1008,7 @@ def run_check(
             continue
         expected = case.expected
         if problem is None:
-            mistake = _diagnose(caller, attempt, case, cases, mistakes, rtol, atol)
+            mistake = _diagnose(attempts, number - 1, cases, mistakes, rtol, atol)
             if mistake is not None:
                 message = f"✘ {call}{where} returned {show(answer)}, expected {show(expected)}."
                 return fail(message, number, mistake)
@@ -525,19 +1021,19 @@ def run_check(
                 )
         if problem is None:
             got, want = show(answer), show(expected)
-            if got == want and not isinstance(expected, str | bool):
-                if np.ndim(expected) == 0:
-                    got, want = show(answer, 12), show(expected, 12)
-                problem = f"returned {got}, expected {want}{_difference(answer, expected)}"
-            else:
-                problem = f"returned {got}, expected {want}"
+            numbers = not isinstance(expected, str | bool)
+            if numbers and got == want and np.ndim(expected) == 0:
+                got, want = show(answer, 12), show(expected, 12)
+            problem = f"returned {got}, expected {want}"
+            if numbers and (got == want or _near(answer, expected)):
+                problem += _difference(answer, expected, rtol, atol)
         return fail(f"✘ {call}{where} {problem}.", number)
-    if caller.used:
-        used = caller.used[0]
+    if used:
+        used = used[0]
         return fail(
             f"✘ {signature} gives the right numbers, but calls {used}.",
             len(cases),
-            Mistake(None, caller.forbid[used]),
+            Mistake(None, forbid.get(used) or forbid.get(INVERSE, "")),
         )
     _wrong_answers.pop(name, None)
     try:

@@ -1,10 +1,25 @@
-"""Checks for the exercises of lesson 00, *What is a spline?*"""
+"""Checks for the exercises of lesson 00, *What is a spline?*
+
+The polygon's length comes from the core, :func:`splinelab.arc_length` of a
+:class:`splinelab.PiecewiseLinear`. The other two exercises define their own rule, which
+the core does not share: ``_classify_join`` compares two end velocities to an absolute
+``1e-9`` (:func:`splinelab.continuity` is relative to the curves' size) and
+``_moved_fraction`` counts samples moved by more than ``1e-9``. Those two helpers are
+the one implementation that grades; the lecturer's
+``splinelab_course.references.introduction`` holds the student-style solutions that
+``ex.solution`` shows, not a second reference. ``_rng`` only seeds the test inputs.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..geometry import arc_length
+from ..linear import PiecewiseLinear
 from ._checking import Case, Mistake, run_check
+
+#: The lesson notebook (stem) whose exercises this module checks.
+LESSON = "00_introduction"
 
 __all__ = ["check_polyline_length", "check_classify_join", "check_moved_fraction"]
 
@@ -14,10 +29,6 @@ def _rng(seed: int) -> np.random.Generator:
 
 
 # -- the length of a polygon (a global property) -------------------------------------------
-
-
-def _polyline_length(points):
-    return float(np.linalg.norm(np.diff(np.asarray(points, float), axis=0), axis=1).sum())
 
 
 def check_polyline_length(student):
@@ -30,8 +41,10 @@ def check_polyline_length(student):
     ]
     notes = ["one segment", "three sides of a square", "two coincident points"]
     randoms = [rng.normal(size=(int(rng.integers(2, 8)), 2)) * 3 for _ in range(5)]
-    cases = [Case((p,), _polyline_length(p), n) for p, n in zip(fixed, notes, strict=True)]
-    cases += [Case((p,), _polyline_length(p)) for p in randoms]
+    cases = [
+        Case((p,), arc_length(PiecewiseLinear(p)), n) for p, n in zip(fixed, notes, strict=True)
+    ]
+    cases += [Case((p,), arc_length(PiecewiseLinear(p))) for p in randoms]
     points = lambda p: np.asarray(p, float)  # noqa: E731
     mistakes = [
         Mistake(
@@ -46,7 +59,10 @@ def check_polyline_length(student):
             "the straight one, the square root of dx² + dy².",
         ),
         Mistake(
-            lambda p: _polyline_length(points(p)[:-1]),
+            lambda p: (
+                arc_length(PiecewiseLinear(p))
+                - float(np.linalg.norm(points(p)[-1] - points(p)[-2]))
+            ),
             "you left out the last segment: n points make n - 1 segments, all of them count.",
         ),
         Mistake(
@@ -55,7 +71,7 @@ def check_polyline_length(student):
             "distances between consecutive points.",
         ),
         Mistake(
-            lambda p: _polyline_length(np.vstack([points(p), points(p)[:1]])),
+            lambda p: arc_length(PiecewiseLinear(np.vstack([points(p), points(p)[:1]]))),
             "you closed the polygon back to the first point; the curve is open.",
         ),
         Mistake(
@@ -202,6 +218,16 @@ def check_moved_fraction(student):
     after = before.copy()
     after[:10, 0] += 1.0
     cases.append(Case((before, after), _moved_fraction(before, after), "moved along x only"))
+    before = rng.normal(size=(40, 2))
+    after = before.copy()
+    after[5:17, 1] -= 0.5
+    cases.append(Case((before, after), _moved_fraction(before, after), "moved along y only"))
+    before = rng.normal(size=(48, 2))
+    after = before + 1e-13 * rng.normal(size=(48, 2))
+    angles = rng.uniform(0, 2 * np.pi, 16)
+    steps = np.logspace(-8.5, -5, 16)[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+    after[::3] += steps
+    cases.append(Case((before, after), _moved_fraction(before, after), "tiny moves, 3e-9 to 1e-5"))
     for _ in range(3):
         m = int(rng.integers(10, 60))
         before = rng.normal(size=(m, 2))
@@ -231,6 +257,28 @@ def check_moved_fraction(student):
             lambda b, a: float(np.mean(np.linalg.norm(np.subtract(a, b), axis=1))),
             "you returned how far the samples moved on average; count the samples that "
             "moved at all instead.",
+        ),
+        Mistake(
+            lambda b, a: float(np.mean(np.abs(np.subtract(a, b))[:, 0] > 1e-9)),
+            "you looked at x only: a sample that moves along y has moved too. Measure the "
+            "distance between the whole points.",
+        ),
+        Mistake(
+            lambda b, a: float(np.mean(np.sum(np.subtract(a, b) ** 2, axis=1) > 1e-9)),
+            "you compared the squared distance with 1e-9, which lets moves of up to 3e-5 "
+            "pass as noise: compare the distance itself with 1e-9.",
+        ),
+        Mistake(
+            None,
+            "your tolerance is too large: a move of 1e-7 is still a move; only what is "
+            "below 1e-9 is rounding noise.",
+            when=lambda answer, b, a: (
+                any(
+                    np.isclose(answer, np.mean(np.linalg.norm(np.subtract(a, b), axis=1) > tol))
+                    for tol in (1e-8, 1e-7, 1e-6, 1e-5)
+                )
+                and not np.isclose(answer, _moved_fraction(b, a))
+            ),
         ),
         Mistake(
             lambda b, a: float(np.mean(np.abs(np.subtract(a, b)) > 1e-9)),
