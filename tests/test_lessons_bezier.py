@@ -142,7 +142,8 @@ def test_quadratic_expansion_is_the_closed_form():
 def test_bernstein_bars_dots_and_halos_are_the_weights():
     figure = lb.explore_bernstein(degree=5, t=0.37)
     weights = bernstein_basis(5, 0.37)
-    assert close(figure.bar_heights, weights)
+    heights = [figure.layer(f"bar {i}")[0, 1] for i in range(6)]  # each bar's top
+    assert close(np.array(heights), weights)
     assert close(figure.layer("weights"), np.column_stack([np.full(6, 0.37), weights]))
     assert close(figure.layer("B2"), np.column_stack([GRID, bernstein_basis(5, GRID)[:, 2]]))
     halos = figure.layer("halos").reshape(6, figure.halo_vertices, 2)

@@ -591,12 +591,6 @@ class BernsteinExplorer(LiveFigure):
             "sum of weights": float(weights.sum()),
         }
 
-    @property
-    def bar_heights(self) -> np.ndarray:
-        """The heights of the bars drawn (the weights ``B_i^N(t)``)."""
-        n = self.points.shape[0]
-        return np.array([self.layer(f"bar {i}")[0, 1] for i in range(n)])
-
 
 def explore_bernstein(degree: int = 3, t: float = 0.3, points=None, **options):
     """Lesson 03 §3: the Bernstein basis of degree ``degree`` with a cursor at ``t``.
