@@ -18,6 +18,15 @@ import splinelab as sl
 from splinelab import exercises as ex
 from splinelab.exercises._checking import reset_hints
 from splinelab_course import references as solutions
+from splinelab_course.references import (  # noqa: F401  (each lesson's module, as S.<name>)
+    applications,
+    bezier,
+    c2,
+    cardinal,
+    introduction,
+    linear,
+    polynomial,
+)
 
 S = solutions  # the references, to build wrong answers from right ones
 
