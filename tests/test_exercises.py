@@ -470,15 +470,15 @@ def test_right_numbers_through_a_forbidden_function_are_told_so():
     assert np.linalg.inv.__name__ == "inv", "the spy is gone after the check"
 
 
-def test_the_old_one_tier_call_signature_still_works():
-    """Checks written with ``hint=`` only show that hint at every tier."""
+def test_a_check_with_an_idea_and_no_formula_shows_the_idea_at_every_tier():
+    """A check whose formula would be the whole answer gives its idea, never a formula."""
     from splinelab.exercises._checking import Case, Mistake, run_check
 
     cases = [Case((2.0,), 4.0), Case((3.0,), 6.0)]
     mistakes = [Mistake(lambda x: x + 2, "you added 2")]
 
     def check(student):
-        return run_check("double", student, cases, mistakes, signature="double(x)", hint="x + x")
+        return run_check("double", student, cases, mistakes, signature="double(x)", idea="x + x")
 
     assert check(lambda x: 2 * x).passed
     for _ in range(2):

@@ -461,8 +461,6 @@ def test_continuity_rejects_bad_input():
         li.explore_continuity(points=li.CONTINUITY_POINTS[:5])
     with pytest.raises(ValueError, match="reach"):
         li.explore_continuity(reach=5.0)
-    with pytest.raises(TypeError, match="display"):
-        li.explore_continuity(display=3)
     assert np.allclose(li.join_matrix("C0"), np.eye(7))
     assert np.allclose(li.join_matrix("C2") @ np.arange(14.0).reshape(7, 2),
                        li.constrain_join(np.arange(14.0).reshape(7, 2), "C2")[0])  # fmt: skip

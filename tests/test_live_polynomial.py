@@ -233,8 +233,6 @@ def test_each_tangent_mode_keeps_its_points():
     assert view.epoch == epoch + 1
     figure.reset()
     assert close(figure.points, lp.TANGENT_POINTS["hermite"])
-    with pytest.raises(ValueError, match="display must be one of"):
-        lp.explore_tangents(display="png")
     with pytest.raises(ValueError, match="mode must be one of"):
         lp.explore_tangents(mode="bezier")
 

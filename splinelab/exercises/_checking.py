@@ -917,7 +917,6 @@ def run_check(
     mistakes: Sequence[Mistake] = (),
     *,
     signature: str,
-    hint: str = "",
     idea: str = "",
     formula: str = "",
     rtol: float = 1e-9,
@@ -938,21 +937,18 @@ def run_check(
         Typical wrong answers, each with its hint (and optionally its formula).
     signature : str
         The call with argument names, e.g. ``"lerp(a, b, t)"``.
-    hint : str
-        General advice when no typical mistake explains a wrong answer. With neither
-        ``idea`` nor ``formula`` it is shown at every wrong answer (the one-tier form).
     idea : str
-        The first tier of the general advice: what to look at, not the answer.
+        General advice when no typical mistake explains a wrong answer, shown at every
+        wrong answer: what to look at, not the answer.
     formula : str
-        The second tier, from the second wrong answer of this check on: the formula.
+        The second tier, from the second wrong answer of this check on: the formula
+        (none for an exercise whose formula would be the whole answer).
     rtol, atol : float
         The tolerance of ``numpy.allclose`` between answer and expected value.
     forbid : mapping of str to str, optional
         Functions the exercise asks not to use (``"numpy.linalg.inv"``) and what to say
         when the student's function calls one, even if the answer is right.
     """
-    first_idea = idea or hint
-    full_formula = formula or (hint if idea else "")
     if not callable(student):
         return Verdict(
             False,
@@ -970,10 +966,10 @@ def run_check(
         _wrong_answers[name] += 1
         repeated = _wrong_answers[name] > 1
         lines = [text]
-        advice = mistake.hint if mistake is not None else first_idea
+        advice = mistake.hint if mistake is not None else idea
         if advice:
             lines.append(f"  Hint: {advice}")
-        more = (mistake.formula if mistake is not None else "") or full_formula
+        more = (mistake.formula if mistake is not None else "") or formula
         if repeated and more and more != advice:
             lines.append(
                 "  Formula: off in this graded course (the hint above is yours)."

@@ -286,7 +286,7 @@ def check_partial_length(student):
         cases,
         mistakes,
         signature="partial_length(segment, t)",
-        hint="change the variable of ∫₀ᵗ |c′(τ)| dτ so that τ runs over [0, t] while x runs "
+        idea="change the variable of ∫₀ᵗ |c′(τ)| dτ so that τ runs over [0, t] while x runs "
         "over [-1, 1]; both the nodes and the weights change.",
         rtol=1e-8,
         atol=1e-10,
@@ -364,7 +364,7 @@ def check_parameter_at_length(student):
         cases,
         mistakes,
         signature="parameter_at_length(segment, s)",
-        hint="start from a guess for t and improve it: the error s(t) − s, divided by the "
+        idea="start from a guess for t and improve it: the error s(t) − s, divided by the "
         "rate ds/dt = |c′(t)|, tells how far t is off.",
         rtol=1e-7,
         atol=1e-9,

@@ -305,7 +305,7 @@ def check_split_bezier(student):
         cases,
         mistakes,
         signature="split_bezier(points, t)",
-        hint="run the cascade at t and keep every level; each part's polygon is made of the "
+        idea="run the cascade at t and keep every level; each part's polygon is made of the "
         "outer points of the levels, and both parts share the point c(t).",
     )
 
@@ -366,6 +366,6 @@ def check_second_derivative_points(student):
         cases,
         mistakes,
         signature="second_derivative_points(points)",
-        hint="apply the hodograph rule twice: the derivative's control points are the edges "
+        idea="apply the hodograph rule twice: the derivative's control points are the edges "
         "of the polygon times the degree of the curve being differentiated.",
     )

@@ -255,7 +255,7 @@ def check_cardinal_matrix(student):
         cases,
         mistakes,
         signature="cardinal_matrix(k)",
-        hint="write p_i, p_{i+1}, m_i, m_{i+1} in terms of the four points (a 4 × 4 matrix), "
+        idea="write p_i, p_{i+1}, m_i, m_{i+1} in terms of the four points (a 4 × 4 matrix), "
         "then multiply by the Hermite matrix of the lesson.",
     )
 
@@ -310,6 +310,6 @@ def check_second_derivative_jump(student):
         cases,
         mistakes,
         signature="second_derivative_jump(points, k)",
-        hint="differentiate the Hermite functions twice, evaluate each segment's c″ where it "
+        idea="differentiate the Hermite functions twice, evaluate each segment's c″ where it "
         "touches P_2 (u = 1 for the one arriving, u = 0 for the one leaving) and subtract.",
     )

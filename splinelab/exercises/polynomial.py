@@ -277,7 +277,7 @@ def check_three_plus_one(student):
         cases,
         mistakes,
         signature="three_plus_one(points, velocity, s)",
-        hint="four conditions make four rows: a point row for each point and a derivative "
+        idea="four conditions make four rows: a point row for each point and a derivative "
         "row for the velocity, each at its own t; then solve, never invert.",
     )
 
@@ -331,7 +331,7 @@ def check_least_squares_cubic(student):
         cases,
         mistakes,
         signature="least_squares_cubic(points)",
-        hint="one row per point makes a tall system A X ≈ P that no cubic satisfies exactly: "
+        idea="one row per point makes a tall system A X ≈ P that no cubic satisfies exactly: "
         "find the X with the smallest residual.",
         rtol=1e-8,
         atol=1e-8,

@@ -751,9 +751,7 @@ def _rows(expr: dict, start: int, count: int) -> dict:
     return {"op": "rows", "of": expr, "start": start, "count": count}
 
 
-def explore_continuity(
-    mode: str = "G1", points=None, *, display: str = "auto", **options
-) -> ContinuityExplorer:
+def explore_continuity(mode: str = "G1", points=None, **options) -> ContinuityExplorer:
     """Lesson 00: two cubic Bézier pieces and the continuity of their join.
 
     The left piece has control points ``p_0 … p_3``, the right ``q_0 = p_3, q_1, q_2, q_3``.
@@ -772,11 +770,8 @@ def explore_continuity(
     (``str(splinelab.continuity(left, right))``, e.g. ``"C^1, G^1"``), ``"c'(0.5-), left"``,
     ``"c'(0.5+), right"`` (velocities in the global ``t``), the two speeds, the two
     curvatures ``"curvatures κ(0.5-), κ(0.5+)"``, and in C0 mode while the join is still
-    G1 a note to drag ``q_1`` off the tangent line. ``display`` is accepted for the
-    kernel-drawn explorers' sake and ignored (the figure is drawn in the page).
+    G1 a note to drag ``q_1`` off the tangent line.
     """
-    if not isinstance(display, str):
-        raise TypeError(f"display must be a string such as 'auto', got {display!r}")
     options.setdefault("editable", False)
     points = CONTINUITY_POINTS if points is None else points
     return ContinuityExplorer(points, join=mode, **options)

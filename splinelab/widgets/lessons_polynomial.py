@@ -584,7 +584,6 @@ _TANGENT_TITLES = {
     "hermite": "2 points + 2 derivatives (cubic Hermite)",
     "3 points + 1 derivative": "3 points + 1 derivative (at t = 1/2)",
 }
-_DISPLAYS = ("auto", "widget", "inline", "agg")
 
 
 def _constraints(points: np.ndarray, mode: str) -> list:
@@ -696,9 +695,7 @@ class TangentsExplorer(LiveFigure):
         return polynomial_from_constraints(_constraints(self.points, self.params["mode"]))
 
 
-def explore_tangents(
-    mode: str = "hermite", points=None, *, display: str = "auto", **options
-) -> TangentsExplorer:
+def explore_tangents(mode: str = "hermite", points=None, **options) -> TangentsExplorer:
     """Lesson 02: a cubic from point and tangent constraints (``polynomial_from_constraints``).
 
     ``mode="hermite"``: drag ``P_0``, ``P_1`` and the tips of the two tangent handles; the
@@ -712,14 +709,8 @@ def explore_tangents(
     Readouts: ``"system rows"`` (e.g. ``[0, 1, 1, 0.75]`` for the tangent at ``t = 1/2``),
     ``"right-hand side"``, ``"coefficients [a_j, b_j]"``, ``"tangents M"``.
 
-    ``mode`` is the lesson's constraint mode (``figure.set(mode=...)``); ``display`` was
-    the display mode of the kernel-drawn explorers, kept for old cells: the figure is
-    drawn in the page whatever it says.
+    ``mode`` is the lesson's constraint mode (``figure.set(mode=...)``).
     """
-    if display not in _DISPLAYS:
-        raise ValueError(
-            f"display must be one of {', '.join(map(repr, _DISPLAYS))}; got {display!r}"
-        )
     options.setdefault("editable", False)
     return TangentsExplorer(points, constraints=mode, **options)
 
