@@ -11,6 +11,7 @@ The same point is the end of de Casteljau's cascade of ``lerp``s.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import numpy.typing as npt
@@ -44,6 +45,8 @@ _CHUNK = 1 << 20  # basis entries per block when evaluating a curve (8 MiB)
 _DIRECT_MAX_DEGREE = 1000
 #: The largest basis ``bernstein_basis`` builds in one call (32 MiB of floats).
 _MAX_BASIS_ENTRIES = 1 << 22
+#: Newton (or bisection) steps towards the nearest point of a curve (``polygon_distance``).
+_NEAREST_STEPS = 7
 
 
 def _binomials(n: int) -> np.ndarray:
@@ -598,29 +601,125 @@ def _stack_values(polygons: np.ndarray, s: np.ndarray, order: int) -> np.ndarray
         return np.zeros((*s.shape, polygons.shape[2]))
     points = np.diff(polygons, n=order, axis=1) * (math.perm(n, order) if order else 1)
     basis = _basis(n - order, s.reshape(-1)).reshape(*s.shape, n - order + 1)
-    return np.einsum("kmi,kid->kmd", basis, points)
+    return np.matmul(basis, points)
+
+
+def _nearest_in(polygons: np.ndarray, points: np.ndarray, s: np.ndarray, lo, hi) -> np.ndarray:
+    """The distance of each point ``(Q, d)`` to its curve ``polygons`` ``(Q, N + 1, d)``
+    at the nearest point in ``[lo, hi]``, from ``s``: Newton's method on ``g(s) = (c(s) - q)
+    · c'(s) = 0`` kept in its bracket (a bisection where a step would leave it). Returns the
+    least distance of every point tried, shape ``(Q,)``."""
+    q, s = points[:, None, :], s[:, None]
+    lo, hi = lo[:, None], hi[:, None]
+    out = np.full(points.shape[0], np.inf)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for step in range(_NEAREST_STEPS + 1):
+            offset = _stack_values(polygons, s, 0) - q
+            out = np.minimum(out, np.sqrt((offset**2).sum(axis=2))[:, 0])
+            if step == _NEAREST_STEPS:
+                break
+            first = _stack_values(polygons, s, 1)
+            g = (offset * first).sum(axis=2)
+            slope = (first**2).sum(axis=2) + (offset * _stack_values(polygons, s, 2)).sum(axis=2)
+            lo, hi = np.where(g < 0.0, s, lo), np.where(g > 0.0, s, hi)
+            newton = s - g / slope
+            inside = (slope > 0.0) & (newton >= lo) & (newton <= hi)
+            s = np.where(g == 0.0, s, np.where(inside, newton, 0.5 * (lo + hi)))
+    return out
 
 
 def _distances_to_curves(points: np.ndarray, polygons: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Distances ``(K, M)`` of the points ``(K, M, d)`` to the Bézier curves ``polygons``:
-    from the nearest of the samples at ``u``, a few Newton steps on
-    ``(c(s) - q) · c'(s) = 0`` (never farther than that sample)."""
+    """Distances ``(K, M)`` of the points ``(K, M, d)`` to the Bézier curves ``polygons``.
+
+    From the samples at ``u`` (sorted, both ends among them): around each of the two
+    nearest local minima of the sampled distance, the nearest point of the curve between
+    the neighbouring samples (:func:`_nearest_in`). Never farther than the nearest sample;
+    the true distance unless the nearest point lies in a dip of the distance narrower than
+    the samples' spacing.
+    """
+    count, many, dimension = points.shape
     samples = np.einsum("mi,kid->kmd", _basis(polygons.shape[1] - 1, u), polygons)
     gap = np.sqrt(((points[:, :, None, :] - samples[:, None, :, :]) ** 2).sum(axis=3))
-    nearest = gap.min(axis=2)
-    s = u[np.argmin(gap, axis=2)]
-    for _ in range(4):
-        offset = _stack_values(polygons, s, 0) - points
-        first, second = _stack_values(polygons, s, 1), _stack_values(polygons, s, 2)
-        slope = np.einsum("kmd,kmd->km", first, first) + np.einsum("kmd,kmd->km", offset, second)
-        value = np.einsum("kmd,kmd->km", offset, first)
-        step = np.divide(value, slope, out=np.zeros_like(s), where=slope > 0)
-        s = np.clip(s - step, 0.0, 1.0)
-    refined = np.sqrt(((_stack_values(polygons, s, 0) - points) ** 2).sum(axis=2))
-    return np.minimum(nearest, refined)
+    out = gap.min(axis=2).ravel()
+    padded = np.pad(gap, ((0, 0), (0, 0), (1, 1)), constant_values=np.inf)
+    dips = np.where((gap <= padded[..., :-2]) & (gap <= padded[..., 2:]), gap, np.inf)
+    best = np.argsort(dips, axis=2)[..., :2].reshape(count * many, -1)  # the two nearest
+    dips = dips.reshape(count * many, -1)
+    owner = np.repeat(np.arange(count), many)
+    flat = points.reshape(count * many, dimension)
+    last = u.shape[0] - 1
+    # no point of the curve between two samples is nearer than the nearer sample less
+    # the curve's largest speed (N times its longest leg) times the spacing
+    speed = (polygons.shape[1] - 1) * np.sqrt((np.diff(polygons, axis=1) ** 2).sum(axis=2)).max(1)
+    reach = (speed * float(np.diff(u).max()))[owner]
+    for c in range(best.shape[1]):
+        i = best[:, c]
+        gap_i = dips[np.arange(i.shape[0]), i]
+        where = np.flatnonzero(np.isfinite(gap_i) & ((c == 0) | (gap_i - reach < out)))
+        j = i[where]
+        lo, hi = u[np.maximum(j - 1, 0)], u[np.minimum(j + 1, last)]
+        reached = _nearest_in(polygons[owner[where]], flat[where], u[j], lo, hi)
+        out[where] = np.minimum(out[where], reached)
+    return out.reshape(count, many)
 
 
-def polygon_distances(polygons: npt.ArrayLike, samples: int = 64) -> np.ndarray:
+def _largest(
+    evaluate: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    owner: np.ndarray,
+    slope: np.ndarray,
+    x: np.ndarray,
+    values: np.ndarray,
+    owners: int,
+    tolerance: float,
+    keep: int = 4,
+    split: int = 4,
+    rounds: int = 16,
+) -> np.ndarray:
+    """The largest value of each owner's functions on ``[0, 1]``, from samples and bounds.
+
+    Piece ``p`` (of ``P``) is a function ``f_p`` on ``[0, 1]`` with Lipschitz constant
+    ``slope[p]``, belonging to owner ``owner[p]``; ``values[p]`` are its values at the
+    sorted ``x`` (both ends among them); ``evaluate(pieces, x)`` gives ``f`` of the given
+    pieces at the given points. Branch and bound: an interval ``[x₀, x₁]`` between two
+    known values cannot hold more than ``(f₀ + f₁ + slope·(x₁ − x₀)) / 2``; the intervals
+    that could still beat their owner's best by more than ``tolerance`` times it are cut
+    in ``split`` (at most ``keep`` an owner a round, the most promising), until none is
+    left or after ``rounds`` rounds. Returns ``(owners,)``: the best value found, within
+    ``tolerance`` of the maximum relative to it, unless the rounds ran out.
+    """
+    best = np.full(owners, -np.inf)
+    np.maximum.at(best, owner, values.max(axis=1))
+    piece = np.repeat(np.arange(owner.shape[0]), x.shape[0] - 1)
+    x0, x1 = np.tile(x[:-1], owner.shape[0]), np.tile(x[1:], owner.shape[0])
+    f0, f1 = values[:, :-1].ravel(), values[:, 1:].ravel()
+    for _ in range(rounds):
+        bound = 0.5 * (f0 + f1 + slope[piece] * (x1 - x0))
+        target = best[owner[piece]]
+        open_ = bound > target + tolerance * np.abs(target) + 1e-15
+        if not open_.any():
+            break
+        piece, x0, x1, f0, f1, bound = (a[open_] for a in (piece, x0, x1, f0, f1, bound))
+        # the `keep` most promising intervals of each owner
+        order = np.lexsort((-bound, owner[piece]))
+        group = owner[piece][order]
+        rank = np.arange(order.shape[0]) - np.searchsorted(group, group)
+        chosen = order[rank < keep]
+        piece, x0, x1, f0, f1 = (a[chosen] for a in (piece, x0, x1, f0, f1))
+        # each interval in `split` parts: (I, split + 1) ends, the inner ones new
+        fraction = np.arange(split + 1) / split
+        ends = x0[:, None] + fraction * (x1 - x0)[:, None]
+        inner = evaluate(np.repeat(piece, split - 1), ends[:, 1:-1].ravel())
+        known = np.column_stack([f0, inner.reshape(-1, split - 1), f1])
+        np.maximum.at(best, owner[piece], known.max(axis=1))
+        piece = np.repeat(piece, split)
+        x0, x1 = ends[:, :-1].ravel(), ends[:, 1:].ravel()
+        f0, f1 = known[:, :-1].ravel(), known[:, 1:].ravel()
+    return best
+
+
+def polygon_distances(
+    polygons: npt.ArrayLike, samples: int = 64, *, tolerance: float = 1e-4
+) -> np.ndarray:
     """:func:`polygon_distance` of many Bézier curves of one degree at once.
 
     Parameters
@@ -628,6 +727,8 @@ def polygon_distances(polygons: npt.ArrayLike, samples: int = 64) -> np.ndarray:
     polygons : array_like, shape ``(K, N + 1, d)``
         The control polygons (for instance those of the pieces of :func:`subdivide`).
     samples : int, default 64
+        As for :func:`polygon_distance`.
+    tolerance : float, default 1e-4
         As for :func:`polygon_distance`.
 
     Returns
@@ -638,7 +739,7 @@ def polygon_distances(polygons: npt.ArrayLike, samples: int = 64) -> np.ndarray:
     ------
     ValueError
         ``polygons`` not a finite array of shape ``(K, N + 1, d)`` with ``K >= 1``, ``N >= 1``;
-        ``samples`` below 2.
+        ``samples`` below 2; ``tolerance`` not in ``(0, 1)``.
     TypeError
         ``polygons`` not real numbers, ``samples`` not an integer.
 
@@ -666,27 +767,68 @@ def polygon_distances(polygons: npt.ArrayLike, samples: int = 64) -> np.ndarray:
     if not np.isfinite(array).all():
         raise ValueError("polygons must be finite")
     samples = as_int(samples, "samples", minimum=2)
+    tolerance = as_real(tolerance, "tolerance")
+    if not 0.0 < tolerance < 1.0:
+        raise ValueError(f"tolerance must be in (0, 1), a relative accuracy, got {tolerance!r}")
     scale = np.abs(array).max(axis=(1, 2))
     safe = np.where(scale > 0.0, scale, 1.0)
     unit = array / safe[:, None, None]  # unit size: no square over- or underflows
     u = np.linspace(0.0, 1.0, samples)
-    # the polygon's side: fewer points a leg, each refined by Newton from a coarse guess
-    along = np.linspace(0.0, 1.0, samples // 4 + 2)
-    guesses = np.linspace(0.0, 1.0, min(samples, 33))  # both ends among them
+    along = np.linspace(0.0, 1.0, samples // 4 + 2)  # a leg's first samples
+    guesses = np.linspace(0.0, 1.0, min(samples, 33))  # where the nearest point starts
     out = np.empty(array.shape[0])
     block = max(1, 8192 // (samples * array.shape[1]))  # bounded temporaries
     for k in range(0, array.shape[0], block):
         p = unit[k : k + block]
-        on_curve = np.einsum("mi,kid->kmd", _basis(p.shape[1] - 1, u), p)
-        legs = p[:, :-1, None, :] + along[None, None, :, None] * np.diff(p, axis=1)[:, :, None, :]
-        legs = legs.reshape(p.shape[0], -1, p.shape[2])
-        curve_from_polygon = _distances_to_polylines(on_curve, p).max(axis=1)
-        polygon_from_curve = _distances_to_curves(legs, p, guesses).max(axis=1)
-        out[k : k + block] = np.maximum(curve_from_polygon, polygon_from_curve)
+        out[k : k + block] = _hausdorff(p, u, along, guesses, tolerance)
     return out * np.where(scale > 0.0, scale, 0.0)
 
 
-def polygon_distance(curve: BezierCurve, samples: int = 64) -> float:
+def _hausdorff(
+    p: np.ndarray, u: np.ndarray, along: np.ndarray, guesses: np.ndarray, tolerance: float
+) -> np.ndarray:
+    """:func:`polygon_distances` of polygons ``p`` ``(K, N + 1, d)`` of unit size.
+
+    Each one-sided distance is the largest of a function along a parameter: the distance
+    to the polygon along the curve (Lipschitz with the curve's largest speed, at most
+    ``N`` times its longest leg), the distance to the curve along each leg (Lipschitz 1
+    in the leg's length). Both start from samples (``u`` on the curve, ``along`` on
+    each leg) and are refined by :func:`_largest` to ``tolerance`` of the distance.
+    """
+    count, n = p.shape[0], p.shape[1] - 1
+    legs = np.diff(p, axis=1)  # (K, N, d)
+    length = np.sqrt((legs**2).sum(axis=2))  # (K, N)
+    owner = np.arange(count)
+
+    def from_curve(piece: np.ndarray, x: np.ndarray) -> np.ndarray:
+        on_curve = _stack_values(p[piece], x[:, None], 0)
+        return _distances_to_polylines(on_curve, p[piece])[:, 0]
+
+    on_curve = np.einsum("mi,kid->kmd", _basis(n, u), p)
+    first = _distances_to_polylines(on_curve, p)  # (K, samples)
+    speed = n * length.max(axis=1)
+    curve_side = _largest(from_curve, owner, speed, u, first, count, tolerance)
+
+    def from_polygon(piece: np.ndarray, x: np.ndarray) -> np.ndarray:
+        k, leg = np.divmod(piece, n)
+        q = p[k, leg] + x[:, None] * legs[k, leg]
+        return _distances_to_curves(q[:, None, :], p[k], guesses)[:, 0]
+
+    points = p[:, :-1, None, :] + along[None, None, :, None] * legs[:, :, None, :]
+    first = _distances_to_curves(points.reshape(count, -1, p.shape[2]), p, guesses)
+    polygon_side = _largest(
+        from_polygon,
+        np.repeat(owner, n),
+        length.ravel(),
+        along,
+        first.reshape(count * n, along.shape[0]),
+        count,
+        tolerance,
+    )
+    return np.maximum(curve_side, polygon_side)
+
+
+def polygon_distance(curve: BezierCurve, samples: int = 64, *, tolerance: float = 1e-4) -> float:
     """The distance between a Bézier curve and its control polygon (Hausdorff).
 
     The larger of the two one-sided distances: how far the farthest point of the curve
@@ -701,10 +843,16 @@ def polygon_distance(curve: BezierCurve, samples: int = 64) -> float:
     curve : BezierCurve
         The curve (any dimension).
     samples : int, default 64
-        Where the two distances are measured: at this many points of the curve (to the
-        polygon, exactly), and at a quarter as many of each leg of the polygon (to the
-        curve, by Newton's method from the nearest of 33 samples of it, both ends among
-        them). The largest of them misses the true maximum by about ``(1/samples)²`` of it.
+        Where the two distances are first measured: at this many points of the curve
+        (to the polygon, exactly), and at a quarter as many of each leg of the polygon
+        (to the curve, by Newton's method from the nearest of 33 samples of it, both
+        ends among them). Between them, where the largest value could be, by bounds on
+        how fast each distance can change (the distance to the curve is exact unless the
+        curve's nearest point lies in a dip narrower than its samples' spacing).
+    tolerance : float, default 1e-4
+        The relative accuracy: the result is within ``tolerance`` times the distance of
+        the true one (unless the refinement's 16 rounds run out first, on a polygon that
+        is almost as far from the curve along a whole leg); coarser is faster.
 
     Returns
     -------
@@ -715,7 +863,7 @@ def polygon_distance(curve: BezierCurve, samples: int = 64) -> float:
     TypeError
         ``curve`` not a :class:`BezierCurve`, ``samples`` not an integer.
     ValueError
-        ``samples`` below 2.
+        ``samples`` below 2, ``tolerance`` not in ``(0, 1)``.
 
     Examples
     --------
@@ -733,7 +881,7 @@ def polygon_distance(curve: BezierCurve, samples: int = 64) -> float:
         raise TypeError(f"curve must be a BezierCurve, got {type(curve).__name__}")
     if curve.degree == 0:
         return 0.0  # one point: the curve is its polygon
-    return float(polygon_distances(curve.control_points[None], samples)[0])
+    return float(polygon_distances(curve.control_points[None], samples, tolerance=tolerance)[0])
 
 
 def match_curvature(left: npt.ArrayLike, right: npt.ArrayLike) -> np.ndarray:

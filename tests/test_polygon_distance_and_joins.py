@@ -29,6 +29,7 @@ def dense_hausdorff(curve: sl.BezierCurve) -> float:
 # ---------------------------------------------------------------- polygon_distance
 @given(planar)
 @example(np.array([[0.0, 0.0], [0, 0], [-2, 0], [0, 0], [-1, 0]]))  # nearest: the end, c(1)
+@example(np.array([[0.0, 1.0], [1, 0], [0, 0], [0, 0], [1, 0]]))  # the peak at a kink of a leg
 @settings(max_examples=examples(40), deadline=None)
 def test_polygon_distance_is_the_hausdorff_distance(points):
     curve = sl.BezierCurve(points)
@@ -53,6 +54,25 @@ def test_polygon_distance_moves_with_rigid_maps_and_scales_with_the_points(point
     after = polygon_distance(sl.BezierCurve(scale * points @ rotation.T + [3.0, -2.0]))
     size = float(np.abs(points).max()) + 1.0
     assert after == pytest.approx(scale * before, abs=1e-5 * scale * size)
+
+
+def test_the_distance_peaks_between_leg_samples_are_found_to_the_tolerance():
+    # along a leg the distance to the curve peaks at a kink, where the nearest point jumps;
+    # the first 18 samples a leg miss it by about 1 %
+    curve = sl.BezierCurve([[0.0, 1.0], [1, 0], [0, 0], [0, 0], [1, 0]])
+    fine = polygon_distance(curve, tolerance=1e-8)
+    assert polygon_distance(curve) == pytest.approx(fine, rel=1e-4)
+    assert polygon_distance(curve, tolerance=0.5) <= fine + 1e-15
+    samples = curve(np.linspace(0.0, 1.0, 40001))  # denser than dense_hausdorff's
+    p = curve.control_points
+    legs = p[:-1] + np.linspace(0.0, 1.0, 10001)[:, None, None] * np.diff(p, axis=0)
+    assert fine == pytest.approx(directed_hausdorff(legs.reshape(-1, 2), samples)[0], abs=5e-5)
+    assert fine > polygon_distances(curve.control_points[None], tolerance=0.5)[0] * (1 + 5e-3)
+    for bad in (0.0, 1.0, -1e-3):
+        with pytest.raises(ValueError, match=r"tolerance must be in \(0, 1\)"):
+            polygon_distance(curve, tolerance=bad)
+    with pytest.raises(TypeError, match="tolerance must be a real number"):
+        polygon_distance(curve, tolerance="fine")
 
 
 def test_a_polygon_evenly_spaced_on_a_line_is_the_curve():

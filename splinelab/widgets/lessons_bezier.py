@@ -1172,8 +1172,10 @@ class SubdivisionExplorer(LiveFigure):
     page_parameters = ("t",)
     min_points = 2
     max_points = MAX_DEGREE + 1
-    #: Samples of ``polygon_distances`` (a drag at depth 5 measures 64 pieces).
+    #: Samples of ``polygon_distances`` (a drag at depth 5 measures 64 pieces), and its
+    #: relative accuracy: enough for the three digits the readout shows.
     distance_samples = 32
+    distance_tolerance = 1e-3
 
     def needs(self, params):
         return "explore_subdivision"
@@ -1243,9 +1245,14 @@ class SubdivisionExplorer(LiveFigure):
         pieces = subdivide(curve, t, depth)
         where = self.distance_samples
         polygons = [p.control_points for p, *_ in pieces]
-        distance = float(polygon_distances(polygons, where).max())
+        accuracy = self.distance_tolerance
+        distance = float(polygon_distances(polygons, where, tolerance=accuracy).max())
         coarser = [(curve,)] if depth == 0 else subdivide(curve, t, depth - 1)
-        before = float(polygon_distances([p.control_points for p, *_ in coarser], where).max())
+        before = float(
+            polygon_distances(
+                [p.control_points for p, *_ in coarser], where, tolerance=accuracy
+            ).max()
+        )
         elevated = curve
         for _ in range(extra):
             elevated = elevated.elevate()
