@@ -568,14 +568,24 @@ _CR = sl.catmull_rom([[0, 0], [1, 1], [2, 0], [3, 1]])
 
 
 @pytest.mark.parametrize("radius", [3e-16, 1e-14, 1e-13])
-def test_arc_length_of_an_arc_below_the_rounding_of_its_centre_warns_at_once(radius):
-    # it halved intervals for 4-16 s before warning
-    import time
+def test_arc_length_of_an_arc_below_the_rounding_of_its_centre_warns_at_once(radius, monkeypatch):
+    # it halved intervals for 4-16 s (millions of them) before warning
+    from splinelab import geometry
 
+    calls = []
+    gauss = geometry._gauss
+    monkeypatch.setattr(geometry, "_gauss", lambda *a: calls.append(a[1].size) or gauss(*a))
     arc = sl.circular_arc(1.0, radius, center=(1.0, 1.0))
-    start = time.perf_counter()
-    with pytest.warns(sl.geometry.ArcLengthWarning, match=r"ulps of its coordinates"):
+    with pytest.warns(sl.geometry.ArcLengthWarning, match=r"(ulps|rounding) of its coordinates"):
         length = sl.arc_length(arc)
-    assert time.perf_counter() - start < 1.0
+    assert sum(calls) < 1000, "halved far past what rounding allows"
     # within the uncertainty the warning gives: a few ulps of the coordinates
     assert abs(length - radius) <= 16 * 2.2e-16
+
+
+def test_an_arc_whose_points_round_to_one_says_its_length_is_only_rounding():
+    arc = sl.circular_arc(1.0, 1e-12, center=(1e6, 1e6))  # 1e-12 is below an ulp of 1e6
+    assert np.ptp(arc.control_points, axis=0).max() == 0.0  # the control points coincide
+    with pytest.warns(sl.ArcLengthWarning, match=r"no longer than the rounding .* is that"):
+        length = sl.arc_length(arc)
+    assert length <= 4 * np.finfo(float).eps * 1e6  # the rounding the warning names
