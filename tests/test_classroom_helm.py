@@ -95,3 +95,102 @@ def test_the_documents_quote_the_measured_figures():
         assert f"{memory['peak_while_running']} MB" in text
     assert f"{seconds['alone']} s / {seconds['together_median']} s median" in guide
     assert f"freed {MEASURED['culler']['freed_mb']} MB" in guide
+
+
+# --- the chart's own values schema -----------------------------------------------------
+
+#: the chart version the values are written for (classroom/README.md installs this one);
+#: tests/data/README.md says where its schema and default values come from
+CHART_VERSION = "4.3.3"
+DATA = ROOT / "tests" / "data"
+
+
+def _yaml(path: Path):
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    return yaml.load(path.read_text(), Loader=loader)  # noqa: S506 (a safe loader)
+
+
+def helm_merge(defaults, overrides):
+    """The values Helm renders with: the chart's defaults under the user's values (maps
+    merged key by key, anything else replaced, a null deleting the key), as ``helm
+    install --values`` coalesces them before validating against values.schema.json."""
+    if not (isinstance(defaults, dict) and isinstance(overrides, dict)):
+        return overrides
+    merged = dict(defaults)
+    for key, value in overrides.items():
+        if value is None:
+            merged.pop(key, None)
+        else:
+            merged[key] = helm_merge(defaults.get(key), value)
+    return merged
+
+
+@pytest.fixture(scope="module")
+def chart_schema():
+    jsonschema = pytest.importorskip("jsonschema", reason="the classroom extra is not installed")
+    schema = _yaml(DATA / f"z2jh-{CHART_VERSION}-values.schema.yaml")
+    validator = jsonschema.Draft7Validator(schema)
+    defaults = _yaml(DATA / f"z2jh-{CHART_VERSION}-values.yaml")
+    validator.validate(defaults)  # the chart's own defaults pass its schema
+
+    def errors(values):
+        rendered = helm_merge(defaults, values)
+        return sorted(validator.iter_errors(rendered), key=lambda error: list(error.path))
+
+    return errors
+
+
+def _paths(errors) -> list[str]:
+    return [".".join(map(str, error.path)) + ": " + error.message for error in errors]
+
+
+def test_the_values_pass_the_charts_own_schema(chart_schema):
+    assert _paths(chart_schema(VALUES)) == []
+
+
+def _renamed(path: tuple[str, ...], new_name: str) -> dict:
+    values = json.loads(json.dumps(VALUES))  # a deep copy
+    *parents, old_name = path
+    section = values
+    for key in parents:
+        section = section[key]
+    section[new_name] = section.pop(old_name)
+    return values
+
+
+@pytest.mark.parametrize(
+    ("path", "new_name"),
+    [
+        (("hub", "concurrentSpawnLimit"), "concurrentSpawnLimits"),
+        (("hub", "concurrentSpawnLimit"), "concurrent_spawn_limit"),
+        (("singleuser", "storage", "capacity"), "size"),
+        (("singleuser", "memory", "guarantee"), "request"),
+    ],
+)
+def test_the_schema_rejects_a_misspelt_key(chart_schema, path, new_name):
+    errors = chart_schema(_renamed(path, new_name))
+    assert len(errors) == 1, _paths(errors)
+    (error,) = errors
+    assert list(error.path) == list(path[:-1])
+    assert error.validator == "additionalProperties"
+    assert repr(new_name) in error.message
+
+
+def test_the_schema_rejects_a_value_of_the_wrong_type(chart_schema):
+    values = json.loads(json.dumps(VALUES))
+    values["singleuser"]["startTimeout"] = "five minutes"
+    values["cull"]["timeout"] = "1h"
+    assert [list(error.path) for error in chart_schema(values)] == [
+        ["cull", "timeout"],
+        ["singleuser", "startTimeout"],
+    ]
+
+
+def test_the_chart_version_is_the_one_the_documents_install():
+    guide = (ROOT / "classroom" / "README.md").read_text()
+    values = (ROOT / "classroom" / "helm" / "values.yaml").read_text()
+    for text in (guide, values):
+        versions = set(re.findall(r"jupyterhub/jupyterhub --version (\S+)", text))
+        assert versions == {CHART_VERSION}
+    note = (DATA / "README.md").read_text()
+    assert f"tag {CHART_VERSION}" in note
