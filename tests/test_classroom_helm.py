@@ -107,7 +107,7 @@ DATA = ROOT / "tests" / "data"
 
 def _yaml(path: Path):
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    return yaml.load(path.read_text(), Loader=loader)  # noqa: S506 (a safe loader)
+    return yaml.load(path.read_text(), Loader=loader)
 
 
 def helm_merge(defaults, overrides):
@@ -194,3 +194,216 @@ def test_the_chart_version_is_the_one_the_documents_install():
         assert versions == {CHART_VERSION}
     note = (DATA / "README.md").read_text()
     assert f"tag {CHART_VERSION}" in note
+
+
+# --- the login: NativeAuthenticator, the admins' accounts from a Secret -------------------
+
+ADMINS_SNIPPET = ROOT / "classroom" / "tljh" / "jupyterhub_config.d" / "10-splinelab-admins.py"
+LECTURER_PASSWORD = "correct horse battery staple"
+
+
+def test_the_login_is_not_dummy_and_admins_come_from_the_secret():
+    hub = VALUES["hub"]
+    assert hub["config"]["JupyterHub"]["authenticator_class"] == "native"
+    assert hub["config"]["NativeAuthenticator"]["open_signup"] is False
+    admins = hub["config"]["Authenticator"]["admin_users"]
+    assert admins == ["lecturer"]
+    # the hub reads the admins' passwords from the Secret, mounted where the code looks
+    (volume,) = hub["extraVolumes"]
+    (mount,) = hub["extraVolumeMounts"]
+    assert volume["secret"]["secretName"] == "splinelab-admins" == volume["name"] == mount["name"]
+    assert mount["mountPath"] == "/etc/splinelab/admins"
+    assert f'ADMIN_PASSWORDS = Path("{mount["mountPath"]}")' in ADMINS_SNIPPET.read_text()
+    assert volume["secret"]["defaultMode"] == 0o440
+    # one code for Kubernetes and The Littlest JupyterHub
+    assert hub["extraConfig"]["10-splinelab-admins.py"] == ADMINS_SNIPPET.read_text()
+    guide = (ROOT / "classroom" / "README.md").read_text()
+    assert "kubectl create secret generic splinelab-admins" in guide
+
+
+@pytest.fixture
+def hub_login(tmp_path, monkeypatch):
+    """``make(**config)``: the hub's authenticator as the values configure it, on a fresh
+    JupyterHub database, with the admins' password files in ``tmp_path / "admins"``."""
+    pytest.importorskip("nativeauthenticator", reason="the classroom extra is not installed")
+    import asyncio
+
+    from jupyterhub import orm
+    from traitlets.config import Config, PyFileConfigLoader
+
+    snippet = tmp_path / "10-splinelab-admins.py"
+    snippet.write_text(VALUES["hub"]["extraConfig"]["10-splinelab-admins.py"])
+    loaded = PyFileConfigLoader(snippet.name, path=str(tmp_path)).load_config()
+    authenticator_class = loaded.JupyterHub.authenticator_class
+    admins = tmp_path / "admins"
+    admins.mkdir()
+    monkeypatch.setattr(authenticator_class, "admin_passwords", admins)
+    db = orm.new_session_factory("sqlite://")()
+
+    class Login:
+        folder = admins
+        session = db
+        snippets_class = authenticator_class
+
+        @staticmethod
+        def make(cls=authenticator_class):
+            config = Config()
+            for section, settings in VALUES["hub"]["config"].items():
+                if section != "JupyterHub":
+                    config[section].update(settings)
+            return cls(config=config, _deprecated_db_session=db)
+
+        @staticmethod
+        def login(authenticator, name, password):
+            return asyncio.run(
+                authenticator.authenticate(None, {"username": name, "password": password})
+            )
+
+    return Login
+
+
+def test_the_lecturer_logs_in_with_the_secrets_password_and_nobody_can_claim_the_name(
+    hub_login,
+):
+    (hub_login.folder / "lecturer").write_text(LECTURER_PASSWORD + "\n")
+    hub = hub_login.make()
+    assert hub.admin_users == {"lecturer"}
+    assert hub_login.login(hub, "lecturer", LECTURER_PASSWORD) == "lecturer"
+    assert hub_login.login(hub, "lecturer", "lecturer") is None
+    # the sign-up form refuses the admin's name, however it is typed
+    for name in ("lecturer", "Lecturer", " lecturer"):
+        assert hub.create_user(name, "another long password") is None
+    assert hub_login.login(hub, "lecturer", "another long password") is None
+    # a student signs up and waits for the lecturer's approval
+    assert hub.create_user("ada", "analytical engine 1843") is not None
+    assert hub_login.login(hub, "ada", "analytical engine 1843") is None
+    hub.get_user("ada").is_authorized = True
+    hub_login.session.commit()
+    assert hub_login.login(hub, "ada", "analytical engine 1843") == "ada"
+    assert "ada" not in hub.admin_users
+
+
+def test_a_name_signed_up_before_is_taken_back_and_the_file_sets_the_password(hub_login):
+    from nativeauthenticator import NativeAuthenticator
+
+    assert hub_login.snippets_class.__mro__[1] is NativeAuthenticator
+    # the control: NativeAuthenticator alone approves whoever signs up as an admin
+    (hub_login.folder / "lecturer").write_text(LECTURER_PASSWORD)
+    plain = hub_login.make(NativeAuthenticator)
+    assert plain.create_user("lecturer", "a stranger's password") is not None
+    assert hub_login.login(plain, "lecturer", "a stranger's password") == "lecturer"
+    # the next start of the hub takes the account back
+    hub = hub_login.make()
+    assert hub_login.login(hub, "lecturer", "a stranger's password") is None
+    assert hub_login.login(hub, "lecturer", LECTURER_PASSWORD) == "lecturer"
+    # a changed Secret is the new password at the next start
+    (hub_login.folder / "lecturer").write_text("a new passphrase for the term")
+    hub = hub_login.make()
+    assert hub_login.login(hub, "lecturer", LECTURER_PASSWORD) is None
+    assert hub_login.login(hub, "lecturer", "a new passphrase for the term") == "lecturer"
+
+
+def test_the_hub_does_not_start_without_a_strong_password_for_each_admin(hub_login):
+    with pytest.raises(SystemExit, match="admin 'lecturer' has no password file"):
+        hub_login.make()
+    (hub_login.folder / "lecturer").write_text("password")
+    with pytest.raises(SystemExit, match="too weak"):
+        hub_login.make()
+    (hub_login.folder / "lecturer").write_text(LECTURER_PASSWORD)
+    hub = hub_login.make()
+    assert hub_login.login(hub, "lecturer", LECTURER_PASSWORD) == "lecturer"
+
+
+# --- nbgrader's exchange: ngshare --------------------------------------------------------
+
+NGSHARE_CHART_VERSION = "0.6.0"
+NGSHARE_VALUES = yaml.safe_load((ROOT / "classroom" / "helm" / "ngshare-values.yaml").read_text())
+
+
+def _leaf_paths(tree: dict, prefix: tuple = ()) -> set[tuple]:
+    paths = set()
+    for key, value in tree.items():
+        if isinstance(value, dict) and value:
+            paths |= _leaf_paths(value, prefix + (key,))
+        else:
+            paths.add(prefix + (key,))
+    return paths
+
+
+def test_the_ngshare_values_are_keys_of_ngshares_chart():
+    chart = yaml.safe_load(
+        (DATA / f"ngshare-{NGSHARE_CHART_VERSION}-chart-values.yaml").read_text()
+    )
+    # Kubernetes objects passed through as they are
+    free_form = {("deployment", "resources"), ("deployment", "strategy")}
+    for path in _leaf_paths(NGSHARE_VALUES):
+        if path[:2] in free_form:
+            continue
+        section = chart
+        for key in path:
+            assert isinstance(section, dict), ".".join(path)
+            assert key in section, ".".join(path)
+            section = section[key]
+    # the token is never written down: it comes from the hub's Secret at install time
+    assert "hub_api_token" not in NGSHARE_VALUES["ngshare"]
+    assert "apiToken" not in VALUES["hub"]["services"]["ngshare"]
+    assert "hub.services.ngshare.apiToken" in (ROOT / "classroom" / "README.md").read_text()
+
+
+def test_the_hub_the_students_and_ngshare_agree_on_its_address():
+    port = NGSHARE_VALUES["deployment"]["port"]
+    service = VALUES["hub"]["services"]["ngshare"]
+    assert service["url"] == f"http://ngshare:{port}"
+    assert NGSHARE_VALUES["ngshare"]["hub_api_url"] == "http://hub:8081/hub/api"
+    # ngshare's admins create the course: the hub's admins, whose names nobody can claim
+    assert set(NGSHARE_VALUES["ngshare"]["admins"]) <= set(
+        VALUES["hub"]["config"]["Authenticator"]["admin_users"]
+    )
+    # the students' pods may reach ngshare's pod on that port, through the network policy
+    (rule,) = VALUES["singleuser"]["networkPolicy"]["egress"]
+    assert rule["to"] == [{"podSelector": {"matchLabels": {"app.kubernetes.io/name": "ngshare"}}}]
+    assert rule["ports"] == [{"port": port, "protocol": "TCP"}]
+    nbgrader = VALUES["singleuser"]["extraFiles"]["nbgrader-config"]
+    assert nbgrader["mountPath"] == "/etc/jupyter/nbgrader_config.py"
+    assert f'configureExchange(c, "{service["url"]}/services/ngshare")' in nbgrader["stringData"]
+
+
+def test_the_students_nbgrader_config_selects_ngshares_exchange_for_the_course(
+    tmp_path, monkeypatch
+):
+    # ngshare_exchange reads the student's name when it is imported, as in their server
+    monkeypatch.setenv("JUPYTERHUB_USER", "ada")
+    pytest.importorskip("ngshare_exchange", reason="ngshare-exchange is not installed")
+    from traitlets.config import PyFileConfigLoader
+
+    (tmp_path / "nbgrader_config.py").write_text(
+        VALUES["singleuser"]["extraFiles"]["nbgrader-config"]["stringData"]
+    )
+    config = PyFileConfigLoader("nbgrader_config.py", path=str(tmp_path)).load_config()
+    exchange = config.ExchangeFactory.exchange
+    assert exchange.__module__ == "ngshare_exchange.exchange"
+    assert exchange._ngshare_url == "http://ngshare:8080/services/ngshare"
+    # the course python -m splinelab.classroom build-course makes
+    command = (ROOT / "splinelab" / "classroom" / "__main__.py").read_text()
+    (course_id,) = re.findall(r'"--course-id", default="([^"]+)"', command)
+    assert config.CourseDirectory.course_id == course_id
+
+
+# --- the release: the image and the lessons of this version ------------------------------
+
+
+def test_the_image_and_the_lessons_are_this_release():
+    import tomllib
+
+    from splinelab.classroom.links import REPOSITORY
+
+    version = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+    assert VALUES["singleuser"]["image"]["tag"] == version
+    (shell, flag, script) = VALUES["singleuser"]["lifecycleHooks"]["postStart"]["exec"]["command"]
+    assert (shell, flag) == ("sh", "-c")
+    pull, fallback = script.split(" || ")
+    assert pull.split() == ["gitpuller", REPOSITORY, f"release/{version}", '"$HOME/splinelab"']
+    assert fallback.startswith("echo ")  # a failed pull never stops the student's server
+    guide = (ROOT / "classroom" / "README.md").read_text()
+    assert f"singleuser:{version}" in guide
+    assert f"--branch release/{version}" in guide
