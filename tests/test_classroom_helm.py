@@ -14,6 +14,10 @@ from pathlib import Path
 import pytest
 
 yaml = pytest.importorskip("yaml", reason="the classroom extra is not installed")
+# NativeAuthenticator's own code calls locale.getdefaultlocale (deprecated in Python 3.11)
+pytestmark = pytest.mark.filterwarnings(
+    "ignore:'locale.getdefaultlocale' is deprecated:DeprecationWarning"
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 VALUES = yaml.safe_load((ROOT / "classroom" / "helm" / "values.yaml").read_text())
