@@ -225,6 +225,34 @@ def test_the_login_is_not_dummy_and_admins_come_from_the_secret():
     assert "kubectl create secret generic splinelab-admins" in guide
 
 
+def run_as_extra_config(code: str, values: dict):
+    """Run ``code`` as the chart's hub runs an entry of ``hub.extraConfig``: ``exec`` in
+    the namespace of its jupyterhub_config.py (jupyterhub/files/hub/ at the pinned tag),
+    where ``c`` is the hub's configuration and ``get_config`` is no longer traitlets' but
+    z2jh.py's, ``get_config(key, default=None)``, which reads the chart's values."""
+    from traitlets.config import Config
+
+    def get_config(key, default=None):
+        value = values
+        for level in key.split("."):
+            if not isinstance(value, dict) or level not in value:
+                return default
+            value = value[level]
+        return value
+
+    namespace = {"c": Config(), "get_config": get_config, "__name__": "__main__"}
+    exec(compile(code, "jupyterhub_config.py", "exec"), namespace)
+    return namespace["c"]
+
+
+def test_the_extra_config_runs_in_the_charts_namespace():
+    config = run_as_extra_config(VALUES["hub"]["extraConfig"]["10-splinelab-admins.py"], VALUES)
+    assert config.JupyterHub.authenticator_class.__name__ == "SplinelabAuthenticator"
+    # the control: the usual first line of a config file fails there
+    with pytest.raises(TypeError, match="key"):
+        run_as_extra_config("c = get_config()\n", VALUES)
+
+
 @pytest.fixture
 def hub_login(tmp_path, monkeypatch):
     """``make(**config)``: the hub's authenticator as the values configure it, on a fresh
@@ -233,12 +261,10 @@ def hub_login(tmp_path, monkeypatch):
     import asyncio
 
     from jupyterhub import orm
-    from traitlets.config import Config, PyFileConfigLoader
+    from traitlets.config import Config
 
-    snippet = tmp_path / "10-splinelab-admins.py"
-    snippet.write_text(VALUES["hub"]["extraConfig"]["10-splinelab-admins.py"])
-    loaded = PyFileConfigLoader(snippet.name, path=str(tmp_path)).load_config()
-    authenticator_class = loaded.JupyterHub.authenticator_class
+    code = VALUES["hub"]["extraConfig"]["10-splinelab-admins.py"]
+    authenticator_class = run_as_extra_config(code, VALUES).JupyterHub.authenticator_class
     admins = tmp_path / "admins"
     admins.mkdir()
     monkeypatch.setattr(authenticator_class, "admin_passwords", admins)

@@ -59,5 +59,6 @@ class SplinelabAuthenticator(NativeAuthenticator):
         return super().create_user(username, password, **kwargs)
 
 
-c = get_config()  # noqa: F821 (JupyterHub provides it)
-c.JupyterHub.authenticator_class = SplinelabAuthenticator
+# c, the hub's configuration, is defined where both run this code; get_config is not the
+# same function in both (in Zero to JupyterHub's extraConfig it reads the chart's values)
+c.JupyterHub.authenticator_class = SplinelabAuthenticator  # noqa: F821
