@@ -102,7 +102,7 @@ hub:
 
           def create_user(self, username, password, **kwargs):
               if self.normalize_username(username) in self.admin_users:
-                  return None  # the sign-up page says the name cannot be used
+                  return None  # refused (the form finds the account first: "taken")
               return super().create_user(username, password, **kwargs)
 
 
