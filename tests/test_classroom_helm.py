@@ -219,6 +219,11 @@ def test_the_login_is_not_dummy_and_admins_come_from_the_secret():
     assert mount["mountPath"] == "/etc/splinelab/admins"
     assert f'ADMIN_PASSWORDS = Path("{mount["mountPath"]}")' in ADMINS_SNIPPET.read_text()
     assert volume["secret"]["defaultMode"] == 0o440
+    # the hub runs as user 1000, not root, in the group the files get: it can read them
+    defaults = _yaml(DATA / f"z2jh-{CHART_VERSION}-values.yaml")["hub"]
+    rendered = helm_merge(defaults, hub)
+    assert rendered["podSecurityContext"]["fsGroup"] == 1000
+    assert rendered["containerSecurityContext"]["runAsUser"] == 1000
     # one code for Kubernetes and The Littlest JupyterHub
     assert hub["extraConfig"]["10-splinelab-admins.py"] == ADMINS_SNIPPET.read_text()
     guide = (ROOT / "classroom" / "README.md").read_text()
