@@ -48,7 +48,7 @@ from ._validation import (
     read_only,
 )
 from .bezier import BezierCurve, _basis, _bernstein_rows, _binomials, _monomial_from_bezier
-from .curve import _CHUNK, PiecewisePolynomial, _derivative_factors, sample_matrix
+from .curve import _CHUNK, PiecewisePolynomial, sample_matrix
 
 __all__ = ["KNOT_KINDS", "bspline_knots", "bspline_basis", "de_boor", "BSpline"]
 
@@ -276,26 +276,10 @@ def _blossoms(
     return levels
 
 
-def _bernstein_derivatives(degree: int, u: np.ndarray, order: int) -> np.ndarray:
-    """Rows ``d^order/du^order [B_0^p(u) … B_p^p(u)]``, shape ``(m, p + 1)``.
-
-    The ``order``-th derivative of a Bézier polynomial is ``p!/(p - order)!`` times the
-    Bernstein polynomial of degree ``p - order`` of the ``order``-th differences of its
-    points: the lower basis times the difference matrix.
-    """
-    lower = _basis(degree - order, u)
-    if not order:
-        return lower
-    difference = np.diff(np.eye(degree + 1), n=order, axis=0)
-    return (lower @ difference) * _derivative_factors(degree, order)[-1]
-
-
 @lru_cache(maxsize=64)
-def _bernstein_sample_matrix(
-    degree: int, dimension: int, per_segment: int, order: int
-) -> np.ndarray:
-    u = np.arange(per_segment) / per_segment
-    return sample_matrix(_bernstein_derivatives(degree, u, order), dimension)
+def _bernstein_sample_matrix(degree: int, dimension: int, per_segment: int) -> np.ndarray:
+    """The sample matrix of the Bernstein basis at ``u = k / per_segment``, ``k < per_segment``."""
+    return sample_matrix(_basis(degree, np.arange(per_segment) / per_segment), dimension)
 
 
 #: Up to this degree the binomials ``C(n, i)`` (at most 1.8e18) are folded into the
@@ -502,27 +486,45 @@ class BSpline(PiecewisePolynomial):
         matrix = _monomial_from_bezier(np.eye(self.degree + 1))
         return np.ascontiguousarray(np.matmul(matrix, self._bezier_points()))
 
-    def _chain_factor(self, order: int) -> np.ndarray | float:
-        """``d^order u / dt^order`` of every segment: ``S^order``, or ``1 / w_i^order``."""
-        if self._uniform:
-            return float(self.n_segments) ** order
-        return (1.0 / np.diff(self._breaks)) ** order
+    def _derivative_bezier(self, order: int) -> np.ndarray:
+        """The Bézier points of every segment of ``d^order c / du^order``, in knot units.
+
+        Shape ``(S, p + 1 - order, d)``. From the derivative's own B-spline, de Boor's
+        differences ``Q_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1})`` on the knots
+        without their ends (as scipy's ``BSpline.derivative``), then its segments'
+        blossoms: differencing a segment's own Bézier points instead would divide their
+        rounding by the span's width to the ``order``, in a narrow span (1e-3 of the
+        domain) a million ulps of the second derivative.
+        """
+        control, knots, p = self._control, self.knots, self.degree
+        for _ in range(order):
+            n = control.shape[0]
+            gap = (knots[p + 1 : p + n] - knots[1:n])[:, None]
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                # a zero gap belongs to a function that vanishes on the domain
+                control = np.where(gap > 0.0, p * np.diff(control, axis=0) / gap, 0.0)
+            knots, p = knots[1:-1], p - 1
+        spans = self._spans - order
+        a, b = self.knots[self._spans], self.knots[self._spans + 1]
+        use_b = np.arange(p)[None, :] < np.arange(p + 1)[:, None]  # (K, p): level < k
+        arguments = np.where(use_b[None], b[:, None, None], a[:, None, None])
+        with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow
+            levels = _blossoms(control, knots, p, spans, arguments)
+        return np.ascontiguousarray(levels[-1][:, :, 0, :])
 
     def _bernstein_table(self, order: int) -> np.ndarray:
         """The Bézier points of every segment's ``order``-th derivative in ``t``.
 
         Shape ``(d, p + 1 - order, S)``, one contiguous row per coordinate and index:
-        ``p!/(p - order)!`` times the ``order``-th differences, times the chain rule, and
-        up to degree ``_FOLD_MAX_DEGREE`` times the binomials of the weights.
+        :meth:`_derivative_bezier` times the chain rule ``(u_n - u_p)^order``, and up to
+        degree ``_FOLD_MAX_DEGREE`` times the binomials of the weights.
         """
         cached = self._bernstein.get(order)
         if cached is None:
-            points = self._bezier_points()
+            points = self._bezier_points() if not order else self._derivative_bezier(order)
             with np.errstate(over="ignore", invalid="ignore"):  # Curve reports overflow
                 if order:
-                    factor = _derivative_factors(self.degree, order)[-1]
-                    factor = factor * np.broadcast_to(self._chain_factor(order), points.shape[:1])
-                    points = np.diff(points, n=order, axis=1) * factor[:, None, None]
+                    points = points * self._width**order
                 if self.degree - order <= _FOLD_MAX_DEGREE:
                     points = points * _binomials(self.degree - order)[None, :, None]
             cached = np.ascontiguousarray(points.transpose(2, 1, 0))
@@ -586,15 +588,17 @@ class BSpline(PiecewisePolynomial):
     def _sample_parts(
         self, per_segment: int, order: int
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        # The Bézier points with the Bernstein sample matrix (what curve(t) computes too).
-        points = self._bezier_points()
-        matrix = _bernstein_sample_matrix(self.degree, self._dimension, per_segment, order)
-        end = _bernstein_derivatives(self.degree, np.ones(1), order)[0] @ points[-1]
-        geometry = points.reshape(self.n_segments, -1)
-        if order and not self._uniform:
-            factor = self._factor(order)
-            geometry, end = geometry * factor[:, None], end * factor[-1]
-        return geometry, matrix, end
+        # The Bézier points of the derivative with the Bernstein sample matrix (what
+        # curve(t) computes too); the engine multiplies by S^order after
+        if not order:
+            points = self._bezier_points()
+        else:
+            with np.errstate(over="ignore", invalid="ignore"):
+                scale = (self._width / self.n_segments) ** order
+                points = self._derivative_bezier(order) * scale
+        degree = self.degree - order
+        matrix = _bernstein_sample_matrix(degree, self._dimension, per_segment)
+        return points.reshape(self.n_segments, -1), matrix, points[-1, -1]
 
     # -- the B-spline's own tools -----------------------------------------------------------
 

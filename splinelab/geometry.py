@@ -405,11 +405,14 @@ def _length_table(curve: Curve, t0: float, t1: float) -> tuple[np.ndarray, np.nd
         lo = np.concatenate([lo[keep], mid[keep]])
         hi = np.concatenate([mid[keep], hi[keep]])
         whole = np.concatenate([left[keep], right[keep]])
-    if rounding >= scale:  # what was measured is rounding only (0.0: the points coincide)
+    measured = sum(float(np.sum(part)) for part in done_len)
+    if measured == 0.0:
+        pass  # a point (every speed measured is 0): its length is 0, nothing is uncertain
+    elif rounding >= scale:  # what was measured is rounding only
         warnings.warn(
             f"arc length: the curve is no longer than the rounding of its coordinates "
             f"(about {rounding:.1g} at {magnitude:.3g}), so the result, "
-            f"{sum(float(np.sum(part)) for part in done_len):.3g}, is that rounding, not its "
+            f"{measured:.3g}, is that rounding, not its "
             "length (move the curve nearer the origin, or "
             "scale it up, to measure it)",
             ArcLengthWarning,

@@ -514,12 +514,17 @@ def test_bspline_values_and_derivatives_are_exact_at_any_degree(case, order):
     oracle = ScipyBSpline(knots, points, degree)  # de Boor's recursion: stable
     order = min(order, degree)
     derived = oracle.derivative(order) if order else oracle
-    # a few ulps of the Bézier points of the order-th derivative, per unit of degree
+    # a few ulps of the Bézier points of the order-th derivative, per unit of degree, plus
+    # what an ulp of t itself moves the value (in a knot span 1e-6 wide that is 1e6 ulps
+    # of its local parameter: the same for every method, the oracle's too)
     size = max(float(np.abs(derived.c).max()), 1e-300)
-    assert_close(spline.derivative(t, order), derived(t), 64 * (degree + 1) * 2.2e-16, size)
+    at = np.append(t, spline.sample_parameters(3))
+    steep = float(np.abs(derived.derivative(1)(at)).max()) if order < degree else 0.0
+    rtol = 64 * (degree + 1) * 2.2e-16 + 8 * 2.2e-16 * steep / size
+    assert_close(spline.derivative(t, order), derived(t), rtol, size)
     samples = spline.sample(3, order)
     expected = derived(spline.sample_parameters(3))
-    assert_close(samples, expected, 64 * (degree + 1) * 2.2e-16, size)
+    assert_close(samples, expected, rtol, size)
 
 
 def test_bspline_of_degree_60_matches_its_bezier_curve():
@@ -575,3 +580,18 @@ def test_one_sided_derivatives_are_exact_at_high_degree(degree, seed):
         size = float(np.abs(oracle.derivative(order).c).max()) / spline.n_segments**order
         assert_close(left[0], expected, 64 * degree * 2.2e-16, size)
         assert_close(right[0], expected, 64 * degree * 2.2e-16, size)
+
+
+def test_derivatives_in_a_narrow_knot_span_are_as_exact_as_de_boors():
+    # a span 0.0025 wide: differencing its Bézier points twice divided their rounding by
+    # 0.0025², so c″ was off by 2e-10 where scipy's derivative spline is exact to 1e-14
+    knots = np.r_[np.zeros(5), 0.24616326, 0.67617878, 0.67869189, np.ones(5)]
+    points = np.random.default_rng(11).normal(size=(8, 2))
+    spline, oracle = sl.BSpline(points, 4, knots), ScipyBSpline(knots, points, 4)
+    inside = np.linspace(0.67617878, 0.67869189, 41)
+    for order in (1, 2, 3):
+        expected = oracle.derivative(order)(inside)
+        size = float(np.abs(expected).max())
+        assert_close(spline.derivative(inside, order), expected, 64 * 5 * 2.2e-16, size)
+        samples = spline.sample(4, order)
+        assert_close(samples, oracle.derivative(order)(spline.sample_parameters(4)), 1e-13)
