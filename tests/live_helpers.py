@@ -33,7 +33,7 @@ process.stdin.on("end", async () => {
       memory = {};
       for (const k in c.memory) memory[k] = new Float64Array(c.memory[k]);
     }
-    const moved = scene.applyConstraint(c.scene, P);
+    const moved = scene.applyConstraint(c.scene, P, c.params);
     const r = scene.evaluateScene(c.scene, moved, c.params, memory);
     const layers = {};
     for (const name in r.layers) {

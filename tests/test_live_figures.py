@@ -390,7 +390,7 @@ def test_each_saved_variant_is_the_state_the_kernel_would_take(make):
         again.set(**{variant["param"]: variant["value"]})
         assert again.status == "", again.status
         assert variant["params"] == again.params
-        assert variant["scene"] == again.current_scene
+        assert figure.variant_scene(figure.current_scene, variant) == again.current_scene
         expected_points = variant["points"] if variant["points"] is not None else points
         np.testing.assert_array_equal(np.array(expected_points), again.points)
         kernel = again.widget.kernel_readouts

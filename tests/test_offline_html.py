@@ -155,7 +155,8 @@ def test_live_figures_save_their_states_at_each_value_of_a_choice_small(edition)
             for variant in variants:
                 assert variant["value"] != model["state"]["params"][variant["param"]]
                 assert variant["params"][variant["param"]] == variant["value"]
-                assert variant["scene"]["layers"], lesson.name
+                scene = live_figure.LiveFigure.variant_scene(model["state"]["scene"], variant)
+                assert scene["layers"], lesson.name
             saved.setdefault(lesson.stem, set()).update(v["param"] for v in variants)
     # lesson 04's ends and closed, lesson 06's end conditions and knot multiplicity, ...
     assert {"ends", "closed"} <= saved["04_cardinal"], saved

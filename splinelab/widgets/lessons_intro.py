@@ -17,7 +17,7 @@ from ..plotting import COLORS, PALETTE
 from ..polynomial import interpolate_polynomial
 from ._controls import Choice, Slider, Toggle
 from ._lessons_base import distance_to_polyline
-from .live import LiveFigure, const, curve_map, evaluate_scene, linear_map
+from .live import LiveFigure, const, curve_map, evaluate_scene, linear_map, polynomial_matrix
 
 __all__ = [
     "FitExplorer",
@@ -565,6 +565,7 @@ class ContinuityExplorer(LiveFigure):
     ``q_1`` along the tangent (G1, G2) and ``q_2`` along its line (G2)."""
 
     min_points = max_points = 7
+    page_parameters = ("reach", "bend")
 
     def __init__(self, points, join: str = "G1", **options):
         # the lesson calls the join "mode": its initial value goes in through the defaults
@@ -583,7 +584,16 @@ class ContinuityExplorer(LiveFigure):
         super().__init__(points, **options)
 
     def constraint(self, n, params):
-        return join_matrix(params["mode"], params["reach"], params["bend"])
+        # a polynomial in the page's β₁ and β₂: A + β₁ B + β₁² D + β₂ E
+        mode = params["mode"]
+        base = join_matrix(mode, 0.0, 0.0)
+        ahead, back = join_matrix(mode, 1.0, 0.0), join_matrix(mode, -1.0, 0.0)
+        return polynomial_matrix([
+            (base, {}),
+            ((ahead - back) / 2, {"reach": 1}),
+            ((ahead + back) / 2 - base, {"reach": 2}),
+            (join_matrix(mode, 0.0, 1.0) - base, {"bend": 1}),
+        ])  # fmt: skip
 
     def fixed_indices(self, params):
         return {"C0": (), "G1": (4,), "C1": (4,), "G2": (4, 5), "C2": (4, 5)}[params["mode"]]

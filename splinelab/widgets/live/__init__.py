@@ -30,6 +30,7 @@ from ._scene import (
     markers,
     multilinear_curve_map,
     multilinear_map,
+    polynomial_matrix,
 )
 
 __all__ = [
@@ -47,6 +48,7 @@ __all__ = [
     "const",
     "multilinear_curve_map",
     "multilinear_map",
+    "polynomial_matrix",
     "evaluate_scene",
     "format_readout",
     "save_offline_variants",

@@ -23,7 +23,9 @@ Hooks for a new figure (nothing else to override):
 ``side(points, params) -> str``
     HTML shown beside the figure (a table), or "";
 ``constraint(n, params)``
-    an ``(n, n)`` matrix the points are kept at (``P ← C P``), or None;
+    an ``(n, n)`` matrix the points are kept at (``P ← C P``), or None; or, where page
+    parameters change it, :func:`polynomial_matrix` terms in them (the page applies it
+    as those sliders move);
 ``arrange(points, params) -> points``
     the points the figure takes for a new state, before the constraint (e.g. samples of a
     function when a slider sets their number, or each mode's own points); the page adopts
@@ -352,16 +354,25 @@ class LiveFigure:
 
     def _prepare(self, points: np.ndarray, params: dict) -> np.ndarray:
         points = np.asarray(self.arrange(points, params), dtype=float)
-        matrix = self.constraint(points.shape[0], params)
+        matrix = self._constraint_matrix(points.shape[0], params)
         if matrix is None:
             return points
-        constrained = np.asarray(matrix) @ points
+        constrained = matrix @ points
         # the page applies the constraint as it drags: points that keep it already (to
         # rounding: the page sums in its own order) stay the page's, to the last bit
         scale = max(1.0, float(np.abs(constrained).max(initial=0.0)))
         if np.abs(constrained - points).max(initial=0.0) <= 1e-12 * scale:
             return points
         return constrained
+
+    def _constraint_matrix(self, n: int, params: dict) -> np.ndarray | None:
+        """:meth:`constraint` at these parameters, as a matrix (or None)."""
+        matrix = self.constraint(n, params)
+        if isinstance(matrix, dict):
+            from ._scene import matrix_of
+
+            return matrix_of(matrix, params)
+        return None if matrix is None else np.asarray(matrix, dtype=float)
 
     def _kernel_key(self, n: int, params: dict, points=None) -> tuple:
         key = (n, *((k, params[k]) for k in sorted(params) if k not in self.page_parameters))
@@ -384,7 +395,9 @@ class LiveFigure:
             scene.setdefault("point_style", {"color": COLORS["points"]})
             scene.setdefault("point_names", [f"P{_subscript(i)}" for i in range(n)])
             matrix = self.constraint(n, params)
-            if matrix is not None:
+            if isinstance(matrix, dict):  # terms in page parameters: the page evaluates them
+                scene["constraint"] = matrix
+            elif matrix is not None:
                 from ._scene import encode
 
                 scene["constraint"] = encode(matrix)
@@ -489,7 +502,13 @@ class LiveFigure:
         value, the state's parameters, its points (where they change, or where the scene
         depends on them), its scene and its kernel readouts. Parameters with the fewest
         values first; a parameter's variants all or none, within ``budget`` bytes of JSON.
-        A value the figure cannot draw is left out (the page says it needs Python)."""
+        A value the figure cannot draw is left out (the page says it needs Python).
+
+        A scene is saved as what differs from the scene now: ``scene_patch`` (its keys
+        whose values differ) and ``scene_drop`` (the keys it lacks), e.g. only the
+        constraint and the fixed points of another join mode; :func:`variant_scene`
+        rebuilds it, as the page does."""
+        base = self.current_scene
         parameters = sorted(
             (p for p in self.parameters if self.offline_values(p)),
             key=lambda p: len(self.offline_values(p)),
@@ -517,7 +536,8 @@ class LiveFigure:
                     "params": _jsonable(params),
                     "points": points.tolist() if moved or self.points_in_scene else None,
                     "at_points": bool(self.points_in_scene),
-                    "scene": scene,
+                    "scene_patch": {k: v for k, v in scene.items() if base.get(k) != v},
+                    "scene_drop": [k for k in base if k not in scene],
                     "readouts": _readout_rows(readouts),
                 })  # fmt: skip
             size = len(json.dumps(batch))
@@ -525,6 +545,12 @@ class LiveFigure:
                 saved += batch
                 used += size
         return saved
+
+    @staticmethod
+    def variant_scene(saved: dict, variant: dict) -> dict:
+        """The scene of a saved variant (:meth:`offline_variants`), from the scene saved."""
+        scene = {k: v for k, v in saved.items() if k not in variant["scene_drop"]}
+        return {**scene, **variant["scene_patch"]}
 
     def save_offline_variants(self, budget: int = OFFLINE_BUDGET) -> int:
         """Keep :meth:`offline_variants` in the figure's saved state, for a page with no

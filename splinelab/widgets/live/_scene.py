@@ -164,6 +164,20 @@ def linear_map(make: Callable[..., Any], n: int, linear: dict[str, float] | None
     return {"op": "lin", "terms": [{"m": encode(m), "p": p} for m, p in terms]}
 
 
+def polynomial_matrix(terms: list) -> dict:
+    """A ``lin`` expression ``Σ_k (Π_p value_p^power) M_k`` from ``(M_k, {param: power})``
+    pairs (zero matrices left out): a matrix that page parameters change, such as a
+    constraint the page applies as a slider moves (:meth:`LiveFigure.constraint`)."""
+    kept = [(np.asarray(m, dtype=float), p) for m, p in terms]
+    kept = [(m, p) for k, (m, p) in enumerate(kept) if k == 0 or np.abs(m).max(initial=0.0) > 0]
+    return {"op": "lin", "terms": [{"m": encode(m), "p": dict(p)} for m, p in kept]}
+
+
+def matrix_of(expr: dict, params: dict) -> np.ndarray:
+    """The matrix of a ``lin`` expression at these parameter values."""
+    return sum(_weight(t.get("p", {}), params) * decode(t["m"]) for t in expr["terms"])
+
+
 def const(array) -> dict:
     """A ``const`` expression: an array the kernel computed (redrawn when it sends a new
     scene), for what is not linear in the points."""

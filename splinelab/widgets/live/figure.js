@@ -522,7 +522,7 @@ class Figure {
     const keepX = this.scene.keep_x_when && this.params[this.scene.keep_x_when];
     P.data[2 * i] = keepX ? this.P.data[2 * i] : xy[0];
     P.data[2 * i + 1] = xy[1];
-    this.P = applyConstraint(this.scene, P);
+    this.P = applyConstraint(this.scene, P, this.params);
     this.draw();
     this.changed();
   }
@@ -590,6 +590,10 @@ class Figure {
     this.memory = null;
     if (control.page) {
       if (this.offlineNote) this.setStatus(""); // what needed Python is no longer asked
+      // a constraint in page parameters moves the points it sets
+      if (this.scene.constraint && this.scene.constraint.op === "lin") {
+        this.P = applyConstraint(this.scene, this.P, this.params);
+      }
       this.draw();
       this.changed();
     } else if (this.offline) {
@@ -641,9 +645,16 @@ class Figure {
     this.params = { ...state.params, ...pageParams };
     this.memory = null;
     if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
-    this.showScene(state.scene);
+    this.showScene(state.scene || this.variantScene(state));
     this.renderReadouts();
     return true;
+  }
+
+  variantScene(variant) {
+    // a saved variant keeps what differs from the saved scene (LiveFigure.variant_scene)
+    const scene = { ...this.model.get("scene") };
+    for (const key of variant.scene_drop || []) delete scene[key];
+    return { ...scene, ...variant.scene_patch };
   }
 
   showScene(scene) {

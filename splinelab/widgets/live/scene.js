@@ -765,9 +765,11 @@ export function evaluateScene(scene, P, params, memory) {
   return { layers, readouts, ctx };
 }
 
-export function applyConstraint(scene, P) {
-  // points set by a constraint (e.g. equal steps on a parabola): P <- C P
+export function applyConstraint(scene, P, params) {
+  // points set by a constraint (e.g. equal steps on a parabola): P <- C P, with C a
+  // matrix, or terms in page parameters (a "lin" expression, as a slider moves)
   if (!scene.constraint) return P;
+  if (scene.constraint.op === "lin") return linear(scene.constraint, P, params || {});
   const C = decode(scene.constraint);
   scene.constraint = C;
   const out = matrix(P.rows, 2);
