@@ -7,9 +7,14 @@ secret), with the Python environment that has splinelab and its classroom extra
 (`pip install -e ".[classroom]"`); the students' servers run with the same Python.
 configurable-http-proxy comes from `classroom/install-proxy` (or from PATH).
 
-Students are the server's own accounts (PAM) in the group `students`; members of
-`lecturers` are hub admins. Every student gets JupyterLab, nbgitpuller (the link in the
-README puts the lessons into their home) and nbgrader's assignment list.
+Students are the server's own accounts (PAM: their own passwords) in the group
+`students`; members of `lecturers` are hub admins. Each student's server runs as their
+own account, in their home. Every student gets JupyterLab, nbgitpuller (the link in the
+README puts the lessons into their home) and nbgrader's assignment list, configured by
+`python -m splinelab.classroom hub-setup` (the exchange, the students' nbgrader_config.py;
+the hub refuses to start without them). With SPLINELAB_HUB_COURSE the lecturer's
+formgrader runs as a hub service, `/services/formgrader/`, for the lecturer only. The
+steps, in order, are in classroom/README.md.
 
 Settings from the environment (defaults in brackets):
 
@@ -18,6 +23,17 @@ SPLINELAB_HUB_MEM_LIMIT [1G]  memory per process of a student (server, each kern
 SPLINELAB_HUB_IDLE_TIMEOUT [3600]  seconds without activity before a server is stopped
 SPLINELAB_HUB_ACTIVITY_INTERVAL [300]  seconds between activity reports to the hub
 SPLINELAB_HUB_THREADS [1]  threads of numpy's linear algebra (BLAS, OpenMP) per kernel
+SPLINELAB_HUB_STUDENTS_GROUP [students], SPLINELAB_HUB_LECTURERS_GROUP [lecturers]
+    the accounts' groups: who may log in, who is a hub admin
+SPLINELAB_HUB_EXCHANGE [/srv/nbgrader/exchange]  nbgrader's exchange (hub-setup makes it)
+SPLINELAB_HUB_STUDENTS_CONFIG [/etc/jupyter]  where the students' servers read their
+    nbgrader_config.py (hub-setup --config-dir writes it)
+SPLINELAB_HUB_COURSE  the course folder (build-course) of the lecturer's formgrader
+SPLINELAB_HUB_LECTURER  the account that owns it and runs the formgrader, the only
+    account with the role `formgrader` (with SPLINELAB_HUB_COURSE)
+SPLINELAB_HUB_LECTURER_PYTHON [the hub's]  the formgrader's Python: the lecturer's, with
+    splinelab-course, which the students' Python (the hub's) must not have
+SPLINELAB_HUB_FORMGRADER_URL [http://127.0.0.1:9999]  where the formgrader listens
 SPLINELAB_HUB_DEMO_HOMES  a folder: try the hub without accounts; any user name logs in
     with the password SPLINELAB_HUB_DEMO_PASSWORD and gets a home <folder>/<name>.
     Only for a trial on one's own machine (the tests use it): no isolation at all.
@@ -173,8 +189,10 @@ if demo_homes:
 else:
     c.JupyterHub.spawner_class = StudentSpawner
     c.JupyterHub.authenticator_class = "pam"
-    c.PAMAuthenticator.allowed_groups = {"students"}
-    c.PAMAuthenticator.admin_groups = {"lecturers"}
+    students = env("SPLINELAB_HUB_STUDENTS_GROUP", "students")
+    lecturers = env("SPLINELAB_HUB_LECTURERS_GROUP", "lecturers")
+    c.PAMAuthenticator.allowed_groups = {students, lecturers}
+    c.PAMAuthenticator.admin_groups = {lecturers}
 
 # The idle culler stops a server nobody has used for SPLINELAB_HUB_IDLE_TIMEOUT seconds
 # (its kernels with it); the student's files stay, the next login starts a new one.
@@ -198,3 +216,85 @@ c.JupyterHub.load_roles = [
         "services": ["idle-culler"],
     }
 ]
+
+
+def _fail(message: str) -> None:
+    raise SystemExit(f"classroom/jupyterhub_config.py: {message}")
+
+
+def students_nbgrader(folder: Path, exchange: Path) -> None:
+    """The students' servers read their nbgrader configuration in ``folder``: check that
+    hub-setup wrote it there and that the exchange it names is the hub's, and usable."""
+    from traitlets.config.loader import PyFileConfigLoader
+
+    from splinelab.classroom.hub import check_exchange
+
+    setup = "python -m splinelab.classroom hub-setup"
+    config_file = folder / "nbgrader_config.py"
+    if not config_file.is_file():
+        _fail(f"no students' nbgrader configuration {config_file}: run {setup}")
+    named = PyFileConfigLoader(config_file.name, path=str(folder)).load_config()
+    if str(named.Exchange.root) != str(exchange):
+        _fail(
+            f"{config_file} names the exchange {named.Exchange.root}, the hub "
+            f"{exchange} (SPLINELAB_HUB_EXCHANGE): run {setup} --exchange {exchange}"
+        )
+    problem = check_exchange(exchange)
+    if problem:
+        _fail(f"{problem}: run {setup} --exchange {exchange}")
+
+
+def formgrader(course: Path, lecturer: str, python: str, url: str) -> None:
+    """nbgrader's formgrader for the course folder, a service of the hub: a Jupyter server
+    as the lecturer's account, in the course folder, behind the hub's login, reachable
+    only by the accounts with the role ``formgrader`` (the lecturer) and the admins."""
+    import pwd
+
+    try:
+        owner = pwd.getpwnam(lecturer)
+    except KeyError:
+        _fail(f"SPLINELAB_HUB_LECTURER: no account {lecturer!r}")
+    if not (course / "nbgrader_config.py").is_file():
+        _fail(f"SPLINELAB_HUB_COURSE: {course} is no course folder (build-course makes one)")
+    if course.stat().st_uid != owner.pw_uid:
+        _fail(f"SPLINELAB_HUB_COURSE: {course} belongs to another account than {lecturer}")
+    c.JupyterHub.services.append(
+        {
+            "name": "formgrader",
+            "url": url,
+            "user": lecturer,
+            "cwd": str(course),
+            "command": [
+                python,
+                "-m",
+                "jupyterhub.singleuser",
+                f"--ServerApp.root_dir={course}",
+                "--KernelManager.transport=ipc",
+            ],
+            "environment": {"JUPYTERHUB_DEFAULT_URL": "/formgrader"},
+            "oauth_no_confirm": True,
+        }
+    )
+    c.JupyterHub.load_roles.append(
+        {
+            "name": "formgrader",
+            "scopes": ["access:services!service=formgrader"],
+            "users": [lecturer],
+        }
+    )
+
+
+if not demo_homes:
+    exchange = Path(env("SPLINELAB_HUB_EXCHANGE", "/srv/nbgrader/exchange"))
+    students_config = Path(env("SPLINELAB_HUB_STUDENTS_CONFIG", "/etc/jupyter"))
+    students_nbgrader(students_config, exchange)
+    # the students' servers read it there, whatever their homes hold
+    c.Spawner.environment["JUPYTER_CONFIG_PATH"] = str(students_config)
+    if env("SPLINELAB_HUB_COURSE"):
+        formgrader(
+            Path(env("SPLINELAB_HUB_COURSE")).resolve(),
+            env("SPLINELAB_HUB_LECTURER")
+            or _fail("SPLINELAB_HUB_COURSE needs SPLINELAB_HUB_LECTURER"),
+            env("SPLINELAB_HUB_LECTURER_PYTHON", sys.executable),
+            env("SPLINELAB_HUB_FORMGRADER_URL", "http://127.0.0.1:9999"),
+        )

@@ -1,10 +1,12 @@
 """Run the classroom JupyterHub (classroom/jupyterhub_config.py) on loopback and act as
 its students: log in, follow the nbgitpuller link, pull, use the server's REST API.
 
-Shared by tests/test_classroom_hub.py and tests/benchmarks/load_classroom.py. The hub runs
-in its demo mode (any user name, one password, homes in a temporary folder), on ports of
-127.0.0.1 only; ``Hub.stop`` ends the hub, its proxy, its culler and every student's
-server it started.
+Shared by tests/test_classroom_hub.py, tests/test_classroom_accounts.py and
+tests/benchmarks/load_classroom.py. The hub runs in its demo mode (any user name, one
+password, homes in a temporary folder) unless ``Hub(demo=False)``: then it is the
+configuration for the machine's own accounts (PAM, each server as its student), whose
+settings the caller gives. It listens on ports of 127.0.0.1 only; ``Hub.stop`` ends the
+hub, its proxy, its services and every student's server it started.
 """
 
 from __future__ import annotations
@@ -54,10 +56,11 @@ def make_lessons_repository(folder: Path, lessons: list[str]) -> Path:
 
 
 class Hub:
-    """The classroom hub in demo mode, in ``folder`` (its database, the homes)."""
+    """The classroom hub in ``folder`` (its database, in demo mode the homes)."""
 
-    def __init__(self, folder: Path, **settings: str):
+    def __init__(self, folder: Path, demo: bool = True, **settings: str):
         self.folder = folder
+        self.demo = demo
         self.homes = folder / "homes"
         self.port, self.hub_port, self.api_port = free_port(), free_port(), free_port()
         self.url = f"http://127.0.0.1:{self.port}"
@@ -69,9 +72,13 @@ class Hub:
     def environment(self) -> dict[str, str]:
         state = self.folder / "state"
         env = dict(os.environ)
+        if self.demo:
+            env.update(
+                SPLINELAB_HUB_DEMO_HOMES=str(self.homes), SPLINELAB_HUB_DEMO_PASSWORD=PASSWORD
+            )
+        else:
+            env.pop("SPLINELAB_HUB_DEMO_HOMES", None)
         env.update(
-            SPLINELAB_HUB_DEMO_HOMES=str(self.homes),
-            SPLINELAB_HUB_DEMO_PASSWORD=PASSWORD,
             JUPYTER_CONFIG_DIR=str(state / "config"),
             JUPYTER_DATA_DIR=str(state / "data"),
             IPYTHONDIR=str(state / "ipython"),
@@ -206,8 +213,8 @@ def execute_request(code: str, username: str, session: str) -> tuple[str, str]:
 class Student:
     """One browser's worth of a student: a session with the hub's cookies, then a token."""
 
-    def __init__(self, hub: Hub, name: str):
-        self.hub, self.name = hub, name
+    def __init__(self, hub: Hub, name: str, password: str = PASSWORD):
+        self.hub, self.name, self.password = hub, name, password
         self.session = requests.Session()
         self.token: str | None = None
 
@@ -223,7 +230,7 @@ class Student:
             f"{self.hub.url}/hub/login?next=",
             data={
                 "username": self.name,
-                "password": PASSWORD,
+                "password": self.password,
                 "_xsrf": self._xsrf(),
             },
             allow_redirects=False,

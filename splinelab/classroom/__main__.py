@@ -1,4 +1,4 @@
-"""python -m splinelab.classroom build-course <dir> | link <hub>"""
+"""python -m splinelab.classroom build-course <dir> | hub-setup | link <hub>"""
 
 from __future__ import annotations
 
@@ -6,7 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from .course import DEFAULT_TIMEOUT, build_course
+from .course import DEFAULT_TIMEOUT, EXCHANGE, build_course
+from .hub import STUDENTS_CONFIG, make_exchange, students_config, write_students_config
 from .links import REPOSITORY, nbgitpuller_link
 
 
@@ -40,6 +41,23 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="the students' Python that runs the submissions (default: this one)",
     )
+    build.add_argument(
+        "--exchange", default=EXCHANGE, help=f"the hub's nbgrader exchange (default {EXCHANGE})"
+    )
+    setup = commands.add_parser(
+        "hub-setup",
+        help="as root, once: create the nbgrader exchange and write the students' nbgrader "
+        "configuration",
+    )
+    setup.add_argument("--course-id", default="splinelab")
+    setup.add_argument("--exchange", type=Path, default=Path(EXCHANGE))
+    setup.add_argument(
+        "--config-dir",
+        type=Path,
+        default=STUDENTS_CONFIG,
+        help=f"where the students' servers read it (default {STUDENTS_CONFIG}; another "
+        "folder: set SPLINELAB_HUB_STUDENTS_CONFIG for the hub)",
+    )
     link = commands.add_parser("link", help="print the nbgitpuller link for a JupyterHub")
     link.add_argument("hub", help="the hub's address, e.g. https://hub.example.edu")
     link.add_argument("--repo", default=REPOSITORY)
@@ -56,12 +74,18 @@ def main(argv: list[str] | None = None) -> int:
                 args.seed,
                 None if args.grading_account == "none" else args.grading_account,
                 args.grading_python,
+                args.exchange,
             ):
                 print(path)
             print(f"nbgrader course folder: {args.directory} (run nbgrader inside it)")
+        elif args.command == "hub-setup":
+            students_config(args.course_id, args.exchange)  # a bad id changes nothing
+            print(f"nbgrader exchange: {make_exchange(args.exchange)}")
+            for path in write_students_config(args.config_dir, args.course_id, args.exchange):
+                print(path)
         else:
             print(nbgitpuller_link(args.hub, args.repo, args.branch, args.lesson))
-    except (ValueError, ImportError) as error:
+    except (ValueError, ImportError, OSError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     return 0

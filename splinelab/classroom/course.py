@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import secrets
 from pathlib import Path
 
@@ -31,14 +32,23 @@ def lessons_folder() -> Path:
     return Path(splinelab_course.__file__).resolve().parent / "lessons"
 
 
+#: the hub's nbgrader exchange, unless the course says otherwise
+EXCHANGE = "/srv/nbgrader/exchange"
+
 #: seconds one cell of a submission may run before the grader interrupts it
 DEFAULT_TIMEOUT = 30
 
 
 def nbgrader_config(
-    course_id: str = "splinelab", timeout: int = DEFAULT_TIMEOUT, sandbox: bool = True
+    course_id: str = "splinelab",
+    timeout: int = DEFAULT_TIMEOUT,
+    sandbox: bool = True,
+    exchange: str = EXCHANGE,
 ) -> str:
     """The text of the course's ``nbgrader_config.py``.
+
+    ``exchange`` is the hub's nbgrader exchange (the students' configuration names the
+    same one, see :mod:`splinelab.classroom.hub`).
 
     With ``sandbox`` every submission runs in the kernel ``splinelab-sandbox`` (an account
     without access to the course folder, see ``splinelab_course.sandbox``).
@@ -47,6 +57,8 @@ def nbgrader_config(
         raise ValueError(f"course_id: expected letters, digits, '-' or '_', got {course_id!r}")
     if isinstance(timeout, bool) or not isinstance(timeout, int) or timeout <= 0:
         raise ValueError(f"timeout: expected a positive whole number of seconds, got {timeout!r}")
+    if not os.path.isabs(exchange):
+        raise ValueError(f"exchange: expected an absolute path, got {str(exchange)!r}")
     return f'''\
 """nbgrader's configuration for the splinelab course (made by
 `python -m splinelab.classroom build-course`; run nbgrader from this folder)."""
@@ -56,7 +68,7 @@ c = get_config()  # noqa: F821 (nbgrader provides it)
 c.CourseDirectory.course_id = {course_id!r}
 # Where release_assignment, fetch_assignment, submit and collect meet: a folder that the
 # lecturer can write and every student can read (on a JupyterHub, one folder for all).
-c.Exchange.root = "/srv/nbgrader/exchange"
+c.Exchange.root = {str(exchange)!r}
 
 # What the student version has in place of a solution: the lessons' own stub, so a
 # student's check says "returned None: write `return ...`" exactly as in the lesson.
@@ -108,6 +120,7 @@ def build_course(
     seed: int | None = None,
     sandbox_user: str | None = "splinelab-grader",
     sandbox_python: str | None = None,
+    exchange: str = EXCHANGE,
 ) -> list[Path]:
     """Write ``nbgrader_config.py`` and ``source/<lesson>/<lesson>_exercises.ipynb`` for
     every lesson with exercises into ``directory``; return the notebooks written.
@@ -118,8 +131,9 @@ def build_course(
     written to ``grading/<lesson>.json``, outside every notebook. Submissions are graded
     as ``sandbox_user`` (``None``: as the lecturer, who can read everything, for a trial
     only) with the students' Python ``sandbox_python`` (default: this one; it must not
-    see ``splinelab_course``); the folder is made private (``0700``). The folder is ready for
-    ``nbgrader generate_assignment <lesson>`` (run inside it). Files already there are
+    see ``splinelab_course``); the folder is made private (``0700``). ``exchange`` is the
+    hub's nbgrader exchange. The folder is ready for ``nbgrader generate_assignment
+    <lesson>`` (run inside it). Files already there are
     replaced; nbgrader's own folders are left alone.
     """
     try:
@@ -141,7 +155,9 @@ def build_course(
         lessons = sorted(folder.glob("[0-9][0-9]_*.ipynb"))
         if not lessons:
             raise ValueError(f"lessons: none given and none found in {folder}")
-    config = nbgrader_config(course_id, timeout, sandbox=sandbox_user is not None)
+    config = nbgrader_config(
+        course_id, timeout, sandbox=sandbox_user is not None, exchange=exchange
+    )
     written = []
     for lesson in map(Path, lessons):
         if not lesson.is_file():

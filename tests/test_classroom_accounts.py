@@ -1,0 +1,465 @@
+"""The classroom hub with real accounts: the whole nbgrader cycle, through the hub.
+
+Two students and a lecturer are accounts of this machine (made here with useradd, their
+passwords set with chpasswd, removed afterwards); they log in through PAM, the hub's
+configuration for real accounts (classroom/jupyterhub_config.py without the demo mode).
+The exchange and the students' nbgrader configuration are made by `python -m
+splinelab.classroom hub-setup`; the course folder (lesson 01) belongs to the lecturer, whose
+formgrader is a service of the hub. Then, as in a course: the lecturer generates and
+releases the assignment in the formgrader; each student fetches it in their own server
+(which runs as them), answers (one the reference, one with a wrong exercise) and submits;
+the lecturer collects, autogrades, generates and releases the feedback; each student
+fetches their feedback; the lecturer exports the grades. Every step is a request to the
+hub, as JupyterLab's Assignments tab and the formgrader make it; only the export (no page
+for it) is the lecturer's command line. Everything listens on 127.0.0.1.
+
+Creating accounts needs root: CI runs as root; elsewhere the test is skipped (under CI=1
+it fails instead).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import pwd
+import secrets
+import shutil
+import stat
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+
+pytest.importorskip("jupyterhub", reason="the classroom extra is not installed")
+pytest.importorskip("nbgrader", reason="the classroom extra is not installed")
+
+import nbformat
+import requests
+from classroom_hub import ROOT, Hub, Student, ensure_proxy, free_port
+
+from splinelab.classroom import __main__ as cli
+from splinelab.classroom import build_course, lesson_exercises, reference_solution
+from splinelab.classroom.hub import (
+    EXCHANGE_MODE,
+    check_exchange,
+    make_exchange,
+    write_students_config,
+)
+
+LESSON = ROOT / "lessons" / "01_linear.ipynb"
+NAME = "01_linear"
+NOTEBOOK = f"{NAME}_exercises.ipynb"
+COURSE_ID = "splines-101"
+TIMEOUT = 5  # seconds a cell may run when grading
+
+WRONG_VELOCITY = """\
+def polyline_velocity(points, t):
+    n = len(points)
+    i = min(int(t * (n - 1)), n - 2)
+    return points[i + 1] - points[i]"""
+
+
+def _run(command: list[str], **kwargs) -> subprocess.CompletedProcess:
+    """A command that must succeed, with a deadline."""
+    result = subprocess.run(
+        command, capture_output=True, text=True, timeout=kwargs.pop("timeout", 120), **kwargs
+    )
+    assert result.returncode == 0, f"{' '.join(command)}: {result.stderr[-2000:]}"
+    return result
+
+
+def _need_root() -> None:
+    if os.geteuid() == 0:
+        return
+    reason = "creating the students' and the lecturer's accounts needs root (CI runs as root)"
+    if os.environ.get("CI"):
+        pytest.fail(f"under CI: {reason}")
+    pytest.skip(reason)
+
+
+@dataclass
+class Classroom:
+    base: Path
+    hub: Hub
+    course: Path
+    exchange: Path
+    students_config: Path
+    lecturer: str
+    students: list[str]
+    passwords: dict[str, str]
+    python: str  # the lecturer's
+    results: dict = field(default_factory=dict)
+
+    def home(self, name: str) -> Path:
+        return Path(pwd.getpwnam(name).pw_dir)
+
+    def as_user(self, name: str, code: str) -> str:
+        """Run Python ``code`` as the account ``name``; what it printed."""
+        return _run(["runuser", "-u", name, "--", sys.executable, "-c", code], cwd="/").stdout
+
+
+def _make_accounts(base: Path, tag: str) -> tuple[str, list[str], dict[str, str], list[str]]:
+    students_group, lecturers_group = f"sl{tag}students", f"sl{tag}lecturers"
+    groups = [students_group, lecturers_group]
+    for group in groups:
+        _run(["groupadd", group])
+    lecturer, students = f"sl{tag}lec", [f"sl{tag}ana", f"sl{tag}ben"]
+    passwords = {}
+    homes = base / "homes"
+    homes.mkdir(mode=0o755)
+    for name, group in [(lecturer, lecturers_group)] + [(s, students_group) for s in students]:
+        home = homes / name
+        _run(["useradd", "--create-home", "--home-dir", str(home), "--groups", group, name])
+        home.chmod(0o700)  # nobody else's
+        passwords[name] = secrets.token_urlsafe(12)
+    lines = "".join(f"{name}:{password}\n" for name, password in passwords.items())
+    _run(["chpasswd"], input=lines)
+    return lecturer, students, passwords, groups
+
+
+def _lecturer_python(base: Path, lecturer: str) -> str:
+    """The lecturer's Python: this one with a private copy of splinelab and the lecturer's
+    package first on its path (this clone may be where other accounts cannot read)."""
+    own = base / "lecturer"
+    lib = own / "lib"
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    shutil.copytree(ROOT / "splinelab", lib / "splinelab", ignore=ignore)
+    shutil.copytree(ROOT / "course" / "splinelab_course", lib / "splinelab_course", ignore=ignore)
+    python = own / "python"
+    python.write_text(
+        f'#!/bin/sh\nPYTHONPATH={lib}${{PYTHONPATH:+:$PYTHONPATH}} exec {sys.executable} "$@"\n'
+    )
+    python.chmod(0o700)
+    account = pwd.getpwnam(lecturer)
+    for path in [own, *own.rglob("*")]:
+        os.chown(path, account.pw_uid, account.pw_gid, follow_symlinks=False)
+    own.chmod(0o700)  # the references are the lecturer's alone
+    return str(python)
+
+
+@pytest.fixture(scope="module")
+def classroom():
+    _need_root()
+    tag = secrets.token_hex(3)
+    base = Path(tempfile.mkdtemp(prefix="splinelab-accounts-"))
+    base.chmod(0o755)  # the students' servers must reach the exchange and their homes
+    lecturer, students, groups = None, [], []
+    hub = None
+    try:
+        lecturer, students, passwords, groups = _make_accounts(base, tag)
+        exchange, students_config = base / "srv" / "exchange", base / "etc" / "jupyter"
+        assert (
+            cli.main(
+                [
+                    "hub-setup",
+                    "--course-id",
+                    COURSE_ID,
+                    "--exchange",
+                    str(exchange),
+                    "--config-dir",
+                    str(students_config),
+                ]
+            )
+            == 0
+        )
+        course = base / "course"
+        build_course(
+            course,
+            [LESSON],
+            course_id=COURSE_ID,
+            timeout=TIMEOUT,
+            sandbox_user=None,
+            exchange=str(exchange),
+        )
+        account = pwd.getpwnam(lecturer)
+        for path in [course, *course.rglob("*")]:
+            os.chown(path, account.pw_uid, account.pw_gid)
+        python = _lecturer_python(base, lecturer)
+        hub = Hub(
+            base / "hub",
+            demo=False,
+            SPLINELAB_HUB_STUDENTS_GROUP=groups[0],
+            SPLINELAB_HUB_LECTURERS_GROUP=groups[1],
+            SPLINELAB_HUB_EXCHANGE=str(exchange),
+            SPLINELAB_HUB_STUDENTS_CONFIG=str(students_config),
+            SPLINELAB_HUB_COURSE=str(course),
+            SPLINELAB_HUB_LECTURER=lecturer,
+            SPLINELAB_HUB_LECTURER_PYTHON=python,
+            SPLINELAB_HUB_FORMGRADER_URL=f"http://127.0.0.1:{free_port()}",
+        )
+        hub.start()
+        yield Classroom(
+            base, hub, course, exchange, students_config, lecturer, students, passwords, python
+        )
+    finally:
+        if hub is not None:
+            hub.stop()
+        for name in [lecturer, *students]:
+            if name:
+                subprocess.run(
+                    ["userdel", "--force", "--remove", name], capture_output=True, timeout=60
+                )
+        for group in groups:
+            subprocess.run(["groupdel", group], capture_output=True, timeout=60)
+        shutil.rmtree(base, ignore_errors=True)
+
+
+def _formgrader(session: requests.Session, hub: Hub, path: str) -> dict:
+    """One of the formgrader's actions, as its page calls it; its answer (it must say
+    success)."""
+    response = session.post(
+        f"{hub.url}/services/formgrader/formgrader/api/{path}",
+        headers={"X-XSRFToken": session.cookies.get("_xsrf", path="/services/formgrader/") or ""},
+        timeout=300,
+    )
+    response.raise_for_status()
+    answer = response.json()
+    assert answer.get("success", True), f"formgrader {path}: {answer.get('error') or answer}"
+    return answer
+
+
+def _assignments(student: Student, action: str, course: dict[str, str]) -> list[dict]:
+    """An action of the Assignments tab in the student's server (fetch, submit,
+    fetch_feedback); the assignments it lists afterwards."""
+    answer = student.api("POST", f"assignments/{action}", data=course).json()
+    assert answer["success"], f"{student.name}: {action} failed: {answer['value'][-2000:]}"
+    return answer["value"]
+
+
+def _answers(name: str, lesson) -> dict[str, str]:
+    reference = {e.name: reference_solution(e.name, lesson) for e in lesson_exercises(lesson)}
+    if name.endswith("ben"):  # the second student gets one exercise wrong
+        reference["polyline_velocity"] = WRONG_VELOCITY
+    return reference
+
+
+def _open_formgrader(session: requests.Session, hub: Hub) -> requests.Response:
+    """The formgrader's page, as a browser opens it: through the hub's OAuth."""
+    return session.get(f"{hub.url}/services/formgrader/formgrader", timeout=120)
+
+
+@pytest.fixture(scope="module")
+def cycle(classroom):
+    """release → fetch → submit → collect → autograde → feedback → fetch_feedback → export."""
+    room, hub = classroom, classroom.hub
+    results = room.results
+    started = time.monotonic()
+    lecturer = Student(hub, room.lecturer, room.passwords[room.lecturer])
+    lecturer.login()
+    page = _open_formgrader(lecturer.session, hub)
+    assert page.status_code == 200, page.text[-500:]
+    results["formgrader page"] = page
+    _formgrader(lecturer.session, hub, f"assignment/{NAME}/assign")
+    _formgrader(lecturer.session, hub, f"assignment/{NAME}/release")
+    lesson = nbformat.read(LESSON, as_version=4)
+    students = {name: Student(hub, name, room.passwords[name]) for name in room.students}
+    course = {"course_id": COURSE_ID, "assignment_id": NAME}
+    for name, student in students.items():
+        student.login()
+        student.follow(f"{hub.url}/hub/spawn")
+        listed = _assignments(student, "fetch", course)
+        fetched = [a for a in listed if a["assignment_id"] == NAME and a["status"] == "fetched"]
+        assert fetched, f"{name} did not fetch {NAME}: {listed} (the server's log: {hub.log})"
+        path = f"{NAME}/{NOTEBOOK}"
+        model = student.api("GET", f"api/contents/{path}").json()
+        notebook = nbformat.from_dict(model["content"])
+        answers = _answers(name, lesson)
+        for cell in notebook.cells:
+            grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+            if grade_id in answers:
+                cell.source = answers[grade_id]
+        student.api(
+            "PUT", f"api/contents/{path}", json={"type": "notebook", "content": notebook}
+        )  # as JupyterLab saves it
+        _assignments(student, "submit", course)
+    _formgrader(lecturer.session, hub, f"assignment/{NAME}/collect")
+    for name in students:
+        _formgrader(lecturer.session, hub, f"submission/{NAME}/{name}/autograde")
+    _formgrader(lecturer.session, hub, f"assignment/{NAME}/generate_feedback")
+    _formgrader(lecturer.session, hub, f"assignment/{NAME}/release_feedback")
+    for student in students.values():
+        _assignments(student, "fetch_feedback", course)
+    _run(
+        ["runuser", "-u", room.lecturer, "--", room.python, "-m", "nbgrader", "export"],
+        cwd=room.course,
+        timeout=120,
+    )
+    with (room.course / "grades.csv").open() as table:
+        results["grades"] = {row["student_id"]: row for row in csv.DictReader(table)}
+    results["points"] = {e.name: e.points for e in lesson_exercises(lesson)}
+    results["students"] = students
+    results["lecturer"] = lecturer
+    results["seconds"] = time.monotonic() - started
+    return room
+
+
+def test_each_student_gets_the_exact_grade_of_their_answers(cycle):
+    grades, points = cycle.results["grades"], cycle.results["points"]
+    ana, ben = cycle.students
+    assert set(grades) == {ana, ben}
+    assert float(grades[ana]["score"]) == float(grades[ana]["max_score"]) == sum(points.values())
+    assert float(grades[ben]["score"]) == sum(points.values()) - points["polyline_velocity"]
+    print(f"the cycle took {cycle.results['seconds']:.1f} s")
+
+
+def test_each_server_runs_as_its_student_and_each_submits_as_themself(cycle):
+    servers = cycle.hub.servers()
+    for name in cycle.students:
+        assert servers[name].username() == name
+    submitted = sorted((cycle.course / "submitted").iterdir())
+    assert [p.name for p in submitted] == sorted(cycle.students)  # nobody as root
+    inbound = cycle.exchange / COURSE_ID / "inbound"
+    owners = {pwd.getpwuid(p.stat().st_uid).pw_name: p.name for p in inbound.iterdir()}
+    assert set(owners) == set(cycle.students)
+    for name, folder in owners.items():
+        student_id, assignment, _timestamp, random = folder.split("+")
+        assert (student_id, assignment) == (name, NAME)
+        assert len(random) >= 16, "the submission's name cannot be guessed"
+
+
+def test_each_students_files_are_their_own(cycle):
+    for name in cycle.students:
+        uid = pwd.getpwnam(name).pw_uid
+        home = cycle.home(name)
+        assert stat.S_IMODE(home.stat().st_mode) == 0o700
+        fetched = home / NAME / NOTEBOOK
+        feedback = sorted((home / NAME / "feedback").glob(f"*/{NAME}_exercises.html"))
+        assert len(feedback) == 1, f"{name} fetched no feedback"
+        for path in (fetched, feedback[0], *fetched.parent.rglob("*")):
+            assert path.stat().st_uid == uid, path
+        assert "Score" in feedback[0].read_text()
+
+
+def test_a_student_cannot_read_the_others_work_or_the_course(cycle):
+    ana, ben = cycle.students
+    targets = {
+        "the other's home copy": cycle.home(ben) / NAME / NOTEBOOK,
+        "the other's home": cycle.home(ben),
+        "the exchange's inbound": cycle.exchange / COURSE_ID / "inbound",
+        "the exchange's feedback": cycle.exchange / COURSE_ID / "feedback",
+        "the course's source": cycle.course / "source" / NAME / NOTEBOOK,
+        "the course's submissions": cycle.course / "submitted" / ben / NAME / NOTEBOOK,
+        "the expected values": cycle.course / "grading" / f"{NAME}.json",
+        "the lecturer's references": cycle.base / "lecturer" / "lib" / "splinelab_course",
+    }
+    code = (
+        "import json, os, sys\n"
+        "for path in json.loads(sys.argv[1]):\n"
+        "    try:\n"
+        "        os.listdir(path) if os.path.isdir(path) else open(path).read()\n"
+        "        print('read', path)\n"
+        "    except PermissionError:\n"
+        "        print('denied', path)\n"
+    )
+    paths = [str(p) for p in targets.values()]
+    printed = _run(
+        ["runuser", "-u", ana, "--", sys.executable, "-c", code, json.dumps(paths)], cwd="/"
+    ).stdout
+    assert printed.split("\n")[:-1] == [f"denied {p}" for p in paths]
+    # and the same reads as ben's own account work: the test reads what exists
+    mine = cycle.as_user(
+        ben, f"print(len(open({str(cycle.home(ben) / NAME / NOTEBOOK)!r}).read()))"
+    )
+    assert int(mine) > 0
+
+
+def test_the_formgrader_answers_the_lecturer_and_refuses_a_student(cycle):
+    page = cycle.results["formgrader page"]
+    assert urlsplit(page.url).path.startswith("/services/formgrader/formgrader")
+    assert "Manage Assignments" in page.text
+    for student in cycle.results["students"].values():
+        refused = _open_formgrader(student.session, cycle.hub)
+        assert refused.status_code == 403, (refused.url, refused.status_code)
+        # nor with a token of the student's
+        api = requests.get(
+            f"{cycle.hub.url}/services/formgrader/formgrader/api/assignments",
+            headers={"Authorization": f"token {student.api_token()}"},
+            timeout=60,
+        )
+        assert api.status_code == 403
+        # and the students' own servers have no formgrader
+        own = requests.get(
+            student.server_url("formgrader"),
+            headers={"Authorization": f"token {student.api_token()}"},
+            timeout=60,
+        )
+        assert own.status_code == 404
+    service = next(
+        p for p in cycle.hub.processes() if "--ServerApp.root_dir" in " ".join(p.cmdline())
+    )
+    assert service.username() == cycle.lecturer
+
+
+def test_the_exchange_has_nbgraders_permissions(cycle):
+    assert stat.S_IMODE(cycle.exchange.stat().st_mode) == EXCHANGE_MODE == 0o1777
+    assert check_exchange(cycle.exchange) is None
+    modes = {
+        part: stat.S_IMODE((cycle.exchange / COURSE_ID / part).stat().st_mode)
+        for part in ("inbound", "outbound", "feedback")
+    }
+    assert modes["inbound"] & 0o777 == 0o733  # the students write, nobody lists
+    assert modes["outbound"] == 0o755
+    assert modes["feedback"] & 0o777 == 0o711
+    for part in ("nbgrader_config.py", "labconfig/page_config.json"):
+        assert stat.S_IMODE((cycle.students_config / part).stat().st_mode) == 0o644
+
+
+def test_the_hub_refuses_to_start_without_the_exchange_or_the_students_config(tmp_path):
+    hub_config = ROOT / "classroom" / "jupyterhub_config.py"
+    base = {
+        "SPLINELAB_HUB_EXCHANGE": str(tmp_path / "exchange"),
+        "SPLINELAB_HUB_STUDENTS_CONFIG": str(tmp_path / "etc"),
+    }
+    ensure_proxy()  # the configuration looks for it first
+    for step, message in [
+        ("nothing", "no students' nbgrader configuration"),
+        ("config", "does not exist: run python -m splinelab.classroom hub-setup --exchange"),
+        ("loose", "has mode 755, expected 1777"),
+        ("exchange", None),
+    ]:
+        if step == "config":
+            write_students_config(tmp_path / "etc", exchange=tmp_path / "exchange")
+        elif step == "loose":
+            (tmp_path / "exchange").mkdir(mode=0o755)
+            (tmp_path / "exchange").chmod(0o755)
+        elif step == "exchange":
+            make_exchange(tmp_path / "exchange")
+        env = {k: v for k, v in os.environ.items() if not k.startswith("SPLINELAB_HUB_")}
+        env.update(base)
+        result = subprocess.run(
+            [sys.executable, "-c", LOAD_CONFIG, str(hub_config)],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+        if message is None:  # all there: the configuration loads
+            assert result.returncode == 0, result.stderr[-1500:]
+        else:
+            assert result.returncode != 0
+            assert message in result.stderr, result.stderr[-1500:]
+
+
+# the hub's config file, loaded as JupyterHub loads it (without starting a hub)
+LOAD_CONFIG = """
+import sys
+from traitlets.config.loader import PyFileConfigLoader
+from pathlib import Path
+path = Path(sys.argv[1])
+PyFileConfigLoader(path.name, path=str(path.parent)).load_config()
+"""
+
+
+def test_hub_setup_refuses_a_bad_course_id_and_changes_nothing(tmp_path, capsys):
+    arguments = ["hub-setup", "--course-id", "a course", "--exchange", str(tmp_path / "x")]
+    assert cli.main([*arguments, "--config-dir", str(tmp_path / "etc")]) == 2
+    assert "course_id: expected" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
+    assert cli.main(["hub-setup", "--exchange", "relative/x"]) == 2
+    assert "exchange: expected an absolute path" in capsys.readouterr().err
