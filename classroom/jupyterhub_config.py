@@ -4,7 +4,8 @@
 
 Run it from the folder where the hub keeps its state (jupyterhub.sqlite, the cookie
 secret), with the Python environment that has splinelab and its classroom extra
-(`pip install -e ".[classroom]"`); the students' servers run with the same Python.
+(`pip install -e ".[classroom]"`); the students' servers run with the same Python unless
+SPLINELAB_HUB_PYTHON names another (it must be one every student's account can run).
 configurable-http-proxy comes from `classroom/install-proxy` (or from PATH).
 
 Students are the server's own accounts (PAM: their own passwords) in the group
@@ -23,6 +24,7 @@ SPLINELAB_HUB_MEM_LIMIT [1G]  memory per process of a student (server, each kern
 SPLINELAB_HUB_IDLE_TIMEOUT [3600]  seconds without activity before a server is stopped
 SPLINELAB_HUB_ACTIVITY_INTERVAL [300]  seconds between activity reports to the hub
 SPLINELAB_HUB_THREADS [1]  threads of numpy's linear algebra (BLAS, OpenMP) per kernel
+SPLINELAB_HUB_PYTHON [the hub's]  the Python of the students' servers and kernels
 SPLINELAB_HUB_STUDENTS_GROUP [students], SPLINELAB_HUB_LECTURERS_GROUP [lecturers]
     the accounts' groups: who may log in, who is a hub admin
 SPLINELAB_HUB_EXCHANGE [/srv/nbgrader/exchange]  nbgrader's exchange (hub-setup makes it)
@@ -32,7 +34,7 @@ SPLINELAB_HUB_COURSE  the course folder (build-course) of the lecturer's formgra
 SPLINELAB_HUB_LECTURER  the account that owns it and runs the formgrader, the only
     account with the role `formgrader` (with SPLINELAB_HUB_COURSE)
 SPLINELAB_HUB_LECTURER_PYTHON [the hub's]  the formgrader's Python: the lecturer's, with
-    splinelab-course, which the students' Python (the hub's) must not have
+    splinelab-course, which the students' Python must not have
 SPLINELAB_HUB_FORMGRADER_URL [http://127.0.0.1:9999]  where the formgrader listens
 SPLINELAB_HUB_DEMO_HOMES  a folder: try the hub without accounts; any user name logs in
     with the password SPLINELAB_HUB_DEMO_PASSWORD and gets a home <folder>/<name>.
@@ -152,7 +154,17 @@ class DemoSpawner(ClassroomSpawner, SimpleLocalProcessSpawner):
     """A trial: every server as the hub's account, homes in one folder."""
 
 
-c.Spawner.cmd = [sys.executable, "-m", "jupyterhub.singleuser"]
+# the students' Python: one their accounts can run (not one under /root), with splinelab
+# and its classroom extra, and never the lecturer's package (the reference solutions)
+students_python = env("SPLINELAB_HUB_PYTHON", sys.executable)
+c.Spawner.cmd = [students_python, "-m", "jupyterhub.singleuser"]
+
+
+def path_with(python: str) -> str:
+    """PATH with ``python``'s folder first: its commands (jupyter, nbgrader's alembic)."""
+    return os.pathsep.join([os.path.dirname(python), os.environ.get("PATH", os.defpath)])
+
+
 c.Spawner.args = ["--KernelManager.transport=ipc"]  # see ClassroomSpawner
 c.Spawner.default_url = "/lab"
 c.Spawner.mem_limit = env("SPLINELAB_HUB_MEM_LIMIT", "1G")
@@ -162,7 +174,10 @@ c.Spawner.http_timeout = 120
 c.JupyterHub.concurrent_spawn_limit = 100
 
 activity = int(env("SPLINELAB_HUB_ACTIVITY_INTERVAL", "300"))
-c.Spawner.environment = {"JUPYTERHUB_ACTIVITY_INTERVAL": str(activity)}
+c.Spawner.environment = {
+    "JUPYTERHUB_ACTIVITY_INTERVAL": str(activity),
+    "PATH": path_with(students_python),
+}
 # A few BLAS threads per kernel, not one per core: a class shares the cores (two hundred
 # kernels with a thread per core each only fight over them), and every thread of OpenBLAS
 # reserves its own buffer, about 40 MB of data memory, so that on a 32-core server the
@@ -269,9 +284,8 @@ def formgrader(course: Path, lecturer: str, python: str, url: str) -> None:
                 "-m",
                 "jupyterhub.singleuser",
                 f"--ServerApp.root_dir={course}",
-                "--KernelManager.transport=ipc",
             ],
-            "environment": {"JUPYTERHUB_DEFAULT_URL": "/formgrader"},
+            "environment": {"JUPYTERHUB_DEFAULT_URL": "/formgrader", "PATH": path_with(python)},
             "oauth_no_confirm": True,
         }
     )
