@@ -4,8 +4,9 @@ Two students and a lecturer are accounts of this machine (made here with useradd
 passwords set with chpasswd, removed afterwards); they log in through PAM, the hub's
 configuration for real accounts (classroom/jupyterhub_config.py without the demo mode).
 The exchange and the students' nbgrader configuration are made by `python -m
-splinelab.classroom hub-setup`; the course folder (lesson 01) belongs to the lecturer, whose
-formgrader is a service of the hub. Then, as in a course: the lecturer generates and
+splinelab.classroom hub-setup`; the course folder (lesson 01) is built by the lecturer, whose
+formgrader is a service of the hub and grades each submission as splinelab-grader through
+the lecturer's sudo rule (classroom/README.md, step 4). Then, as in a course: the lecturer generates and
 releases the assignment in the formgrader; each student fetches it in their own server
 (which runs as them), answers (one the reference, one with a wrong exercise) and submits;
 the lecturer collects, autogrades, generates and releases the feedback; each student
@@ -14,7 +15,7 @@ hub, as JupyterLab's Assignments tab and the formgrader make it; only the export
 for it) is the lecturer's command line. Everything listens on 127.0.0.1.
 
 Creating accounts needs root: CI runs as root; elsewhere the test is skipped (under CI=1
-it fails instead).
+it fails instead). Without sudo (outside CI) the lecturer grades as themself.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ import requests
 from classroom_hub import ROOT, Hub, Student, ensure_proxy, free_port
 
 from splinelab.classroom import __main__ as cli
-from splinelab.classroom import build_course, lesson_exercises, reference_solution
+from splinelab.classroom import lesson_exercises, reference_solution
 from splinelab.classroom.hub import (
     EXCHANGE_MODE,
     check_exchange,
@@ -59,6 +60,12 @@ COURSE_ID = "splines-101"
 TIMEOUT = 5  # seconds a cell may run when grading
 
 WRONG_VELOCITY = """\
+import os
+import pwd
+
+print("graded as", pwd.getpwuid(os.getuid()).pw_name)
+
+
 def polyline_velocity(points, t):
     n = len(points)
     i = min(int(t * (n - 1)), n - 2)
@@ -99,6 +106,7 @@ class Classroom:
     students: list[str]
     passwords: dict[str, str]
     python: str  # the lecturer's
+    grader: str | None  # the account that runs the submissions (None: the lecturer)
     results: dict = field(default_factory=dict)
 
     def home(self, name: str) -> Path:
@@ -164,6 +172,54 @@ def _lecturer_python(base: Path, lecturer: str) -> str:
     return str(python)
 
 
+GRADER = "splinelab-grader"  # the account that runs the submissions (as in the README)
+
+
+def _sandbox(lecturer: str, sudoers: Path) -> str | None:
+    """The grading account, and the lecturer's sudo rule for it (README, step 4): the
+    formgrader runs as the lecturer and starts every grading kernel as that account.
+    Without sudo (outside CI) the course is graded as the lecturer: None."""
+    if shutil.which("sudo") is None:
+        if os.environ.get("CI"):
+            pytest.fail("under CI: grading as splinelab-grader needs sudo (.ci/run installs it)")
+        return None
+    try:
+        pwd.getpwnam(GRADER)
+    except KeyError:
+        made = subprocess.run(
+            ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+        pwd.getpwnam(GRADER)  # made here, or by another test at the same moment
+        assert made.returncode in (0, 9), made.stderr
+    sudoers.write_text(f"{lecturer} ALL=({GRADER}) NOPASSWD: ALL\n")
+    sudoers.chmod(0o440)
+    _run(["visudo", "-cf", str(sudoers)])
+    _run(["runuser", "-u", GRADER, "--", STUDENT_PYTHON, "-c", "import numpy"], cwd="/")
+    return GRADER
+
+
+def _build_course_as(
+    lecturer: str, python: str, course: Path, exchange: Path, grader: str | None
+) -> None:
+    """build-course as the lecturer, with the lecturer's Python (README, step 4)."""
+    account = pwd.getpwnam(lecturer)
+    lesson = Path(python).parent / LESSON.name  # a copy the lecturer can read
+    shutil.copy(LESSON, lesson)
+    course.mkdir()
+    for path in (lesson, course):
+        os.chown(path, account.pw_uid, account.pw_gid)
+    command = [
+        *("runuser", "-u", lecturer, "--", python, "-m", "splinelab.classroom", "build-course"),
+        *(str(course), str(lesson), "--course-id", COURSE_ID, "--timeout", str(TIMEOUT)),
+        *("--exchange", str(exchange), "--grading-account", grader or "none"),
+        *("--grading-python", STUDENT_PYTHON),
+    ]
+    _run(command, cwd=course, timeout=300)
+
+
 @pytest.fixture(scope="module")
 def classroom():
     _need_root()
@@ -172,6 +228,7 @@ def classroom():
     base.chmod(0o755)  # the students' servers must reach the exchange and their homes
     lecturer, students, groups = None, [], []
     hub = None
+    sudoers = Path("/etc/sudoers.d") / f"splinelab-test-{tag}"
     try:
         lecturer, students, passwords, groups = _make_accounts(base, tag)
         exchange, students_config = base / "srv" / "exchange", base / "etc" / "jupyter"
@@ -190,18 +247,9 @@ def classroom():
             == 0
         )
         course = base / "course"
-        build_course(
-            course,
-            [LESSON],
-            course_id=COURSE_ID,
-            timeout=TIMEOUT,
-            sandbox_user=None,
-            exchange=str(exchange),
-        )
-        account = pwd.getpwnam(lecturer)
-        for path in [course, *course.rglob("*")]:
-            os.chown(path, account.pw_uid, account.pw_gid)
         python = _lecturer_python(base, lecturer)
+        grader = _sandbox(lecturer, sudoers)
+        _build_course_as(lecturer, python, course, exchange, grader)
         hub = Hub(
             base / "hub",
             demo=False,
@@ -217,7 +265,16 @@ def classroom():
         )
         hub.start()
         yield Classroom(
-            base, hub, course, exchange, students_config, lecturer, students, passwords, python
+            base,
+            hub,
+            course,
+            exchange,
+            students_config,
+            lecturer,
+            students,
+            passwords,
+            python,
+            grader,
         )
     finally:
         if hub is not None:
@@ -229,6 +286,7 @@ def classroom():
                 )
         for group in groups:
             subprocess.run(["groupdel", group], capture_output=True, timeout=60)
+        sudoers.unlink(missing_ok=True)
         shutil.rmtree(base, ignore_errors=True)
 
 
@@ -359,6 +417,16 @@ def test_each_students_files_are_their_own(cycle):
         for path in (fetched, feedback[0], *fetched.parent.rglob("*")):
             assert path.stat().st_uid == uid, path
         assert "Score" in feedback[0].read_text()
+
+
+def test_the_submissions_are_graded_as_the_grading_account(cycle):
+    """The formgrader (the lecturer's account) starts each grading kernel as
+    splinelab-grader through the lecturer's sudo rule."""
+    if cycle.grader is None:
+        pytest.skip("no sudo here: graded as the lecturer (CI installs sudo)")
+    ben = cycle.students[1]
+    feedback = cycle.course / "feedback" / ben / NAME / f"{NAME}_exercises.html"
+    assert f"graded as {GRADER}" in feedback.read_text()
 
 
 def test_a_student_cannot_read_the_others_work_or_the_course(cycle):
