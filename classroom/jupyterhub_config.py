@@ -28,8 +28,10 @@ SPLINELAB_HUB_PYTHON [the hub's]  the Python of the students' servers and kernel
 SPLINELAB_HUB_STUDENTS_GROUP [students], SPLINELAB_HUB_LECTURERS_GROUP [lecturers]
     the accounts' groups: who may log in, who is a hub admin
 SPLINELAB_HUB_EXCHANGE [/srv/nbgrader/exchange]  nbgrader's exchange (hub-setup makes it)
-SPLINELAB_HUB_STUDENTS_CONFIG [/etc/jupyter]  where the students' servers read their
-    nbgrader_config.py (hub-setup --config-dir writes it)
+SPLINELAB_HUB_STUDENTS_CONFIG [/etc/splinelab/students]  where the students' servers
+    read their nbgrader_config.py (hub-setup --config-dir writes it)
+SPLINELAB_HUB_GRADED [1]  a graded course: the students' kernels give no reference
+    solutions and no formula after a second wrong answer (0: practice only)
 SPLINELAB_HUB_COURSE  the course folder (build-course) of the lecturer's formgrader
 SPLINELAB_HUB_LECTURER  the account that owns it and runs the formgrader, the only
     account with the role `formgrader` (with SPLINELAB_HUB_COURSE)
@@ -300,10 +302,11 @@ def formgrader(course: Path, lecturer: str, python: str, url: str) -> None:
 
 if not demo_homes:
     exchange = Path(env("SPLINELAB_HUB_EXCHANGE", "/srv/nbgrader/exchange"))
-    students_config = Path(env("SPLINELAB_HUB_STUDENTS_CONFIG", "/etc/jupyter"))
+    students_config = Path(env("SPLINELAB_HUB_STUDENTS_CONFIG", "/etc/splinelab/students"))
     students_nbgrader(students_config, exchange)
-    # the students' servers read it there, whatever their homes hold
+    # the students' servers read it there, before their homes' and the system's settings
     c.Spawner.environment["JUPYTER_CONFIG_PATH"] = str(students_config)
+    c.Spawner.environment["SPLINELAB_GRADED"] = env("SPLINELAB_HUB_GRADED", "1")
     if env("SPLINELAB_HUB_COURSE"):
         formgrader(
             Path(env("SPLINELAB_HUB_COURSE")).resolve(),

@@ -4,15 +4,16 @@ Two students and a lecturer are accounts of this machine (made here with useradd
 passwords set with chpasswd, removed afterwards); they log in through PAM, the hub's
 configuration for real accounts (classroom/jupyterhub_config.py without the demo mode).
 The exchange and the students' nbgrader configuration are made by `python -m
-splinelab.classroom hub-setup`; the course folder (lesson 01) is built by the lecturer, whose
-formgrader is a service of the hub and grades each submission as splinelab-grader through
-the lecturer's sudo rule (classroom/README.md, step 4). Then, as in a course: the lecturer generates and
-releases the assignment in the formgrader; each student fetches it in their own server
-(which runs as them), answers (one the reference, one with a wrong exercise) and submits;
-the lecturer collects, autogrades, generates and releases the feedback; each student
-fetches their feedback; the lecturer exports the grades. Every step is a request to the
-hub, as JupyterLab's Assignments tab and the formgrader make it; only the export (no page
-for it) is the lecturer's command line. Everything listens on 127.0.0.1.
+splinelab.classroom hub-setup`; the course folder (lesson 01) is built by the lecturer,
+whose formgrader is a service of the hub and grades each submission as splinelab-grader
+through the lecturer's sudo rule (classroom/README.md, step 4). Then, as in a course: the
+lecturer generates and releases the assignment in the formgrader; each student fetches it
+in their own server (which runs as them), answers (one the reference, one with a wrong
+exercise) and submits; the lecturer collects, autogrades, generates and releases the
+feedback; each student fetches their feedback; the lecturer exports the grades. Every
+step is a request to the hub, as JupyterLab's Assignments tab and the formgrader make it;
+only the export (no page for it) is the lecturer's command line. Everything listens on
+127.0.0.1.
 
 Creating accounts needs root: CI runs as root; elsewhere the test is skipped (under CI=1
 it fails instead). Without sudo (outside CI) the lecturer grades as themself.
@@ -231,7 +232,10 @@ def classroom():
     sudoers = Path("/etc/sudoers.d") / f"splinelab-test-{tag}"
     try:
         lecturer, students, passwords, groups = _make_accounts(base, tag)
-        exchange, students_config = base / "srv" / "exchange", base / "etc" / "jupyter"
+        exchange, students_config = (
+            base / "srv" / "exchange",
+            base / "etc" / "splinelab" / "students",
+        )
         assert (
             cli.main(
                 [
@@ -395,6 +399,9 @@ def test_each_server_runs_as_its_student_and_each_submits_as_themself(cycle):
     servers = cycle.hub.servers()
     for name in cycle.students:
         assert servers[name].username() == name
+        environment = servers[name].environ()
+        assert environment["JUPYTER_CONFIG_PATH"] == str(cycle.students_config)
+        assert environment["SPLINELAB_GRADED"] == "1"  # a graded course: no solutions
     submitted = sorted((cycle.course / "submitted").iterdir())
     assert [p.name for p in submitted] == sorted(cycle.students)  # nobody as root
     inbound = cycle.exchange / COURSE_ID / "inbound"
@@ -574,3 +581,39 @@ def test_hub_setup_refuses_a_bad_course_id_and_changes_nothing(tmp_path, capsys)
     assert not (tmp_path / "x").exists()
     assert cli.main(["hub-setup", "--exchange", "relative/x"]) == 2
     assert "exchange: expected an absolute path" in capsys.readouterr().err
+
+
+def test_the_students_config_keeps_other_settings_and_the_exchange_check_says_why(tmp_path):
+    page = tmp_path / "etc" / "labconfig" / "page_config.json"
+    page.parent.mkdir(parents=True)
+    page.write_text(json.dumps({"disabledExtensions": {"x:y": True}, "other": 1}))
+    written = write_students_config(tmp_path / "etc", "splines-101", Path("/srv/x"))
+    assert json.loads(page.read_text()) == {
+        "disabledExtensions": {
+            "x:y": True,
+            "@jupyter/nbgrader:formgrader": True,
+            "@jupyter/nbgrader:course-list": True,
+            "@jupyter/nbgrader:create-assignment": True,
+        },
+        "other": 1,
+    }
+    config = (tmp_path / "etc" / "nbgrader_config.py").read_text()
+    assert "c.CourseDirectory.course_id = 'splines-101'" in config
+    assert "c.Exchange.root = '/srv/x'" in config
+    assert all(stat.S_IMODE(p.stat().st_mode) == 0o644 for p in written)
+    server = json.loads(
+        (tmp_path / "etc" / "jupyter_server_config.d" / "splinelab-students.json").read_text()
+    )
+    assert server["ServerApp"]["jpserver_extensions"] == {
+        "nbgrader.server_extensions.formgrader": False,
+        "nbgrader.server_extensions.course_list": False,
+    }
+    assert "does not exist" in check_exchange(tmp_path / "none")
+    (tmp_path / "file").write_text("")
+    assert "is not a folder" in check_exchange(tmp_path / "file")
+    loose = tmp_path / "open" / "exchange"
+    loose.mkdir(parents=True)
+    loose.chmod(0o777)
+    assert "has mode 777, expected 1777" in check_exchange(loose)
+    with pytest.raises(ValueError, match="exchange: expected an absolute path"):
+        make_exchange(Path("relative"))

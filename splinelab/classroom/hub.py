@@ -36,8 +36,10 @@ EXCHANGE = Path("/srv/nbgrader/exchange")
 #: rwx for everyone (nbgrader's ``chmod ugo+rw``, and x to enter it), sticky: each
 #: account may remove only what it made there (the course's folder is the lecturer's)
 EXCHANGE_MODE = 0o1777
-#: where the students' servers read their nbgrader configuration (Jupyter's system folder)
-STUDENTS_CONFIG = Path("/etc/jupyter")
+#: where the students' servers read their nbgrader configuration: a folder of their own
+#: (the hub puts it on their JUPYTER_CONFIG_PATH), not Jupyter's system folder
+#: /etc/jupyter, whose settings would switch the lecturer's formgrader off as well
+STUDENTS_CONFIG = Path("/etc/splinelab/students")
 
 #: the lecturer's parts of nbgrader, off in the students' servers and JupyterLab
 LECTURER_SERVER_EXTENSIONS = (
