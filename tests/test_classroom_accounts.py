@@ -221,6 +221,27 @@ def _build_course_as(
     _run(command, cwd=course, timeout=300)
 
 
+def _end_processes_of(accounts: list[str]) -> None:
+    """Kill what still runs as these accounts (by process id), so userdel can remove them."""
+    import psutil
+
+    uids = set()
+    for name in accounts:
+        try:
+            uids.add(pwd.getpwnam(name).pw_uid)
+        except KeyError:
+            continue
+    left = [
+        p for p in psutil.process_iter(["uids"]) if p.info["uids"] and p.info["uids"].real in uids
+    ]
+    for process in left:
+        try:
+            process.kill()
+        except psutil.Error:
+            continue
+    psutil.wait_procs(left, timeout=10)
+
+
 @pytest.fixture(scope="module")
 def classroom():
     _need_root()
@@ -283,7 +304,9 @@ def classroom():
     finally:
         if hub is not None:
             hub.stop()
-        for name in [lecturer, *students]:
+        accounts = [name for name in [lecturer, *students] if name]
+        _end_processes_of(accounts)  # the accounts were made here: all theirs are ours
+        for name in accounts:
             if name:
                 subprocess.run(
                     ["userdel", "--force", "--remove", name], capture_output=True, timeout=60
