@@ -275,6 +275,8 @@ def formgrader(course: Path, lecturer: str, python: str, url: str) -> None:
         _fail(f"SPLINELAB_HUB_COURSE: {course} is no course folder (build-course makes one)")
     if course.stat().st_uid != owner.pw_uid:
         _fail(f"SPLINELAB_HUB_COURSE: {course} belongs to another account than {lecturer}")
+    if shutil.which(python) is None:
+        _fail(f"SPLINELAB_HUB_LECTURER_PYTHON: no Python {python}")
     c.JupyterHub.services.append(
         {
             "name": "formgrader",

@@ -363,7 +363,9 @@ def cycle(classroom):
     lecturer = Student(hub, room.lecturer, room.passwords[room.lecturer])
     lecturer.login()
     page = _open_formgrader(lecturer.session, hub)
-    assert page.status_code == 200, page.text[-500:]
+    assert page.status_code == 200, (
+        f"{page.url} answered {page.status_code}; the hub's log: {hub.log.read_text()[-3000:]}"
+    )
     results["formgrader page"] = page
     _formgrader(lecturer.session, hub, f"assignment/{NAME}/assign")
     _formgrader(lecturer.session, hub, f"assignment/{NAME}/release")
@@ -372,7 +374,7 @@ def cycle(classroom):
     course = {"course_id": COURSE_ID, "assignment_id": NAME}
     for name, student in students.items():
         student.login()
-        student.follow(f"{hub.url}/hub/spawn")
+        student.follow(f"{hub.url}/hub/spawn", timeout=120)
         listed = _assignments(student, "fetch", course)
         fetched = [a for a in listed if a["assignment_id"] == NAME and a["status"] == "fetched"]
         assert fetched, f"{name} did not fetch {NAME}: {listed} (the server's log: {hub.log})"
@@ -576,6 +578,17 @@ def test_the_hub_refuses_to_start_without_the_exchange_or_the_students_config(tm
             else:
                 assert result.returncode != 0
                 assert message in result.stderr, result.stderr[-1500:]
+        # the formgrader's settings
+        for more, message in [
+            ({"SPLINELAB_HUB_COURSE": str(base)}, "needs SPLINELAB_HUB_LECTURER"),
+            (
+                {"SPLINELAB_HUB_COURSE": str(base), "SPLINELAB_HUB_LECTURER": "root"},
+                "is no course folder (build-course makes one)",
+            ),
+        ]:
+            result = _load_hub_config(**settings, **more)
+            assert result.returncode != 0
+            assert message in result.stderr, result.stderr[-1500:]
     finally:
         shutil.rmtree(base)
     # an exchange the students cannot reach (pytest's folders are private)
