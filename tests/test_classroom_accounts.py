@@ -46,7 +46,7 @@ import requests
 from classroom_hub import ROOT, Hub, Student, ensure_proxy, free_port
 
 from splinelab.classroom import __main__ as cli
-from splinelab.classroom import lesson_exercises, reference_solution
+from splinelab.classroom import lesson_exercises, nbgrader_config, reference_solution
 from splinelab.classroom.hub import (
     EXCHANGE_MODE,
     check_exchange,
@@ -653,3 +653,21 @@ def test_the_students_config_keeps_other_settings_and_the_exchange_check_says_wh
     assert "has mode 777, expected 1777" in check_exchange(loose)
     with pytest.raises(ValueError, match="exchange: expected an absolute path"):
         make_exchange(Path("relative"))
+    with pytest.raises(ValueError, match="exchange: expected an absolute path"):
+        nbgrader_config(exchange="relative")
+    assert "c.Exchange.root = '/srv/x'" in nbgrader_config(exchange="/srv/x")
+    hidden = make_exchange(tmp_path / "private" / "exchange")
+    (tmp_path / "private").chmod(0o700)
+    assert "other accounts cannot enter" in check_exchange(hidden)
+
+
+def test_the_hub_the_formgrader_and_the_students_servers_listen_on_loopback_only(cycle):
+    listening = [
+        connection.laddr
+        for process in cycle.hub.processes()
+        for connection in process.net_connections(kind="inet")
+        if connection.status == "LISTEN"
+    ]
+    formgrader_port = int(cycle.hub.settings["SPLINELAB_HUB_FORMGRADER_URL"].rsplit(":", 1)[1])
+    assert {address.port for address in listening} >= {cycle.hub.port, formgrader_port}
+    assert {address.ip for address in listening} == {"127.0.0.1"}
