@@ -125,11 +125,17 @@ def _grading_account() -> str | None:
     try:
         pwd.getpwnam(GRADER)
     except KeyError:
-        subprocess.run(
+        made = subprocess.run(
             ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
-            check=True,
+            capture_output=True,
+            text=True,
+            timeout=60,
         )
-    runs = subprocess.run(["runuser", "-u", GRADER, "--", STUDENT_PYTHON, "-c", "import numpy"])
+        # 9: made at the same moment by the hub's test (tests/test_classroom_accounts.py)
+        assert made.returncode in (0, 9), made.stderr
+    runs = subprocess.run(
+        ["runuser", "-u", GRADER, "--", STUDENT_PYTHON, "-c", "import numpy"], timeout=120
+    )
     if runs.returncode != 0:
         pytest.fail(
             f"the grading account cannot run {STUDENT_PYTHON}: set SPLINELAB_STUDENT_PYTHON "
