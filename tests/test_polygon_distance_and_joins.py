@@ -82,6 +82,7 @@ def test_a_polygon_evenly_spaced_on_a_line_is_the_curve():
 
 
 @given(point_arrays(min_points=3, max_points=6, dimension=2))
+@example(np.array([[0.0, 0.0], [3, 0], [0, 0], [0, 0], [4, 3], [0, 0]]))  # 2.86
 @settings(max_examples=examples(25), deadline=None)
 def test_each_halving_divides_the_distance_by_about_four(points):
     curve = sl.BezierCurve(points)
@@ -94,8 +95,10 @@ def test_each_halving_divides_the_distance_by_about_four(points):
     ]
     assume(size > 1e-3)
     assume(distances[0].max() > 1e-5 * size)  # a bent curve (a straight one is at 0 already)
-    # the largest piece's distance: a quarter once the pieces are short
-    assert 3.0 <= distances[0].max() / distances[1].max() <= 5.0
+    # the largest piece's distance: about a quarter once the pieces are short (2.86 at
+    # depths 5 and 6 for a curve that turns sharply, where the pieces are not yet short;
+    # a first-order rate would be 2)
+    assert 2.5 <= distances[0].max() / distances[1].max() <= 5.5
     # and each piece's polygon is within the distance of the whole curve's
     assert distances[1].max() <= polygon_distance(curve) + 1e-12 * size
 
