@@ -604,7 +604,9 @@ def _stack_values(polygons: np.ndarray, s: np.ndarray, order: int) -> np.ndarray
     return np.matmul(basis, points)
 
 
-def _nearest_in(polygons: np.ndarray, points: np.ndarray, s: np.ndarray, lo, hi) -> np.ndarray:
+def _nearest_in(
+    polygons: np.ndarray, points: np.ndarray, s: np.ndarray, lo: np.ndarray, hi: np.ndarray
+) -> np.ndarray:
     """The distance of each point ``(Q, d)`` to its curve ``polygons`` ``(Q, N + 1, d)``
     at the nearest point in ``[lo, hi]``, from ``s``: Newton's method on ``g(s) = (c(s) - q)
     · c'(s) = 0`` kept in its bracket (a bisection where a step would leave it). Returns the

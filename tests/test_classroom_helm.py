@@ -420,7 +420,7 @@ def test_the_students_nbgrader_config_selects_ngshares_exchange_for_the_course(
     assert exchange._ngshare_url == "http://ngshare:8080/services/ngshare"
     # the course python -m splinelab.classroom build-course makes
     command = (ROOT / "splinelab" / "classroom" / "__main__.py").read_text()
-    (course_id,) = re.findall(r'"--course-id", default="([^"]+)"', command)
+    (course_id,) = set(re.findall(r'"--course-id", default="([^"]+)"', command))
     assert config.CourseDirectory.course_id == course_id
 
 

@@ -236,6 +236,9 @@ def test_the_one_server_config_would_replace_tljhs_proxy(tljh_hub, tmp_path, mon
     fake.chmod(0o755)
     monkeypatch.setenv("PATH", f"{fake.parent}:{Path(sys.executable).parent}:/usr/bin:/bin")
     base = tljh_hub()
+    # the one server's config in its demo mode (real accounts need hub-setup's files first)
+    monkeypatch.setenv("SPLINELAB_HUB_DEMO_HOMES", str(tmp_path / "homes"))
+    monkeypatch.setenv("SPLINELAB_HUB_DEMO_PASSWORD", "a password for the demo only")
     config = tljh_hub(ROOT / "classroom" / "jupyterhub_config.py")
     changed = {
         key
@@ -292,8 +295,12 @@ def test_the_setup_installs_what_the_hub_and_the_students_read():
 def test_the_students_and_the_course_use_the_same_exchange():
     students = (RECIPE / "nbgrader_config.py").read_text()
     course = (ROOT / "splinelab" / "classroom" / "course.py").read_text()
+    from splinelab.classroom import course as course_module
+    from splinelab.classroom import hub
+
     (root,) = re.findall(r'c\.Exchange\.root = "([^"]+)"', students)
-    assert f'c.Exchange.root = "{root}"' in course
+    assert root == course_module.EXCHANGE == str(hub.EXCHANGE)
+    assert "c.Exchange.root = {str(exchange)!r}" in course  # the course's own setting
     (course_id,) = re.findall(r'c\.CourseDirectory\.course_id = "([^"]+)"', students)
     command = (ROOT / "splinelab" / "classroom" / "__main__.py").read_text()
-    assert f'"--course-id", default="{course_id}"' in command
+    assert set(re.findall(r'"--course-id", default="([^"]+)"', command)) == {course_id}

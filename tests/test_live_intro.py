@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from live_helpers import page_evaluate
+from live_helpers import assert_page_draws_the_kernels, page_evaluate
 
 import splinelab as sl
 from splinelab.cardinal import catmull_rom
@@ -506,3 +506,18 @@ def test_degenerate_points_end_in_the_status_line_never_in_a_nan(name, kind):
     for value in readouts.values():
         if isinstance(value, np.ndarray | float):
             assert np.isfinite(value).all(), (name, kind, readouts)
+
+
+def test_the_continuity_sliders_move_the_join_in_the_page_and_show_where_they_act():
+    from splinelab.widgets.live._scene import matrix_of
+
+    figure = li.explore_continuity(mode="G2")
+    assert {"reach", "bend"} <= set(figure.page_parameters)
+    terms = figure.constraint(7, figure.params)
+    for reach, bend in [(0.3, -2.0), (2.5, 3.1), (1.0, 0.0)]:
+        values = {"reach": reach, "bend": bend}
+        assert np.allclose(matrix_of(terms, values), li.join_matrix("G2", reach, bend), atol=1e-13)
+    shown = {c["name"]: c.get("shown_when") for c in figure.widget.controls if "name" in c}
+    assert shown["reach"] == ["mode", ["G1", "G2"]]
+    assert shown["bend"] == ["mode", ["G2"]]
+    assert_page_draws_the_kernels([(figure, None)])

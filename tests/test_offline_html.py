@@ -457,7 +457,8 @@ def test_live_figures_recompute_in_the_page_with_the_network_blocked(browser, ed
 # Every slider of every live figure on the page: [figure, name, computed in the page?, key]
 SLIDERS = """() => [...document.querySelectorAll('.splinelab-live')].flatMap((root, i) =>
     Object.entries(root.__splinelab.inputs)
-        .filter(([, {c}]) => c.kind === 'slider')
+        .filter(([, {c, input}]) => c.kind === 'slider'
+            && (input.closest('label') || input).style.display !== 'none')
         .map(([name, {input, c}]) => [i, name, Boolean(c.page),
             Number(input.value) < Number(input.max) ? 'ArrowRight' : 'ArrowLeft']))"""
 # What figure i shows: a hash of its pixels, its frames, its parameters and status

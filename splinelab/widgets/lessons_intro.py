@@ -583,6 +583,15 @@ class ContinuityExplorer(LiveFigure):
                 options["reach"] = round(reach / 0.05) * 0.05
         super().__init__(points, **options)
 
+    def _control(self, parameter):
+        spec = super()._control(parameter)
+        # β₁ sets q₁ in G1 and G2, β₂ q₂ in G2; C1 and C2 fix both, C0 neither
+        if parameter.name == "reach":
+            spec["shown_when"] = ["mode", ["G1", "G2"]]
+        elif parameter.name == "bend":
+            spec["shown_when"] = ["mode", ["G2"]]
+        return spec
+
     def constraint(self, n, params):
         # a polynomial in the page's β₁ and β₂: A + β₁ B + β₁² D + β₂ E
         mode = params["mode"]

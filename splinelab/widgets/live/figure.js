@@ -190,9 +190,11 @@ class Figure {
       input.disabled = Boolean(disabled);
       input.title = disabled ? c.disabled_reason || "" : "";
       if (c.shown_when) {
-        // a control that means something in one case only ([param, value]) is hidden else
+        // a control that means something in some cases only ([param, value or values])
+        // is hidden in the others
         const label = input.closest("label");
-        if (label) label.style.display = String(this.params[c.shown_when[0]]) === String(c.shown_when[1]) ? "" : "none";
+        const cases = [].concat(c.shown_when[1]).map(String);
+        if (label) label.style.display = cases.includes(String(this.params[c.shown_when[0]])) ? "" : "none";
       }
     }
   }
