@@ -346,7 +346,7 @@ WRONG = [
     (
         ex.check_polyline_velocity,
         lambda p, t: S.linear.polyline_velocity(p, t) / (len(p) - 1),
-        "chain rule",
+        "how much of t",
     ),
     (
         ex.check_polyline_velocity,
@@ -402,7 +402,7 @@ WRONG = [
     (
         ex.check_derivative_row,
         lambda t, n: np.concatenate([[0.0], t ** np.arange(n)]),
-        "forgot the factor j",
+        "differentiate t³ by hand",
     ),
     (
         ex.check_derivative_row,
@@ -442,7 +442,7 @@ WRONG = [
         "the point itself",
     ),
     # bernstein_value
-    (ex.check_bernstein_value, lambda n, i, t: (1 - t) ** (n - i) * t**i, "is missing"),
+    (ex.check_bernstein_value, lambda n, i, t: (1 - t) ** (n - i) * t**i, "sum to 1"),
     (ex.check_bernstein_value, bernstein_comb_minus_one, "not C(n, i - 1)"),
     (
         ex.check_bernstein_value,
@@ -463,7 +463,7 @@ WRONG = [
     (
         ex.check_bezier_end_tangents,
         lambda p: np.array([p[1] - p[0], p[-1] - p[-2]]),
-        "degree N as a factor",
+        "too short",
     ),
     (
         ex.check_bezier_end_tangents,

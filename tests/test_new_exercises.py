@@ -427,3 +427,16 @@ def test_malformed_questions_are_refused():
         Choice("q", ("a", "b"), 2, ("x", "y"))
     with pytest.raises(ValueError, match="tolerance must be positive"):
         Number("q", 1.0, "e", tolerance=0)
+
+
+@pytest.mark.parametrize("name", sorted(WRONG))
+def test_a_second_wrong_answer_gets_the_formula_the_first_does_not(name):
+    """Every exercise has two tiers: an idea first, the formula from the second miss on."""
+    from splinelab.exercises._checking import reset_hints
+
+    check, wrong_answers = WRONG[name]
+    wrong, _ = wrong_answers[0]
+    reset_hints()
+    first, second = check(wrong), check(wrong)
+    assert "Formula:" not in first.message
+    assert second.message.splitlines()[-1].strip().startswith("Formula:"), second.message

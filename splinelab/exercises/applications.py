@@ -288,6 +288,8 @@ def check_partial_length(student):
         signature="partial_length(segment, t)",
         idea="change the variable of ∫₀ᵗ |c′(τ)| dτ so that τ runs over [0, t] while x runs "
         "over [-1, 1]; both the nodes and the weights change.",
+        formula="x, w = np.polynomial.legendre.leggauss(10); τ = t (x + 1) / 2; the length is "
+        "Σ (t / 2) w_j |c′(τ_j)|.",
         rtol=1e-8,
         atol=1e-10,
     )
@@ -366,6 +368,8 @@ def check_parameter_at_length(student):
         signature="parameter_at_length(segment, s)",
         idea="start from a guess for t and improve it: the error s(t) − s, divided by the "
         "rate ds/dt = |c′(t)|, tells how far t is off.",
+        formula="Newton's method: from t = s / s(1), repeat t ← t − (s(t) − s) / |c′(t)| "
+        "with your partial_length as s(t), until the step is below 1e-12.",
         rtol=1e-7,
         atol=1e-9,
     )

@@ -179,8 +179,9 @@ def check_bernstein_value(student):
         ),
         Mistake(
             lambda n, i, t: (1 - t) ** (n - i) * t**i,
-            "the binomial coefficient C(n, i) is missing (math.comb(n, i)); without it the "
-            "weights do not sum to 1.",
+            "add your weights over i = 0 … n at one t: they should sum to 1, and they do "
+            "not. Something that counts is missing from each: in how many ways can i of "
+            "the n factors pick t?",
         ),
         Mistake(
             lambda n, i, t: comb(n, i) * t ** (n - i) * (1 - t) ** i,
@@ -212,7 +213,8 @@ def check_bezier_end_tangents(student):
     mistakes = [
         Mistake(
             lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) / (len(p) - 1),
-            "the derivative carries the degree N as a factor: N (P_1 - P_0).",
+            "your tangents point the right way but are too short: differentiate (1 - t)^N "
+            "at t = 0 and see what comes down in front.",
         ),
         Mistake(
             lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) * len(p) / (len(p) - 1),
@@ -307,6 +309,9 @@ def check_split_bezier(student):
         signature="split_bezier(points, t)",
         idea="run the cascade at t and keep every level; each part's polygon is made of the "
         "outer points of the levels, and both parts share the point c(t).",
+        formula="level 0 is the points, level r is (1 − t)·level[:-1] + t·level[1:] of "
+        "level r − 1; left = [each level's first point], right = [each level's last "
+        "point, the last level first].",
     )
 
 
@@ -368,4 +373,6 @@ def check_second_derivative_points(student):
         signature="second_derivative_points(points)",
         idea="apply the hodograph rule twice: the derivative's control points are the edges "
         "of the polygon times the degree of the curve being differentiated.",
+        formula="with n = len(points) − 1 the points are n (n − 1) (P_{i+2} − 2 P_{i+1} + P_i) for "
+        "i = 0 … n − 2: np.diff twice, times n and then n − 1.",
     )

@@ -257,6 +257,8 @@ def check_cardinal_matrix(student):
         signature="cardinal_matrix(k)",
         idea="write p_i, p_{i+1}, m_i, m_{i+1} in terms of the four points (a 4 × 4 matrix), "
         "then multiply by the Hermite matrix of the lesson.",
+        formula="M_H @ [[0, 1, 0, 0], [0, 0, 1, 0], [−k, 0, k, 0], [0, −k, 0, k]]: the rows give "
+        "p_i, p_{i+1}, m_i = k (P_{i+1} − P_{i−1}), m_{i+1} = k (P_{i+2} − P_i).",
     )
 
 
@@ -312,4 +314,7 @@ def check_second_derivative_jump(student):
         signature="second_derivative_jump(points, k)",
         idea="differentiate the Hermite functions twice, evaluate each segment's c″ where it "
         "touches P_2 (u = 1 for the one arriving, u = 0 for the one leaving) and subtract.",
+        formula="c″(u) = (12u − 6) p_0 + (6 − 12u) p_1 + (6u − 4) m_0 + (6u − 2) m_1 with "
+        "m_j = k (P_{j+1} − P_{j−1}); the jump is c″ of P_2 → P_3 at u = 0 minus c″ of "
+        "P_1 → P_2 at u = 1.",
     )

@@ -194,8 +194,9 @@ def check_polyline_velocity(student):
         ),
         Mistake(
             lambda p, t: PiecewiseLinear(p).derivative(t) / (len(p) - 1),
-            "P_{i+1} - P_i is the velocity per unit of the local parameter u; with "
-            "u = (n - 1)·t the chain rule multiplies it by n - 1.",
+            "P_{i+1} - P_i is how far the point goes while its segment's own parameter u "
+            "runs over [0, 1]; how much of t does that take, and what does the chain rule "
+            "make of it?",
         ),
         Mistake(
             lambda p, t: -PiecewiseLinear(p).derivative(t),

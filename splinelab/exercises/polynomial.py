@@ -161,7 +161,8 @@ def check_derivative_row(student):
         ),
         Mistake(
             lambda t, n: np.concatenate([[0.0], float(t) ** np.arange(n)]),
-            "d/dt t^j = j·t^(j-1): you forgot the factor j.",
+            "your row drops each power by one, as it should; differentiate t³ by hand and "
+            "compare the entry in front with yours.",
         ),
         Mistake(
             lambda t, n: np.arange(n + 1) * float(t) ** np.arange(n + 1),
@@ -279,6 +280,8 @@ def check_three_plus_one(student):
         signature="three_plus_one(points, velocity, s)",
         idea="four conditions make four rows: a point row for each point and a derivative "
         "row for the velocity, each at its own t; then solve, never invert.",
+        formula="A has the rows [1, t, t², t³] at t = 0, ½, 1 and, below them, the derivative row "
+        "[0, 1, 2s, 3s²]; X = np.linalg.solve(A, np.vstack([points, velocity])).",
     )
 
 
@@ -333,6 +336,8 @@ def check_least_squares_cubic(student):
         signature="least_squares_cubic(points)",
         idea="one row per point makes a tall system A X ≈ P that no cubic satisfies exactly: "
         "find the X with the smallest residual.",
+        formula="with t = np.linspace(0, 1, n), A = t[:, None] ** np.arange(4) (n × 4); X is "
+        "np.linalg.lstsq(A, points, rcond=None)[0], the X that solves AᵀA X = Aᵀ P.",
         rtol=1e-8,
         atol=1e-8,
     )
