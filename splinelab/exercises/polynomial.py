@@ -231,8 +231,8 @@ def check_three_plus_one(student):
     mistakes = [
         Mistake(
             shifted,
-            "your derivative row is shifted by one column: a_0 does not appear in c′(t), so "
-            "its entry in the row is 0 (see the errata of the lecture).",
+            "your derivative row is shifted by one column: a_0 does not appear in c′(t) (the "
+            "derivative of the constant 1 is 0), so its entry in the row is 0.",
         ),
         Mistake(
             lambda p, v, s: system(p, v, vandermonde([0.0, 0.5, 1.0], 3), vandermonde([s], 3)),
