@@ -17,6 +17,7 @@ from live_helpers import assert_page_draws_the_kernels, close, random_points
 
 import splinelab as sl
 from splinelab import plotting
+from splinelab.rational import RationalBezierCurve
 from splinelab.widgets import lessons_c2 as c2
 from splinelab.widgets.live import multilinear_map
 from splinelab.widgets.live._scene import label_texts
@@ -522,3 +523,24 @@ def test_the_page_names_the_cascade_points_as_the_kernel_does():
     kernel = [label_texts(layer, {**figure.params, "t": t}) for t in ts]
     assert page == kernel
     assert len({tuple(names) for names in kernel}) == 6  # every span of the curve
+
+
+@pytest.mark.parametrize("theta", [0.1, 1.0, math.pi / 2, 2.8])
+def test_the_page_draws_the_arc_at_any_theta_and_weight_as_the_core(theta):
+    """θ and w are the page's: its rational_arc (scene.js, under Node.js) draws the
+    kernel's, which is the core's RationalBezierCurve, in every weight mode."""
+    figure = c2.explore_rational_arc(theta=theta, weight=0.3)
+    assert {"theta", "log_weight"} <= set(figure.page_parameters)
+    cases = []
+    for end in (c2.CIRCLE, "slider", "0", "∞"):
+        state = c2.explore_rational_arc(theta=theta, weight=0.3)
+        state.set(weight_end=end)
+        cases.append((state, None))
+        if end != "∞":
+            w = state.weight(state.params)
+            core = RationalBezierCurve(c2.arc_points(theta), [1.0, w, 1.0])
+            assert close(state.layer("curve"), core(np.linspace(0.0, 1.0, 513)))
+            assert close(state.layer("c(1/2)"), core(0.5)[None])
+    assert_page_draws_the_kernels(cases)
+    circle = cases[0][0].layer("curve")
+    assert np.abs(np.hypot(*circle.T) - 1.0).max() < 1e-14

@@ -1394,9 +1394,11 @@ class RationalArcExplorer(LiveFigure):
     radial error ``max | |c(t)| − 1 |`` drops to rounding. Below it the curve is an
     ellipse's arc, at 1 the parabola, above a hyperbola's.
 
-    The curve is not linear in the weights and the points follow ``θ``: the kernel sends
-    the arrays for every ``θ`` and ``w`` (the points are not dragged: they follow ``θ``,
-    :attr:`control_points`).
+    The curve is not linear in the weight, and the points follow ``θ``: the page computes
+    both from ``θ`` and ``w`` (the scene's ``rational_arc`` op, the rational quadratic in
+    closed form, held to :class:`~splinelab.rational.RationalBezierCurve` by the tests),
+    so the sliders move the figure in one frame, offline too; the kernel computes the
+    readouts (the points are not dragged: they follow ``θ``, :attr:`control_points`).
     """
 
     parameters = (
@@ -1407,6 +1409,7 @@ class RationalArcExplorer(LiveFigure):
     buttons = (
         Button("w = cos(θ/2): the circle", "the weight of the exact arc", weight_end=CIRCLE),
     )
+    page_parameters = ("theta", "log_weight")
     min_points = 3
     max_points = 3
 
@@ -1450,9 +1453,11 @@ class RationalArcExplorer(LiveFigure):
         return {"points": points, "w": w, "samples": samples, "shoulder": shoulder}
 
     def scene(self, n, params):
-        d = self._arrays(params)
         angle = np.linspace(0.0, 2.0 * math.pi, 361)
-        shown = "∞" if math.isinf(d["w"]) else format_readout(d["w"])
+        end = {CIRCLE: "circle", "0": "0", "∞": "∞"}.get(params["weight_end"], "slider")
+        arc = {"op": "rational_arc", "theta": {"param": "theta"},
+               "log_weight": {"param": "log_weight"}, "end": end}  # fmt: skip
+        shown = {"0": "0", "∞": "∞"}.get(end, "w")
         return {
             "panels": [
                 {"title": "rational quadratic Bézier: weights (1, w, 1)", "aria": "the arc"}
@@ -1477,7 +1482,7 @@ class RationalArcExplorer(LiveFigure):
                     "width": 1.2,
                     "dash": [5, 4],
                     "z": 2,
-                    "at": _const(d["points"]),
+                    "at": {**arc, "part": "points"},
                 },
                 {
                     "name": "curve",
@@ -1485,7 +1490,7 @@ class RationalArcExplorer(LiveFigure):
                     "color": C["curve"],
                     "width": 2.5,
                     "z": 3,
-                    "at": _const(d["samples"]),
+                    "at": {**arc, "part": "curve", "count": 513},
                 },
                 {
                     "name": "control points",
@@ -1493,7 +1498,7 @@ class RationalArcExplorer(LiveFigure):
                     "color": C["points"],
                     "size": 5,
                     "z": 5,
-                    "at": _const(d["points"]),
+                    "at": {**arc, "part": "points"},
                 },
                 {
                     "name": "c(1/2)",
@@ -1502,12 +1507,12 @@ class RationalArcExplorer(LiveFigure):
                     "edge": "#000",
                     "size": 5,
                     "z": 6,
-                    "at": _const(d["shoulder"][None]),
+                    "at": {**arc, "part": "shoulder"},
                 },
                 {
                     "name": "labels",
                     "kind": "labels",
-                    "at": _const(d["points"]),
+                    "at": {**arc, "part": "points"},
                     "text": ["P₀ (w = 1)", f"P₁ (w = {shown})", "P₂ (w = 1)"],
                 },
             ],

@@ -277,6 +277,42 @@ def _weight(powers: dict, params: dict) -> float:
     return w
 
 
+def rational_arc(expr: dict, params: dict) -> np.ndarray:
+    """The ``rational_arc`` op: the rational quadratic on the unit circle's arc of
+    ``theta`` (``P_0``, ``P_2`` at ``∓θ/2``, ``P_1`` where their tangents cross), weights
+    ``(1, w, 1)`` with ``w`` by ``end``: ``"slider"`` (``10^log_weight``), ``"circle"``
+    (``cos(θ/2)``), ``"0"`` or ``"∞"`` (the control polygon).
+
+    ``part`` is ``"points"`` (the three control points), ``"curve"`` (``count`` samples
+    at equal steps of ``t``; at ``w = ∞`` the polygon, ``count // 4`` steps a leg) or
+    ``"shoulder"`` (``c(1/2)``).
+    """
+    half = _param(expr["theta"], params) / 2.0
+    c, s = math.cos(half), math.sin(half)
+    points = np.array([[c, -s], [1.0 / c, 0.0], [c, s]])
+    end = expr["end"]
+    if end == "circle":
+        w = c
+    elif end in ("0", "∞"):
+        w = 0.0 if end == "0" else math.inf
+    else:
+        w = 10.0 ** _param(expr["log_weight"], params)
+    part = expr["part"]
+    if part == "points":
+        return points
+    if math.isinf(w):
+        if part == "shoulder":
+            return points[1:2].copy()
+        u = np.linspace(0.0, 1.0, expr["count"] // 4 + 1)[:, None]
+        return np.vstack([points[0] + u * (points[1] - points[0]),
+                          points[1] + u[1:] * (points[2] - points[1])])  # fmt: skip
+    t = np.array([0.5]) if part == "shoulder" else np.linspace(0.0, 1.0, expr["count"])
+    b0, b1, b2 = (1.0 - t) ** 2, 2.0 * w * t * (1.0 - t), t**2
+    return (b0[:, None] * points[0] + b1[:, None] * points[1] + b2[:, None] * points[2]) / (
+        b0 + b1 + b2
+    )[:, None]
+
+
 def affine_matrix(angle: float, scale_x: float, scale_y: float, shear: float) -> np.ndarray:
     """``A = R(angle) · [[1, shear], [0, 1]] · diag(scale_x, scale_y)``, the angle in
     degrees: the linear part of a scene's ``affine`` map (``scene.js``: ``affineMatrix``)."""
@@ -497,6 +533,8 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return np.column_stack(
             [a00 * a[:, 0] + a01 * a[:, 1] + b0, a10 * a[:, 0] + a11 * a[:, 1] + b1]
         )
+    if op == "rational_arc":
+        return rational_arc(expr, params)
     if op == "apply":
         return decode(expr["m"]) @ _evaluate(expr["of"], ctx)
     if op == "hull":

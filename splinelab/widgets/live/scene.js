@@ -331,6 +331,40 @@ function evaluateUncached(expr, ctx) {
       }
       return out;
     }
+    case "rational_arc": {
+      // the rational quadratic on the unit circle's arc of theta, weights (1, w, 1)
+      // (the kernel's _scene.rational_arc)
+      const half = param(expr.theta, ctx.params) / 2;
+      const c = Math.cos(half), s = Math.sin(half);
+      const P = [[c, -s], [1 / c, 0], [c, s]];
+      const w = expr.end === "circle" ? c : expr.end === "0" ? 0 : expr.end === "∞" ? Infinity : Math.pow(10, param(expr.log_weight, ctx.params));
+      if (expr.part === "points") {
+        const out = matrix(3, 2);
+        P.forEach((p, i) => { out.data[2 * i] = p[0]; out.data[2 * i + 1] = p[1]; });
+        return out;
+      }
+      if (w === Infinity) {
+        if (expr.part === "shoulder") { const out = matrix(1, 2); out.data[0] = P[1][0]; out.data[1] = P[1][1]; return out; }
+        const steps = Math.floor(expr.count / 4);
+        const out = matrix(2 * steps + 1, 2);
+        for (let k = 0; k <= 2 * steps; k++) {
+          const [a, b] = k <= steps ? [P[0], P[1]] : [P[1], P[2]];
+          const u = k <= steps ? k / steps : (k - steps) / steps;
+          out.data[2 * k] = a[0] + u * (b[0] - a[0]);
+          out.data[2 * k + 1] = a[1] + u * (b[1] - a[1]);
+        }
+        return out;
+      }
+      const count = expr.part === "shoulder" ? 1 : expr.count;
+      const out = matrix(count, 2);
+      for (let k = 0; k < count; k++) {
+        const t = expr.part === "shoulder" ? 0.5 : k / (count - 1);
+        const b0 = (1 - t) * (1 - t), b1 = 2 * w * t * (1 - t), b2 = t * t, d = b0 + b1 + b2;
+        out.data[2 * k] = (b0 * P[0][0] + b1 * P[1][0] + b2 * P[2][0]) / d;
+        out.data[2 * k + 1] = (b0 * P[0][1] + b1 * P[1][1] + b2 * P[2][1]) / d;
+      }
+      return out;
+    }
     case "apply": {
       // a constant matrix (from the kernel) times another expression
       const m = decode(expr.m), a = evaluate(expr.of, ctx);
