@@ -13,10 +13,12 @@ import numpy as np
 import pytest
 from scipy import interpolate
 
+import splinelab as sl
 from splinelab import exercises as ex
 from splinelab.exercises import _checking, c2
 from splinelab.exercises._checking import reset_hints
 from splinelab.exercises.quiz import quiz
+from splinelab.widgets.lessons_c2 import arc_points as c2_arc_points
 from splinelab_course.references import c2 as solutions
 
 RNG = np.random.default_rng(606)
@@ -162,8 +164,19 @@ def test_uniform_segment_bezier_matches_scipy(seed):
 
 
 def test_the_questions_numbers_are_right():
-    assert quiz("06.arc_weight").answer == pytest.approx(math.cos(math.pi / 4))
-    assert quiz("06.kb_tension").answer == pytest.approx((1 - 0.2) / 2)
+    # the arc's weight: c(1/2) on the circle only at cos(θ/2), outside it at 1
+    arc = quiz("06.arc_weight")
+    assert "cos(θ/2)" in arc.options[arc.answer]
+    theta = 1.3
+    for w, inside in ((math.cos(theta / 2), 0.0), (1.0, 1.0)):
+        shoulder = sl.RationalBezierCurve(c2_arc_points(theta), [1.0, w, 1.0])(0.5)
+        assert (np.hypot(*shoulder) - 1.0 > 1e-9) == bool(inside)
+    # negative tension: k = (1 - T)/2 = 1 doubles Catmull-Rom's tangents
+    kb = quiz("06.kb_tension")
+    assert "double" in kb.options[kb.answer]
+    P = RNG.normal(size=(6, 2))
+    doubled = sl.KochanekBartels(P, tension=-1.0).tangents
+    assert np.allclose(doubled, 2 * sl.CatmullRomSpline(P).tangents)
     # non-zero cubic basis functions inside a span, and the continuity at a triple knot
     knots = np.array([0, 0, 0, 0, 0.3, 0.6, 1, 1, 1, 1], float)
     row = interpolate.BSpline.design_matrix([0.45], knots, 3).toarray()[0]

@@ -406,7 +406,18 @@ def test_numeric_answers_are_right():
     )
     exact_up_to = wrong_from - 1
     assert quiz("05.gauss_degree").answer == exact_up_to
-    assert quiz("04.tension").answer == (1 - 0.5) / 2
+    # full tension: k = 0, zero tangents, the control polygon
+    tension = quiz("04.tension")
+    assert "control polygon" in tension.options[tension.answer]
+    P = np.random.default_rng(2).normal(size=(6, 2))
+    straight = sl.CardinalSpline(P, k=0.0)
+    u = np.linspace(0.0, 1.0, 11)
+    for i in range(straight.n_segments):
+        a, b = straight.knots[i], straight.knots[i + 1]
+        segment = straight.segment(i)
+        points = segment(u)
+        assert np.allclose(np.cross(points - a, b - a), 0.0, atol=1e-12)  # on the chord
+        assert np.allclose(segment.derivative(np.array([0.0, 1.0])), 0.0)  # stopping there
     hermite = CubicHermite([0, 0], [1, 0], [1, 0], [1, 0])
     assert hermite is not None
 

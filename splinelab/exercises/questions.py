@@ -201,15 +201,25 @@ QUESTIONS = {
             ),
         ),
     ),
-    "04.tension": Number(
+    "04.tension": Choice(
         "Some software offers a cardinal spline with a *tension* c instead of the strain "
-        "k, with k = (1 − c)/2. Which k does the tension c = 0.5 give?",
-        0.25,
-        "k = (1 − 0.5)/2 = 0.25: more tension, shorter tangents, a tighter curve.",
-        tolerance=1e-9,
-        mistakes=(
-            (0.5, "k = ½ is Catmull-Rom, which is tension c = 0."),
-            (0.75, "tension shortens the tangents: it is 1 − c, not 1 + c."),
+        "k, with k = (1 − c)/2. Predict, then try it in the first figure (k = 0): what does "
+        "the curve become at full tension, c = 1, and why?",
+        (
+            "the control polygon: every tangent is 0, so each segment runs straight from P_i "
+            "to P_{i+1}, stopping at every point",
+            "the same curve: tension changes only how fast it is traced",
+            "a curve that swings further past each point than Catmull-Rom",
+            "the straight line from the first point to the last",
+        ),
+        0,
+        (
+            "k = 0 makes m_i = k (P_{i+1} − P_{i−1}) = 0: a Hermite segment with zero end "
+            "tangents is the straight segment, traced with speed 0 at both ends.",
+            "the tangents are part of the shape: a Hermite segment with other tangents is "
+            "another curve, not the same one traced faster.",
+            "that is what negative tension (k > ½) does: longer tangents overshoot.",
+            "the spline still interpolates every point; only its segments straighten.",
         ),
     ),
     "04.c2": Choice(
@@ -328,27 +338,46 @@ QUESTIONS = {
             (-1.0, "p + 1 equal knots would break the curve; three copies keep it joined."),
         ),
     ),
-    "06.arc_weight": Number(
-        "A rational quadratic Bézier curve draws a quarter circle (θ = 90°) exactly. What is "
-        "its middle weight (three decimals)?",
-        sqrt(2) / 2,
-        "w₁ = cos(θ/2) = cos 45° = √2/2 ≈ 0.707 (the end weights are 1).",
-        tolerance=1e-3,
-        mistakes=(
-            (0.0, "that is cos 90°: the weight is the cosine of half the angle."),
-            (1.0, "with weight 1 the curve is the polynomial parabola, which is not a circle."),
-            (0.5, "that is cos 60°, for a 120° arc; take half of this arc's angle."),
+    "06.arc_weight": Choice(
+        "Why must the middle weight of an exact circular arc be cos(θ/2), less than 1, "
+        "and not the 1 of the polynomial Bézier curve?",
+        (
+            "c(½) = (M + w P₁)/(1 + w) divides the segment from the chord's midpoint M "
+            "(at distance cos(θ/2) from the centre) to P₁ (at 1/cos(θ/2)); only w = cos(θ/2) "
+            "puts it at distance 1, on the circle",
+            "the three weights must add up to 1 for the curve to stay in the convex hull",
+            "any weight draws the circle; cos(θ/2) only makes the arc run at constant speed",
+            "the weight sets the radius, and cos(θ/2) is that of the unit circle",
+        ),
+        0,
+        (
+            "with w = 1 the point c(½) is the midpoint of M and P₁, at (cos + 1/cos)/2 ≥ 1 of "
+            "the half angle: the parabola bulges outside the circle; a smaller w pulls it in.",
+            "the weights need not sum to anything: the denominator Σ w_i B_i divides them out.",
+            "only one weight gives the circle (the readout of the figure's radial error drops "
+            "to rounding at that weight alone), and even then the speed is not constant.",
+            "the radius comes from the control points; the weight only moves c(½) between M "
+            "and P₁.",
         ),
     ),
-    "06.kb_tension": Number(
-        "A Kochanek–Bartels spline has continuity C = 0, bias B = 0 and tension T = 0.2 at "
-        "every point. Which strain k of lesson 04 gives the same curve?",
-        0.4,
-        "with C = B = 0 both tangents are (1 − T)/2 (P_{i+1} − P_{i−1}), so k = (1 − 0.2)/2 = 0.4.",
-        tolerance=1e-9,
-        mistakes=(
-            (0.6, "tension shortens the tangents: (1 − T)/2, not (1 + T)/2."),
-            (0.8, "Catmull-Rom (T = 0) is k = ½: the factor is (1 − T)/2."),
+    "06.kb_tension": Choice(
+        "A Kochanek–Bartels spline with C = B = 0 gets the tension T = −1 at every point. "
+        "Predict, then set it in the figure: what happens, compared with Catmull-Rom (T = 0)?",
+        (
+            "the tangents double (k = (1 − T)/2 = 1): the curve swings wider past every point "
+            "and can loop at a sharp turn",
+            "nothing: tension acts only together with continuity or bias",
+            "the segments straighten into the control polygon",
+            "the curve no longer passes through the points",
+        ),
+        0,
+        (
+            "with C = B = 0 both tangents are (1 − T)/2 (P_{i+1} − P_{i−1}); T = −1 gives "
+            "twice Catmull-Rom's, and longer tangents overshoot.",
+            "with C = B = 0 the tangent is (1 − T)/2 (P_{i+1} − P_{i−1}): T alone scales it.",
+            "that is T = 1 (k = 0); negative tension lengthens the tangents instead.",
+            "the segments still join the points; tension, continuity and bias shape only the "
+            "tangents.",
         ),
     ),
 }
