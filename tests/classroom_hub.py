@@ -43,6 +43,29 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
+#: the account that grades the submissions (as the classroom README names it)
+GRADER = "splinelab-grader"
+
+
+def make_grading_account() -> str:
+    """The grading account, created (as root) if it is missing; both classroom tests may
+    make it at the same moment, so "already exists" (useradd's 9) counts as made."""
+    import pwd
+
+    try:
+        pwd.getpwnam(GRADER)
+    except KeyError:
+        made = subprocess.run(
+            ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+        assert made.returncode in (0, 9), made.stderr
+        pwd.getpwnam(GRADER)
+    return GRADER
+
+
 def make_lessons_repository(folder: Path, lessons: list[str]) -> Path:
     """A local git repository holding lessons/README.md and the given lessons."""
     (folder / "lessons").mkdir(parents=True)

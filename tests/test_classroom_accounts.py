@@ -43,7 +43,7 @@ pytest.importorskip("nbgrader", reason="the classroom extra is not installed")
 
 import nbformat
 import requests
-from classroom_hub import ROOT, Hub, Student, ensure_proxy, free_port
+from classroom_hub import GRADER, ROOT, Hub, Student, ensure_proxy, free_port, make_grading_account
 
 from splinelab.classroom import __main__ as cli
 from splinelab.classroom import lesson_exercises, nbgrader_config, reference_solution
@@ -173,9 +173,6 @@ def _lecturer_python(base: Path, lecturer: str) -> str:
     return str(python)
 
 
-GRADER = "splinelab-grader"  # the account that runs the submissions (as in the README)
-
-
 def _sandbox(lecturer: str, sudoers: Path) -> str | None:
     """The grading account, and the lecturer's sudo rule for it (README, step 4): the
     formgrader runs as the lecturer and starts every grading kernel as that account.
@@ -184,17 +181,7 @@ def _sandbox(lecturer: str, sudoers: Path) -> str | None:
         if os.environ.get("CI"):
             pytest.fail("under CI: grading as splinelab-grader needs sudo (.ci/run installs it)")
         return None
-    try:
-        pwd.getpwnam(GRADER)
-    except KeyError:
-        made = subprocess.run(
-            ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
-            capture_output=True,
-            text=True,
-            timeout=60,
-        )
-        pwd.getpwnam(GRADER)  # made here, or by another test at the same moment
-        assert made.returncode in (0, 9), made.stderr
+    make_grading_account()
     sudoers.write_text(f"{lecturer} ALL=({GRADER}) NOPASSWD: ALL\n")
     sudoers.chmod(0o440)
     _run(["visudo", "-cf", str(sudoers)])

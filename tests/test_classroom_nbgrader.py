@@ -24,6 +24,7 @@ import pytest
 
 pytest.importorskip("nbgrader", reason="the classroom extra is not installed")
 
+from classroom_hub import GRADER, make_grading_account
 from nbgrader.api import Gradebook
 
 from splinelab import exercises
@@ -107,9 +108,6 @@ def polyline_velocity(points, t):
     return points[i + 1] - points[i]"""
 
 
-GRADER = "splinelab-grader"  # the account that runs the submissions (made here, as root)
-
-
 #: the students' Python that grades (it must not see the lecturer's package); this one
 #: unless SPLINELAB_STUDENT_PYTHON names another (where the grading account cannot run
 #: this one, e.g. a Python under /root)
@@ -118,21 +116,9 @@ STUDENT_PYTHON = os.environ.get("SPLINELAB_STUDENT_PYTHON", sys.executable)
 
 def _grading_account() -> str | None:
     """The sandbox account, created if this runs as root (CI does); None elsewhere."""
-    import pwd
-
     if os.geteuid() != 0:
         return None
-    try:
-        pwd.getpwnam(GRADER)
-    except KeyError:
-        made = subprocess.run(
-            ["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", GRADER],
-            capture_output=True,
-            text=True,
-            timeout=60,
-        )
-        # 9: made at the same moment by the hub's test (tests/test_classroom_accounts.py)
-        assert made.returncode in (0, 9), made.stderr
+    make_grading_account()
     runs = subprocess.run(
         ["runuser", "-u", GRADER, "--", STUDENT_PYTHON, "-c", "import numpy"], timeout=120
     )
