@@ -1457,7 +1457,7 @@ class RationalArcExplorer(LiveFigure):
         end = {CIRCLE: "circle", "0": "0", "∞": "∞"}.get(params["weight_end"], "slider")
         arc = {"op": "rational_arc", "theta": {"param": "theta"},
                "log_weight": {"param": "log_weight"}, "end": end}  # fmt: skip
-        shown = {"0": "0", "∞": "∞"}.get(end, "w")
+        middle = {"0": "P₁ (w = 0)", "∞": "P₁ (w = ∞)"}.get(end, "P₁ (weight w)")
         return {
             "panels": [
                 {"title": "rational quadratic Bézier: weights (1, w, 1)", "aria": "the arc"}
@@ -1513,7 +1513,7 @@ class RationalArcExplorer(LiveFigure):
                     "name": "labels",
                     "kind": "labels",
                     "at": {**arc, "part": "points"},
-                    "text": ["P₀ (w = 1)", f"P₁ (w = {shown})", "P₂ (w = 1)"],
+                    "text": ["P₀ (w = 1)", middle, "P₂ (w = 1)"],
                 },
             ],
             "legend": [
