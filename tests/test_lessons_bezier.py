@@ -196,6 +196,9 @@ def test_affine_invariance_to_rounding(angle, scale, shear, shift):
     assert close(figure.layer("curve"), sl.BezierCurve(moved)(GRID), 1e-11)
     assert close(figure.layer("dots"), sl.BezierCurve(P)(GRID[::8]) @ a.T + b, 1e-11)
     assert figure.all_readouts["relative to the size"] < 1e-13
+    # A and b are the page's readouts (offline too): the map it applies
+    assert close(figure.all_readouts["A"], a)
+    assert close(figure.all_readouts["b"], b[None])
 
 
 def test_affine_map_is_rotation_shear_scale():

@@ -326,7 +326,8 @@ def test_the_basis_agrees_with_scipy_at_every_step_of_t(degree):
         r = figure.all_readouts
         assert abs(r["Σ_i N_i,p(u)"] - 1.0) <= 1e-14
         nonzero = [int(i) for i in r["non-zero at u: i ="].split(", ")]
-        assert nonzero == list(np.flatnonzero(dots[:, 1] > 0))
+        # the page's dots are the core's polynomials (Horner): zero to rounding
+        assert nonzero == list(np.flatnonzero(dots[:, 1] > 1e-14))
         assert len(nonzero) <= degree + 1
 
 

@@ -366,6 +366,8 @@ WITH_KERNEL_CHOICES = {
     "02 runge": lambda: sw.explore_runge(n=11),
     "03 subdivision": lambda: sw.explore_subdivision(_P),
     "03 hull": lambda: sw.explore_hull(_P),
+    "03 bernstein": lambda: sw.explore_bernstein(degree=3, t=0.3),
+    "06 basis": lambda: sw.explore_bspline_basis(degree=3),
     "04 cardinal": lambda: lc.explore_cardinal(random_points(6, np.random.default_rng(3)), k=0.3),
     "04 local control": lambda: sw.explore_local_control(_TRACK),
     "04 second derivative": lambda: sw.explore_second_derivative(_TRACK),
@@ -413,3 +415,26 @@ def test_saved_variants_keep_to_the_budget_and_leave_long_sliders_to_the_kernel(
     assert [v["param"] for v in small] == ["closed"]
     assert figure.offline_variants(budget=10) == []
     assert figure.save_offline_variants() == len(everything) == len(figure.widget.variants)
+
+
+def test_a_saved_variant_names_the_layers_it_keeps_and_every_degree_fits():
+    # the degree sliders of the two basis figures: every degree saved (their graphs are
+    # lerp cascades and curves of the core's coefficients, not sampled arrays)
+    for figure, low, high in (
+        (sw.explore_bernstein(degree=3, t=0.3), 1, 8),
+        (sw.explore_bspline_basis(degree=3), 1, 5),
+    ):
+        degrees = {v["value"] for v in figure.offline_variants() if v["param"] == "degree"}
+        assert degrees == set(range(low, high + 1)) - {3}, (type(figure).__name__, degrees)
+    # a mode of the continuity figure changes its constraint, not its drawing: the saved
+    # variant names the layers it keeps and carries only those that differ
+    figure = sw.explore_continuity(mode="G1")
+    base = {layer["name"]: layer for layer in figure.current_scene["layers"]}
+    for variant in figure.offline_variants():
+        layers = variant["scene_patch"].get("layers", [])
+        kept = [x for x in layers if isinstance(x, str)]
+        assert kept and set(kept) <= set(base)
+        for layer in layers:
+            if not isinstance(layer, str):
+                assert base.get(layer["name"]) != layer
+

@@ -474,13 +474,22 @@ SHOWS = """(i) => {
 }"""
 
 
+#: The sliders a page without a kernel cannot follow (their states are not linear in
+#: the figure's points and too many to save within the budget): they say they need Python.
+NEED_PYTHON = {
+    "02_polynomial": {"n"},  # Runge's n: 59 interpolants solved by the kernel
+    "05_applications": {"alpha", "fov"},  # knot spacing and view angle: arc lengths, views
+}
+
+
 def _every_slider_recomputes_or_says_it_needs_python(page, lesson: Path) -> None:
     """A key on every slider of every live figure on ``page``: a slider the page computes
     redraws its figure, one the kernel computes switches to a saved state or says that it
-    needs Python and goes back."""
+    needs Python and goes back; only those of :data:`NEED_PYTHON` do."""
     sliders = page.evaluate(SLIDERS)
     assert sliders, f"{lesson.stem} has no slider"
     computed = 0
+    needing = set()
     for i, name, in_page, key in sliders:
         figure = page.locator(".splinelab-live").nth(i)
         figure.scroll_into_view_if_needed()
@@ -502,10 +511,16 @@ def _every_slider_recomputes_or_says_it_needs_python(page, lesson: Path) -> None
             assert after["frames"] > before["frames"], f"{where}: not redrawn"
             assert after["hash"] != before["hash"], f"{where}: the figure did not change"
             assert after["status"] == "", f"{where}: {after['status']!r}"
+            if not in_page:  # back to the saved state, where the next slider starts
+                page.keyboard.press("ArrowLeft" if key == "ArrowRight" else "ArrowRight")
+                page.wait_for_timeout(150)
+                assert page.evaluate(SHOWS, i)["params"] == before["params"], where
         else:  # the kernel's: its value goes back, and the page says why
             assert "needs Python" in after["status"], f"{where}: {after['status']!r}"
             assert after["hash"] == before["hash"], f"{where}: drew what it cannot compute"
+            needing.add(name)
     assert computed, f"{lesson.stem}: no slider the page computes"
+    assert needing == NEED_PYTHON.get(lesson.stem, set()), (lesson.stem, needing)
 
 
 @pytest.mark.browser

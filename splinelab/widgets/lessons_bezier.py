@@ -512,19 +512,19 @@ class BernsteinExplorer(LiveFigure):
         N = n - 1
         colors = [plotting.BERNSTEIN_COLORS[i] for i in range(n)]
         eye = np.eye(n)
-        grid = np.linspace(0.0, 1.0, SAMPLES)
-        basis = bernstein_basis(N, grid)  # (samples, n)
         position = point_at()
-        # the dots (t, B_i(t)) and bars (i, B_i(t)): the weights at t of constant polygons
-        dots = [_weighted(N, np.stack([np.linspace(0, 1, n), eye[i]], axis=1)) for i in range(n)]
+        # B_i^N against t is the Bézier curve of the points (j/N, δ_ij) (linear precision
+        # in x): its graph, its dot (t, B_i(t)) and its bar (i, B_i(t)) are lerp cascades
+        # of N + 1 constant points each
+        graphs = [np.stack([np.linspace(0, 1, n), eye[i]], axis=1) for i in range(n)]
+        dots = [_weighted(N, graph) for graph in graphs]
         bars = [_weighted(N, np.stack([np.full(n, float(i)), eye[i]], axis=1)) for i in range(n)]
         angles = np.linspace(0.0, 2 * np.pi, self.halo_vertices, endpoint=False)
         circle = self.halo_radius * np.column_stack([np.cos(angles), np.sin(angles)])
-        rim = np.zeros((n, self.halo_vertices, n, 2))  # halo i, vertex k, weight j
-        for i in range(n):
-            rim[i, :, i] = circle
-        centres = np.repeat(eye, self.halo_vertices, axis=0)  # each vertex at its point
-        halo = {"op": "add", "of": [apply(centres, POINTS), _weighted(N, rim)]}
+        # halo i: the circle scaled by B_i(t) (column 1 of its dot) around P_i
+        rims = {"op": "outer", "of": const(circle), "by": {"op": "cat", "of": dots}, "col": 1}
+        centres = {"op": "repeat", "of": POINTS, "each": self.halo_vertices}
+        halo = {"op": "add", "of": [centres, rims]}
         cursor_line = point_at(const([[0, 0], [1, 0], [0, 1.05], [1, 1.05]]), group=2)
         layers = [
             {
@@ -542,7 +542,8 @@ class BernsteinExplorer(LiveFigure):
         for i in range(n):
             layers.append({
                 "name": f"B{i}", "kind": "line", "panel": 1, "color": colors[i], "width": 2,
-                "z": 2, "at": const(np.column_stack([grid, basis[:, i]])),
+                "z": 2, "at": {"op": "casteljau", "of": const(graphs[i]), "part": "point",
+                               "samples": SAMPLES},
             })  # fmt: skip
         layers.append({
             "name": "weights", "kind": "markers", "panel": 1, "color": C["cursor"],
@@ -800,13 +801,12 @@ class AffineExplorer(LiveFigure):
         return matrix, np.array([params["tx"], params["ty"]], dtype=float)
 
     def scene(self, n, params):
-        def moved(of):
-            # the map as the page computes it from the sliders
-            return {
-                "op": "affine",
-                "of": of,
-                "map": {k: {"param": k} for k in self.page_parameters},
-            }
+        def moved(of, shift=True):
+            # the map as the page computes it from the sliders (without b: its matrix)
+            spec = {k: {"param": k} for k in self.page_parameters}
+            if not shift:
+                spec = {**spec, "tx": 0.0, "ty": 0.0}
+            return {"op": "affine", "of": of, "map": spec}
 
         dots = samples(count=(SAMPLES - 1) // self.dot_every + 1)
         return {
@@ -843,6 +843,10 @@ class AffineExplorer(LiveFigure):
                 {"label": "AP + b and its curve", "color": C["tangent"]},
                 {"label": "A c(t) + b", "color": C["cursor"], "kind": "ring"},
             ],
+            "readouts": [  # the map, as the page applies it (A: the images of e₁, e₂)
+                {"name": "A", "value": {"op": "transpose", "of": moved(const(np.eye(2)), False)}},
+                {"name": "b", "value": moved(const([[0.0, 0.0]]))},
+            ],
         }
 
     def readouts(self, points, params):
@@ -852,8 +856,6 @@ class AffineExplorer(LiveFigure):
         mapped = BezierCurve(points)(grid) @ matrix.T + offset
         difference = float(np.abs(BezierCurve(moved_points)(grid) - mapped).max())
         return {
-            "A": matrix,
-            "b": offset,
             "max |curve(AP + b) - (A c + b)|": difference,
             "relative to the size": difference / drawing_scale(moved_points),
         }

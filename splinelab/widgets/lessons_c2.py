@@ -37,6 +37,7 @@ from .live import (
     Button,
     LiveFigure,
     curve_map,
+    fixed_curve,
     format_readout,
     linear_map,
     multilinear_curve_map,
@@ -845,6 +846,8 @@ class BasisExplorer(LiveFigure):
         u = low + np.arange(self.steps + 1) / self.steps * (high - low)
         at = bspline_basis(knots, p, u)  # (steps + 1, count)
         distinct, counts = np.unique(knots, return_counts=True)
+        if _equal_segments(spline):
+            return self._curve_scene(p, knots, spline, distinct, counts)
         layers = [
             {
                 "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
@@ -877,6 +880,66 @@ class BasisExplorer(LiveFigure):
                 },
             })  # fmt: skip
             legend.append({"label": f"N{_subscript(i)},{_subscript(p)}", "color": color})
+        return self._basis_scene(p, count, layers, legend, distinct, counts, {})
+
+    #: Samples per knot span of a basis function's graph drawn in the page.
+    per_span = 50
+
+    def _curve_scene(self, p, knots, spline, distinct, counts):
+        """The basis on equal knot spans, drawn in the page: ``N_i`` is the B-spline of
+        the points ``(ξ_j, δ_ij)`` (``ξ_j`` the Greville abscissae, so that its x is ``u``),
+        a curve of the core's coefficients; its graph is the spans of its support, its dot
+        the curve at ``t``. Small: every degree's scene is saved for the offline page."""
+        count = knots.shape[0] - p - 1
+        low, high = spline.domain
+        S = spline.n_segments
+        greville = np.array([knots[j + 1 : j + p + 1].mean() for j in range(count)])
+        breaks = low + spline.breakpoints * (high - low)  # in u
+        t = {"param": "t"}
+        layers = [
+            {
+                "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
+                "dash": [2, 3], "z": 1,
+                "at": _const([[low, -0.1], [low, 1.12], [high, -0.1], [high, 1.12]]),
+            },
+            {
+                "name": "cursor", "kind": "line", "color": "#333333", "width": 1.5,
+                "dash": [5, 4], "z": 4, "extent": False,
+                "at": {"op": "add", "scale": [t, 1.0], "of": [
+                    _const([[high - low, 0.0], [high - low, 0.0]]),
+                    _const([[low, -0.1], [low, 1.12]]),
+                ]},
+            },
+        ]  # fmt: skip
+        curves, legend = {}, []
+        for i in range(count):
+            color = index_color(i)
+            graph = np.column_stack([greville, np.eye(count)[i]])
+            coefficients = np.array(BSpline(graph, p, knots).coefficients)
+            # what is zero up to the conversion's rounding is zero (N_i vanishes there),
+            # and x is u on every span exactly (the Greville sum up to rounding)
+            coefficients[np.abs(coefficients) < 1e-14] = 0.0
+            coefficients[:, :, 0] = 0.0
+            coefficients[0, :, 0] = breaks[:-1]
+            coefficients[1, :, 0] = np.diff(breaks)
+            curves[f"N {i}"] = fixed_curve(coefficients)
+            first = int(np.searchsorted(breaks, max(knots[i], low) + 1e-14 * (high - low)))
+            stop = int(np.searchsorted(breaks, min(knots[i + p + 1], high) - 1e-14 * (high - low)))
+            first, stop = max(first - 1, 0), max(min(stop + 1, S), first)
+            layers.append({
+                "name": f"N {i}", "kind": "line", "color": color, "width": 2, "z": 3,
+                "at": {"op": "sample", "curve": f"N {i}", "per": self.per_span,
+                       "segments": [first, stop]},
+            })  # fmt: skip
+            layers.append({
+                "name": f"N {i} at u", "kind": "markers", "color": color, "edge": "#000",
+                "size": 5, "z": 6, "extent": False,
+                "at": {"op": "at", "curve": f"N {i}", "t": t},
+            })  # fmt: skip
+            legend.append({"label": f"N{_subscript(i)},{_subscript(p)}", "color": color})
+        return self._basis_scene(p, count, layers, legend, distinct, counts, curves)
+
+    def _basis_scene(self, p, count, layers, legend, distinct, counts, curves):
         repeated = [k for k, c in enumerate(counts) if c > 1]
         layers.append({
             "name": "multiplicities", "kind": "labels",
@@ -894,7 +957,7 @@ class BasisExplorer(LiveFigure):
                 }
             ],
             "aspect": 0.42,
-            "curves": {},
+            "curves": curves,
             "layers": layers,
             "legend": legend,
             "point_names": [f"knot u = {format_readout(k)}" for k in distinct],

@@ -113,6 +113,27 @@ OFFLINE_BUDGET = 100_000
 OFFLINE_MAX_VALUES = 12
 
 
+def _scene_patch(base: dict, scene: dict) -> dict:
+    """What ``scene`` changes of ``base`` (:meth:`LiveFigure.variant_scene` undoes it): the
+    keys whose values differ; of ``layers``, the name of each layer ``base`` has as it is;
+    of ``curves``, the curves that differ (``None`` for one ``scene`` lacks)."""
+    patch = {k: v for k, v in scene.items() if base.get(k) != v}
+    names = [layer["name"] for layer in base.get("layers", ())]
+    if "layers" in patch and len(set(names)) == len(names):  # named once each
+        kept = {layer["name"]: layer for layer in base["layers"]}
+        patch["layers"] = [
+            layer["name"] if kept.get(layer["name"]) == layer else layer
+            for layer in patch["layers"]
+        ]
+    if "curves" in patch and isinstance(base.get("curves"), dict):
+        old, new = base["curves"], patch["curves"]
+        patch["curves"] = {
+            **{k: v for k, v in new.items() if old.get(k) != v},
+            **{k: None for k in old if k not in new},
+        }
+    return patch
+
+
 def save_offline_variants(budget: int = OFFLINE_BUDGET) -> int:
     """Prepare every live figure of this kernel for a page with no kernel: each saves the
     scenes at the other values of its discrete parameters (see
@@ -536,7 +557,7 @@ class LiveFigure:
                     "params": _jsonable(params),
                     "points": points.tolist() if moved or self.points_in_scene else None,
                     "at_points": bool(self.points_in_scene),
-                    "scene_patch": {k: v for k, v in scene.items() if base.get(k) != v},
+                    "scene_patch": _scene_patch(base, scene),
                     "scene_drop": [k for k in base if k not in scene],
                     "readouts": _readout_rows(readouts),
                 })  # fmt: skip
@@ -548,9 +569,18 @@ class LiveFigure:
 
     @staticmethod
     def variant_scene(saved: dict, variant: dict) -> dict:
-        """The scene of a saved variant (:meth:`offline_variants`), from the scene saved."""
+        """The scene of a saved variant (:meth:`offline_variants`), from the scene saved:
+        its ``layers`` name the saved scene's layers it keeps, its ``curves`` hold the
+        curves that differ (``null``: gone)."""
         scene = {k: v for k, v in saved.items() if k not in variant["scene_drop"]}
-        return {**scene, **variant["scene_patch"]}
+        patch = dict(variant["scene_patch"])
+        if "layers" in patch:
+            kept = {layer["name"]: layer for layer in saved.get("layers", ())}
+            patch["layers"] = [kept[x] if isinstance(x, str) else x for x in patch["layers"]]
+        if "curves" in patch:
+            curves = {**saved.get("curves", {}), **patch["curves"]}
+            patch["curves"] = {k: v for k, v in curves.items() if v is not None}
+        return {**scene, **patch}
 
     def save_offline_variants(self, budget: int = OFFLINE_BUDGET) -> int:
         """Keep :meth:`offline_variants` in the figure's saved state, for a page with no

@@ -25,6 +25,9 @@ Expressions (JSON objects with an ``op``):
     ``t`` (``part="levels"``: every level, stacked) or at ``samples`` equal steps of
     ``t`` in ``[0, 1]`` (``part="point"``: the last level only); its weights are convex,
     so a Bézier curve of any degree is drawn as accurately as the core evaluates it;
+``repeat``, ``outer``, ``transpose``
+    rows repeated, a shape scaled by one column of weights
+    (``(i, k) ↦ of_k · by_{i,col}``), a 2 × 2 block transposed;
 ``affine``
     ``x ↦ A x + b`` on every row of another expression (``A``, ``b`` numbers the kernel
     computed);
@@ -66,6 +69,7 @@ __all__ = [
     "curve_map",
     "linear_map",
     "const",
+    "fixed_curve",
     "multilinear_curve_map",
     "multilinear_map",
     "evaluate_scene",
@@ -176,6 +180,20 @@ def polynomial_matrix(terms: list) -> dict:
 def matrix_of(expr: dict, params: dict) -> np.ndarray:
     """The matrix of a ``lin`` expression at these parameter values."""
     return sum(_weight(t.get("p", {}), params) * decode(t["m"]) for t in expr["terms"])
+
+
+def fixed_curve(coefficients) -> dict:
+    """A curve of the scene that the kernel computed, independent of the points: the
+    coefficients ``(degree + 1, S, 2)`` of a piecewise polynomial with ``S`` uniform
+    segments in ``t`` (the core's layout), evaluated, sampled and differentiated in the
+    page like a curve of the points."""
+    coefficients = np.asarray(coefficients, dtype=float)
+    if coefficients.ndim != 3 or coefficients.shape[2] != 2:
+        raise ValueError(
+            f"coefficients must have shape (degree + 1, S, 2), got {coefficients.shape}"
+        )
+    degree, S = coefficients.shape[0] - 1, coefficients.shape[1]
+    return {"S": int(S), "deg": int(degree), "coef": encode(coefficients.transpose(1, 0, 2))}
 
 
 def const(array) -> dict:
@@ -340,7 +358,10 @@ def _param(spec, params: dict) -> float:
 
 def coefficients(curve: dict, points: np.ndarray, params: dict) -> np.ndarray:
     """The monomial coefficients ``(S, degree + 1, 2)`` of a scene curve at ``points``."""
-    S, d1, w = curve["S"], curve["deg"] + 1, curve["w"]
+    S, d1 = curve["S"], curve["deg"] + 1
+    if "coef" in curve:  # a curve the kernel computed (independent of the points)
+        return decode(curve["coef"]).reshape(S, d1, 2)
+    w = curve["w"]
     idx = np.asarray(curve["idx"], dtype=int).reshape(S, w)
     gathered = points[idx]  # (S, w, 2)
     out = np.zeros((S, d1, 2))
@@ -485,10 +506,11 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         order = expr.get("order", 0)
         if op == "sample":
             per = expr["per"]
-            s = np.repeat(np.arange(S), per)
-            u = np.tile(np.arange(per) / per, S)
+            first, stop = expr.get("segments", (0, S))
+            s = np.repeat(np.arange(first, stop), per)
+            u = np.tile(np.arange(per) / per, stop - first)
             inner = _segment_value(coef, s, u, order)
-            end = _segment_value(coef, S - 1, 1.0, order)
+            end = _segment_value(coef, stop - 1, 1.0, order)
             return np.vstack([inner, end]) * S**order
         if op == "at":
             s, u = segment_at(S, _param(expr["t"], params))
@@ -535,6 +557,17 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         )
     if op == "rational_arc":
         return rational_arc(expr, params)
+    if op == "transpose":  # a 2 x 2 block's rows as columns (a map's matrix from its images)
+        return _evaluate(expr["of"], ctx).T.copy()
+    if op == "repeat":  # each row "each" times over, or the rows "times" times over
+        a = _evaluate(expr["of"], ctx)
+        if "each" in expr:
+            return np.repeat(a, expr["each"], axis=0)
+        return np.tile(a, (expr["times"], 1))
+    if op == "outer":  # row i * len(of) + k is of[k] * by[i, col]: a shape scaled by weights
+        a, b = _evaluate(expr["of"], ctx), _evaluate(expr["by"], ctx)
+        scale = b[:, expr.get("col", 0)]
+        return (scale[:, None, None] * a[None, :, :]).reshape(-1, a.shape[1])
     if op == "apply":
         return decode(expr["m"]) @ _evaluate(expr["of"], ctx)
     if op == "hull":

@@ -370,6 +370,11 @@ class Figure {
     const canvas = panel.canvas;
     canvas.addEventListener("pointerdown", (e) => this.onPointerDown(e, panel));
     canvas.addEventListener("pointermove", (e) => this.onPointerMove(e, panel));
+    // a drag follows pointerrawupdate where the browser has it: it arrives as the pointer
+    // moves, where pointermove waits for the next animation frame (a frame later on screen)
+    if ("onpointerrawupdate" in window) {
+      canvas.addEventListener("pointerrawupdate", (e) => this.onPointerRaw(e, panel));
+    }
     canvas.addEventListener("pointerup", (e) => this.onPointerUp(e, panel));
     canvas.addEventListener("pointercancel", (e) => this.onPointerUp(e, panel));
     canvas.addEventListener("pointerleave", () => {
@@ -484,13 +489,27 @@ class Figure {
     for (const name in this.scene.curves) this.memory[name] = coefficients(this.scene.curves[name], this.P, this.params);
   }
 
+  onPointerRaw(e, panel) {
+    // a drag step drawn as soon as the pointer moves (the pointermove that follows, at the
+    // same place, has nothing left to do)
+    if (!this.drag || e.pointerId !== this.drag.pointerId || e.buttons === 0) return;
+    if (!this.views[this.panels.indexOf(panel)]) return;
+    this.dragTo(e, panel);
+  }
+
+  dragTo(e, panel) {
+    const [px, py] = this.local(e, panel);
+    if (this.drag.at && this.drag.at[0] === px && this.drag.at[1] === py) return;
+    this.drag.at = [px, py];
+    this.movePoint(this.drag.index, this.data(this.drag.panel, px, py));
+  }
+
   onPointerMove(e, panel) {
     const index = this.panels.indexOf(panel);
     if (!this.views[index]) return;
     if (this.drag && e.pointerId === this.drag.pointerId) {
       if (e.buttons === 0) return this.onPointerUp(e, panel);
-      const [px, py] = this.local(e, panel);
-      this.movePoint(this.drag.index, this.data(this.drag.panel, px, py));
+      this.dragTo(e, panel);
       return;
     }
     if (!panel.draggable) return;
@@ -654,9 +673,21 @@ class Figure {
 
   variantScene(variant) {
     // a saved variant keeps what differs from the saved scene (LiveFigure.variant_scene)
-    const scene = { ...this.model.get("scene") };
+    // (its layers name the saved layers it keeps; its curves are those that differ)
+    const saved = this.model.get("scene");
+    const scene = { ...saved };
     for (const key of variant.scene_drop || []) delete scene[key];
-    return { ...scene, ...variant.scene_patch };
+    const patch = { ...variant.scene_patch };
+    if (patch.layers) {
+      const kept = new Map((saved.layers || []).map((layer) => [layer.name, layer]));
+      patch.layers = patch.layers.map((x) => (typeof x === "string" ? kept.get(x) : x));
+    }
+    if (patch.curves) {
+      const curves = { ...(saved.curves || {}), ...patch.curves };
+      for (const k of Object.keys(curves)) if (curves[k] === null) delete curves[k];
+      patch.curves = curves;
+    }
+    return { ...scene, ...patch };
   }
 
   showScene(scene) {

@@ -58,7 +58,8 @@ function termWeight(powers, params) {
 export function prepareCurve(curve) {
   // decode once: terms [{m: (S*(deg+1)) x w, p: powers}], idx (S x w) point indices
   if (curve._ready) return curve;
-  curve.terms = curve.terms.map((t) => ({ m: decode(t.m), p: t.p }));
+  if (curve.coef) curve.coef = decode(curve.coef);
+  else curve.terms = curve.terms.map((t) => ({ m: decode(t.m), p: t.p }));
   curve._ready = true;
   return curve;
 }
@@ -66,6 +67,7 @@ export function prepareCurve(curve) {
 export function coefficients(curve, P, params) {
   // the monomial coefficients of every segment: Float64Array (S, deg+1, 2)
   prepareCurve(curve);
+  if (curve.coef) return curve.coef.data; // a curve the kernel computed (not of the points)
   const S = curve.S, d1 = curve.deg + 1, w = curve.w, idx = curve.idx;
   const out = new Float64Array(S * d1 * 2);
   for (const term of curve.terms) {
@@ -118,15 +120,17 @@ export function segmentAt(S, t) {
   return [s, t * S - s];
 }
 
-function sampleCurve(coef, curve, per, order) {
-  // per samples a segment at u = j/per, and the very end: S*per + 1 rows
+function sampleCurve(coef, curve, per, order, segments) {
+  // per samples a segment at u = j/per, and the very end: S*per + 1 rows (of the
+  // segments [first, stop) only, where given)
   const S = curve.S;
-  const out = matrix(S * per + 1, 2);
+  const [first, stop] = segments || [0, S];
+  const out = matrix((stop - first) * per + 1, 2);
   const chain = Math.pow(S, order); // d/dt = S d/du
-  for (let s = 0; s < S; s++) {
-    for (let j = 0; j < per; j++) segmentValue(coef, curve, s, j / per, order, out.data, 2 * (s * per + j));
+  for (let s = first; s < stop; s++) {
+    for (let j = 0; j < per; j++) segmentValue(coef, curve, s, j / per, order, out.data, 2 * ((s - first) * per + j));
   }
-  segmentValue(coef, curve, S - 1, 1.0, order, out.data, 2 * S * per);
+  segmentValue(coef, curve, stop - 1, 1.0, order, out.data, 2 * (stop - first) * per);
   if (order) for (let i = 0; i < out.data.length; i++) out.data[i] *= chain;
   return out;
 }
@@ -270,7 +274,7 @@ function evaluateUncached(expr, ctx) {
       return linear(expr, P, params);
     case "sample": {
       const curve = ctx.scene.curves[expr.curve];
-      return sampleCurve(curveCoefficients(expr.curve, ctx), curve, expr.per, expr.order || 0);
+      return sampleCurve(curveCoefficients(expr.curve, ctx), curve, expr.per, expr.order || 0, expr.segments);
     }
     case "at": {
       const curve = ctx.scene.curves[expr.curve];
@@ -380,6 +384,37 @@ function evaluateUncached(expr, ctx) {
         }
         out.data[2 * r] = x;
         out.data[2 * r + 1] = y;
+      }
+      return out;
+    }
+    case "transpose": {
+      // a 2 x 2 block's rows as columns (a map's matrix from the images of e1 and e2)
+      const a = evaluate(expr.of, ctx);
+      const out = matrix(2, 2);
+      out.data[0] = a.data[0]; out.data[1] = a.data[2]; out.data[2] = a.data[1]; out.data[3] = a.data[3];
+      return out;
+    }
+    case "repeat": {
+      // each row "each" times over, or the rows "times" times over
+      const a = evaluate(expr.of, ctx);
+      const cols = a.cols || 2;
+      const each = expr.each !== undefined ? expr.each : 1, times = expr.each !== undefined ? 1 : expr.times;
+      const out = matrix(a.rows * each * times, cols);
+      let o = 0;
+      for (let k = 0; k < times; k++)
+        for (let r = 0; r < a.rows; r++)
+          for (let e = 0; e < each; e++, o++)
+            for (let c = 0; c < cols; c++) out.data[o * cols + c] = a.data[r * cols + c];
+      return out;
+    }
+    case "outer": {
+      // row i * rows(of) + k is of[k] * by[i, col]: a shape scaled by a column of weights
+      const a = evaluate(expr.of, ctx), b = evaluate(expr.by, ctx);
+      const cols = a.cols || 2, bcols = b.cols || 2, col = expr.col || 0;
+      const out = matrix(b.rows * a.rows, cols);
+      for (let i = 0; i < b.rows; i++) {
+        const w = b.data[i * bcols + col];
+        for (let j = 0; j < a.rows * cols; j++) out.data[i * a.rows * cols + j] = w * a.data[j];
       }
       return out;
     }
