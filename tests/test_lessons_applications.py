@@ -336,6 +336,31 @@ def test_camera_looks_at_the_draggable_target_and_sees_what_is_in_view():
     assert close(target_seen, [[0.0, np.linalg.norm(target - position)]], 1e-9)
 
 
+@pytest.mark.parametrize("fov", [20.0, 75.0, 160.0])
+def test_the_view_angle_turns_the_cameras_edges_and_what_it_sees_in_the_page(fov):
+    camera = explore_camera(LOPSIDED, t=0.3, look="at the target")
+    assert "fov" in camera.page_parameters  # the page turns and projects: no kernel needed
+    camera.set(fov=fov)
+    position, view = camera.layer("view", "from")[0], camera.layer("view")[0]
+    half = np.radians(fov) / 2
+    for edge, sign in ((camera.layer("rays")[0], 1), (camera.layer("rays")[2], -1)):
+        turned = np.array([[np.cos(sign * half), -np.sin(sign * half)],
+                           [np.sin(sign * half), np.cos(sign * half)]]) @ view  # fmt: skip
+        direction = (edge - position) / np.linalg.norm(edge - position)
+        assert close(direction, turned, 1e-12)
+    seen = camera.layer("seen points")
+    shown = seen[seen[:, 1] >= 0]
+    expected = []
+    for p in LOPSIDED:
+        r = p - position
+        angle = np.arctan2(view[0] * r[1] - view[1] * r[0], r @ view)
+        if abs(angle) <= half:
+            expected.append([-np.tan(angle) / np.tan(half), np.linalg.norm(r)])
+    expected = np.array(sorted(map(tuple, expected))).reshape(-1, 2)
+    assert close(np.array(sorted(map(tuple, shown))).reshape(-1, 2), expected, 1e-9)
+    assert camera.all_readouts["track points in view"] == len(expected)
+
+
 def test_camera_target_stays_last_and_cannot_be_removed():
     camera = explore_camera(LOPSIDED, target=[9.0, 9.0], camera_view=False)
     assert len(camera.current_scene["panels"]) == 1

@@ -433,8 +433,8 @@ def test_a_saved_variant_names_the_layers_it_keeps_and_every_degree_fits():
     for variant in figure.offline_variants():
         layers = variant["scene_patch"].get("layers", [])
         kept = [x for x in layers if isinstance(x, str)]
-        assert kept and set(kept) <= set(base)
+        assert kept
+        assert set(kept) <= set(base)
         for layer in layers:
             if not isinstance(layer, str):
                 assert base.get(layer["name"]) != layer
-

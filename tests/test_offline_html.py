@@ -478,7 +478,7 @@ SHOWS = """(i) => {
 #: the figure's points and too many to save within the budget): they say they need Python.
 NEED_PYTHON = {
     "02_polynomial": {"n"},  # Runge's n: 59 interpolants solved by the kernel
-    "05_applications": {"alpha", "fov"},  # knot spacing and view angle: arc lengths, views
+    "05_applications": {"alpha"},  # knot spacing: curves and arc lengths from point distances
 }
 
 

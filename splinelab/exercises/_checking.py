@@ -907,6 +907,20 @@ def _difference(answer, expected, rtol: float, atol: float) -> str:
     return f" ({where}{shown[0]} vs {shown[1]}, a difference of {abs(got - want):.2g})"
 
 
+def _returned(answer, expected, rtol: float, atol: float) -> str:
+    """``returned …, expected …``, with digits enough to tell the two apart, and for a
+    near miss where it is first off."""
+    got, want = show(answer), show(expected)
+    numbers = not isinstance(expected, str | bool)
+    if numbers and got == want and np.ndim(expected) == 0:
+        got, want = show(answer, 12), show(expected, 12)
+    text = f"returned {got}, expected {want}"
+    same_shape = numbers and np.shape(answer) == np.shape(expected)
+    if same_shape and (got == want or _near(answer, expected)):
+        text += _difference(answer, expected, rtol, atol)
+    return text
+
+
 # -- the check ---------------------------------------------------------------------------------
 
 
@@ -1006,7 +1020,7 @@ def run_check(
         if problem is None:
             mistake = _diagnose(attempts, number - 1, cases, mistakes, rtol, atol)
             if mistake is not None:
-                message = f"✘ {call}{where} returned {show(answer)}, expected {show(expected)}."
+                message = f"✘ {call}{where} {_returned(answer, expected, rtol, atol)}."
                 return fail(message, number, mistake)
         if problem is None and not isinstance(expected, str | bool):
             expected_shape = np.shape(expected)
@@ -1016,13 +1030,7 @@ def run_check(
                     f"{expected_shape}: {show(expected)}"
                 )
         if problem is None:
-            got, want = show(answer), show(expected)
-            numbers = not isinstance(expected, str | bool)
-            if numbers and got == want and np.ndim(expected) == 0:
-                got, want = show(answer, 12), show(expected, 12)
-            problem = f"returned {got}, expected {want}"
-            if numbers and (got == want or _near(answer, expected)):
-                problem += _difference(answer, expected, rtol, atol)
+            problem = _returned(answer, expected, rtol, atol)
         return fail(f"✘ {call}{where} {problem}.", number)
     if used:
         used = used[0]

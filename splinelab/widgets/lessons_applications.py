@@ -29,7 +29,18 @@ from ..geometry import (
 )
 from ..linear import PiecewiseLinear
 from ._controls import Choice, Slider, Toggle
-from .live import LiveFigure, arrows, const, curve_map, labels, line, linear_map, markers
+from .live import (
+    LiveFigure,
+    arrows,
+    const,
+    curve_map,
+    encode,
+    labels,
+    line,
+    linear_map,
+    markers,
+    perspective,
+)
 
 __all__ = [
     "RollercoasterExplorer",
@@ -99,13 +110,6 @@ def _norms(vectors: np.ndarray) -> np.ndarray:
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-
-
-def _rotate(vectors: np.ndarray, angle: float) -> np.ndarray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.stack(
-        [c * vectors[..., 0] - s * vectors[..., 1], s * vectors[..., 0] + c * vectors[..., 1]], -1
-    )
 
 
 def _measured(curve) -> ArcLengthTable:
@@ -507,17 +511,6 @@ def explore_joins(track_points, family: str = FAMILIES[0], comb: bool = True, **
 LOOKS = ("along the path", "at the target")
 
 
-def _seen(scene, position, view, half):
-    """Image position ``-tan(angle)/tan(fov/2)`` and distance of the points in view."""
-    relative = scene - position
-    depth = relative @ view
-    lateral = _cross(view, relative)  # > 0: to the left of the view direction
-    angle = np.arctan2(lateral, depth)
-    inside = np.abs(angle) <= half
-    image = -np.tan(angle[inside]) / math.tan(half)
-    return np.column_stack([image, _norms(relative[inside])])
-
-
 def camera_frames(curve, target, u, look: str) -> tuple:
     """The camera at every parameter of the array ``u``: positions, unit tangents ``T``,
     unit normals ``N`` (``T`` turned by 90°), view directions, curvatures (NaN where the
@@ -572,7 +565,10 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
         Slider("fov", 20.0, 160.0, 5.0, 70.0, "view angle °"),
         Toggle("constant_speed", True, "constant speed"),
     )
-    page_parameters = ("t",)
+    #: t and the view angle move in the page: the kernel tabulates the camera's frame and
+    #: the angles and distances of what is around it; the page turns the view's edges by
+    #: ±fov/2 and projects (:func:`splinelab.widgets.live.perspective`)
+    page_parameters = ("t", "fov")
     points_in_scene = True
     play_parameter = "t"
     play_steps = CAMERA_STEPS
@@ -603,19 +599,13 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
         samples = curve.sample(PER_SEGMENT)
         size = _diagonal(np.vstack([track_points, samples]))
         arrow = 0.15 * size
-        half = math.radians(params["fov"]) / 2.0
         lap = np.linspace(0.0, 1.0, CAMERA_STEPS + 1)
         position, tangent, normal, view, *_ = camera_frames(
             curve, target, self._u(table, lap, params), params["look"]
         )
-        sides = np.stack([_rotate(view, half), _rotate(view, -half)], axis=1)  # (steps, 2, 2)
-        corners = position[:, None] + 0.1 * size * sides
-        far = position[:, None] + 0.6 * size * sides
         # one table for each layer (a table used twice would be saved twice)
         tables = {
             "position": position, "T": tangent, "N": normal, "view": view,
-            "camera": np.concatenate([position[:, None], corners, position[:, None]], axis=1),
-            "rays": np.stack([far[:, 0], position, far[:, 1], position], axis=1),
             "frame": np.stack(
                 [position + arrow * (tangent - 0.35 * normal), position + 1.3 * arrow * normal],
                 axis=1,
@@ -628,17 +618,36 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             count = min(curve.n_segments, SEEN_SAMPLES)
             middles = curve((np.arange(count) + 0.5) / count)
             group = np.vstack([middles, track_points, target[None]])
-            seen = self._seen_rows(group, position[::every], view[::every], half)
-            tables["seen track"] = seen[:, :count].reshape(-1, 2)
-            tables["seen points"] = seen[:, count:-1].reshape(-1, 2)
-            tables["seen target"] = seen[:, -1:].reshape(-1, 2)
+            around = self._angles(group, position[::every], view[::every])
+            tables["seen track"] = around[:, :count].reshape(-1, 2)
+            tables["seen points"] = around[:, count:-1].reshape(-1, 2)
+            tables["seen target"] = around[:, -1:].reshape(-1, 2)
 
         def at_t(name):
             steps = SEEN_STEPS if name.startswith("seen") else CAMERA_STEPS
             return _tabulated(tables[name], tables[name].shape[0] // (steps + 1), "t", steps)
 
+        def seen(name):  # (angle, distance) at t, as the camera of the view angle sees it
+            half = {"param": "fov", "times": math.pi / 360.0}
+            return {"op": "perspective", "of": at_t(name), "half": half, "away": _AWAY}
+
         at_target = params["look"] == "at the target"
-        position = at_t("position")
+        # the camera's position and view at t, kept once for the layers that use them
+        data = {name: encode(tables.pop(name)) for name in ("position", "view")}
+        position, looking = (
+            {"op": "rows", "of": {"op": "data", "key": name}, "count": 1,
+             "start": {"param": "t", "times": CAMERA_STEPS}}
+            for name in ("position", "view")
+        )  # fmt: skip
+
+        def edge(sign: float, reach: float) -> dict:  # the view's edge at ±fov/2, so far out
+            turn = {"angle": {"param": "fov", "times": sign / 2.0}, "scale_x": 1.0,
+                    "scale_y": 1.0, "shear": 0.0, "tx": 0.0, "ty": 0.0}  # fmt: skip
+            turned = {"op": "affine", "of": looking, "map": turn}
+            return {"op": "add", "scale": [1.0, reach * size], "of": [position, turned]}
+
+        camera = {"op": "cat", "of": [position, edge(1, 0.1), edge(-1, 0.1), position]}
+        rays = {"op": "cat", "of": [edge(1, 0.6), position, edge(-1, 0.6), position]}
         layers = [
             line("path", {"op": "sample", "curve": "c", "per": PER_SEGMENT}, color=C["curve"],
                  width=3, z=3),
@@ -647,10 +656,9 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
                 color=plotting.PALETTE["yellow"], edge="#000", size=12,
                 alpha=1.0 if at_target else 0.4, z=9,
             ),
-            line("camera", at_t("camera"), color="#000", width=2, z=6),
-            line("rays", at_t("rays"), group=2, color="#000", width=0.8, dash=[2, 3], z=2,
-                 extent=False),
-            arrows("view", position, at_t("view"), 1.6 * arrow, color=VIEW_COLOR, z=5),
+            line("camera", camera, color="#000", width=2, z=6),
+            line("rays", rays, group=2, color="#000", width=0.8, dash=[2, 3], z=2, extent=False),
+            arrows("view", position, looking, 1.6 * arrow, color=VIEW_COLOR, z=5),
             arrows("T", position, at_t("T"), arrow, color=TANGENT_COLOR, z=5),
             arrows("N", position, at_t("N"), arrow, color=NORMAL_COLOR, z=5),
             labels("frame", at_t("frame"), ["T", "N"], z=8),
@@ -662,12 +670,14 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             )  # fmt: skip
         panels = [{"title": "camera path", "aria": "the camera's path"}]
         if self.camera_view:
-            reach = float(seen[..., 1].max(initial=0.0)) or size
+            # the farthest anything is on the lap, whatever the view angle: the panel holds
+            # still through a Play and a turn of the view angle
+            reach = float(around[..., 1].max(initial=0.0)) or size
             layers += [
                 # the panel's limits are fixed: what is not seen, far below, is not drawn
-                markers("seen track", at_t("seen track"), panel=1, color=C["curve"], size=3),
-                markers("seen points", at_t("seen points"), panel=1, color=C["points"], size=6),
-                markers("seen target", at_t("seen target"), panel=1, marker="*",
+                markers("seen track", seen("seen track"), panel=1, color=C["curve"], size=3),
+                markers("seen points", seen("seen points"), panel=1, color=C["points"], size=6),
+                markers("seen target", seen("seen target"), panel=1, marker="*",
                         color=plotting.PALETTE["yellow"], edge="#000", size=12),
             ]  # fmt: skip
             panels.append({
@@ -681,6 +691,7 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             "aspect": 0.75 if self.camera_view else 0.55,
             "cols": 2 if self.camera_view else 1,
             "curves": {"c": curve_map(lambda p: catmull_rom(p[:-1], closed=True), n)},
+            "data": data,
             "layers": layers,
             "point_names": [f"P{_sub(i)}" for i in range(n - 1)]
             + [f"P{_sub(n - 1)}, the target (star)"],
@@ -696,15 +707,14 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             "readouts": [{"name": "t", "param": "t"}],
         }
 
-    def _seen_rows(self, group, position, view, half):
-        """Image position and distance of every point of ``group`` seen from each of the
-        ``positions`` along ``views``, ``(steps, len(group), 2)`` (not seen: far away)."""
+    @staticmethod
+    def _angles(group, position, view):
+        """The angle from the view direction (> 0: to the left) and the distance of every
+        point of ``group`` from each of the ``positions`` looking along ``views``,
+        ``(steps, len(group), 2)``: :func:`~splinelab.widgets.live.perspective` shows them."""
         relative = group[None] - position[:, None]
         angle = np.arctan2(_cross(view[:, None], relative), np.einsum("skd,sd->sk", relative, view))
-        inside = np.abs(angle) <= half
-        image = np.where(inside, -np.tan(np.where(inside, angle, 0.0)) / math.tan(half), 0.0)
-        distance = np.where(inside, _norms(relative), _AWAY)
-        return np.stack([image, distance], axis=-1)
+        return np.stack([angle, _norms(relative)], axis=-1)
 
     def readouts(self, points, params):
         track_points, target = points[:-1], points[-1]
@@ -725,8 +735,9 @@ class CameraExplorer(_ClosedTrack, LiveFigure):
             "looking": params["look"],
         }
         if self.camera_view:
-            half = math.radians(params["fov"]) / 2.0
-            out["track points in view"] = len(_seen(track_points, position, view, half))
+            angles = self._angles(track_points, position[None], view[None])[0]
+            seen = perspective(angles, math.radians(params["fov"]) / 2.0, _AWAY)
+            out["track points in view"] = int((seen[:, 1] != _AWAY).sum())
         if note:
             out["note"] = note
         return out

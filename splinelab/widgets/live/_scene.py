@@ -25,9 +25,11 @@ Expressions (JSON objects with an ``op``):
     ``t`` (``part="levels"``: every level, stacked) or at ``samples`` equal steps of
     ``t`` in ``[0, 1]`` (``part="point"``: the last level only); its weights are convex,
     so a Bézier curve of any degree is drawn as accurately as the core evaluates it;
-``repeat``, ``outer``, ``transpose``
-    rows repeated, a shape scaled by one column of weights
-    (``(i, k) ↦ of_k · by_{i,col}``), a 2 × 2 block transposed;
+``data``, ``repeat``, ``outer``, ``transpose``, ``perspective``
+    an array the scene keeps once (``scene["data"][key]``, for a table several layers
+    use), rows repeated, a shape scaled by one column of weights
+    (``(i, k) ↦ of_k · by_{i,col}``), a 2 × 2 block transposed, points at (angle,
+    distance) from a camera as it sees them (:func:`perspective`);
 ``affine``
     ``x ↦ A x + b`` on every row of another expression (``A``, ``b`` numbers the kernel
     computed);
@@ -73,6 +75,7 @@ __all__ = [
     "multilinear_curve_map",
     "multilinear_map",
     "evaluate_scene",
+    "perspective",
     "coefficients",
 ]
 
@@ -341,6 +344,18 @@ def affine_matrix(angle: float, scale_x: float, scale_y: float, shear: float) ->
     )
 
 
+def perspective(angles_distances, half: float, away: float) -> np.ndarray:
+    """What a camera with the view angle ``2 · half`` (radians) sees of points at the
+    given angles from its view direction (> 0: to its left) and distances: each point's
+    image position ``-tan(angle) / tan(half)`` (−1 left edge, 1 right edge) and its
+    distance; a point outside the view is ``(0, away)`` (``scene.js``: ``perspective``)."""
+    a = np.asarray(angles_distances, dtype=float).reshape(-1, 2)
+    angle, distance = a[:, 0], a[:, 1]
+    inside = np.abs(angle) <= half
+    image = np.where(inside, -np.tan(np.where(inside, angle, 0.0)) / math.tan(half), 0.0)
+    return np.column_stack([image, np.where(inside, distance, away)])
+
+
 def _param(spec, params: dict) -> float:
     if isinstance(spec, int | float):
         return float(spec)
@@ -557,6 +572,10 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         )
     if op == "rational_arc":
         return rational_arc(expr, params)
+    if op == "data":  # an array the scene keeps once however many layers use it
+        return decode(ctx.scene["data"][expr["key"]])
+    if op == "perspective":  # rows (angle, distance) as a camera of the view angle sees them
+        return perspective(_evaluate(expr["of"], ctx), _param(expr["half"], params), expr["away"])
     if op == "transpose":  # a 2 x 2 block's rows as columns (a map's matrix from its images)
         return _evaluate(expr["of"], ctx).T.copy()
     if op == "repeat":  # each row "each" times over, or the rows "times" times over

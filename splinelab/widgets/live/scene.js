@@ -387,6 +387,23 @@ function evaluateUncached(expr, ctx) {
       }
       return out;
     }
+    case "data":
+      // an array the scene keeps once, however many layers use it
+      return decode(ctx.scene.data[expr.key]);
+    case "perspective": {
+      // rows (angle, distance) as a camera of the view angle 2·half sees them:
+      // (-tan(angle)/tan(half), distance), or (0, away) outside the view
+      const a = evaluate(expr.of, ctx);
+      const half = param(expr.half, params);
+      const out = matrix(a.rows, 2);
+      for (let i = 0; i < a.rows; i++) {
+        const angle = a.data[2 * i];
+        const inside = Math.abs(angle) <= half;
+        out.data[2 * i] = inside ? -Math.tan(angle) / Math.tan(half) : 0.0;
+        out.data[2 * i + 1] = inside ? a.data[2 * i + 1] : expr.away;
+      }
+      return out;
+    }
     case "transpose": {
       // a 2 x 2 block's rows as columns (a map's matrix from the images of e1 and e2)
       const a = evaluate(expr.of, ctx);
