@@ -284,11 +284,14 @@ def assignment_notebook(lesson: Path, inputs: dict[str, str] | None = None):
         line for line in setup.source.splitlines() if not _FIGURES.match(line)
     ).strip("\n")
     total = sum(exercise.points for exercise in found)
+    first = notebook.cells[found[0].statement[0]].source if found[0].statement else ""
+    # a lesson whose first exercise sits in a section has no "## Exercises" intro before it
+    how_to = "" if first.lstrip().startswith("## ") else f"\n\n{_INTRO}"
     cells = [
         nbformat.v4.new_markdown_cell(
             f"# Exercises · {title}\n\n"
             f"The exercises of the lesson *{title}* (`lessons/{lesson.name}`; its figures are "
-            f"there), graded: {len(found)} exercises, {_points(total)} in all.",
+            f"there), graded: {len(found)} exercises, {_points(total)} in all.{how_to}",
             metadata=_nbgrader("title", locked=True),
         ),
         nbformat.v4.new_code_cell(setup_source, metadata=_nbgrader("setup", locked=True)),

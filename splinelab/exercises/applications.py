@@ -1,16 +1,16 @@
 """Checks for the exercises of lesson 05, *Applications*.
 
-Where the core computes the answer the expected values come from it: the knots from
-:class:`splinelab.CatmullRomSpline`'s ``knot_values``, the true length (to tell a more
-accurate answer from a wrong one) from :func:`splinelab.arc_length`. The exercises
-prescribe their own rules, which the core does not use: 5- and 10-point Gauss-Legendre
-(``_gauss_length``, ``_length_to``), Newton's method on that partial length started at
-``s / L`` (``_parameter``), and the inverse table lookup (``_parameters``). Those
+Where the core computes the answer the expected values come from it: the speed jump at a
+join from :func:`splinelab.catmull_rom`'s segments (``_join_ratio``), the highest degree a
+Gauss-Legendre rule integrates exactly from numpy's ``leggauss`` tried on the powers of
+``x`` (``_exact_degree``). The exercises that prescribe their own rule, which the core does
+not use, are graded by it: 10-point Gauss-Legendre on ``[0, t]`` (``_length_to``) and
+Newton's method on that partial length started at ``s / L`` (``_parameter``). Those
 helpers are the one implementation that grades; the lecturer's
 ``splinelab_course.references.applications`` holds the student-style solutions that
-``ex.solution`` shows, not a second reference. ``_tame_segments`` only builds test
-inputs, ``_newton_steps`` and ``_chord_parameter`` build wrong answers and
-``_more_accurate`` diagnoses one.
+``ex.solution`` shows, not a second reference. ``_tame_segments`` and ``_join_points``
+only build test inputs, ``_newton_steps`` and ``_chord_parameter`` build wrong answers,
+``_left_the_interval`` and ``_not_converged`` diagnose them.
 """
 
 from __future__ import annotations
@@ -18,8 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..bezier import BezierCurve
-from ..cardinal import CatmullRomSpline
-from ..geometry import arc_length
+from ..cardinal import catmull_rom
 from ..hermite import CubicHermite
 from ._checking import Case, Mistake, run_check
 
@@ -27,199 +26,72 @@ from ._checking import Case, Mistake, run_check
 LESSON = "05_applications"
 
 __all__ = [
-    "check_segment_length",
-    "check_constant_speed_parameters",
-    "check_knot_values",
+    "check_exact_degree",
     "check_partial_length",
     "check_parameter_at_length",
+    "check_join_speed_ratio",
 ]
 
 
-def _gauss_length(segment, nodes: int = 5) -> float:
-    x, w = np.polynomial.legendre.leggauss(nodes)
-    speed = np.linalg.norm(segment.derivative((x + 1) / 2), axis=1)
-    return float(np.sum(w / 2 * speed))
+# -- section 1: how far n Gauss-Legendre nodes reach -----------------------------------------
 
 
-def _more_accurate(answer, segment) -> bool:
-    """Closer to the true length than the 5-point rule is: a finer rule or sl.arc_length."""
-    true, five = arc_length(segment), _gauss_length(segment)
-    return bool(abs(float(answer) - true) < 0.5 * abs(five - true))
+def _exact_degree(n: int) -> int:
+    """The highest d such that ``leggauss(n)`` integrates 1, x, ..., x^d exactly on [-1, 1]."""
+    x, w = np.polynomial.legendre.leggauss(n)
+    degree = -1
+    for k in range(2 * n + 3):
+        exact = 2.0 / (k + 1) if k % 2 == 0 else 0.0
+        if abs(float(np.sum(w * x**k)) - exact) > 1e-12:
+            break
+        degree = k
+    return degree
 
 
-def check_segment_length(student):
-    """Check ``segment_length(segment)``: 5-point Gauss-Legendre of ``|c'(t)|`` on [0, 1]."""
+def check_exact_degree(student):
+    """Check ``exact_degree(n)``: the highest degree the n-point Gauss-Legendre rule gets exactly."""
     rng = np.random.default_rng(50)
-    line = BezierCurve([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0]])
-    arch = CubicHermite([0.0, 0.0], [4.0, 0.0], [3.0, 6.0], [3.0, -6.0])
-    cases = [
-        Case((line,), _gauss_length(line), "a straight line of length 3·√2"),
-        Case((arch,), _gauss_length(arch), "an arch"),
-    ]
-    for _ in range(4):
-        curve = BezierCurve(rng.normal(size=(4, 2)) * 2)
-        cases.append(Case((curve,), _gauss_length(curve)))
+    cases = [Case((n,), float(_exact_degree(n)), "one node" if n == 1 else "") for n in (2, 1, 3)]
+    cases += [Case((5,), float(_exact_degree(5)), "the rule of the question")]
+    cases += [Case((10,), float(_exact_degree(10)), "the 10 nodes of sl.arc_length")]
+    cases += [Case((int(n),), float(_exact_degree(int(n)))) for n in rng.integers(4, 16, 3)]
     mistakes = [
         Mistake(
-            None,
-            "your length is more accurate than the exercise's: closer to the true length "
-            "than 5-point Gauss-Legendre gets (a finer rule, or sl.arc_length?). Right, but "
-            "the exercise is the 5-point rule itself, which is off by about 1e-4 here: use "
-            "leggauss(5).",
-            when=_more_accurate,
+            lambda n: float(n - 1),
+            "that is what n nodes fixed in advance give (the polynomial through n values); "
+            "Gauss chooses where the nodes go as well as their weights.",
         ),
         Mistake(
-            lambda c: 2 * _gauss_length(c),
-            "the weights of leggauss sum to 2 (the length of [-1, 1]); on [0, 1] use w / 2.",
+            lambda n: float(n),
+            "the nodes are free numbers too, not only the weights: count both.",
         ),
         Mistake(
-            lambda c: float(
-                np.sum(
-                    np.polynomial.legendre.leggauss(5)[1]
-                    / 2
-                    * np.linalg.norm(
-                        c.derivative(np.clip(np.polynomial.legendre.leggauss(5)[0], 0, 1)), axis=1
-                    )
-                )
-            ),
-            "map the nodes from [-1, 1] to [0, 1] with t = (x + 1) / 2 before evaluating.",
+            lambda n: float(2 * n),
+            "test your claim on p(x) = (x − x₁)²⋯(x − xₙ)², the product over the rule's own "
+            "nodes, squared: what is its degree, what does the rule give for it, and what "
+            "is its integral?",
         ),
         Mistake(
-            lambda c: float(np.linalg.norm(c(1.0) - c(0.0))),
-            "that is the straight distance between the ends; integrate the speed |c'(t)|.",
-        ),
-        Mistake(
-            lambda c: float(
-                np.sum(
-                    np.polynomial.legendre.leggauss(5)[1]
-                    / 2
-                    * np.sum(c.derivative((np.polynomial.legendre.leggauss(5)[0] + 1) / 2), axis=1)
-                )
-            ),
-            "the speed is the length of the velocity vector, np.linalg.norm(..., axis=1), "
-            "not the sum of its coordinates.",
+            lambda n: float(2 * n + 1),
+            "a polynomial of degree d has d + 1 coefficients: compare that count with the "
+            "free numbers of the rule.",
         ),
     ]
     return run_check(
-        "segment_length",
+        "exact_degree",
         student,
         cases,
         mistakes,
-        signature="segment_length(segment)",
-        idea="the length is the integral of the speed |c'(t)| over [0, 1]; Gauss-Legendre "
-        "replaces it by a weighted sum of a few speeds, with nodes and weights given on "
-        "[-1, 1].",
-        formula="x, w = np.polynomial.legendre.leggauss(5); t = (x + 1) / 2; "
-        "return Σ (w / 2)·|segment.derivative(t)|.",
-        rtol=1e-10,
+        signature="exact_degree(n)",
+        idea="count the free numbers of the rule (n nodes and n weights) and the conditions "
+        "that exactness for every polynomial of degree d imposes (one per power 1, x, …, x^d).",
+        formula="2n free numbers match the 2n conditions of the powers x⁰ … x^(2n−1): "
+        "degree 2n − 1. Degree 2n fails: (x − x₁)²⋯(x − xₙ)² > 0 has a positive integral "
+        "and the rule gives 0.",
     )
 
 
-def _parameters(lengths, s):
-    lengths = np.asarray(lengths, float)
-    return np.interp(s, lengths, np.linspace(0.0, 1.0, len(lengths)))
-
-
-def check_constant_speed_parameters(student):
-    """Check ``constant_speed_parameters(lengths, s)``: invert a cumulative-length table."""
-    rng = np.random.default_rng(51)
-    even = np.linspace(0.0, 4.0, 5)
-    uneven = np.array([0.0, 0.5, 2.0, 2.5, 6.0])
-    cases = [
-        Case((even, np.array([0.0, 1.0, 2.5, 4.0])), _parameters(even, [0.0, 1.0, 2.5, 4.0])),
-        Case(
-            (uneven, np.array([0.25, 1.25, 6.0])),
-            _parameters(uneven, [0.25, 1.25, 6.0]),
-            "uneven table",
-        ),
-    ]
-    for _ in range(4):
-        table = np.concatenate([[0.0], np.cumsum(rng.uniform(0.1, 2.0, int(rng.integers(3, 9))))])
-        s = np.sort(rng.uniform(0.0, table[-1], 5))
-        cases.append(Case((table, s), _parameters(table, s)))
-    mistakes = [
-        Mistake(
-            lambda lengths, s: np.interp(s, np.linspace(0, 1, len(lengths)), lengths),
-            "np.interp(x, xp, fp) looks x up in xp: here x = s, xp = the lengths and fp = the "
-            "parameter values.",
-        ),
-        Mistake(
-            lambda lengths, s: np.asarray(s, float) / np.asarray(lengths, float)[-1],
-            "s / L is the naive parameter; the point of the table is that length and t are "
-            "not proportional.",
-        ),
-        Mistake(
-            lambda lengths, s: np.interp(s, lengths, np.arange(len(lengths), dtype=float)),
-            "the table's parameters are t_j = j / (m - 1) in [0, 1], not the indices j.",
-        ),
-    ]
-    return run_check(
-        "constant_speed_parameters",
-        student,
-        cases,
-        mistakes,
-        signature="constant_speed_parameters(lengths, s)",
-        idea="the table pairs parameters t_j with the lengths up to them; look each s up "
-        "among the lengths and read off the parameter (interpolation, the other way round).",
-        formula="t_table = np.linspace(0, 1, len(lengths)); return np.interp(s, lengths, t_table).",
-    )
-
-
-def check_knot_values(student):
-    """Check ``knot_values(points, alpha)``: ``t_0 = 0, t_{i+1} = t_i + |P_{i+1} - P_i|^alpha``."""
-    rng = np.random.default_rng(52)
-    square = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0]])
-    cases = [
-        Case((square, 0.0), CatmullRomSpline(square, 0.0, ends="reflect").knot_values, "uniform"),
-        Case(
-            (square, 0.5), CatmullRomSpline(square, 0.5, ends="reflect").knot_values, "centripetal"
-        ),
-        Case((square, 1.0), CatmullRomSpline(square, 1.0, ends="reflect").knot_values, "chordal"),
-    ]
-    for _ in range(4):
-        points = rng.normal(size=(int(rng.integers(3, 8)), 2)) * 3
-        alpha = float(rng.choice([0.0, 0.5, 1.0]))
-        cases.append(
-            Case((points, alpha), CatmullRomSpline(points, alpha, ends="reflect").knot_values)
-        )
-    mistakes = [
-        Mistake(
-            lambda p, a: CatmullRomSpline(p, a, ends="reflect").knot_values[1:],
-            "start with t_0 = 0: N points have N knots.",
-        ),
-        Mistake(
-            lambda p, a: np.concatenate(
-                [[0.0], np.cumsum(np.sum(np.diff(np.asarray(p, float), axis=0) ** 2, axis=1) ** a)]
-            ),
-            "use the distance |P_{i+1} - P_i| (the square root of the sum of squares), "
-            "then raise it to alpha.",
-        ),
-        Mistake(
-            lambda p, a: np.concatenate(
-                [[0.0], np.linalg.norm(np.diff(np.asarray(p, float), axis=0), axis=1) ** a]
-            ),
-            "the knots accumulate: t_{i+1} = t_i + step, so take np.cumsum of the steps.",
-        ),
-        Mistake(
-            lambda p, a: np.concatenate(
-                [[0.0], CatmullRomSpline(p, 1.0, ends="reflect").knot_values[1:] ** a]
-            ),
-            "raise each step to alpha before adding the steps up: (Σ d)^α is not Σ d^α.",
-        ),
-    ]
-    return run_check(
-        "knot_values",
-        student,
-        cases,
-        mistakes,
-        signature="knot_values(points, alpha)",
-        idea="each knot is the one before it plus the distance between neighbouring "
-        "points, raised to alpha.",
-        formula="steps = |P_{i+1} - P_i| ** alpha; knots = [0, cumsum(steps)...].",
-    )
-
-
-# -- exercises 4 and 5: the length up to t, and Newton's method inverting it ----------------
+# -- sections 1 and 2: the length up to t, and Newton's method inverting it -------------------
 
 
 def _length_to(segment, t, nodes: int = 10) -> float:
@@ -325,10 +197,28 @@ def _chord_parameter(segment, s):
     return (low + high) / 2
 
 
+def _left_the_interval(answer, segment, s) -> bool:
+    """Out of [0, 1], not finite, or stuck on an end while s is strictly inside (0, L)."""
+    t = float(np.asarray(answer, float).ravel()[0]) if np.size(answer) == 1 else np.nan
+    inside = 0.0 < s < _length_to(segment, 1.0)
+    return bool(not 0.0 <= t <= 1.0 or (inside and t in (0.0, 1.0)))
+
+
+def _not_converged(answer, segment, s) -> bool:
+    """In [0, 1] and within 5 % of the whole length of the target, but not on it."""
+    if np.size(answer) != 1:
+        return False
+    t = float(np.asarray(answer, float).ravel()[0])
+    if not 0.0 < t < 1.0:
+        return False
+    return bool(abs(_length_to(segment, t) - s) < 0.05 * _length_to(segment, 1.0))
+
+
 def check_parameter_at_length(student):
     """Check ``parameter_at_length(segment, s)``: the ``t`` at which ``s(t) = s``, by Newton.
 
-    ``s(t)`` is the length from ``c(0)`` to ``c(t)`` (``partial_length``); ``ds/dt = |c′(t)|``.
+    ``s(t)`` is the length from ``c(0)`` to ``c(t)`` (``partial_length``); the student derives
+    the step from ``ds/dt = |c′(t)|``.
     """
     arch = CubicHermite([0.0, 0.0], [4.0, 0.0], [3.0, 6.0], [3.0, -6.0])
     whole = _length_to(arch, 1.0)
@@ -359,6 +249,19 @@ def check_parameter_at_length(student):
             _chord_parameter,
             "you matched the straight distance |c(t) − c(0)|; s(t) is the length along the curve.",
         ),
+        Mistake(
+            None,
+            "your t is near the answer but not there: repeat the step until it is negligible "
+            "(below 1e-12), not a fixed number of times.",
+            when=_not_converged,
+        ),
+        Mistake(
+            None,
+            "your steps carried t out of [0, 1] (or onto an end): check the step's direction "
+            "(t must grow while s(t) < s) and its size (a missing length turned into a "
+            "change of parameter, through the derivative of s(t)).",
+            when=_left_the_interval,
+        ),
     ]
     return run_check(
         "parameter_at_length",
@@ -366,10 +269,101 @@ def check_parameter_at_length(student):
         cases,
         mistakes,
         signature="parameter_at_length(segment, s)",
-        idea="start from a guess for t and improve it: the error s(t) − s, divided by the "
-        "rate ds/dt = |c′(t)|, tells how far t is off.",
-        formula="Newton's method: from t = s / s(1), repeat t ← t − (s(t) − s) / |c′(t)| "
-        "with your partial_length as s(t), until the step is below 1e-12.",
+        idea="Newton's method solves f(t) = 0 by following the tangent of f; here "
+        "f(t) = s(t) − s, and s(t) is the integral of the speed up to t: what is its "
+        "derivative?",
+        formula="ds/dt = |c′(t)| (the integral's upper limit), so from t = s / s(1) repeat "
+        "t ← t − (s(t) − s) / |c′(t)| with your partial_length as s(t), until the step is "
+        "below 1e-12.",
         rtol=1e-7,
         atol=1e-9,
+    )
+
+
+# -- section 5: the speed jump at a join of a non-uniform Catmull-Rom spline -----------------
+
+
+def _join_ratio(points, alpha) -> float:
+    """|c′| leaving P₁ over |c′| arriving there, from the core's spline through P₀, P₁, P₂.
+
+    The end control points before P₀ and after P₂ are set apart from the three points; the
+    ratio does not depend on them (the claim the exercise derives).
+    """
+    P = np.asarray(points, float)
+    ends = [P[0] + 0.5 * (P[0] - P[2]), P[2] + 0.5 * (P[2] - P[0])]
+    spline = catmull_rom(np.vstack([ends[0], P, ends[1]]), alpha=alpha)
+    arriving = np.linalg.norm(spline.segment(0).derivative(1.0))
+    leaving = np.linalg.norm(spline.segment(1).derivative(0.0))
+    return float(leaving / arriving)
+
+
+def _join_points(rng, dimension: int):
+    """Three points whose two legs differ in length by a factor between 2 and 6."""
+    first = rng.uniform(0.4, 1.5)
+    legs = [first, first * rng.uniform(2.0, 6.0)]
+    if rng.random() < 0.5:
+        legs.reverse()
+    directions = rng.normal(size=(2, dimension))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    start = rng.normal(size=dimension)
+    middle = start + legs[0] * directions[0]
+    return np.array([start, middle, middle + legs[1] * directions[1]])
+
+
+def check_join_speed_ratio(student):
+    """Check ``join_speed_ratio(points, alpha)``: the speed jump at P₁ in the figures' ``t``."""
+    rng = np.random.default_rng(55)
+    bend = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 4.0]])  # legs of length 1 and 4
+    cases = [
+        Case((bend, 0.0), _join_ratio(bend, 0.0), "uniform"),
+        Case((bend, 1.0), _join_ratio(bend, 1.0), "chordal, legs 1 and 4"),
+        Case((bend, 0.5), _join_ratio(bend, 0.5), "centripetal, legs 1 and 4"),
+    ]
+    for alpha, dimension in ((0.5, 2), (1.0, 3), (0.25, 2), (0.75, 3)):
+        points = _join_points(rng, dimension)
+        cases.append(Case((points, alpha), _join_ratio(points, alpha)))
+
+    def legs(p):
+        return np.linalg.norm(np.diff(np.asarray(p, float), axis=0), axis=1)
+
+    mistakes = [
+        Mistake(
+            lambda p, a: 1.0,
+            "in its own knot parameter the spline is C¹, but the figures give every segment "
+            "the same share of t: how does the velocity change when a segment's knot "
+            "interval is squeezed onto it?",
+        ),
+        Mistake(
+            lambda p, a: float((legs(p)[0] / legs(p)[1]) ** a),
+            "that is upside down: the speed leaving P₁ divided by the speed arriving there.",
+        ),
+        Mistake(
+            lambda p, a: float(legs(p)[1] / legs(p)[0]),
+            "that is the chordal ratio whatever alpha is: a knot interval is the distance "
+            "raised to alpha.",
+        ),
+        Mistake(
+            lambda p, a: float((legs(p)[1] / legs(p)[0]) ** (2 * a)),
+            "a distance is the square root of the sum of squares: raise the distance, not "
+            "its square, to alpha.",
+        ),
+        Mistake(
+            lambda p, a: float((legs(p)[0] ** a + legs(p)[1] ** a) / legs(p)[0] ** a),
+            "that is a ratio of knot values t₂ / t₁; the speeds depend on the knot "
+            "intervals, the differences of neighbouring knots.",
+        ),
+    ]
+    return run_check(
+        "join_speed_ratio",
+        student,
+        cases,
+        mistakes,
+        signature="join_speed_ratio(points, alpha)",
+        idea="write segment i in the figures' parameter as c(u) = C(tᵢ + u·(tᵢ₊₁ − tᵢ)) with "
+        "C the spline in its knot parameter, and differentiate by the chain rule; C′ is the "
+        "same on both sides of the join.",
+        formula="|dc/du| = (tᵢ₊₁ − tᵢ)·|C′|, so the ratio is (t₂ − t₁)/(t₁ − t₀) = "
+        "(|P₂ − P₁| / |P₁ − P₀|)^α.",
+        rtol=1e-8,
+        atol=1e-10,
     )

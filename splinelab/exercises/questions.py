@@ -242,32 +242,58 @@ QUESTIONS = {
         ),
     ),
     # -- 05 Camera paths and rollercoasters -------------------------------------------------
-    "05.gauss_degree": Number(
-        "Gauss-Legendre quadrature with 5 nodes integrates polynomials exactly up to which degree?",
-        9.0,
-        "n nodes and n weights are 2n free numbers, enough for all polynomials of degree "
-        "2n − 1 = 9.",
-        tolerance=1e-9,
-        mistakes=(
-            (10.0, "2n free numbers fit the 2n monomials 1, t, …, t^(2n−1): degree 2n − 1."),
-            (5.0, "the nodes are free too, not only the weights: that doubles the degree."),
-            (
-                4.0,
-                "that is the interpolating polynomial through 5 nodes; Gauss chooses the "
-                "nodes as well.",
-            ),
+    "05.gauss_digits": Choice(
+        "The speed |c′| of a cubic segment is the square root of a quartic, not a "
+        "polynomial, so no Gauss-Legendre rule gets its length exactly. Predict, then run "
+        "the cell below: what happens to the error of the length when the rule goes from "
+        "5 to 10 nodes?",
+        (
+            "where the speed stays well away from 0, the error is roughly squared (the "
+            "correct digits about double); where the speed nearly vanishes inside the "
+            "segment, hardly anything is gained",
+            "the error halves, since there are twice as many samples",
+            "the error becomes 0: 10 nodes are exact up to degree 19, which covers a cubic",
+            "nothing changes: an integrand that is not a polynomial gets no better",
+        ),
+        0,
+        (
+            "a smooth speed is close to polynomials of high degree, and n nodes are exact up "
+            "to degree 2n − 1: the error falls like a fixed factor per node, so doubling n "
+            "squares it. Near a cusp |c′| has a sharp dip that no polynomial of modest degree "
+            "follows; sl.arc_length halves such a segment until the rules agree.",
+            "halving is what a rule with a fixed order does (the trapezoid rule's error "
+            "falls like 1/n², a factor 4): Gauss-Legendre gains a factor per node.",
+            "the cubic is the curve; the integrand is its speed |c′|, a square root, which "
+            "no polynomial matches exactly.",
+            "exactness for polynomials makes the rule accurate for anything close to one: "
+            "the smooth speeds of the cell gain many digits.",
         ),
     ),
-    "05.newton_step": Number(
-        "Inverting s(t): at the current t the length covered is s(t) = 3.0, the target is "
-        "s = 3.5 and the speed is |c′(t)| = 2. By how much does one Newton step change t?",
-        0.25,
-        "Δt = (s − s(t))/|c′(t)| = 0.5/2 = 0.25, since ds/dt = |c′(t)|.",
-        tolerance=1e-9,
-        mistakes=(
-            (-0.25, "the cart is short of the target: t must grow."),
-            (1.0, "divide the missing length by the speed, do not multiply."),
-            (0.5, "that is the missing length; converting it to t needs ds/dt = |c′(t)|."),
+    "05.newton_converges": Choice(
+        "Newton's method for s(t) = s, started at t = s / L, needs only three or four steps "
+        "on the track's segments. Why, and what happens if the speed nearly vanishes "
+        "somewhere in the segment?",
+        (
+            "s(t) increases with slope |c′(t)| and bends little, so each step about squares "
+            "the error (quadratic convergence); where |c′| is nearly 0 a step divides by "
+            "almost nothing and can throw t far out of [0, 1]",
+            "each step halves the interval that holds the answer, like bisection, so it "
+            "converges from any start",
+            "s(t) is a straight line in t, so the first step is already exact",
+            "Newton's method converges for every increasing function, whatever the start",
+        ),
+        0,
+        (
+            "the error after a step is about s″/(2s′) times the square of the error before: "
+            "small when the speed |c′| = s′ is large and changes slowly. The cell below shows "
+            "the squares, then one step near a cusp that lands at t ≈ 3.2, far outside [0, 1].",
+            "that is bisection, which gains one binary digit a step and never leaves its "
+            "interval; Newton follows the tangent and gains digits much faster, but has no "
+            "interval to keep it in.",
+            "s(t) is linear only at constant speed, where the first guess s / L is already "
+            "the answer; the track's speed changes along each segment.",
+            "an increasing function with a nearly flat stretch sends the tangent's zero far "
+            "away: the cell below shows one step that leaves [0, 1].",
         ),
     ),
     "05.centripetal": Choice(
