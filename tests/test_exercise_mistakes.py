@@ -14,7 +14,6 @@ import re
 import numpy as np
 import pytest
 
-import splinelab as sl
 from splinelab import exercises as ex
 from splinelab.exercises._checking import reset_hints
 from splinelab_course import references as solutions
@@ -116,28 +115,39 @@ def full_tangent_handles(points, i, k):  # the handles at the whole tangent, not
     )
 
 
-def gauss_unmapped(segment):  # the nodes of [-1, 1] used as they are
-    x, w = np.polynomial.legendre.leggauss(5)
-    return np.sum(w / 2 * np.linalg.norm(segment.derivative(np.clip(x, 0, 1)), axis=1))
-
-
-def sum_not_norm(segment):  # adds the coordinates of the velocity
-    x, w = np.polynomial.legendre.leggauss(5)
-    return np.sum(w / 2 * np.sum(segment.derivative((x + 1) / 2), axis=1))
-
-
-def gauss_20(segment):  # a finer rule than asked for
-    x, w = np.polynomial.legendre.leggauss(20)
-    return np.sum(w / 2 * np.linalg.norm(segment.derivative((x + 1) / 2), axis=1))
-
-
 def cubic_by_inverse(points):  # right numbers, the wrong method
     return np.linalg.inv(np.vander(np.arange(4) / 3, increasing=True)) @ points
 
 
-def knots_alpha_after_sum(points, alpha):
-    distances = np.linalg.norm(np.diff(points, axis=0), axis=1)
-    return np.concatenate([[0.0], np.cumsum(distances) ** alpha])
+def newton(segment, s, step, steps=20, clip=False):  # Newton's method with the step as derived
+    t = s / S.applications.partial_length(segment, 1.0)
+    for _ in range(steps):
+        t = t - step(segment, t, s)
+        if clip:  # kept in [0, 1], where the segment is defined
+            t = min(max(t, 0.0), 1.0)
+    return t
+
+
+def missing(segment, t, s):
+    return S.applications.partial_length(segment, t) - s
+
+
+def speed(segment, t):
+    return np.linalg.norm(segment.derivative(t))
+
+
+def legs(points):
+    return np.linalg.norm(np.diff(points, axis=0), axis=1)
+
+
+def join_ratio_of_squares(points, alpha):  # |P_{i+1} - P_i|² where the distance belongs
+    squares = np.sum(np.diff(points, axis=0) ** 2, axis=1)
+    return (squares[1] / squares[0]) ** alpha
+
+
+def join_ratio_of_knots(points, alpha):  # t_2 / t_1 for the knot intervals' ratio
+    knots = np.concatenate([[0.0], np.cumsum(legs(points) ** alpha)])
+    return knots[2] / knots[1]
 
 
 def bernstein_comb_minus_one(n, i, t):
@@ -521,40 +531,38 @@ WRONG = [
         lambda p, i, k: S.cardinal.segment_bezier(p, i - 1, k),
         "indices",
     ),
-    # lesson 05 · segment_length
-    (ex.check_segment_length, lambda c: 2 * S.applications.segment_length(c), "w / 2"),
-    (ex.check_segment_length, gauss_unmapped, "map the nodes"),
-    (ex.check_segment_length, lambda c: np.linalg.norm(c(1.0) - c(0.0)), "straight distance"),
-    (ex.check_segment_length, sum_not_norm, "length of the velocity"),
-    (ex.check_segment_length, gauss_20, "more accurate"),
-    (ex.check_segment_length, lambda c: sl.arc_length(c), "more accurate"),
-    # constant_speed_parameters
+    # lesson 05 · exact_degree
+    (ex.check_exact_degree, lambda n: n - 1, "fixed in advance"),
+    (ex.check_exact_degree, lambda n: n, "count both"),
+    (ex.check_exact_degree, lambda n: 2 * n, "the rule's own nodes, squared"),
+    (ex.check_exact_degree, lambda n: 2 * n + 1, "d + 1 coefficients"),
+    # parameter_at_length: Newton's step derived wrongly, or not repeated enough
     (
-        ex.check_constant_speed_parameters,
-        lambda lengths, s: np.interp(s, np.linspace(0, 1, len(lengths)), lengths),
-        "looks x up in xp",
-    ),
-    (ex.check_constant_speed_parameters, lambda lengths, s: s / lengths[-1], "naive"),
-    (
-        ex.check_constant_speed_parameters,
-        lambda lengths, s: np.interp(s, lengths, np.arange(len(lengths), dtype=float)),
-        "not the indices",
-    ),
-    # knot_values
-    (ex.check_knot_values, lambda p, a: S.applications.knot_values(p, a)[1:], "t_0 = 0"),
-    (
-        ex.check_knot_values,
-        lambda p, a: np.concatenate(
-            [[0.0], np.cumsum(np.sum(np.diff(p, axis=0) ** 2, axis=1) ** a)]
-        ),
-        "square root",
+        ex.check_parameter_at_length,
+        lambda c, s: newton(c, s, lambda c, t, s: -missing(c, t, s) / speed(c, t), clip=True),
+        "direction",
     ),
     (
-        ex.check_knot_values,
-        lambda p, a: np.concatenate([[0.0], np.linalg.norm(np.diff(p, axis=0), axis=1) ** a]),
-        "np.cumsum",
+        ex.check_parameter_at_length,
+        lambda c, s: newton(c, s, lambda c, t, s: missing(c, t, s) * speed(c, t), clip=True),
+        "size",
     ),
-    (ex.check_knot_values, knots_alpha_after_sum, "before adding"),
+    (
+        ex.check_parameter_at_length,
+        lambda c, s: newton(c, s, lambda c, t, s: missing(c, t, s) * speed(c, t)),
+        "t must lie in the curve's domain",
+    ),
+    (
+        ex.check_parameter_at_length,
+        lambda c, s: newton(c, s, lambda c, t, s: missing(c, t, s) / speed(c, t), steps=2),
+        "not a fixed number of times",
+    ),
+    # join_speed_ratio
+    (ex.check_join_speed_ratio, lambda p, a: 1.0, "same share of t"),
+    (ex.check_join_speed_ratio, lambda p, a: (legs(p)[0] / legs(p)[1]) ** a, "upside down"),
+    (ex.check_join_speed_ratio, lambda p, a: legs(p)[1] / legs(p)[0], "raised to alpha"),
+    (ex.check_join_speed_ratio, join_ratio_of_squares, "square root"),
+    (ex.check_join_speed_ratio, join_ratio_of_knots, "knot intervals"),
     # lesson 06 · natural_tangents
     (ex.check_natural_tangents, lambda p: natural_system_solved(p, (4, 1), (1, 4)), "not joins"),
     (ex.check_natural_tangents, lambda p: natural_system_solved(p, last=(2, 1)), "other way"),

@@ -35,7 +35,7 @@ def _as_students(reference):
 
 @pytest.fixture(scope="module")
 def specs():
-    names = ["lerp", "piecewise_linear", "cubic_coefficients", "classify_join", "segment_length"]
+    names = ["lerp", "piecewise_linear", "cubic_coefficients", "classify_join", "partial_length"]
     return {name: grading.hidden_tests(name, SEED) for name in names}
 
 
@@ -83,11 +83,13 @@ LIBRARY_CALLS = {
     "lerp": lambda a, b, t: sl.lerp(a, b, t),
     "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
     "cubic_coefficients": lambda p: sl.PolynomialCurve.__init__ and np.zeros((4, 2)),
-    "segment_length": lambda segment: sl.arc_length(sl.BezierCurve(segment.control_points)),
+    "partial_length": lambda segment, t: sl.arc_length(
+        sl.BezierCurve(segment.control_points), 0, t
+    ),
 }
 
 
-@pytest.mark.parametrize("name", ["lerp", "piecewise_linear", "segment_length"])
+@pytest.mark.parametrize("name", ["lerp", "piecewise_linear", "partial_length"])
 def test_an_answer_that_is_one_library_call_is_refused(specs, name):
     passed, text = _grade(specs[name], LIBRARY_CALLS[name])
     assert not passed
@@ -136,9 +138,9 @@ def test_the_checks_own_helpers_are_sealed_too(specs):
 
 
 def test_a_segment_gives_the_points_and_velocity_only(specs):
-    from splinelab_course.references.applications import segment_length
+    from splinelab_course.references.applications import partial_length
 
-    assert _grade(specs["segment_length"], _as_students(segment_length))[0]
+    assert _grade(specs["partial_length"], _as_students(partial_length))[0]
     curve = sl.BezierCurve(np.random.default_rng(1).normal(size=(4, 2)))
     segment = _grading.decode(_grading.encode(curve))
     t = np.linspace(0, 1, 7)

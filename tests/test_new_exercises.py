@@ -1,4 +1,4 @@
-"""The derivation exercises of lessons 02-05 and the understanding questions.
+"""The derivation and prediction exercises of lessons 02-05 and the understanding questions.
 
 Each check's reference answer is compared with an independent oracle (scipy.interpolate,
 scipy.integrate, numpy.polynomial, closed forms); the reference solution passes; each
@@ -152,6 +152,96 @@ def test_a_more_accurate_length_also_passes():
     assert ex.check_parameter_at_length(parameter_at_length)
 
 
+@pytest.mark.parametrize("n", [1, 2, 3, 5, 8, 12])
+def test_exact_degree_matches_scipys_legendre_roots(n):
+    """scipy's own nodes and weights: exact for x^(2n-1) (and below), wrong for x^(2n)."""
+    from scipy.special import roots_legendre
+
+    x, w = roots_legendre(n)
+    integral = [w @ x**k for k in range(2 * n + 1)]
+    exact = [(1 + (-1) ** k) / (k + 1) for k in range(2 * n + 1)]
+    assert np.allclose(integral[: 2 * n], exact[: 2 * n], rtol=0, atol=1e-12)
+    assert abs(integral[2 * n] - exact[2 * n]) > 1e-10
+    assert applications._exact_degree(n) == 2 * n - 1
+
+
+def _scipy_catmull_rom(points, alpha):
+    """Non-uniform Catmull-Rom in its knot parameter, as scipy's cubic Hermite spline."""
+    knots = np.concatenate(
+        [[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1) ** alpha)]
+    )
+    P, t = points, knots
+    tangents = [
+        (P[i] - P[i - 1]) / (t[i] - t[i - 1])
+        - (P[i + 1] - P[i - 1]) / (t[i + 1] - t[i - 1])
+        + (P[i + 1] - P[i]) / (t[i + 1] - t[i])
+        for i in range(1, len(P) - 1)
+    ]
+    return interpolate.CubicHermiteSpline(t[1:-1], P[1:-1], tangents), t
+
+
+@pytest.mark.parametrize("alpha", [0.0, 0.25, 0.5, 1.0])
+def test_join_speed_ratio_matches_scipy_on_the_knot_parameter(alpha):
+    """The check's speeds (the core's segments) are Δt·|C′| of the spline in its knots."""
+    rng = np.random.default_rng(int(alpha * 100))
+    for dimension in (2, 3):
+        three = applications._join_points(rng, dimension)
+        ends = [three[0] + 0.5 * (three[0] - three[2]), three[2] + 0.5 * (three[2] - three[0])]
+        points = np.vstack([ends[0], three, ends[1]])
+        C, t = _scipy_catmull_rom(points, alpha)
+        arriving = (t[2] - t[1]) * np.linalg.norm(C.derivative()(t[2]))
+        leaving = (t[3] - t[2]) * np.linalg.norm(C.derivative()(t[2]))
+        assert applications._join_ratio(three, alpha) == pytest.approx(leaving / arriving)
+        core = sl.catmull_rom(points, alpha=alpha)
+        for i, (a, b) in enumerate([(t[1], t[2]), (t[2], t[3])]):
+            u = np.linspace(0, 1, 5)
+            assert np.allclose(
+                core.segment(i).derivative(u), (b - a) * C.derivative()(a + u * (b - a))
+            )
+
+
+def test_correct_alternative_forms_pass():
+    """Answers written another way than the reference's, all right, all accepted."""
+
+    def exact_degree(n):  # tried on the powers, as the verifying cell does
+        x, w = np.polynomial.legendre.leggauss(n)
+        k = 0
+        while np.isclose(w @ x**k, (1 + (-1) ** k) / (k + 1), rtol=1e-12, atol=1e-12):
+            k += 1
+        return k - 1
+
+    def join_speed_ratio(points, alpha):  # from the cumulative knots
+        knots = np.concatenate(
+            [[0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1) ** alpha)]
+        )
+        return np.diff(knots)[1] / np.diff(knots)[0]
+
+    def join_speed_by_the_core(points, alpha):  # measured on splinelab's own spline
+        spline = sl.catmull_rom(points, alpha=alpha, ends="reflect")
+        return np.linalg.norm(spline.segment(1).derivative(0.0)) / np.linalg.norm(
+            spline.segment(0).derivative(1.0)
+        )
+
+    def parameter_at_length(segment, s):  # Newton with a guard, stopping on the residual
+        t = s / _applications_extra.partial_length(segment, 1.0)
+        while abs(_applications_extra.partial_length(segment, t) - s) > 1e-13:
+            t = min(
+                max(
+                    t
+                    - (_applications_extra.partial_length(segment, t) - s)
+                    / np.linalg.norm(segment.derivative(t)),
+                    0.0,
+                ),
+                1.0,
+            )
+        return t
+
+    assert ex.check_exact_degree(exact_degree)
+    assert ex.check_join_speed_ratio(join_speed_ratio)
+    assert ex.check_join_speed_ratio(join_speed_by_the_core)
+    assert ex.check_parameter_at_length(parameter_at_length)
+
+
 # -- the reference solutions pass ------------------------------------------------------------
 
 SOLUTIONS = [
@@ -163,6 +253,8 @@ SOLUTIONS = [
     (ex.check_second_derivative_jump, _cardinal_extra.second_derivative_jump),
     (ex.check_partial_length, _applications_extra.partial_length),
     (ex.check_parameter_at_length, _applications_extra.parameter_at_length),
+    (ex.check_exact_degree, _applications_extra.exact_degree),
+    (ex.check_join_speed_ratio, _applications_extra.join_speed_ratio),
 ]
 
 
@@ -220,6 +312,14 @@ def _chord_bisection(c, s):
         middle = (low + high) / 2
         low, high = (middle, high) if np.linalg.norm(c(middle) - c(0.0)) < s else (low, middle)
     return low
+
+
+def _newton_fixed_steps(c, s, steps, sign=1.0):  # a sign slip, kept inside [0, 1]
+    t = s / _applications_extra.partial_length(c, 1.0)
+    for _ in range(steps):
+        step = (_applications_extra.partial_length(c, t) - s) / np.linalg.norm(c.derivative(t))
+        t = min(max(t - sign * step, 0.0), 1.0)
+    return t
 
 
 def _one_newton_step(c, s):
@@ -336,6 +436,29 @@ WRONG = {
             (lambda c, s: _one_newton_step(c, s), "one Newton step"),
             (lambda c, s: s, "s is a length"),
             (_chord_bisection, "straight distance"),
+            (lambda c, s: _newton_fixed_steps(c, s, 20, sign=-1.0), "direction"),
+        ],
+    ),
+    "exact_degree": (
+        ex.check_exact_degree,
+        [
+            (lambda n: n, "count both"),
+            (lambda n: n - 1, "fixed in advance"),
+            (lambda n: 2 * n, "squared"),
+        ],
+    ),
+    "join_speed_ratio": (
+        ex.check_join_speed_ratio,
+        [
+            (lambda p, a: 1, "same share of t"),
+            (
+                lambda p, a: np.linalg.norm(p[2] - p[1]) / np.linalg.norm(p[1] - p[0]),
+                "raised to alpha",
+            ),
+            (
+                lambda p, a: (np.linalg.norm(p[1] - p[0]) / np.linalg.norm(p[2] - p[1])) ** a,
+                "upside down",
+            ),
         ],
     ),
 }
@@ -400,12 +523,6 @@ def test_numeric_answers_are_right():
     assert quiz("01.speed").answer == 2 * np.linalg.norm([3, 4])
     bez = BezierCurve([[0, 0], [1, 2], [3, 2], [4, 0]])
     assert quiz("03.end_speed").answer == pytest.approx(np.linalg.norm(bez.derivative(0.0)))
-    x, w = np.polynomial.legendre.leggauss(5)
-    wrong_from = next(
-        d for d in range(20) if not np.isclose(np.sum(w * x**d), (1 + (-1) ** d) / (d + 1))
-    )
-    exact_up_to = wrong_from - 1
-    assert quiz("05.gauss_degree").answer == exact_up_to
     # full tension: k = 0, zero tangents, the control polygon
     tension = quiz("04.tension")
     assert "control polygon" in tension.options[tension.answer]
@@ -420,6 +537,61 @@ def test_numeric_answers_are_right():
         assert np.allclose(segment.derivative(np.array([0.0, 1.0])), 0.0)  # stopping there
     hermite = CubicHermite([0, 0], [1, 0], [1, 0], [1, 0])
     assert hermite is not None
+
+
+def _gauss_relative_errors(segment, nodes):
+    true, _ = integrate.quad(
+        lambda u: np.linalg.norm(segment.derivative(u)), 0, 1, epsabs=1e-14, limit=200
+    )
+    errors = []
+    for n in nodes:
+        x, w = np.polynomial.legendre.leggauss(n)
+        estimate = np.sum(w / 2 * np.linalg.norm(segment.derivative((x + 1) / 2), axis=1))
+        errors.append(abs(estimate - true) / true)
+    return errors
+
+
+def test_gauss_digits_double_on_a_smooth_speed_and_not_near_a_cusp():
+    question = quiz("05.gauss_digits")
+    assert "orders of magnitude" in question.options[question.answer]
+    angle = np.array(
+        [0, 0.4, 1.0, 1.3, 2.1, 2.6, 3.0, 3.5, 4.3, 4.6, 5.2, 5.8]
+    )  # lesson 05's track
+    radius = np.array([4, 3.6, 4.2, 3.0, 3.8, 4.4, 3.5, 4.0, 3.2, 4.5, 3.9, 4.1])
+    track = sl.catmull_rom(
+        np.column_stack([radius * np.cos(angle), 0.7 * radius * np.sin(angle)]), closed=True
+    )
+    for i in range(track.n_segments):  # speeds well away from 0: the digits about double
+        five, ten = _gauss_relative_errors(track.segment(i), (5, 10))
+        assert 1.4 < np.log(ten) / np.log(five) < 2.6, i  # the digits grow by half or more
+        assert ten < five / 100
+    cusp = BezierCurve([[0, 0], [1, 1], [0, 1], [1, 0]])  # speed 0 at t = 1/2
+    five, ten = _gauss_relative_errors(cusp, (5, 10))
+    assert ten > five / 10  # not even one digit gained
+    assert ten > 1e-3
+
+
+def test_newton_squares_the_error_and_leaves_the_interval_near_a_cusp():
+    question = quiz("05.newton_converges")
+    assert "quadratic" in question.options[question.answer]
+    for segment in applications._tame_segments(9, 4)[0]:
+        length = applications._length_to(segment, 1.0)
+        s = 0.45 * length
+        root = optimize.brentq(
+            lambda t, c=segment, s=s: applications._length_to(c, t) - s, 0, 1, xtol=1e-15
+        )
+        t, errors = s / length, []
+        for _ in range(3):
+            errors.append(abs(t - root))
+            t -= (applications._length_to(segment, t) - s) / np.linalg.norm(segment.derivative(t))
+        errors.append(abs(t - root))
+        assert errors[0] < 0.2
+        for before, after in zip(errors[:-1], errors[1:]):  # e_(k+1) <= C e_k² with C modest
+            assert after <= 2.0 * before**2 + 1e-13
+    near = BezierCurve([[0, 0], [1, 1], [0.05, 1], [1, 0]])  # speed 0.0375 at t = 1/2
+    s = applications._length_to(near, 0.5) + 0.1
+    step = (applications._length_to(near, 0.5) - s) / np.linalg.norm(near.derivative(0.5))
+    assert not 0 <= 0.5 - step <= 1
 
 
 def test_an_unknown_question_is_a_clear_error():

@@ -33,14 +33,16 @@ HELPERS = {
     "bezier": {"_control_polygons": INPUTS},
     "cardinal": {"_cases_points_k": INPUTS},
     "applications": {
-        "_gauss_length": OWN_RULE,  # 5-point Gauss-Legendre; sl.arc_length is adaptive
-        "_more_accurate": DIAGNOSIS,
-        "_parameters": OWN_RULE,  # the inverse lookup in the student's own table
-        "_length_to": OWN_RULE,  # 10-point Gauss-Legendre on [0, t]
+        "_exact_degree": OWN_RULE,  # numpy's leggauss tried on the powers; the core has no rule
+        "_length_to": OWN_RULE,  # 10-point Gauss-Legendre on [0, t]; sl.arc_length is adaptive
         "_tame_segments": INPUTS,
         "_parameter": OWN_RULE,  # Newton on the 10-point length, as the lesson does it
         "_newton_steps": WRONG,
         "_chord_parameter": WRONG,
+        "_left_the_interval": DIAGNOSIS,
+        "_not_converged": DIAGNOSIS,
+        "_join_ratio": ADAPTER,  # the speeds of sl.catmull_rom's segments at the join
+        "_join_points": INPUTS,
     },
     "c2": {
         "_tangents": WRONG,
@@ -118,7 +120,6 @@ def test_the_exercises_basis_agrees_with_the_core_where_the_core_applies():
 def test_the_exercises_lengths_converge_to_the_cores():
     for segment in applications._tame_segments(2202, 4)[0]:
         exact = sl.arc_length(segment)
-        assert applications._gauss_length(segment, 64) == pytest.approx(exact, rel=1e-12)
         assert applications._length_to(segment, 1.0, 64) == pytest.approx(exact, rel=1e-12)
         assert applications._parameter(segment, 0.4 * exact) == pytest.approx(
             sl.parameter_at_length(segment, 0.4 * exact), abs=1e-6
@@ -137,3 +138,19 @@ def test_the_exercises_join_rule_agrees_with_the_core_on_unit_sized_joins():
         ours = introduction._classify_join(left.derivative(1.0), right.derivative(0.0))
         assert ours == ("C1" if joined.parametric >= 1 else "G1" if joined.geometric >= 1 else "C0")
         assert ours == ("C1" if scale == 1.0 else "G1")
+
+
+def test_the_exercises_join_ratio_is_the_cores_for_any_end_points():
+    """The speed ratio at P_1 from the core's spline, whatever controls lie beyond P_0, P_2."""
+    rng = np.random.default_rng(2204)
+    for alpha in (0.0, 0.5, 1.0):
+        three = applications._join_points(rng, 2)
+        for ends in ("control", "reflect"):  # "duplicate" has a zero knot interval
+            before, after = rng.normal(size=(2, 2)) * 2
+            points = np.vstack([three[0] + before, three, three[2] + after])
+            spline = sl.catmull_rom(points, alpha=alpha, ends=ends)
+            first = 1 if ends == "control" else 2  # the segment that ends at P_1
+            ratio = np.linalg.norm(spline.segment(first).derivative(0.0)) / np.linalg.norm(
+                spline.segment(first - 1).derivative(1.0)
+            )
+            assert applications._join_ratio(three, alpha) == pytest.approx(ratio, rel=1e-9)

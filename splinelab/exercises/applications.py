@@ -49,7 +49,7 @@ def _exact_degree(n: int) -> int:
 
 
 def check_exact_degree(student):
-    """Check ``exact_degree(n)``: the highest degree the n-point Gauss-Legendre rule gets exactly."""
+    """Check ``exact_degree(n)``: the highest degree n-point Gauss-Legendre gets exactly."""
     rng = np.random.default_rng(50)
     cases = [Case((n,), float(_exact_degree(n)), "one node" if n == 1 else "") for n in (2, 1, 3)]
     cases += [Case((5,), float(_exact_degree(5)), "the rule of the question")]

@@ -248,9 +248,9 @@ QUESTIONS = {
         "the cell below: what happens to the error of the length when the rule goes from "
         "5 to 10 nodes?",
         (
-            "where the speed stays well away from 0, the error is roughly squared (the "
-            "correct digits about double); where the speed nearly vanishes inside the "
-            "segment, hardly anything is gained",
+            "where the speed stays well away from 0, it falls by orders of magnitude (the "
+            "correct digits grow by half or more); where the speed nearly vanishes inside "
+            "the segment, not even one digit is gained",
             "the error halves, since there are twice as many samples",
             "the error becomes 0: 10 nodes are exact up to degree 19, which covers a cubic",
             "nothing changes: an integrand that is not a polynomial gets no better",
@@ -258,9 +258,10 @@ QUESTIONS = {
         0,
         (
             "a smooth speed is close to polynomials of high degree, and n nodes are exact up "
-            "to degree 2n − 1: the error falls like a fixed factor per node, so doubling n "
-            "squares it. Near a cusp |c′| has a sharp dip that no polynomial of modest degree "
-            "follows; sl.arc_length halves such a segment until the rules agree.",
+            "to degree 2n − 1: each added node divides the error by about the same factor, "
+            "so five more nodes buy several digits. Near a cusp |c′| has a sharp dip that no "
+            "polynomial of modest degree follows; sl.arc_length halves such a segment until "
+            "its estimates agree.",
             "halving is what a rule with a fixed order does (the trapezoid rule's error "
             "falls like 1/n², a factor 4): Gauss-Legendre gains a factor per node.",
             "the cubic is the curve; the integrand is its speed |c′|, a square root, which "
