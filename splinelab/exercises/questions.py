@@ -260,10 +260,11 @@ QUESTIONS = {
             "a smooth speed is close to polynomials of high degree, and n nodes are exact up "
             "to degree 2n − 1: each added node divides the error by about the same factor, "
             "so five more nodes buy several digits. Near a cusp |c′| has a sharp dip that no "
-            "polynomial of modest degree follows; sl.arc_length halves such a segment until "
-            "its estimates agree.",
-            "halving is what a rule with a fixed order does (the trapezoid rule's error "
-            "falls like 1/n², a factor 4): Gauss-Legendre gains a factor per node.",
+            "polynomial of modest degree follows; sl.arc_length splits a segment at such a dip "
+            "and halves the pieces until their estimates agree.",
+            "a rule of fixed order gains a fixed factor when n doubles (the trapezoid rule's "
+            "error falls like 1/n², a factor 4); the degree Gauss-Legendre is exact for grows "
+            "with n, so it gains a factor per added node.",
             "the cubic is the curve; the integrand is its speed |c′|, a square root, which "
             "no polynomial matches exactly.",
             "exactness for polynomials makes the rule accurate for anything close to one: "
