@@ -1,8 +1,8 @@
 """Checks for the exercises of lesson 03, *Bézier curves*.
 
 The expected values come from the core: :func:`splinelab.de_casteljau` (one step, the
-point, the levels), :func:`splinelab.bernstein`, and :class:`splinelab.BezierCurve`
-(``derivative``, ``split``, ``hodograph``). The lecturer's
+point, the levels), :func:`splinelab.bernstein` (summed), and :class:`splinelab.BezierCurve`
+(``elevate``, ``split``, ``hodograph``). The lecturer's
 ``splinelab_course.references.bezier`` holds the student-style solutions that
 ``ex.solution`` shows; they do not grade. ``_control_polygons`` only builds test inputs.
 """
@@ -22,8 +22,8 @@ LESSON = "03_bezier"
 __all__ = [
     "check_de_casteljau_step",
     "check_de_casteljau_point",
-    "check_bernstein_value",
-    "check_bezier_end_tangents",
+    "check_constant_velocity_points",
+    "check_bernstein_of_square",
     "check_split_bezier",
     "check_second_derivative_points",
 ]
@@ -158,86 +158,137 @@ def check_de_casteljau_point(student):
     )
 
 
-def check_bernstein_value(student):
-    """Check ``bernstein_value(n, i, t) = C(n, i) (1 - t)^(n-i) t^i``."""
+def _bernstein_sum(values, t):
+    """``Σ_i values[i] B_i^n(t)`` with ``n = len(values) - 1``: a Bézier curve in one coordinate."""
+    n = len(values) - 1
+    return float(sum(v * bernstein(n, i, t) for i, v in enumerate(values)))
+
+
+def check_constant_velocity_points(student):
+    """Check ``constant_velocity_points(start, velocity, n)``: the ``n + 1`` control points
+    of the degree-``n`` curve ``c(t) = start + t · velocity``.
+
+    The hodograph must be the constant ``velocity``, so every scaled edge
+    ``n (P_{i+1} - P_i)`` is ``velocity``: ``P_i = start + (i / n) velocity``. The expected
+    points come from :meth:`BezierCurve.elevate`, raising the segment from ``start`` to
+    ``start + velocity`` to degree ``n``.
+    """
+
+    def expected(start, velocity, n):
+        start = np.asarray(start, float)
+        curve = BezierCurve(np.array([start, start + np.asarray(velocity, float)]))
+        for _ in range(n - 1):
+            curve = curve.elevate()
+        return curve.control_points
+
     rng = np.random.default_rng(32)
-    fixed = [(3, 1, 0.5, "B_1^3 at t = 1/2"), (5, 2, 0.7, "degree 5"), (2, 2, 0.3, "")]
-    fixed += [(3, 0, 0.0, "B_0^3 at t = 0"), (1, 0, 0.25, "degree 1 is lerp's weight")]
-    cases = [Case((n, i, t), bernstein(n, i, t), note) for n, i, t, note in fixed]
+    fixed = [
+        ((0.0, 0.0), (3.0, 6.0), 3, "a cubic, from the origin"),
+        ((1.0, 2.0), (4.0, 0.0), 1, "degree 1: the segment itself"),
+        ((1.0, -1.0), (-2.0, 1.0), 5, "degree 5"),
+    ]
+    cases = [
+        Case((np.array(a), np.array(v), n), expected(a, v, n), note) for a, v, n, note in fixed
+    ]
     for _ in range(5):
-        n = int(rng.integers(1, 9))
-        i, t = int(rng.integers(0, n + 1)), float(rng.random())
-        cases.append(Case((n, i, t), bernstein(n, i, t)))
+        a, v, n = rng.normal(size=2), rng.normal(size=2), int(rng.integers(2, 8))
+        cases.append(Case((a, v, n), expected(a, v, n)))
+
+    def spaced(a, v, n, step, count):
+        return np.asarray(a, float) + np.arange(count)[:, None] * step * np.asarray(v, float)
+
     mistakes = [
         Mistake(
-            lambda n, i, t: (comb(n, i - 1) if i >= 1 else 0) * (1 - t) ** (n - i) * t**i,
-            "the binomial coefficient is C(n, i), with the same i as the weight, not C(n, i - 1).",
+            lambda a, v, n: spaced(a, v, n, 1.0, n + 1),
+            "your curve is n times too fast: the hodograph's control points are the edges "
+            "times the degree, and they must all be the velocity.",
         ),
         Mistake(
-            lambda n, i, t: comb(n + 1, i) * (1 - t) ** (n - i) * t**i,
-            "the binomial coefficient is C(n, i) with n the degree, not C(n + 1, i).",
+            lambda a, v, n: spaced(a, v, n, 1 / (n + 1), n + 1),
+            "n is the degree: the n + 1 points are n edges apart, not n + 1.",
         ),
         Mistake(
-            lambda n, i, t: (1 - t) ** (n - i) * t**i,
-            "add your weights over i = 0 … n at one t: they should sum to 1, and they do "
-            "not. Something that counts is missing from each: in how many ways can i of "
-            "the n factors pick t?",
+            lambda a, v, n: spaced(a, v, n, 1 / (n - 1), n) if n > 1 else spaced(a, v, n, 1, 2),
+            "a curve of degree n has n + 1 control points.",
         ),
         Mistake(
-            lambda n, i, t: comb(n, i) * t ** (n - i) * (1 - t) ** i,
-            "the powers are swapped: t goes with i, (1 - t) with n - i, so that B_0 is 1 at t = 0.",
+            lambda a, v, n: spaced(a, v, n, 1 / n, n + 1)[::-1],
+            "your points run backwards: the curve starts at start, c(0) = P_0.",
         ),
         Mistake(
-            lambda n, i, t: comb(n, i) * (1 - t) ** (n - i - 1) * t**i,
-            "the powers of t and (1 - t) must add up to n.",
+            lambda a, v, n: np.vstack([np.asarray(a, float), np.asarray(a, float) + v]),
+            "return all n + 1 control points of the degree-n curve, not only its two ends.",
         ),
     ]
     return run_check(
-        "bernstein_value",
+        "constant_velocity_points",
         student,
         cases,
         mistakes,
-        signature="bernstein_value(n, i, t)",
-        idea="B_i^n is a binomial coefficient times a power of (1 - t) times a power of t, "
-        "and the n + 1 weights of a degree sum to 1.",
-        formula="B_i^n(t) = C(n, i)·(1 - t)^(n-i)·t^i with C(n, i) = math.comb(n, i).",
+        signature="constant_velocity_points(start, velocity, n)",
+        idea="c′(t) is the Bézier curve of the scaled edges n (P_{i+1} − P_i); it is the "
+        "constant velocity when all its control points are that velocity.",
+        formula="P_i = start + (i / n)·velocity for i = 0 … n: "
+        "start + np.arange(n + 1)[:, None] / n * velocity.",
     )
 
 
-def check_bezier_end_tangents(student):
-    """Check ``bezier_end_tangents(points)``: ``[N (P_1 - P_0), N (P_N - P_{N-1})]``, (2, 2)."""
-    cubic = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
-    cases = [Case((cubic,), BezierCurve(cubic).derivative(np.array([0.0, 1.0])), "a cubic: N = 3")]
-    polygons, _ = _control_polygons(33, 6)
-    cases += [Case((p,), BezierCurve(p).derivative(np.array([0.0, 1.0]))) for p in polygons]
+def check_bernstein_of_square(student):
+    """Check ``bernstein_of_square(n, t)``: ``Σ_i (i/n)² B_i^n(t)`` in closed form.
+
+    The value is ``t² + t (1 − t) / n``: the Bernstein form reproduces lines, not
+    parabolas. Expected from :func:`splinelab.bernstein`, summed.
+    """
+    rng = np.random.default_rng(33)
+    fixed = [(1, 0.5, "degree 1: the segment from 0 to 1"), (2, 0.5, ""), (3, 0.3, "a cubic")]
+    fixed += [(5, 0.0, "t = 0"), (4, 1.0, "t = 1"), (10, 0.7, "degree 10")]
+    cases = [
+        Case((n, t), _bernstein_sum((np.arange(n + 1) / n) ** 2, t), note) for n, t, note in fixed
+    ]
+    for _ in range(5):
+        n, t = int(rng.integers(1, 12)), float(rng.random())
+        cases.append(Case((n, t), _bernstein_sum((np.arange(n + 1) / n) ** 2, t)))
     mistakes = [
         Mistake(
-            lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) / (len(p) - 1),
-            "your tangents point the right way but are too short: differentiate (1 - t)^N "
-            "at t = 0 and see what comes down in front.",
+            lambda n, t: t**2,
+            "t² is what a parabola would give; the points (i/n)² are on one, yet the curve "
+            "is not: linear precision reproduces lines only. Apply the hodograph to the "
+            "values (i/n)² and see what is left over.",
         ),
         Mistake(
-            lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) * len(p) / (len(p) - 1),
-            "N is the degree, one less than the number of control points.",
+            lambda n, t: t,
+            "that is Σ (i/n) B_i^n(t), linear precision; here the values are squared.",
         ),
         Mistake(
-            lambda p: BezierCurve(p).derivative(np.array([0.0, 1.0])) * np.array([[1.0], [-1.0]]),
-            "at the end the curve arrives from P_{N-1}: N (P_N - P_{N-1}), not P_{N-1} - P_N.",
+            lambda n, t: t**2 + t * (1 - t) / (n + 1),
+            "n is the degree here, one less than the number of values (i/n)².",
         ),
         Mistake(
-            lambda p: np.array([np.asarray(p[-1], float) - p[0]] * 2) * (len(p) - 1),
-            "each end tangent uses the control point next to that end, not the other end.",
+            lambda n, t: t**2 - t * (1 - t) / n,
+            "the curve lies above the parabola: the values (i/n)² are a convex polygon and "
+            "the curve is an average of its points, so check the sign of the extra term.",
+        ),
+        Mistake(
+            lambda n, t: (n - 1) / n * t**2,
+            "the hodograph's control values are (2i + 1)/n: you kept the 2i/n part and "
+            "dropped the constant 1/n.",
+        ),
+        Mistake(
+            lambda n, t: t**2 + t / n,
+            "at t = 1 the curve must end at the last value, (n/n)² = 1.",
         ),
     ]
     return run_check(
-        "bezier_end_tangents",
+        "bernstein_of_square",
         student,
         cases,
         mistakes,
-        signature="bezier_end_tangents(points)",
-        idea="differentiate the Bernstein form at t = 0 and at t = 1: only the two control "
-        "points nearest each end are left.",
-        formula="with N = len(points) - 1 return np.array([N (P_1 - P_0), N (P_N - P_{N-1})]).",
+        signature="bernstein_of_square(n, t)",
+        idea="read Σ (i/n)² B_i^n(t) as a Bézier curve in one coordinate with control values "
+        "(i/n)²; its hodograph has the values n((i+1)² − i²)/n², which linear precision "
+        "sums at degree n − 1; then integrate from the value 0 at t = 0.",
+        formula="c′(t) = 2t (n − 1)/n + 1/n and c(0) = 0, so "
+        "Σ (i/n)² B_i^n(t) = t² + t (1 − t)/n.",
     )
 
 

@@ -1,8 +1,8 @@
 """Checks for the exercises of lesson 04, *Cardinal splines and Catmull-Rom*.
 
-The expected values come from the core: :func:`splinelab.cardinal_tangents`,
-:func:`splinelab.hermite_basis`, and :class:`splinelab.CardinalSpline` (a segment's
-``to_bezier``, its monomial ``coefficients``, and its second derivative at the ends). The
+The expected values come from the core: :class:`splinelab.CardinalSpline` (a segment's
+value, its ``tangents`` with reflected ends, a segment's monomial ``coefficients``, and
+its second derivative at the ends) and :meth:`splinelab.CubicHermite.to_bezier`. The
 cardinal matrix is the coefficients of the segment through the unit points
 ``e_0 … e_3``: column l is what the curve does with the l-th point. The lecturer's
 ``splinelab_course.references.cardinal`` holds the student-style solutions that
@@ -13,17 +13,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..cardinal import CardinalSpline, cardinal_tangents
-from ..hermite import HERMITE_MATRIX, hermite_basis
+from ..cardinal import CardinalSpline
+from ..hermite import HERMITE_MATRIX, CubicHermite
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
 LESSON = "04_cardinal"
 
 __all__ = [
-    "check_cardinal_tangents",
-    "check_hermite_weights",
-    "check_segment_bezier",
+    "check_segment_midpoint",
+    "check_hermite_to_bezier",
+    "check_reflected_end_tangents",
     "check_cardinal_matrix",
     "check_second_derivative_jump",
 ]
@@ -37,165 +37,203 @@ def _cases_points_k(seed: int, count: int = 5):
     ]
 
 
-def check_cardinal_tangents(student):
-    """Check ``cardinal_tangents(points, k)``: ``k (P_{i+1} - P_{i-1})`` for every inner point.
+def check_segment_midpoint(student):
+    """Check ``segment_midpoint(points, i, k)``: ``c(1/2)`` of the segment from P_i to P_{i+1}.
 
-    The result has one row per inner point ``P_1 … P_{n-2}``: shape ``(n - 2, 2)``.
+    With ``H_0(1/2) = H_1(1/2) = 1/2``, ``H_2(1/2) = 1/8`` and ``H_3(1/2) = -1/8``::
+
+        c(1/2) = (P_i + P_{i+1}) / 2 + (m_i - m_{i+1}) / 8,  m_j = k (P_{j+1} - P_{j-1})
+
+    (for Catmull-Rom ``(-P_{i-1} + 9 P_i + 9 P_{i+1} - P_{i+2}) / 16``). Expected from
+    :class:`splinelab.CardinalSpline`, closed so that ``segment(i)`` runs from P_i.
     """
-    zigzag = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [3.0, 1.0], [4.0, 0.0]])
-    cases = [
-        Case((zigzag, 0.5), cardinal_tangents(zigzag, 0.5), "Catmull-Rom, k = 1/2"),
-        Case((zigzag, 0.0), cardinal_tangents(zigzag, 0.0), "k = 0"),
-        Case((zigzag[:3], 1.0), cardinal_tangents(zigzag[:3], 1.0), "three points, one tangent"),
-    ]
-    cases += [Case((p, k), cardinal_tangents(p, k)) for p, k in _cases_points_k(40)]
-    mistakes = [
-        Mistake(
-            lambda p, k: k * (np.asarray(p)[2:] - np.asarray(p)[1:-1]),
-            "the tangent at P_i uses both neighbours: P_{i+1} - P_{i-1}, not P_{i+1} - P_i.",
-        ),
-        Mistake(
-            lambda p, k: 0.5 * (np.asarray(p)[2:] - np.asarray(p)[:-2]),
-            "use the strain k you are given; 1/2 is only the Catmull-Rom case.",
-        ),
-        Mistake(
-            lambda p, k: k * np.gradient(np.asarray(p, float), axis=0) * 2,
-            "only the inner points P_1 … P_{n-2} have two neighbours: return n - 2 rows.",
-        ),
-        Mistake(
-            lambda p, k: k * (np.asarray(p)[:-2] - np.asarray(p)[2:]),
-            "the tangent points forwards, from P_{i-1} towards P_{i+1}.",
-        ),
-        Mistake(
-            lambda p, k: k / 2 * (np.asarray(p)[2:] - np.asarray(p)[:-2]),
-            "no extra 1/2: the tangent is k times the chord P_{i+1} - P_{i-1} (Catmull-Rom's "
-            "1/2 is k itself).",
-        ),
-        Mistake(
-            None,
-            "only the inner points P_1 … P_{n-2} have two neighbours: return n - 2 rows, "
-            "not one per point.",
-            when=lambda answer, p, k: answer.shape == np.shape(p),
-        ),
-    ]
-    return run_check(
-        "cardinal_tangents",
-        student,
-        cases,
-        mistakes,
-        signature="cardinal_tangents(points, k)",
-        idea="the tangent at P_i is parallel to the chord of its neighbours, from P_{i-1} "
-        "to P_{i+1}, and k scales it.",
-        formula="k * (points[2:] - points[:-2]) gives every inner tangent at once.",
-    )
-
-
-def check_hermite_weights(student):
-    """Check ``hermite_weights(t)``: the weights ``[H_0, H_1, H_2, H_3]`` of ``p0, p1, m0, m1``."""
-    rng = np.random.default_rng(41)
-    cases = [
-        Case((0.0,), hermite_basis(0.0), "t = 0: only p0 counts"),
-        Case((1.0,), hermite_basis(1.0), "t = 1: only p1 counts"),
-        Case((0.5,), hermite_basis(0.5), "the middle"),
-    ]
-    cases += [Case((float(t),), hermite_basis(float(t))) for t in rng.random(5)]
-    mistakes = [
-        Mistake(
-            lambda t: hermite_basis(t)[[0, 2, 1, 3]],
-            "the order here is p0, p1, m0, m1 (points first, then tangents); yours is "
-            "p0, m0, p1, m1.",
-        ),
-        Mistake(
-            lambda t: hermite_basis(t) * np.array([1, 1, 1, -1]),
-            "H_3 = t³ - t² is negative inside (0, 1): the curve arrives along m1.",
-        ),
-        Mistake(
-            lambda t: np.array([1 - t, t, 0.0, 0.0]),
-            "those are lerp's weights; the cubic Hermite weights also make the tangents count.",
-        ),
-        Mistake(
-            lambda t: hermite_basis(t)[[0, 1, 3, 2]],
-            "the tangent weights are swapped: H_2 belongs to m0 (slope 1 at t = 0), H_3 to "
-            "m1 (slope 1 at t = 1).",
-        ),
-        Mistake(
-            lambda t: np.array([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t**2 * (1 - t), t**3]),
-            "those are the cubic Bernstein weights, which weigh four points; the Hermite "
-            "weights weigh two points and two tangents.",
-        ),
-    ]
-    return run_check(
-        "hermite_weights",
-        student,
-        cases,
-        mistakes,
-        signature="hermite_weights(t)",
-        idea="each weight is a cubic fixed by four conditions, its value and slope at t = 0 "
-        "and t = 1 (H_0: value 1 at 0, 0 at 1, slope 0 at both).",
-        formula="H_0 = 2t³ - 3t² + 1, H_1 = -2t³ + 3t², H_2 = t³ - 2t² + t, H_3 = t³ - t².",
-    )
-
-
-def check_segment_bezier(student):
-    """Check ``segment_bezier(points, i, k)``: the Bézier points ``q_0 … q_3`` of segment i.
-
-    The segment runs from ``P_i`` to ``P_{i+1}`` (``1 <= i <= n - 3``)::
-
-        q_0 = P_i,  q_1 = P_i + (k/3)(P_{i+1} - P_{i-1}),
-        q_2 = P_{i+1} - (k/3)(P_{i+2} - P_i),  q_3 = P_{i+1}
-    """
-    rng = np.random.default_rng(42)
+    rng = np.random.default_rng(40)
     four = np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 1.0], [4.0, 0.0]])
+    line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0], [4.0, 4.0]])
+
+    def middle(p, i, k):
+        return CardinalSpline(p, k, closed=True).segment(i)(0.5)
+
     cases = [
-        Case(
-            (four, 1, 0.5),
-            CardinalSpline(four, 0.5, closed=True).segment(1).to_bezier(),
-            "four points, Catmull-Rom",
-        )
+        Case((four, 1, 0.5), middle(four, 1, 0.5), "four points, Catmull-Rom"),
+        Case((four, 1, 0.0), middle(four, 1, 0.0), "k = 0"),
+        Case((line, 2, 0.5), middle(line, 2, 0.5), "evenly spaced on a line"),
     ]
     for points, k in _cases_points_k(43, 6):
         i = int(rng.integers(1, len(points) - 2))
-        cases.append(
-            Case((points, i, k), CardinalSpline(points, k, closed=True).segment(i).to_bezier())
-        )
+        cases.append(Case((points, i, k), middle(points, i, k)))
 
-    def q2_plus(p, i, k):  # q_2 in front of P_{i+1} instead of behind it
-        q = CardinalSpline(p, k, closed=True).segment(i).to_bezier()
-        q[2] = 2 * np.asarray(p, float)[i + 1] - q[2]
-        return q
+    def with_weights(h2, h3, shift=0, scale=1.0):
+        def wrong(p, i, k):
+            p = np.asarray(p, float)
+            i = i + shift
+            m0, m1 = (scale * k * (p[j + 1] - p[j - 1]) for j in (i, i + 1))
+            return (p[i] + p[i + 1]) / 2 + h2 * m0 + h3 * m1
+
+        return wrong
 
     mistakes = [
         Mistake(
-            lambda p, i, k: CardinalSpline(p, 3 * k, closed=True).segment(i).to_bezier(),
-            "the inner Bézier points sit a third of the tangent away: k/3, since a cubic's "
-            "end tangent is 3 (q_1 - q_0).",
+            with_weights(1 / 8, 1 / 8),
+            "the two tangents do not enter with the same sign: at u = 1/2, H_3 = u³ − u² is "
+            "negative, while H_2 is positive.",
         ),
         Mistake(
-            q2_plus,
-            "q_2 lies behind P_{i+1}: subtract (k/3)(P_{i+2} - P_i).",
+            with_weights(0.0, 0.0),
+            "that is the midpoint of the chord P_i P_{i+1}; the tangents bend the segment "
+            "away from it.",
         ),
         Mistake(
-            lambda p, i, k: (
-                CardinalSpline(p, k, closed=True).segment(i - 1).to_bezier()
-            ),  # i = 1: P_{-1}
+            with_weights(1 / 4, -1 / 4),
+            "evaluate H_2 = u³ − 2u² + u and H_3 = u³ − u² at u = 1/2 once more.",
+        ),
+        Mistake(
+            with_weights(1 / 8, -1 / 8, scale=1 / 3),
+            "k/3 belongs to the Bézier handles; the Hermite tangents are the whole "
+            "k (P_{j+1} − P_{j−1}).",
+        ),
+        Mistake(
+            with_weights(1 / 8, -1 / 8, shift=-1),
             "segment i runs from P_i to P_{i+1}; check your indices.",
-        ),
-        Mistake(
-            lambda p, i, k: CardinalSpline(p, k, closed=True).segment(i).to_bezier()[1:3],
-            "return all four points q_0 … q_3 (q_3 = P_{i+1} is the last one).",
         ),
     ]
     return run_check(
-        "segment_bezier",
+        "segment_midpoint",
         student,
         cases,
         mistakes,
-        signature="segment_bezier(points, i, k)",
-        idea="q_0 and q_3 are the segment's end points; q_1 and q_2 lie along the tangents "
-        "there, placed so that the Bézier end tangents 3(q_1 - q_0) and 3(q_3 - q_2) are "
-        "the cardinal ones.",
-        formula="q_0 = P_i, q_1 = P_i + (k/3)(P_{i+1} - P_{i-1}), "
-        "q_2 = P_{i+1} - (k/3)(P_{i+2} - P_i), q_3 = P_{i+1}.",
+        signature="segment_midpoint(points, i, k)",
+        idea="c(u) = H_0 p_i + H_1 p_{i+1} + H_2 m_i + H_3 m_{i+1}: evaluate the four "
+        "Hermite functions at u = 1/2 and put in the cardinal tangents.",
+        formula="H_0(½) = H_1(½) = ½, H_2(½) = ⅛, H_3(½) = −⅛: c(½) = (P_i + P_{i+1})/2 + "
+        "(m_i − m_{i+1})/8 with m_j = k (P_{j+1} − P_{j−1}).",
+    )
+
+
+def check_hermite_to_bezier(student):
+    """Check ``hermite_to_bezier(p0, p1, m0, m1)``: the Bézier points ``q_0 … q_3``.
+
+    A cubic Bézier curve has ``c'(0) = 3 (q_1 - q_0)`` and ``c'(1) = 3 (q_3 - q_2)``; matching
+    the Hermite conditions gives ``q_0 = p0``, ``q_1 = p0 + m0/3``, ``q_2 = p1 - m1/3``,
+    ``q_3 = p1``. Expected from :meth:`splinelab.CubicHermite.to_bezier`.
+    """
+    rng = np.random.default_rng(41)
+    fixed = [
+        ((0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.0, -1.0), "an arch"),
+        ((0.0, 0.0), (3.0, 0.0), (3.0, 0.0), (3.0, 0.0), "a line at constant speed"),
+        ((1.0, 2.0), (4.0, -1.0), (0.0, 0.0), (0.0, 0.0), "zero tangents"),
+    ]
+    cases = []
+    for *vectors, note in fixed:
+        args = tuple(np.array(v) for v in vectors)
+        cases.append(Case(args, CubicHermite(*args).to_bezier(), note))
+    for _ in range(5):
+        args = tuple(rng.normal(size=2) for _ in range(4))
+        cases.append(Case(args, CubicHermite(*args).to_bezier()))
+
+    def handles(first, second, order=(0, 1, 2, 3)):
+        def wrong(p0, p1, m0, m1):
+            p0, p1, m0, m1 = (np.asarray(v, float) for v in (p0, p1, m0, m1))
+            return np.array([p0, first(p0, m0, m1), second(p1, m0, m1), p1])[list(order)]
+
+        return wrong
+
+    mistakes = [
+        Mistake(
+            handles(lambda p, m0, m1: p + m0, lambda p, m0, m1: p - m1),
+            "your handles are three times too long: differentiate the cubic Bernstein form "
+            "at u = 0 and see what factor comes down.",
+        ),
+        Mistake(
+            handles(lambda p, m0, m1: p + m0 / 3, lambda p, m0, m1: p + m1 / 3),
+            "the curve arrives at p1 along m1, so q_2 lies behind p1, not beyond it.",
+        ),
+        Mistake(
+            handles(lambda p, m0, m1: p + m0 / 4, lambda p, m0, m1: p - m1 / 4),
+            "the factor is the degree 3 of the cubic, not its number of control points.",
+        ),
+        Mistake(
+            handles(lambda p, m0, m1: p + m0 / 3, lambda p, m0, m1: p - m0 / 3),
+            "each handle follows the tangent at its own end: q_2 is set by m1.",
+        ),
+        Mistake(
+            handles(lambda p, m0, m1: p + m0 / 3, lambda p, m0, m1: p - m1 / 3, (0, 3, 1, 2)),
+            "a Bézier polygon runs in the order of the curve: q_0 = p0 … q_3 = p1, the "
+            "handles in between.",
+        ),
+    ]
+    return run_check(
+        "hermite_to_bezier",
+        student,
+        cases,
+        mistakes,
+        signature="hermite_to_bezier(p0, p1, m0, m1)",
+        idea="both cubics have the same ends, so q_0 and q_3 are p0 and p1; then match the "
+        "Bézier end tangents of lesson 03 with the Hermite tangents m0 and m1.",
+        formula="3 (q_1 − q_0) = m0 and 3 (q_3 − q_2) = m1: "
+        "[p0, p0 + m0/3, p1 − m1/3, p1].",
+    )
+
+
+def check_reflected_end_tangents(student):
+    """Check ``reflected_end_tangents(points, k)``: ``[m_0, m_{N-1}]`` with ``ends="reflect"``.
+
+    The phantom points ``P_{-1} = 2 P_0 - P_1`` and ``P_N = 2 P_{N-1} - P_{N-2}`` give
+    ``m_0 = 2k (P_1 - P_0)`` and ``m_{N-1} = 2k (P_{N-1} - P_{N-2})``. Expected from
+    :class:`splinelab.CardinalSpline`'s ``tangents``.
+    """
+    zigzag = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [3.0, 1.0], [4.0, 0.0]])
+
+    def ends(p, k):
+        return CardinalSpline(p, k, ends="reflect").tangents[[0, -1]]
+
+    cases = [
+        Case((zigzag, 0.5), ends(zigzag, 0.5), "a zigzag, Catmull-Rom"),
+        Case((zigzag[:3], 1.0), ends(zigzag[:3], 1.0), "three points"),
+        Case((zigzag[1:4], 0.0), ends(zigzag[1:4], 0.0), "k = 0"),
+    ]
+    cases += [Case((p, k), ends(p, k)) for p, k in _cases_points_k(42)]
+
+    def chords(p, k, factor=1.0, last_sign=1.0):
+        p = np.asarray(p, float)
+        return factor * np.array([p[1] - p[0], last_sign * (p[-1] - p[-2])])
+
+    mistakes = [
+        Mistake(
+            lambda p, k: chords(p, k, k),
+            "that is the tangent of ends='duplicate', where the phantom is the end point "
+            "itself; the reflected phantom lies one step further out.",
+        ),
+        Mistake(
+            lambda p, k: chords(p, k, -k),
+            "mirror the neighbour through the end point: the phantom lies beyond P_0, on "
+            "the side away from P_1.",
+        ),
+        Mistake(
+            lambda p, k: chords(p, k, 2 * k, -1.0),
+            "the tangent at the last point still points forwards, from P_{N-2} towards the "
+            "phantom beyond P_{N-1}.",
+        ),
+        Mistake(
+            lambda p, k: chords(p, k, 2.0),
+            "use the strain k you are given: every tangent is k times a chord.",
+        ),
+        Mistake(
+            None,
+            "return the two end tangents only, m_0 and m_{N-1}: shape (2, 2).",
+            when=lambda answer, p, k: answer.shape == np.shape(p) and len(p) != 2,
+        ),
+    ]
+    return run_check(
+        "reflected_end_tangents",
+        student,
+        cases,
+        mistakes,
+        signature="reflected_end_tangents(points, k)",
+        idea="an end tangent is k times the chord of the end point's two neighbours, one "
+        "of which is the phantom point P_{-1} = 2 P_0 − P_1 (at the other end likewise).",
+        formula="m_0 = k (P_1 − P_{−1}) = 2k (P_1 − P_0) and m_{N−1} = k (P_N − P_{N−2}) = "
+        "2k (P_{N−1} − P_{N−2}): return np.array([m_0, m_{N−1}]).",
     )
 
 

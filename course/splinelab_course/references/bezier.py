@@ -1,7 +1,5 @@
 """Reference solutions of lesson 03, *Bézier curves*."""
 
-import math
-
 import numpy as np
 
 
@@ -15,13 +13,16 @@ def de_casteljau_point(points, t):
     return points[0]
 
 
-def bernstein_value(n, i, t):
-    return math.comb(n, i) * (1 - t) ** (n - i) * t**i
+def constant_velocity_points(start, velocity, n):
+    # the hodograph n (P_{i+1} - P_i) must be the constant velocity: equal steps velocity / n
+    i = np.arange(n + 1)[:, None]
+    return start + i / n * velocity
 
 
-def bezier_end_tangents(points):
-    n = len(points) - 1
-    return np.array([n * (points[1] - points[0]), n * (points[-1] - points[-2])])
+def bernstein_of_square(n, t):
+    # hodograph values n((i+1)² - i²)/n² = (2i + 1)/n, summed by linear precision at degree
+    # n - 1: c'(t) = 2t (n - 1)/n + 1/n; integrated from c(0) = 0
+    return t**2 + t * (1 - t) / n
 
 
 def split_bezier(points, t):

@@ -3,21 +3,22 @@
 import numpy as np
 
 
-def cardinal_tangents(points, k):
-    return k * (points[2:] - points[:-2])
-
-
-def hermite_weights(t):
-    return np.array(
-        [2 * t**3 - 3 * t**2 + 1, -2 * t**3 + 3 * t**2, t**3 - 2 * t**2 + t, t**3 - t**2]
-    )
-
-
-def segment_bezier(points, i, k):
+def segment_midpoint(points, i, k):
     p = points
-    q1 = p[i] + k / 3 * (p[i + 1] - p[i - 1])
-    q2 = p[i + 1] - k / 3 * (p[i + 2] - p[i])
-    return np.array([p[i], q1, q2, p[i + 1]])
+    m0, m1 = k * (p[i + 1] - p[i - 1]), k * (p[i + 2] - p[i])
+    # H_0(1/2) = H_1(1/2) = 1/2, H_2(1/2) = 1/8, H_3(1/2) = -1/8
+    return (p[i] + p[i + 1]) / 2 + (m0 - m1) / 8
+
+
+def hermite_to_bezier(p0, p1, m0, m1):
+    # same ends; the end tangents 3 (q_1 - q_0) = m0 and 3 (q_3 - q_2) = m1
+    return np.array([p0, p0 + m0 / 3, p1 - m1 / 3, p1])
+
+
+def reflected_end_tangents(points, k):
+    p = points
+    before, after = 2 * p[0] - p[1], 2 * p[-1] - p[-2]  # the phantom points
+    return np.array([k * (p[1] - before), k * (after - p[-2])])
 
 
 # c(u) = [1 u u² u³] M_H [p_i p_{i+1} m_i m_{i+1}]ᵀ, derived in section 2 of the lesson
