@@ -26,7 +26,7 @@ from splinelab.exercises import quiz
 
 pytestmark = pytest.mark.browser
 
-NUMBER, CHOICE = "03.hodograph_degree", "03.global"
+NUMBER, CHOICE = "00.speed_jump", "03.global"
 
 
 def _stored_notebook(path, tmp_path):
@@ -61,7 +61,7 @@ def test_questions_in_jupyterlab_before_and_after_run_all(tmp_path):
         page = context.new_page()
         try:
             open_notebook(page, base, token, "quiz.ipynb")
-            number = page.locator(".splinelab-quiz", has_text="six control points")
+            number = page.locator(".splinelab-quiz", has_text="By what factor does the speed")
             choice = page.locator(".splinelab-quiz", has_text="inner control point")
             number.wait_for()
             # stored output, untrusted: no script ran, the folded answer is there instead
@@ -71,11 +71,11 @@ def test_questions_in_jupyterlab_before_and_after_run_all(tmp_path):
             assert "✔ Right." in _choose(choice, quiz(CHOICE).answer)
 
             page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
-            number = page.locator(".splinelab-quiz", has_text="six control points")
+            number = page.locator(".splinelab-quiz", has_text="By what factor does the speed")
             number.locator("input").wait_for()
             assert number.locator("details").count() == 0
-            assert "differentiating lowers it" in _check(page, number, "5")
-            assert _check(page, number, "4").startswith("✔ Right")
+            assert "left speed divided by the right" in _check(page, number, "0.5")
+            assert _check(page, number, "2").startswith("✔ Right")
             choice = page.locator(".splinelab-quiz", has_text="inner control point")
             assert "✔ Right." in _choose(choice, quiz(CHOICE).answer)
         except Exception:
@@ -103,10 +103,10 @@ def test_questions_on_a_page_without_network(tmp_path):
         page.on("pageerror", lambda error: errors.append(str(error)))
         try:
             page.goto((tmp_path / "page.html").as_uri())
-            number = page.locator(".splinelab-quiz", has_text="six control points")
+            number = page.locator(".splinelab-quiz", has_text="By what factor does the speed")
             number.locator("input").wait_for()
             assert "Type a number" in _check(page, number, "four")
-            assert _check(page, number, "8/2").startswith("✔ Right")
+            assert _check(page, number, "4/2").startswith("✔ Right")
             digits = page.locator(".splinelab-quiz", has_text="condition number")
             assert "digits lost" in _check(page, digits, "10")
             assert _check(page, digits, "6").startswith("✔ Right")
