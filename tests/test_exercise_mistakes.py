@@ -103,17 +103,21 @@ def two_steps_only(points, t):
     return S.bezier.de_casteljau_step(S.bezier.de_casteljau_step(points, t), t)[0]
 
 
-def q2_plus(points, i, k):  # the sign of q_2's offset
-    q = S.cardinal.segment_bezier(points, i, k)
-    q[2] = points[i + 1] + k / 3 * (points[i + 2] - points[i])
-    return q
+def midpoint_tangents_added(p, i, k):  # H_3(1/2) taken as +1/8
+    return (p[i] + p[i + 1]) / 2 + k * (p[i + 1] - p[i - 1] + p[i + 2] - p[i]) / 8
 
 
-def full_tangent_handles(points, i, k):  # the handles at the whole tangent, not a third
-    p = points
-    return np.array(
-        [p[i], p[i] + k * (p[i + 1] - p[i - 1]), p[i + 1] - k * (p[i + 2] - p[i]), p[i + 1]]
-    )
+def midpoint_quarter(p, i, k):  # H_2(1/2) = 1/4 by a slip
+    return (p[i] + p[i + 1]) / 2 + k * (p[i + 1] - p[i - 1] - p[i + 2] + p[i]) / 4
+
+
+def midpoint_bezier_handles(p, i, k):  # the handles' k/3 used as the tangents
+    return (p[i] + p[i + 1]) / 2 + k / 3 * (p[i + 1] - p[i - 1] - p[i + 2] + p[i]) / 8
+
+
+def every_reflected_tangent(p, k):  # all the tangents, phantoms and all
+    extended = np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]])
+    return k * (extended[2:] - extended[:-2])
 
 
 def gauss_unmapped(segment):  # the nodes of [-1, 1] used as they are
@@ -138,10 +142,6 @@ def cubic_by_inverse(points):  # right numbers, the wrong method
 def knots_alpha_after_sum(points, alpha):
     distances = np.linalg.norm(np.diff(points, axis=0), axis=1)
     return np.concatenate([[0.0], np.cumsum(distances) ** alpha])
-
-
-def bernstein_comb_minus_one(n, i, t):
-    return math.comb(n, i - 1) * (1 - t) ** (n - i) * t**i
 
 
 def vandermonde_loops_times(nodes):  # t * j instead of t ** j
@@ -441,86 +441,93 @@ WRONG = [
         lambda p, t: S.bezier.de_casteljau_point(p, t)[None, :],
         "the point itself",
     ),
-    # bernstein_value
-    (ex.check_bernstein_value, lambda n, i, t: (1 - t) ** (n - i) * t**i, "sum to 1"),
-    (ex.check_bernstein_value, bernstein_comb_minus_one, "not C(n, i - 1)"),
+    # constant_velocity_points
     (
-        ex.check_bernstein_value,
-        lambda n, i, t: math.comb(n, i) * t ** (n - i) * (1 - t) ** i,
-        "powers are swapped",
+        ex.check_constant_velocity_points,
+        lambda a, v, n: np.linspace(a, a + v, n),
+        "n + 1 control points",
     ),
     (
-        ex.check_bernstein_value,
-        lambda n, i, t: math.comb(n, i) * (1 - t) ** (n - i - 1) * t**i,
-        "add up to n",
+        ex.check_constant_velocity_points,
+        lambda a, v, n: a + np.arange(n + 1)[:, None] * v,
+        "n times too fast",
     ),
     (
-        ex.check_bernstein_value,
-        lambda n, i, t: math.comb(n + 1, i) * (1 - t) ** (n - i) * t**i,
-        "not C(n + 1, i)",
-    ),
-    # bezier_end_tangents
-    (
-        ex.check_bezier_end_tangents,
-        lambda p: np.array([p[1] - p[0], p[-1] - p[-2]]),
-        "too short",
+        ex.check_constant_velocity_points,
+        lambda a, v, n: a + np.arange(n + 1)[:, None] / (n + 1) * v,
+        "n edges apart",
     ),
     (
-        ex.check_bezier_end_tangents,
-        lambda p: len(p) * np.array([p[1] - p[0], p[-1] - p[-2]]),
+        ex.check_constant_velocity_points,
+        lambda a, v, n: np.linspace(a + v, a, n + 1),
+        "run backwards",
+    ),
+    (ex.check_constant_velocity_points, lambda a, v, n: np.array([a, a + v]), "two ends"),
+    # bernstein_of_square
+    (ex.check_bernstein_of_square, lambda n, t: t**2, "reproduces lines only"),
+    (ex.check_bernstein_of_square, lambda n, t: t, "here the values are squared"),
+    (
+        ex.check_bernstein_of_square,
+        lambda n, t: t**2 + t * (1 - t) / (n + 1),
         "one less than the number",
     ),
+    (ex.check_bernstein_of_square, lambda n, t: t * t + t * (t - 1) / n, "check the sign"),
+    (ex.check_bernstein_of_square, lambda n, t: (n - 1) / n * t**2, "dropped the constant"),
+    (ex.check_bernstein_of_square, lambda n, t: t**2 + t / n, "end at the last value"),
+    # lesson 04 · segment_midpoint
+    (ex.check_segment_midpoint, lambda p, i, k: (p[i] + p[i + 1]) / 2, "midpoint of the chord"),
+    (ex.check_segment_midpoint, midpoint_tangents_added, "same sign"),
+    (ex.check_segment_midpoint, midpoint_quarter, "evaluate H_2"),
+    (ex.check_segment_midpoint, midpoint_bezier_handles, "k/3 belongs"),
+    (ex.check_segment_midpoint, lambda p, i, k: S.cardinal.segment_midpoint(p, i - 1, k), "indices"),
+    # hermite_to_bezier
     (
-        ex.check_bezier_end_tangents,
-        lambda p: (len(p) - 1) * np.array([p[1] - p[0], p[-2] - p[-1]]),
-        "arrives from P_{N-1}",
+        ex.check_hermite_to_bezier,
+        lambda p0, p1, m0, m1: np.array([p0, p0 + m0, p1 - m1, p1]),
+        "three times too long",
     ),
     (
-        ex.check_bezier_end_tangents,
-        lambda p: (len(p) - 1) * np.array([p[-1] - p[0], p[-1] - p[0]]),
-        "next to that end",
-    ),
-    # lesson 04 · cardinal_tangents
-    (ex.check_cardinal_tangents, lambda p, k: k * (p[2:] - p[1:-1]), "both neighbours"),
-    (ex.check_cardinal_tangents, lambda p, k: 0.5 * (p[2:] - p[:-2]), "strain k"),
-    (ex.check_cardinal_tangents, lambda p, k: 2 * k * np.gradient(p, axis=0), "n - 2 rows"),
-    (ex.check_cardinal_tangents, lambda p, k: k * (p[:-2] - p[2:]), "forwards"),
-    (ex.check_cardinal_tangents, lambda p, k: k / 2 * (p[2:] - p[:-2]), "no extra 1/2"),
-    # hermite_weights
-    (
-        ex.check_hermite_weights,
-        lambda t: S.cardinal.hermite_weights(t)[[0, 2, 1, 3]],
-        "points first",
+        ex.check_hermite_to_bezier,
+        lambda p0, p1, m0, m1: np.array([p0, p0 + m0 / 3, p1 + m1 / 3, p1]),
+        "behind p1",
     ),
     (
-        ex.check_hermite_weights,
-        lambda t: S.cardinal.hermite_weights(t) * np.array([1, 1, 1, -1]),
-        "negative inside",
-    ),
-    (ex.check_hermite_weights, lambda t: np.array([1 - t, t, 0, 0]), "lerp's weights"),
-    (
-        ex.check_hermite_weights,
-        lambda t: S.cardinal.hermite_weights(t)[[0, 1, 3, 2]],
-        "tangent weights are swapped",
+        ex.check_hermite_to_bezier,
+        lambda p0, p1, m0, m1: np.array([p0, p0 + m0 / 4, p1 - m1 / 4, p1]),
+        "not its number of control points",
     ),
     (
-        ex.check_hermite_weights,
-        lambda t: np.array([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t**2 * (1 - t), t**3]),
-        "Bernstein",
-    ),
-    # segment_bezier
-    (ex.check_segment_bezier, full_tangent_handles, "a third of the tangent"),
-    (ex.check_segment_bezier, q2_plus, "behind P_{i+1}"),
-    (
-        ex.check_segment_bezier,
-        lambda p, i, k: S.cardinal.segment_bezier(p, i, k)[1:3],
-        "all four",
+        ex.check_hermite_to_bezier,
+        lambda p0, p1, m0, m1: np.array([p0, p0 + m0 / 3, p1 - m0 / 3, p1]),
+        "q_2 is set by m1",
     ),
     (
-        ex.check_segment_bezier,
-        lambda p, i, k: S.cardinal.segment_bezier(p, i - 1, k),
-        "indices",
+        ex.check_hermite_to_bezier,
+        lambda p0, p1, m0, m1: np.array([p0, p1, p0 + m0 / 3, p1 - m1 / 3]),
+        "in the order of the curve",
     ),
+    # reflected_end_tangents
+    (
+        ex.check_reflected_end_tangents,
+        lambda p, k: k * np.array([p[1] - p[0], p[-1] - p[-2]]),
+        "ends='duplicate'",
+    ),
+    (
+        ex.check_reflected_end_tangents,
+        lambda p, k: k * np.array([p[0] - p[1], p[-2] - p[-1]]),
+        "the side away from P_1",
+    ),
+    (
+        ex.check_reflected_end_tangents,
+        lambda p, k: 2 * k * np.array([p[1] - p[0], p[-2] - p[-1]]),
+        "still points forwards",
+    ),
+    (
+        ex.check_reflected_end_tangents,
+        lambda p, k: 2 * np.array([p[1] - p[0], p[-1] - p[-2]]),
+        "use the strain k",
+    ),
+    (ex.check_reflected_end_tangents, every_reflected_tangent, "the two end tangents only"),
     # lesson 05 · segment_length
     (ex.check_segment_length, lambda c: 2 * S.applications.segment_length(c), "w / 2"),
     (ex.check_segment_length, gauss_unmapped, "map the nodes"),
@@ -616,7 +623,7 @@ WRONG = [
     (ex.check_uniform_segment_bezier, uniform_centroid_ends, "centroid"),
     (
         ex.check_uniform_segment_bezier,
-        lambda p: S.cardinal.segment_bezier(p, 1, 0.5),
+        lambda p: S.cardinal.hermite_to_bezier(p[1], p[2], (p[2] - p[0]) / 2, (p[3] - p[1]) / 2),
         "Catmull-Rom",
     ),
     (

@@ -84,6 +84,66 @@ def test_second_derivative_points_match_scipy_bernstein(degree):
     assert np.allclose(BezierCurve(points).hodograph().hodograph().control_points, oracle)
 
 
+@pytest.mark.parametrize("n", [1, 2, 3, 6])
+def test_constant_velocity_points_trace_the_line_at_constant_speed_in_scipy(n):
+    start, velocity = RNG.normal(size=2), RNG.normal(size=2)
+    points = _bezier_extra.constant_velocity_points(start, velocity, n)
+    curve = interpolate.BPoly(points[:, None, :], [0, 1])
+    t = np.linspace(0, 1, 9)
+    assert np.allclose(curve(t), start + t[:, None] * velocity)
+    assert np.allclose(curve.derivative()(t), velocity)
+    assert ex.check_constant_velocity_points(_bezier_extra.constant_velocity_points)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 5, 9])
+def test_bernstein_of_a_square_matches_scipy_and_linear_precision_holds(n):
+    """Σ (i/n) B_i^n(t) = t (linear precision) and Σ (i/n)² B_i^n(t) = t² + t(1 − t)/n."""
+    t = np.linspace(0, 1, 11)
+    values = np.arange(n + 1) / n
+    line = interpolate.BPoly(values[:, None], [0, 1])
+    square = interpolate.BPoly((values**2)[:, None], [0, 1])
+    assert np.allclose(line(t), t)
+    assert np.allclose(square(t), _bezier_extra.bernstein_of_square(n, t))
+    assert np.all(square(t) >= t**2 - 1e-15)  # above the parabola, as the hint says
+
+
+@pytest.mark.parametrize("k", [0.0, 0.5, 0.8, -0.3])
+def test_segment_midpoint_matches_scipy_cubic_hermite(k):
+    P = RNG.normal(size=(6, 2))
+    for i in (1, 2, 3):
+        tangents = [k * (P[i + 1] - P[i - 1]), k * (P[i + 2] - P[i])]
+        oracle = interpolate.CubicHermiteSpline([0, 1], P[i : i + 2], tangents)(0.5)
+        assert np.allclose(sl.CardinalSpline(P, k, closed=True).segment(i)(0.5), oracle)
+        assert np.allclose(_cardinal_extra.segment_midpoint(P, i, k), oracle)
+        if k == 0.5:  # the four-point rule the exercise asks for
+            assert np.allclose(oracle, (-P[i - 1] + 9 * P[i] + 9 * P[i + 1] - P[i + 2]) / 16)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_hermite_to_bezier_matches_scipy_from_derivatives(seed):
+    p0, p1, m0, m1 = np.random.default_rng(seed).normal(size=(4, 2))
+    oracle = interpolate.BPoly.from_derivatives([0, 1], [[p0, m0], [p1, m1]]).c[:, 0, :]
+    assert np.allclose(CubicHermite(p0, p1, m0, m1).to_bezier(), oracle)
+    assert np.allclose(_cardinal_extra.hermite_to_bezier(p0, p1, m0, m1), oracle)
+
+
+@pytest.mark.parametrize("k", [0.25, 0.5, 1.0])
+def test_reflected_ends_keep_evenly_spaced_points_at_constant_speed(k):
+    """The exercise's claim: with reflected ends the end tangents are as long as the inner
+    ones, so points evenly spaced on a line give constant speed only if 2k = 1, and the
+    end tangent is 2k (P_1 − P_0) in every case (closed form, and a scipy Hermite)."""
+    P = np.array([[0.0, 0.0], [1.0, 0.5], [2.0, 1.0], [3.0, 1.5], [4.0, 2.0]])
+    spline = sl.CardinalSpline(P, k, ends="reflect")
+    tangents = spline.tangents
+    assert np.allclose(tangents, 2 * k * (P[1] - P[0]))  # all equal, the ends too
+    assert np.allclose(_cardinal_extra.reflected_end_tangents(P, k), tangents[[0, -1]])
+    duplicate = sl.CardinalSpline(P, k, ends="duplicate").tangents
+    assert np.allclose(duplicate[0], tangents[0] / 2)
+    oracle = interpolate.CubicHermiteSpline([0, 1], P[:2], tangents[:2])
+    u = np.linspace(0, 1, 7)
+    assert np.allclose(spline.segment(0)(u), oracle(u))
+
+
 def _cardinal_matrix(k):
     """What the check expects: the segment through the unit points, column l from P_l."""
     return sl.CardinalSpline(np.eye(4), k).segment(0).coefficients
@@ -180,6 +240,45 @@ def test_the_unfinished_stub_is_told_to_return(check, solution):
     verdict = check(stub)
     assert not verdict
     assert "returned None" in verdict.message
+
+
+# -- correct answers in another form than the reference's pass ---------------------------
+
+
+def _midpoint_from_bezier(points, i, k):  # the Bézier points at u = 1/2: (1, 3, 3, 1)/8
+    p = points
+    q = [p[i], p[i] + k / 3 * (p[i + 1] - p[i - 1]), p[i + 1] - k / 3 * (p[i + 2] - p[i]), p[i + 1]]
+    return (q[0] + 3 * q[1] + 3 * q[2] + q[3]) / 8
+
+
+def _bezier_by_solving(p0, p1, m0, m1):  # the four conditions on the Bernstein form, solved
+    rows = np.array([[1, 0, 0, 0], [0, 0, 0, 1], [-3, 3, 0, 0], [0, 0, -3, 3]], float)
+    return np.linalg.solve(rows, np.array([p0, p1, m0, m1]))
+
+
+ALTERNATIVES = [
+    (
+        ex.check_constant_velocity_points,
+        lambda a, v, n: np.linspace(a, a + v, n + 1),
+    ),
+    (ex.check_bernstein_of_square, lambda n, t: (t * t * (n - 1) + t) / n),
+    (ex.check_segment_midpoint, _midpoint_from_bezier),
+    (ex.check_hermite_to_bezier, _bezier_by_solving),
+    (
+        ex.check_hermite_to_bezier,
+        lambda p0, p1, m0, m1: [list(p0), list((3 * p0 + m0) / 3), list(p1 - m1 / 3), list(p1)],
+    ),
+    (
+        ex.check_reflected_end_tangents,
+        lambda p, k: 2 * k * np.array([p[1] - p[0], p[-1] - p[-2]]),
+    ),
+]
+
+
+@pytest.mark.parametrize(("check", "answer"), ALTERNATIVES, ids=lambda x: getattr(x, "__name__", ""))
+def test_a_correct_answer_in_another_form_passes(check, answer):
+    verdict = check(answer)
+    assert verdict, verdict.message
 
 
 # -- plausible wrong answers, as a student would write them, and the hint each gets ---------
@@ -398,8 +497,6 @@ def test_numeric_answers_are_right():
     """The numbers of the questions, recomputed."""
     assert quiz("00.speed_jump").answer == np.linalg.norm([4, 2]) / np.linalg.norm([2, 1])
     assert quiz("01.speed").answer == 2 * np.linalg.norm([3, 4])
-    bez = BezierCurve([[0, 0], [1, 2], [3, 2], [4, 0]])
-    assert quiz("03.end_speed").answer == pytest.approx(np.linalg.norm(bez.derivative(0.0)))
     x, w = np.polynomial.legendre.leggauss(5)
     wrong_from = next(
         d for d in range(20) if not np.isclose(np.sum(w * x**d), (1 + (-1) ** d) / (d + 1))
@@ -422,8 +519,64 @@ def test_numeric_answers_are_right():
     assert hermite is not None
 
 
+def _right(key):
+    question = quiz(key)
+    return question.options[question.answer]
+
+
+def test_a_translation_leaves_the_hodograph_alone():
+    assert "nothing" in _right("03.hodograph_shift")
+    P, v = RNG.normal(size=(5, 2)), RNG.normal(size=2)
+    moved = interpolate.BPoly((P + v)[:, None, :], [0, 1]).derivative()
+    t = np.linspace(0, 1, 7)
+    assert np.allclose(moved(t), interpolate.BPoly(P[:, None, :], [0, 1]).derivative()(t))
+    assert np.allclose(
+        BezierCurve(P + v).hodograph().control_points, BezierCurve(P).hodograph().control_points
+    )
+
+
+def test_elevation_shortens_the_first_leg_and_keeps_the_speed():
+    assert "it stays" in _right("03.elevated_speed")
+    P = RNG.normal(size=(4, 2))
+    Q = BezierCurve(P).elevate().control_points
+    assert np.allclose(Q[1] - Q[0], 3 / 4 * (P[1] - P[0]))
+    assert np.allclose(Q[1], P[0] / 4 + 3 * P[1] / 4)
+    assert np.allclose(4 * (Q[1] - Q[0]), interpolate.BPoly(P[:, None, :], [0, 1]).derivative()(0))
+
+
+def test_moving_an_inner_point_moves_the_curve_by_its_weight():
+    assert "B₁³(t)·d" in _right("03.global")
+    P, d = RNG.normal(size=(4, 2)), RNG.normal(size=2)
+    moved = P.copy()
+    moved[1] += d
+    t = np.linspace(0, 1, 301)
+    shift = BezierCurve(moved)(t) - BezierCurve(P)(t)
+    weight = 3 * t * (1 - t) ** 2  # B_1^3, written out
+    assert np.allclose(shift, weight[:, None] * d)
+    best = optimize.minimize_scalar(lambda x: -3 * x * (1 - x) ** 2, bounds=(0, 1), method="bounded")
+    assert best.x == pytest.approx(1 / 3, abs=1e-6) and -best.fun == pytest.approx(4 / 9)
+    assert np.allclose(shift[[0, -1]], 0.0)
+
+
+@pytest.mark.parametrize("j", [3, 4, 5])
+def test_moving_one_point_changes_the_four_segments_the_question_names(j):
+    assert "mⱼ₋₁ and mⱼ₊₁" in _right("04.segments_moved")
+    P = RNG.normal(size=(10, 2))
+    moved = P.copy()
+    moved[j] += [0.3, -0.2]
+    before, after = sl.CardinalSpline(P, 0.5), sl.CardinalSpline(moved, 0.5)
+    # ends="control": segment s runs from P_{s+1} to P_{s+2}, so segment i of the question,
+    # from P_i, is s = i - 1; the question's segments j - 2 … j + 1 are s = j - 3 … j
+    changed = [
+        s
+        for s in range(before.n_segments)
+        if not np.allclose(before.segment(s).coefficients, after.segment(s).coefficients)
+    ]
+    assert changed == [j - 3, j - 2, j - 1, j]
+
+
 def test_an_unknown_question_is_a_clear_error():
-    with pytest.raises(ValueError, match=r"questions of lesson 03: 03\.hodograph_degree"):
+    with pytest.raises(ValueError, match=r"questions of lesson 03: 03\.hodograph_shift"):
         quiz("03.nope")
     with pytest.raises(TypeError, match="key must be"):
         quiz(3)
