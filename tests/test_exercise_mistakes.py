@@ -479,7 +479,11 @@ WRONG = [
     (ex.check_segment_midpoint, midpoint_tangents_added, "same sign"),
     (ex.check_segment_midpoint, midpoint_quarter, "evaluate H_2"),
     (ex.check_segment_midpoint, midpoint_bezier_handles, "k/3 belongs"),
-    (ex.check_segment_midpoint, lambda p, i, k: S.cardinal.segment_midpoint(p, i - 1, k), "indices"),
+    (
+        ex.check_segment_midpoint,
+        lambda p, i, k: S.cardinal.segment_midpoint(p, i - 1, k),
+        "indices",
+    ),
     # hermite_to_bezier
     (
         ex.check_hermite_to_bezier,

@@ -275,7 +275,9 @@ ALTERNATIVES = [
 ]
 
 
-@pytest.mark.parametrize(("check", "answer"), ALTERNATIVES, ids=lambda x: getattr(x, "__name__", ""))
+@pytest.mark.parametrize(
+    ("check", "answer"), ALTERNATIVES, ids=lambda x: getattr(x, "__name__", "")
+)
 def test_a_correct_answer_in_another_form_passes(check, answer):
     verdict = check(answer)
     assert verdict, verdict.message
@@ -553,8 +555,11 @@ def test_moving_an_inner_point_moves_the_curve_by_its_weight():
     shift = BezierCurve(moved)(t) - BezierCurve(P)(t)
     weight = 3 * t * (1 - t) ** 2  # B_1^3, written out
     assert np.allclose(shift, weight[:, None] * d)
-    best = optimize.minimize_scalar(lambda x: -3 * x * (1 - x) ** 2, bounds=(0, 1), method="bounded")
-    assert best.x == pytest.approx(1 / 3, abs=1e-6) and -best.fun == pytest.approx(4 / 9)
+    best = optimize.minimize_scalar(
+        lambda x: -3 * x * (1 - x) ** 2, bounds=(0, 1), method="bounded"
+    )
+    assert best.x == pytest.approx(1 / 3, abs=1e-6)
+    assert -best.fun == pytest.approx(4 / 9)
     assert np.allclose(shift[[0, -1]], 0.0)
 
 

@@ -1,7 +1,7 @@
 """Checks for the exercises of lesson 03, *Bézier curves*.
 
 The expected values come from the core: :func:`splinelab.de_casteljau` (one step, the
-point, the levels), :func:`splinelab.bernstein` (summed), and :class:`splinelab.BezierCurve`
+point, the levels), :func:`splinelab.bernstein_basis`, and :class:`splinelab.BezierCurve`
 (``elevate``, ``split``, ``hodograph``). The lecturer's
 ``splinelab_course.references.bezier`` holds the student-style solutions that
 ``ex.solution`` shows; they do not grade. ``_control_polygons`` only builds test inputs.
@@ -13,7 +13,7 @@ from math import comb
 
 import numpy as np
 
-from ..bezier import BezierCurve, bernstein, de_casteljau
+from ..bezier import BezierCurve, bernstein_basis, de_casteljau
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -158,12 +158,6 @@ def check_de_casteljau_point(student):
     )
 
 
-def _bernstein_sum(values, t):
-    """``Σ_i values[i] B_i^n(t)`` with ``n = len(values) - 1``: a Bézier curve in one coordinate."""
-    n = len(values) - 1
-    return float(sum(v * bernstein(n, i, t) for i, v in enumerate(values)))
-
-
 def check_constant_velocity_points(student):
     """Check ``constant_velocity_points(start, velocity, n)``: the ``n + 1`` control points
     of the degree-``n`` curve ``c(t) = start + t · velocity``.
@@ -237,17 +231,17 @@ def check_bernstein_of_square(student):
     """Check ``bernstein_of_square(n, t)``: ``Σ_i (i/n)² B_i^n(t)`` in closed form.
 
     The value is ``t² + t (1 − t) / n``: the Bernstein form reproduces lines, not
-    parabolas. Expected from :func:`splinelab.bernstein`, summed.
+    parabolas. Expected from :func:`splinelab.bernstein_basis`, times the values.
     """
     rng = np.random.default_rng(33)
     fixed = [(1, 0.5, "degree 1: the segment from 0 to 1"), (2, 0.5, ""), (3, 0.3, "a cubic")]
     fixed += [(5, 0.0, "t = 0"), (4, 1.0, "t = 1"), (10, 0.7, "degree 10")]
+    fixed += [(int(rng.integers(1, 12)), float(rng.random()), "") for _ in range(5)]
+    # the curve with the control values (i/n)², by the core's Bernstein weights
     cases = [
-        Case((n, t), _bernstein_sum((np.arange(n + 1) / n) ** 2, t), note) for n, t, note in fixed
+        Case((n, t), float(bernstein_basis(n, t) @ (np.arange(n + 1) / n) ** 2), note)
+        for n, t, note in fixed
     ]
-    for _ in range(5):
-        n, t = int(rng.integers(1, 12)), float(rng.random())
-        cases.append(Case((n, t), _bernstein_sum((np.arange(n + 1) / n) ** 2, t)))
     mistakes = [
         Mistake(
             lambda n, t: t**2,
@@ -287,8 +281,7 @@ def check_bernstein_of_square(student):
         idea="read Σ (i/n)² B_i^n(t) as a Bézier curve in one coordinate with control values "
         "(i/n)²; its hodograph has the values n((i+1)² − i²)/n², which linear precision "
         "sums at degree n − 1; then integrate from the value 0 at t = 0.",
-        formula="c′(t) = 2t (n − 1)/n + 1/n and c(0) = 0, so "
-        "Σ (i/n)² B_i^n(t) = t² + t (1 − t)/n.",
+        formula="c′(t) = 2t (n − 1)/n + 1/n and c(0) = 0, so Σ (i/n)² B_i^n(t) = t² + t (1 − t)/n.",
     )
 
 

@@ -170,8 +170,7 @@ def check_hermite_to_bezier(student):
         signature="hermite_to_bezier(p0, p1, m0, m1)",
         idea="both cubics have the same ends, so q_0 and q_3 are p0 and p1; then match the "
         "Bézier end tangents of lesson 03 with the Hermite tangents m0 and m1.",
-        formula="3 (q_1 − q_0) = m0 and 3 (q_3 − q_2) = m1: "
-        "[p0, p0 + m0/3, p1 − m1/3, p1].",
+        formula="3 (q_1 − q_0) = m0 and 3 (q_3 − q_2) = m1: [p0, p0 + m0/3, p1 − m1/3, p1].",
     )
 
 

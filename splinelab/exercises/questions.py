@@ -171,8 +171,7 @@ QUESTIONS = {
             "the curve is the same, so its velocity is the same; the leg shrinks, but the "
             "factor in front of it grows from 3 to 4.",
             "the factor is 4 now, but it multiplies the shorter leg ¾ (P₁ − P₀).",
-            "Q₁ = (1/4) P₀ + (3/4) P₁ lies on the first leg, a quarter of the way back "
-            "towards P₀.",
+            "Q₁ = (1/4) P₀ + (3/4) P₁ lies on the first leg, a quarter of the way back towards P₀.",
         ),
     ),
     "03.global": Choice(
