@@ -513,6 +513,24 @@ def test_the_catalogue_gives_solutions_and_points_when_the_package_has_one(monke
     assert "6 points in all" in cells["title"].source
 
 
+def test_exercises_beside_their_sections_keep_their_numbers_in_the_assignment():
+    """Lesson 03 has exercises 3 and 4 in section 5, before its ## Exercises cell: the
+    assignment still runs 1 … 6 in the catalogue's order, the how-to paragraph stripped."""
+    lesson = ROOT / "lessons" / "03_bezier.ipynb"
+    in_lesson = [e.name for e in lesson_exercises(nbformat.read(lesson, as_version=4))]
+    assert in_lesson.index("constant_velocity_points") < in_lesson.index("de_casteljau_step")
+    assignment = assignment_notebook(lesson)
+    solved = [
+        c.metadata["nbgrader"]["grade_id"]
+        for c in assignment.cells
+        if c.metadata.get("nbgrader", {}).get("solution")
+    ]
+    assert solved == [e.name for e in exercises.catalogue() if e.lesson == "03_bezier"]
+    statements = "\n".join(c.source for c in assignment.cells if c.cell_type == "markdown")
+    assert re.findall(r"^### Exercise (\d)", statements, re.MULTILINE) == list("123456")
+    assert "ex.solution(" not in statements
+
+
 def test_a_solution_keeps_its_docstring_and_helpers_visible_and_solved():
     source = '''import math
 

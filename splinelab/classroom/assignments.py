@@ -293,9 +293,14 @@ def assignment_notebook(lesson: Path, inputs: dict[str, str] | None = None):
         ),
         nbformat.v4.new_code_cell(setup_source, metadata=_nbgrader("setup", locked=True)),
     ]
-    for number, exercise in enumerate(found):
+    # in the catalogue's order, which the exercises' numbers follow: an exercise that sits
+    # in the section it practises may come before the ## Exercises cell in the lesson
+    order = list(_catalogue())
+    found = sorted(found, key=lambda e: order.index(e.name) if e.name in order else len(order))
+    for exercise in found:
         statement = [notebook.cells[i].source for i in exercise.statement]
-        if statement and number == 0:
+        # the ## Exercises cell; an exercise may also sit in the section it practises
+        if statement and statement[0].lstrip().startswith("## Exercises"):
             statement[0] = _without_intro(statement[0])
         if statement:
             statement[-1] = _with_points(statement[-1], exercise.points)
