@@ -137,19 +137,19 @@ QUESTIONS = {
         "You move every control point of a Bézier curve by the same vector v. What happens "
         "to its hodograph c′(t), and why?",
         (
-            "nothing: its control points are the scaled edges N(Pᵢ₊₁ − Pᵢ), and v cancels in "
-            "every difference",
             "it moves by v, like the curve",
             "it moves by N·v: each of its control points carries the factor N",
+            "nothing: its control points are the scaled edges N(Pᵢ₊₁ − Pᵢ), and v cancels in "
+            "every difference",
             "it turns: the edges change direction when the points move",
         ),
-        0,
+        2,
         (
-            "a translation changes where the curve is, not how it moves: every edge "
-            "Pᵢ₊₁ − Pᵢ, and so every control point of c′, stays the same.",
             "the hodograph's control points are differences of control points; "
             "(Pᵢ₊₁ + v) − (Pᵢ + v) = Pᵢ₊₁ − Pᵢ.",
             "the factor N multiplies the edges, and the edges do not change.",
+            "a translation changes where the curve is, not how it moves: every edge "
+            "Pᵢ₊₁ − Pᵢ, and so every control point of c′, stays the same.",
             "all points move by the same v, so every edge keeps its direction and length; "
             "a rotation would turn them.",
         ),
@@ -159,17 +159,17 @@ QUESTIONS = {
         "new first leg Q₁ − Q₀ is shorter than P₁ − P₀. What happens to the speed |c′(0)|, "
         "and why?",
         (
-            "it stays: Q₁ − Q₀ = ¾ (P₁ − P₀), and c′(0) = 4(Q₁ − Q₀) = 3(P₁ − P₀)",
             "it drops to ¾ of the old speed, like the leg",
+            "it stays: Q₁ − Q₀ = ¾ (P₁ − P₀), and c′(0) = 4(Q₁ − Q₀) = 3(P₁ − P₀)",
             "it grows by 4/3: the factor is now the degree 4",
             "the leg does not change: elevation keeps Q₁ = P₁",
         ),
-        0,
+        1,
         (
-            "the same curve has the same derivative; the factor N grows exactly as much as "
-            "the leg shrinks, Q₁ = ¼ P₀ + ¾ P₁.",
             "the curve is the same, so its velocity is the same; the leg shrinks, but the "
             "factor in front of it grows from 3 to 4.",
+            "the same curve has the same derivative; the factor N grows exactly as much as "
+            "the leg shrinks, Q₁ = ¼ P₀ + ¾ P₁.",
             "the factor is 4 now, but it multiplies the shorter leg ¾ (P₁ − P₀).",
             "Q₁ = (1/4) P₀ + (3/4) P₁ lies on the first leg, a quarter of the way back towards P₀.",
         ),
@@ -178,18 +178,18 @@ QUESTIONS = {
         "You drag the inner control point P₁ of a cubic Bézier curve by a vector d. Where "
         "and how far does the point c(t) move?",
         (
+            "by d near P₁ and not at all elsewhere",
             "by B₁³(t)·d: every point except the two ends moves in the direction d, most at "
             "t = 1/3, by 4/9 of d",
-            "by d near P₁ and not at all elsewhere",
             "by d everywhere: the whole curve moves with P₁",
             "only the points with t < 1/2, the half nearest P₁",
         ),
-        0,
+        1,
         (
-            "c(t) is linear in the points, so it moves by P₁'s weight times d; "
-            "B₁³(t) = 3t(1 − t)² is positive inside (0, 1) and largest at t = 1/3.",
             "the weight B₁³ is positive on the whole of (0, 1): no part of the curve is "
             "left alone, which is global control.",
+            "c(t) is linear in the points, so it moves by P₁'s weight times d; "
+            "B₁³(t) = 3t(1 − t)² is positive inside (0, 1) and largest at t = 1/3.",
             "only a weight of 1 would move c(t) by all of d; B₁³ stays below 4/9, and it "
             "is 0 at the ends, which stay put.",
             "B₁³ is small near t = 1 but not zero: those points move too, a little.",
@@ -200,21 +200,21 @@ QUESTIONS = {
         "You move one point Pⱼ of a long cardinal spline. Why do four segments change, "
         "and not just the two that meet at Pⱼ?",
         (
-            "Pⱼ is also in the tangents mⱼ₋₁ and mⱼ₊₁ of its neighbours, and each of those "
-            "tangents steers a segment on its far side",
             "it is not four: only the two segments that meet at Pⱼ change",
             "every segment changes a little: the tangents are solved for together",
+            "Pⱼ is also in the tangents mⱼ₋₁ and mⱼ₊₁ of its neighbours, and each of those "
+            "tangents steers a segment on its far side",
             "three change: the two at Pⱼ and the next one, since the curve runs forwards",
         ),
-        0,
+        2,
         (
-            "segment i depends on Pᵢ₋₁ … Pᵢ₊₂; Pⱼ is an end point of segments j − 1 and j and "
-            "a steering point (through mⱼ₋₁ = k(Pⱼ − Pⱼ₋₂), mⱼ₊₁ = k(Pⱼ₊₂ − Pⱼ)) of "
-            "segments j − 2 and j + 1.",
             "the tangent at a neighbour, mⱼ₊₁ = k(Pⱼ₊₂ − Pⱼ), contains Pⱼ, and it is the "
             "start tangent of segment j + 1.",
             "that is the C² spline of lesson 06, whose tangents solve one system; the "
             "cardinal tangents each use two points only.",
+            "segment i depends on Pᵢ₋₁ … Pᵢ₊₂; Pⱼ is an end point of segments j − 1 and j and "
+            "a steering point (through mⱼ₋₁ = k(Pⱼ − Pⱼ₋₂), mⱼ₊₁ = k(Pⱼ₊₂ − Pⱼ)) of "
+            "segments j − 2 and j + 1.",
             "the construction is symmetric: Pⱼ sits in mⱼ₋₁ as well as in mⱼ₊₁, one "
             "segment further on each side.",
         ),
