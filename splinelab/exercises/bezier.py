@@ -234,7 +234,7 @@ def check_bernstein_of_square(student):
     parabolas. Expected from :func:`splinelab.bernstein_basis`, times the values.
     """
     rng = np.random.default_rng(33)
-    fixed = [(1, 0.5, "degree 1: the segment from 0 to 1"), (2, 0.5, ""), (3, 0.3, "a cubic")]
+    fixed = [(3, 0.3, "a cubic"), (2, 0.5, ""), (1, 0.5, "degree 1: the segment from 0 to 1")]
     fixed += [(5, 0.0, "t = 0"), (4, 1.0, "t = 1"), (10, 0.7, "degree 10")]
     fixed += [(int(rng.integers(1, 12)), float(rng.random()), "") for _ in range(5)]
     # the curve with the control values (i/n)², by the core's Bernstein weights
