@@ -1,507 +1,478 @@
 """Checks for the exercises of lesson 06, *C² curves*.
 
-The expected values come from the core wherever it computes them, through thin adapters:
-the natural tangents from :class:`splinelab.CubicSpline` (``_natural``), the curve point
-at a knot value from :class:`splinelab.BSpline` (``_curve_point`` maps ``u`` to its
-``[0, 1]``), the two tangents from :class:`splinelab.KochanekBartels` (``_kb``), the
-uniform segment from ``BSpline.to_bezier`` (``_uniform_bezier``). One exercise has its own
-rule: ``basis_value`` asks for one ``N_{i,p}(u)`` on any knot vector, degree 0 and knots
-repeated more than ``p + 1`` times included, which :func:`splinelab.bspline_basis`
-refuses; ``_basis`` is the one implementation that grades it. The lecturer's
-``splinelab_course.references.c2`` holds the student-style solutions that ``ex.solution``
-shows, not a second reference. ``_basis_cases`` and ``_de_boor_cases`` build the test
-inputs; ``_tangents``, ``_zero_ends``, ``_span``, ``_cascade`` and the switches of
-``_basis`` build wrong answers.
+Each exercise asks for something the lesson sets up but leaves to the student to derive or
+to make fast, and the expected values come from the core wherever it computes them:
+``thomas`` (elimination in ``O(n)``) from :func:`splinelab.solve_tridiagonal`;
+``not_a_knot_tangents`` (the end rows derived from ``c‴``) from
+:class:`splinelab.CubicSpline` (``_not_a_knot``); ``chord_natural_tangents`` (the natural
+spline in chord-length parameters, whose rows the lesson derives) from its rows solved by
+:func:`splinelab.solve_tridiagonal` (``_chord_natural``); ``interpolating_control_points``
+(the uniform cubic B-spline through the points) from the natural spline's Bézier points
+(``_interpolating``), since the two curves are one; ``cubic_arc`` (a cubic through the
+arc's midpoint) from a bisection on :class:`splinelab.BezierCurve` (``_cubic_arc``). The
+lecturer's ``splinelab_course.references.c2`` holds the student-style solutions that
+``ex.solution`` shows, not a second reference. ``_tridiagonal_cases`` builds inputs; the
+switches of ``_thomas``, ``_not_a_knot_rows``, ``_chord_rows`` and ``_arc_points`` build
+wrong answers.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..bspline import BSpline, bspline_knots
-from ..cardinal import CardinalSpline
-from ..cubic_spline import CubicSpline
-from ..kochanek_bartels import KochanekBartels
+from ..bezier import BezierCurve
+from ..cubic_spline import CubicSpline, solve_tridiagonal
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
 LESSON = "06_c2_splines"
 
 __all__ = [
-    "check_natural_tangents",
-    "check_basis_value",
-    "check_de_boor_point",
-    "check_kb_tangents",
-    "check_uniform_segment_bezier",
+    "check_thomas",
+    "check_not_a_knot_tangents",
+    "check_chord_natural_tangents",
+    "check_interpolating_control_points",
+    "check_cubic_arc",
 ]
 
 
-# -- exercise 1: the natural spline's system, assembled and solved ---------------------------
+# -- exercise 1: the Thomas algorithm ------------------------------------------------------------
 
 
-def _tangents(points, first=(2.0, 1.0), last=(1.0, 2.0), ends_rhs=3.0, inner="chord", factor=3.0):
-    """The tangents of a system built like the natural spline's, with its pieces changeable."""
+def _thomas(a, b, c, d, *, swap=False, keep_rhs=False, no_upper=False, shift=False):
+    """Forward elimination and back substitution, with typical slips switchable."""
+    a, b, c = (np.asarray(x, float) for x in (a, b, c))
+    if swap:
+        a, c = np.roll(c, 1), np.roll(a, -1)
+    if shift:  # row i takes lower[i - 1], as if lower had n - 1 entries
+        a = np.roll(a, -1)
+        a[-1] = 0.0
+    d = np.array(d, float)
+    b = b.copy()
+    n = b.shape[0]
+    for i in range(1, n):
+        w = a[i] / b[i - 1]
+        b[i] -= w * c[i - 1]
+        if not keep_rhs:
+            d[i] = d[i] - w * d[i - 1]
+    x = np.empty_like(d)
+    x[-1] = d[-1] / b[-1]
+    for i in range(n - 2, -1, -1):
+        x[i] = d[i] / b[i] if no_upper else (d[i] - c[i] * x[i + 1]) / b[i]
+    return x
+
+
+def _tridiagonal_cases(seed: int) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    spline = CubicSpline(np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1.5], [7, 0]], float))
+    system = spline.system()
+    rows = [
+        (system.lower, system.diagonal, system.upper, system.rhs, "the natural spline's system"),
+        ([0.0], [2.0], [0.0], [3.0], "one unknown"),
+        ([0.0, 1.0], [4.0, 3.0], [2.0, 0.0], [[1.0, 2.0], [5.0, -1.0]], "two unknowns"),
+    ]
+    for n in (5, 8, 12):  # diagonally dominant, not symmetric
+        a, c = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
+        a[0] = c[-1] = 0.0
+        b = np.abs(a) + np.abs(c) + rng.uniform(0.5, 2.0, n)
+        b *= rng.choice([-1.0, 1.0], n)
+        d = rng.normal(size=(n, 2)) if n != 8 else rng.normal(size=n)
+        rows.append((a, b, c, d, "one right-hand side" if n == 8 else ""))
+    n = 400  # large: the dense matrix would have 160 000 entries
+    a, c = np.ones(n), np.ones(n)
+    a[0] = c[-1] = 0.0
+    rows.append((a, np.full(n, 4.0), c, rng.normal(size=(n, 2)), "400 unknowns"))
+    return [
+        Case(tuple(np.array(x, float) for x in (a, b, c, d)), solve_tridiagonal(a, b, c, d), note)
+        for a, b, c, d, note in rows
+    ]
+
+
+def check_thomas(student):
+    """Check ``thomas(lower, diagonal, upper, rhs)``: ``x`` with row ``i`` of the system.
+
+    Row ``i`` reads ``lower[i] x_{i-1} + diagonal[i] x_i + upper[i] x_{i+1} = rhs[i]``;
+    ``lower[0]`` and ``upper[-1]`` are 0; ``rhs`` has shape ``(n,)`` or ``(n, k)`` and the
+    answer has its shape.
+    """
+    dense = (
+        "the exercise is the O(n) elimination itself: a dense solve costs O(n³) and ignores "
+        "the zeros. Eliminate lower[i] row by row, then substitute back."
+    )
+    mistakes = [
+        Mistake(
+            lambda a, b, c, d: _thomas(a, b, c, d, keep_rhs=True),
+            "subtracting a multiple of the row above changes the right-hand side too: "
+            "do to rhs[i] what you do to the row.",
+        ),
+        Mistake(
+            lambda a, b, c, d: _thomas(a, b, c, d, no_upper=True),
+            "after the forward sweep every row still holds upper[i] x_{i+1}: the back "
+            "substitution must subtract it, from the last row upwards.",
+        ),
+        Mistake(
+            lambda a, b, c, d: _thomas(a, b, c, d, swap=True),
+            "lower[i] multiplies x_{i-1}, the unknown before the diagonal, and upper[i] "
+            "x_{i+1}: yours are the other way round.",
+        ),
+        Mistake(
+            lambda a, b, c, d: _thomas(a, b, c, d, shift=True),
+            "lower has n entries, one per row, with lower[0] = 0 unused: row i uses "
+            "lower[i], not lower[i - 1].",
+        ),
+    ]
+    return run_check(
+        "thomas",
+        student,
+        _tridiagonal_cases(60),
+        mistakes,
+        signature="thomas(lower, diagonal, upper, rhs)",
+        idea="go down the rows once: subtract the multiple of the row above that removes "
+        "lower[i] (from the diagonal and from the right-hand side); the last row then has one "
+        "unknown; go back up, each row giving one more.",
+        formula="w = lower[i]/diagonal'[i-1]; diagonal'[i] = diagonal[i] - w upper[i-1]; "
+        "rhs'[i] = rhs[i] - w rhs'[i-1]; then x[n-1] = rhs'[n-1]/diagonal'[n-1] and "
+        "x[i] = (rhs'[i] - upper[i] x[i+1])/diagonal'[i].",
+        forbid={"numpy.linalg.solve": dense, "splinelab.solve_tridiagonal": dense},
+    )
+
+
+# -- exercise 2: the not-a-knot end rows -------------------------------------------------------
+
+
+def _not_a_knot(points):
+    return np.array(CubicSpline(points, "not-a-knot").tangents)
+
+
+def _not_a_knot_rows(points, first=-2.0, last=2.0, natural_last=False):
+    """The spline with the raw c‴ rows ``m_0 - m_2 = first (P_0 - 2P_1 + P_2)`` and
+    ``m_{n-1} - m_{n-3} = last (P_{n-3} - 2P_{n-2} + P_{n-1})``, solved densely."""
     p = np.asarray(points, float)
     n = p.shape[0]
-    A = np.zeros((n, n))
-    rhs = np.zeros_like(p)
-    A[0, :2] = first
-    rhs[0] = ends_rhs * (p[1] - p[0])
-    for i in range(1, n - 1):
-        A[i, i - 1 : i + 2] = [1.0, 4.0, 1.0]
-        chord = p[i + 1] - p[i - 1] if inner == "chord" else p[i + 1] - p[i]
-        rhs[i] = factor * chord
-    A[-1, -2:] = last
-    rhs[-1] = ends_rhs * (p[-1] - p[-2])
-    return np.linalg.solve(A, rhs)
-
-
-def _natural(points):
-    return np.array(CubicSpline(points).tangents)
-
-
-def _zero_ends(points):
-    p = np.asarray(points, float)
-    n = p.shape[0]
-    A = np.zeros((n, n))
-    rhs = np.zeros_like(p)
-    A[0, 0] = A[-1, -1] = 1.0
+    A, rhs = np.zeros((n, n)), np.zeros_like(p)
     for i in range(1, n - 1):
         A[i, i - 1 : i + 2] = [1.0, 4.0, 1.0]
         rhs[i] = 3.0 * (p[i + 1] - p[i - 1])
+    A[0, [0, 2]] = [1.0, -1.0]
+    rhs[0] = first * (p[0] - 2 * p[1] + p[2])
+    if natural_last:
+        A[-1, -2:] = [1.0, 2.0]
+        rhs[-1] = 3.0 * (p[-1] - p[-2])
+    else:
+        A[-1, [-3, -1]] = [-1.0, 1.0]
+        rhs[-1] = last * (p[-3] - 2 * p[-2] + p[-1])
     return np.linalg.solve(A, rhs)
 
 
-def check_natural_tangents(student):
-    """Check ``natural_tangents(points)``: the tangents ``m_0 … m_{n-1}`` of the natural spline.
+def check_not_a_knot_tangents(student):
+    """Check ``not_a_knot_tangents(points)``: the tangents of the not-a-knot spline.
 
-    Per unit of each segment's own parameter ``u``, shape ``(n, 2)``: the solution of the
-    system with the join rows and the two natural end rows.
+    ``n >= 4`` points; per unit of each segment's ``u``, shape ``(n, 2)``: the join rows of
+    section 2 with ``c‴`` continuous at ``P_1`` and at ``P_{n-2}``.
     """
-    rng = np.random.default_rng(60)
-    line = np.array([[0.0, 0.0], [1.0, 0.5], [2.0, 1.0], [3.0, 1.5], [4.0, 2.0]])
+    rng = np.random.default_rng(61)
+    cubic = np.polynomial.polynomial.polyval(
+        np.linspace(0, 1, 6), np.array([[0, 0], [3, 1], [-3, 2], [1, -2]], float)
+    ).T
+    line = np.array([[0.0, 0.0], [1.0, 0.5], [2.0, 1.0], [3.0, 1.5]])
     bump = np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0], [3.0, 0.0], [4.0, 0.0]])
     cases = [
-        Case((bump,), _natural(bump), "one bump, four segments"),
-        Case((line,), _natural(line), "evenly spaced on a line: every tangent is the step"),
-        Case((bump[:3],), _natural(bump[:3]), "three points"),
+        Case((bump,), _not_a_knot(bump), "one bump, four segments"),
+        Case((cubic,), _not_a_knot(cubic), "six points of one cubic at equal steps"),
+        Case((line,), _not_a_knot(line), "four points on a line"),
     ]
     for _ in range(5):
         points = rng.normal(size=(int(rng.integers(4, 9)), 2))
-        cases.append(Case((points,), _natural(points)))
+        cases.append(Case((points,), _not_a_knot(points)))
     mistakes = [
         Mistake(
-            lambda p: _tangents(p, first=(4.0, 1.0), last=(1.0, 4.0)),
-            "the first and last rows are not joins: there is no segment beyond the ends. "
-            "They state the end condition, c'' = 0 at P_0 and at P_{n-1}.",
-            "first row 2 m_0 + m_1 = 3 (P_1 - P_0); last row m_{n-2} + 2 m_{n-1} = "
-            "3 (P_{n-1} - P_{n-2}).",
+            lambda p: np.array(CubicSpline(p).tangents),
+            "those are the natural spline's tangents (c'' = 0 at the ends); not-a-knot asks "
+            "for c''' to be the same on both sides of P_1 and of P_{n-2}.",
         ),
         Mistake(
-            lambda p: _tangents(p, last=(2.0, 1.0)),
-            "the last row copies the first one's pattern; at the other end the last "
-            "segment's c''(1) weighs m_{n-2} and m_{n-1} the other way round.",
-            "c_{n-2}''(1) = -6 (P_{n-1} - P_{n-2}) + 2 m_{n-2} + 4 m_{n-1} = 0, so the last "
-            "row is m_{n-2} + 2 m_{n-1} = 3 (P_{n-1} - P_{n-2}).",
+            lambda p: _not_a_knot_rows(p, first=2.0, last=-2.0),
+            "a sign: c_i''' = 12 (P_i - P_{i+1}) + 6 m_i + 6 m_{i+1}; set c_0''' = c_1''' "
+            "and collect the P's on the right carefully.",
         ),
         Mistake(
-            lambda p: _tangents(p, inner="next"),
-            "the right-hand side of a join row spans both segments that meet at P_i, "
-            "from P_{i-1} to P_{i+1}, not one chord.",
+            lambda p: _not_a_knot_rows(p, first=-1.0, last=1.0),
+            "the right-hand side is too small by a factor 2: H_0''' = 12 and H_2''' = 6, "
+            "so dividing by 6 leaves 2 (P_0 - 2 P_1 + P_2).",
         ),
         Mistake(
-            lambda p: _tangents(p, ends_rhs=1.0, factor=1.0),
-            "the factor 3 is missing on the right-hand side: dividing 6 (…) = 2 (…) by 2 "
-            "leaves a 3.",
+            lambda p: _not_a_knot_rows(p, first=-2.0, last=-2.0),
+            "the last row copies the first one's sign: at P_{n-2} the segment before is "
+            "c_{n-3} and the one after c_{n-2}; derive that row afresh.",
         ),
         Mistake(
-            _zero_ends,
-            "m_0 = m_{n-1} = 0 are clamped ends with zero tangents; natural ends ask for "
-            "c'' = 0 there instead.",
-        ),
-        Mistake(
-            lambda p: (len(p) - 1) * _natural(p),
-            "the unknowns are tangents per unit of a segment's own u, dc/du, not dc/dt of the "
-            "whole spline: drop the factor n - 1.",
+            lambda p: _not_a_knot_rows(p, natural_last=True),
+            "both ends are not-a-knot: the last row comes from c''' at P_{n-2}, not from "
+            "c'' = 0.",
         ),
     ]
     return run_check(
-        "natural_tangents",
+        "not_a_knot_tangents",
         student,
         cases,
         mistakes,
-        signature="natural_tangents(points)",
-        idea="n unknowns need n rows: one C² row for each inner point and one natural end "
-        "row at each end; write the matrix and the right-hand side, then solve.",
-        formula="rows 2 m_0 + m_1 = 3 (P_1 - P_0); m_{i-1} + 4 m_i + m_{i+1} = "
-        "3 (P_{i+1} - P_{i-1}); m_{n-2} + 2 m_{n-1} = 3 (P_{n-1} - P_{n-2}); then "
-        "np.linalg.solve(A, rhs).",
+        signature="not_a_knot_tangents(points)",
+        idea="differentiate the Hermite segment three times (H''' is a constant for each "
+        "basis function), set c_0''' = c_1''' at P_1 and c_{n-3}''' = c_{n-2}''' at P_{n-2}; "
+        "those two rows and the n - 2 join rows make the system.",
+        formula="m_0 - m_2 = -2 (P_0 - 2 P_1 + P_2), m_{n-1} - m_{n-3} = 2 (P_{n-3} - "
+        "2 P_{n-2} + P_{n-1}); with the row of P_1, m_0 + 2 m_1 = (-5 P_0 + 4 P_1 + P_2)/2 "
+        "(likewise at the end).",
     )
 
 
-# -- exercise 2: one basis function by the Cox–de Boor recursion -----------------------------
+# -- exercise 3: the natural spline in chord-length parameters ---------------------------------
 
 
-def _basis(knots, i, p, u, *, closed=False, swap=False, shift=0, drop_both=False):
-    """N_{i,p}(u) by the recursion, with typical slips switchable."""
-    if p == 0:
-        if closed:
-            return 1.0 if knots[i] <= u <= knots[i + 1] else 0.0
-        return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-    options = {"closed": closed, "swap": swap, "shift": shift, "drop_both": drop_both}
-    if drop_both and (knots[i + p] == knots[i] or knots[i + p + 1] == knots[i + 1]):
-        return 0.0
-    left = _basis(knots, i, p - 1, u, **options)
-    right = _basis(knots, i + 1, p - 1, u, **options)
-    if swap:
-        left, right = right, left
-    top = i + p + 1 - shift
-    value = 0.0
-    for weight_of, width, basis in (
-        (u - knots[i], knots[i + p] - knots[i], left),
-        (knots[top] - u, knots[top] - knots[i + 1], right),
-    ):
-        if width > 0:  # a zero-width span gives a zero term
-            value += weight_of / width * basis
-    return value
+def _chord_rows(points, *, square=True, swap=False, uniform_ends=False):
+    """The lesson's rows for the knots t_i at the chord lengths, with slips switchable."""
+    p = np.asarray(points, float)
+    delta = np.diff(p, axis=0)
+    h = np.linalg.norm(delta, axis=1)
+    g = 1.0 / h
+    power = h**2 if square else h
+    n = p.shape[0]
+    lower, diagonal, upper = np.zeros(n), np.zeros(n), np.zeros(n)
+    rhs = np.zeros_like(p)
+    before, after = (g[1:], g[:-1]) if swap else (g[:-1], g[1:])
+    lower[1:-1], upper[1:-1] = before, after
+    diagonal[1:-1] = 2.0 * (g[:-1] + g[1:])
+    rhs[1:-1] = 3.0 * (delta[:-1] / power[:-1, None] + delta[1:] / power[1:, None])
+    if uniform_ends:  # the rows of section 2, 2 m_0 + m_1 = 3 (P_1 - P_0)
+        diagonal[0], upper[0], lower[-1], diagonal[-1] = 2.0, 1.0, 1.0, 2.0
+        rhs[0], rhs[-1] = 3.0 * delta[0], 3.0 * delta[-1]
+    else:  # c'' = 0 at both ends, each row divided by its h as the inner ones are
+        diagonal[0], upper[0] = 2.0 * g[0], g[0]
+        lower[-1], diagonal[-1] = g[-1], 2.0 * g[-1]
+        rhs[0], rhs[-1] = 3.0 * delta[0] / power[0], 3.0 * delta[-1] / power[-1]
+    return solve_tridiagonal(lower, diagonal, upper, rhs)
 
 
-_CLAMPED = np.array([0, 0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1, 1], float)
-_DOUBLE = np.array([0, 0, 0, 0, 0.4, 0.4, 1, 1, 1, 1], float)
+def _chord_natural(points):
+    return _chord_rows(points)
 
 
-def _basis_cases(seed: int) -> list[Case]:
-    cases = [
-        Case((_CLAMPED, 3, 3, 0.4), _basis(_CLAMPED, 3, 3, 0.4), "clamped cubic knots"),
-        Case((_CLAMPED, 2, 1, 0.3), _basis(_CLAMPED, 2, 1, 0.3), "degree 1: a hat"),
-        Case((_CLAMPED, 4, 0, 0.25), _basis(_CLAMPED, 4, 0, 0.25), "degree 0 at a knot"),
-        Case((_CLAMPED, 0, 3, 0.1), _basis(_CLAMPED, 0, 3, 0.1), "the first function"),
-        Case((_CLAMPED, 2, 3, 0.5), _basis(_CLAMPED, 2, 3, 0.5), "u at an inner knot"),
-        Case((_DOUBLE, 3, 3, 0.4), _basis(_DOUBLE, 3, 3, 0.4), "a double inner knot"),
-    ]
-    rng = np.random.default_rng(seed)
-    for _ in range(6):
-        p = int(rng.integers(1, 4))
-        inner = np.sort(rng.uniform(0.05, 0.95, int(rng.integers(1, 5))))
-        knots = np.concatenate([np.zeros(p + 1), inner, np.ones(p + 1)])
-        n = knots.shape[0] - p - 1
-        i = int(rng.integers(0, n))
-        u = float(rng.uniform(0, 0.999))
-        cases.append(Case((knots, i, p, u), _basis(knots, i, p, u)))
-    return cases
+def _chord_length(points):
+    return float(np.linalg.norm(np.diff(np.asarray(points, float), axis=0), axis=1).sum())
 
 
-def check_basis_value(student):
-    """Check ``basis_value(knots, i, p, u)``: ``N_{i,p}(u)`` by the Cox–de Boor recursion.
+def check_chord_natural_tangents(student):
+    """Check ``chord_natural_tangents(points)``: ``dc/dt`` at the points, ``t`` the chord length.
 
-    Degree 0 is 1 on the half-open span ``u_i ≤ u < u_{i+1}`` and 0 elsewhere; a term
-    whose denominator is zero (a repeated knot) counts as 0.
+    The knots are ``t_0 = 0``, ``t_{i+1} = t_i + |P_{i+1} - P_i|``; the spline is C² in
+    ``t`` with ``c'' = 0`` at both ends; shape ``(n, 2)``.
     """
-    mistakes = [
-        Mistake(
-            None,
-            "a term whose denominator is zero (a repeated knot, as at clamped ends) counts "
-            "as 0: test the denominator before you divide, or 0/0 makes nan.",
-            when=lambda answer, *args: bool(np.isnan(answer).any()),
-        ),
-        Mistake(
-            lambda k, i, p, u: _basis(k, i, p, u, closed=True),
-            "at a knot, degree 0 is 1 on the span to its right only: u_i ≤ u < u_{i+1}, "
-            "half-open, or two spans count the same u.",
-        ),
-        Mistake(
-            lambda k, i, p, u: _basis(k, i, p, u, drop_both=True),
-            "a zero denominator zeroes its own term only: the other term of the same "
-            "degree still counts (a zero-width span gives a zero term, not a zero function).",
-        ),
-        Mistake(
-            lambda k, i, p, u: _basis(k, i, p, u, swap=True),
-            "the rising weight (u - u_i)/(u_{i+p} - u_i) belongs to N_{i,p-1}, the falling "
-            "one to N_{i+1,p-1}: yours are crossed.",
-        ),
-        Mistake(
-            lambda k, i, p, u: _basis(k, i, p, u, shift=1),
-            "the second term's knots: N_{i+1,p-1} lives on [u_{i+1}, u_{i+p+1}), so its "
-            "weight falls from 1 at u_{i+1} to 0 at u_{i+p+1}.",
-        ),
-    ]
-    return run_check(
-        "basis_value",
-        student,
-        _basis_cases(61),
-        mistakes,
-        signature="basis_value(knots, i, p, u)",
-        idea="degree 0 is an indicator of the span [u_i, u_{i+1}); each higher degree blends "
-        "two functions of one degree less, with weights that rise and fall linearly over "
-        "their knots (and a zero-width span gives a zero term).",
-        formula="N_{i,p} = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1} + (u_{i+p+1} - u)/(u_{i+p+1} "
-        "- u_{i+1}) N_{i+1,p-1}, each term 0 when its denominator is 0.",
-    )
-
-
-# -- exercise 3: a point by de Boor's cascade ---------------------------------------------------
-
-
-def _curve_point(control_points, knots, degree, u):
-    spline = BSpline(control_points, degree, knots)
-    low, high = spline.domain
-    return spline((u - low) / (high - low))
-
-
-def _span(knots, degree, n, u):
-    j = degree
-    while j < n - 1 and knots[j + 1] <= u:
-        j += 1
-    return j
-
-
-def _cascade(control_points, knots, degree, u, *, alpha_is_u=False, fixed=False, span=None):
-    p, n = degree, len(control_points)
-    j = _span(knots, p, n, u) if span is None else span
-    level = np.asarray(control_points, float)[j - p : j + 1]
-    for r in range(1, p + 1):
-        i = np.arange(j - p + r, j + 1)
-        top = i + p if fixed else i + p + 1 - r
-        alpha = np.full(i.shape, u) if alpha_is_u else (u - knots[i]) / (knots[top] - knots[i])
-        level = (1 - alpha[:, None]) * level[:-1] + alpha[:, None] * level[1:]
-    return level[0]
-
-
-def _de_boor_cases(seed: int) -> list[Case]:
-    rng = np.random.default_rng(seed)
-    four = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
-    seven = np.array([[0, 0], [1, 2], [2, -1], [3, 2], [4, 0], [5, 2], [6, 0]], float)
-    clamped7 = bspline_knots(7, 3)
-    uniform = bspline_knots(5, 2, "uniform")
+    rng = np.random.default_rng(62)
+    uneven = np.array([[0.0, 0.0], [0.3, 0.2], [3.0, 2.0], [3.5, 1.8], [6.0, 0.0]])
+    line = np.array([[0.0, 0.0], [0.5, 0.0], [2.0, 0.0], [2.5, 0.0], [6.0, 0.0]])
+    even = np.array([[0.0, 0.0], [3.0, 4.0], [6.0, 0.0], [9.0, 4.0]])
     cases = [
-        Case(
-            (four, bspline_knots(4, 3), 3, 0.3),
-            _curve_point(four, bspline_knots(4, 3), 3, 0.3),
-            "four points, clamped: the Bézier curve",
-        ),
-        Case(
-            (seven, clamped7, 3, 0.45),
-            _curve_point(seven, clamped7, 3, 0.45),
-            "seven points, the third span",
-        ),
-        Case(
-            (seven, clamped7, 3, 0.5), _curve_point(seven, clamped7, 3, 0.5), "u at an inner knot"
-        ),
-        Case(
-            (seven[:5], uniform, 2, 0.5),
-            _curve_point(seven[:5], uniform, 2, 0.5),
-            "degree 2, uniform unclamped knots",
-        ),
-        Case((seven, clamped7, 3, 1.0), _curve_point(seven, clamped7, 3, 1.0), "u = 1, the end"),
-        Case((seven, clamped7, 3, 0.0), _curve_point(seven, clamped7, 3, 0.0), "u = u_p = 0"),
-    ]
-    # unclamped, an uneven domain [u_p, u_n] that is not [0, 1], and u where it starts
-    six, skewed = seven[:6], np.array([0.0, 0.05, 0.1, 0.2, 0.3, 0.35, 0.6, 0.7, 0.8, 1.0])
-    cases += [
-        Case((six, skewed, 3, u), _curve_point(six, skewed, 3, u), note)
-        for u, note in [
-            (0.2, "unclamped: u = u_p, where the domain starts"),
-            (0.47, "unclamped, a domain that is not [0, 1]"),
-            (0.6, "unclamped: u = u_n, where the domain ends"),
-        ]
+        Case((uneven,), _chord_natural(uneven), "two short chords and two long ones"),
+        Case((line,), _chord_natural(line), "on a line: t is the distance, |c'| = 1"),
+        Case((even,), _chord_natural(even), "equal chords of length 5"),
+        Case((uneven[:2],), _chord_natural(uneven[:2]), "two points"),
     ]
     for _ in range(5):
-        p = int(rng.integers(2, 4))
-        n = int(rng.integers(p + 2, 9))
-        inner = np.sort(rng.uniform(0.05, 0.95, n - p - 1))
-        knots = np.concatenate([np.zeros(p + 1), inner, np.ones(p + 1)])
-        points = rng.normal(size=(n, 2))
-        u = float(rng.uniform(0, 1))
-        cases.append(Case((points, knots, p, u), _curve_point(points, knots, p, u)))
-    return cases
-
-
-def check_de_boor_point(student):
-    """Check ``de_boor_point(control_points, knots, degree, u)``: the curve point at ``u``.
-
-    ``u`` is a knot value in the domain ``[u_p, u_n]``; in the span ``u_j ≤ u < u_{j+1}``
-    (the last span holds ``u_n`` too) the cascade starts from ``P_{j-p} … P_j``.
-    """
+        points = np.cumsum(rng.normal(size=(int(rng.integers(3, 9)), 2)), axis=0)
+        cases.append(Case((points,), _chord_natural(points)))
     mistakes = [
         Mistake(
-            lambda c, k, p, u: BSpline(c, p, k)(u),
-            "BSpline's own parameter runs over [0, 1] whatever the knots are; the exercise's "
-            "u is a knot value in the domain [u_p, u_n]. Compute the cascade at u itself.",
+            lambda p: np.array(CubicSpline(p).tangents),
+            "those are the uniform rows of section 2, which give every segment the same "
+            "share of the parameter; with chord-length knots each row weighs its two "
+            "segments by their lengths h_{i-1} and h_i.",
         ),
         Mistake(
-            lambda c, k, p, u: _cascade(c, k, p, u, alpha_is_u=True),
-            "that is de Casteljau's lerp with u itself; in de Boor's cascade each lerp's "
-            "weight is where u lies between the two knots that bound that step.",
+            lambda p: _chord_length(p) * _chord_natural(p),
+            "the parameter is the chord length itself, not divided by the total: t_{n-1} is "
+            "the sum of the chords, and dc/dt on a line has length 1.",
         ),
         Mistake(
-            lambda c, k, p, u: _cascade(c, k, p, u, fixed=True),
-            "the knots that bound a step move closer with every level: at level r the "
-            "interval is [u_i, u_{i+p+1-r}], not the same one at every level.",
+            lambda p: _chord_rows(p, square=False),
+            "c'' in t is d²c/du² divided by h², the square of the segment's length: the "
+            "right-hand side has (P_{i+1} - P_i)/h_i², not /h_i.",
         ),
         Mistake(
-            lambda c, k, p, u: _cascade(c, k, p, u, span=p),
-            "only the first span uses P_0 … P_p: find the span j of u first; the points "
-            "that act there are P_{j-p} … P_j.",
+            lambda p: _chord_rows(p, swap=True),
+            "the lengths are crossed: m_{i-1} belongs to the segment before P_i, so its "
+            "weight is 1/h_{i-1}, and m_{i+1}'s is 1/h_i.",
         ),
         Mistake(
-            lambda c, k, p, u: _cascade(c, k, p, u, span=max(_span(k, p, len(c), u) - 1, p)),
-            "the span is off by one: j is the index with u_j ≤ u < u_{j+1}.",
-        ),
-        Mistake(
-            lambda c, k, p, u: _cascade(
-                c, k, p, u, span=min(_span(k, p, len(c), u) + 1, len(c) - 1)
-            ),
-            "the span is off by one: j is the index with u_j ≤ u < u_{j+1} (searchsorted "
-            "with side='right' gives j + 1).",
+            lambda p: _chord_rows(p, uniform_ends=True),
+            "the end rows need the lengths too: c_0''(t_0) = 0 involves h_0 as every inner "
+            "row involves its two lengths.",
         ),
     ]
     return run_check(
-        "de_boor_point",
+        "chord_natural_tangents",
         student,
-        _de_boor_cases(62),
+        cases,
         mistakes,
-        signature="de_boor_point(control_points, knots, degree, u)",
-        idea="find the span j with u_j ≤ u < u_{j+1}; start from the p + 1 points that act "
-        "there and lerp neighbours p times, each lerp with the position of u between its "
-        "own two knots.",
-        formula="level r: P_i^r = (1 - α) P_{i-1}^{r-1} + α P_i^{r-1}, α = (u - u_i) / "
-        "(u_{i+p+1-r} - u_i), for i = j-p+r … j.",
+        signature="chord_natural_tangents(points)",
+        idea="segment i runs over t_i ≤ t ≤ t_{i+1}, u = (t - t_i)/h_i: its Hermite tangents "
+        "are h_i m_i and h_i m_{i+1}, and c'' in t is d²c/du² / h_i². Write c'' = 0 at both "
+        "ends, c'' equal at every inner point, and solve the tridiagonal system.",
+        formula="rows m_{i-1}/h_{i-1} + 2 (1/h_{i-1} + 1/h_i) m_i + m_{i+1}/h_i = "
+        "3 [(P_i - P_{i-1})/h_{i-1}² + (P_{i+1} - P_i)/h_i²]; ends 2 m_0 + m_1 = "
+        "3 (P_1 - P_0)/h_0 and m_{n-2} + 2 m_{n-1} = 3 (P_{n-1} - P_{n-2})/h_{n-2}.",
     )
 
 
-# -- exercise 4: the two tangents of a Kochanek–Bartels point ----------------------------------
+# -- exercise 4: the uniform cubic B-spline through the points ---------------------------------
 
 
-def _kb(points, T, C, B):
-    """``[m⁻, m⁺]`` at ``P_1`` of the three points."""
-    spline = KochanekBartels(points, T, C, B, ends="duplicate")
-    return np.array([spline.incoming_tangents[1], spline.outgoing_tangents[1]])
+def _interpolating(points):
+    """D_{-1} … D_n from the natural spline's Bézier points (the two curves are one)."""
+    p = np.asarray(points, float)
+    m = np.array(CubicSpline(p).tangents)
+    q1, q2 = p[:-1] + m[:-1] / 3, p[1:] - m[1:] / 3  # each segment's inner Bézier points
+    inner = np.vstack([2 * q1 - q2, [2 * q2[-1] - q1[-1]]])  # D_0 … D_{n-1}
+    return np.vstack([2 * inner[0] - inner[1], inner, 2 * inner[-1] - inner[-2]])
 
 
-def check_kb_tangents(student):
-    """Check ``kb_tangents(points, tension, continuity, bias)``: ``[m⁻, m⁺]`` at ``P_1``.
+def _one_four_one(points, *, six=6.0, ends="natural"):
+    """D_{-1} … D_n with the inner rows D_{i-1} + 4 D_i + D_{i+1} = six P_i and chosen ends."""
+    p = np.asarray(points, float)
+    n = p.shape[0]
+    D = np.zeros((n, p.shape[1]))
+    D[0], D[-1] = p[0], p[-1]
+    if n > 2:
+        rhs = six * p[1:-1]
+        rhs[0] -= D[0]
+        rhs[-1] -= D[-1]
+        k = n - 2
+        lower, upper = np.ones(k), np.ones(k)
+        lower[0] = upper[-1] = 0.0
+        D[1:-1] = solve_tridiagonal(lower, np.full(k, 4.0), upper, rhs)
+    if ends == "repeat":
+        return np.vstack([D[:1], D, D[-1:]])
+    return np.vstack([2 * D[0] - D[1], D, 2 * D[-1] - D[-2]])
 
-    ``points`` are ``P_0, P_1, P_2``; the result holds the incoming tangent (the end of
-    the segment arriving at ``P_1``) and the outgoing one, shape ``(2, 2)``.
+
+def check_interpolating_control_points(student):
+    """Check ``interpolating_control_points(points)``: ``D_{-1} … D_n``, shape ``(n + 2, 2)``.
+
+    The uniform cubic B-spline on these control points passes through ``P_i`` at its
+    ``i``-th join and has ``c'' = 0`` at both ends.
     """
     rng = np.random.default_rng(63)
-    three = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]])
+    wave = np.array([[0, 0], [1, 1.6], [2, 0.6], [3, 2.2], [4, 1], [5, 2.4]], float)
+    line = np.array([[0.0, 0.0], [1.0, 0.5], [2.0, 1.0], [3.0, 1.5]])
     cases = [
-        Case((three, 0.0, 0.0, 0.0), _kb(three, 0, 0, 0), "0, 0, 0: Catmull-Rom"),
-        Case((three, 0.5, 0.0, 0.0), _kb(three, 0.5, 0, 0), "tension only"),
-        Case((three, 0.0, 0.0, 0.5), _kb(three, 0, 0, 0.5), "bias only"),
-        Case((three, 0.0, 0.5, 0.0), _kb(three, 0, 0.5, 0), "continuity only"),
+        Case((wave,), _interpolating(wave), "a wave"),
+        Case((line,), _interpolating(line), "evenly spaced on a line"),
+        Case((wave[:3],), _interpolating(wave[:3]), "three points"),
+        Case((wave[:2],), _interpolating(wave[:2]), "two points"),
     ]
-    for _ in range(5):
-        points = rng.normal(size=(3, 2))
-        T, C, B = (float(x) for x in rng.uniform(-0.8, 0.8, 3))
-        cases.append(Case((points, T, C, B), _kb(points, T, C, B)))
+    cases += [Case((p,), _interpolating(p)) for p in rng.normal(size=(4, 7, 2))]
     mistakes = [
         Mistake(
-            lambda p, T, C, B: _kb(p, T, -C, B),
-            "incoming and outgoing are swapped (or the sign of C is): with C > 0 the "
-            "outgoing tangent leans on the chord before P_1, the incoming one on the chord "
-            "after it.",
+            lambda p: np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]]),
+            "a B-spline on the data themselves misses them: the curve passes through "
+            "(D_{i-1} + 4 D_i + D_{i+1})/6, not through D_i; solve for the D's.",
         ),
         Mistake(
-            lambda p, T, C, B: _kb(p, T, C, -B),
-            "the sign of the bias: B > 0 gives the chord before P_1 more weight (the curve "
-            "overshoots), B < 0 the chord after it.",
+            lambda p: _one_four_one(p, six=1.0),
+            "the join point is a weighted average, (D_{i-1} + 4 D_i + D_{i+1})/6: the "
+            "weights sum to 1, so the right-hand side is 6 P_i.",
         ),
         Mistake(
-            lambda p, T, C, B: _kb(p, -T, C, B),
-            "tension shortens both tangents: the factor is 1 - T, so T = 1 gives zero tangents.",
+            lambda p: _one_four_one(p, ends="repeat"),
+            "repeating the end point is not a natural end: c'' at the start is proportional "
+            "to D_{-1} - 2 D_0 + D_1, and it must be 0.",
         ),
         Mistake(
-            lambda p, T, C, B: 2 * _kb(p, T, C, B),
-            "at 0, 0, 0 both tangents must be Catmull-Rom's, the average of the two chords: "
-            "a factor 1/2 is missing.",
-        ),
-        Mistake(
-            lambda p, T, C, B: np.array([(1 - T) / 2 * (p[2] - p[0])] * 2),
-            "continuity and bias weigh the chord before and the chord after differently: "
-            "keep the two chords apart.",
+            None,
+            "return all n + 2 control points D_{-1}, D_0, …, D_n: the B-spline needs one "
+            "more beyond each end to reach P_0 and P_{n-1}.",
+            when=lambda answer, p: np.shape(answer) == np.shape(p),
         ),
     ]
     return run_check(
-        "kb_tangents",
+        "interpolating_control_points",
         student,
         cases,
         mistakes,
-        signature="kb_tangents(points, tension, continuity, bias)",
-        idea="start from Catmull-Rom, half of each chord, and multiply each chord's weight "
-        "by the factors that tension, bias and continuity give it, for each tangent.",
-        formula="m⁻ = (1-T)/2 [(1+B)(1-C) (P_1 - P_0) + (1-B)(1+C) (P_2 - P_1)], "
-        "m⁺ = (1-T)/2 [(1+B)(1+C) (P_1 - P_0) + (1-B)(1-C) (P_2 - P_1)].",
+        signature="interpolating_control_points(points)",
+        idea="the segment from P_i to P_{i+1} starts at q_0 = (D_{i-1} + 4 D_i + D_{i+1})/6 "
+        "(section 7): one row per point. The two natural ends give two more rows; first see "
+        "what they say about D_0 and D_{n-1}.",
+        formula="D_{-1} - 2 D_0 + D_1 = 0 with (D_{-1} + 4 D_0 + D_1)/6 = P_0 gives D_0 = P_0 "
+        "(likewise D_{n-1} = P_{n-1}); solve D_{i-1} + 4 D_i + D_{i+1} = 6 P_i for "
+        "D_1 … D_{n-2}; then D_{-1} = 2 P_0 - D_1, D_n = 2 P_{n-1} - D_{n-2}.",
     )
 
 
-# -- exercise 5: a uniform cubic B-spline segment in Bézier form --------------------------------
+# -- exercise 5: a cubic Bézier arc ------------------------------------------------------------
 
 
-def _uniform_bezier(points):
-    knots = bspline_knots(4, 3, "uniform")
-    return BSpline(points, 3, knots).to_bezier()[0]
+def _arc_points(theta, handle, *, forward=False):
+    """Bézier points of the arc from (1, 0) to (cos θ, sin θ), handles of length ``handle``."""
+    start, end = np.array([1.0, 0.0]), np.array([np.cos(theta), np.sin(theta)])
+    leaving, arriving = np.array([0.0, 1.0]), np.array([-np.sin(theta), np.cos(theta)])
+    back = end + handle * arriving if forward else end - handle * arriving
+    return np.array([start, start + handle * leaving, back, end])
 
 
-def check_uniform_segment_bezier(student):
-    """Check ``uniform_segment_bezier(points)``: Bézier ``q_0 … q_3`` of one uniform segment.
+def _cubic_arc(theta):
+    """The cubic whose c(½) lies on the unit circle, the handle found by bisection."""
+    low, high = 0.0, 2.0
+    for _ in range(80):  # |c(½)| grows with the handle length
+        middle = (low + high) / 2
+        radius = np.linalg.norm(BezierCurve(_arc_points(theta, middle))(0.5))
+        low, high = (middle, high) if radius < 1.0 else (low, middle)
+    return _arc_points(theta, (low + high) / 2)
 
-    ``points`` are the four control points ``P_0 … P_3`` of a uniform cubic B-spline
-    segment; the result has shape ``(4, 2)``.
+
+def check_cubic_arc(student):
+    """Check ``cubic_arc(theta)``: the four Bézier points of a cubic close to the unit arc.
+
+    From ``(1, 0)`` to ``(cos θ, sin θ)``, counter-clockwise, ``0 < θ ≤ π``; the handles
+    lie along the circle's tangents and ``c(½)`` is on the circle; shape ``(4, 2)``.
     """
-    rng = np.random.default_rng(64)
-    zigzag = np.array([[0.0, 0.0], [3.0, 3.0], [6.0, 0.0], [9.0, 3.0]])
-    line = np.array([[0.0, 0.0], [3.0, 0.0], [6.0, 0.0], [9.0, 0.0]])
-    cases = [
-        Case((zigzag,), _uniform_bezier(zigzag), "a zigzag"),
-        Case((line,), _uniform_bezier(line), "evenly spaced on a line"),
-    ]
-    cases += [Case((points,), _uniform_bezier(points)) for points in rng.normal(size=(5, 4, 2))]
-
-    def interpolating_ends(p):
-        q = _uniform_bezier(p)
-        q[0], q[3] = p[1], p[2]
-        return q
-
-    def centroid_ends(p):
-        q = _uniform_bezier(p)
-        q[0], q[3] = p[:3].mean(axis=0), p[1:].mean(axis=0)
-        return q
-
+    angles = [np.pi / 2, np.pi / 3, 2.0, np.pi, 0.4, 1.1]
+    notes = ["a quarter circle", "60°", "", "a half circle", "a small arc", ""]
+    cases = [Case((theta,), _cubic_arc(theta), note) for theta, note in zip(angles, notes)]
     mistakes = [
         Mistake(
-            interpolating_ends,
-            "the B-spline does not pass through its control points: the segment starts "
-            "near P_1, not at it.",
+            lambda t: _arc_points(t, 4 / 3 * np.tan(t / 2)),
+            "the tangent that fixes the handle belongs to a quarter of the arc: by symmetry "
+            "work with the half angle θ/2 between P_0 and c(½), and halve it once more.",
         ),
         Mistake(
-            centroid_ends,
-            "q_0 is not the centroid of P_0, P_1, P_2: P_1 counts more. Work it out from "
-            "the two thirds-points on either side of P_1.",
+            lambda t: _arc_points(t, np.tan(t / 4)),
+            "c(½) = (P_0 + 3 P_1 + 3 P_2 + P_3)/8: the handles enter with weight 3/8 each; "
+            "a factor is missing.",
         ),
         Mistake(
-            lambda p: CardinalSpline(p).to_bezier()[0],
-            "that is the Catmull-Rom segment, which interpolates P_1 and P_2; the B-spline "
-            "segment only approaches them.",
+            lambda t: _arc_points(t, 0.5523),
+            "0.5523 is the handle of a quarter circle only: the handle depends on θ.",
         ),
         Mistake(
-            lambda p: _uniform_bezier(p)[[0, 2, 1, 3]],
-            "q_1 is the third of the middle leg nearer P_1, q_2 the one nearer P_2.",
+            lambda t: _arc_points(t, 2 / 3 * np.tan(t / 2)),
+            "that is the parabola of the quadratic arc with all weights 1, raised to degree "
+            "3: its c(½) lies outside the circle. Choose the handle that puts c(½) on it.",
         ),
         Mistake(
-            lambda p: _uniform_bezier(p)[1:3],
-            "return all four points q_0 … q_3.",
+            lambda t: _arc_points(t, 4 / 3 * np.tan(t / 4), forward=True),
+            "P_2 lies behind P_3 along the tangent at the end: c'(1) = 3 (P_3 - P_2) points "
+            "on along the circle.",
         ),
     ]
     return run_check(
-        "uniform_segment_bezier",
+        "cubic_arc",
         student,
         cases,
         mistakes,
-        signature="uniform_segment_bezier(points)",
-        idea="q_1 and q_2 divide the middle leg P_1P_2 in thirds; q_0 lies halfway between "
-        "the two thirds-points next to P_1 (one on each leg), q_3 likewise next to P_2.",
-        formula="q_0 = (P_0 + 4 P_1 + P_2)/6, q_1 = (2 P_1 + P_2)/3, q_2 = (P_1 + 2 P_2)/3, "
-        "q_3 = (P_1 + 4 P_2 + P_3)/6.",
+        signature="cubic_arc(theta)",
+        idea="put P_1 on the tangent at P_0 and P_2 on the tangent at P_3, both at the same "
+        "distance h; by symmetry c(½) lies on the arc's bisector: require |c(½)| = 1 and "
+        "solve for h.",
+        formula="h = 4/3 · (1 - cos(θ/2))/sin(θ/2) = 4/3 · tan(θ/4); P_1 = (1, h), "
+        "P_2 = (cos θ + h sin θ, sin θ - h cos θ).",
     )
