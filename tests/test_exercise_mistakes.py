@@ -150,115 +150,84 @@ def vandermonde_loops_times(nodes):  # t * j instead of t ** j
 
 
 # lesson 06: the natural spline's system built with a slip, as a student would
-def natural_system_solved(points, first=(2, 1), last=(1, 2), chord_from=-1, three=3.0):
-    n = len(points)
+def thomas_rhs_untouched(lower, diagonal, upper, rhs):  # eliminates in the matrix only
+    b, d = np.array(diagonal, float), np.array(rhs, float)
+    for i in range(1, len(b)):
+        b[i] -= lower[i] / b[i - 1] * upper[i - 1]
+    x = np.empty_like(d)
+    x[-1] = d[-1] / b[-1]
+    for i in range(len(b) - 2, -1, -1):
+        x[i] = (d[i] - upper[i] * x[i + 1]) / b[i]
+    return x
+
+
+def thomas_no_back_substitution(lower, diagonal, upper, rhs):  # x_i = d'_i / b'_i
+    b, d = np.array(diagonal, float), np.array(rhs, float)
+    for i in range(1, len(b)):
+        w = lower[i] / b[i - 1]
+        b[i] -= w * upper[i - 1]
+        d[i] = d[i] - w * d[i - 1]
+    return d / (b[:, None] if d.ndim == 2 else b)
+
+
+def thomas_lengths_n_minus_1(lower, diagonal, upper, rhs):  # lower[i - 1] in row i
+    a = np.r_[np.asarray(lower, float)[1:], 0.0]
+    return S.c2.thomas(a, diagonal, upper, rhs)
+
+
+def not_a_knot_raw(points, first, last):  # the c''' rows before eliminating, solved densely
+    p = np.asarray(points, float)
+    n = len(p)
     A = np.zeros((n, n))
-    rhs = np.zeros((n, 2))
-    A[0, :2] = first
-    rhs[0] = three * (points[1] - points[0])
+    rhs = np.zeros_like(p)
     for i in range(1, n - 1):
         A[i, i - 1 : i + 2] = [1, 4, 1]
-        rhs[i] = three * (points[i + 1] - points[i + chord_from])
-    A[-1, -2:] = last
-    rhs[-1] = three * (points[-1] - points[-2])
+        rhs[i] = 3 * (p[i + 1] - p[i - 1])
+    A[0, 0], A[0, 2] = 1, -1
+    rhs[0] = first * (p[0] - 2 * p[1] + p[2])
+    A[-1, -1], A[-1, -3] = 1, -1
+    rhs[-1] = last * (p[-3] - 2 * p[-2] + p[-1])
     return np.linalg.solve(A, rhs)
 
 
-def natural_zero_ends(points):  # m_0 = m_{n-1} = 0
-    n = len(points)
-    A = np.eye(n)
-    rhs = np.zeros((n, 2))
+def chord_dense(points, rhs_power=2, crossed=False, ends_h=True, total=False):
+    p = np.asarray(points, float)
+    d = np.diff(p, axis=0)
+    h = np.linalg.norm(d, axis=1)
+    n = len(p)
+    A = np.zeros((n, n))
+    rhs = np.zeros_like(p)
     for i in range(1, n - 1):
-        A[i, i - 1 : i + 2] = [1, 4, 1]
-        rhs[i] = 3 * (points[i + 1] - points[i - 1])
-    return np.linalg.solve(A, rhs)
+        left, right = (h[i], h[i - 1]) if crossed else (h[i - 1], h[i])
+        A[i, i - 1 : i + 2] = [1 / left, 2 / h[i - 1] + 2 / h[i], 1 / right]
+        rhs[i] = 3 * (d[i - 1] / h[i - 1] ** rhs_power + d[i] / h[i] ** rhs_power)
+    A[0, :2], A[-1, -2:] = [2, 1], [1, 2]
+    rhs[0] = 3 * d[0] / (h[0] if ends_h else 1.0)
+    rhs[-1] = 3 * d[-1] / (h[-1] if ends_h else 1.0)
+    m = np.linalg.solve(A, rhs)
+    return m * h.sum() if total else m
 
 
-def basis_no_guard(knots, i, p, u):  # divides by zero at repeated knots
-    if p == 0:
-        return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-    rise = (u - knots[i]) / (knots[i + p] - knots[i])
-    fall = (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1])
-    return rise * basis_no_guard(knots, i, p - 1, u) + fall * basis_no_guard(knots, i + 1, p - 1, u)
+def interpolating_dense(points, six=6.0, reflect=True, outer=True):  # all n + 2 rows at once
+    p = np.asarray(points, float)
+    n = len(p)
+    A = np.zeros((n + 2, n + 2))
+    rhs = np.zeros((n + 2, p.shape[1]))
+    for i in range(n):
+        A[i + 1, i : i + 3] = [1, 4, 1]
+        rhs[i + 1] = six * p[i]
+    if reflect:  # c'' = 0: D_{-1} - 2 D_0 + D_1 = 0
+        A[0, :3], A[-1, -3:] = [1, -2, 1], [1, -2, 1]
+    else:  # D_{-1} = D_0
+        A[0, :2], A[-1, -2:] = [1, -1], [-1, 1]
+    D = np.linalg.solve(A, rhs)
+    return D if outer else D[1:-1]
 
 
-def basis_closed_span(knots, i, p, u):  # u_i <= u <= u_{i+1}
-    if p == 0:
-        return 1.0 if knots[i] <= u <= knots[i + 1] else 0.0
-    value = 0.0
-    if knots[i + p] > knots[i]:
-        rise = (u - knots[i]) / (knots[i + p] - knots[i])
-        value += rise * basis_closed_span(knots, i, p - 1, u)
-    if knots[i + p + 1] > knots[i + 1]:
-        fall = (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1])
-        value += fall * basis_closed_span(knots, i + 1, p - 1, u)
-    return value
-
-
-def basis_crossed(knots, i, p, u):  # the rising weight on N_{i+1}, the falling one on N_i
-    if p == 0:
-        return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-    value = 0.0
-    if knots[i + p] > knots[i]:
-        rise = (u - knots[i]) / (knots[i + p] - knots[i])
-        value += rise * basis_crossed(knots, i + 1, p - 1, u)
-    if knots[i + p + 1] > knots[i + 1]:
-        fall = (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1])
-        value += fall * basis_crossed(knots, i, p - 1, u)
-    return value
-
-
-def basis_short_second(knots, i, p, u):  # u_{i+p} where u_{i+p+1} belongs
-    if p == 0:
-        return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-    value = 0.0
-    if knots[i + p] > knots[i]:
-        rise = (u - knots[i]) / (knots[i + p] - knots[i])
-        value += rise * basis_short_second(knots, i, p - 1, u)
-    if knots[i + p] > knots[i + 1]:
-        fall = (knots[i + p] - u) / (knots[i + p] - knots[i + 1])
-        value += fall * basis_short_second(knots, i + 1, p - 1, u)
-    return value
-
-
-def basis_zero_if_any_gap(knots, i, p, u):  # one zero denominator drops both terms
-    if p == 0:
-        return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-    if knots[i + p] == knots[i] or knots[i + p + 1] == knots[i + 1]:
-        return 0.0
-    rise = (u - knots[i]) / (knots[i + p] - knots[i])
-    fall = (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1])
-    return rise * basis_zero_if_any_gap(knots, i, p - 1, u) + fall * basis_zero_if_any_gap(
-        knots, i + 1, p - 1, u
-    )
-
-
-def de_boor_variant(control_points, knots, degree, u, alpha=None, top=None, span=None):
-    p, n = degree, len(control_points)
-    j = int(np.searchsorted(knots, u, side="right")) - 1 if span is None else span(knots, u)
-    j = min(max(j, p), n - 1)
-    level = control_points[j - p : j + 1]
-    for r in range(1, p + 1):
-        i = np.arange(j - p + r, j + 1)
-        end = i + p + 1 - r if top is None else top(i, p, r)
-        a = (u - knots[i]) / (knots[end] - knots[i]) if alpha is None else np.full(len(i), u)
-        level = (1 - a[:, None]) * level[:-1] + a[:, None] * level[1:]
-    return level
-
-
-def kb_swapped(points, T, C, B):
-    incoming, outgoing = S.c2.kb_tangents(points, T, C, B)
-    return np.array([outgoing, incoming])
-
-
-def uniform_through_points(points):  # thirds of the middle leg, ends at P_1 and P_2
-    _, P1, P2, _ = points
-    return np.array([P1, (2 * P1 + P2) / 3, (P1 + 2 * P2) / 3, P2])
-
-
-def uniform_centroid_ends(points):
-    P0, P1, P2, P3 = points
-    return np.array([(P0 + P1 + P2) / 3, (2 * P1 + P2) / 3, (P1 + 2 * P2) / 3, (P1 + P2 + P3) / 3])
+def arc_with_handle(theta, h, sign=-1.0):
+    end = np.array([np.cos(theta), np.sin(theta)])
+    tangent = np.array([-np.sin(theta), np.cos(theta)])
+    return np.array([[1.0, 0.0], [1.0, h], end + sign * h * tangent, end])
 
 
 # -- the catalogue: (check, wrong function, words the first hint must contain) ---------------
@@ -555,79 +524,53 @@ WRONG = [
         "np.cumsum",
     ),
     (ex.check_knot_values, knots_alpha_after_sum, "before adding"),
-    # lesson 06 · natural_tangents
-    (ex.check_natural_tangents, lambda p: natural_system_solved(p, (4, 1), (1, 4)), "not joins"),
-    (ex.check_natural_tangents, lambda p: natural_system_solved(p, last=(2, 1)), "other way"),
-    (ex.check_natural_tangents, lambda p: natural_system_solved(p, chord_from=0), "both segments"),
-    (ex.check_natural_tangents, lambda p: natural_system_solved(p, three=1.0), "factor 3"),
-    (ex.check_natural_tangents, natural_zero_ends, "clamped ends"),
+    # lesson 06 · thomas
+    (ex.check_thomas, thomas_rhs_untouched, "right-hand side too"),
+    (ex.check_thomas, thomas_no_back_substitution, "back substitution"),
+    (ex.check_thomas, lambda a, b, c, d: S.c2.thomas(c, b, a, d), "other way round"),
+    (ex.check_thomas, thomas_lengths_n_minus_1, "not lower[i - 1]"),
     (
-        ex.check_natural_tangents,
-        lambda p: (len(p) - 1) * S.c2.natural_tangents(p),
-        "per unit of a segment",
+        ex.check_thomas,
+        lambda a, b, c, d: np.linalg.solve(np.diag(b) + np.diag(a[1:], -1) + np.diag(c[:-1], 1), d),
+        "O(n) elimination",
+    ),
+    # not_a_knot_tangents
+    (ex.check_not_a_knot_tangents, lambda p: sl.CubicSpline(p).tangents, "natural spline"),
+    (ex.check_not_a_knot_tangents, lambda p: not_a_knot_raw(p, 2, -2), "a sign"),
+    (ex.check_not_a_knot_tangents, lambda p: not_a_knot_raw(p, -1, 1), "factor 2"),
+    (ex.check_not_a_knot_tangents, lambda p: not_a_knot_raw(p, -2, -2), "copies the first"),
+    # chord_natural_tangents
+    (ex.check_chord_natural_tangents, lambda p: sl.CubicSpline(p).tangents, "uniform rows"),
+    (ex.check_chord_natural_tangents, lambda p: chord_dense(p, total=True), "not divided"),
+    (ex.check_chord_natural_tangents, lambda p: chord_dense(p, rhs_power=1), "square"),
+    (ex.check_chord_natural_tangents, lambda p: chord_dense(p, crossed=True), "crossed"),
+    (ex.check_chord_natural_tangents, lambda p: chord_dense(p, ends_h=False), "end rows"),
+    # interpolating_control_points
+    (
+        ex.check_interpolating_control_points,
+        lambda p: np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]]),
+        "misses them",
+    ),
+    (ex.check_interpolating_control_points, lambda p: interpolating_dense(p, six=1.0), "6 P_i"),
+    (
+        ex.check_interpolating_control_points,
+        lambda p: interpolating_dense(p, reflect=False),
+        "not a natural end",
     ),
     (
-        ex.check_natural_tangents,
-        lambda p: np.gradient(p, axis=0),
-        "one C² row for each inner point",
+        ex.check_interpolating_control_points,
+        lambda p: interpolating_dense(p, outer=False),
+        "all n + 2",
     ),
-    # basis_value
-    (ex.check_basis_value, basis_no_guard, "counts as 0"),
-    (ex.check_basis_value, basis_closed_span, "half-open"),
-    (ex.check_basis_value, basis_crossed, "crossed"),
-    (ex.check_basis_value, basis_short_second, "second term's knots"),
-    (ex.check_basis_value, basis_zero_if_any_gap, "its own term only"),
-    # de_boor_point
+    # cubic_arc
+    (ex.check_cubic_arc, lambda t: arc_with_handle(t, 4 / 3 * np.tan(t / 2)), "half angle"),
+    (ex.check_cubic_arc, lambda t: arc_with_handle(t, np.tan(t / 4)), "3/8"),
+    (ex.check_cubic_arc, lambda t: arc_with_handle(t, 0.5523), "depends on θ"),
+    (ex.check_cubic_arc, lambda t: arc_with_handle(t, 2 / 3 * np.tan(t / 2)), "parabola"),
     (
-        ex.check_de_boor_point,
-        lambda c, k, p, u: de_boor_variant(c, k, p, u, alpha="u")[0],
-        "de Casteljau's lerp",
-    ),
-    (
-        ex.check_de_boor_point,
-        lambda c, k, p, u: de_boor_variant(c, k, p, u, top=lambda i, p, r: i + p)[0],
-        "move closer",
-    ),
-    (
-        ex.check_de_boor_point,
-        lambda c, k, p, u: de_boor_variant(c, k, p, u, span=lambda k, u: 0)[0],
-        "find the span",
-    ),
-    (
-        ex.check_de_boor_point,
-        lambda c, k, p, u: de_boor_variant(
-            c, k, p, u, span=lambda k, u: int(np.searchsorted(k, u, side="right"))
-        )[0],
-        "off by one",
-    ),
-    (ex.check_de_boor_point, lambda c, k, p, u: de_boor_variant(c, k, p, u), "shape (1, 2)"),
-    # kb_tangents
-    (ex.check_kb_tangents, kb_swapped, "swapped"),
-    (ex.check_kb_tangents, lambda p, T, C, B: S.c2.kb_tangents(p, T, C, -B), "sign of the bias"),
-    (ex.check_kb_tangents, lambda p, T, C, B: S.c2.kb_tangents(p, -T, C, B), "shortens"),
-    (ex.check_kb_tangents, lambda p, T, C, B: 2 * S.c2.kb_tangents(p, T, C, B), "1/2 is missing"),
-    (
-        ex.check_kb_tangents,
-        lambda p, T, C, B: np.array([(1 - T) / 2 * (p[2] - p[0])] * 2),
-        "two chords apart",
-    ),
-    # uniform_segment_bezier
-    (ex.check_uniform_segment_bezier, uniform_through_points, "does not pass through"),
-    (ex.check_uniform_segment_bezier, uniform_centroid_ends, "centroid"),
-    (
-        ex.check_uniform_segment_bezier,
-        lambda p: S.cardinal.segment_bezier(p, 1, 0.5),
-        "Catmull-Rom",
-    ),
-    (
-        ex.check_uniform_segment_bezier,
-        lambda p: S.c2.uniform_segment_bezier(p)[[0, 2, 1, 3]],
-        "nearer P_1",
-    ),
-    (
-        ex.check_uniform_segment_bezier,
-        lambda p: S.c2.uniform_segment_bezier(p)[1:3],
-        "all four",
+        ex.check_cubic_arc,
+        lambda t: arc_with_handle(t, 4 / 3 * np.tan(t / 4), sign=1.0),
+        "behind P_3",
     ),
 ]
 

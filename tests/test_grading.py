@@ -99,16 +99,9 @@ def _split_by_library(points, t):
     return np.array([left.control_points, right.control_points])
 
 
-def _de_boor_by_library(control_points, knots, degree, u):
-    spline = sl.BSpline(control_points, degree, knots)
-    low, high = spline.domain
-    return spline((u - low) / (high - low))
-
-
 ISSUE_LIBRARY_CALLS = {  # the one-call answers that issue 21 saw get their points
-    "natural_tangents": lambda points: sl.CubicSpline(points).tangents,
+    "not_a_knot_tangents": lambda points: sl.CubicSpline(points, "not-a-knot").tangents,
     "split_bezier": _split_by_library,
-    "de_boor_point": _de_boor_by_library,
     "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
 }
 
@@ -123,8 +116,7 @@ def test_the_one_call_answers_of_issue_21_pass_the_lesson_but_get_no_points(name
     passed, text = _grade(spec, answer)
     assert not passed
     assert "not available to a graded answer" in text
-    if name != "de_boor_point":  # the lesson's check takes these for right answers
-        assert visible.passed, visible.message
+    assert visible.passed, visible.message  # the lesson's check takes these for right answers
 
 
 def test_the_checks_own_helpers_are_sealed_too(specs):

@@ -43,17 +43,17 @@ HELPERS = {
         "_chord_parameter": WRONG,
     },
     "c2": {
-        "_tangents": WRONG,
-        "_natural": ADAPTER,
-        "_zero_ends": WRONG,
-        "_basis": OWN_RULE,  # any knot vector and degree 0, which sl.bspline_basis refuses
-        "_basis_cases": INPUTS,
-        "_curve_point": ADAPTER,
-        "_span": WRONG,
-        "_cascade": WRONG,
-        "_de_boor_cases": INPUTS,
-        "_kb": ADAPTER,
-        "_uniform_bezier": ADAPTER,
+        "_thomas": WRONG,
+        "_tridiagonal_cases": INPUTS,
+        "_not_a_knot": ADAPTER,
+        "_not_a_knot_rows": WRONG,
+        "_chord_rows": WRONG,
+        "_chord_natural": OWN_RULE,  # the lesson's chord-length rows; the core's are uniform
+        "_chord_length": WRONG,
+        "_interpolating": ADAPTER,  # from the natural spline's Bézier points
+        "_one_four_one": WRONG,
+        "_arc_points": WRONG,  # and the points of the bisection
+        "_cubic_arc": OWN_RULE,  # bisection for |c(½)| = 1 on sl.BezierCurve
     },
 }
 
@@ -103,16 +103,17 @@ def test_an_adapter_calls_the_core(module):
 # -- where a kept rule and the core both apply, they agree ------------------------------------
 
 
-def test_the_exercises_basis_agrees_with_the_core_where_the_core_applies():
+def test_the_exercises_chord_rows_agree_with_the_core_on_equal_chords():
+    """Equal chords of length h: t = h u, so dc/dt is the core's uniform tangent over h."""
     rng = np.random.default_rng(2201)
-    for _ in range(40):
-        p = int(rng.integers(1, 4))
-        inner = np.sort(rng.uniform(0.05, 0.95, int(rng.integers(1, 5))))
-        knots = np.concatenate([np.zeros(p + 1), inner, np.ones(p + 1)])
-        u = float(rng.uniform(0, 0.999))
-        core = sl.bspline_basis(knots, p, u)
-        ours = [c2._basis(knots, i, p, u) for i in range(core.shape[0])]
-        np.testing.assert_allclose(ours, core, atol=1e-13)
+    for _ in range(10):
+        angles = rng.uniform(0, 2 * np.pi, int(rng.integers(2, 9)))
+        h = float(rng.uniform(0.5, 3.0))
+        steps = h * np.column_stack([np.cos(angles), np.sin(angles)])
+        points = np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+        np.testing.assert_allclose(
+            h * c2._chord_natural(points), sl.CubicSpline(points).tangents, atol=1e-12
+        )
 
 
 def test_the_exercises_lengths_converge_to_the_cores():

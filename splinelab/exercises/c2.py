@@ -42,8 +42,8 @@ __all__ = [
 def _thomas(a, b, c, d, *, swap=False, keep_rhs=False, no_upper=False, shift=False):
     """Forward elimination and back substitution, with typical slips switchable."""
     a, b, c = (np.asarray(x, float) for x in (a, b, c))
-    if swap:
-        a, c = np.roll(c, 1), np.roll(a, -1)
+    if swap:  # upper passed where lower belongs, and lower where upper does
+        a, c = c, a
     if shift:  # row i takes lower[i - 1], as if lower had n - 1 entries
         a = np.roll(a, -1)
         a[-1] = 0.0
@@ -243,6 +243,7 @@ def _chord_rows(points, *, square=True, swap=False, uniform_ends=False):
     lower[1:-1], upper[1:-1] = before, after
     diagonal[1:-1] = 2.0 * (g[:-1] + g[1:])
     rhs[1:-1] = 3.0 * (delta[:-1] / power[:-1, None] + delta[1:] / power[1:, None])
+    power = h**2  # the end rows, 2 m_0 + m_1 = 3 (P_1 - P_0)/h_0, are rarely the slip
     if uniform_ends:  # the rows of section 2, 2 m_0 + m_1 = 3 (P_1 - P_0)
         diagonal[0], upper[0], lower[-1], diagonal[-1] = 2.0, 1.0, 1.0, 2.0
         rhs[0], rhs[-1] = 3.0 * delta[0], 3.0 * delta[-1]
@@ -335,23 +336,22 @@ def _interpolating(points):
     return np.vstack([2 * inner[0] - inner[1], inner, 2 * inner[-1] - inner[-2]])
 
 
-def _one_four_one(points, *, six=6.0, ends="natural"):
-    """D_{-1} … D_n with the inner rows D_{i-1} + 4 D_i + D_{i+1} = six P_i and chosen ends."""
+def _one_four_one(points, *, ends="natural"):
+    """D_{-1} … D_n from all n + 2 rows at once: the joins and the chosen end rows."""
     p = np.asarray(points, float)
     n = p.shape[0]
-    D = np.zeros((n, p.shape[1]))
-    D[0], D[-1] = p[0], p[-1]
-    if n > 2:
-        rhs = six * p[1:-1]
-        rhs[0] -= D[0]
-        rhs[-1] -= D[-1]
-        k = n - 2
-        lower, upper = np.ones(k), np.ones(k)
-        lower[0] = upper[-1] = 0.0
-        D[1:-1] = solve_tridiagonal(lower, np.full(k, 4.0), upper, rhs)
-    if ends == "repeat":
-        return np.vstack([D[:1], D, D[-1:]])
-    return np.vstack([2 * D[0] - D[1], D, 2 * D[-1] - D[-2]])
+    A, rhs = np.zeros((n + 2, n + 2)), np.zeros((n + 2, p.shape[1]))
+    for i in range(n):
+        A[i + 1, i : i + 3] = [1.0, 4.0, 1.0]
+        rhs[i + 1] = 6.0 * p[i]
+    if ends == "repeat":  # D_{-1} = D_0 and D_n = D_{n-1}
+        A[0, :2], A[-1, -2:] = [1.0, -1.0], [-1.0, 1.0]
+    elif ends == "pinned":  # D_0 = P_0 and D_{n-1} = P_{n-1}, then repeated
+        A[0, :2], A[-1, -2:] = [1.0, -1.0], [-1.0, 1.0]
+        A[1], A[-2] = 0.0, 0.0
+        A[1, 1], A[-2, -2] = 1.0, 1.0
+        rhs[1], rhs[-2] = p[0], p[-1]
+    return np.linalg.solve(A, rhs)
 
 
 def check_interpolating_control_points(student):
@@ -377,12 +377,17 @@ def check_interpolating_control_points(student):
             "(D_{i-1} + 4 D_i + D_{i+1})/6, not through D_i; solve for the D's.",
         ),
         Mistake(
-            lambda p: _one_four_one(p, six=1.0),
+            lambda p: _interpolating(p) / 6.0,
             "the join point is a weighted average, (D_{i-1} + 4 D_i + D_{i+1})/6: the "
             "weights sum to 1, so the right-hand side is 6 P_i.",
         ),
         Mistake(
             lambda p: _one_four_one(p, ends="repeat"),
+            "repeating the end point is not a natural end: c'' at the start is proportional "
+            "to D_{-1} - 2 D_0 + D_1, and it must be 0.",
+        ),
+        Mistake(
+            lambda p: _one_four_one(p, ends="pinned"),
             "repeating the end point is not a natural end: c'' at the start is proportional "
             "to D_{-1} - 2 D_0 + D_1, and it must be 0.",
         ),

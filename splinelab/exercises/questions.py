@@ -310,32 +310,47 @@ QUESTIONS = {
             "pays with global control, Catmull-Rom with C².",
         ),
     ),
-    "06.nonzero": Number(
-        "A cubic B-spline (p = 3) has simple inner knots. At a u strictly inside one knot "
-        "span, how many basis functions N_{i,3}(u) are non-zero?",
-        4.0,
-        "N_{i,p} is non-zero on [u_i, u_{i+p+1}) only, so in span j only N_{j-3} … N_j are: "
-        "p + 1 = 4.",
-        tolerance=1e-9,
-        mistakes=(
-            (3.0, "that is the degree; count the functions of the span j: j - p … j."),
-            (
-                5.0,
-                "each function spans p + 1 = 4 knot spans; list which of them cover one span.",
-            ),
+    "06.nonzero": Choice(
+        "Inside one knot span of a cubic B-spline (simple knots) at most four basis "
+        "functions are non-zero, whatever the number of control points. Why four?",
+        (
+            "each N_{i,3} is non-zero on four spans only, [u_i, u_{i+4}): the one span j "
+            "lies in the support of just N_{j-3} … N_j",
+            "because the weights must sum to 1",
+            "because the knots are equally spaced",
+            "because a cubic has four coefficients, so four numbers fix each piece",
+        ),
+        0,
+        (
+            "N_{i,0} lives on one span, each step of the recursion adds one: p + 1 spans "
+            "for degree p, so p + 1 functions overlap any span.",
+            "a partition of unity could spread the 1 over any number of functions: it says "
+            "how much, not how many.",
+            "the count is the same for any non-decreasing knots: it comes from the supports, "
+            "not from the spacing.",
+            "four numbers would fix a piece, but four control points could still be four of "
+            "many that all act; what stops the others is that their functions vanish there.",
         ),
     ),
-    "06.corner": Number(
-        "An inner knot of a cubic B-spline is repeated three times. The curve is Cⁿ there: "
-        "what is n?",
-        0.0,
-        "at a knot of multiplicity m a B-spline of degree p is C^(p − m): 3 − 3 = 0. The "
-        "curve passes through a control point and can turn a corner there.",
-        tolerance=1e-9,
-        mistakes=(
-            (2.0, "that is a simple knot, C^(p − 1); every repetition costs one derivative."),
-            (1.0, "a double knot gives C¹; the third copy costs one more."),
-            (-1.0, "p + 1 equal knots would break the curve; three copies keep it joined."),
+    "06.corner": Choice(
+        "Repeat an inner knot of a cubic B-spline three times. What happens to the curve "
+        "there, and why?",
+        (
+            "it passes through a control point and may turn a corner: each repetition takes "
+            "one continuous derivative away, C^(3 − 3) = C⁰",
+            "nothing: every piece is still a cubic, so the curve stays C²",
+            "it breaks into two pieces that need not meet",
+            "it keeps a tangent, C¹, and only the curvature jumps",
+        ),
+        0,
+        (
+            "at a knot of multiplicity m a degree-p B-spline is C^(p − m); with m = p only "
+            "one basis function is non-zero at the knot, so the curve is at its control "
+            "point there.",
+            "the pieces are cubics, but where they meet is the knots' business: a repeated "
+            "knot removes a span and a derivative with it.",
+            "that takes one more copy, m = p + 1 = 4: then the curve is C^(−1), two curves.",
+            "C¹ is a double knot, C^(3 − 2); the third copy costs the tangent too.",
         ),
     ),
     "06.arc_weight": Choice(
