@@ -162,7 +162,10 @@ def test_every_case_of_interpolating_control_points_passes_through_its_points():
 
 def _closed_form_arc(theta):
     h = 4 / 3 * np.tan(theta / 4)
-    end, tangent = np.array([np.cos(theta), np.sin(theta)]), np.array([-np.sin(theta), np.cos(theta)])
+    end, tangent = (
+        np.array([np.cos(theta), np.sin(theta)]),
+        np.array([-np.sin(theta), np.cos(theta)]),
+    )
     return np.array([[1.0, 0.0], [1.0, h], end - h * tangent, end])
 
 
@@ -309,3 +312,54 @@ def _cubic_arc_rotated(theta):
 def test_a_correct_alternative_form_passes(check, alternative):
     verdict = check(alternative)
     assert verdict.passed, verdict.message
+
+
+# -- the lesson's derivations, recomputed -----------------------------------------------------
+
+
+def _scipy_basis(knots, degree, i, u, nu=0):
+    coefficients = np.eye(len(knots) - degree - 1)[i]
+    return interpolate.BSpline(knots, coefficients, degree, extrapolate=False)(u, nu)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 4])
+def test_the_lessons_basis_derivative_matches_scipy(degree):
+    """N'_{i,p} = p/(u_{i+p} - u_i) N_{i,p-1} - p/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}."""
+    inner = np.array([0.2, 0.45, 0.45, 0.7])
+    knots = np.concatenate([np.zeros(degree + 1), inner, np.ones(degree + 1)])
+    u = np.array([0.1, 0.3, 0.5, 0.62, 0.9])  # off the knots
+    for i in range(len(knots) - degree - 1):
+        expected = _scipy_basis(knots, degree, i, u, nu=1)
+        ours = np.zeros_like(u)
+        for j, width in (
+            (i, knots[i + degree] - knots[i]),
+            (i + 1, -(knots[i + degree + 1] - knots[i + 1])),
+        ):
+            if width != 0 and j < len(knots) - degree:
+                ours += degree / width * _scipy_basis(knots, degree - 1, j, u)
+        assert np.allclose(np.nan_to_num(ours), expected), i
+
+
+@pytest.mark.parametrize(("degree", "multiplicity"), [(3, 1), (3, 2), (3, 3), (4, 2), (2, 2)])
+def test_a_knot_of_multiplicity_m_is_c_p_minus_m_and_no_more(degree, multiplicity):
+    knots = np.concatenate(
+        [np.zeros(degree + 1), [0.3], [0.5] * multiplicity, [0.8], np.ones(degree + 1)]
+    )
+    points = np.random.default_rng(degree * 10 + multiplicity).normal(
+        size=(len(knots) - degree - 1, 2)
+    )
+    curve = interpolate.BSpline(knots, points, degree)
+    left, right = 0.5 - 1e-7, 0.5 + 1e-7
+    smooth = degree - multiplicity
+    for k in range(smooth + 1):
+        jump = (
+            curve.derivative(k)(right) - curve.derivative(k)(left)
+            if k
+            else curve(right) - curve(left)
+        )
+        assert np.linalg.norm(jump) < 1e-4 * (1 + np.linalg.norm(curve.derivative(k)(left))), k
+    jump = curve.derivative(smooth + 1)(right) - curve.derivative(smooth + 1)(left)
+    assert np.linalg.norm(jump) > 1e-2
+    if multiplicity == degree:  # through the control point P_{j-p}
+        j = int(np.searchsorted(knots, 0.5, side="right")) - 1
+        assert np.allclose(curve(0.5), points[j - degree])

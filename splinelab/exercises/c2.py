@@ -207,8 +207,7 @@ def check_not_a_knot_tangents(student):
         ),
         Mistake(
             lambda p: _not_a_knot_rows(p, natural_last=True),
-            "both ends are not-a-knot: the last row comes from c''' at P_{n-2}, not from "
-            "c'' = 0.",
+            "both ends are not-a-knot: the last row comes from c''' at P_{n-2}, not from c'' = 0.",
         ),
     ]
     return run_check(
@@ -442,7 +441,9 @@ def check_cubic_arc(student):
     """
     angles = [np.pi / 2, np.pi / 3, 2.0, np.pi, 0.4, 1.1]
     notes = ["a quarter circle", "60°", "", "a half circle", "a small arc", ""]
-    cases = [Case((theta,), _cubic_arc(theta), note) for theta, note in zip(angles, notes)]
+    cases = [
+        Case((theta,), _cubic_arc(theta), note) for theta, note in zip(angles, notes, strict=True)
+    ]
     mistakes = [
         Mistake(
             lambda t: _arc_points(t, 4 / 3 * np.tan(t / 2)),
