@@ -133,7 +133,11 @@ def check_thomas(student):
         formula="w = lower[i]/diagonal'[i-1]; diagonal'[i] = diagonal[i] - w upper[i-1]; "
         "rhs'[i] = rhs[i] - w rhs'[i-1]; then x[n-1] = rhs'[n-1]/diagonal'[n-1] and "
         "x[i] = (rhs'[i] - upper[i] x[i+1])/diagonal'[i].",
-        forbid={"numpy.linalg.solve": dense, "splinelab.solve_tridiagonal": dense},
+        forbid={
+            "numpy.linalg.solve": dense,
+            "splinelab.solve_tridiagonal": "that is splinelab's own O(n) solver; the exercise "
+            "is to write the sweep yourself: eliminate lower[i] row by row, then substitute back.",
+        },
     )
 
 
