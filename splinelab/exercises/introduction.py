@@ -1,19 +1,21 @@
 """Checks for the exercises of lesson 00, *What is a spline?*
 
-The polygon's length comes from the core, :func:`splinelab.arc_length` of a
-:class:`splinelab.PiecewiseLinear`. The other two exercises define their own rule, which
-the core does not share: ``_classify_join`` compares two end velocities to an absolute
-``1e-9`` (:func:`splinelab.continuity` is relative to the curves' size) and
-``_moved_fraction`` counts samples moved by more than ``1e-9``. Those two helpers are
-the one implementation that grades; the lecturer's
-``splinelab_course.references.introduction`` holds the student-style solutions that
-``ex.solution`` shows, not a second reference. ``_rng`` only seeds the test inputs.
+The inscribed polygon's length comes from the core, :func:`splinelab.arc_length` of a
+:class:`splinelab.PiecewiseLinear` through the corners. ``_moved_pieces`` calls the core
+(:func:`splinelab.catmull_rom`, before and after one point moved) and only adapts its
+answer: the pieces that moved. ``_classify_join`` is the exercise's own rule, which the
+core does not share: it compares two end velocities to an absolute ``1e-9``
+(:func:`splinelab.continuity` is relative to the curves' size); it is the one
+implementation that grades. The lecturer's ``splinelab_course.references.introduction``
+holds the student-style solutions that ``ex.solution`` shows, not a second reference.
+``_rng`` only seeds the test inputs.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..cardinal import catmull_rom
 from ..geometry import arc_length
 from ..linear import PiecewiseLinear
 from ._checking import Case, Mistake, run_check
@@ -21,78 +23,192 @@ from ._checking import Case, Mistake, run_check
 #: The lesson notebook (stem) whose exercises this module checks.
 LESSON = "00_introduction"
 
-__all__ = ["check_polyline_length", "check_classify_join", "check_moved_fraction"]
+__all__ = ["check_inscribed_length", "check_moved_pieces", "check_classify_join"]
 
 
 def _rng(seed: int) -> np.random.Generator:
     return np.random.default_rng(seed)
 
 
-# -- the length of a polygon (a global property) -------------------------------------------
+# -- the length of an inscribed polygon (a global property, derived) ------------------------
 
 
-def check_polyline_length(student):
-    """Check ``polyline_length(points)``: the total length of the polygon through ``points``."""
-    rng = _rng(0)
+def check_inscribed_length(student):
+    """Check ``inscribed_length(radius, m)``: the length of the closed regular m-gon in a circle.
+
+    The ``m`` corners sit equally spaced on the circle of the given radius; the answer is
+    the length of the closed polygon through them (``m`` sides), derived by the student.
+    The expected value is :func:`splinelab.arc_length` of that polygon, built from the
+    corners as a :class:`splinelab.PiecewiseLinear`.
+    """
+
+    def polygon(radius, m):
+        angles = 2 * np.pi * np.arange(m + 1) / m  # the first corner again at the end
+        corners = radius * np.column_stack([np.cos(angles), np.sin(angles)])
+        return arc_length(PiecewiseLinear(corners))
+
     fixed = [
-        np.array([[0.0, 0.0], [3.0, 4.0]]),
-        np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]),
-        np.array([[1.0, 1.0], [1.0, 1.0], [4.0, 5.0]]),
+        (1.0, 4, "a square in the unit circle"),
+        (2.0, 6, "a hexagon: each side is the radius"),
+        (1.0, 3, "a triangle"),
+        (0.5, 1000, "many sides: nearly the circle, but shorter"),
     ]
-    notes = ["one segment", "three sides of a square", "two coincident points"]
-    randoms = [rng.normal(size=(int(rng.integers(2, 8)), 2)) * 3 for _ in range(5)]
-    cases = [
-        Case((p,), arc_length(PiecewiseLinear(p)), n) for p, n in zip(fixed, notes, strict=True)
-    ]
-    cases += [Case((p,), arc_length(PiecewiseLinear(p))) for p in randoms]
-    points = lambda p: np.asarray(p, float)  # noqa: E731
+    rng = _rng(0)
+    randoms = [(float(rng.uniform(0.2, 5.0)), int(rng.integers(3, 60))) for _ in range(5)]
+    cases = [Case((r, m), polygon(r, m), note) for r, m, note in fixed]
+    cases += [Case((r, m), polygon(r, m)) for r, m in randoms]
     mistakes = [
         Mistake(
-            lambda p: float((np.diff(points(p), axis=0) ** 2).sum()),
-            "you added up squared distances: a segment's length is the square root of "
-            "its dx² + dy², taken before adding.",
-            "np.linalg.norm(np.diff(points, axis=0), axis=1) is the length of every segment.",
+            lambda r, m: 2 * np.pi * r,
+            "that is the circle's own length; every side of the polygon is a chord that cuts "
+            "a piece of arc short, so the polygon is shorter.",
         ),
         Mistake(
-            lambda p: float(np.abs(np.diff(points(p), axis=0)).sum()),
-            "you added |dx| + |dy| (the length along a street grid); a segment's length is "
-            "the straight one, the square root of dx² + dy².",
+            lambda r, m: 2 * m * r * np.sin(2 * np.pi / m),
+            "the sine belongs to half of a side: split the triangle from the centre to one "
+            "side into two right triangles; the angle at the centre of each is half of 2π/m.",
+            "each side is 2 r sin(π/m): half a side faces the angle π/m at the centre.",
         ),
         Mistake(
-            lambda p: (
-                arc_length(PiecewiseLinear(p))
-                - float(np.linalg.norm(points(p)[-1] - points(p)[-2]))
-            ),
-            "you left out the last segment: n points make n - 1 segments, all of them count.",
+            lambda r, m: m * r * np.sin(np.pi / m),
+            "r sin(π/m) is only half a side: the right triangle covers half of the chord.",
         ),
         Mistake(
-            lambda p: float(np.linalg.norm(points(p), axis=1).sum()),
-            "you added the distances of the points from the origin; the length adds the "
-            "distances between consecutive points.",
+            lambda r, m: 2 * (m - 1) * r * np.sin(np.pi / m),
+            "the polygon is closed: m corners make m sides, the last one back to the first "
+            "corner included.",
         ),
         Mistake(
-            lambda p: arc_length(PiecewiseLinear(np.vstack([points(p), points(p)[:1]]))),
-            "you closed the polygon back to the first point; the curve is open.",
+            lambda r, m: 2 * m * r * np.sin(180 / m),
+            "np.sin takes radians: the angle at the centre is π/m, not 180/m.",
         ),
         Mistake(
-            lambda p: np.linalg.norm(np.diff(points(p), axis=0), axis=1),
-            "you returned the length of every segment; add them up into one number.",
+            lambda r, m: m * r * 2 * np.pi / m * np.cos(np.pi / m),
+            "r·2π/m is the arc over one side, not the chord; the chord is what the polygon "
+            "walks along.",
         ),
         Mistake(
-            lambda p: float(np.linalg.norm(points(p)[-1] - points(p)[0])),
-            "that is the straight distance from the first to the last point, not the "
-            "length along the polygon.",
+            lambda r, m: 2 * m * r**2 * np.sin(np.pi / m),
+            "a length grows with the radius, not with its square: double the circle, and "
+            "every side doubles.",
         ),
     ]
     return run_check(
-        "polyline_length",
+        "inscribed_length",
         student,
         cases,
         mistakes,
-        signature="polyline_length(points)",
-        idea="walk from point to point and add up how far each step goes.",
-        formula="the length is Σ |P_{i+1} - P_i| over consecutive points: "
-        "np.linalg.norm(np.diff(points, axis=0), axis=1).sum().",
+        signature="inscribed_length(radius, m)",
+        idea="cut the polygon into m equal triangles with a corner at the centre of the "
+        "circle: two sides of length radius with the angle 2π/m between them; the third "
+        "side is one side of the polygon.",
+        formula="half a side faces the angle π/m in a right triangle with hypotenuse r, so "
+        "a side is 2 r sin(π/m) and the length is m times that.",
+    )
+
+
+# -- local vs global control: which pieces a point moves (predicted) -----------------------
+
+
+def _moved_pieces(n, j):
+    """The pieces of a Catmull-Rom spline (duplicated ends) through ``n`` points that move
+    when ``P_j`` moves: the core's spline before and after, compared piece by piece."""
+    points = np.column_stack([np.arange(n, dtype=float), np.sin(np.arange(n))])
+    moved = points.copy()
+    moved[j] += [0.3, 1.0]
+    before = catmull_rom(points, ends="duplicate")
+    after = catmull_rom(moved, ends="duplicate")
+    u = np.linspace(0.05, 0.95, 7)  # inside each piece: a shared end alone is no move
+    pieces = [
+        i
+        for i in range(before.n_segments)
+        if np.abs(after.segment(i)(u) - before.segment(i)(u)).max() > 1e-9
+    ]
+    return np.array(pieces, dtype=float)
+
+
+def check_moved_pieces(student):
+    """Check ``moved_pieces(n, j)``: the pieces that move when ``P_j`` of ``n`` points moves.
+
+    The curve is the Catmull-Rom spline through ``n`` points with its ends duplicated;
+    piece ``i`` runs from ``P_i`` to ``P_{i+1}`` and is built from ``P_{i-1} … P_{i+2}``
+    (``P_0`` standing in for ``P_{-1}``, ``P_{n-1}`` for ``P_n``). The answer lists the
+    indices of the pieces that move, in increasing order; the expected answer is measured
+    on the core's spline (``_moved_pieces``).
+    """
+    fixed = [
+        (7, 1, "the second point of seven, as in the figure"),
+        (7, 3, "the middle point of seven"),
+        (7, 0, "the first point: its copy P_{-1} = P_0 builds piece 0 too"),
+        (7, 6, "the last point"),
+        (7, 5, "the last but one"),
+        (2, 0, "two points, one piece"),
+        (3, 1, "three points"),
+        (4, 2, "four points"),
+        (12, 8, "twelve points"),
+    ]
+    cases = [Case((n, j), _moved_pieces(n, j), note) for n, j, note in fixed]
+    rng = _rng(2)
+    for _ in range(4):
+        n = int(rng.integers(5, 15))
+        j = int(rng.integers(0, n))
+        cases.append(Case((n, j), _moved_pieces(n, j)))
+
+    def pieces(first, last, n):  # the pieces first … last, clipped to 0 … n - 2
+        return np.arange(max(first, 0), min(last, n - 2) + 1, dtype=float)
+
+    mistakes = [
+        Mistake(
+            lambda n, j: pieces(j - 1, j, n),
+            "those are the two pieces that end or start at P_j, as for a polygon; a "
+            "Catmull-Rom piece is built from four points, so P_j also steers pieces that do "
+            "not touch it.",
+            "piece i uses P_{i-1} … P_{i+2}: P_j is among them for i = j - 2 … j + 1.",
+        ),
+        Mistake(
+            lambda n, j: pieces(j - 1, j + 2, n),
+            "you listed the pieces i = j - 1 … j + 2, the four points piece j is built from; "
+            "turn the question round: for which pieces i is j among i - 1 … i + 2?",
+        ),
+        Mistake(
+            lambda n, j: np.arange(j - 2, j + 2, dtype=float),
+            "near the ends some of the pieces j - 2 … j + 1 do not exist: keep only 0 … n - 2.",
+        ),
+        Mistake(
+            lambda n, j: np.arange(max(j - 2, 0), min(j + 1, n - 1), dtype=float),
+            "you left out the last of the pieces: P_j is also the first of the four points of "
+            "piece j + 1, the one that starts at P_{j+1}.",
+        ),
+        Mistake(
+            lambda n, j: np.arange(n - 1, dtype=float),
+            "that is global control, every piece moving: a Catmull-Rom piece depends only on "
+            "four points near it.",
+        ),
+        Mistake(
+            None,
+            "you returned how many pieces move; list their indices instead.",
+            when=lambda answer, n, j: np.ndim(answer) == 0 and answer == len(_moved_pieces(n, j)),
+        ),
+        Mistake(
+            None,
+            "the right pieces, in another order: list them in increasing order.",
+            when=lambda answer, n, j: (
+                np.ndim(answer) == 1
+                and len(answer) == len(_moved_pieces(n, j))
+                and np.array_equal(np.sort(answer), _moved_pieces(n, j))
+            ),
+        ),
+    ]
+    return run_check(
+        "moved_pieces",
+        student,
+        cases,
+        mistakes,
+        signature="moved_pieces(n, j)",
+        idea="piece i is built from P_{i-1}, P_i, P_{i+1}, P_{i+2}; turn that round and ask "
+        "which pieces have P_j among their four points, then mind the two ends.",
+        formula="the pieces i = j - 2 … j + 1, keeping only those between 0 and n - 2: "
+        "range(max(j - 2, 0), min(j + 1, n - 2) + 1).",
     )
 
 
@@ -185,115 +301,4 @@ def check_classify_join(student):
         "point the same way.",
         formula='return "C1" if the vectors are equal, "G1" if only their directions agree, '
         'else "C0". A zero vector has no direction.',
-    )
-
-
-# -- local vs global control ---------------------------------------------------------------
-
-
-def _moved_fraction(before, after, tol=1e-9):
-    distance = np.linalg.norm(np.asarray(after, float) - np.asarray(before, float), axis=1)
-    return float(np.mean(distance > tol))
-
-
-def check_moved_fraction(student):
-    """Check ``moved_fraction(before, after)``: the share of curve samples that moved.
-
-    ``before`` and ``after`` are the same ``m`` samples of a curve, shape ``(m, 2)``, before
-    and after one control point was dragged. Count a sample as moved when it is more than
-    ``1e-9`` away from where it was (rounding noise is not a move).
-    """
-    rng = _rng(2)
-    cases = []
-    for moved, note in [(0, "nothing moved"), (25, "a quarter moved"), (100, "all moved")]:
-        before = rng.normal(size=(100, 2))
-        after = before.copy()
-        after[:moved] += rng.normal(size=(moved, 2))
-        cases.append(Case((before, after), _moved_fraction(before, after), note))
-    before = rng.normal(size=(50, 2))
-    after = before + 1e-13 * rng.normal(size=(50, 2))  # rounding noise only
-    after[10:20] += 0.5
-    cases.append(Case((before, after), _moved_fraction(before, after), "noise of 1e-13"))
-    before = rng.normal(size=(40, 2))
-    after = before.copy()
-    after[:10, 0] += 1.0
-    cases.append(Case((before, after), _moved_fraction(before, after), "moved along x only"))
-    before = rng.normal(size=(40, 2))
-    after = before.copy()
-    after[5:17, 1] -= 0.5
-    cases.append(Case((before, after), _moved_fraction(before, after), "moved along y only"))
-    before = rng.normal(size=(48, 2))
-    after = before + 1e-13 * rng.normal(size=(48, 2))
-    angles = rng.uniform(0, 2 * np.pi, 16)
-    steps = np.logspace(-8.5, -5, 16)[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
-    after[::3] += steps
-    cases.append(Case((before, after), _moved_fraction(before, after), "tiny moves, 3e-9 to 1e-5"))
-    for _ in range(3):
-        m = int(rng.integers(10, 60))
-        before = rng.normal(size=(m, 2))
-        after = before.copy()
-        chosen = rng.random(m) < 0.4
-        after[chosen] += rng.normal(size=(int(chosen.sum()), 2))
-        cases.append(Case((before, after), _moved_fraction(before, after)))
-    mistakes = [
-        Mistake(
-            lambda b, a: 1.0 - _moved_fraction(b, a),
-            "you returned the share that stayed put; return the share that moved.",
-        ),
-        Mistake(
-            lambda b, a: float(np.sum(np.linalg.norm(np.subtract(a, b), axis=1) > 1e-9)),
-            "you returned how many samples moved; divide by the number of samples.",
-        ),
-        Mistake(
-            lambda b, a: float(np.mean(np.any(np.asarray(a) != np.asarray(b), axis=1))),
-            "exact comparison counts rounding noise as movement: compare the distance with "
-            "a small tolerance such as 1e-9.",
-        ),
-        Mistake(
-            lambda b, a: 100 * _moved_fraction(b, a),
-            "you returned a percentage; return the fraction, between 0 and 1.",
-        ),
-        Mistake(
-            lambda b, a: float(np.mean(np.linalg.norm(np.subtract(a, b), axis=1))),
-            "you returned how far the samples moved on average; count the samples that "
-            "moved at all instead.",
-        ),
-        Mistake(
-            lambda b, a: float(np.mean(np.abs(np.subtract(a, b))[:, 0] > 1e-9)),
-            "you looked at x only: a sample that moves along y has moved too. Measure the "
-            "distance between the whole points.",
-        ),
-        Mistake(
-            lambda b, a: float(np.mean(np.sum(np.subtract(a, b) ** 2, axis=1) > 1e-9)),
-            "you compared the squared distance with 1e-9, which lets moves of up to 3e-5 "
-            "pass as noise: compare the distance itself with 1e-9.",
-        ),
-        Mistake(
-            None,
-            "your tolerance is too large: a move of 1e-7 is still a move; only what is "
-            "below 1e-9 is rounding noise.",
-            when=lambda answer, b, a: (
-                any(
-                    np.isclose(answer, np.mean(np.linalg.norm(np.subtract(a, b), axis=1) > tol))
-                    for tol in (1e-8, 1e-7, 1e-6, 1e-5)
-                )
-                and not np.isclose(answer, _moved_fraction(b, a))
-            ),
-        ),
-        Mistake(
-            lambda b, a: float(np.mean(np.abs(np.subtract(a, b)) > 1e-9)),
-            "you counted coordinates, not samples: a sample moved when its distance "
-            "|after_i - before_i| (both coordinates together) exceeds 1e-9.",
-        ),
-    ]
-    return run_check(
-        "moved_fraction",
-        student,
-        cases,
-        mistakes,
-        signature="moved_fraction(before, after)",
-        idea="decide for every sample whether it moved (further than rounding noise), then "
-        "ask what share of the samples did.",
-        formula="measure each sample's distance |after_i - before_i| and return the fraction "
-        "of samples where it exceeds 1e-9.",
     )
