@@ -1,7 +1,7 @@
 """Checks for the exercises of lesson 01, *Linear interpolation*.
 
 The expected values come from the core: :func:`splinelab.lerp` and
-:class:`splinelab.PiecewiseLinear` (its value and its derivative). The lecturer's
+:class:`splinelab.PiecewiseLinear` (its value, and its derivative on each side of a node). The lecturer's
 ``splinelab_course.references.linear`` holds the student-style solutions that
 ``ex.solution`` shows; they do not grade.
 """
@@ -16,7 +16,7 @@ from ._checking import Case, Mistake, run_check
 #: The lesson notebook (stem) whose exercises this module checks.
 LESSON = "01_linear"
 
-__all__ = ["check_lerp", "check_piecewise_linear", "check_polyline_velocity"]
+__all__ = ["check_velocity_jump", "check_lerp", "check_piecewise_linear"]
 
 
 def check_lerp(student):
@@ -147,74 +147,104 @@ def check_piecewise_linear(student):
     )
 
 
-def check_polyline_velocity(student):
-    """Check ``polyline_velocity(points, t)``: ``dc/dt = (n - 1)(P_{i+1} - P_i)`` in segment i."""
-    rng = np.random.default_rng(12)
-    points = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
-    cases = [
-        Case((points, 0.25), PiecewiseLinear(points).derivative(0.25), "inside the first segment"),
-        Case((points, 0.75), PiecewiseLinear(points).derivative(0.75), "inside the second segment"),
-        Case(
-            (points, 1.0),
-            PiecewiseLinear(points).derivative(1.0),
-            "t = 1 belongs to the last segment",
-        ),
-        Case(
-            (points, 0.5),
-            PiecewiseLinear(points).derivative(0.5),
-            "t = 1/2, the inner node: the segment after it",
-        ),
-    ]
-    five = np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 1.0], [3.0, 4.0], [5.0, 4.0]])
-    cases += [
-        Case(
-            (five, t),
-            PiecewiseLinear(five).derivative(t),
-            f"t = {t}, an inner node: the segment after it",
-        )
-        for t in (0.25, 0.75)
-    ]
-    for _ in range(6):
-        p = rng.normal(size=(int(rng.integers(2, 7)), 2))
-        t = float(rng.random())
-        cases.append(Case((p, t), PiecewiseLinear(p).derivative(t)))
+def check_velocity_jump(student):
+    """Check ``velocity_jump(points, i)``: ``c′`` just after the inner node ``t_i`` minus just before.
 
-    def before_node(p, t):  # the segment that ends at a node, not the one that starts there
-        segments = len(p) - 1
-        i = min(max(int(np.ceil(t * segments)) - 1, 0), segments - 1)
-        return segments * (np.asarray(p, float)[i + 1] - np.asarray(p, float)[i])
+    ``points`` has shape ``(N, 2)`` and ``1 <= i <= N - 2``. The expected jump is measured
+    on the core: :meth:`splinelab.PiecewiseLinear.derivative` on the segment that starts at
+    ``P_i`` minus the one on the segment that ends there (the velocity is constant along a
+    segment, so its middle will do).
+    """
+    rng = np.random.default_rng(12)
+
+    def jump(points, i):
+        polygon = PiecewiseLinear(points)
+        nodes = polygon.nodes
+        after = polygon.derivative((nodes[i] + nodes[i + 1]) / 2)
+        before = polygon.derivative((nodes[i - 1] + nodes[i]) / 2)
+        return after - before
+
+    line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]])
+    bent = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
+    uneven = np.array([[0.0, 0.0], [1.0, 0.0], [3.0, 0.0], [3.0, 1.0]])
+    five = np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 1.0], [3.0, 4.0], [5.0, 4.0]])
+    fixed = [
+        (line, 1, "equally spaced on a line: no jump"),
+        (bent, 1, "a right-angled corner"),
+        (uneven, 1, "on a line, but the next segment is twice as long"),
+        (five, 2, "the middle node of five"),
+        (five, 3, "the last inner node"),
+    ]
+    cases = [Case((p, i), jump(p, i), note) for p, i, note in fixed]
+    for _ in range(6):
+        p = rng.normal(size=(int(rng.integers(3, 8)), 2))
+        i = int(rng.integers(1, len(p) - 1))
+        cases.append(Case((p, i), jump(p, i)))
+
+    def arrays(p):
+        return np.asarray(p, float), len(p) - 1  # the points, and N - 1 segments
+
+    def second_difference(p, i):
+        p, _ = arrays(p)
+        return p[i + 1] - 2 * p[i] + p[i - 1]
 
     mistakes = [
         Mistake(
-            before_node,
-            "at an inner node two segments meet; the convention here is the segment that "
-            "starts at the node (the velocity just after it), and yours is the one that ends "
-            "there.",
-            "i = floor((n - 1)·t), so at t_i = i / (n - 1) the segment is i (the last at t = 1).",
+            lambda p, i: -jump(p, i),
+            "that is the velocity before the node minus the one after it; a jump is where "
+            "you arrive minus where you were: after minus before.",
         ),
         Mistake(
-            lambda p, t: PiecewiseLinear(p).derivative(t) / (len(p) - 1),
-            "P_{i+1} - P_i is how far the point goes while its segment's own parameter u "
-            "runs over [0, 1]; how much of t does that take, and what does the chain rule "
-            "make of it?",
+            second_difference,
+            "P_{i+1} - 2 P_i + P_{i-1} is the jump of dc/du, per local parameter; the curve "
+            "runs through a segment while t moves only 1/(N - 1): what does the chain rule "
+            "make of that?",
+            "c′ = (N - 1)(P_{i+1} - P_i) after the node and (N - 1)(P_i - P_{i-1}) before it.",
         ),
         Mistake(
-            lambda p, t: -PiecewiseLinear(p).derivative(t),
-            "the velocity points from P_i towards P_{i+1}: P_{i+1} - P_i, not P_i - P_{i+1}.",
+            lambda p, i: len(p) * second_difference(p, i),
+            "the factor is the number of segments, N - 1, not the number of points.",
         ),
         Mistake(
-            lambda p, t: PiecewiseLinear(p).derivative(t) * len(p) / (len(p) - 1),
-            "the factor is the number of segments, n - 1, not the number of points.",
+            lambda p, i: (len(p) - 1) * (np.asarray(p, float)[i + 1] - np.asarray(p, float)[i]),
+            "that is only the velocity after the node; the jump compares it with the velocity "
+            "on the segment before.",
+        ),
+        Mistake(
+            lambda p, i: (len(p) - 1) * (np.asarray(p, float)[i + 1] - np.asarray(p, float)[i - 1]),
+            "P_{i+1} - P_{i-1} adds the two segments' vectors; a jump is the difference of "
+            "the velocity after and the velocity before.",
+        ),
+        Mistake(
+            lambda p, i: jump(p, i + 1),
+            "you computed the jump at the next node: node i sits at P_i, between the segments "
+            "from P_{i-1} and to P_{i+1}.",
+        ),
+        Mistake(
+            None,
+            "that is the jump of the speed, one number; the velocity is a vector, and it can "
+            "jump in direction while the speed stays the same. Return the vector difference.",
+            when=lambda answer, p, i: (
+                np.ndim(answer) == 0
+                and np.isclose(
+                    answer,
+                    (len(p) - 1)
+                    * (
+                        np.linalg.norm(np.subtract(p[i + 1], p[i]))
+                        - np.linalg.norm(np.subtract(p[i], p[i - 1]))
+                    ),
+                )
+            ),
         ),
     ]
     return run_check(
-        "polyline_velocity",
+        "velocity_jump",
         student,
         cases,
         mistakes,
-        signature="polyline_velocity(points, t)",
-        idea="on one segment the point moves at a constant velocity: how far does it go, "
-        "and how much of t does that take?",
-        formula="in segment i = floor((n - 1)·t) the curve is P_i + u (P_{i+1} - P_i) with "
-        "u = (n - 1)·t - i, so dc/dt = (n - 1)(P_{i+1} - P_i).",
+        signature="velocity_jump(points, i)",
+        idea="write down the velocity on the segment that ends at P_i and on the one that "
+        "starts there; the jump is the one after minus the one before.",
+        formula="(N - 1)(P_{i+1} - P_i) - (N - 1)(P_i - P_{i-1}) = (N - 1)(P_{i+1} - 2 P_i + "
+        "P_{i-1}).",
     )

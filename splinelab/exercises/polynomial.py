@@ -1,13 +1,16 @@
 """Checks for the exercises of lesson 02, *Polynomial interpolation*.
 
-The expected values come from the core: :func:`splinelab.vandermonde` (the matrix and its
-derivative row), :func:`splinelab.interpolate_polynomial`,
+The expected values come from the core: :func:`splinelab.vandermonde` (its derivative
+rows of any order), :func:`splinelab.interpolate_polynomial` (of the unit points, for the
+weights),
 :func:`splinelab.polynomial_from_constraints` and :func:`splinelab.fit_polynomial` (their
 ``coefficients``). The lecturer's ``splinelab_course.references.polynomial`` holds the
 student-style solutions that ``ex.solution`` shows; they do not grade.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -23,161 +26,154 @@ from ._checking import Case, Mistake, run_check
 LESSON = "02_polynomial"
 
 __all__ = [
-    "check_vandermonde_matrix",
-    "check_cubic_coefficients",
+    "check_cubic_weights",
     "check_derivative_row",
     "check_three_plus_one",
     "check_least_squares_cubic",
 ]
 
 
-def check_vandermonde_matrix(student):
-    """Check ``vandermonde_matrix(nodes)``: row i is ``[1, t_i, t_i², …, t_i^(n-1)]``."""
-    rng = np.random.default_rng(20)
-    cases = [
-        Case((np.array([0.0, 1 / 3, 2 / 3, 1.0]),), None, "the cubic's nodes i/3"),
-        Case((np.array([0.0, 0.5, 1.0]),), None, "three nodes"),
-        Case((np.array([0.25]),), None, "a single node"),
-    ]
-    cases += [Case((np.sort(rng.random(int(rng.integers(2, 7)))),), None) for _ in range(4)]
-    cases = [Case(c.args, vandermonde(*c.args), c.note) for c in cases]
-    mistakes = [
-        Mistake(
-            lambda t: np.vander(t),
-            "your columns run from the highest power down (np.vander's default); the lesson's "
-            "rows start with t⁰ = 1 and go up.",
-            "np.vander(nodes, increasing=True).",
-        ),
-        Mistake(
-            lambda t: np.arange(len(t), dtype=float)[:, None] ** np.arange(len(t)),
-            "you raised the row numbers i to the powers; row i holds the powers of the node t_i.",
-        ),
-        Mistake(
-            lambda t: np.asarray(t, float)[:, None] * np.arange(len(t)),
-            "entry (i, j) is t_i to the power j, not t_i times j.",
-        ),
-        Mistake(lambda t: vandermonde(t).T, "that is the transpose: one row per node."),
-        Mistake(
-            lambda t: np.asarray(t, float)[:, None] ** np.arange(1, len(t) + 1),
-            "the first column is t⁰ = 1: the powers run 0, 1, …, n - 1.",
-        ),
-        Mistake(
-            lambda t: np.asarray(t, float)[:, None] ** np.arange(len(t) - 1),
-            "n nodes need n columns (powers 0 … n - 1) so that the matrix is square.",
-        ),
-    ]
-    return run_check(
-        "vandermonde_matrix",
-        student,
-        cases,
-        mistakes,
-        signature="vandermonde_matrix(nodes)",
-        idea="one row per node, one column per power of t, and the first column is t⁰.",
-        formula="entry (i, j) is t_i ** j for j = 0 … n - 1: np.vander(nodes, increasing=True).",
-    )
+def check_cubic_weights(student):
+    """Check ``cubic_weights(t)``: the weights ``w_i(t)`` with ``c(t) = Σ w_i(t) P_i``.
 
-
-def check_cubic_coefficients(student):
-    """Check ``cubic_coefficients(points)``: ``[a_0; a_1; a_2; a_3]`` of the cubic through 4 points.
-
-    The cubic passes ``P_i`` at ``t_i = i/3``; the answer has shape ``(4, 2)``, row j holding
-    the coefficients of ``t^j`` for x and y.
+    ``c`` is the cubic through four points ``P_i`` at ``t_i = i/3``; the answer has shape
+    ``(4,)``. The expected weights come from the core: the cubic through the four unit
+    points ``e_0 … e_3`` of 4-space, :func:`splinelab.interpolate_polynomial` of the identity,
+    has ``c(t) = Σ w_i(t) e_i = w(t)``.
     """
     rng = np.random.default_rng(21)
-    line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0]])
-    arch = np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0]])
-    cases = [
-        Case((line,), interpolate_polynomial(line).coefficients, "points on a line"),
-        Case((arch,), interpolate_polynomial(arch).coefficients),
+    weights = interpolate_polynomial(np.eye(4), extrapolate=True)
+    fixed = [
+        (0.0, "t = 0, the first node"),
+        (1 / 3, "t = 1/3, a node"),
+        (0.5, "half-way"),
+        (0.2, "between the first two nodes"),
+        (1.0, "t = 1, the last node"),
+        (1.25, "t > 1: extrapolation"),
     ]
-    cases += [
-        Case((p,), interpolate_polynomial(p).coefficients) for p in rng.normal(size=(4, 4, 2))
-    ]
+    cases = [Case((t,), weights(t), note) for t, note in fixed]
+    cases += [Case((t,), weights(t)) for t in rng.uniform(-0.2, 1.2, 5)]
+    nodes = np.arange(4) / 3
+    A = vandermonde(nodes)
+
+    def powers(t):
+        return float(t) ** np.arange(4)
+
+    def numerators(t):  # the Lagrange products without their denominators
+        return np.array([np.prod([t - nodes[k] for k in range(4) if k != i]) for i in range(4)])
+
     mistakes = [
         Mistake(
-            lambda p: np.linalg.solve(vandermonde(np.arange(4) / 4), np.asarray(p, float)),
-            "the nodes of 4 points are 0, 1/3, 2/3, 1 (t_i = i / (n - 1)), not i / 4.",
+            lambda t: np.linalg.solve(A, powers(t)),
+            "you solved A w = T(t) with T(t) = [1, t, t², t³]: write c(t) = T(t) X with "
+            "X = A⁻¹P and look at which side of A⁻¹ the row T(t) stands.",
+            "w is the row T(t) A⁻¹: it solves Aᵀ w = T(t)ᵀ.",
         ),
         Mistake(
-            lambda p: interpolate_polynomial(p).coefficients.T,
-            "return one row per power of t: shape (4, 2), not (2, 4).",
+            powers,
+            "that is the row of powers [1, t, t², t³]: it multiplies the coefficients X, "
+            "not the points. The weights say how much of each point P_i is in c(t).",
         ),
         Mistake(
-            lambda p: interpolate_polynomial(p).coefficients[::-1],
-            "your rows run from a_3 down to a_0 (np.polyfit's order); the lesson's order is "
-            "a_0, a_1, a_2, a_3.",
+            lambda t: interpolate_polynomial(np.eye(4), np.arange(4) / 4, extrapolate=True)(t),
+            "the nodes of four points are 0, 1/3, 2/3, 1 (t_i = i/3), not i/4.",
         ),
         Mistake(
-            lambda p: vandermonde(np.arange(4) / 3) @ np.asarray(p, float),
-            "you multiplied A by the points; the coefficients are what A must be multiplied "
-            "by to give the points.",
-            "X solves A X = P: np.linalg.solve(A, points).",
+            numerators,
+            "each weight must be 1 at its own node: the product of (t − t_k) over k ≠ i "
+            "vanishes at the other nodes, but at t_i it is not 1 yet. Divide by its value there.",
         ),
         Mistake(
-            lambda p: np.linalg.solve(vandermonde(np.arange(4.0)), np.asarray(p, float)),
-            "the nodes are t_i = i / 3 in [0, 1], not the indices 0, 1, 2, 3.",
+            lambda t: weights(t)[::-1],
+            "your weights run in reverse: w_0 belongs to P_0, which the cubic passes at t = 0.",
+        ),
+        Mistake(
+            lambda t: np.array([1 - t, 0.0, 0.0, t]),
+            "those are the lerp weights of the two end points; the cubic passes the inner "
+            "points too, so they carry weight.",
         ),
     ]
     return run_check(
-        "cubic_coefficients",
+        "cubic_weights",
         student,
         cases,
         mistakes,
-        signature="cubic_coefficients(points)",
-        idea="the cubic must pass P_i at t_i = i/3: four equations, one per point, linear in "
-        "the unknown coefficients.",
-        formula="build A with rows [1, t_i, t_i², t_i³] at t_i = i/3 and solve A X = P: "
-        "np.linalg.solve(A, points).",
+        signature="cubic_weights(t)",
+        idea="c(t) = T(t) X with T(t) = [1, t, t², t³] and X solving A X = P: so c(t) is one "
+        "row of numbers times P, whatever the points are. That row holds the weights.",
+        formula="w(t) = T(t) A⁻¹ solves Aᵀ w = T(t)ᵀ: np.linalg.solve(A.T, t ** np.arange(4)) "
+        "with A the Vandermonde matrix of 0, 1/3, 2/3, 1 (or the Lagrange form "
+        "w_i = ∏_{k≠i} (t − t_k)/(t_i − t_k)).",
         forbid={
-            "numpy.linalg.inv": "the lesson's rule is solve, never invert: let numpy solve "
-            "A X = P directly; forming the inverse is slower and loses more digits when A "
-            "is ill-conditioned."
+            "numpy.linalg.inv": "the lesson's rule is solve, never invert: the row T(t) A⁻¹ "
+            "is the solution of the system Aᵀ w = T(t)ᵀ, which numpy solves directly; "
+            "forming the inverse is slower and loses more digits when A is ill-conditioned."
         },
-        rtol=1e-7,
-        atol=1e-8,
     )
 
 
 def check_derivative_row(student):
-    """Check ``derivative_row(t, degree)``: ``d/dt [1, t, …, t^degree]``.
+    """Check ``derivative_row(t, degree, order)``: the ``order``-th derivative of ``[1, t, …, t^degree]``.
 
-    (The lecture's 3-entry row ``[1, 2t, 3t²]`` is the same without the leading 0.)
+    Entry ``j`` is ``j (j − 1) … (j − order + 1) t^(j − order)``, and 0 for ``j < order``
+    (the first-derivative row ``[0, 1, 2t, 3t²]`` of the lesson is ``order = 1``). The
+    expected rows come from :func:`splinelab.vandermonde` with ``derivative=order``.
     """
     rng = np.random.default_rng(22)
+    fixed = [
+        (0.5, 3, 1, "the lesson's first-derivative row at t = 1/2"),
+        (0.5, 3, 2, "the second derivative of a cubic"),
+        (0.0, 3, 2, "t = 0"),
+        (1.0, 4, 3, "the third derivative of a quartic at t = 1"),
+        (0.3, 3, 0, "order 0: the point row itself"),
+        (0.7, 2, 3, "a quadratic differentiated three times"),
+        (2.0, 5, 2, "t = 2, degree 5"),
+    ]
     cases = [
-        Case((0.5, 3), vandermonde([0.5], 3, derivative=1)[0], "the lecture's row at t = 1/2"),
-        Case((0.0, 3), vandermonde([0.0], 3, derivative=1)[0], "t = 0"),
-        Case((1.0, 3), vandermonde([1.0], 3, derivative=1)[0], "t = 1"),
-        Case((0.3, 1), vandermonde([0.3], 1, derivative=1)[0], "a line"),
+        Case((t, n, k), vandermonde([t], n, derivative=k)[0], note) for t, n, k, note in fixed
     ]
     for _ in range(4):
-        t, degree = float(rng.random()), int(rng.integers(2, 7))
-        cases.append(Case((t, degree), vandermonde([t], degree, derivative=1)[0]))
+        t, n = float(rng.random()), int(rng.integers(2, 7))
+        k = int(rng.integers(1, n + 1))
+        cases.append(Case((t, n, k), vandermonde([t], n, derivative=k)[0]))
+
+    def power_row(t, n, k, factor):  # factor(j) t^(j - k) for j >= k, else 0
+        return np.array(
+            [factor(j) * float(t) ** (j - k) if j >= k else 0.0 for j in range(n + 1)]
+        )
+
     mistakes = [
         Mistake(
-            lambda t, n: vandermonde([t], n, derivative=1)[0][1:],
-            "keep the leading 0: the derivative of the constant column belongs in the row, "
-            "so that it lines up with a_0 … a_n (a full 4-column row is [0, 1, 2t, 3t²]).",
+            lambda t, n, k: power_row(t, n, k, lambda j: float(j) ** k),
+            "each differentiation brings down the power the term has *then*: t^j gives "
+            "j t^(j−1), then j (j − 1) t^(j−2); you brought down j every time.",
+            "entry j is j (j − 1) … (j − order + 1) t^(j − order) = j!/(j − order)! t^(j − order).",
         ),
         Mistake(
-            lambda t, n: np.concatenate([[0.0], float(t) ** np.arange(n)]),
-            "your row drops each power by one, as it should; differentiate t³ by hand and "
-            "compare the entry in front with yours.",
+            lambda t, n, k: power_row(t, n, k, lambda j: float(j)),
+            "the power dropped by `order`, but only one factor came down: every "
+            "differentiation brings one down.",
         ),
         Mistake(
-            lambda t, n: np.arange(n + 1) * float(t) ** np.arange(n + 1),
-            "d/dt t^j = j·t^(j-1): the power drops by one.",
+            lambda t, n, k: power_row(t, n, k, lambda j: float(math.comb(j, k))),
+            "that is the binomial coefficient: the derivative keeps the whole falling product "
+            "j (j − 1) …, with no division by order! (that division belongs to Taylor's "
+            "coefficients).",
         ),
         Mistake(
-            lambda t, n: vandermonde([t], n - 1, derivative=1)[0],
-            "a polynomial of degree n has n + 1 coefficients a_0 … a_n, so the row has "
-            "degree + 1 entries.",
+            lambda t, n, k: vandermonde([t], n, derivative=1)[0],
+            "that is the first derivative whatever the order: differentiate the row `order` times.",
+        ),
+        Mistake(
+            lambda t, n, k: vandermonde([t], n, derivative=k)[0][k:],
+            "keep the leading zeros: the powers below `order` differentiate to 0, and the "
+            "row must still line up with a_0 … a_degree (degree + 1 entries).",
         ),
         Mistake(
             None,
-            "at t = 0 the first entry came out as 0·t^(-1) = 0·∞ = nan: write the j = 0 "
-            "entry as 0 on its own.",
-            when=lambda answer, t, n: bool(np.isnan(answer).any()),
+            "at t = 0 an entry came out as 0·t^(negative power) = 0·∞ = nan: the terms with "
+            "j < order are 0 on their own.",
+            when=lambda answer, t, n, k: bool(np.isnan(answer).any()),
         ),
     ]
     return run_check(
@@ -185,9 +181,11 @@ def check_derivative_row(student):
         student,
         cases,
         mistakes,
-        signature="derivative_row(t, degree)",
-        idea="differentiate each power t^j of the row [1, t, t², …] on its own.",
-        formula="entry j is j·t^(j-1) (and 0 for j = 0), for j = 0 … degree.",
+        signature="derivative_row(t, degree, order)",
+        idea="differentiate one power t^j `order` times, by hand, and watch what comes down "
+        "in front each time; a power below `order` runs out.",
+        formula="entry j is j (j − 1) … (j − order + 1) t^(j − order) for j >= order (math.perm(j, "
+        "order) is that product) and 0 for j < order, for j = 0 … degree.",
     )
 
 

@@ -12,7 +12,8 @@ def piecewise_linear(points, t):
     return lerp(points[i], points[i + 1], u)
 
 
-def polyline_velocity(points, t):
+def velocity_jump(points, i):
     n = len(points)
-    i = min(int(t * (n - 1)), n - 2)
-    return (n - 1) * (points[i + 1] - points[i])
+    after = (n - 1) * (points[i + 1] - points[i])  # the segment that starts at P_i
+    before = (n - 1) * (points[i] - points[i - 1])  # the segment that ends there
+    return after - before

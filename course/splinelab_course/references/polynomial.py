@@ -1,19 +1,24 @@
 """Reference solutions of lesson 02, *Polynomial interpolation*."""
 
+import math
+
 import numpy as np
 
 
-def vandermonde_matrix(nodes):
-    return np.vander(nodes, increasing=True)
+def cubic_weights(t):
+    # c(t) = T(t) X = T(t) A^-1 P: the weights are the row T(t) A^-1, i.e. A^T w = T(t)
+    nodes = np.arange(4) / 3
+    A = nodes[:, None] ** np.arange(4)
+    row = t ** np.arange(4)
+    return np.linalg.solve(A.T, row)
 
 
-def cubic_coefficients(points):
-    A = vandermonde_matrix(np.arange(4) / 3)
-    return np.linalg.solve(A, points)
-
-
-def derivative_row(t, degree):
-    return np.array([j * t ** (j - 1) if j > 0 else 0.0 for j in range(degree + 1)])
+def derivative_row(t, degree, order):
+    # d^k/dt^k t^j = j (j - 1) ... (j - k + 1) t^(j - k), and 0 once the power runs out
+    row = np.zeros(degree + 1)
+    for j in range(order, degree + 1):
+        row[j] = math.perm(j, order) * t ** (j - order)
+    return row
 
 
 def three_plus_one(points, velocity, s):
