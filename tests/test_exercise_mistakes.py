@@ -65,11 +65,6 @@ def nearest_node(points, t):  # round() instead of floor
     return S.linear.lerp(points[i], points[i + 1], t * (n - 1) - i)
 
 
-def velocity_before_node(points, t):  # the segment that ends at a node
-    n = len(points)
-    i = max(math.ceil(t * (n - 1)) - 1, 0)
-    return (n - 1) * (points[i + 1] - points[i])
-
 
 def exact_join(left, right):  # == on floats
     if (left == right).all():
@@ -87,11 +82,6 @@ def cross_product_join(left, right):  # parallel either way counts as G1
         return "G1"
     return "C0"
 
-
-def derivative_row_nan(t, degree):  # 0 * t**-1 at t = 0
-    j = np.arange(degree + 1, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return j * float(t) ** (j - 1)
 
 
 def bezier_degree_is_count(points, t):  # Bernstein form with N = number of points
@@ -131,9 +121,6 @@ def gauss_20(segment):  # a finer rule than asked for
     return np.sum(w / 2 * np.linalg.norm(segment.derivative((x + 1) / 2), axis=1))
 
 
-def cubic_by_inverse(points):  # right numbers, the wrong method
-    return np.linalg.inv(np.vander(np.arange(4) / 3, increasing=True)) @ points
-
 
 def knots_alpha_after_sum(points, alpha):
     distances = np.linalg.norm(np.diff(points, axis=0), axis=1)
@@ -143,10 +130,6 @@ def knots_alpha_after_sum(points, alpha):
 def bernstein_comb_minus_one(n, i, t):
     return math.comb(n, i - 1) * (1 - t) ** (n - i) * t**i
 
-
-def vandermonde_loops_times(nodes):  # t * j instead of t ** j
-    n = len(nodes)
-    return np.array([[t * j for j in range(n)] for t in nodes])
 
 
 # lesson 06: the natural spline's system built with a slip, as a student would
@@ -261,29 +244,78 @@ def uniform_centroid_ends(points):
     return np.array([(P0 + P1 + P2) / 3, (2 * P1 + P2) / 3, (P1 + 2 * P2) / 3, (P1 + P2 + P3) / 3])
 
 
+# lessons 00 to 02: the derivation exercises, slipped as a student would slip
+
+
+def inscribed_open(r, m):  # m - 1 chords: the polygon left open
+    side = 2 * r * np.sin(np.pi / m)
+    return (m - 1) * side
+
+
+def moved_like_a_polygon(n, j):  # the pieces that touch P_j
+    return [i for i in (j - 1, j) if 0 <= i <= n - 2]
+
+
+def speed_jump(points, i):  # the jump of |c'|, a number
+    n = len(points)
+    return (n - 1) * (np.linalg.norm(points[i + 1] - points[i]) - np.linalg.norm(points[i] - points[i - 1]))
+
+
+def weights_from_the_wrong_side(t):  # solves A w = T(t) instead of A^T w = T(t)
+    A = np.vander(np.arange(4) / 3, increasing=True)
+    return np.linalg.solve(A, t ** np.arange(4))
+
+
+def lagrange_numerators(t):
+    nodes = np.arange(4) / 3
+    return np.array([np.prod([t - nodes[k] for k in range(4) if k != i]) for i in range(4)])
+
+
+def weights_at_quarters(t):
+    A = np.vander(np.arange(4) / 4, increasing=True)
+    return np.linalg.solve(A.T, t ** np.arange(4))
+
+
+def weights_by_inverse(t):  # right numbers, the wrong method
+    return t ** np.arange(4) @ np.linalg.inv(np.vander(np.arange(4) / 3, increasing=True))
+
+
+def derivative_row_power_k(t, degree, order):  # j**k instead of j (j - 1) ...
+    j = np.arange(degree + 1)
+    return np.where(j >= order, j**order * t ** np.maximum(j - order, 0), 0.0)
+
+
+def derivative_row_binomial(t, degree, order):  # Taylor's comb(j, k)
+    return np.array(
+        [math.comb(j, order) * t ** (j - order) if j >= order else 0.0 for j in range(degree + 1)]
+    )
+
+
+def derivative_row_nan(t, degree, order):  # 0 * t**negative at t = 0
+    j = np.arange(degree + 1, dtype=float)
+    falling = np.array([math.perm(int(k), order) for k in j], dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return falling * float(t) ** (j - order)
+
+
 # -- the catalogue: (check, wrong function, words the first hint must contain) ---------------
 
 WRONG = [
-    # lesson 00 · polyline_length
-    (ex.check_polyline_length, lambda p: (np.diff(p, axis=0) ** 2).sum(), "squared distances"),
-    (
-        ex.check_polyline_length,
-        lambda p: S.introduction.polyline_length(np.vstack([p, p[:1]])),
-        "closed the polygon",
-    ),
-    (
-        ex.check_polyline_length,
-        lambda p: np.linalg.norm(np.diff(p, axis=0), axis=1),
-        "length of every segment",
-    ),
-    (ex.check_polyline_length, lambda p: np.linalg.norm(p[-1] - p[0]), "straight distance"),
-    (ex.check_polyline_length, lambda p: np.abs(np.diff(p, axis=0)).sum(), "|dx| + |dy|"),
-    (
-        ex.check_polyline_length,
-        lambda p: np.linalg.norm(np.diff(p[:-1], axis=0), axis=1).sum(),
-        "left out the last segment",
-    ),
-    (ex.check_polyline_length, lambda p: np.linalg.norm(p, axis=1).sum(), "from the origin"),
+    # lesson 00 · inscribed_length
+    (ex.check_inscribed_length, lambda r, m: 2 * np.pi * r, "circle's own length"),
+    (ex.check_inscribed_length, lambda r, m: 2 * m * r * np.sin(2 * np.pi / m), "half of a side"),
+    (ex.check_inscribed_length, lambda r, m: m * r * np.sin(np.pi / m), "only half a side"),
+    (ex.check_inscribed_length, inscribed_open, "m sides"),
+    (ex.check_inscribed_length, lambda r, m: 2 * m * r * math.sin(180 / m), "radians"),
+    (ex.check_inscribed_length, lambda r, m: 2 * m * r**2 * np.sin(np.pi / m), "square"),
+    # moved_pieces
+    (ex.check_moved_pieces, moved_like_a_polygon, "as for a polygon"),
+    (ex.check_moved_pieces, lambda n, j: list(range(max(j - 1, 0), min(j + 2, n - 2) + 1)), "turn"),
+    (ex.check_moved_pieces, lambda n, j: [j - 2, j - 1, j, j + 1], "do not exist"),
+    (ex.check_moved_pieces, lambda n, j: list(range(max(j - 2, 0), min(j, n - 2) + 1)), "j + 1"),
+    (ex.check_moved_pieces, lambda n, j: len(S.introduction.moved_pieces(n, j)), "how many"),
+    (ex.check_moved_pieces, lambda n, j: S.introduction.moved_pieces(n, j)[::-1], "increasing"),
+    (ex.check_moved_pieces, lambda n, j: list(range(n - 1)), "global control"),
     # classify_join
     (
         ex.check_classify_join,
@@ -303,29 +335,6 @@ WRONG = [
         "exactly",
     ),
     (ex.check_classify_join, exact_join, "rounding noise"),
-    # moved_fraction
-    (
-        ex.check_moved_fraction,
-        lambda b, a: 1 - S.introduction.moved_fraction(b, a),
-        "stayed put",
-    ),
-    (
-        ex.check_moved_fraction,
-        lambda b, a: np.sum(np.linalg.norm(a - b, axis=1) > 1e-9),
-        "how many samples moved",
-    ),
-    (ex.check_moved_fraction, lambda b, a: np.mean(np.any(a != b, axis=1)), "rounding noise"),
-    (
-        ex.check_moved_fraction,
-        lambda b, a: 100 * np.mean(np.linalg.norm(a - b, axis=1) > 1e-9),
-        "percentage",
-    ),
-    (
-        ex.check_moved_fraction,
-        lambda b, a: np.mean(np.linalg.norm(a - b, axis=1)),
-        "on average",
-    ),
-    (ex.check_moved_fraction, lambda b, a: np.mean(np.abs(a - b) > 1e-9), "coordinates"),
     # lesson 01 · lerp
     (ex.check_lerp, lambda a, b, t: (1 - t) * b + t * a, "swapped"),
     (ex.check_lerp, lambda a, b, t: a + t * b, "direction of b"),
@@ -342,78 +351,30 @@ WRONG = [
         lambda p, t: p[min(int(t * (len(p) - 1)), len(p) - 2)],
         "node P_i",
     ),
-    # polyline_velocity
+    # velocity_jump
+    (ex.check_velocity_jump, lambda p, i: -S.linear.velocity_jump(p, i), "after minus before"),
+    (ex.check_velocity_jump, lambda p, i: p[i + 1] - 2 * p[i] + p[i - 1], "chain rule"),
     (
-        ex.check_polyline_velocity,
-        lambda p, t: S.linear.polyline_velocity(p, t) / (len(p) - 1),
-        "how much of t",
-    ),
-    (
-        ex.check_polyline_velocity,
-        lambda p, t: -S.linear.polyline_velocity(p, t),
-        "not P_i - P_{i+1}",
-    ),
-    (
-        ex.check_polyline_velocity,
-        lambda p, t: S.linear.polyline_velocity(p, t) * len(p) / (len(p) - 1),
+        ex.check_velocity_jump,
+        lambda p, i: len(p) * (p[i + 1] - 2 * p[i] + p[i - 1]),
         "number of segments",
     ),
-    (ex.check_polyline_velocity, velocity_before_node, "starts at the node"),
-    # lesson 02 · vandermonde_matrix
-    (ex.check_vandermonde_matrix, lambda t: np.vander(t), "np.vander's default"),
-    (ex.check_vandermonde_matrix, lambda t: np.vander(t, increasing=True).T, "transpose"),
-    (
-        ex.check_vandermonde_matrix,
-        lambda t: np.asarray(t)[:, None] ** np.arange(1, len(t) + 1),
-        "t⁰ = 1",
-    ),
-    (
-        ex.check_vandermonde_matrix,
-        lambda t: np.vander(t, len(t) - 1, increasing=True),
-        "square",
-    ),
-    (
-        ex.check_vandermonde_matrix,
-        lambda t: np.vander(np.arange(len(t), dtype=float), increasing=True),
-        "row numbers",
-    ),
-    (ex.check_vandermonde_matrix, vandermonde_loops_times, "not t_i times j"),
-    # cubic_coefficients
-    (
-        ex.check_cubic_coefficients,
-        lambda p: np.linalg.solve(np.vander(np.arange(4) / 4, increasing=True), p),
-        "not i / 4",
-    ),
-    (ex.check_cubic_coefficients, lambda p: S.polynomial.cubic_coefficients(p).T, "shape (4, 2)"),
-    (ex.check_cubic_coefficients, lambda p: np.polyfit(np.arange(4) / 3, p, 3), "polyfit"),
-    (
-        ex.check_cubic_coefficients,
-        lambda p: S.polynomial.vandermonde_matrix(np.arange(4) / 3) @ p,
-        "multiplied A by the points",
-    ),
-    (
-        ex.check_cubic_coefficients,
-        lambda p: np.linalg.solve(np.vander(np.arange(4.0), increasing=True), p),
-        "not the indices",
-    ),
-    (ex.check_cubic_coefficients, cubic_by_inverse, "never invert"),
+    (ex.check_velocity_jump, lambda p, i: (len(p) - 1) * (p[i + 1] - p[i]), "only the velocity"),
+    (ex.check_velocity_jump, lambda p, i: (len(p) - 1) * (p[i + 1] - p[i - 1]), "adds the two"),
+    (ex.check_velocity_jump, speed_jump, "jump of the speed"),
+    # lesson 02 · cubic_weights
+    (ex.check_cubic_weights, weights_from_the_wrong_side, "which side"),
+    (ex.check_cubic_weights, lambda t: t ** np.arange(4), "row of powers"),
+    (ex.check_cubic_weights, lagrange_numerators, "Divide by its value"),
+    (ex.check_cubic_weights, lambda t: S.polynomial.cubic_weights(1 - t), "reverse"),
+    (ex.check_cubic_weights, lambda t: np.array([1 - t, 0, 0, t]), "lerp weights"),
+    (ex.check_cubic_weights, weights_at_quarters, "not i/4"),
+    (ex.check_cubic_weights, weights_by_inverse, "never invert"),
     # derivative_row
-    (ex.check_derivative_row, lambda t, n: S.polynomial.derivative_row(t, n)[1:], "leading 0"),
-    (
-        ex.check_derivative_row,
-        lambda t, n: np.concatenate([[0.0], t ** np.arange(n)]),
-        "differentiate t³ by hand",
-    ),
-    (
-        ex.check_derivative_row,
-        lambda t, n: np.arange(n + 1) * t ** np.arange(n + 1),
-        "drops by one",
-    ),
-    (
-        ex.check_derivative_row,
-        lambda t, n: S.polynomial.derivative_row(t, n - 1),
-        "degree + 1 entries",
-    ),
+    (ex.check_derivative_row, derivative_row_power_k, "brought down j every time"),
+    (ex.check_derivative_row, derivative_row_binomial, "binomial"),
+    (ex.check_derivative_row, lambda t, n, k: S.polynomial.derivative_row(t, n, 1), "first deriv"),
+    (ex.check_derivative_row, lambda t, n, k: S.polynomial.derivative_row(t, n, k)[k:], "zeros"),
     (ex.check_derivative_row, derivative_row_nan, "nan"),
     # lesson 03 · de_casteljau_step
     (ex.check_de_casteljau_step, lambda p, t: t * p[:-1] + (1 - t) * p[1:], "swapped"),

@@ -12,97 +12,140 @@ from ._kinds import Choice, Number
 QUESTIONS = {
     # -- 00 What is a spline? -----------------------------------------------------------
     "00.interpolating": Choice(
-        "Five points drive both curves of the first figure. Which of the five does the "
-        "Bézier curve pass through, wherever you drag them?",
+        "Predict, then drag: you pull the middle one of the five points far up. What do the "
+        "two curves of the first figure do, and why?",
         (
-            "all five",
-            "only the first and the last",
-            "none of them",
-            "the middle one only",
+            "the interpolating curve goes all the way up to the point; the Bézier curve rises "
+            "only part of the way, because each of its points is a weighted average of all "
+            "five control points in which the middle one never gets the whole weight",
+            "both reach the point: every curve through data passes through it",
+            "the Bézier curve follows the point all the way and the interpolating curve only "
+            "leans towards it",
+            "the Bézier curve does not move at all: only its end points steer it",
         ),
-        1,
+        0,
         (
-            "that is what an interpolating curve does; drag the middle point and see the "
-            "Bézier curve only lean towards it.",
-            "an approximating curve is steered by the inner points; only its ends are "
-            "pinned to the data.",
-            "look at the two ends of the Bézier curve while you drag the end points.",
-            "the middle point pulls on the curve like a magnet, but the curve does not reach it.",
+            "the Bézier curve is pulled up by a share of the drag only (for five points at "
+            "most 6/16 of it, at t = ½), so it leans towards the point and never reaches it.",
+            "only an interpolating curve is built to pass through its points; the Bézier "
+            "curve approximates, except at its two ends.",
+            "it is the other way round: the interpolating curve is the one that must pass "
+            "through every point, the Bézier curve is only steered by the inner ones.",
+            "the inner points steer it too: it leans towards the point you drag; only its two "
+            "ends are pinned to the first and the last point.",
         ),
     ),
-    "00.speed_jump": Number(
-        "At a join the left piece arrives with velocity (2, 1) and the right piece leaves "
-        "with velocity (4, 2). The join is G¹ but not C¹. By what factor does the speed "
-        "|c′| jump at the join (right speed divided by left speed)?",
-        2.0,
-        "the directions agree, and (4, 2) = 2·(2, 1), so the speed doubles.",
-        mistakes=(
-            (0.5, "that is the left speed divided by the right one."),
-            (1.0, "the directions agree, but compare the lengths of the two vectors."),
+    "00.speed_jump": Choice(
+        "A camera flies along a path whose join is G¹ but not C¹: the left piece arrives "
+        "with velocity (2, 1), the right one leaves with (4, 2). What does a viewer of the "
+        "film notice at the join, and why?",
+        (
+            "no turn, but a jolt: the camera suddenly moves twice as fast, because the unit "
+            "tangents agree while the speeds |c′| differ",
+            "a kink in the path: G¹ lets the direction jump",
+            "nothing: a camera cannot tell G¹ from C¹",
+            "the camera stops for an instant at the join",
+        ),
+        0,
+        (
+            "(4, 2) = 2·(2, 1): the same direction, twice the length. The drawn path is "
+            "smooth, the motion along it is not.",
+            "G¹ means the directions agree: the path has no kink; only the speed may jump.",
+            "the camera moves with c′, not along the drawing: a jump in |c′| is a jump in "
+            "speed that it feels, even where the path looks smooth.",
+            "the velocity is (2, 1) on one side and (4, 2) on the other: it is never 0, so the "
+            "camera never stops.",
         ),
     ),
     "00.local_control": Choice(
-        "A designer drags one point of a long road. Which kind of curve keeps the rest of "
-        "the road where it was?",
+        "Why does dragging one point move the whole polynomial, but only a few pieces of "
+        "the Catmull-Rom spline?",
         (
-            "one polynomial through all the points",
-            "a spline with local control, such as Catmull-Rom",
-            "any interpolating curve",
+            "every coefficient of the polynomial depends on every point (one linear system "
+            "mixes them all), while each Catmull-Rom piece is built from the four points "
+            "nearest to it",
+            "the polynomial has a higher degree, and a higher degree always makes a curve "
+            "move more",
+            "the spline only approximates the points, so it can ignore the ones far away",
+            "the polynomial does not pass through the other points, so nothing holds it there",
         ),
-        1,
+        0,
         (
-            "every coefficient of the polynomial depends on every point: the whole road "
-            "moves (left panel of the control figure).",
-            "each piece depends only on the points near it, so far pieces stay put.",
-            "the polynomial interpolates too, and it moves everywhere: interpolation and "
-            "local control are different properties.",
+            "so a point far away is simply not among the spline's four points of a piece: "
+            "that piece cannot move (exercise 2 counts them).",
+            "it is not the degree: a single cubic through four points moves everywhere too. "
+            "What matters is which points each part of the curve depends on.",
+            "the Catmull-Rom spline interpolates, it passes through every point; it ignores "
+            "far points because its pieces are built from near ones only.",
+            "the polynomial does pass through the other points (the samples at them stay "
+            "put); between them it still moves, because its coefficients changed.",
         ),
     ),
     # -- 01 Linear interpolation ----------------------------------------------------------
-    "01.speed": Number(
-        "The polygon through P₀ = (0, 0), P₁ = (3, 4), P₂ = (3, 5) shares t evenly between "
-        "its two segments. What is the speed |c′(t)| on the first segment?",
-        10.0,
-        "the first segment has length 5 and is covered while t runs over a half, so "
-        "|c′| = (N − 1)·|P₁ − P₀| = 2·5 = 10.",
-        mistakes=(
-            (5.0, "that is the segment's length; it is covered in half of the time t."),
-            (
-                2.5,
-                "the segment is covered in half the time, so the speed is larger, not "
-                "smaller, than its length.",
-            ),
-            (
-                7.0,
-                "the speed is the length of the velocity vector, not the sum of its coordinates.",
-            ),
+    "01.speed": Choice(
+        "You add the midpoint of one segment as a new point: the drawn polygon stays the "
+        "same. What happens to the dot's speed on the *other* segments, and why?",
+        (
+            "it grows by the factor N/(N − 1): t is now shared among N segments instead of "
+            "N − 1, so each segment is crossed in a smaller share of t",
+            "nothing: a segment's speed depends only on its own length",
+            "it drops: the dot has one more point to pass",
+            "only the split segment changes: its two halves are crossed at half the speed",
+        ),
+        0,
+        (
+            "the speed on segment i is (N − 1)|P_{i+1} − P_i|, and N − 1 is the number of "
+            "segments: one more segment, a larger factor.",
+            "the length is the same, but the share of t each segment gets, 1/(N − 1), is not: "
+            "speed is length per share of t.",
+            "the dot still has to cover the same polygon in t ∈ [0, 1]; every old segment now "
+            "gets less of t, so it is crossed faster, not slower.",
+            "every segment, old or new, gets the same share of t: each half is crossed at "
+            "N·|P_{i+1} − P_i|/2, and every other segment speeds up too.",
         ),
     ),
     "01.continuity": Choice(
-        "Three neighbouring points P₀, P₁, P₂ of a polygon are not on one line. How smooth "
-        "is the piecewise linear curve at P₁?",
-        ("C⁰ only", "C¹", "G¹ but not C¹", "not even continuous"),
+        "Where must P₁ lie for the polygon through P₀, P₁, P₂ to be C¹ at P₁, and why?",
+        (
+            "exactly at the midpoint of P₀ and P₂: the jump of the velocity at P₁ is "
+            "(N − 1)(P₂ − 2P₁ + P₀), which is 0 only there",
+            "anywhere on the line through P₀ and P₂",
+            "anywhere with |P₁ − P₀| = |P₂ − P₁|",
+            "nowhere: a polygon always has a corner at an inner point",
+        ),
         0,
         (
-            "no gap, but the velocity (N − 1)(Pᵢ₊₁ − Pᵢ) changes direction at P₁.",
-            "C¹ needs equal velocities on both sides; the two segments point in different "
-            "directions.",
-            "G¹ needs at least the directions to agree; the polygon has a corner at P₁.",
-            "each segment starts where the previous one ended: there is no gap.",
+            "both segments then have the same vector P₁ − P₀ = P₂ − P₁, so the same velocity: "
+            "no jump, and the polygon is C¹ (it is a straight line traced at constant speed).",
+            "between P₀ and P₂ on that line the direction agrees (G¹), but unequal segments "
+            "get the same share of t: the speed jumps unless P₁ is half-way.",
+            "equal lengths give equal speeds, but the direction still turns at P₁ unless the "
+            "three points are also on one line.",
+            "when P₁ is the midpoint of its neighbours there is no corner: the velocity is the "
+            "same on both sides.",
         ),
     ),
     # -- 02 Polynomial interpolation ------------------------------------------------------
     "02.three_points": Choice(
-        "How many cubics (4 coefficients per coordinate) pass through three given points at "
-        "t = 0, ½, 1?",
-        ("none", "exactly one", "infinitely many", "exactly four"),
-        2,
+        "With three points at t = 0, ½, 1 the slider sets the free coefficient a₃. Why "
+        "does every position of the slider still pass through the three points?",
         (
-            "three conditions never contradict four unknowns here: the quadratic through "
-            "the points is one solution.",
-            "three equations leave one coefficient per coordinate free (the slider of the figure).",
-            "three equations, four unknowns: a one-parameter family, one cubic per value of a₃.",
-            "the free coefficient can take any value, not four.",
+            "any two of these cubics differ by a multiple of q(t) = t(t − ½)(t − 1), which is "
+            "zero at all three nodes",
+            "a₃ does not appear in the three point conditions",
+            "the slider only changes how fast the curve is traced, not its shape",
+            "numpy projects the curve back onto the points after every move",
+        ),
+        0,
+        (
+            "subtract two solutions: the difference is a cubic that is zero at 0, ½ and 1, so "
+            "it is a multiple of q. Fix a₃, and a₀, a₁, a₂ follow from the three equations.",
+            "a₃ enters every condition but the first with t_i³ (⅛ at ½, 1 at 1); the other "
+            "coefficients change with it so that the three sums stay the same.",
+            "the figure's curves have different shapes: they cross at the three points and "
+            "bulge differently in between.",
+            "nothing is projected: each curve solves the three equations exactly, for its own "
+            "a₃.",
         ),
     ),
     "02.singular_slope": Number(
@@ -120,16 +163,28 @@ QUESTIONS = {
             (0.25, "solve q′(s) = 0 for the cubic q that vanishes at all three nodes."),
         ),
     ),
-    "02.digits": Number(
-        "The Vandermonde matrix of your nodes has condition number κ(A) = 10¹⁰. About how "
-        "many of the 16 significant digits of a float can you still trust in the "
-        "coefficients X?",
-        6.0,
-        "about log₁₀ κ = 10 digits are lost, so about 16 − 10 = 6 remain.",
-        tolerance=0.5,
-        mistakes=(
-            (10.0, "that is the number of digits lost, not the number left."),
-            (16.0, "rounding errors in P are amplified by up to κ(A) in X."),
+    "02.digits": Choice(
+        "The Vandermonde matrix of your nodes has κ(A) = 10¹⁰. What does that tell you, "
+        "and what does it not?",
+        (
+            "the coefficients X may lose up to about 10 of their 16 digits to rounding, "
+            "because errors in P are amplified by up to κ(A); it says nothing about whether "
+            "the interpolating polynomial itself is a good curve",
+            "the curve will swing wildly between the nodes (Runge's phenomenon)",
+            "the coefficients are 10¹⁰ times too large",
+            "nothing in double precision: 16 digits absorb any κ",
+        ),
+        0,
+        (
+            "κ measures how sensitive the solution X is to its data; Runge's swing is a "
+            "property of the exact polynomial, with or without rounding. Chebyshev nodes "
+            "have a huge κ too and still give a good curve.",
+            "Chebyshev nodes with N = 16 have κ(A) above 10¹⁰ and the curve converges; the "
+            "swing comes from where the nodes are, not from κ.",
+            "κ bounds the relative error of X, not its size: the error may be up to κ times "
+            "the rounding of P.",
+            "a relative error of 10⁻¹⁶ in P may grow to 10⁻⁶ in X: about log₁₀ κ = 10 digits "
+            "are gone.",
         ),
     ),
     # -- 03 Bézier curves -----------------------------------------------------------------
