@@ -18,9 +18,9 @@ import pytest
 from splinelab import exercises as ex
 from splinelab.exercises import _checking
 from splinelab.exercises._checking import reset_hints
-from splinelab_course.references.introduction import polyline_length
+from splinelab_course.references.introduction import inscribed_length
 from splinelab_course.references.linear import lerp
-from splinelab_course.references.polynomial import cubic_coefficients, vandermonde_matrix
+from splinelab_course.references.polynomial import cubic_weights, three_plus_one
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -81,7 +81,12 @@ def test_verdict_renders_as_text_and_html():
 
 
 def test_long_arrays_are_summarised_in_verdicts():
-    verdict = ex.check_moved_fraction(lambda b, a: np.mean(np.any(a != b, axis=1)))
+    from splinelab.exercises._checking import Case, run_check
+
+    samples = np.arange(100.0).reshape(50, 2)
+    verdict = run_check(
+        "f", lambda p: p.sum(), [Case((samples,), 0.0)], signature="f(samples)"
+    )
     assert "<array of shape (50, 2)>" in verdict.message
     assert len(verdict.message) < 400
 
@@ -425,15 +430,20 @@ def test_warnings_of_the_students_code_stay_off_the_screen(recwarn):
 
 
 def test_a_near_miss_shows_enough_digits_to_see_the_difference():
-    verdict = ex.check_polyline_length(lambda p: polyline_length(p) * (1 + 1e-7))
+    verdict = ex.check_inscribed_length(lambda r, m: inscribed_length(r, m) * (1 + 1e-7))
     first = _verdict_lines(verdict)[0]
     got, want = re.search(r"returned (\S+), expected (\S+?)[ .]", first).groups()
     assert got != want, first
-    assert "(5.000001 vs 5, a difference of 5e-07)" in first
+    shown = re.search(r"\((\S+) vs (\S+), a difference of (\S+)\)", first)
+    assert shown, first
+    square = 4 * np.sqrt(2)  # the first case: the square in the unit circle
+    assert float(shown.group(1)) == pytest.approx(square * (1 + 1e-7), rel=1e-7)
+    assert float(shown.group(2)) == pytest.approx(square, rel=1e-7)
+    assert float(shown.group(3)) == pytest.approx(square * 1e-7, rel=0.05)
     off = np.zeros((4, 2))
     off[1, 1] = 1e-6
-    row = _verdict_lines(ex.check_cubic_coefficients(lambda p: cubic_coefficients(p) + off))[0]
-    assert "(first off at index (1, 1): 3.000001 vs 3, a difference of 1e-06)" in row, row
+    row = _verdict_lines(ex.check_three_plus_one(lambda p, v, s: three_plus_one(p, v, s) + off))[0]
+    assert "(first off at index (1, 1): " in row and "a difference of 1e-06)" in row, row
 
 
 @pytest.mark.parametrize("noise", [0.0, -0.0, 2e-17, -3e-17, 4.4e-16])
@@ -461,10 +471,10 @@ def test_a_verdict_reads_the_same_whatever_rounding_the_machine_left(noise):
 
 
 def test_right_numbers_through_a_forbidden_function_are_told_so():
-    def cubic_coefficients(points):
-        return np.linalg.inv(vandermonde_matrix(np.arange(4) / 3)) @ points
+    def cubic_weights(t):
+        return t ** np.arange(4) @ np.linalg.inv(np.vander(np.arange(4) / 3, increasing=True))
 
-    lines = _verdict_lines(ex.check_cubic_coefficients(cubic_coefficients))
+    lines = _verdict_lines(ex.check_cubic_weights(cubic_weights))
     assert "gives the right numbers, but calls numpy.linalg.inv" in lines[0]
     assert "solve, never invert" in lines[1]
     assert np.linalg.inv.__name__ == "inv", "the spy is gone after the check"
@@ -688,13 +698,6 @@ def test_the_child_process_is_gone_after_a_check(monkeypatch):
         assert not sleepers, "the grandchild was stopped with the child"
 
 
-MOVED_ONLY_X = lambda b, a: float(np.mean(np.abs(a - b)[:, 0] > 1e-9))
-
-
-def _distance(b, a):
-    return np.linalg.norm(a - b, axis=1)
-
-
 def _de_boor_side_left(control_points, knots, degree, u):
     p = degree
     j = int(np.searchsorted(knots, u, side="left")) - 1
@@ -709,15 +712,11 @@ def _de_boor_side_left(control_points, knots, degree, u):
 @pytest.mark.parametrize(
     ("check", "student"),
     [
-        (ex.check_moved_fraction, MOVED_ONLY_X),
-        (ex.check_moved_fraction, lambda b, a: float(np.mean(np.abs(a - b)[:, 1] > 1e-9))),
-        (ex.check_moved_fraction, lambda b, a: float(np.mean(_distance(b, a) > 1e-6))),
-        (ex.check_moved_fraction, lambda b, a: float(np.mean(_distance(b, a) ** 2 > 1e-9))),
         (ex.check_de_boor_point, _de_boor_side_left),
         (ex.check_de_boor_point, lambda c, k, p, u: __import__("splinelab").BSpline(c, p, k)(u)),
         (ex.check_classify_join, lambda left, right: _AlwaysEqual("C0")),
     ],
-    ids=["x-only", "y-only", "tol-1e-6", "squared-1e-9", "side-left", "no-domain-map", "str-eq"],
+    ids=["side-left", "no-domain-map", "str-eq"],
 )
 def test_the_wrong_answers_that_used_to_pass_fail(check, student):
     assert not check(student).passed
@@ -785,15 +784,15 @@ def test_without_fork_every_inverse_is_still_seen(monkeypatch):
     import scipy.linalg
 
     monkeypatch.setattr(_checking, "FORK", False)
-    a = vandermonde_matrix(np.arange(4) / 3)
+    a = np.vander(np.arange(4) / 3, increasing=True)
     for invert in (
         lambda m: scipy.linalg.inv(m),
         lambda m: np.linalg.matrix_power(m, -1),
         lambda m: np.linalg.solve(m, np.eye(4)),
     ):
-        verdict = ex.check_cubic_coefficients(lambda p, invert=invert: invert(a) @ p)
+        verdict = ex.check_cubic_weights(lambda t, invert=invert: t ** np.arange(4) @ invert(a))
         assert "gives the right numbers, but calls" in verdict.message
-    assert ex.check_cubic_coefficients(cubic_coefficients).passed
+    assert ex.check_cubic_weights(cubic_weights).passed
     assert np.linalg.inv._implementation.__code__.co_name == "inv", "the guards are gone"
     with pytest.raises(RuntimeError, match="has none"):
         _checking._attempts(lerp, [], {}, seal=True)

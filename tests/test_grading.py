@@ -35,7 +35,7 @@ def _as_students(reference):
 
 @pytest.fixture(scope="module")
 def specs():
-    names = ["lerp", "piecewise_linear", "cubic_coefficients", "classify_join", "segment_length"]
+    names = ["lerp", "piecewise_linear", "cubic_weights", "classify_join", "segment_length"]
     return {name: grading.hidden_tests(name, SEED) for name in names}
 
 
@@ -82,7 +82,7 @@ def test_an_answer_that_knows_only_the_visible_cases_fails(specs):
 LIBRARY_CALLS = {
     "lerp": lambda a, b, t: sl.lerp(a, b, t),
     "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
-    "cubic_coefficients": lambda p: sl.PolynomialCurve.__init__ and np.zeros((4, 2)),
+    "cubic_weights": lambda t: sl.interpolate_polynomial(np.eye(4))(t),
     "segment_length": lambda segment: sl.arc_length(sl.BezierCurve(segment.control_points)),
 }
 
@@ -149,9 +149,9 @@ def test_a_segment_gives_the_points_and_velocity_only(specs):
         _grading.Segment([[0, 0], [1, 1]])
 
 
-def _inverse(p, how):
-    A = _as_students(polynomial.vandermonde_matrix)(np.arange(4) / 3)
-    return how(A) @ p
+def _inverse(t, how):
+    A = np.vander(np.arange(4) / 3, increasing=True)
+    return t ** np.arange(4) @ how(A)
 
 
 INVERSES = {
@@ -171,12 +171,12 @@ INVERSES = {
 
 @pytest.mark.parametrize("how", INVERSES, ids=list(INVERSES))
 def test_never_invert_catches_every_way_to_invert(specs, how):
-    spec = specs["cubic_coefficients"]
+    spec = specs["cubic_weights"]
     assert spec["no_inverse"]
-    passed, text = _grade(spec, lambda p: _inverse(p, INVERSES[how]))
+    passed, text = _grade(spec, lambda t: _inverse(t, INVERSES[how]))
     assert not passed, how
     assert "never invert" in text
-    assert _grade(spec, _as_students(polynomial.cubic_coefficients))[0], "solving is fine"
+    assert _grade(spec, _as_students(polynomial.cubic_weights))[0], "solving is fine"
 
 
 def test_a_str_subclass_is_no_right_text(specs):

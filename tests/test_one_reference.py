@@ -26,7 +26,7 @@ HELPERS = {
     "introduction": {
         "_rng": INPUTS,
         "_classify_join": OWN_RULE,  # an absolute 1e-9; sl.continuity is relative
-        "_moved_fraction": OWN_RULE,
+        "_moved_pieces": ADAPTER,  # the core's spline before and after one point moved
     },
     "linear": {},
     "polynomial": {},
