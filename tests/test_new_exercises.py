@@ -24,6 +24,8 @@ from splinelab.hermite import CubicHermite
 from splinelab_course.references import applications as _applications_extra
 from splinelab_course.references import bezier as _bezier_extra
 from splinelab_course.references import cardinal as _cardinal_extra
+from splinelab_course.references import introduction as _introduction_extra
+from splinelab_course.references import linear as _linear_extra
 from splinelab_course.references import polynomial as _polynomial_extra
 
 RNG = np.random.default_rng(1212)
@@ -152,9 +154,141 @@ def test_a_more_accurate_length_also_passes():
     assert ex.check_parameter_at_length(parameter_at_length)
 
 
+# -- lessons 00 to 02: the derivation exercises against closed forms and scipy ---------------
+
+
+@pytest.mark.parametrize(("radius", "m"), [(1.0, 3), (2.0, 6), (0.5, 17), (3.0, 400)])
+def test_the_inscribed_length_is_the_closed_form_and_falls_short_like_one_over_m_squared(
+    radius, m
+):
+    angles = 2 * np.pi * np.arange(m + 1) / m
+    corners = radius * np.column_stack([np.cos(angles), np.sin(angles)])
+    measured = float(np.sum(np.hypot(*np.diff(corners, axis=0).T)))  # numpy, not the core
+    assert measured == pytest.approx(2 * m * radius * np.sin(np.pi / m), rel=1e-12)
+    shortfall = 2 * np.pi * radius - measured
+    assert shortfall > 0, "a chord is shorter than its arc"
+    assert shortfall == pytest.approx(np.pi**3 * radius / (3 * m**2), rel=2.5 / m**2)
+
+
+def test_a_curve_sampled_twice_as_finely_falls_short_by_a_quarter():
+    """The lesson's claim for a spline: the polygon's shortfall falls like 1/m²."""
+    curve = sl.catmull_rom([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1.5]], ends="duplicate")
+    speed = lambda x: np.linalg.norm(curve.derivative(x))  # noqa: E731
+    exact = sum(integrate.quad(speed, a, a + 0.25, epsabs=1e-13)[0] for a in (0, 0.25, 0.5, 0.75))
+    shortfalls = []
+    for m in (100, 200, 400):
+        samples = curve(np.linspace(0, 1, m + 1))
+        shortfalls.append(exact - np.sum(np.hypot(*np.diff(samples, axis=0).T)))
+    assert all(s > 0 for s in shortfalls)
+    ratios = np.array(shortfalls[:-1]) / np.array(shortfalls[1:])
+    assert np.allclose(ratios, 4, rtol=0.1), ratios
+    assert sl.arc_length(curve) == pytest.approx(exact, rel=1e-9)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 7, 10])
+def test_the_moved_pieces_are_those_a_scipy_hermite_spline_moves(n):
+    """Catmull-Rom with duplicated ends as scipy's CubicHermiteSpline, one point moved."""
+    rng = np.random.default_rng(n)
+    points = rng.normal(size=(n, 2))
+
+    def spline(p):
+        padded = np.vstack([p[:1], p, p[-1:]])
+        return interpolate.CubicHermiteSpline(np.arange(n), p, (padded[2:] - padded[:-2]) / 2)
+
+    for j in range(n):
+        moved = points.copy()
+        moved[j] += [0.5, -1.0]
+        before, after = spline(points), spline(moved)
+        found = [
+            i
+            for i in range(n - 1)
+            if np.abs(after(i + np.linspace(0.05, 0.95, 5)) - before(i + np.linspace(0.05, 0.95, 5))).max() > 1e-9
+        ]
+        assert found == list(_introduction_extra.moved_pieces(n, j)), (n, j)
+
+
+def test_the_velocity_jump_is_the_scaled_second_difference_and_zero_only_at_the_midpoint():
+    rng = np.random.default_rng(2301)
+    for _ in range(10):
+        points = rng.normal(size=(int(rng.integers(3, 8)), 2))
+        n = len(points)
+        x = np.linspace(0, 1, n)
+        polygon = interpolate.interp1d(x, points, axis=0)  # scipy's piecewise linear
+        for i in range(1, n - 1):
+            h = 1e-6
+            after = (polygon(x[i] + 2 * h) - polygon(x[i] + h)) / h
+            before = (polygon(x[i] - h) - polygon(x[i] - 2 * h)) / h
+            jump = _linear_extra.velocity_jump(points, i)
+            assert np.allclose(jump, after - before, atol=1e-5)
+            assert np.allclose(jump, (n - 1) * np.diff(points, 2, axis=0)[i - 1])
+    P0, P2 = np.array([0.0, 0.0]), np.array([4.0, 2.0])
+    for P1, zero in [((P0 + P2) / 2, True), (P0 + 0.3 * (P2 - P0), False), ([2.0, 3.0], False)]:
+        jump = _linear_extra.velocity_jump(np.array([P0, P1, P2]), 1)
+        assert np.allclose(jump, 0) == zero
+
+
+def test_the_cubic_weights_are_lagranges_and_add_up_to_one():
+    nodes = np.arange(4) / 3
+    for t in np.linspace(-0.3, 1.3, 17):
+        expected = [interpolate.lagrange(nodes, np.eye(4)[i])(t) for i in range(4)]
+        weights = _polynomial_extra.cubic_weights(t)
+        assert np.allclose(weights, expected, atol=1e-12)
+        assert weights.sum() == pytest.approx(1.0)
+    assert np.allclose(_polynomial_extra.cubic_weights(0.5), [-1 / 16, 9 / 16, 9 / 16, -1 / 16])
+
+
+@pytest.mark.parametrize(("degree", "order"), [(3, 1), (3, 2), (4, 3), (5, 2), (2, 3), (3, 0)])
+def test_the_derivative_row_of_any_order_is_numpys_polyder(degree, order):
+    for t in (0.0, 0.4, 1.0, 1.7):
+        expected = [
+            np.polynomial.polynomial.polyval(t, np.polynomial.polynomial.polyder(np.eye(degree + 1)[j], order))
+            for j in range(degree + 1)
+        ]
+        assert np.allclose(_polynomial_extra.derivative_row(t, degree, order), expected)
+        assert np.allclose(sl.vandermonde([t], degree, derivative=order)[0], expected)
+
+
+ALTERNATIVES = [  # right answers in another form than the references': each must pass
+    (ex.check_inscribed_length, lambda r, m: m * r * np.sqrt(2 - 2 * np.cos(2 * np.pi / m))),
+    (
+        ex.check_inscribed_length,
+        lambda r, m: m * np.hypot(r * (np.cos(2 * np.pi / m) - 1), r * np.sin(2 * np.pi / m)),
+    ),
+    (ex.check_moved_pieces, lambda n, j: [i for i in range(n - 1) if i - 1 <= j <= i + 2]),
+    (ex.check_moved_pieces, lambda n, j: np.arange(n - 1)[max(j - 2, 0) : j + 2]),
+    (ex.check_velocity_jump, lambda p, i: (len(p) - 1) * np.diff(p, 2, axis=0)[i - 1]),
+    (ex.check_cubic_weights, lambda t: _lagrange_weights(t)),
+    (ex.check_cubic_weights, lambda t: np.linalg.lstsq(np.vander(np.arange(4) / 3, increasing=True).T, t ** np.arange(4), rcond=None)[0]),
+    (ex.check_derivative_row, lambda t, n, k: _row_by_polyder(t, n, k)),
+]
+
+
+def _lagrange_weights(t):
+    nodes = np.arange(4) / 3
+    return np.array(
+        [np.prod([(t - nodes[k]) / (nodes[i] - nodes[k]) for k in range(4) if k != i]) for i in range(4)]
+    )
+
+
+def _row_by_polyder(t, degree, order):
+    P = np.polynomial.polynomial
+    return np.array([P.polyval(t, P.polyder(np.eye(degree + 1)[j], order)) for j in range(degree + 1)])
+
+
+@pytest.mark.parametrize(("check", "answer"), ALTERNATIVES)
+def test_a_right_answer_in_another_form_passes(check, answer):
+    verdict = check(answer)
+    assert verdict.passed, verdict.message
+
+
 # -- the reference solutions pass ------------------------------------------------------------
 
 SOLUTIONS = [
+    (ex.check_inscribed_length, _introduction_extra.inscribed_length),
+    (ex.check_moved_pieces, _introduction_extra.moved_pieces),
+    (ex.check_velocity_jump, _linear_extra.velocity_jump),
+    (ex.check_cubic_weights, _polynomial_extra.cubic_weights),
+    (ex.check_derivative_row, _polynomial_extra.derivative_row),
     (ex.check_three_plus_one, _polynomial_extra.three_plus_one),
     (ex.check_least_squares_cubic, _polynomial_extra.least_squares_cubic),
     (ex.check_split_bezier, _bezier_extra.split_bezier),
@@ -396,8 +530,6 @@ def _unescape(text):
 
 def test_numeric_answers_are_right():
     """The numbers of the questions, recomputed."""
-    assert quiz("00.speed_jump").answer == np.linalg.norm([4, 2]) / np.linalg.norm([2, 1])
-    assert quiz("01.speed").answer == 2 * np.linalg.norm([3, 4])
     bez = BezierCurve([[0, 0], [1, 2], [3, 2], [4, 0]])
     assert quiz("03.end_speed").answer == pytest.approx(np.linalg.norm(bez.derivative(0.0)))
     x, w = np.polynomial.legendre.leggauss(5)
@@ -420,6 +552,111 @@ def test_numeric_answers_are_right():
         assert np.allclose(segment.derivative(np.array([0.0, 1.0])), 0.0)  # stopping there
     hermite = CubicHermite([0, 0], [1, 0], [1, 0], [1, 0])
     assert hermite is not None
+
+
+
+def _right(key):
+    question = quiz(key)
+    assert isinstance(question, Choice), "a why-question, not a plug-in number"
+    return question.options[question.answer]
+
+
+def test_00_interpolating_the_bezier_curve_leans_the_catmull_rom_spline_reaches():
+    assert "part of the way" in _right("00.interpolating")
+    points = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1.5]], float)
+    u = np.linspace(0, 1, 2001)
+    for lift in (2.0, 10.0):
+        pulled = points.copy()
+        pulled[2, 1] += lift
+        bezier = BezierCurve(pulled)(u)
+        gap = np.min(np.linalg.norm(bezier - pulled[2], axis=1))
+        assert gap > 0.5 * lift  # it rises 6/16 of the way at most
+        rise = bezier[:, 1].max() - BezierCurve(points)(u)[:, 1].max()
+        assert rise <= 6 / 16 * lift + 1e-9
+        assert np.allclose(sl.catmull_rom(pulled, ends="duplicate")(0.5), pulled[2])
+    assert max(sl.bernstein(4, 2, u)) == pytest.approx(6 / 16, abs=1e-6)
+
+
+def test_00_speed_jump_the_direction_agrees_and_the_speed_doubles():
+    assert "twice as fast" in _right("00.speed_jump")
+    end = np.array([1.0, 1.0])
+    left = BezierCurve([[-2, 0], end - np.array([2, 1]) / 3 - [0.5, 0.5], end - np.array([2, 1]) / 3, end])
+    right = BezierCurve([end, end + np.array([4, 2]) / 3, [4, 1], [5, 3]])
+    assert np.allclose(left.derivative(1.0), [2, 1]) and np.allclose(right.derivative(0.0), [4, 2])
+    joined = sl.continuity(left, right)
+    assert joined.geometric >= 1 and joined.parametric == 0
+    speeds = np.linalg.norm(right.derivative(0.0)), np.linalg.norm(left.derivative(1.0))
+    assert speeds[0] / speeds[1] == pytest.approx(2.0)
+
+
+def test_00_local_control_each_catmull_rom_piece_depends_on_four_points_only():
+    assert "four points" in _right("00.local_control")
+    seven = np.array([[0, 0], [1, 1.5], [2, 0.5], [3, 2], [4, 1], [5, 2.5], [6, 1]], float)
+    moved = seven.copy()
+    moved[3] += [0.0, 1.0]
+    spline, spline_moved = (sl.catmull_rom(p, ends="duplicate") for p in (seven, moved))
+    u = np.linspace(0.1, 0.9, 5)
+    still = [i for i in range(6) if np.allclose(spline.segment(i)(u), spline_moved.segment(i)(u))]
+    assert still == [0, 5]  # the pieces whose four points leave out P_3
+    polynomial, polynomial_moved = (sl.interpolate_polynomial(p) for p in (seven, moved))
+    t = (np.arange(6) + 0.5) / 6  # the middle of every piece
+    assert np.all(np.linalg.norm(polynomial(t) - polynomial_moved(t), axis=1) > 1e-6)
+
+
+def test_01_speed_a_new_point_speeds_up_every_other_segment_by_n_over_n_minus_one():
+    assert "N/(N − 1)" in _right("01.speed")
+    points = np.array([[0, 0], [3, 4], [3, 5], [6, 5]], float)
+    split = np.insert(points, 1, (points[0] + points[1]) / 2, axis=0)  # same drawing
+    before, after = sl.PiecewiseLinear(points), sl.PiecewiseLinear(split)
+    n = len(points)
+    for old, new in ((1, 2), (2, 3)):  # the segments that were not split
+        speed = np.linalg.norm(before.derivative((old + 0.5) / (n - 1)))
+        speed_after = np.linalg.norm(after.derivative((new + 0.5) / n))
+        assert speed_after / speed == pytest.approx(n / (n - 1))
+
+
+def test_01_continuity_the_polygon_is_c1_only_where_the_middle_point_is_the_midpoint():
+    assert "midpoint" in _right("01.continuity")
+    P0, P2 = np.array([0.0, 0.0]), np.array([4.0, 2.0])
+    for P1, c1, g1 in [
+        ((P0 + P2) / 2, True, True),
+        (P0 + 0.3 * (P2 - P0), False, True),  # on the line, not half-way
+        (np.array([2.0, 3.0]), False, False),  # not on the line
+        (np.array([3.0, -1.0]), False, False),  # equal lengths, |P1 - P0| = |P2 - P1| = √10
+    ]:
+        polygon = sl.PiecewiseLinear([P0, P1, P2])
+        joined = sl.continuity(polygon.segment(0), polygon.segment(1))
+        assert (joined.parametric >= 1) == c1 and (joined.geometric >= 1) == g1
+
+
+def test_02_three_points_two_cubics_differ_by_a_multiple_of_the_cubic_zero_at_the_nodes():
+    assert "t(t − ½)(t − 1)" in _right("02.three_points")
+    points = RNG.normal(size=(3, 2))
+    base = [(0.0, 0, points[0]), (0.5, 0, points[1]), (1.0, 0, points[2])]
+    one, other = (
+        sl.polynomial_from_constraints([*base, (0.0, 1, v)]).coefficients
+        for v in ([1.0, 0.0], [-2.0, 3.0])
+    )
+    q = np.polynomial.polynomial.polyfromroots([0, 0.5, 1])  # t(t - 1/2)(t - 1), lowest first
+    difference = one - other
+    ratio = difference[3] / q[3]
+    assert np.allclose(difference, np.outer(q, ratio))
+
+
+def test_02_digits_a_large_condition_number_is_not_a_bad_curve():
+    assert "says nothing about whether" in _right("02.digits")
+
+    def runge(t):
+        return 1 / (1 + 25 * (2 * t - 1) ** 2)
+
+    t = np.linspace(0, 1, 1001)
+    chebyshev = sl.chebyshev_nodes(16)
+    assert np.linalg.cond(sl.vandermonde(chebyshev)) > 1e10
+    curve = interpolate.BarycentricInterpolator(chebyshev, runge(chebyshev))
+    assert np.max(np.abs(curve(t) - runge(t))) < 0.1  # a good curve despite κ > 10¹⁰
+    uniform = np.linspace(0, 1, 16)
+    runaway = interpolate.BarycentricInterpolator(uniform, runge(uniform))
+    assert np.max(np.abs(runaway(t) - runge(t))) > 1  # Runge: bad, for another reason
 
 
 def test_an_unknown_question_is_a_clear_error():
