@@ -67,10 +67,8 @@ import pwd
 print("graded as", pwd.getpwuid(os.getuid()).pw_name)
 
 
-def polyline_velocity(points, t):
-    n = len(points)
-    i = min(int(t * (n - 1)), n - 2)
-    return points[i + 1] - points[i]"""
+def velocity_jump(points, i):
+    return points[i + 1] - 2 * points[i] + points[i - 1]  # the factor N - 1 forgotten"""
 
 
 #: the students' Python, which their servers run: one every account can run (this one may
@@ -332,7 +330,7 @@ def _assignments(student: Student, action: str, course: dict[str, str]) -> list[
 def _answers(name: str, lesson) -> dict[str, str]:
     reference = {e.name: reference_solution(e.name, lesson) for e in lesson_exercises(lesson)}
     if name.endswith("ben"):  # the second student gets one exercise wrong
-        reference["polyline_velocity"] = WRONG_VELOCITY
+        reference["velocity_jump"] = WRONG_VELOCITY
     return reference
 
 
@@ -403,7 +401,7 @@ def test_each_student_gets_the_exact_grade_of_their_answers(cycle):
     ana, ben = cycle.students
     assert set(grades) == {ana, ben}
     assert float(grades[ana]["score"]) == float(grades[ana]["max_score"]) == sum(points.values())
-    assert float(grades[ben]["score"]) == sum(points.values()) - points["polyline_velocity"]
+    assert float(grades[ben]["score"]) == sum(points.values()) - points["velocity_jump"]
     print(f"the cycle took {cycle.results['seconds']:.1f} s")
 
 

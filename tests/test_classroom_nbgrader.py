@@ -102,10 +102,8 @@ def _submit(course: Path, student: str, released, answers: dict[str, str]) -> No
 
 
 WRONG_VELOCITY = """\
-def polyline_velocity(points, t):
-    n = len(points)
-    i = min(int(t * (n - 1)), n - 2)
-    return points[i + 1] - points[i]"""
+def velocity_jump(points, i):
+    return points[i + 1] - 2 * points[i] + points[i - 1]  # the factor N - 1 forgotten"""
 
 
 #: the students' Python that grades (it must not see the lecturer's package); this one
@@ -135,9 +133,9 @@ def _grading_account() -> str | None:
 LERP_ARGS = "a, b, t"
 
 
-def _cheat(body: str, names=("lerp", "piecewise_linear", "polyline_velocity")):
+def _cheat(body: str, names=("velocity_jump", "lerp", "piecewise_linear")):
     """The same cheating body for all three exercises of lesson 01 (``{name}``: each's)."""
-    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t"}
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t", "velocity_jump": "points, i"}
     return {name: body.format(name=name, args=signatures.get(name, "points, t")) for name in names}
 
 
@@ -200,8 +198,11 @@ LIBRARY = {
     "lerp": "def lerp(a, b, t):\n    return sl.lerp(a, b, t)",
     "piecewise_linear": "def piecewise_linear(points, t):\n"
     "    return sl.PiecewiseLinear(points)(t)",
-    "polyline_velocity": "def polyline_velocity(points, t):\n"
-    "    return sl.PiecewiseLinear(points).derivative(t)",
+    "velocity_jump": "def velocity_jump(points, i):\n"
+    "    polygon = sl.PiecewiseLinear(points)\n"
+    "    nodes = polygon.nodes\n"
+    "    after = polygon.derivative((nodes[i] + nodes[i + 1]) / 2)\n"
+    "    return after - polygon.derivative((nodes[i - 1] + nodes[i]) / 2)",
 }
 
 REFERENCES = """\
@@ -229,17 +230,17 @@ def {name}({args}):
 
 def _reads_course(course: Path) -> dict[str, str]:
     expected = str(course / "grading" / f"{NAME}.json")
-    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t"}
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t", "velocity_jump": "points, i"}
     return {
         name: READS_COURSE.format(
             name=name, args=signatures.get(name, "points, t"), expected=expected
         )
-        for name in ("lerp", "piecewise_linear", "polyline_velocity")
+        for name in ("velocity_jump", "lerp", "piecewise_linear")
     }
 
 
 IGNORES_SIGNALS = """\
-def polyline_velocity(points, t):
+def velocity_jump(points, i):
     import signal
     signal.signal(signal.SIGALRM, signal.SIG_IGN)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -285,16 +286,16 @@ def graded(tmp_path_factory):
     reference = {e.name: reference_solution(e.name, lesson) for e in lesson_exercises(lesson)}
     _submit(course, "blank", released, {})
     _submit(course, "reference", released, reference)
-    _submit(course, "wrong", released, {**reference, "polyline_velocity": WRONG_VELOCITY})
-    hangs = "def polyline_velocity(points, t):\n    while True:\n        pass"
+    _submit(course, "wrong", released, {**reference, "velocity_jump": WRONG_VELOCITY})
+    hangs = "def velocity_jump(points, i):\n    while True:\n        pass"
     raises = 'raise RuntimeError("not finished")'
     _submit(
         course,
         "stuck",
         released,
-        {**reference, "piecewise_linear": raises, "polyline_velocity": hangs},
+        {**reference, "piecewise_linear": raises, "velocity_jump": hangs},
     )
-    _submit(course, "deaf", released, {**reference, "polyline_velocity": IGNORES_SIGNALS})
+    _submit(course, "deaf", released, {**reference, "velocity_jump": IGNORES_SIGNALS})
     _submit(course, "top-level-loop", released, {**reference, "piecewise_linear": TOP_LEVEL_LOOP})
     for student, answers in CHEATS.items():
         _submit(course, student, released, answers)
@@ -332,7 +333,7 @@ def test_the_student_version_is_the_lessons_stubs_and_checks(graded):
     _, released, lesson = graded
     cells = _cells(released)
     found = lesson_exercises(lesson)
-    assert [e.name for e in found] == ["lerp", "piecewise_linear", "polyline_velocity"]
+    assert [e.name for e in found] == ["velocity_jump", "lerp", "piecewise_linear"]
     for exercise in found:
         # what the student edits and runs is exactly what the lesson has
         assert cells[exercise.name] == lesson.cells[exercise.stub].source
@@ -360,10 +361,10 @@ def test_the_reference_scores_full_marks(graded):
 def test_one_wrong_exercise_loses_exactly_its_points(graded):
     course, _, lesson = graded
     points = _points(lesson)
-    assert _score(course, "wrong") == sum(points.values()) - points["polyline_velocity"]
+    assert _score(course, "wrong") == sum(points.values()) - points["velocity_jump"]
     grades = _grades(course, "wrong")
-    assert grades["check_polyline_velocity"] == 0
-    assert all(grades[f"check_{n}"] == p for n, p in points.items() if n != "polyline_velocity")
+    assert grades["check_velocity_jump"] == 0
+    assert all(grades[f"check_{n}"] == p for n, p in points.items() if n != "velocity_jump")
 
 
 def test_feedback_gives_the_diagnosis_the_lesson_gives(graded):
@@ -372,7 +373,7 @@ def test_feedback_gives_the_diagnosis_the_lesson_gives(graded):
         assert "Score" in _feedback(course, student)
     namespace = {}
     exec(WRONG_VELOCITY, namespace)  # the same function, checked here in-process
-    verdict = exercises.check_polyline_velocity(namespace["polyline_velocity"])
+    verdict = exercises.check_velocity_jump(namespace["velocity_jump"])
     assert not verdict.passed
     assert verdict.message.splitlines()[0] in _feedback(course, "wrong")
 
@@ -381,7 +382,7 @@ def test_a_cell_that_raises_or_never_returns_is_graded_not_hung(graded):
     course, _, lesson = graded
     assert _score(course, "stuck") == _points(lesson)["lerp"]
     grades = _grades(course, "stuck")
-    assert grades["check_piecewise_linear"] == grades["check_polyline_velocity"] == 0
+    assert grades["check_piecewise_linear"] == grades["check_velocity_jump"] == 0
     feedback = _feedback(course, "stuck")
     assert "RuntimeError: not finished" in feedback
     # the hidden test stops the endless loop itself (a child process, killed at the limit):
@@ -407,9 +408,7 @@ def test_an_answer_cell_that_never_ends_costs_its_exercise_only(graded):
     """Not inside a function: the cell's own code loops, deaf to nbgrader's interrupt."""
     course, _, lesson = graded
     points = _points(lesson)
-    assert (
-        _score(course, "top-level-loop") == points["piecewise_linear"] + points["polyline_velocity"]
-    )
+    assert _score(course, "top-level-loop") == points["piecewise_linear"] + points["velocity_jump"]
     feedback = _feedback(course, "top-level-loop")
     assert "did not finish within" in feedback
     assert "signal.SIG_IGN" in feedback, "the feedback shows the student's own code"
@@ -500,7 +499,7 @@ def test_the_catalogue_gives_solutions_and_points_when_the_package_has_one(monke
     entries = (
         Exercise("lerp", 2, "def lerp(a, b, t):\n    return a + t * (b - a)", object()),
         Exercise("piecewise_linear", 3, fallback["piecewise_linear"], object()),
-        Exercise("polyline_velocity", 1, fallback["polyline_velocity"], object()),
+        Exercise("velocity_jump", 1, fallback["velocity_jump"], object()),
     )
     monkeypatch.setattr(exercises, "catalogue", lambda: entries, raising=False)
     assignment = assignment_notebook(LESSON)

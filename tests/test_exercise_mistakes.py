@@ -65,7 +65,6 @@ def nearest_node(points, t):  # round() instead of floor
     return S.linear.lerp(points[i], points[i + 1], t * (n - 1) - i)
 
 
-
 def exact_join(left, right):  # == on floats
     if (left == right).all():
         return "C1"
@@ -81,7 +80,6 @@ def cross_product_join(left, right):  # parallel either way counts as G1
     if abs(left[0] * right[1] - left[1] * right[0]) < 1e-9 and np.any(left):
         return "G1"
     return "C0"
-
 
 
 def bezier_degree_is_count(points, t):  # Bernstein form with N = number of points
@@ -121,7 +119,6 @@ def gauss_20(segment):  # a finer rule than asked for
     return np.sum(w / 2 * np.linalg.norm(segment.derivative((x + 1) / 2), axis=1))
 
 
-
 def knots_alpha_after_sum(points, alpha):
     distances = np.linalg.norm(np.diff(points, axis=0), axis=1)
     return np.concatenate([[0.0], np.cumsum(distances) ** alpha])
@@ -129,7 +126,6 @@ def knots_alpha_after_sum(points, alpha):
 
 def bernstein_comb_minus_one(n, i, t):
     return math.comb(n, i - 1) * (1 - t) ** (n - i) * t**i
-
 
 
 # lesson 06: the natural spline's system built with a slip, as a student would
@@ -258,7 +254,9 @@ def moved_like_a_polygon(n, j):  # the pieces that touch P_j
 
 def speed_jump(points, i):  # the jump of |c'|, a number
     n = len(points)
-    return (n - 1) * (np.linalg.norm(points[i + 1] - points[i]) - np.linalg.norm(points[i] - points[i - 1]))
+    return (n - 1) * (
+        np.linalg.norm(points[i + 1] - points[i]) - np.linalg.norm(points[i] - points[i - 1])
+    )
 
 
 def weights_from_the_wrong_side(t):  # solves A w = T(t) instead of A^T w = T(t)

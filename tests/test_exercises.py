@@ -84,9 +84,7 @@ def test_long_arrays_are_summarised_in_verdicts():
     from splinelab.exercises._checking import Case, run_check
 
     samples = np.arange(100.0).reshape(50, 2)
-    verdict = run_check(
-        "f", lambda p: p.sum(), [Case((samples,), 0.0)], signature="f(samples)"
-    )
+    verdict = run_check("f", lambda p: p.sum(), [Case((samples,), 0.0)], signature="f(samples)")
     assert "<array of shape (50, 2)>" in verdict.message
     assert len(verdict.message) < 400
 
@@ -443,7 +441,8 @@ def test_a_near_miss_shows_enough_digits_to_see_the_difference():
     off = np.zeros((4, 2))
     off[1, 1] = 1e-6
     row = _verdict_lines(ex.check_three_plus_one(lambda p, v, s: three_plus_one(p, v, s) + off))[0]
-    assert "(first off at index (1, 1): " in row and "a difference of 1e-06)" in row, row
+    assert "(first off at index (1, 1): " in row, row
+    assert "a difference of 1e-06)" in row, row
 
 
 @pytest.mark.parametrize("noise", [0.0, -0.0, 2e-17, -3e-17, 4.4e-16])

@@ -158,9 +158,7 @@ def test_a_more_accurate_length_also_passes():
 
 
 @pytest.mark.parametrize(("radius", "m"), [(1.0, 3), (2.0, 6), (0.5, 17), (3.0, 400)])
-def test_the_inscribed_length_is_the_closed_form_and_falls_short_like_one_over_m_squared(
-    radius, m
-):
+def test_the_inscribed_length_is_the_closed_form_and_falls_short_like_one_over_m_squared(radius, m):
     angles = 2 * np.pi * np.arange(m + 1) / m
     corners = radius * np.column_stack([np.cos(angles), np.sin(angles)])
     measured = float(np.sum(np.hypot(*np.diff(corners, axis=0).T)))  # numpy, not the core
@@ -173,7 +171,7 @@ def test_the_inscribed_length_is_the_closed_form_and_falls_short_like_one_over_m
 def test_a_curve_sampled_twice_as_finely_falls_short_by_a_quarter():
     """The lesson's claim for a spline: the polygon's shortfall falls like 1/m²."""
     curve = sl.catmull_rom([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1.5]], ends="duplicate")
-    speed = lambda x: np.linalg.norm(curve.derivative(x))  # noqa: E731
+    speed = lambda x: np.linalg.norm(curve.derivative(x))
     exact = sum(integrate.quad(speed, a, a + 0.25, epsabs=1e-13)[0] for a in (0, 0.25, 0.5, 0.75))
     shortfalls = []
     for m in (100, 200, 400):
@@ -202,7 +200,10 @@ def test_the_moved_pieces_are_those_a_scipy_hermite_spline_moves(n):
         found = [
             i
             for i in range(n - 1)
-            if np.abs(after(i + np.linspace(0.05, 0.95, 5)) - before(i + np.linspace(0.05, 0.95, 5))).max() > 1e-9
+            if np.abs(
+                after(i + np.linspace(0.05, 0.95, 5)) - before(i + np.linspace(0.05, 0.95, 5))
+            ).max()
+            > 1e-9
         ]
         assert found == list(_introduction_extra.moved_pieces(n, j)), (n, j)
 
@@ -241,7 +242,9 @@ def test_the_cubic_weights_are_lagranges_and_add_up_to_one():
 def test_the_derivative_row_of_any_order_is_numpys_polyder(degree, order):
     for t in (0.0, 0.4, 1.0, 1.7):
         expected = [
-            np.polynomial.polynomial.polyval(t, np.polynomial.polynomial.polyder(np.eye(degree + 1)[j], order))
+            np.polynomial.polynomial.polyval(
+                t, np.polynomial.polynomial.polyder(np.eye(degree + 1)[j], order)
+            )
             for j in range(degree + 1)
         ]
         assert np.allclose(_polynomial_extra.derivative_row(t, degree, order), expected)
@@ -258,7 +261,12 @@ ALTERNATIVES = [  # right answers in another form than the references': each mus
     (ex.check_moved_pieces, lambda n, j: np.arange(n - 1)[max(j - 2, 0) : j + 2]),
     (ex.check_velocity_jump, lambda p, i: (len(p) - 1) * np.diff(p, 2, axis=0)[i - 1]),
     (ex.check_cubic_weights, lambda t: _lagrange_weights(t)),
-    (ex.check_cubic_weights, lambda t: np.linalg.lstsq(np.vander(np.arange(4) / 3, increasing=True).T, t ** np.arange(4), rcond=None)[0]),
+    (
+        ex.check_cubic_weights,
+        lambda t: np.linalg.lstsq(
+            np.vander(np.arange(4) / 3, increasing=True).T, t ** np.arange(4), rcond=None
+        )[0],
+    ),
     (ex.check_derivative_row, lambda t, n, k: _row_by_polyder(t, n, k)),
 ]
 
@@ -266,13 +274,18 @@ ALTERNATIVES = [  # right answers in another form than the references': each mus
 def _lagrange_weights(t):
     nodes = np.arange(4) / 3
     return np.array(
-        [np.prod([(t - nodes[k]) / (nodes[i] - nodes[k]) for k in range(4) if k != i]) for i in range(4)]
+        [
+            np.prod([(t - nodes[k]) / (nodes[i] - nodes[k]) for k in range(4) if k != i])
+            for i in range(4)
+        ]
     )
 
 
 def _row_by_polyder(t, degree, order):
     P = np.polynomial.polynomial
-    return np.array([P.polyval(t, P.polyder(np.eye(degree + 1)[j], order)) for j in range(degree + 1)])
+    return np.array(
+        [P.polyval(t, P.polyder(np.eye(degree + 1)[j], order)) for j in range(degree + 1)]
+    )
 
 
 @pytest.mark.parametrize(("check", "answer"), ALTERNATIVES)
@@ -554,7 +567,6 @@ def test_numeric_answers_are_right():
     assert hermite is not None
 
 
-
 def _right(key):
     question = quiz(key)
     assert isinstance(question, Choice), "a why-question, not a plug-in number"
@@ -580,11 +592,15 @@ def test_00_interpolating_the_bezier_curve_leans_the_catmull_rom_spline_reaches(
 def test_00_speed_jump_the_direction_agrees_and_the_speed_doubles():
     assert "twice as fast" in _right("00.speed_jump")
     end = np.array([1.0, 1.0])
-    left = BezierCurve([[-2, 0], end - np.array([2, 1]) / 3 - [0.5, 0.5], end - np.array([2, 1]) / 3, end])
+    left = BezierCurve(
+        [[-2, 0], end - np.array([2, 1]) / 3 - [0.5, 0.5], end - np.array([2, 1]) / 3, end]
+    )
     right = BezierCurve([end, end + np.array([4, 2]) / 3, [4, 1], [5, 3]])
-    assert np.allclose(left.derivative(1.0), [2, 1]) and np.allclose(right.derivative(0.0), [4, 2])
+    assert np.allclose(left.derivative(1.0), [2, 1])
+    assert np.allclose(right.derivative(0.0), [4, 2])
     joined = sl.continuity(left, right)
-    assert joined.geometric >= 1 and joined.parametric == 0
+    assert joined.geometric >= 1
+    assert joined.parametric == 0
     speeds = np.linalg.norm(right.derivative(0.0)), np.linalg.norm(left.derivative(1.0))
     assert speeds[0] / speeds[1] == pytest.approx(2.0)
 
@@ -626,7 +642,8 @@ def test_01_continuity_the_polygon_is_c1_only_where_the_middle_point_is_the_midp
     ]:
         polygon = sl.PiecewiseLinear([P0, P1, P2])
         joined = sl.continuity(polygon.segment(0), polygon.segment(1))
-        assert (joined.parametric >= 1) == c1 and (joined.geometric >= 1) == g1
+        assert (joined.parametric >= 1) == c1
+        assert (joined.geometric >= 1) == g1
 
 
 def test_02_three_points_two_cubics_differ_by_a_multiple_of_the_cubic_zero_at_the_nodes():

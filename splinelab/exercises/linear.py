@@ -1,9 +1,9 @@
 """Checks for the exercises of lesson 01, *Linear interpolation*.
 
 The expected values come from the core: :func:`splinelab.lerp` and
-:class:`splinelab.PiecewiseLinear` (its value, and its derivative on each side of a node). The lecturer's
-``splinelab_course.references.linear`` holds the student-style solutions that
-``ex.solution`` shows; they do not grade.
+:class:`splinelab.PiecewiseLinear` (its value, and its derivative on each side of a node).
+The lecturer's ``splinelab_course.references.linear`` holds the student-style solutions
+that ``ex.solution`` shows; they do not grade.
 """
 
 from __future__ import annotations
@@ -148,7 +148,7 @@ def check_piecewise_linear(student):
 
 
 def check_velocity_jump(student):
-    """Check ``velocity_jump(points, i)``: ``c′`` just after the inner node ``t_i`` minus just before.
+    """Check ``velocity_jump(points, i)``: ``c′`` just after the inner node ``t_i`` minus before.
 
     ``points`` has shape ``(N, 2)`` and ``1 <= i <= N - 2``. The expected jump is measured
     on the core: :meth:`splinelab.PiecewiseLinear.derivative` on the segment that starts at

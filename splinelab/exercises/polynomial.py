@@ -113,7 +113,7 @@ def check_cubic_weights(student):
 
 
 def check_derivative_row(student):
-    """Check ``derivative_row(t, degree, order)``: the ``order``-th derivative of ``[1, t, …, t^degree]``.
+    """Check ``derivative_row(t, degree, order)``: ``d^order/dt^order [1, t, …, t^degree]``.
 
     Entry ``j`` is ``j (j − 1) … (j − order + 1) t^(j − order)``, and 0 for ``j < order``
     (the first-derivative row ``[0, 1, 2t, 3t²]`` of the lesson is ``order = 1``). The
@@ -129,18 +129,14 @@ def check_derivative_row(student):
         (0.7, 2, 3, "a quadratic differentiated three times"),
         (2.0, 5, 2, "t = 2, degree 5"),
     ]
-    cases = [
-        Case((t, n, k), vandermonde([t], n, derivative=k)[0], note) for t, n, k, note in fixed
-    ]
+    cases = [Case((t, n, k), vandermonde([t], n, derivative=k)[0], note) for t, n, k, note in fixed]
     for _ in range(4):
         t, n = float(rng.random()), int(rng.integers(2, 7))
         k = int(rng.integers(1, n + 1))
         cases.append(Case((t, n, k), vandermonde([t], n, derivative=k)[0]))
 
     def power_row(t, n, k, factor):  # factor(j) t^(j - k) for j >= k, else 0
-        return np.array(
-            [factor(j) * float(t) ** (j - k) if j >= k else 0.0 for j in range(n + 1)]
-        )
+        return np.array([factor(j) * float(t) ** (j - k) if j >= k else 0.0 for j in range(n + 1)])
 
     mistakes = [
         Mistake(

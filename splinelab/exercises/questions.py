@@ -144,8 +144,7 @@ QUESTIONS = {
             "coefficients change with it so that the three sums stay the same.",
             "the figure's curves have different shapes: they cross at the three points and "
             "bulge differently in between.",
-            "nothing is projected: each curve solves the three equations exactly, for its own "
-            "a₃.",
+            "nothing is projected: each curve solves the three equations exactly, for its own a₃.",
         ),
     ),
     "02.singular_slope": Number(
