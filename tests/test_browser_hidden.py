@@ -23,19 +23,18 @@ from hidden_helpers import (
 pytestmark = pytest.mark.browser
 
 
-SOLVED = """def polyline_length(points):
-    # mine: a loop, not the reference's one-liner
-    total = 0.0
-    for p, q in zip(points[:-1], points[1:]):
-        total += float(np.hypot(*(q - p)))
-    return total"""
+SOLVED = """def inscribed_length(radius, m):
+    # mine: walk round the corners, not the reference's closed form
+    angles = np.linspace(0, 2 * np.pi, m + 1)
+    corners = radius * np.column_stack([np.cos(angles), np.sin(angles)])
+    return float(sum(np.hypot(*(q - p)) for p, q in zip(corners[:-1], corners[1:])))"""
 
 
 def test_a_solved_exercise_is_what_the_later_cells_use(lab, page):
     path = LESSONS[0]
     cells = nbformat.read(path, as_version=4).cells
-    (stub,) = [i for i, c in enumerate(cells) if c.source.startswith("def polyline_length(")]
-    (later,) = [i for i, c in enumerate(cells) if "ex.ready(polyline_length)" in c.source]
+    (stub,) = [i for i, c in enumerate(cells) if c.source.startswith("def inscribed_length(")]
+    (later,) = [i for i, c in enumerate(cells) if "ex.ready(inscribed_length)" in c.source]
     copy = copy_lesson(lab, path)
     kernel = None
     try:
@@ -48,11 +47,11 @@ def test_a_solved_exercise_is_what_the_later_cells_use(lab, page):
         run_command(page, "notebook:restart-run-all")
         outputs = cell_outputs(page)
         assert "✔ Correct" in outputs[stub + 1]
-        assert "polygon through 201 samples: 8.9795" in outputs[later]
+        assert "m =  6: the polygon is 2.83e-01 shorter than the circle" in outputs[later]
         assert "This cell uses your" not in outputs[later]
         kernel = lab.kernel(copy)
-        assert "# mine" in kernel.value("__import__('inspect').getsource(polyline_length)")
-        assert kernel.value("ex.has_passed(polyline_length)") is True
+        assert "# mine" in kernel.value("__import__('inspect').getsource(inscribed_length)")
+        assert kernel.value("ex.has_passed(inscribed_length)") is True
         # asking for the solution on purpose shows it, and changes nothing
         page.evaluate(
             """() => { const panel = window.jupyterapp.shell.currentWidget;
@@ -62,13 +61,13 @@ def test_a_solved_exercise_is_what_the_later_cells_use(lab, page):
         page.evaluate(
             """() => { const panel = window.jupyterapp.shell.currentWidget;
                 panel.content.activeCell.model.sharedModel.setSource(
-                    'ex.solution("polyline_length")');
+                    'ex.solution("inscribed_length")');
                 return window.jupyterapp.commands.execute('notebook:run-cell'); }"""
         )
         shown = page.locator(".jp-RenderedMarkdown", has_text="Reference solution of")
         shown.last.wait_for(state="visible")
-        assert "np.linalg.norm(np.diff(points, axis=0), axis=1).sum()" in shown.last.inner_text()
-        assert "# mine" in kernel.value("__import__('inspect').getsource(polyline_length)")
+        assert "side = 2 * radius * np.sin(np.pi / m)" in shown.last.inner_text()
+        assert "# mine" in kernel.value("__import__('inspect').getsource(inscribed_length)")
         shown.last.scroll_into_view_if_needed()
         ARTIFACTS.mkdir(exist_ok=True)
         page.screenshot(path=str(ARTIFACTS / "hidden-solution-on-request.png"))

@@ -87,7 +87,11 @@ def test_questions_in_jupyterlab_before_and_after_run_all(tmp_path):
 
 def test_questions_on_a_page_without_network(tmp_path):
     sync_playwright = _requirements()
-    body = quiz(NUMBER)._repr_html_() + quiz(CHOICE)._repr_html_() + quiz("02.digits")._repr_html_()
+    body = (
+        quiz(NUMBER)._repr_html_()
+        + quiz(CHOICE)._repr_html_()
+        + quiz("02.singular_slope")._repr_html_()
+    )
     (tmp_path / "page.html").write_text(f"<!doctype html><meta charset='utf-8'><body>{body}</body>")
     with sync_playwright() as playwright:
         context = launch_chromium(playwright, tmp_path / "chromium-profile")
@@ -107,9 +111,9 @@ def test_questions_on_a_page_without_network(tmp_path):
             number.locator("input").wait_for()
             assert "Type a number" in _check(page, number, "four")
             assert _check(page, number, "8/2").startswith("✔ Right")
-            digits = page.locator(".splinelab-quiz", has_text="condition number")
-            assert "digits lost" in _check(page, digits, "10")
-            assert _check(page, digits, "6").startswith("✔ Right")
+            slope = page.locator(".splinelab-quiz", has_text="no unique solution")
+            assert "is regular" in _check(page, slope, "1/2")
+            assert _check(page, slope, "0.2113").startswith("✔ Right")
             choice = page.locator(".splinelab-quiz", has_text="inner control point")
             assert "✘ Not this one." in _choose(choice, 2)
             assert requested == []

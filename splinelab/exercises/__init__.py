@@ -30,7 +30,7 @@ __all__ = [
     "ready",
     "reset_hints",
     "quiz",
-    *_checks(),  # check_polyline_length, check_lerp, … in lesson order
+    *_checks(),  # check_inscribed_length, check_moved_pieces, … in lesson order
 ]
 
 
