@@ -1,7 +1,5 @@
 """Reference solutions of lesson 02, *Polynomial interpolation*."""
 
-import math
-
 import numpy as np
 
 
@@ -17,7 +15,8 @@ def derivative_row(t, degree, order):
     # d^k/dt^k t^j = j (j - 1) ... (j - k + 1) t^(j - k), and 0 once the power runs out
     row = np.zeros(degree + 1)
     for j in range(order, degree + 1):
-        row[j] = math.perm(j, order) * t ** (j - order)
+        falling = np.prod(np.arange(j - order + 1, j + 1))  # j (j - 1) ... (j - order + 1)
+        row[j] = falling * t ** (j - order)
     return row
 
 
