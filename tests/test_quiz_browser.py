@@ -71,11 +71,11 @@ def test_questions_in_jupyterlab_before_and_after_run_all(tmp_path):
             assert "✔ Right." in _choose(choice, quiz(CHOICE).answer)
 
             page.evaluate("window.jupyterapp.commands.execute('runmenu:run-all')")
-            number = page.locator(".splinelab-quiz", has_text="By what factor does the speed")
+            number = page.locator(".splinelab-quiz", has_text="no unique solution")
             number.locator("input").wait_for()
             assert number.locator("details").count() == 0
-            assert "left speed divided by the right" in _check(page, number, "0.5")
-            assert _check(page, number, "2").startswith("✔ Right")
+            assert "is regular" in _check(page, number, "1/2")
+            assert _check(page, number, "0.2113").startswith("✔ Right")
             choice = page.locator(".splinelab-quiz", has_text="inner control point")
             assert "✔ Right." in _choose(choice, quiz(CHOICE).answer)
         except Exception:
@@ -103,7 +103,7 @@ def test_questions_on_a_page_without_network(tmp_path):
         page.on("pageerror", lambda error: errors.append(str(error)))
         try:
             page.goto((tmp_path / "page.html").as_uri())
-            number = page.locator(".splinelab-quiz", has_text="By what factor does the speed")
+            number = page.locator(".splinelab-quiz", has_text="no unique solution")
             number.locator("input").wait_for()
             assert "Type a number" in _check(page, number, "four")
             assert "is regular" in _check(page, number, "1/2")
