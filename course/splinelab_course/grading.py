@@ -112,7 +112,7 @@ def hidden_tests(name: str, seed: int) -> dict:
         with _checking._quiet():  # on what the student's function will be given
             value = exercise.solution(*(decode(a) for a in copy.deepcopy(encoded)))
         answer, problem = _as_answer(value, case.expected)
-        if problem is not None or not _matches(answer, case.expected, rtol, atol):
+        if problem is not None or not _matches(answer, case.expected, *case.tolerance(rtol, atol)):
             raise ValueError(
                 f"{name}: the reference and check_{name} disagree on case {number}: "
                 f"{problem or f'{show(answer)} vs {show(case.expected)}'}"
@@ -127,6 +127,7 @@ def hidden_tests(name: str, seed: int) -> dict:
         "atol": atol,
         "inputs": inputs,
         "expected": expected,
+        "tolerances": [list(case.tolerance(rtol, atol)) for case in cases],
         "points": exercise.points,
     }
 
@@ -172,6 +173,7 @@ def compare(spec: dict, recorded) -> tuple[bool, str]:
     answers = recorded.get("answers") if isinstance(recorded, dict) else None
     if not isinstance(answers, list) or len(answers) != len(expected):
         return False, f"✘ {name}: no answers were recorded (did the cell run to the end?)"
+    tolerances = spec.get("tolerances") or [(spec["rtol"], spec["atol"])] * len(expected)
     for number, (data, want) in enumerate(zip(answers, expected, strict=True), start=1):
         where = f"✘ {name}: hidden case {number} of {len(expected)}"
         if isinstance(data, dict) and type(data.get("error")) is str:
@@ -180,7 +182,7 @@ def compare(spec: dict, recorded) -> tuple[bool, str]:
         right = _answer(want, kind)
         if answer is None:
             return False, f"{where}: the answer could not be read"
-        if not _matches(answer, right, spec["rtol"], spec["atol"]):
+        if not _matches(answer, right, *tolerances[number - 1]):
             return False, f"{where}: returned {show(answer)}, expected {show(right)}"
     return True, f"✔ {name}: all {len(expected)} hidden cases right"
 

@@ -68,6 +68,16 @@ class Case:
     args: tuple
     expected: object
     note: str = ""  # why this case is interesting, e.g. "t = 1, the last node"
+    #: This case's own tolerance, instead of the check's (``0.0`` and ``0.0``: exactly).
+    rtol: float | None = None
+    atol: float | None = None
+
+    def tolerance(self, rtol: float, atol: float) -> tuple[float, float]:
+        """``(rtol, atol)`` for this case: its own where it has one, else the check's."""
+        return (
+            rtol if self.rtol is None else self.rtol,
+            atol if self.atol is None else self.atol,
+        )
 
 
 @dataclass(frozen=True)
@@ -856,7 +866,8 @@ def _diagnose(attempts, failed: int, cases, mistakes, rtol, atol):
     the most cases wins.
     """
     first = attempts[failed].answer
-    candidates = [m for m in mistakes if _made(m, cases[failed], first, rtol, atol)]
+    own = cases[failed].tolerance(rtol, atol)  # an exact case tells exact mistakes apart
+    candidates = [m for m in mistakes if _made(m, cases[failed], first, *own)]
     if not candidates:
         return None
     wrong = [
@@ -865,11 +876,11 @@ def _diagnose(attempts, failed: int, cases, mistakes, rtol, atol):
         if number != failed
         and attempt is not None
         and attempt.answer is not None
-        and not _matches(attempt.answer, case.expected, rtol, atol)
+        and not _matches(attempt.answer, case.expected, *case.tolerance(rtol, atol))
     ]
     best, best_score = None, -1
     for mistake in candidates:
-        score = sum(_made(mistake, c, a, rtol, atol) for c, a in wrong)
+        score = sum(_made(mistake, c, a, *c.tolerance(rtol, atol)) for c, a in wrong)
         if score * 2 >= len(wrong) and score > best_score:
             best, best_score = mistake, score
     return best
@@ -899,10 +910,12 @@ def _difference(answer, expected, rtol: float, atol: float) -> str:
     index = tuple(int(i) for i in np.argwhere(off)[0]) if off.ndim else ()
     got, want = float(answer[index]), float(expected[index])
     scale = float(np.abs(expected).max())
-    for digits in range(6, 18):
+    for digits in range(6, 17):
         shown = _number(got, digits, scale), _number(want, digits, scale)
         if shown[0] != shown[1]:
             break
+    else:  # a last digit: the shortest forms that tell the two floats apart
+        shown = repr(got), repr(want)
     where = f"first off at index {index}: " if index else ""
     return f" ({where}{shown[0]} vs {shown[1]}, a difference of {abs(got - want):.2g})"
 
@@ -914,6 +927,8 @@ def _returned(answer, expected, rtol: float, atol: float) -> str:
     numbers = not isinstance(expected, str | bool)
     if numbers and got == want and np.ndim(expected) == 0:
         got, want = show(answer, 12), show(expected, 12)
+        if got == want and np.ndim(answer) == 0:  # they differ in a last digit
+            got, want = repr(float(answer)), repr(float(expected))
     text = f"returned {got}, expected {want}"
     same_shape = numbers and np.shape(answer) == np.shape(expected)
     if same_shape and (got == want or _near(answer, expected)):
@@ -1014,13 +1029,14 @@ def run_check(
                 {"case": number, "tier": None},
             )
         answer, problem = attempt.answer, attempt.problem
-        if problem is None and _matches(answer, case.expected, rtol, atol):
+        own = case.tolerance(rtol, atol)
+        if problem is None and _matches(answer, case.expected, *own):
             continue
         expected = case.expected
         if problem is None:
             mistake = _diagnose(attempts, number - 1, cases, mistakes, rtol, atol)
             if mistake is not None:
-                message = f"✘ {call}{where} {_returned(answer, expected, rtol, atol)}."
+                message = f"✘ {call}{where} {_returned(answer, expected, *own)}."
                 return fail(message, number, mistake)
         if problem is None and not isinstance(expected, str | bool):
             expected_shape = np.shape(expected)
@@ -1030,7 +1046,7 @@ def run_check(
                     f"{expected_shape}: {show(expected)}"
                 )
         if problem is None:
-            problem = _returned(answer, expected, rtol, atol)
+            problem = _returned(answer, expected, *own)
         return fail(f"✘ {call}{where} {problem}.", number)
     if used:
         used = used[0]
