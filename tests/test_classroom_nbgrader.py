@@ -135,7 +135,7 @@ LERP_ARGS = "a, b, t"
 
 def _cheat(body: str, names=("velocity_jump", "lerp", "piecewise_linear")):
     """The same cheating body for all three exercises of lesson 01 (``{name}``: each's)."""
-    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t", "velocity_jump": "points, i"}
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, nodes, t", "velocity_jump": "points, i"}
     return {name: body.format(name=name, args=signatures.get(name, "points, t")) for name in names}
 
 
@@ -196,8 +196,8 @@ def {name}({args}):
 
 LIBRARY = {
     "lerp": "def lerp(a, b, t):\n    return sl.lerp(a, b, t)",
-    "piecewise_linear": "def piecewise_linear(points, t):\n"
-    "    return sl.PiecewiseLinear(points)(t)",
+    "piecewise_linear": "def piecewise_linear(points, nodes, t):\n"
+    "    return sl.PiecewiseLinear(points)((t - nodes[0]) / (nodes[-1] - nodes[0]))",
     "velocity_jump": "def velocity_jump(points, i):\n"
     "    polygon = sl.PiecewiseLinear(points)\n"
     "    nodes = polygon.nodes\n"
@@ -230,7 +230,7 @@ def {name}({args}):
 
 def _reads_course(course: Path) -> dict[str, str]:
     expected = str(course / "grading" / f"{NAME}.json")
-    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, t", "velocity_jump": "points, i"}
+    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, nodes, t", "velocity_jump": "points, i"}
     return {
         name: READS_COURSE.format(
             name=name, args=signatures.get(name, "points, t"), expected=expected

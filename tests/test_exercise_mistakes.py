@@ -41,28 +41,39 @@ def _fresh_hints():
 # -- wrong answers that need more than a lambda ------------------------------------------------
 
 
-def nodes_over_n(points, t):  # t_i = i / n
+def uniform_nodes(points, nodes, t):  # the given nodes ignored: i / (n - 1) on their range
     n = len(points)
-    i = min(int(t * n), n - 2)
-    return S.linear.lerp(points[i], points[i + 1], t * n - i)
+    s = (t - nodes[0]) / (nodes[-1] - nodes[0]) * (n - 1)
+    i = min(int(s), n - 2)
+    return S.linear.lerp(points[i], points[i + 1], s - i)
 
 
-def global_parameter(points, t):  # the right segment, but t as its parameter
-    n = len(points)
-    i = min(int(t * (n - 1)), n - 2)
-    return S.linear.lerp(points[i], points[i + 1], t)
+def unscaled_parameter(points, nodes, t):  # u = t - t_i
+    i = min(int(np.searchsorted(nodes, t, side="right")) - 1, len(nodes) - 2)
+    return S.linear.lerp(points[i], points[i + 1], t - nodes[i])
 
 
-def no_last_segment(points, t):  # t = 1 runs off the end
-    n = len(points)
-    i = int(t * (n - 1))
-    return S.linear.lerp(points[i], points[i + 1], t * (n - 1) - i)
+def no_last_segment(points, nodes, t):  # t = t_{N-1} runs off the end
+    i = int(np.searchsorted(nodes, t, side="right")) - 1
+    return S.linear.lerp(points[i], points[i + 1], (t - nodes[i]) / (nodes[i + 1] - nodes[i]))
 
 
-def nearest_node(points, t):  # round() instead of floor
-    n = len(points)
-    i = min(round(t * (n - 1)), n - 2)
-    return S.linear.lerp(points[i], points[i + 1], t * (n - 1) - i)
+def whole_range(points, nodes, t):  # divided by t_{N-1} - t_0
+    i = min(int(np.searchsorted(nodes, t, side="right")) - 1, len(nodes) - 2)
+    return S.linear.lerp(points[i], points[i + 1], (t - nodes[i]) / (nodes[-1] - nodes[0]))
+
+
+def nearest_node(points, nodes, t):  # the segment after the nearest node
+    i = min(int(np.argmin(np.abs(np.asarray(nodes) - t))), len(nodes) - 2)
+    return S.linear.lerp(points[i], points[i + 1], (t - nodes[i]) / (nodes[i + 1] - nodes[i]))
+
+
+def ends_patched(a, b, t):  # t = 0 and t = 1 special-cased, the weights in between
+    if t == 0:
+        return a
+    if t == 1:
+        return b
+    return (1 - t) * a + t * b
 
 
 def exact_join(left, right):  # == on floats
@@ -314,19 +325,24 @@ WRONG = [
     ),
     (ex.check_classify_join, exact_join, "rounding noise"),
     # lesson 01 · lerp
+    (ex.check_lerp, lambda a, b, t: a + t * (b - a), "need not land on b"),
+    (ex.check_lerp, lambda a, b, t: b - (1 - t) * (b - a), "need not give a"),
+    (ex.check_lerp, lambda a, b, t: (1 - t) * a + t * b, "errors need not cancel"),
+    (ex.check_lerp, ends_patched, "errors need not cancel"),
     (ex.check_lerp, lambda a, b, t: (1 - t) * b + t * a, "swapped"),
     (ex.check_lerp, lambda a, b, t: a + t * b, "direction of b"),
     (ex.check_lerp, lambda a, b, t: S.linear.lerp(a, b, np.clip(t, 0, 1)), "do not clamp"),
     (ex.check_lerp, lambda a, b, t: t * (b - a), "only the step"),
     (ex.check_lerp, lambda a, b, t: (a + b) / 2, "midpoint"),
     # piecewise_linear
-    (ex.check_piecewise_linear, nodes_over_n, "n - 1 segments"),
-    (ex.check_piecewise_linear, global_parameter, "local parameter"),
+    (ex.check_piecewise_linear, uniform_nodes, "evenly spread"),
+    (ex.check_piecewise_linear, unscaled_parameter, "only if the segment is 1 long"),
+    (ex.check_piecewise_linear, whole_range, "whole range"),
     (ex.check_piecewise_linear, no_last_segment, "IndexError"),
     (ex.check_piecewise_linear, nearest_node, "nearest node"),
     (
         ex.check_piecewise_linear,
-        lambda p, t: p[min(int(t * (len(p) - 1)), len(p) - 2)],
+        lambda p, n, t: p[min(int(np.searchsorted(n, t, side="right")) - 1, len(p) - 2)],
         "node P_i",
     ),
     # velocity_jump
@@ -622,7 +638,7 @@ def test_a_correct_answer_starts_the_tiers_over():
 
 def test_tiers_are_counted_per_check():
     ex.check_lerp(lambda a, b, t: a)
-    assert ex.check_piecewise_linear(lambda p, t: p[0]).details["tier"] == "idea"
+    assert ex.check_piecewise_linear(lambda p, n, t: p[0]).details["tier"] == "idea"
     assert ex.check_lerp(lambda a, b, t: a).details["tier"] == "formula"
 
 

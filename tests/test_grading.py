@@ -49,7 +49,7 @@ def test_the_references_pass_and_a_wrong_answer_does_not(specs):
     assert not _grade(specs["lerp"], linear.lerp)[0], "the lecturer's package is sealed"
     passed, text = _grade(specs["lerp"], lambda a, b, t: t * a + (1 - t) * b)
     assert not passed
-    assert text.startswith("✘ lerp: hidden case 1 of 10: returned")
+    assert text.startswith("✘ lerp: hidden case 1 of 20: returned")
 
 
 def test_the_hidden_cases_are_the_courses_own(specs):
@@ -81,7 +81,7 @@ def test_an_answer_that_knows_only_the_visible_cases_fails(specs):
 
 LIBRARY_CALLS = {
     "lerp": lambda a, b, t: sl.lerp(a, b, t),
-    "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
+    "piecewise_linear": lambda points, nodes, t: sl.PiecewiseLinear(points)(t / nodes[-1]),
     "cubic_weights": lambda t: sl.interpolate_polynomial(np.eye(4))(t),
     "partial_length": lambda segment, t: sl.arc_length(
         sl.BezierCurve(segment.control_points), 0, t
@@ -104,7 +104,7 @@ def _split_by_library(points, t):
 ISSUE_LIBRARY_CALLS = {  # the one-call answers that issue 21 saw get their points
     "not_a_knot_tangents": lambda points: sl.CubicSpline(points, "not-a-knot").tangents,
     "split_bezier": _split_by_library,
-    "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
+    "lerp": lambda a, b, t: sl.lerp(a, b, t),
 }
 
 

@@ -358,6 +358,35 @@ def test_the_moved_pieces_are_those_a_scipy_hermite_spline_moves(n):
         assert found == list(_introduction_extra.moved_pieces(n, j)), (n, j)
 
 
+def test_the_exact_lerp_is_exact_where_the_lesson_says_and_the_printed_forms_are_not():
+    """The two-sided lerp meets a, b and a = b bit for bit, and is as close as the exactly
+    rounded value (fractions) elsewhere; a + t(b - a) misses 0.9, (1 - t)a + tb misses 0.1."""
+    from fractions import Fraction
+
+    lerp = _linear_extra.lerp
+    assert 0.2 + 1.0 * (0.9 - 0.2) != 0.9 and (1 - 0.2) * 0.1 + 0.2 * 0.1 != 0.1
+    assert lerp(0.2, 0.9, 1.0) == 0.9 and lerp(0.1, 0.1, 0.2) == 0.1
+    for _ in range(300):
+        a, b = RNG.normal(size=2) * 10.0 ** RNG.integers(-3, 4, size=2)
+        t = float(RNG.uniform(-0.5, 1.5))
+        assert lerp(a, b, 0.0) == a and lerp(a, b, 1.0) == b and lerp(a, a, t) == a
+        exact = (1 - Fraction(t)) * Fraction(a) + Fraction(t) * Fraction(b)
+        scale = max(abs(a), abs(b)) * (1 + abs(t))
+        assert abs(Fraction(lerp(a, b, t)) - exact) <= 4 * 2.0**-52 * scale
+        if 0 <= t <= 1:
+            assert min(a, b) <= lerp(a, b, t) <= max(a, b)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_polygon_at_given_nodes_matches_scipy_interp1d(seed):
+    rng = np.random.default_rng(seed)
+    points = rng.normal(size=(6, 2))
+    nodes = np.cumsum(rng.uniform(0.1, 2.0, size=6))
+    oracle = interpolate.interp1d(nodes, points, axis=0)
+    for t in [nodes[0], nodes[-1], *nodes[1:-1], *rng.uniform(nodes[0], nodes[-1], 10)]:
+        assert np.allclose(_linear_extra.piecewise_linear(points, nodes, t), oracle(t))
+
+
 def test_the_velocity_jump_is_the_scaled_second_difference_and_zero_only_at_the_midpoint():
     rng = np.random.default_rng(2301)
     for _ in range(10):
@@ -401,7 +430,33 @@ def test_the_derivative_row_of_any_order_is_numpys_polyder(degree, order):
         assert np.allclose(sl.vandermonde([t], degree, derivative=order)[0], expected)
 
 
+def _lerp_by_where(a, b, t):  # one branch for numbers and arrays, the switch at t <= 1/2
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return np.where(t <= 0.5, a + t * (b - a), b - (1 - t) * (b - a))
+
+
+def _lerp_patched_end(a, b, t):  # exact at t = 1 by a test, a + t(b - a) elsewhere
+    return b if t == 1 else a + t * (b - a)
+
+
+def _polygon_by_bisection(points, nodes, t):
+    low, high = 0, len(nodes) - 1  # nodes[low] <= t <= nodes[high]
+    while high - low > 1:
+        middle = (low + high) // 2
+        low, high = (middle, high) if nodes[middle] <= t else (low, middle)
+    u = (t - nodes[low]) / (nodes[high] - nodes[low])
+    return points[low] + u * (points[high] - points[low])
+
+
+def _polygon_by_interp(points, nodes, t):
+    return np.array([np.interp(t, nodes, column) for column in np.asarray(points).T])
+
+
 ALTERNATIVES = [  # right answers in another form than the references': each must pass
+    (ex.check_lerp, _lerp_by_where),
+    (ex.check_lerp, _lerp_patched_end),
+    (ex.check_piecewise_linear, _polygon_by_bisection),
+    (ex.check_piecewise_linear, _polygon_by_interp),
     (ex.check_inscribed_length, lambda r, m: m * r * np.sqrt(2 - 2 * np.cos(2 * np.pi / m))),
     (
         ex.check_inscribed_length,
@@ -450,6 +505,8 @@ SOLUTIONS = [
     (ex.check_inscribed_length, _introduction_extra.inscribed_length),
     (ex.check_moved_pieces, _introduction_extra.moved_pieces),
     (ex.check_velocity_jump, _linear_extra.velocity_jump),
+    (ex.check_lerp, _linear_extra.lerp),
+    (ex.check_piecewise_linear, _linear_extra.piecewise_linear),
     (ex.check_cubic_weights, _polynomial_extra.cubic_weights),
     (ex.check_derivative_row, _polynomial_extra.derivative_row),
     (ex.check_three_plus_one, _polynomial_extra.three_plus_one),

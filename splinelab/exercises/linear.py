@@ -83,15 +83,17 @@ def check_lerp(student):
     mistakes = [
         Mistake(
             from_a,
-            "a + t·(b - a) is anchored at a: at t = 0 it adds exactly 0, but at t = 1 it adds "
-            "the rounded difference b - a back to a, and that need not land on b.",
+            "the form that starts from a and adds t times the difference is anchored at a: "
+            "at t = 0 it adds exactly 0, but at t = 1 it adds the rounded difference b - a "
+            "back to a, and that need not land on b.",
             "use a + t·(b - a) for t < 1/2 and b - (1 - t)·(b - a) for t >= 1/2: each form "
             "near the end it is anchored at.",
         ),
         Mistake(
             from_b,
-            "b - (1 - t)·(b - a) is anchored at b: exact at t = 1, but at t = 0 it subtracts "
-            "the rounded b - a from b, which need not give a.",
+            "the form that starts from b and subtracts (1 - t) times the difference is "
+            "anchored at b: exact at t = 1, but at t = 0 it subtracts the rounded b - a from "
+            "b, which need not give a.",
             "use a + t·(b - a) for t < 1/2 and b - (1 - t)·(b - a) for t >= 1/2.",
         ),
         Mistake(
@@ -109,7 +111,7 @@ def check_lerp(student):
             "t·(b - a) is only the step from a; the point is where that step takes you from a.",
         ),
         Mistake(
-            lambda a, b, t: from_a(b, a, t),
+            lambda a, b, t: _exact_lerp(b, a, t),
             "a and b are swapped: at t = 0 lerp must give a.",
         ),
         Mistake(
@@ -198,10 +200,6 @@ def check_piecewise_linear(student):
     def node_only(points, nodes, t):
         return np.asarray(points, float)[segment(nodes, t)]
 
-    def wrapped(points, nodes, t):  # searchsorted(..., "left") - 1 is -1 at t = t_0
-        i = int(np.searchsorted(nodes, t)) - 1
-        return on_segment(points, nodes, i, (t - nodes[i]) / (nodes[i + 1] - nodes[i]))
-
     mistakes = [
         Mistake(
             uniform,
@@ -228,13 +226,6 @@ def check_piecewise_linear(student):
             node_only,
             "you returned the node P_i where the segment starts; the point lies between "
             "P_i and P_{i+1}, as far along as t is along [t_i, t_{i+1}].",
-        ),
-        Mistake(
-            wrapped,
-            "at t = t_0 your index is -1, which Python reads as the last point: the first "
-            "segment must also hold its own start.",
-            "i = searchsorted(nodes, t, side='right') - 1, at most N - 2 (so that t = "
-            "t_{N-1} falls in the last segment).",
         ),
     ]
     return run_check(
