@@ -216,7 +216,7 @@ def test_in_a_graded_course_no_solution_and_no_formula_is_shown(monkeypatch, cap
     assert "Formula: off in this graded course" in second
     assert "(1 - t)" not in second
     monkeypatch.setenv("SPLINELAB_GRADED", "0")
-    assert "Formula: a + t·(b - a)" in ex.check_lerp(wrong).message
+    assert "Formula: lerp(a, b, t) = a + t·(b - a) for t < 1/2" in ex.check_lerp(wrong).message
 
 
 def test_without_the_lecturers_package_solution_says_where_they_are(monkeypatch, capsys):
@@ -236,7 +236,7 @@ def test_without_the_lecturers_package_solution_says_where_they_are(monkeypatch,
 def test_solution_shows_the_source_and_runs_nothing(capsys):
     source = ex.solution_source("lerp")
     assert source.startswith("def lerp(a, b, t):")
-    assert "return (1 - t) * a + t * b" in source
+    assert "return b - (1 - t) * (b - a)" in source
     namespace = {"lerp": "mine"}
     exec("from splinelab import exercises as ex\nex.solution('lerp')", namespace)
     assert namespace["lerp"] == "mine", "nothing is defined in the caller's namespace"
@@ -286,7 +286,7 @@ def test_no_lesson_runs_or_shows_a_solution():
 
 def test_ready_once_this_very_function_passed(capsys):
     def lerp(a, b, t):  # the student's
-        return (1 - t) * a + t * b
+        return a + t * (b - a) if t < 0.5 else b - (1 - t) * (b - a)
 
     assert not ex.ready(lerp)
     assert "This cell uses your lerp: once ex.check_lerp(lerp) says Correct" in (
@@ -604,7 +604,7 @@ def test_a_function_that_ends_or_crashes_the_process_gets_a_verdict():
 def test_what_the_students_function_prints_is_shown(capsys):
     def lerp(a, b, t):
         print("t is", t)
-        return (1 - t) * a + t * b
+        return a + t * (b - a) if t < 0.5 else b - (1 - t) * (b - a)
 
     assert ex.check_lerp(lerp).passed
     assert "t is 0.25" in capsys.readouterr().out
@@ -650,7 +650,7 @@ def test_a_forged_line_on_the_checks_pipe_does_not_read_as_an_answer():
                     and (fcntl.fcntl(fd, fcntl.F_GETFL) & os.O_ACCMODE == os.O_WRONLY)
                 ):
                     os.write(fd, b'{"case": 99}\n')
-        return (1 - t) * a + t * b
+        return a + t * (b - a) if t < 0.5 else b - (1 - t) * (b - a)
 
     if not (_checking.FORK and os.path.isdir("/proc/self/fd")):
         pytest.skip("the check runs in a child process on Linux only")

@@ -223,7 +223,7 @@ def test_the_preprocessor_replaces_the_cells_outputs_with_its_verdict(tmp_path, 
     notebook, _ = step.preprocess(notebook, {"nbgrader": {"assignment": "01_linear"}})
     kinds = [[o.output_type for o in c.outputs] for c in notebook.cells]
     assert kinds == [["stream"], ["error"], ["error"]]
-    assert "all 10 hidden cases right" in notebook.cells[0].outputs[0].text
+    assert "all 20 hidden cases right" in notebook.cells[0].outputs[0].text
     with pytest.raises(FileNotFoundError, match="no expected values for 02_polynomial"):
         step.preprocess(notebook, {"nbgrader": {"assignment": "02_polynomial"}})
 

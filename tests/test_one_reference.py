@@ -28,7 +28,10 @@ HELPERS = {
         "_classify_join": OWN_RULE,  # an absolute 1e-9; sl.continuity is relative
         "_moved_pieces": ADAPTER,  # the core's spline before and after one point moved
     },
-    "linear": {},
+    "linear": {
+        "_exact_lerp": OWN_RULE,  # the exactly rounded value (fractions): floats only near it
+        "_polygon": OWN_RULE,  # numpy.interp at given nodes; sl.PiecewiseLinear spreads them
+    },
     "polynomial": {},
     "bezier": {"_control_polygons": INPUTS},
     "cardinal": {"_cases_points_k": INPUTS},

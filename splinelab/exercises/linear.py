@@ -1,7 +1,9 @@
 """Checks for the exercises of lesson 01, *Linear interpolation*.
 
-The expected values come from the core: :func:`splinelab.lerp` and
-:class:`splinelab.PiecewiseLinear` (its value, and its derivative on each side of a node).
+The expected values come from the core, :class:`splinelab.PiecewiseLinear` (its
+derivative on each side of a node), and from two rules the core does not compute:
+``_exact_lerp``, the exactly rounded ``(1 - t) a + t b`` in rational arithmetic
+(:mod:`fractions`), and ``_polygon``, the polygon at given nodes by :func:`numpy.interp`.
 The lecturer's ``splinelab_course.references.linear`` holds the student-style solutions
 that ``ex.solution`` shows; they do not grade.
 """
@@ -156,6 +158,7 @@ def check_piecewise_linear(student):
     fixed = [
         (square, uneven, 2.0, "half-way along the long middle side"),
         (square, uneven, 0.5, "inside the first segment"),
+        (square, uneven, 2.8, "nearer t_2 than t_1, but in the segment that starts at t_1"),
         (square, uneven, 3.5, "inside the last segment"),
         (square, uneven, 3.0, "t = t_2, a node"),
         (square, uneven, 0.0, "t = t_0, the first point"),
