@@ -430,6 +430,44 @@ def test_the_derivative_row_of_any_order_is_numpys_polyder(degree, order):
         assert np.allclose(sl.vandermonde([t], degree, derivative=order)[0], expected)
 
 
+def _least_squares_by_qr(points):  # A = QR, then R X = Qᵀ P: the same minimiser
+    t = np.linspace(0, 1, len(points))
+    Q, R = np.linalg.qr(t[:, None] ** np.arange(4))
+    return np.linalg.solve(R, Q.T @ points)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda A, p: np.linalg.lstsq(A, p, rcond=None)[0],
+        lambda A, p: np.polynomial.polynomial.polyfit(A[:, 1], p, 3),
+        lambda A, p: sl.fit_polynomial(p, 3).coefficients,
+    ],
+)
+def test_the_least_squares_cubic_must_be_derived_not_called(call):
+    def least_squares_cubic(points):
+        t = np.linspace(0, 1, len(points))
+        return call(t[:, None] ** np.arange(4), points)
+
+    verdict = ex.check_least_squares_cubic(least_squares_cubic)
+    assert not verdict
+    assert "gives the right numbers, but calls" in verdict.message
+    assert "normal equations" in verdict.message
+
+
+def test_the_least_squares_residuals_add_up_to_zero_as_the_lesson_derives():
+    """Aᵀ r = 0 (scipy's lstsq as the oracle): the column of ones makes Σ r_i = 0."""
+    from scipy import linalg
+
+    points = RNG.normal(size=(7, 2))
+    A = np.linspace(0, 1, 7)[:, None] ** np.arange(4)
+    X = _polynomial_extra.least_squares_cubic(points)
+    assert np.allclose(X, linalg.lstsq(A, points)[0])
+    r = points - A @ X
+    assert np.allclose(A.T @ r, 0) and np.allclose(r.sum(axis=0), 0)
+    assert np.abs(r).max() > 1e-3  # seven random points: the cubic misses them
+
+
 def _lerp_by_where(a, b, t):  # one branch for numbers and arrays, the switch at t <= 1/2
     a, b = np.asarray(a, float), np.asarray(b, float)
     return np.where(t <= 0.5, a + t * (b - a), b - (1 - t) * (b - a))
@@ -453,6 +491,7 @@ def _polygon_by_interp(points, nodes, t):
 
 
 ALTERNATIVES = [  # right answers in another form than the references': each must pass
+    (ex.check_least_squares_cubic, _least_squares_by_qr),
     (ex.check_lerp, _lerp_by_where),
     (ex.check_lerp, _lerp_patched_end),
     (ex.check_piecewise_linear, _polygon_by_bisection),

@@ -322,16 +322,31 @@ def check_least_squares_cubic(student):
             "return one row per power of t: shape (4, 2).",
         ),
     ]
+    derive = (
+        "derive the normal equations and solve them yourself: the exercise is to find what "
+        "this function computes (set the derivative of Σ |c(t_i) − P_i|² with respect to "
+        "each coefficient to 0)."
+    )
     return run_check(
         "least_squares_cubic",
         student,
         cases,
         mistakes,
         signature="least_squares_cubic(points)",
-        idea="one row per point makes a tall system A X ≈ P that no cubic satisfies exactly: "
-        "find the X with the smallest residual.",
-        formula="with t = np.linspace(0, 1, n), A = t[:, None] ** np.arange(4) (n × 4); X is "
-        "np.linalg.lstsq(A, points, rcond=None)[0], the X that solves AᵀA X = Aᵀ P.",
+        idea="one row per point makes a tall system A X ≈ P that no cubic satisfies exactly; "
+        "the error E = Σ_i |row_i X − P_i|² is a quadratic in the coefficients: at its "
+        "minimum each partial derivative ∂E/∂a_j is 0. Write those four equations as one "
+        "matrix equation.",
+        formula="with t = np.linspace(0, 1, n), A = t[:, None] ** np.arange(4) (n × 4); "
+        "∂E/∂X = 2 Aᵀ(A X − P) = 0 gives the normal equations AᵀA X = Aᵀ P: "
+        "np.linalg.solve(A.T @ A, A.T @ points).",
         rtol=1e-8,
         atol=1e-8,
+        forbid={
+            "numpy.linalg.lstsq": derive,
+            "scipy.linalg.lstsq": derive,
+            "numpy.polyfit": derive,
+            "numpy.polynomial.polynomial.polyfit": derive,
+            "splinelab.fit_polynomial": derive,
+        },
     )

@@ -31,5 +31,4 @@ def three_plus_one(points, velocity, s):
 def least_squares_cubic(points):
     t = np.linspace(0, 1, len(points))
     A = t[:, None] ** np.arange(4)  # one row per point, one column per power: n × 4
-    X, *_ = np.linalg.lstsq(A, points, rcond=None)
-    return X
+    return np.linalg.solve(A.T @ A, A.T @ points)  # the normal equations: Aᵀ(A X − P) = 0
