@@ -16,10 +16,6 @@ def lerp(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
 
         lerp(a, b, t) = (1 - t) a + t b
 
-    computed as ``a + t (b - a)`` for ``t < 1/2`` and ``b - (1 - t)(b - a)`` otherwise, so
-    that in floating point ``t = 0`` gives ``a`` itself, ``t = 1`` gives ``b`` itself and
-    ``a == b`` gives ``a`` for every ``t`` (each form adds exactly 0 at its own end).
-
     Parameters
     ----------
     a, b : float or array_like of one shape
@@ -61,9 +57,9 @@ def lerp(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
         raise ValueError(f"t must be a number or a 1-D array, got shape {t.shape}")
     _check_finite(t, "t")
     weight = t.reshape(t.shape + (1,) * a.ndim)
+    # (1 - t) a + t b, not a + t (b - a): exact at both ends, t = 0 gives a and t = 1 gives b.
     with np.errstate(over="ignore", invalid="ignore"):
-        step = b - a
-        out = np.where(weight < 0.5, a + weight * step, b - (1.0 - weight) * step)
+        out = (1.0 - weight) * a + weight * b
     return check_finite_result(out, "lerp(a, b, t)")
 
 

@@ -135,7 +135,11 @@ LERP_ARGS = "a, b, t"
 
 def _cheat(body: str, names=("velocity_jump", "lerp", "piecewise_linear")):
     """The same cheating body for all three exercises of lesson 01 (``{name}``: each's)."""
-    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, nodes, t", "velocity_jump": "points, i"}
+    signatures = {
+        "lerp": "a, b, t",
+        "piecewise_linear": "points, nodes, t",
+        "velocity_jump": "points, i",
+    }
     return {name: body.format(name=name, args=signatures.get(name, "points, t")) for name in names}
 
 
@@ -230,7 +234,11 @@ def {name}({args}):
 
 def _reads_course(course: Path) -> dict[str, str]:
     expected = str(course / "grading" / f"{NAME}.json")
-    signatures = {"lerp": "a, b, t", "piecewise_linear": "points, nodes, t", "velocity_jump": "points, i"}
+    signatures = {
+        "lerp": "a, b, t",
+        "piecewise_linear": "points, nodes, t",
+        "velocity_jump": "points, i",
+    }
     return {
         name: READS_COURSE.format(
             name=name, args=signatures.get(name, "points, t"), expected=expected

@@ -104,7 +104,6 @@ def _split_by_library(points, t):
 ISSUE_LIBRARY_CALLS = {  # the one-call answers that issue 21 saw get their points
     "not_a_knot_tangents": lambda points: sl.CubicSpline(points, "not-a-knot").tangents,
     "split_bezier": _split_by_library,
-    "lerp": lambda a, b, t: sl.lerp(a, b, t),
 }
 
 

@@ -364,12 +364,16 @@ def test_the_exact_lerp_is_exact_where_the_lesson_says_and_the_printed_forms_are
     from fractions import Fraction
 
     lerp = _linear_extra.lerp
-    assert 0.2 + 1.0 * (0.9 - 0.2) != 0.9 and (1 - 0.2) * 0.1 + 0.2 * 0.1 != 0.1
-    assert lerp(0.2, 0.9, 1.0) == 0.9 and lerp(0.1, 0.1, 0.2) == 0.1
+    assert 0.2 + 1.0 * (0.9 - 0.2) != 0.9
+    assert (1 - 0.2) * 0.1 + 0.2 * 0.1 != 0.1
+    assert lerp(0.2, 0.9, 1.0) == 0.9
+    assert lerp(0.1, 0.1, 0.2) == 0.1
     for _ in range(300):
         a, b = RNG.normal(size=2) * 10.0 ** RNG.integers(-3, 4, size=2)
         t = float(RNG.uniform(-0.5, 1.5))
-        assert lerp(a, b, 0.0) == a and lerp(a, b, 1.0) == b and lerp(a, a, t) == a
+        assert lerp(a, b, 0.0) == a
+        assert lerp(a, b, 1.0) == b
+        assert lerp(a, a, t) == a
         exact = (1 - Fraction(t)) * Fraction(a) + Fraction(t) * Fraction(b)
         scale = max(abs(a), abs(b)) * (1 + abs(t))
         assert abs(Fraction(lerp(a, b, t)) - exact) <= 4 * 2.0**-52 * scale
@@ -464,7 +468,8 @@ def test_the_least_squares_residuals_add_up_to_zero_as_the_lesson_derives():
     X = _polynomial_extra.least_squares_cubic(points)
     assert np.allclose(X, linalg.lstsq(A, points)[0])
     r = points - A @ X
-    assert np.allclose(A.T @ r, 0) and np.allclose(r.sum(axis=0), 0)
+    assert np.allclose(A.T @ r, 0)
+    assert np.allclose(r.sum(axis=0), 0)
     assert np.abs(r).max() > 1e-3  # seven random points: the cubic misses them
 
 

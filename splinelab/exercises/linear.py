@@ -14,7 +14,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..linear import PiecewiseLinear, lerp
+from ..linear import PiecewiseLinear
 from ._checking import Case, Mistake, run_check
 
 #: The lesson notebook (stem) whose exercises this module checks.
@@ -27,7 +27,10 @@ def _exact_lerp(a, b, t):
     """``(1 - t) a + t b`` in exact rational arithmetic, then rounded once to floats."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     t = Fraction(float(t))
-    exact = [float((1 - t) * Fraction(x) + t * Fraction(y)) for x, y in zip(a.ravel(), b.ravel())]
+    exact = [
+        float((1 - t) * Fraction(x) + t * Fraction(y))
+        for x, y in zip(a.ravel(), b.ravel(), strict=True)
+    ]
     return np.array(exact).reshape(a.shape) if a.ndim else exact[0]
 
 
@@ -133,8 +136,7 @@ def check_lerp(student):
         signature="lerp(a, b, t)",
         idea="each of the two printed forms is exact somewhere: find where each one adds or "
         "subtracts exactly nothing, and use each form where it is exact.",
-        formula="lerp(a, b, t) = a + t·(b - a) for t < 1/2 and b - (1 - t)·(b - a) for "
-        "t >= 1/2.",
+        formula="lerp(a, b, t) = a + t·(b - a) for t < 1/2 and b - (1 - t)·(b - a) for t >= 1/2.",
         rtol=1e-12,
         atol=1e-12,
     )
