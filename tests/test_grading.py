@@ -52,6 +52,22 @@ def test_the_references_pass_and_a_wrong_answer_does_not(specs):
     assert text.startswith("✘ lerp: hidden case 1 of 20: returned")
 
 
+def test_a_case_that_must_be_exact_stays_exact_in_the_hidden_tests(specs):
+    """The lerp's end and a = b cases carry a tolerance of 0 into the grader: the two printed
+    forms, right to 1e-12 everywhere, still lose the case where each misses by a last digit."""
+    spec = specs["lerp"]
+    assert spec["tolerances"][0] == [0.0, 0.0]
+    assert spec["tolerances"][-1] == [1e-12, 1e-12]
+    passed, text = _grade(spec, lambda a, b, t: a + t * (b - a))
+    assert not passed
+    assert text.startswith("✘ lerp: hidden case 1 of 20: returned 0.9")  # 0.8999999999999999
+    passed, text = _grade(spec, lambda a, b, t: (1 - t) * a + t * b)
+    assert not passed
+    assert text.startswith("✘ lerp: hidden case 3 of 20")  # a = b = 0.1, t = 0.2
+    old = {key: value for key, value in spec.items() if key != "tolerances"}
+    assert _grade(old, lambda a, b, t: (1 - t) * a + t * b)[0], "without them: the check's own"
+
+
 def test_the_hidden_cases_are_the_courses_own(specs):
     other = grading.hidden_tests("lerp", SEED + 1)
     assert other["inputs"][:5] == specs["lerp"]["inputs"][:5], "the fixed cases stay"
