@@ -49,7 +49,23 @@ def test_the_references_pass_and_a_wrong_answer_does_not(specs):
     assert not _grade(specs["lerp"], linear.lerp)[0], "the lecturer's package is sealed"
     passed, text = _grade(specs["lerp"], lambda a, b, t: t * a + (1 - t) * b)
     assert not passed
-    assert text.startswith("✘ lerp: hidden case 1 of 10: returned")
+    assert text.startswith("✘ lerp: hidden case 1 of 20: returned")
+
+
+def test_a_case_that_must_be_exact_stays_exact_in_the_hidden_tests(specs):
+    """The lerp's end and a = b cases carry a tolerance of 0 into the grader: the two printed
+    forms, right to 1e-12 everywhere, still lose the case where each misses by a last digit."""
+    spec = specs["lerp"]
+    assert spec["tolerances"][0] == [0.0, 0.0]
+    assert spec["tolerances"][-1] == [1e-12, 1e-12]
+    passed, text = _grade(spec, lambda a, b, t: a + t * (b - a))
+    assert not passed
+    assert text.startswith("✘ lerp: hidden case 1 of 20: returned 0.9")  # 0.8999999999999999
+    passed, text = _grade(spec, lambda a, b, t: (1 - t) * a + t * b)
+    assert not passed
+    assert text.startswith("✘ lerp: hidden case 3 of 20")  # a = b = 0.1, t = 0.2
+    old = {key: value for key, value in spec.items() if key != "tolerances"}
+    assert _grade(old, lambda a, b, t: (1 - t) * a + t * b)[0], "without them: the check's own"
 
 
 def test_the_hidden_cases_are_the_courses_own(specs):
@@ -81,7 +97,7 @@ def test_an_answer_that_knows_only_the_visible_cases_fails(specs):
 
 LIBRARY_CALLS = {
     "lerp": lambda a, b, t: sl.lerp(a, b, t),
-    "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
+    "piecewise_linear": lambda points, nodes, t: sl.PiecewiseLinear(points)(t / nodes[-1]),
     "cubic_weights": lambda t: sl.interpolate_polynomial(np.eye(4))(t),
     "partial_length": lambda segment, t: sl.arc_length(
         sl.BezierCurve(segment.control_points), 0, t
@@ -104,7 +120,6 @@ def _split_by_library(points, t):
 ISSUE_LIBRARY_CALLS = {  # the one-call answers that issue 21 saw get their points
     "not_a_knot_tangents": lambda points: sl.CubicSpline(points, "not-a-knot").tangents,
     "split_bezier": _split_by_library,
-    "piecewise_linear": lambda points, t: sl.PiecewiseLinear(points)(t),
 }
 
 
@@ -223,7 +238,7 @@ def test_the_preprocessor_replaces_the_cells_outputs_with_its_verdict(tmp_path, 
     notebook, _ = step.preprocess(notebook, {"nbgrader": {"assignment": "01_linear"}})
     kinds = [[o.output_type for o in c.outputs] for c in notebook.cells]
     assert kinds == [["stream"], ["error"], ["error"]]
-    assert "all 10 hidden cases right" in notebook.cells[0].outputs[0].text
+    assert "all 20 hidden cases right" in notebook.cells[0].outputs[0].text
     with pytest.raises(FileNotFoundError, match="no expected values for 02_polynomial"):
         step.preprocess(notebook, {"nbgrader": {"assignment": "02_polynomial"}})
 
