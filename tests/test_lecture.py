@@ -23,6 +23,9 @@ NOTEBOOKS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
 SLIDE_TYPES = {"slide", "subslide", "fragment", "skip", "notes", None}
 MARKER = "**Lecturer's notes.**"
 NOTES = LESSONS / "lecturer-notes.md"
+ROUTES = "## Routes"
+#: a lecture's length, in minutes
+LECTURE = 90
 
 
 def text(cell) -> str:
@@ -42,7 +45,9 @@ def lecturer_notes() -> dict[str, dict[str, str]]:
     notes: dict[str, dict[str, str]] = {}
     lesson = section = None
     for line in NOTES.read_text().splitlines():
-        if line.startswith("## "):
+        if line == ROUTES:
+            lesson = section = None  # the routes are no lesson's: see lecture_routes()
+        elif line.startswith("## "):
             lesson, section = line[3:].strip(), ""
             notes[lesson] = {"": ""}
         elif line.startswith("### ") and lesson is not None:
@@ -51,6 +56,37 @@ def lecturer_notes() -> dict[str, dict[str, str]]:
         elif lesson is not None:
             notes[lesson][section] += line + "\n"
     return notes
+
+
+def lecture_routes() -> dict[str, dict]:
+    """{lecture heading: {"rows": [(minutes, lesson, slide)], "in class": ..., "self-study": ...}}
+    from the routes at the top of the notes file (a table per lecture)."""
+    text = NOTES.read_text()
+    start = text.index(f"\n{ROUTES}\n")
+    block = text[start : text.index("\n## ", start + 1)]
+    routes = {}
+    for part in block.split("\n### ")[1:]:
+        title, body = part.split("\n", 1)
+        rows = re.findall(r"^\| (\d+) \| (\d\d|—) \| ([^|]+?) \|", body, re.M)
+        in_class = re.search(r"^\*\*In class:\*\* (.+?) \((\d\d)[,)]", body, re.M)
+        study = re.search(r"^\*\*Self-study:\*\* \S", body, re.M)
+        routes[title.strip()] = {
+            "rows": [(int(m), lesson, slide) for m, lesson, slide in rows],
+            "in class": in_class and in_class.groups(),
+            "self-study": study is not None,
+        }
+    return routes
+
+
+def lesson_headings() -> dict[str, tuple[str, list[str], str]]:
+    """{"NN": (title, the slides' headings, the lesson's markdown)} of every lesson."""
+    found = {}
+    for path in NOTEBOOKS:
+        cells = json.loads(path.read_text())["cells"]
+        slides = [heading(c) for c in cells[1:] if slide_type(c) == "slide"]
+        markdown = "\n".join(text(c) for c in cells if c["cell_type"] == "markdown")
+        found[path.stem[:2]] = (heading(cells[0]), slides, markdown)
+    return found
 
 
 @pytest.fixture(params=NOTEBOOKS, ids=lambda p: p.stem)
@@ -114,6 +150,43 @@ def test_every_section_of_every_lesson_has_its_notes_entry(lesson):
         assert "**Land:**" in note, where
     order = [s for s in entry if s]
     assert order == sections, "the entries follow the lesson"
+
+
+def test_the_routes_fit_lectures_and_name_only_real_slides():
+    routes = lecture_routes()
+    lessons = lesson_headings()
+    assert len(routes) >= 4, "a route per lecture"
+    covered = []
+    for title, route in routes.items():
+        rows = route["rows"]
+        assert rows, f"{title}: no table of slides and minutes"
+        total = sum(minutes for minutes, _, _ in rows)
+        assert total <= LECTURE, f"{title}: {total} minutes"
+        assert any(lesson == "—" for _, lesson, _ in rows), f"{title}: no buffer"
+        slides = [(lesson, slide) for _, lesson, slide in rows if lesson != "—"]
+        for lesson, slide in slides:
+            assert lesson in lessons, f"{title}: no lesson {lesson}"
+            assert slide == "title slide" or slide in lessons[lesson][1], (
+                f"{title}: lesson {lesson} has no slide {slide!r}"
+            )
+        for lesson in {lesson for lesson, _ in slides}:  # in the lesson's order
+            own = [s for l, s in slides if l == lesson and s != "title slide"]
+            assert own == [s for s in lessons[lesson][1] if s in own], title
+        assert route["in class"], f"{title}: no **In class:** exercise (NN, ...)"
+        exercise, lesson = route["in class"]
+        assert f"### {exercise}" in lessons[lesson][2], f"{title}: {lesson} has no {exercise}"
+        assert route["self-study"], f"{title}: no **Self-study:**"
+        covered += slides
+    numbered = {(code, s) for code, (_, all_, _) in lessons.items() for s in all_ if s[0].isdigit()}
+    assert numbered <= set(covered), f"sections in no route: {sorted(numbered - set(covered))}"
+
+
+def test_the_routes_give_every_lessons_self_study_time():
+    text = NOTES.read_text()
+    block = text[text.index(f"\n{ROUTES}\n") : text.index("\n## ", text.index(ROUTES) + 1)]
+    times = dict(re.findall(r"^\| (\d\d) \| [^|]+ \| [^|]+ \| (\d+) minutes \|$", block, re.M))
+    assert set(times) == set(lesson_headings()), "a self-study row per lesson"
+    assert all(15 <= int(minutes) <= 240 for minutes in times.values()), times
 
 
 def test_the_notes_file_holds_the_lessons_in_order():
