@@ -170,7 +170,7 @@ def test_the_routes_fit_lectures_and_name_only_real_slides():
                 f"{title}: lesson {lesson} has no slide {slide!r}"
             )
         for lesson in {lesson for lesson, _ in slides}:  # in the lesson's order
-            own = [s for l, s in slides if l == lesson and s != "title slide"]
+            own = [s for name, s in slides if name == lesson and s != "title slide"]
             assert own == [s for s in lessons[lesson][1] if s in own], title
         assert route["in class"], f"{title}: no **In class:** exercise (NN, ...)"
         exercise, lesson = route["in class"]
