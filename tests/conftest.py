@@ -28,9 +28,11 @@ except ImportError:
 # Hypothesis profiles, not counts in code. A deadline makes numerical tests flaky on a
 # loaded machine. The default profile ("splinelab", the test command) is quick and
 # derandomized: CI and laptops run the same examples every time, 60 per property unless a
-# test asks for fewer or more with ``examples(n)``. ``HYPOTHESIS_PROFILE=thorough`` (run on
-# its own, apart from the test command) explores afresh with ten times
-# as many, at least 1000 per property.
+# test asks for fewer or more with ``examples(n)``. ``HYPOTHESIS_PROFILE=thorough`` (CI's
+# own step after the test command, see .ci/run) runs ten times as many, at least 1000 per
+# property, from a seed made of the package's version: the same examples on every run and
+# every machine until the next release changes the seed (``--hypothesis-seed=N`` explores
+# elsewhere), and no example database, so a run cannot replay another's.
 THOROUGH = os.environ.get("HYPOTHESIS_PROFILE") == "thorough"
 settings.register_profile(
     "splinelab",
@@ -44,7 +46,21 @@ settings.register_profile(
     parent=settings.get_profile("splinelab"),
     max_examples=1000,
     derandomize=False,
+    database=None,
 )
+
+
+def thorough_seed() -> str:
+    """The thorough profile's seed: a new one with each release of the package."""
+    from splinelab import __version__
+
+    return f"splinelab {__version__}"
+
+
+@pytest.hookimpl(tryfirst=True)  # before hypothesis's plugin reads the option
+def pytest_configure(config):
+    if THOROUGH and config.getoption("hypothesis_seed", None) is None:
+        config.option.hypothesis_seed = thorough_seed()
 
 
 def examples(count: int) -> int:
