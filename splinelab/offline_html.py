@@ -244,6 +244,11 @@ def execute_lesson(path: Path | str, timeout: int = 600, widget_state: bool = Fa
     return notebook
 
 
+def _execute_with_state(path: Path, timeout: int) -> Any:
+    """:func:`execute_lesson` with the widgets' state: how the edition runs a lesson."""
+    return execute_lesson(path, timeout, widget_state=True)
+
+
 def _title(notebook: Any, fallback: str) -> str:
     for cell in notebook.cells:
         if cell.cell_type == "markdown":
@@ -304,8 +309,13 @@ def build(
     registry: str = REGISTRY,
     timeout: int = 600,
     log: Callable[[str], Any] = print,
+    execute: Callable[[Path, int], Any] | None = None,
 ) -> list[Path]:
     """Write the offline edition into ``output``; return the pages written (index last).
+
+    Each lesson is run by ``execute(path, timeout)``, which returns the executed notebook
+    with its widgets' state (by default :func:`execute_lesson` with ``widget_state=True``;
+    the tests hand in the run they made once for every check that needs it).
 
     Nothing is left half-made: the files it needs are fetched first, the pages are
     written into a temporary folder beside ``output``, and only a complete edition
@@ -332,7 +342,9 @@ def build(
     output.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{output.name}-", dir=output.parent))
     try:
-        names = _write_edition(staging, paths, lessons, tarballs, timeout, log, output)
+        if execute is None:
+            execute = _execute_with_state
+        names = _write_edition(staging, paths, lessons, tarballs, timeout, log, output, execute)
         if output.exists():
             old = staging.with_name(staging.name + "-old")
             output.rename(old)
@@ -360,6 +372,7 @@ def _write_edition(
     timeout: int,
     log: Callable[[str], Any],
     output: Path,
+    execute: Callable[[Path, int], Any],
 ) -> list[str]:
     """Every page and ``_static/`` into ``folder``; the pages' names, index last."""
     from nbconvert import HTMLExporter
@@ -381,7 +394,7 @@ def _write_edition(
     names, titles = [], []
     for path in paths:
         start = time.perf_counter()
-        notebook = execute_lesson(path, timeout, widget_state=True)
+        notebook = execute(path, timeout)
         page, _ = exporter.from_notebook_node(notebook, resources=dict(resources))
         target = folder / path.with_suffix(".html").name
         target.write_text(_relink(page, repository), encoding="utf-8")

@@ -595,26 +595,43 @@ MEASURE_EXPLORERS = """() => {
     }).filter(e => e !== null);
 }"""
 
-#: true once the kernel is idle and every explorer's canvas has kept its size (attribute
-#: and drawn box) and the kernel its status for ``quiet`` ms: the front end has told the
-#: kernel the new size (the kernel turns busy) and the new image is in
-SETTLED = """(quiet) => {
-    const state = window.__splinelabSettle ??= {signature: '', since: performance.now()};
-    const status = document.querySelector('#jp-main-statusbar')?.innerText ?? '';
-    const signature = [...document.querySelectorAll('.splinelab-explorer canvas')]
-        .map(c => { const b = c.getBoundingClientRect();
-                    return `${c.width}x${c.height}@${b.left.toFixed(0)},${b.width.toFixed(0)}`; })
-        .join(' ') + ` ${innerWidth} ${status}`;
-    const now = performance.now();
-    if (signature !== state.signature) { state.signature = signature; state.since = now; }
-    return status.includes('Idle') && now - state.since >= quiet;
+#: resolves once every explorer is laid out for the area it has: for ``frames`` animation
+#: frames in a row no figure drew a new frame (its ``data-frames`` counter, which the live
+#: figure bumps on every frame it draws) and no canvas changed its size or place, and the
+#: kernel is idle. A figure fits itself to a change of its area in the page, in the frame
+#: the change is laid out in (a resize observer) or the next (the slideshow's class
+#: changes): a few frames without a new one are the figure's signal that it is done, where
+#: a fixed quiet time would be a guess at how long it takes.
+SETTLED = """async ([frames, timeout]) => {
+    const frame = () => new Promise(r => requestAnimationFrame(() => r()));
+    const signature = () => [...document.querySelectorAll('.splinelab-explorer')]
+        .map(explorer => `${explorer.dataset.frames ?? ''}:`
+            + [...explorer.querySelectorAll('canvas')].map(c => {
+                const b = c.getBoundingClientRect();
+                return `${c.width}x${c.height}@${b.left.toFixed(0)},${b.width.toFixed(0)}`;
+            }).join(','))
+        .join(' ') + ` ${innerWidth}x${innerHeight}`;
+    const idle = () => (document.querySelector('#jp-main-statusbar')?.innerText ?? '')
+        .includes('Idle');
+    const deadline = performance.now() + timeout;
+    let last = signature(), same = 0;
+    while (same < frames && performance.now() < deadline) {
+        await frame();
+        const now = signature();
+        same = now === last && idle() ? same + 1 : 0;
+        last = now;
+    }
+    return {settled: same >= frames, last};
 }"""
+#: animation frames in a row without a change that count as settled
+SETTLED_FRAMES = 3
 
 
-def wait_settled(page, quiet_ms: int = 400) -> None:
-    """Wait until the figures have stopped changing size and the kernel is idle."""
-    page.evaluate("() => { delete window.__splinelabSettle; }")
-    page.wait_for_function(SETTLED, arg=quiet_ms, polling=50, timeout=TIMEOUT_MS)
+def wait_settled(page, frames: int = SETTLED_FRAMES) -> None:
+    """Wait until every figure is laid out for its area (no new frame, no canvas changing
+    size or place, for ``frames`` animation frames in a row) and the kernel is idle."""
+    result = page.evaluate(SETTLED, [frames, TIMEOUT_MS])
+    assert result["settled"], f"the figures did not settle in {TIMEOUT_MS} ms: {result['last']}"
 
 
 def set_sidebar(page, open_: bool) -> None:

@@ -177,6 +177,16 @@ def _notebook_style_after_each_test():
         plotting.use_style("notebook")
 
 
+@pytest.fixture(scope="session")
+def executed_lessons(tmp_path_factory):
+    """``executed_lessons(path)``: the session's one run of a lesson, offline, with its
+    widgets' state (tests/executed_lessons.py), made by the first test that asks for it on
+    any worker."""
+    from executed_lessons import ExecutedLessons, shared_folder
+
+    return ExecutedLessons(shared_folder(tmp_path_factory))
+
+
 # ------------------------------------------------------------------ the real browser
 # One JupyterLab server and one Chromium per worker (tests/browser_helpers.py), shared by
 # the browser tests of its group. The browser tests run in two groups, which pytest-xdist

@@ -10,9 +10,7 @@ namespaces); without them the test is skipped, except in CI, where it fails.
 from __future__ import annotations
 
 import os
-import shlex
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -28,43 +26,17 @@ def _missing(reason: str):
     pytest.skip(reason)
 
 
-def _offline_shell() -> list[str]:
-    unshare, ip = shutil.which("unshare"), shutil.which("ip") or "/usr/sbin/ip"
-    if unshare is None or not Path(ip).exists():
-        _missing("needs unshare (util-linux) and ip (iproute2)")
-    probe = subprocess.run(
-        [unshare, "--net", "--map-root-user", "true"], capture_output=True, check=False
-    )
-    if probe.returncode != 0:
-        _missing(f"cannot make a network namespace here: {probe.stderr.decode().strip()}")
-    return [
-        unshare,
-        "--net",
-        "--map-root-user",
-        "sh",
-        "-c",
-        f'{ip} link set lo up && exec "$@"',
-        "sh",
-    ]
-
-
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_every_lesson_runs_with_outbound_connections_refused(lesson):
-    # one lesson per test, so that the lessons run in parallel under pytest-xdist
-    command = [
-        *_offline_shell(),
-        sys.executable,
-        str(ROOT / "tests" / "lesson_runner.py"),
-        "--offline",
-        str(lesson),
-    ]
-    result = subprocess.run(
-        command, cwd=ROOT, capture_output=True, text=True, check=False, timeout=1800
-    )
-    report = f"$ {shlex.join(command)}\n{result.stdout}\n{result.stderr[-5000:]}"
-    assert result.returncode == 0, report
-    assert "offline: connections to" in result.stdout, report
-    assert f"ran {lesson.name}" in result.stdout, report
+def test_every_lesson_runs_with_outbound_connections_refused(executed_lessons, lesson):
+    # one lesson per test, so that the lessons run in parallel under pytest-xdist; the run
+    # is the session's one of the lesson (tests/executed_lessons.py), which the offline
+    # edition is built from too
+    run = executed_lessons(lesson)
+    if not run.offline:
+        _missing(run.why_not_offline)
+    assert run.returncode == 0, run.report
+    assert "offline: connections to" in run.stdout, run.report
+    assert f"ran {lesson.name}" in run.stdout, run.report
 
 
 def test_the_runner_notices_a_network_that_answers(monkeypatch):

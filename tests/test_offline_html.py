@@ -34,11 +34,19 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
 
 @pytest.fixture(scope="module")
-def edition(tmp_path_factory):
+def edition(tmp_path_factory, executed_lessons):
     output = tmp_path_factory.mktemp("offline-html")
     cache = tmp_path_factory.mktemp("npm-cache")
     messages = []
-    pages = offline_html.build(output, ROOT / "lessons", cache=cache, log=messages.append)
+    # each lesson's page from the session's one run of it (tests/executed_lessons.py,
+    # the run that tests/test_offline.py checks was offline), as build() runs it
+    pages = offline_html.build(
+        output,
+        ROOT / "lessons",
+        cache=cache,
+        log=messages.append,
+        execute=lambda path, timeout: executed_lessons(path).notebook(),
+    )
     return output, pages, messages, cache
 
 

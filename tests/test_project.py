@@ -81,3 +81,39 @@ def test_one_lesson_runs_alone_on_several_workers(tmp_path):
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
     assert "passed" in summary, summary
     assert "failed" not in summary, summary
+
+
+def test_ci_runs_the_thorough_property_tests_from_the_versions_seed(tmp_path):
+    # a step of its own after the test command: the thorough profile, the same examples on
+    # every run (a seed made of the package's version, no example database)
+    ci = (ROOT / ".ci" / "run").read_text()
+    step = "HYPOTHESIS_PROFILE=thorough timeout 1200 python -m pytest"
+    assert step in ci
+    assert ci.index('eval "$test_command"') < ci.index(step) < ci.index("load_classroom.py")
+    probe = tmp_path / "test_probe.py"
+    probe.write_text(
+        "from hypothesis import core, given, settings, strategies as st\n"
+        "seen = []\n"
+        "@given(st.floats(allow_nan=False))\n"
+        "def test_draw(x):\n"
+        "    seen.append(x)\n"
+        "def test_show():\n"
+        "    print('SEED', core.global_force_seed, settings.default.database, seen[:20])\n"
+    )
+    # the profiles of tests/conftest.py, loaded as a plugin
+    path = os.pathsep.join([str(ROOT / "tests"), os.environ.get("PYTHONPATH", "")])
+    environment = {**os.environ, "HYPOTHESIS_PROFILE": "thorough", "PYTHONPATH": path}
+    environment.pop("COV_CORE_SOURCE", None)
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p", "conftest",
+         "-q", "-s", "--rootdir", str(tmp_path), "-c", os.devnull, str(probe)],
+        cwd=tmp_path, capture_output=True, text=True, check=False, env=environment,
+        timeout=120,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stdout + result.stderr
+    (line,) = [line for line in result.stdout.splitlines() if "SEED" in line]
+    from splinelab import __version__
+
+    # hypothesis draws the same examples from the same seed (its promise); here: the seed
+    # is the version's, and no database replays an earlier run's examples
+    assert f"SEED splinelab {__version__} None [" in line, line
