@@ -87,7 +87,7 @@ def test_ci_runs_the_thorough_property_tests_from_the_versions_seed(tmp_path):
     # a step of its own after the test command: the thorough profile, the same examples on
     # every run (a seed made of the package's version, no example database)
     ci = (ROOT / ".ci" / "run").read_text()
-    step = "HYPOTHESIS_PROFILE=thorough timeout 1200 python -m pytest"
+    step = "HYPOTHESIS_PROFILE=thorough timeout 1800 python -m pytest"
     assert step in ci
     assert ci.index('eval "$test_command"') < ci.index(step) < ci.index("load_classroom.py")
     probe = tmp_path / "test_probe.py"
