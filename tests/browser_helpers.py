@@ -623,6 +623,12 @@ SETTLED = """async ([frames, timeout]) => {
     }
     return {settled: same >= frames, last};
 }"""
+#: resolves once the live figures have given the sidebar back after a slideshow ended:
+#: they do it in a timeout of 150 ms set when the slideshow's mode attribute changes
+#: (splinelab/widgets/live/figure.js, watchDeck); a timeout of the same delay set after
+#: it runs after it, then one frame for the layout
+AFTER_DECK_RESTORE = """() => new Promise(r =>
+    setTimeout(() => requestAnimationFrame(() => r()), 150))"""
 #: animation frames in a row without a change that count as settled
 SETTLED_FRAMES = 3
 

@@ -45,6 +45,7 @@ import hidden_helpers as hidden
 import nbformat
 import pytest
 from browser_helpers import (
+    AFTER_DECK_RESTORE,
     ARTIFACTS,
     MEASURE_EXPLORERS,
     PROJECTOR_KERNEL,
@@ -228,6 +229,7 @@ class Workbench:
         if self.presenting:
             self.page.evaluate("window.jupyterapp.commands.execute('deck:stop')")
             self.page.wait_for_function("() => document.querySelector('.jp-Deck') === null")
+            self.page.evaluate(AFTER_DECK_RESTORE)  # the figures have given the sidebar back
             self.presenting = False
 
     def _close(self) -> None:
@@ -428,10 +430,7 @@ def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson,
 def test_leaving_the_slideshow_returns_to_the_notebook_as_it_was(workbench, lesson):
     """Esc: the sidebar as it was before the slideshow, the last slide's cell on screen."""
     page = workbench.deck(lesson, (1366, 768))
-    if workbench.presenting:  # start from the notebook, the file browser open
-        page.evaluate("window.jupyterapp.commands.execute('deck:stop')")
-        page.wait_for_function("() => document.querySelector('.jp-Deck') === null")
-        workbench.presenting = False
+    workbench._stop_presenting()  # start from the notebook, the file browser open
     set_sidebar(page, True)
     wait_settled(page)
     first, last = workbench.explorer_cells[0], workbench.explorer_cells[-1]
