@@ -4,7 +4,9 @@ Every lesson runs top to bottom in a fresh kernel inside a network namespace of 
 (``unshare --net``), where only the loopback device exists: every outbound connection is
 refused, and the runner first checks that it is. Needs util-linux's unshare and iproute2's
 ip (Debian has both) and the right to make the namespace (root, or unprivileged user
-namespaces); without them the test is skipped, except in CI, where it fails.
+namespaces); without them the test is skipped, except in CI, where it fails. That run is
+the session's one run of the lesson (tests/executed_lessons.py): the offline edition
+(tests/test_offline_html.py) is built from the same executed notebooks.
 """
 
 from __future__ import annotations
