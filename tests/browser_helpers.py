@@ -647,3 +647,10 @@ def set_sidebar(page, open_: bool) -> None:
     else:
         page.evaluate("window.jupyterapp.shell.collapseLeft()")
     page.wait_for_function("(open) => window.jupyterapp.shell.leftCollapsed === !open", arg=open_)
+    if open_:  # and its tab drawn as the current one: what the live figures note when a
+        # slideshow starts, to open again when it ends
+        page.wait_for_function(
+            """() => document.querySelector(
+                '.jp-SideBar.jp-mod-left .lm-TabBar-tab.lm-mod-current[data-id="filebrowser"]')
+                !== null"""
+        )
