@@ -462,3 +462,8 @@ def test_leaving_the_slideshow_returns_to_the_notebook_as_it_was(workbench, less
     assert where["tab"] == "filebrowser", where
     assert where["index"] == last, where
     assert -SLACK <= where["top"] <= 0.25 * where["height"], where  # at the top, not past it
+    # and it stays open: the slideshow collapses the sidebars once more a second after it
+    # starts, which an early Esc comes before
+    page.wait_for_timeout(3000)
+    tab = "document.querySelector('.jp-SideBar.jp-mod-left .lm-mod-current')?.dataset.id ?? null"
+    assert page.evaluate(f"() => {tab}") == "filebrowser"

@@ -1351,18 +1351,44 @@ function watchDeck() {
   new MutationObserver(() => {
     const presenting = document.body.dataset.jpDeckMode === "presenting";
     if (presenting && !watch.presenting) {
+      // the slideshow marks the page first and collapses the sidebars later
       watch.open = [...document.querySelectorAll(".jp-SideBar .lm-TabBar-tab.lm-mod-current")]
         .map((tab) => tab.dataset.id)
         .filter(Boolean);
+      watch.started = performance.now();
     } else if (!presenting && watch.presenting) {
-      const shown = watch.panel;
-      setTimeout(() => {
-        for (const id of watch.open) {
+      const shown = watch.panel, open = watch.open; // as they were before the slideshow
+      const reopen = () => {
+        for (const id of open) {
           const tab = document.querySelector(`.jp-SideBar .lm-TabBar-tab[data-id=${JSON.stringify(id)}]`);
           if (tab && !tab.classList.contains("lm-mod-current")) press(tab);
         }
+      };
+      setTimeout(() => {
+        reopen();
         back(shown);
       }, 150);
+      // the slideshow collapses the sidebars once more a second after it started: when
+      // that comes after the end, they open again at once (until the lecturer does
+      // something, or three seconds after the start)
+      const late = (watch.started || 0) + 3000 - performance.now();
+      if (late > 0 && open.length) {
+        const guard = new MutationObserver(() => {
+          if (!watch.presenting) reopen();
+        });
+        const touched = (e) => e.isTrusted && stop(); // the lecturer's, not our presses
+        const stop = () => {
+          guard.disconnect();
+          ["pointerdown", "keydown"].forEach((n) => window.removeEventListener(n, touched, true));
+        };
+        setTimeout(() => {
+          for (const bar of document.querySelectorAll(".jp-SideBar")) {
+            guard.observe(bar, { attributes: true, attributeFilter: ["class"], subtree: true });
+          }
+          ["pointerdown", "keydown"].forEach((n) => window.addEventListener(n, touched, true));
+        }, 200);
+        setTimeout(stop, Math.max(late, 200));
+      }
     }
     watch.presenting = presenting;
   }).observe(document.body, { attributes: true, attributeFilter: ["data-jp-deck-mode"] });
