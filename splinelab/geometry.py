@@ -284,8 +284,37 @@ def _real_roots(poly: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
         companion[:, :, -1] = -monic
         roots = np.linalg.eigvals(companion)
         real = np.abs(roots.imag) <= 1e-7 * (1.0 + np.abs(roots.real))
-        out.append((rows, np.where(real, roots.real, np.nan)))
+        found = np.where(real, roots.real, np.nan)
+        out.append((rows, _polished(poly[rows, : k + 1], found)))
     return out
+
+
+def _polished(poly: np.ndarray, roots: np.ndarray, steps: int = 3) -> np.ndarray:
+    """``roots`` of the polynomials ``poly`` (ascending, one row each) after Newton steps
+    on the polynomial itself, each kept only where it makes ``|p|`` smaller.
+
+    A companion matrix's eigenvalues are accurate relative to the largest root: with a
+    tiny leading coefficient (a root far away), a root in ``[0, 1]`` may be off by 1e-5,
+    and a split there misses the kink it is for.
+    """
+
+    def horner(t):
+        value, slope = np.zeros_like(t), np.zeros_like(t)
+        for column in range(poly.shape[1] - 1, -1, -1):
+            slope = slope * t + value
+            value = value * t + poly[:, column, None]
+        return value, slope
+
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        value, slope = horner(roots)
+        for _ in range(steps):
+            moved = roots - np.where(slope != 0.0, value / slope, 0.0)
+            new_value, new_slope = horner(moved)
+            better = np.abs(new_value) < np.abs(value)
+            roots = np.where(better, moved, roots)
+            value = np.where(better, new_value, value)
+            slope = np.where(better, new_slope, slope)
+    return roots
 
 
 def _speed_critical_points(curve: Curve, t0: float, t1: float) -> np.ndarray:

@@ -164,6 +164,13 @@ def _quad_length(curve, t0: float, t1: float, splits) -> float:
     bounds=(0.0, 0.995),
     one_dimensional=False,
 )
+@example(  # the thorough profile's: a turn-back whose c'·c'' has a leading 1e-12, so the
+    # companion matrix put its root 2e-5 off (the core now polishes roots by Newton steps)
+    coefficients=[[0.0, 0.0], [0.0, 0.0], [0.0, 0.25], [0.0, 1e-13]],
+    cusp=0.02,
+    bounds=(0.0, 1.0),
+    one_dimensional=False,
+)
 def test_arc_length_is_accurate_across_a_cusp_or_a_turn_back(
     coefficients, cusp, bounds, one_dimensional
 ):
