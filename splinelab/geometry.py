@@ -298,7 +298,7 @@ def _polished(poly: np.ndarray, roots: np.ndarray, steps: int = 3) -> np.ndarray
     and a split there misses the kink it is for.
     """
 
-    def horner(t):
+    def horner(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         value, slope = np.zeros_like(t), np.zeros_like(t)
         for column in range(poly.shape[1] - 1, -1, -1):
             slope = slope * t + value
