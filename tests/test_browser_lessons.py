@@ -403,6 +403,12 @@ def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson,
         shown = [e for e in _measure(page) if e["cell"] == index]
         assert len(shown) == 1, f"{lesson.stem}: cell {index} shows {len(shown)} explorers"
         (explorer,) = shown
+        if _whole_on_screen(lesson, explorer) or any(
+            _outside(box, vertical=True) for box in explorer["readouts"]
+        ):  # the deck may still be scrolling to the slide: what stays so is a problem
+            page.wait_for_timeout(600)
+            wait_settled(page)
+            (explorer,) = [e for e in _measure(page) if e["cell"] == index]
         where = _where(lesson, explorer)
         problems += _whole_on_screen(lesson, explorer)
         text = explorer["text"]
