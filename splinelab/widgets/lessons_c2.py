@@ -841,19 +841,14 @@ class BasisExplorer(LiveFigure):
         count = knots.shape[0] - p - 1
         spline = BSpline(np.zeros((count, 2)), p, knots)  # checks the knots for this degree
         low, high = spline.domain
+        distinct, counts = np.unique(knots, return_counts=True)
+        if _equal_segments(spline):
+            return self._curve_scene(p, knots, spline, distinct, counts)
         grid = np.union1d(np.linspace(knots[0], knots[-1], 201), knots)
         values = bspline_basis(knots, p, grid)
         u = low + np.arange(self.steps + 1) / self.steps * (high - low)
         at = bspline_basis(knots, p, u)  # (steps + 1, count)
-        distinct, counts = np.unique(knots, return_counts=True)
-        if _equal_segments(spline):
-            return self._curve_scene(p, knots, spline, distinct, counts)
         layers = [
-            {
-                "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
-                "dash": [2, 3], "z": 1,
-                "at": _const([[low, -0.1], [low, 1.12], [high, -0.1], [high, 1.12]]),
-            },
             {
                 "name": "cursor", "kind": "line", "color": "#333333", "width": 1.5,
                 "dash": [5, 4], "z": 4, "extent": False,
@@ -880,7 +875,7 @@ class BasisExplorer(LiveFigure):
                 },
             })  # fmt: skip
             legend.append({"label": f"N{_subscript(i)},{_subscript(p)}", "color": color})
-        return self._basis_scene(p, count, layers, legend, distinct, counts, {})
+        return self._basis_scene(p, count, (low, high), layers, legend, distinct, counts, {})
 
     #: Samples per knot span of a basis function's graph drawn in the page.
     per_span = 50
@@ -897,11 +892,6 @@ class BasisExplorer(LiveFigure):
         breaks = low + spline.breakpoints * (high - low)  # in u
         t = {"param": "t"}
         layers = [
-            {
-                "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
-                "dash": [2, 3], "z": 1,
-                "at": _const([[low, -0.1], [low, 1.12], [high, -0.1], [high, 1.12]]),
-            },
             {
                 "name": "cursor", "kind": "line", "color": "#333333", "width": 1.5,
                 "dash": [5, 4], "z": 4, "extent": False,
@@ -937,9 +927,15 @@ class BasisExplorer(LiveFigure):
                 "at": {"op": "at", "curve": f"N {i}", "t": t},
             })  # fmt: skip
             legend.append({"label": f"N{_subscript(i)},{_subscript(p)}", "color": color})
-        return self._basis_scene(p, count, layers, legend, distinct, counts, curves)
+        return self._basis_scene(p, count, (low, high), layers, legend, distinct, counts, curves)
 
-    def _basis_scene(self, p, count, layers, legend, distinct, counts, curves):
+    def _basis_scene(self, p, count, domain, layers, legend, distinct, counts, curves):
+        low, high = domain
+        layers.insert(0, {
+            "name": "domain", "kind": "line", "group": 2, "color": "#555555", "width": 1,
+            "dash": [2, 3], "z": 1,
+            "at": _const([[low, -0.1], [low, 1.12], [high, -0.1], [high, 1.12]]),
+        })  # fmt: skip
         repeated = [k for k, c in enumerate(counts) if c > 1]
         layers.append({
             "name": "multiplicities", "kind": "labels",
