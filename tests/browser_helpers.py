@@ -591,6 +591,17 @@ MEASURE_EXPLORERS = """() => {
             ],
             text: smallestText([...controls, ...readouts]),
             viewport: {width: innerWidth, height: innerHeight},
+            // a live figure: its bottom, and its panels' height at their own aspect (the
+            // most the figure gives them when the room is there)
+            figure: root.__splinelab === undefined ? null : (() => {
+                const first = root.querySelector('canvas').getBoundingClientRect();
+                // where its slide begins: the first cell shown (the slideshow hides the others)
+                const start = cells_.map(c => c.getBoundingClientRect())
+                    .find(b => b.height > 0) ?? {top: 0};
+                return {bottom: root.getBoundingClientRect().bottom, height: first.height,
+                        natural: first.width * (root.__splinelab.scene.aspect || 0.6),
+                        start: start.top};
+            })(),
         };
     }).filter(e => e !== null);
 }"""

@@ -78,6 +78,9 @@ FILLS = 0.9
 SLIDE_SHARE = 0.7
 #: projector style: the smallest text of the controls and readouts, in CSS pixels
 PROJECTOR_TEXT_PX = 16.0
+#: a figure held below its panels' aspect leaves at most this much of its slide's height
+#: free (the figure keeps 40 px from the slide's bottom edge)
+SLIDE_MARGIN_PX = 80
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 #: the runs of a lesson, in the order the workbench makes them
 RUNS = ("opened", "run all", "projector")
@@ -417,6 +420,18 @@ def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson,
                 f"{where}: text {text['px']:.1f} px high ({text['text']!r}),"
                 f" at least {PROJECTOR_TEXT_PX:.0f} px in the projector style"
             )
+        figure = explorer["figure"]
+        if figure is not None and figure["height"] < min(figure["natural"], 0.9 * size[1]) - 4:
+            # held below its aspect: only where the slide, from its first cell to the
+            # figure's bottom, is full to its bottom margin (whatever follows the figure
+            # on the slide may scroll it)
+            slide = explorer["slide"]
+            room = (slide["bottom"] - slide["top"]) - (figure["bottom"] - figure["start"])
+            if room > SLIDE_MARGIN_PX:
+                problems.append(
+                    f"{where}: panels {figure['height']:.0f} px high (at their aspect"
+                    f" {figure['natural']:.0f} px) with {room:.0f} px of the slide free below"
+                )
         if size == (1920, 1080) and explorer["canvas"] is not None:
             canvas = explorer["canvas"]
             slide = explorer["slide"]["right"] - explorer["slide"]["left"]

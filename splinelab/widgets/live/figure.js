@@ -770,12 +770,16 @@ class Figure {
     const least = deck ? 160 : 240;
     let free = visible - 56;
     if (deck) {
-      // on a slide the figure stays where the slide puts it: it fits from its own top to
-      // the bottom of what the slide shows (whatever sits above it in the cell, whatever
-      // fonts make of the readouts below it)
-      const seen = this.seenArea();
-      const top = Math.max(seen.top, this.root.getBoundingClientRect().top);
-      if (seen.bottom > top) free = Math.min(free, seen.bottom - top - 24);
+      // on a slide the figure fits with what the slide shows above it (the cells of the
+      // slide before it, its own code), whatever fonts make of its readouts: measured
+      // from the slide's first cell, not from the window, so that it is the same height
+      // wherever the slideshow puts the slide (centred while it is short, scrolled to a
+      // fragment below)
+      const slide = deck.getBoundingClientRect();
+      const height = Math.min(slide.bottom, window.innerHeight) - Math.max(slide.top, 0);
+      const above = this.root.getBoundingClientRect().top - this.slideTop(slide.top);
+      const fits = height - above - 24 - 16;
+      if (fits > 0) free = Math.min(free, fits);
     }
     const room = Math.max(least * rows, free - others);
     const h = Math.floor(Math.max(160, Math.min(w * (scene.aspect || 0.6), room / rows)));
@@ -831,28 +835,33 @@ class Figure {
     return (output || this.root).parentElement;
   }
 
-  seenArea() {
-    // the window cut by every ancestor that clips the figure vertically (a slide, the
-    // notebook): where the figure can be seen
-    const area = { top: 0, bottom: window.innerHeight };
-    for (let a = this.outside(); a !== null; a = a.parentElement) {
-      if (a === document.body || a === document.documentElement) break;
-      if (getComputedStyle(a).overflowY === "visible") continue;
-      const b = a.getBoundingClientRect();
-      area.top = Math.max(area.top, b.top + a.clientTop);
-      area.bottom = Math.min(area.bottom, b.top + a.clientTop + a.clientHeight);
+  slideTop(fallback) {
+    // the top of the slide the figure is on: of the first of its notebook's cells the
+    // slideshow shows (a cell it hides has no height and no place)
+    const notebook = this.root.closest(".jp-Notebook");
+    let top = Infinity;
+    if (notebook) {
+      for (const cell of notebook.querySelectorAll(":scope > .jp-Cell, .jp-WindowedPanel-viewport > .jp-Cell")) {
+        const box = cell.getBoundingClientRect();
+        if (box.height > 0 && getComputedStyle(cell).visibility !== "hidden") {
+          top = box.top;
+          break;
+        }
+      }
     }
-    return area;
+    return Number.isFinite(top) ? top : fallback;
   }
 
   visibleHeight() {
     // the scrolling area the figure sits in (the notebook's, a slide's), else the window
     // (from outside the output area, which is only as tall as the figure); on a slide,
     // the slide's height
+    // (the slideshow's own box: the notebook's scrolling area on a slide is only as
+    // tall as the slide's content, which the slideshow centres)
     const deck = this.root.closest(".jp-Deck");
+    if (deck) return Math.min(deck.clientHeight, window.innerHeight);
     const area = this.scroller();
-    const height = area ? Math.min(area.clientHeight, window.innerHeight) : window.innerHeight;
-    return deck ? Math.min(height, deck.clientHeight) : height;
+    return area ? Math.min(area.clientHeight, window.innerHeight) : window.innerHeight;
   }
 
   fitView(index, box, w, h, margins) {
