@@ -31,7 +31,7 @@ from ._validation import (
     read_only,
 )
 
-__all__ = ["Curve", "PolynomialCurve", "PiecewisePolynomial"]
+__all__ = ["Curve", "PolynomialCurve", "PiecewisePolynomial", "horner"]
 
 #: Below this many parameter values a polynomial is evaluated as one small matrix product
 #: (fewer numpy calls); above it by Horner's rule per coordinate (less memory traffic).
@@ -163,19 +163,29 @@ def _monomial_values(by_coordinate: np.ndarray, t: np.ndarray) -> np.ndarray:
 
     Returns shape ``(m, d)`` (a transposed view: each coordinate is contiguous).
     """
-    dimension, count = by_coordinate.shape
-    if count == 1:  # a constant
-        return np.broadcast_to(by_coordinate[:, 0], (t.shape[0], dimension)).copy()
-    with np.errstate(over="ignore", invalid="ignore"):  # the caller reports overflow
-        if t.shape[0] <= _SMALL and count <= 64:  # rows 1, t, t², … and one matrix product
+    count = by_coordinate.shape[1]
+    if 1 < count <= 64 and t.shape[0] <= _SMALL:  # rows 1, t, t², … and one matrix product
+        with np.errstate(over="ignore", invalid="ignore"):  # the caller reports overflow
             powers = np.empty((count, t.shape[0]))
             powers[0] = 1.0
             powers[1] = t
             for j in range(2, count):
                 np.multiply(powers[j - 1], t, out=powers[j])
             return np.dot(by_coordinate, powers).T
-        out = np.empty((dimension, t.shape[0]))
-        for start in range(0, t.shape[0], _CHUNK):  # Horner, in blocks that stay in cache
+    return _horner_values(by_coordinate, t)
+
+
+def _horner_values(by_coordinate: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """``Σ_j a_j t^j`` by Horner's rule, one plain IEEE operation at a time:
+    ``v = t·a_N; v += a_{N-1}; v *= t; …; v += a_0`` (no fused multiply-add, no sum in
+    another order), so that any other evaluation in this order (the page's) gets the same
+    bits. Coefficients ``(d, degree + 1)``; returns shape ``(m, d)`` (a transposed view)."""
+    dimension, count = by_coordinate.shape
+    if count == 1:  # a constant
+        return np.broadcast_to(by_coordinate[:, 0], (t.shape[0], dimension)).copy()
+    out = np.empty((dimension, t.shape[0]))
+    with np.errstate(over="ignore", invalid="ignore"):  # the caller reports overflow
+        for start in range(0, t.shape[0], _CHUNK):  # in blocks that stay in cache
             block = t[start : start + _CHUNK]
             for c in range(dimension):
                 row, value = by_coordinate[c], out[c, start : start + _CHUNK]
@@ -185,6 +195,63 @@ def _monomial_values(by_coordinate: np.ndarray, t: np.ndarray) -> np.ndarray:
                     value *= block
                 value += row[0]
     return out.T
+
+
+def horner(coefficients: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
+    """``p(t) = Σ_j a_j t^j`` by Horner's rule, in one fixed order of operations.
+
+    ``v = t·a_N``, then ``v += a_{N-1}; v *= t`` down to ``a_1``, then ``v += a_0``: each a
+    plain IEEE product or sum, so that another program evaluating in the same order gets
+    the same bits (a live figure's page does: ``scene.js``, op ``horner``). ``curve(t)`` of
+    a :class:`PolynomialCurve` may instead sum the same terms as a matrix product, which
+    differs in the last bits, by far more where the coefficients are huge and cancel (a
+    Vandermonde solve of high degree).
+
+    Parameters
+    ----------
+    coefficients : array_like, shape ``(degree + 1,)`` or ``(degree + 1, d)``
+        ``a_0 … a_N``, ascending powers (row ``j`` multiplies ``t^j``), finite.
+    t : float or array_like, shape ``(m,)``
+        Where to evaluate: any finite values (no domain: this is the polynomial itself).
+
+    Returns
+    -------
+    float or ndarray
+        Shape ``()``, ``(m,)``, ``(d,)`` or ``(m, d)``: the shape of ``t`` followed by
+        that of one coefficient.
+
+    Raises
+    ------
+    ValueError
+        If ``coefficients`` is empty or not of one of these shapes, if ``t`` is not a
+        number or a 1-D array, if either is not finite, or if a value overflows a float.
+    TypeError
+        If either does not hold real numbers.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab.curve import horner
+    >>> horner([1.0, -3.0, 2.0], np.array([0.0, 0.5, 1.0]))  # 1 - 3t + 2t²
+    array([1., 0., 0.])
+    >>> horner([[0.0, 1.0], [1.0, 0.0], [0.0, 1.0]], 2.0)  # (t, 1 + t²)
+    array([2., 5.])
+    """
+    array = _as_float_array(coefficients, "coefficients")
+    if array.ndim not in (1, 2) or 0 in array.shape:
+        raise ValueError(
+            "coefficients must have shape (degree + 1,) or (degree + 1, d), one row per "
+            f"power of t, got shape {array.shape}"
+        )
+    if not np.isfinite(array).all():
+        raise ValueError("coefficients must be finite")
+    values, scalar = as_parameter(t, extrapolate=True)
+    by_coordinate = np.ascontiguousarray(array.reshape(array.shape[0], -1).T)
+    out = _horner_values(by_coordinate, np.ascontiguousarray(values))
+    if not np.isfinite(out).all():
+        _overflow(out, values, "p(t)")
+    out = out.reshape(values.shape + array.shape[1:])
+    return out[0] if scalar else out
 
 
 def power_basis(degree: int, u: np.ndarray, order: int = 0) -> np.ndarray:

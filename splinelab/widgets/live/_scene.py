@@ -47,7 +47,13 @@ Expressions (JSON objects with an ``op``):
     the nearest points on a polyline, the longest of pairs, where a polyline crosses
     itself, how a curve moved since the drag began (sample by sample);
 ``heading``, ``curvature``
-    the direction of rows in degrees (unwrapped), the signed curvature from c′ and c″.
+    the direction of rows in degrees (unwrapped), the signed curvature from c′ and c″;
+``horner``
+    a polynomial from monomial coefficients the kernel computed (``coef``, rows ``a_0 …
+    a_N``) at the values of another expression (``t``, its first column), by Horner's
+    rule in the core's order (:func:`splinelab.curve.horner`, which the page repeats bit
+    for bit), each value clipped to ``[-clip, clip]`` where ``clip`` is given
+    (:func:`horner_values`).
 """
 
 from __future__ import annotations
@@ -59,7 +65,7 @@ from typing import Any
 
 import numpy as np
 
-from ...curve import NODE_SLACK
+from ...curve import NODE_SLACK, horner
 
 __all__ = [
     "line",
@@ -77,6 +83,7 @@ __all__ = [
     "evaluate_scene",
     "perspective",
     "coefficients",
+    "horner_values",
 ]
 
 
@@ -649,6 +656,8 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return self_crossings(_evaluate(expr["of"], ctx), closed=bool(expr.get("closed")))
     if op == "moved":
         return _moved(expr, ctx)
+    if op == "horner":
+        return _horner_op(expr, ctx)
     if op == "heading":  # the direction of every row in degrees, unwrapped along the rows
         a = _evaluate(expr["of"], ctx)
         return np.degrees(np.unwrap(np.arctan2(a[:, 1], a[:, 0])))[:, None]
@@ -660,6 +669,27 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         cross = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
         return np.where(moving, cross / safe / safe / safe, 0.0)[:, None]
     raise ValueError(f"unknown scene operation {op!r}")
+
+
+def horner_values(coef: dict, t: dict, clip: float | None = None) -> dict:
+    """A ``horner`` expression: the polynomial with the monomial coefficients ``coef``
+    (an expression, e.g. :func:`const` of an ``(N + 1, d)`` array, rows ascending powers)
+    at the first column of the expression ``t``, by :func:`splinelab.curve.horner`'s
+    Horner rule (the page repeats its order, bit for bit); ``(m, d)`` rows, each value
+    clipped to ``[-clip, clip]`` where ``clip`` is given (a curve drawn past the view)."""
+    expr = {"op": "horner", "coef": coef, "t": t}
+    if clip is not None:
+        expr["clip"] = float(clip)
+    return expr
+
+
+def _horner_op(expr: dict, ctx: _Context) -> np.ndarray:
+    coef = _evaluate(expr["coef"], ctx)
+    t = _evaluate(expr["t"], ctx)[:, 0]
+    values = horner(coef.reshape(coef.shape[0], -1), t)
+    if "clip" in expr:
+        values = np.clip(values, -expr["clip"], expr["clip"])
+    return values
 
 
 def _diagonal(*arrays) -> float:

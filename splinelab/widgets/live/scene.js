@@ -549,6 +549,8 @@ function evaluateUncached(expr, ctx) {
       return crossings(evaluate(expr.of, ctx), Boolean(expr.closed));
     case "moved":
       return moved(expr, ctx);
+    case "horner":
+      return hornerValues(expr, ctx);
     case "heading": {
       // the direction of every row in degrees, unwrapped along the rows (numpy.unwrap)
       const a = evaluate(expr.of, ctx);
@@ -757,6 +759,34 @@ function crossings(a, closed) {
   }
   const out = matrix(found.length / 2, 2);
   out.data.set(found);
+  return out;
+}
+
+export function hornerValues(expr, ctx) {
+  // the polynomial of the monomial coefficients "coef" (rows a_0 .. a_N, one column per
+  // coordinate) at the first column of "t", by Horner's rule in the core's order
+  // (splinelab.curve.horner): v = t a_N; v += a_{N-1}; v *= t; ...; v += a_0, one IEEE
+  // operation each (no fused multiply-add), so that the page draws the kernel's bits;
+  // each value clipped to [-clip, clip] where "clip" is given
+  const a = evaluate(expr.coef, ctx), t = evaluate(expr.t, ctx);
+  const d = a.cols || 1, N = a.rows - 1, tcols = t.cols || 1;
+  const out = matrix(t.rows, d);
+  const clip = expr.clip === undefined ? Infinity : expr.clip;
+  for (let i = 0; i < t.rows; i++) {
+    const x = t.data[i * tcols];
+    for (let c = 0; c < d; c++) {
+      let v = a.data[N * d + c];
+      if (N > 0) {
+        v = x * v;
+        for (let j = N - 1; j >= 1; j--) {
+          v += a.data[j * d + c];
+          v *= x;
+        }
+        v += a.data[c];
+      }
+      out.data[i * d + c] = Math.min(Math.max(v, -clip), clip);
+    }
+  }
   return out;
 }
 
