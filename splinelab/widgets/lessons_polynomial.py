@@ -18,6 +18,7 @@ import warnings
 import numpy as np
 
 from .. import plotting
+from ..curve import horner
 from ..polynomial import (
     IllConditionedWarning,
     chebyshev_nodes,
@@ -28,7 +29,7 @@ from ..polynomial import (
 )
 from ._controls import Choice, Slider, Toggle
 from ._lessons_base import html_matrix
-from .live import LiveFigure, curve_map, labels, line, linear_map, markers
+from .live import LiveFigure, curve_map, encode, horner_values, labels, line, linear_map, markers
 from .live import const as _const
 
 __all__ = [
@@ -728,9 +729,12 @@ def runge_points(n: int, kind: str = "uniform") -> np.ndarray:
 
 
 _N = Slider("n", 2, 60, 1, 11, "n", integer=True)
+#: The interpolant is drawn clipped to [-_CLIP, _CLIP] (the view shows far less).
+_CLIP = 1e3
 _FINE = np.linspace(0.0, 1.0, 2 * SAMPLES + 1)
 _F = runge_function(_FINE)
 METHODS = ("vandermonde", "barycentric")
+_VANDER = METHODS[0]
 
 
 def _interpolants(n: int, kind: str):
@@ -746,13 +750,15 @@ def _interpolants(n: int, kind: str):
 
 
 def _values(curves) -> dict:
-    """``y(t)`` of each interpolant on the grid.
+    """``y(t)`` of each interpolant on the grid: the Vandermonde one by Horner's rule from
+    its coefficients (:func:`splinelab.curve.horner`), as the page draws it bit for bit.
 
     The barycentric form computes 0/0 at a grid value that is a node and then puts the
     node's value there: the result is right, the RuntimeWarning on the way is noise.
     """
     with np.errstate(divide="ignore", invalid="ignore"):
-        return {name: curve(_FINE)[:, 1] for name, curve in curves.items()}
+        values = {name: curve(_FINE)[:, 1] for name, curve in curves.items() if name != _VANDER}
+    return {_VANDER: horner(curves[_VANDER].coefficients[:, 1], _FINE), **values}
 
 
 def _errors(values) -> dict:
@@ -761,7 +767,14 @@ def _errors(values) -> dict:
 
 class RungeExplorer(LiveFigure):
     """Runge's phenomenon: ``f`` sampled at ``n`` nodes and its interpolating polynomial;
-    below, the max error against ``n`` for both methods (log scale), a ring at ``n``."""
+    below, the max error against ``n`` for both methods (log scale), a ring at ``n``.
+
+    The Vandermonde interpolant is drawn in the page from the kernel's coefficients, by
+    Horner's rule in the core's order (its readouts and error table are of the same
+    values); the grid, ``f`` and the error tables are the scene's ``data``, so that a
+    state at another ``n`` is its coefficients, its nodes and the y-limits: a page
+    without a kernel holds every ``n`` (:attr:`offline_every_value`).
+    """
 
     parameters = (
         _N,
@@ -770,6 +783,7 @@ class RungeExplorer(LiveFigure):
     )
     min_points = 2
     max_points = 60  # Chebyshev + barycentric keeps converging long after Vandermonde stalls
+    offline_every_value = ("n",)
     #: The main panel's y-range is clipped to this, so that f stays readable.
     y_range = (-1.0, 2.0)
 
@@ -782,9 +796,6 @@ class RungeExplorer(LiveFigure):
 
     def arrange(self, points, params):
         return runge_points(params["n"], params["nodes"])
-
-    def fixed_indices(self, params):
-        return tuple(range(int(params["n"])))  # the points are f's samples: not draggable
 
     def error_table(self, kind: str) -> dict:
         """Max error against ``n`` for both methods, computed once per node choice."""
@@ -804,20 +815,26 @@ class RungeExplorer(LiveFigure):
         return curves, notes, values, _errors(values)
 
     def scene(self, n, params):
-        count, kind, method = int(params["n"]), params["nodes"], params["method"]
-        _, _, values, errors = self._state(params)
+        kind, method = params["nodes"], params["method"]
+        curves, _, values, _ = self._state(params)
         table = self.error_table(kind)
-        interpolant = np.column_stack([_FINE, values[method]])
+        grid = {"op": "data", "key": "f"}  # rows (t, f(t)) on the grid
+        data = {"f": encode(np.column_stack([_FINE, _F]))}
+        if method == _VANDER:  # drawn in the page from the coefficients of y(t)
+            data["coefficients"] = encode(curves[_VANDER].coefficients[:, 1:])
+            y = horner_values({"op": "data", "key": "coefficients"}, grid, clip=_CLIP)
+        else:
+            y = _const(np.clip(values[method], -_CLIP, _CLIP)[:, None])
         low, high = self.y_range
-        finite = interpolant[np.isfinite(interpolant[:, 1]), 1]
+        finite = values[method][np.isfinite(values[method])]
         bottom = max(low, min(-0.1, float(finite.min(initial=0.0))))
         top = min(high, max(1.1, float(finite.max(initial=1.0))))
         colors = {"vandermonde": PALETTE["vermillion"], "barycentric": PALETTE["reddish_purple"]}
         layers = [
-            line("f", _const(np.column_stack([_FINE, _F])), color="#000", width=1.4, z=1),
+            line("f", grid, color="#000", width=1.4, z=1),
             line(
                 "interpolant",
-                _const(np.clip(interpolant, -1e3, 1e3)),
+                {"op": "columns", "x": grid, "y": y},
                 color=C["curve"],
                 width=2.5,
                 z=2,
@@ -826,14 +843,19 @@ class RungeExplorer(LiveFigure):
         ]
         for name in METHODS:
             log_error = np.log10(np.maximum(table[name], 1e-17))
-            graph = _const(np.column_stack([table["n"], log_error]))
+            data[f"error {name}"] = encode(np.column_stack([table["n"], log_error]))
+            graph = {"op": "data", "key": f"error {name}"}
             layers.append(line(f"error {name}", graph, panel=1, color=colors[name], width=1.4))
             layers.append(markers(f"error {name} points", graph, panel=1, color=colors[name],
                                   size=2.5))  # fmt: skip
-        here = np.log10(max(errors[method], 1e-17))
-        layers.append(markers("current", _const([[count, here]]), panel=1, hollow=True,
-                              color=C["cursor"], size=9, z=6))  # fmt: skip
+        # the error table's row of this n (its values are the readouts')
+        here = {"op": "rows", "of": {"op": "data", "key": f"error {method}"},
+                "start": {"param": "n", "plus": -_N.low}, "count": 1}  # fmt: skip
+        layers.append(markers("current", here, panel=1, hollow=True, color=C["cursor"], size=9,
+                              z=6))  # fmt: skip
         return {
+            "data": data,
+            "fixed": "all",  # the points are f's samples: not draggable
             "panels": [
                 {
                     "title": "Runge's phenomenon: f(t) = 1 / (1 + 25 (2t − 1)²)",

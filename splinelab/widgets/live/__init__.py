@@ -13,7 +13,9 @@ A new figure is one class: its ``parameters`` (which of them the page computes:
 
 A panel is drawn at equal scale unless it says ``"equal": False`` (a graph against
 ``t``, bars); ``"limits": [x0, x1, y0, y1]`` fixes what it names (``None``: from the
-data), ``"xlabel"`` and ``"ylabel"`` name its axes.
+data), ``"xlabel"`` and ``"ylabel"`` name its axes. A scene's ``"fixed"`` lists the
+points that cannot be dragged (``"all"``: none can); its ``"point_names"`` name them for
+a screen reader (by default ``P₀, P₁, …``).
 """
 
 from ._figure import Button, LiveFigure, LiveView, format_readout, save_offline_variants

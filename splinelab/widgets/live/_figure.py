@@ -58,7 +58,7 @@ from matplotlib.figure import Figure
 from ..._validation import as_int, as_points, as_vector
 from ...plotting import COLORS, current_style, insertion_index, style_params
 from .._controls import Choice, Slider, Toggle
-from ._scene import coefficients, evaluate_scene, label_texts
+from ._scene import coefficients, decode, encode, evaluate_scene, label_texts
 
 __all__ = ["LiveFigure", "LiveView", "Button", "format_readout"]
 
@@ -116,7 +116,9 @@ OFFLINE_MAX_VALUES = 12
 def _scene_patch(base: dict, scene: dict) -> dict:
     """What ``scene`` changes of ``base`` (:meth:`LiveFigure.variant_scene` undoes it): the
     keys whose values differ; of ``layers``, the name of each layer ``base`` has as it is;
-    of ``curves``, the curves that differ (``None`` for one ``scene`` lacks)."""
+    of ``curves`` and ``data``, the entries that differ (``None`` for one ``scene``
+    lacks); of ``panels``, the index of each panel ``base`` has as it is, and
+    ``[index, changed keys, dropped keys]`` for one that differs from it (a new limit)."""
     patch = {k: v for k, v in scene.items() if base.get(k) != v}
     names = [layer["name"] for layer in base.get("layers", ())]
     if "layers" in patch and len(set(names)) == len(names):  # named once each
@@ -125,13 +127,29 @@ def _scene_patch(base: dict, scene: dict) -> dict:
             layer["name"] if kept.get(layer["name"]) == layer else layer
             for layer in patch["layers"]
         ]
-    if "curves" in patch and isinstance(base.get("curves"), dict):
-        old, new = base["curves"], patch["curves"]
-        patch["curves"] = {
-            **{k: v for k, v in new.items() if old.get(k) != v},
-            **{k: None for k in old if k not in new},
-        }
+    for key in ("curves", "data"):
+        if key in patch and isinstance(base.get(key), dict) and isinstance(patch[key], dict):
+            old, new = base[key], patch[key]
+            patch[key] = {
+                **{k: v for k, v in new.items() if old.get(k) != v},
+                **{k: None for k in old if k not in new},
+            }
+    if "panels" in patch and isinstance(base.get("panels"), list):
+        old_panels = base["panels"]
+        patch["panels"] = [
+            _panel_patch(i, old_panels[i], panel) if i < len(old_panels) else panel
+            for i, panel in enumerate(patch["panels"])
+        ]
     return patch
+
+
+def _panel_patch(index: int, old: dict, new: dict):
+    """Panel ``new`` as what differs from panel ``index`` of the saved scene, ``old``."""
+    if old == new:
+        return index
+    changed = {k: v for k, v in new.items() if old.get(k) != v or k not in old}
+    dropped = [k for k in old if k not in new]
+    return [index, changed, dropped] if dropped else [index, changed]
 
 
 def save_offline_variants(budget: int = OFFLINE_BUDGET) -> int:
@@ -223,6 +241,10 @@ class LiveFigure:
     #: their distances, an arc-length table): the kernel rebuilds it, from
     #: :meth:`scene_at`, whenever they move; the page draws its last scene until then.
     points_in_scene: bool = False
+    #: Sliders the kernel computes whose states are saved for a page without a kernel at
+    #: every value, however many (:data:`OFFLINE_MAX_VALUES` does not apply; the budget
+    #: does): for a figure whose states at each value are small (a few numbers each).
+    offline_every_value: tuple = ()
 
     def __init__(self, points, *, editable: bool = True, style: str | None = "current", **params):
         if not isinstance(editable, bool | np.bool_):
@@ -414,7 +436,7 @@ class LiveFigure:
             scene.setdefault("fixed", list(self.fixed_indices(params)))
             scene.setdefault("highlight", COLORS["highlight"])
             scene.setdefault("point_style", {"color": COLORS["points"]})
-            scene.setdefault("point_names", [f"P{_subscript(i)}" for i in range(n)])
+            # without point_names, the page names point i "P" and i in subscript digits
             matrix = self.constraint(n, params)
             if isinstance(matrix, dict):  # terms in page parameters: the page evaluates them
                 scene["constraint"] = matrix
@@ -502,7 +524,8 @@ class LiveFigure:
     def offline_values(self, parameter) -> tuple:
         """The values of a parameter the kernel computes that a page without a kernel can
         be given in advance: a choice's options, a toggle's two states, a slider's steps
-        (at most :data:`OFFLINE_MAX_VALUES`); none for a parameter the page computes."""
+        (at most :data:`OFFLINE_MAX_VALUES`, unless the figure names the slider in
+        :attr:`offline_every_value`); none for a parameter the page computes."""
         if parameter.name in self.page_parameters:
             return ()
         if isinstance(parameter, Choice):
@@ -510,7 +533,7 @@ class LiveFigure:
         if isinstance(parameter, Toggle):
             return (False, True)
         count = round((parameter.high - parameter.low) / parameter.step) + 1
-        if count > OFFLINE_MAX_VALUES:
+        if count > OFFLINE_MAX_VALUES and parameter.name not in self.offline_every_value:
             return ()
         values = [parameter.low + i * parameter.step for i in range(count)]
         if parameter.integer:
@@ -521,14 +544,16 @@ class LiveFigure:
         """The states at the other values of each parameter the kernel computes, one
         parameter changed at a time from the state now: for each, the parameter, its
         value, the state's parameters, its points (where they change, or where the scene
-        depends on them), its scene and its kernel readouts. Parameters with the fewest
+        depends on them, as :func:`encode` writes them: :meth:`variant_points`), its
+        scene and its kernel readouts (``at_points``: true for a figure whose scene
+        depends on where the points are; absent, false). Parameters with the fewest
         values first; a parameter's variants all or none, within ``budget`` bytes of JSON.
         A value the figure cannot draw is left out (the page says it needs Python).
 
         A scene is saved as what differs from the scene now: ``scene_patch`` (its keys
         whose values differ) and ``scene_drop`` (the keys it lacks), e.g. only the
-        constraint and the fixed points of another join mode; :func:`variant_scene`
-        rebuilds it, as the page does."""
+        constraint and the fixed points of another join mode (``scene_drop`` absent: it
+        lacks none); :func:`variant_scene` rebuilds it, as the page does."""
         base = self.current_scene
         parameters = sorted(
             (p for p in self.parameters if self.offline_values(p)),
@@ -551,16 +576,20 @@ class LiveFigure:
                 moved = points.shape != self._points.shape or not np.array_equal(
                     points, self._points
                 )
-                batch.append({
+                variant = {
                     "param": parameter.name,
                     "value": value,
                     "params": _jsonable(params),
-                    "points": points.tolist() if moved or self.points_in_scene else None,
-                    "at_points": bool(self.points_in_scene),
+                    "points": encode(points) if moved or self.points_in_scene else None,
                     "scene_patch": _scene_patch(base, scene),
-                    "scene_drop": [k for k in base if k not in scene],
                     "readouts": _readout_rows(readouts),
-                })  # fmt: skip
+                }
+                if self.points_in_scene:
+                    variant["at_points"] = True
+                dropped = [k for k in base if k not in scene]
+                if dropped:
+                    variant["scene_drop"] = dropped
+                batch.append(variant)
             size = len(json.dumps(batch))
             if batch and used + size <= budget:
                 saved += batch
@@ -570,17 +599,29 @@ class LiveFigure:
     @staticmethod
     def variant_scene(saved: dict, variant: dict) -> dict:
         """The scene of a saved variant (:meth:`offline_variants`), from the scene saved:
-        its ``layers`` name the saved scene's layers it keeps, its ``curves`` hold the
-        curves that differ (``null``: gone)."""
-        scene = {k: v for k, v in saved.items() if k not in variant["scene_drop"]}
+        its ``layers`` name the saved scene's layers it keeps, its ``curves`` and
+        ``data`` hold the entries that differ (``null``: gone), its ``panels`` the index
+        of a saved panel it keeps or ``[index, changed, dropped]`` (as ``figure.js``'s
+        ``variantScene`` rebuilds it)."""
+        drop = variant.get("scene_drop", ())
+        scene = {k: v for k, v in saved.items() if k not in drop}
         patch = dict(variant["scene_patch"])
         if "layers" in patch:
             kept = {layer["name"]: layer for layer in saved.get("layers", ())}
             patch["layers"] = [kept[x] if isinstance(x, str) else x for x in patch["layers"]]
-        if "curves" in patch:
-            curves = {**saved.get("curves", {}), **patch["curves"]}
-            patch["curves"] = {k: v for k, v in curves.items() if v is not None}
+        for key in ("curves", "data"):
+            if isinstance(patch.get(key), dict) and isinstance(saved.get(key), dict):
+                merged = {**saved[key], **patch[key]}
+                patch[key] = {k: v for k, v in merged.items() if v is not None}
+        if "panels" in patch and isinstance(saved.get("panels"), list):
+            patch["panels"] = [_panel_of(saved["panels"], x) for x in patch["panels"]]
         return {**scene, **patch}
+
+    @staticmethod
+    def variant_points(variant: dict) -> np.ndarray | None:
+        """The points of a saved variant (:meth:`offline_variants`), or None where they are
+        the saved state's."""
+        return None if variant["points"] is None else decode(variant["points"])
 
     def save_offline_variants(self, budget: int = OFFLINE_BUDGET) -> int:
         """Keep :meth:`offline_variants` in the figure's saved state, for a page with no
@@ -801,8 +842,15 @@ class LiveFigure:
         self.widget.close()
 
 
-def _subscript(i: int) -> str:
-    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+def _panel_of(panels: list, entry) -> dict:
+    """A panel of a saved variant's scene: ``entry`` as :func:`_scene_patch` wrote it."""
+    if isinstance(entry, int):
+        return panels[entry]
+    if isinstance(entry, list):
+        index, changed, *dropped = entry
+        kept = {k: v for k, v in panels[index].items() if k not in (dropped[0] if dropped else ())}
+        return {**kept, **changed}
+    return entry
 
 
 def _readout_rows(readouts: dict) -> list:
@@ -838,7 +886,9 @@ def _draw_points_static(ax, scene: dict, points: np.ndarray) -> None:
     ``markers``, ``colors`` and ``hollow`` indices)."""
     style = scene.get("point_style", {})
     markers, colors = style.get("markers") or (), style.get("colors") or ()
-    hollow, fixed = set(style.get("hollow", ())), set(scene.get("fixed", ()))
+    fixed = scene.get("fixed", ())  # indices, or "all": none can be dragged
+    hollow = set(style.get("hollow", ()))
+    fixed = set(range(points.shape[0])) if fixed == "all" else set(fixed)
     for i, (x, y) in enumerate(points):
         color = colors[i] if i < len(colors) else style.get("color", COLORS["points"])
         face = "white" if i in hollow else "#999999" if i in fixed else color

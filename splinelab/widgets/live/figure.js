@@ -412,6 +412,8 @@ class Figure {
   }
 
   fixed() {
+    // the points that cannot be dragged: indices, or "all"
+    if (this.scene.fixed === "all") return { has: () => true };
     return new Set(this.scene.fixed || []);
   }
 
@@ -594,7 +596,8 @@ class Figure {
     const names = this.scene.point_names || [];
     const items = [];
     for (let i = 0; i < this.P.rows; i++) {
-      const name = names[i] || `P${i}`;
+      // without a name, point i is P and i in subscript digits (as the kernel names it)
+      const name = names[i] || `P${String(i).replace(/[0-9]/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d])}`;
       const text = `${name} at (${formatNumber(this.P.data[2 * i])}, ${formatNumber(this.P.data[2 * i + 1])})`;
       const item = el("li", { role: "option", id: `${this.list.id}-${i}`, "aria-selected": String(i === this.selected), text });
       items.push(item);
@@ -662,7 +665,11 @@ class Figure {
     const pageParams = {};
     for (const c of controls) if (c.page && c.name in this.params) pageParams[c.name] = this.params[c.name];
     this.variant = state.readouts === null ? null : state;
-    if (state.points) this.P = { rows: state.points.length, cols: 2, data: new Float64Array(state.points.flat()) };
+    if (state.points && state.points.b64) {
+      // a variant's points, as the kernel encodes arrays (LiveFigure.variant_points)
+      const points = decode(state.points);
+      this.P = { rows: points.rows, cols: 2, data: points.data };
+    } else if (state.points) this.P = { rows: state.points.length, cols: 2, data: new Float64Array(state.points.flat()) };
     this.params = { ...state.params, ...pageParams };
     this.memory = null;
     if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
@@ -682,10 +689,23 @@ class Figure {
       const kept = new Map((saved.layers || []).map((layer) => [layer.name, layer]));
       patch.layers = patch.layers.map((x) => (typeof x === "string" ? kept.get(x) : x));
     }
-    if (patch.curves) {
-      const curves = { ...(saved.curves || {}), ...patch.curves };
-      for (const k of Object.keys(curves)) if (curves[k] === null) delete curves[k];
-      patch.curves = curves;
+    for (const key of ["curves", "data"]) {
+      // the entries that differ (null: gone)
+      if (!patch[key] || !saved[key]) continue;
+      const merged = { ...saved[key], ...patch[key] };
+      for (const k of Object.keys(merged)) if (merged[k] === null) delete merged[k];
+      patch[key] = merged;
+    }
+    if (patch.panels && saved.panels) {
+      // a saved panel by its index, or [index, changed keys, dropped keys]
+      patch.panels = patch.panels.map((x) => {
+        if (typeof x === "number") return saved.panels[x];
+        if (!Array.isArray(x)) return x;
+        const [index, changed, dropped] = x;
+        const panel = { ...saved.panels[index] };
+        for (const k of dropped || []) delete panel[k];
+        return { ...panel, ...changed };
+      });
     }
     return { ...scene, ...patch };
   }
