@@ -393,8 +393,9 @@ def test_each_saved_variant_is_the_state_the_kernel_would_take(make):
         assert again.status == "", again.status
         assert variant["params"] == again.params
         assert figure.variant_scene(figure.current_scene, variant) == again.current_scene
-        expected_points = variant["points"] if variant["points"] is not None else points
-        np.testing.assert_array_equal(np.array(expected_points), again.points)
+        expected_points = figure.variant_points(figure.current_scene, variant)
+        expected_points = points if expected_points is None else expected_points
+        np.testing.assert_array_equal(expected_points, again.points)
         kernel = again.widget.kernel_readouts
         assert variant["readouts"] == kernel
     assert (figure.params, figure.points.tolist()) == (params, points.tolist())  # untouched

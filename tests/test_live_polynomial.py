@@ -242,7 +242,7 @@ def test_runge_draws_the_interpolant_the_errors_and_the_nodes():
     nodes = np.linspace(0, 1, 11)
     f = lp.runge_function
     assert close(figure.points, np.column_stack([nodes, f(nodes)]))
-    assert figure.current_scene["fixed"] == list(range(11))
+    assert figure.current_scene["fixed"] == "all"
     grid = figure.layer("interpolant")[:, 0]
     coefficients = np.polynomial.polynomial.polyfit(nodes, f(nodes), 10)
     y = np.polynomial.polynomial.polyval(grid, coefficients)

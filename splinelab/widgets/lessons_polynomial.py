@@ -765,6 +765,13 @@ def _errors(values) -> dict:
     return {name: float(np.abs(y - _F).max()) for name, y in values.items()}
 
 
+def _warning_readout(note: str) -> str:
+    """The core's Vandermonde warning as a readout: what it says of the condition number
+    and the digits (the figure shows the number of points, its controls the remedies)."""
+    _, said = note.split(": ", 1) if ": " in note else ("", note)
+    return said.split("; use ")[0]
+
+
 class RungeExplorer(LiveFigure):
     """Runge's phenomenon: ``f`` sampled at ``n`` nodes and its interpolating polynomial;
     below, the max error against ``n`` for both methods (log scale), a ring at ``n``.
@@ -820,6 +827,16 @@ class RungeExplorer(LiveFigure):
         table = self.error_table(kind)
         grid = {"op": "data", "key": "f"}  # rows (t, f(t)) on the grid
         data = {"f": encode(np.column_stack([_FINE, _F]))}
+        # where the scene puts the points (a page without a kernel takes them from here):
+        # uniform nodes are numpy's linspace, which the page repeats; only f(t_i) is data
+        nodes = runge_points(n, kind)
+        if kind == "uniform":
+            data["nodes"] = encode(nodes[:, 1:])
+            points = {"op": "columns", "x": {"op": "linspace", "start": 0.0, "stop": 1.0,
+                      "count": {"param": "n"}}, "y": {"op": "data", "key": "nodes"}}  # fmt: skip
+        else:
+            data["nodes"] = encode(nodes)
+            points = {"op": "data", "key": "nodes"}
         if method == _VANDER:  # drawn in the page from the coefficients of y(t)
             data["coefficients"] = encode(curves[_VANDER].coefficients[:, 1:])
             y = horner_values({"op": "data", "key": "coefficients"}, grid, clip=_CLIP)
@@ -855,6 +872,7 @@ class RungeExplorer(LiveFigure):
                               z=6))  # fmt: skip
         return {
             "data": data,
+            "points": points,
             "fixed": "all",  # the points are f's samples: not draggable
             "panels": [
                 {
@@ -893,10 +911,7 @@ class RungeExplorer(LiveFigure):
     def readouts(self, points, params):
         curves, notes, values, errors = self._state(params)
         method = params["method"]
-        out = {
-            "n": int(params["n"]),
-            "nodes": params["nodes"],
-            "method": method,
+        out = {  # n, the nodes and the method are the controls'
             "cond(A)": resolved_condition(curves["vandermonde"].condition_number),
             "max error": errors[method],
             "max |vandermonde - barycentric|": float(
@@ -905,7 +920,7 @@ class RungeExplorer(LiveFigure):
         }
         if notes:
             out["Vandermonde warning" if method == "vandermonde" else
-                "(the Vandermonde comparison)"] = notes[0]  # fmt: skip
+                "(the Vandermonde comparison)"] = _warning_readout(notes[0])  # fmt: skip
         return out
 
     @property

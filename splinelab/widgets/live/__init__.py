@@ -15,7 +15,8 @@ A panel is drawn at equal scale unless it says ``"equal": False`` (a graph again
 ``t``, bars); ``"limits": [x0, x1, y0, y1]`` fixes what it names (``None``: from the
 data), ``"xlabel"`` and ``"ylabel"`` name its axes. A scene's ``"fixed"`` lists the
 points that cannot be dragged (``"all"``: none can); its ``"point_names"`` name them for
-a screen reader (by default ``P₀, P₁, …``).
+a screen reader (by default ``P₀, P₁, …``); its ``"points"``, an expression, where it
+puts the points (the page without a kernel takes a saved state's points from it).
 """
 
 from ._figure import Button, LiveFigure, LiveView, format_readout, save_offline_variants

@@ -58,7 +58,14 @@ from matplotlib.figure import Figure
 from ..._validation import as_int, as_points, as_vector
 from ...plotting import COLORS, current_style, insertion_index, style_params
 from .._controls import Choice, Slider, Toggle
-from ._scene import coefficients, decode, encode, evaluate_scene, label_texts
+from ._scene import (
+    coefficients,
+    decode,
+    encode,
+    evaluate_expression,
+    evaluate_scene,
+    label_texts,
+)
 
 __all__ = ["LiveFigure", "LiveView", "Button", "format_readout"]
 
@@ -544,7 +551,8 @@ class LiveFigure:
         """The states at the other values of each parameter the kernel computes, one
         parameter changed at a time from the state now: for each, the parameter, its
         value, the state's parameters, its points (where they change, or where the scene
-        depends on them, as :func:`encode` writes them: :meth:`variant_points`), its
+        depends on them: as :func:`encode` writes them, or ``"scene"`` where the scene's
+        ``"points"`` expression makes them, to the last bit; :meth:`variant_points`), its
         scene and its kernel readouts (``at_points``: true for a figure whose scene
         depends on where the points are; absent, false). Parameters with the fewest
         values first; a parameter's variants all or none, within ``budget`` bytes of JSON.
@@ -580,7 +588,9 @@ class LiveFigure:
                     "param": parameter.name,
                     "value": value,
                     "params": _jsonable(params),
-                    "points": encode(points) if moved or self.points_in_scene else None,
+                    "points": _saved_points(scene, points, params)
+                    if moved or self.points_in_scene
+                    else None,
                     "scene_patch": _scene_patch(base, scene),
                     "readouts": _readout_rows(readouts),
                 }
@@ -617,11 +627,15 @@ class LiveFigure:
             patch["panels"] = [_panel_of(saved["panels"], x) for x in patch["panels"]]
         return {**scene, **patch}
 
-    @staticmethod
-    def variant_points(variant: dict) -> np.ndarray | None:
-        """The points of a saved variant (:meth:`offline_variants`), or None where they are
-        the saved state's."""
-        return None if variant["points"] is None else decode(variant["points"])
+    @classmethod
+    def variant_points(cls, saved: dict, variant: dict) -> np.ndarray | None:
+        """The points of a saved variant (:meth:`offline_variants`) of the scene ``saved``,
+        as the page takes them, or None where they are the saved state's."""
+        points = variant["points"]
+        if points == "scene":
+            scene = cls.variant_scene(saved, variant)
+            return evaluate_expression(scene["points"], scene, np.zeros((0, 2)), variant["params"])
+        return None if points is None else decode(points)
 
     def save_offline_variants(self, budget: int = OFFLINE_BUDGET) -> int:
         """Keep :meth:`offline_variants` in the figure's saved state, for a page with no
@@ -840,6 +854,16 @@ class LiveFigure:
 
     def close(self) -> None:
         self.widget.close()
+
+
+def _saved_points(scene: dict, points: np.ndarray, params: dict):
+    """A saved variant's points: ``"scene"`` where the scene's ``"points"`` expression
+    makes them exactly (a few numbers instead of every coordinate), else encoded."""
+    if "points" in scene:
+        made = evaluate_expression(scene["points"], scene, points, params)
+        if made.shape == points.shape and np.array_equal(made, points):
+            return "scene"
+    return encode(points)
 
 
 def _panel_of(panels: list, entry) -> dict:

@@ -53,7 +53,10 @@ Expressions (JSON objects with an ``op``):
     a_N``) at the values of another expression (``t``, its first column), by Horner's
     rule in the core's order (:func:`splinelab.curve.horner`, which the page repeats bit
     for bit), each value clipped to ``[-clip, clip]`` where ``clip`` is given
-    (:func:`horner_values`).
+    (:func:`horner_values`);
+``linspace``
+    ``count`` equal steps from ``start`` to ``stop`` as one column, as
+    :func:`numpy.linspace` computes them (bit for bit; ``count`` may be a parameter).
 """
 
 from __future__ import annotations
@@ -84,6 +87,7 @@ __all__ = [
     "perspective",
     "coefficients",
     "horner_values",
+    "evaluate_expression",
 ]
 
 
@@ -658,6 +662,11 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return _moved(expr, ctx)
     if op == "horner":
         return _horner_op(expr, ctx)
+    if op == "linspace":  # equal steps, as numpy computes them
+        count = round(_param(expr["count"], params))
+        return np.linspace(_param(expr["start"], params), _param(expr["stop"], params), count)[
+            :, None
+        ]
     if op == "heading":  # the direction of every row in degrees, unwrapped along the rows
         a = _evaluate(expr["of"], ctx)
         return np.degrees(np.unwrap(np.arctan2(a[:, 1], a[:, 0])))[:, None]
@@ -740,6 +749,12 @@ def evaluate_scene(scene: dict, points, params: dict, memory: dict | None = None
             segments = [s + r.get("plus", 0) for s in ctx.changed.get(r["changed_of"], [])]
             readouts[r["name"]] = len(segments) if r.get("as") == "count" else segments
     return {"layers": layers, "readouts": readouts}
+
+
+def evaluate_expression(expr: dict, scene: dict, points, params: dict) -> np.ndarray:
+    """One expression of ``scene`` at these points and parameters, as the page computes
+    it (e.g. a scene's ``"points"``, where it puts the points)."""
+    return _evaluate(expr, _Context(scene, np.asarray(points, dtype=float), params, None))
 
 
 def label_texts(layer: dict, params: dict) -> list:

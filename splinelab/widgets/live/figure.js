@@ -665,7 +665,13 @@ class Figure {
     const pageParams = {};
     for (const c of controls) if (c.page && c.name in this.params) pageParams[c.name] = this.params[c.name];
     this.variant = state.readouts === null ? null : state;
-    if (state.points && state.points.b64) {
+    const scene = state.scene || this.variantScene(state);
+    if (state.points === "scene") {
+      // the variant's scene says where it puts the points (LiveFigure.variant_points)
+      const ctx = { P: this.P, params: state.params, scene, cache: new Map(), memory: null, changed: {} };
+      const points = evaluate(scene.points, ctx);
+      this.P = { rows: points.rows, cols: 2, data: Float64Array.from(points.data) };
+    } else if (state.points && state.points.b64) {
       // a variant's points, as the kernel encodes arrays (LiveFigure.variant_points)
       const points = decode(state.points);
       this.P = { rows: points.rows, cols: 2, data: points.data };
@@ -673,7 +679,7 @@ class Figure {
     this.params = { ...state.params, ...pageParams };
     this.memory = null;
     if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
-    this.showScene(state.scene || this.variantScene(state));
+    this.showScene(scene);
     this.renderReadouts();
     return true;
   }

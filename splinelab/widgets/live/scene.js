@@ -551,6 +551,8 @@ function evaluateUncached(expr, ctx) {
       return moved(expr, ctx);
     case "horner":
       return hornerValues(expr, ctx);
+    case "linspace":
+      return linspace(param(expr.start, params), param(expr.stop, params), Math.round(param(expr.count, params)));
     case "heading": {
       // the direction of every row in degrees, unwrapped along the rows (numpy.unwrap)
       const a = evaluate(expr.of, ctx);
@@ -787,6 +789,17 @@ export function hornerValues(expr, ctx) {
       out.data[i * d + c] = Math.min(Math.max(v, -clip), clip);
     }
   }
+  return out;
+}
+
+export function linspace(start, stop, count) {
+  // count equal steps from start to stop, one column, as numpy.linspace computes them:
+  // i * step + start, the last one stop itself
+  const out = { rows: Math.max(count, 0), cols: 1, data: new Float64Array(Math.max(count, 0)) };
+  const div = count - 1, delta = stop - start, step = delta / div;
+  for (let i = 0; i < count; i++) out.data[i] = (div > 0 && step !== 0 ? i * step : (i / div) * delta) + start;
+  if (count === 1) out.data[0] = start;
+  if (count > 1) out.data[count - 1] = stop;
   return out;
 }
 
