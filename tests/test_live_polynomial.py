@@ -15,6 +15,7 @@ from live_helpers import assert_page_draws_the_kernels, close, page_evaluate, ra
 
 import splinelab as sl
 from splinelab.widgets import lessons_polynomial as lp
+from splinelab.widgets.live import const, horner_values, line
 from splinelab.widgets.live._scene import _Context, _evaluate, encode
 
 T = np.linspace(0.0, 1.0, 257)
@@ -71,6 +72,40 @@ def test_the_columns_operation_makes_graphs_in_both_interpreters():
     assert close(kernel, np.column_stack([a[:, 1], b[:7, 0]]))  # as many rows as the shorter
     drawn = page_evaluate([(scene, np.zeros((2, 2)), {}, None)])[0]
     assert close(drawn["layers"]["g"]["at"], kernel)
+
+
+def test_the_horner_operation_is_the_cores_horner_bit_for_bit_in_both_interpreters():
+    rng = np.random.default_rng(2)
+    grid = np.column_stack([np.linspace(0, 1, 513), rng.normal(size=513)])
+    cases, expected = [], []
+    for degree, d, clip in [(0, 1, None), (1, 2, None), (7, 2, 3.0), (30, 1, None), (59, 1, 1e3)]:
+        scales = 10.0 ** rng.uniform(-2, 14, (degree + 1, 1))
+        coefficients = rng.normal(size=(degree + 1, d)) * scales
+        t = grid if degree % 2 else np.vstack([grid, rng.uniform(-1.5, 1.5, (9, 2))])
+        expr = horner_values(const(coefficients), {"op": "data", "key": "t"}, clip=clip)
+        scene = {"data": {"t": encode(t)}, "layers": [line("p", expr)]}
+        values = sl.curve.horner(coefficients, t[:, 0])  # the core, on the first column
+        values = values if clip is None else np.clip(values, -clip, clip)
+        kernel = _evaluate(expr, _Context(scene, np.zeros((2, 2)), {}, None))
+        np.testing.assert_array_equal(kernel, values.reshape(-1, d))
+        cases.append((scene, np.zeros((2, 2)), {}, None))
+        expected.append(values.reshape(-1, d))
+    assert np.abs(expected[-1]).max() == 1e3  # degree 59's values are huge: clipped
+    for drawn, values in zip(page_evaluate(cases), expected, strict=True):
+        np.testing.assert_array_equal(drawn["layers"]["p"]["at"], values)
+
+
+def test_the_linspace_operation_is_numpys_bit_for_bit_in_both_interpreters():
+    counts = list(range(0, 70)) + [257, 513]
+    expr = {"op": "linspace", "start": {"param": "a"}, "stop": 1.0, "count": {"param": "n"}}
+    scene = {"layers": [line("x", expr)]}
+    cases = [(scene, np.zeros((2, 2)), {"n": n, "a": a}, None) for n in counts for a in (0.0, -2.5)]
+    for (_, _, params, _), drawn in zip(cases, page_evaluate(cases), strict=True):
+        expected = np.linspace(params["a"], 1.0, params["n"])
+        kernel = _evaluate(expr, _Context(scene, np.zeros((2, 2)), params, None))
+        np.testing.assert_array_equal(kernel[:, 0], expected)
+        page = drawn["layers"]["x"].get("at", np.zeros((0, 1)))
+        np.testing.assert_array_equal(page.reshape(-1), expected)
 
 
 @pytest.mark.parametrize("trial", range(8))
@@ -274,6 +309,53 @@ def test_runge_n_from_the_page_moves_the_nodes_and_chebyshev_tames_the_error():
     assert readouts["cond(A)"].startswith("≥ 1/ε")
     assert "condition number" in readouts["Vandermonde warning"]
     assert figure.status == ""  # a warning is a readout, not an error
+
+
+def test_runge_saves_every_n_for_the_page_without_a_kernel_and_the_page_draws_the_kernels():
+    import json
+
+    from splinelab.widgets.live import evaluate_scene
+    from splinelab.widgets.live._figure import OFFLINE_BUDGET
+
+    figure = lp.explore_runge(n=11)
+    saved = figure.current_scene
+    variants = figure.offline_variants()
+    assert len(json.dumps(variants)) <= 0.85 * OFFLINE_BUDGET  # a margin under the budget
+    by_n = {v["value"]: v for v in variants if v["param"] == "n"}
+    assert set(by_n) == set(range(2, 61)) - {11}
+    assert {v["param"] for v in variants} == {"n", "nodes", "method"}
+    cases, kernels = [], []
+    for n, variant in sorted(by_n.items()):
+        scene = figure.variant_scene(saved, variant)
+        points = figure.variant_points(saved, variant)
+        kernel = lp.explore_runge(n=n)
+        assert scene == kernel.current_scene
+        np.testing.assert_array_equal(points, kernel.points)  # the page's own linspace
+        np.testing.assert_array_equal(points, lp.runge_points(n))
+        # the page evaluates the rebuilt scene, and the points its "points" expression makes
+        probe = {**scene, "layers": [*scene["layers"], line("points", scene["points"])]}
+        cases.append((probe, points, variant["params"], None))
+        kernels.append(kernel)
+    for kernel, drawn in zip(kernels, page_evaluate(cases), strict=True):
+        n = kernel.params["n"]
+        np.testing.assert_array_equal(drawn["layers"]["points"]["at"], kernel.points)
+        expected = evaluate_scene(kernel.current_scene, kernel.points, kernel.params)["layers"]
+        for name, arrays in expected.items():
+            assert close(drawn["layers"][name]["at"], arrays["at"]), (n, name)
+        # the interpolant is the core's Horner evaluation of the kernel's coefficients
+        drawn_y = drawn["layers"]["interpolant"]["at"][:, 1]
+        core = sl.curve.horner(kernel.curve.coefficients[:, 1], lp._FINE)
+        np.testing.assert_array_equal(drawn_y, np.clip(core, -1e3, 1e3))
+        # and the readout is its error (the lesson's words), the ring a row of the table
+        error = float(np.abs(core - lp.runge_function(lp._FINE)).max())
+        assert kernel.all_readouts["max error"] == error
+        assert drawn["layers"]["current"]["at"].tolist() == [[n, np.log10(max(error, 1e-17))]]
+    assert error > 1.0  # n = 60: Runge's swing, drawn as the kernel computes it
+    assert by_n[60]["readouts"] == kernels[-1].widget.kernel_readouts
+    assert (
+        "digits of the coefficients can be trusted"
+        in dict(by_n[60]["readouts"])["Vandermonde warning"]
+    )
 
 
 @pytest.mark.parametrize(

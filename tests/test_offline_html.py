@@ -485,7 +485,6 @@ SHOWS = """(i) => {
 #: The sliders a page without a kernel cannot follow (their states are not linear in
 #: the figure's points and too many to save within the budget): they say they need Python.
 NEED_PYTHON = {
-    "02_polynomial": {"n"},  # Runge's n: 59 interpolants solved by the kernel
     "05_applications": {"alpha"},  # knot spacing: curves and arc lengths from point distances
 }
 

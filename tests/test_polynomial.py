@@ -1,6 +1,7 @@
 """Vandermonde systems, Chebyshev nodes, interpolation, constraints and least squares.
 
 Oracles: numpy.polynomial (polyvander, polyder, polyval, Chebyshev), numpy.polyfit,
+a Horner loop in Python floats (curve.horner's order, bit for bit),
 numpy.linalg.cond, scipy's BarycentricInterpolator, KroghInterpolator and
 BPoly.from_derivatives.
 """
@@ -18,6 +19,7 @@ from numpy.polynomial import Chebyshev
 from scipy.interpolate import BarycentricInterpolator, BPoly, KroghInterpolator
 
 import splinelab as sl
+from splinelab.curve import horner
 
 T = np.linspace(0.0, 1.0, 41)
 
@@ -117,6 +119,68 @@ def test_polynomial_curve_extrapolates_only_when_asked():
     assert repr(curve) == "PolynomialCurve(degree=2, dimension=2)"
     assert curve.nodes is None
     assert curve.condition_number is None
+
+
+# --- horner ---------------------------------------------------------------------------------
+
+
+def _horner_by_hand(coefficients, t: float) -> float:
+    """An independent Horner loop in Python floats, in the order curve.horner promises."""
+    value = t * coefficients[-1] if len(coefficients) > 1 else coefficients[0]
+    for a in coefficients[-2:0:-1]:
+        value = (value + a) * t
+    return value + coefficients[0] if len(coefficients) > 1 else value
+
+
+@pytest.mark.parametrize("degree", [0, 1, 2, 5, 20, 59])
+def test_horner_is_numpy_polyval_bit_for_bit_and_the_curve_to_rounding(degree):
+    rng = np.random.default_rng(900 + degree)
+    # huge coefficients that cancel, as a Vandermonde solve of degree 59 gives
+    scales = 10.0 ** rng.uniform(-3, 14, (degree + 1, 1))
+    coefficients = rng.normal(0.0, 1.0, (degree + 1, 2)) * scales
+    t = np.concatenate([np.linspace(0.0, 1.0, 513), rng.uniform(-1.2, 1.2, 40)])
+    values = horner(coefficients, t)
+    assert values.shape == (t.size, 2)
+    # numpy's polyval is Horner's rule with the same operations (c0 = a_j + c0 * t)
+    np.testing.assert_array_equal(values, npoly.polyval(t, coefficients).T)
+    for i in range(0, t.size, 37):
+        for c in range(2):
+            assert values[i, c] == _horner_by_hand(list(coefficients[:, c]), float(t[i]))
+    # one coordinate: shape (m,); a scalar t: one value per coordinate
+    np.testing.assert_array_equal(horner(coefficients[:, 1], t), values[:, 1])
+    assert horner(coefficients, float(t[3])).tolist() == values[3].tolist()
+    assert isinstance(horner(coefficients[:, 0], 0.25), float | np.floating)
+    # the curve's own evaluation sums in another order: equal to rounding of the terms
+    inside = t[(t >= 0) & (t <= 1)]
+    terms = np.abs(npoly.polyval(np.abs(inside), np.abs(coefficients)).T)
+    curve = sl.PolynomialCurve(coefficients)(inside)
+    assert np.all(np.abs(curve - horner(coefficients, inside)) <= 1e-13 * (terms + 1e-300))
+
+
+def test_horner_is_exact_where_every_step_is():
+    # (1 + t)^k with binomial coefficients at t = 2 is 3^k, in integers below 2^53
+    for k in (1, 7, 30):
+        coefficients = np.array([math.comb(k, j) for j in range(k + 1)], dtype=float)
+        assert horner(coefficients, 2.0) == 3.0**k
+    assert horner([[4.0, -1.0]], np.array([0.0, 1e300])).tolist() == [[4.0, -1.0]] * 2
+
+
+@pytest.mark.parametrize(
+    ("coefficients", "t", "error", "match"),
+    [
+        ([], 0.5, ValueError, "coefficients must have shape"),
+        (np.zeros((2, 2, 2)), 0.5, ValueError, "coefficients must have shape"),
+        ([1.0, math.nan], 0.5, ValueError, "coefficients must be finite"),
+        (["a", "b"], 0.5, TypeError, "coefficients must contain real numbers"),
+        ([1.0, 2.0], np.zeros((2, 2)), ValueError, "t must be a number or a 1-D array"),
+        ([1.0, 2.0], math.inf, ValueError, "t must be finite"),
+        ([1.0, 2.0], "x", TypeError, "t must contain real numbers"),
+        ([0.0, 0.0, 1e200], 1e100, ValueError, "p\\(t\\) at t=1e\\+100"),
+    ],
+)
+def test_horner_refuses_bad_input_naming_the_argument(coefficients, t, error, match):
+    with pytest.raises(error, match=match):
+        horner(coefficients, t)
 
 
 # --- interpolate_polynomial -----------------------------------------------------------------
