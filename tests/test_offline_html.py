@@ -169,6 +169,7 @@ def test_live_figures_save_their_states_at_each_value_of_a_choice_small(edition)
     # lesson 04's ends and closed, lesson 06's end conditions and knot multiplicity, ...
     assert {"ends", "closed"} <= saved["04_cardinal"], saved
     assert {"ends", "multiplicity"} <= saved["06_c2_splines"], saved
+    assert {"n", "nodes", "method"} <= saved["02_polynomial"], saved  # Runge's every n
     assert sum(map(len, saved.values())) >= 15, saved
 
 
@@ -459,6 +460,53 @@ def test_live_figures_recompute_in_the_page_with_the_network_blocked(browser, ed
         note = figure.locator(".splinelab-live-note").first
         note.wait_for(timeout=10_000)
         assert SAVED_STATE_NOTE in note.inner_text(), "the page did not know it has no kernel"
+    _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
+
+
+# Set Runge's n (lesson 02) as a student's slider would; what the figure shows then
+SET_RUNGE_N = """(value) => {
+    const figure = [...document.querySelectorAll('.splinelab-live')]
+        .map(root => root.__splinelab).find(f => f.inputs.n && f.inputs.method);
+    const {input} = figure.inputs.n;
+    input.value = value;
+    input.dispatchEvent(new Event('input'));
+    return {params: figure.params, status: figure.statusBox.textContent,
+            points: Array.from(figure.P.data), fixed: figure.scene.fixed,
+            interpolant: Array.from(figure.result.layers.interpolant.at.data),
+            current: Array.from(figure.result.layers.current.at.data),
+            limits: figure.scene.panels[0].limits,
+            readouts: figure.variant ? figure.variant.readouts : null};
+}"""
+
+
+@pytest.mark.browser
+def test_runges_n_recomputes_in_the_page_as_the_kernel_draws_it(browser, edition):
+    """Lesson 02 with no kernel: every n of Runge's figure is drawn from the saved
+    coefficients as the kernel draws it (its Horner values, bit for bit), at its nodes,
+    with the kernel's readouts; back at the saved n, the saved state."""
+    output, *_ = edition
+    lesson = ROOT / "lessons" / "02_polynomial.ipynb"
+    with _offline_page(browser, output / "02_polynomial.html", _explorer_outputs(lesson)) as (
+        page,
+        seen,
+    ):
+        saved = page.evaluate(SET_RUNGE_N, 11)
+        for n in (2, 3, 12, 35, 59, 60):
+            shown = page.evaluate(SET_RUNGE_N, n)
+            assert shown["status"] == "", (n, shown["status"])
+            kernel = sw.explore_runge(n=n)
+            assert shown["params"] == kernel.params
+            np.testing.assert_array_equal(np.array(shown["points"]).reshape(-1, 2), kernel.points)
+            for name in ("interpolant", "current"):
+                drawn = np.array(shown[name]).reshape(-1, 2)
+                np.testing.assert_array_equal(drawn, kernel.layer(name))
+            assert shown["limits"] == kernel.current_scene["panels"][0]["limits"]
+            assert shown["fixed"] == "all"
+            assert shown["readouts"] == kernel.widget.kernel_readouts
+        back = page.evaluate(SET_RUNGE_N, 11)
+        assert back["interpolant"] == saved["interpolant"]
+        assert back["points"] == saved["points"]
+        assert back["readouts"] is None  # the saved state's own readouts again
     _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 
