@@ -125,7 +125,8 @@ def test_every_figure_draws_the_kernels_state(lab, page, name):
             page.evaluate(f"(i) => {FIGURES}[i].root.scrollIntoView()", i)
             wait_idle(page)
             n = len(page.evaluate(DRAWN, i)["points"]) // 2
-            fixed = set(kernel.value(f"list(FIGURES[{i}].current_scene['fixed'])"))
+            fixed = kernel.value(f"FIGURES[{i}].current_scene['fixed']")
+            fixed = set(range(n)) if fixed == "all" else set(fixed)  # "all": none drags
             free = [j for j in range(n) if j not in fixed]
             draggable = page.evaluate(f"(i) => {FIGURES}[i].panels.some(p => p.draggable)", i)
             if free and draggable:
