@@ -13,7 +13,10 @@ A new figure is one class: its ``parameters`` (which of them the page computes:
 
 A panel is drawn at equal scale unless it says ``"equal": False`` (a graph against
 ``t``, bars); ``"limits": [x0, x1, y0, y1]`` fixes what it names (``None``: from the
-data), ``"xlabel"`` and ``"ylabel"`` name its axes.
+data), ``"xlabel"`` and ``"ylabel"`` name its axes. A scene's ``"fixed"`` lists the
+points that cannot be dragged (``"all"``: none can); its ``"point_names"`` name them for
+a screen reader (by default ``P₀, P₁, …``); its ``"points"``, an expression, where it
+puts the points (the page without a kernel takes a saved state's points from it).
 """
 
 from ._figure import Button, LiveFigure, LiveView, format_readout, save_offline_variants
@@ -26,6 +29,7 @@ from ._scene import (
     evaluate_scene,
     fill,
     fixed_curve,
+    horner_values,
     labels,
     line,
     linear_map,
@@ -51,6 +55,7 @@ __all__ = [
     "const",
     "encode",
     "fixed_curve",
+    "horner_values",
     "multilinear_curve_map",
     "multilinear_map",
     "polynomial_matrix",
