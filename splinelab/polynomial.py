@@ -26,6 +26,7 @@ from ._validation import (
     as_nodes,
     as_parameter,
     as_points,
+    as_real,
     as_vector,
     check_finite_result,
     owned,
@@ -42,6 +43,7 @@ __all__ = [
     "interpolate_polynomial",
     "polynomial_from_constraints",
     "fit_polynomial",
+    "condition_note",
 ]
 
 #: Above this condition number fewer than about 6 of the ~16 digits of the coefficients
@@ -163,13 +165,50 @@ def _condition_number(matrix: np.ndarray) -> float:
     return float(singular[0] / singular[-1]) if singular[-1] > 0 else math.inf
 
 
+def condition_note(condition: float) -> str:
+    """What a condition number says of the digits of a solution, in words.
+
+    Parameters
+    ----------
+    condition : float
+        The condition number of a linear system (``inf`` for a singular one).
+
+    Returns
+    -------
+    str
+        ``"the condition number is C, so only about D digits of the coefficients can be
+        trusted"``, with ``D = 16 - log10(C)`` rounded down (at least 0): the relative
+        error of the solution is about ``C`` times the machine epsilon ``2.2e-16``. The
+        text of :class:`IllConditionedWarning`.
+
+    Raises
+    ------
+    TypeError
+        If ``condition`` is not a real number.
+    ValueError
+        If ``condition`` is below 1 or NaN (a condition number is at least 1).
+
+    Examples
+    --------
+    >>> condition_note(3.0e12)
+    'the condition number is 3.00e+12, so only about 3 digits of the coefficients can be trusted'
+    """
+    if condition != math.inf:
+        condition = as_real(condition, "condition")
+    if not condition >= 1.0:
+        raise ValueError(f"condition must be a condition number (at least 1), got {condition!r}")
+    digits = max(0, int(16 - math.log10(condition))) if math.isfinite(condition) else 0
+    return (
+        f"the condition number is {condition:.2e}, so only about {digits} digits of the "
+        "coefficients can be trusted"
+    )
+
+
 def _warn_if_unreliable(condition: float, what: str) -> None:
     if condition > UNRELIABLE_CONDITION:
-        digits = max(0, int(16 - math.log10(condition))) if math.isfinite(condition) else 0
         warnings.warn(
-            f"{what}: the condition number is {condition:.2e}, so only about {digits} "
-            "digits of the coefficients can be trusted; use Chebyshev nodes, fewer points "
-            'or method="barycentric"',
+            f"{what}: {condition_note(condition)}; use Chebyshev nodes, fewer points or "
+            'method="barycentric"',
             IllConditionedWarning,
             stacklevel=3,
         )

@@ -20,6 +20,7 @@ from scipy.interpolate import BarycentricInterpolator, BPoly, KroghInterpolator
 
 import splinelab as sl
 from splinelab.curve import horner
+from splinelab.polynomial import IllConditionedWarning, condition_note
 
 T = np.linspace(0.0, 1.0, 41)
 
@@ -458,3 +459,25 @@ def test_fit_polynomial_with_too_few_points_explains_the_count():
         ValueError, match=r"degree=3 needs at least 4 points, got 3.*more unknowns than equations"
     ):
         sl.fit_polynomial(np.zeros((3, 2)), 3)
+
+
+def test_condition_note_counts_the_digits_the_warning_quotes():
+    # relative error about cond * eps: 16 - log10(cond) digits left, never fewer than 0
+    for condition in (1.0, 3.0e5, 1e10, 2.5e12, 1e16, 1e30, math.inf):
+        note = condition_note(condition)
+        digits = 0 if condition == math.inf else max(0, math.floor(16 - math.log10(condition)))
+        assert f"only about {digits} digits" in note, (condition, note)
+    nodes = np.linspace(0, 1, 30)
+    with pytest.warns(IllConditionedWarning) as caught:
+        curve = sl.interpolate_polynomial(np.column_stack([nodes, np.cos(9 * nodes)]))
+    assert condition_note(curve.condition_number) in str(caught[0].message)
+
+
+@pytest.mark.parametrize(
+    ("value", "error"),
+    [("big", TypeError), (None, TypeError), (True, TypeError), (0.5, ValueError),
+     (math.nan, ValueError), (-math.inf, ValueError)],
+)  # fmt: skip
+def test_condition_note_refuses_what_is_not_a_condition_number(value, error):
+    with pytest.raises(error, match="condition"):
+        condition_note(value)

@@ -22,6 +22,7 @@ from ..curve import horner
 from ..polynomial import (
     IllConditionedWarning,
     chebyshev_nodes,
+    condition_note,
     fit_polynomial,
     interpolate_polynomial,
     polynomial_from_constraints,
@@ -765,13 +766,6 @@ def _errors(values) -> dict:
     return {name: float(np.abs(y - _F).max()) for name, y in values.items()}
 
 
-def _warning_readout(note: str) -> str:
-    """The core's Vandermonde warning as a readout: what it says of the condition number
-    and the digits (the figure shows the number of points, its controls the remedies)."""
-    _, said = note.split(": ", 1) if ": " in note else ("", note)
-    return said.split("; use ")[0]
-
-
 class RungeExplorer(LiveFigure):
     """Runge's phenomenon: ``f`` sampled at ``n`` nodes and its interpolating polynomial;
     below, the max error against ``n`` for both methods (log scale), a ring at ``n``.
@@ -919,8 +913,10 @@ class RungeExplorer(LiveFigure):
             ),
         }
         if notes:
-            out["Vandermonde warning" if method == "vandermonde" else
-                "(the Vandermonde comparison)"] = _warning_readout(notes[0])  # fmt: skip
+            name = (
+                "Vandermonde warning" if method == "vandermonde" else "(the Vandermonde comparison)"
+            )
+            out[name] = condition_note(curves["vandermonde"].condition_number)
         return out
 
     @property
