@@ -568,6 +568,21 @@ class ArcLengthTable:
         #: the whole length ``L``
         self.length = float(self._cumulative[-1])
 
+    @property
+    def edges(self) -> np.ndarray:
+        """The ends of the intervals the table was built on, from 0 to 1 (read-only): the
+        segment breakpoints and the speed's critical points, halved until Gauss–Legendre
+        (:attr:`quadrature`) is accurate on each."""
+        edges = self._starts.copy()
+        edges.flags.writeable = False
+        return edges
+
+    @property
+    def quadrature(self) -> tuple[np.ndarray, np.ndarray]:
+        """The Gauss–Legendre nodes and weights on ``[-1, 1]`` the table applies to ``|c'|``
+        on every interval (copies)."""
+        return _GAUSS_X.copy(), _GAUSS_W.copy()
+
     def length_at(self, t: npt.ArrayLike) -> float | np.ndarray:
         """``arc_length(curve, 0, t)``: a float for a number, an array for an array.
 

@@ -18,8 +18,10 @@ data), ``"xlabel"`` and ``"ylabel"`` name its axes.
 
 from ._figure import Button, LiveFigure, LiveView, format_readout, save_offline_variants
 from ._scene import (
+    arc_length_op,
     arrows,
     bars,
+    catmull_rom_curve,
     const,
     curve_map,
     encode,
@@ -56,6 +58,8 @@ __all__ = [
     "polynomial_matrix",
     "evaluate_scene",
     "perspective",
+    "catmull_rom_curve",
+    "arc_length_op",
     "format_readout",
     "save_offline_variants",
 ]

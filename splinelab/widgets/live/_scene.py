@@ -47,7 +47,16 @@ Expressions (JSON objects with an ``op``):
     the nearest points on a polyline, the longest of pairs, where a polyline crosses
     itself, how a curve moved since the drag began (sample by sample);
 ``heading``, ``curvature``
-    the direction of rows in degrees (unwrapped), the signed curvature from c′ and c″.
+    the direction of rows in degrees (unwrapped), the signed curvature from c′ and c″;
+``arc_length``
+    a curve's length ``L``, the parameter where the length from ``t = 0`` reaches a
+    fraction of ``L``, or the point there (constant speed), on the intervals of the
+    core's :class:`~splinelab.geometry.ArcLengthTable` (:func:`arc_length_op`).
+
+A curve of the scene is a linear map of the points (:func:`curve_map`), coefficients the
+kernel computed (:func:`fixed_curve`) or the Catmull-Rom spline at a knot spacing ``α``
+that may be a page parameter (:func:`catmull_rom_curve`: knots from point distances,
+not linear in the points).
 """
 
 from __future__ import annotations
@@ -77,6 +86,8 @@ __all__ = [
     "evaluate_scene",
     "perspective",
     "coefficients",
+    "catmull_rom_curve",
+    "arc_length_op",
 ]
 
 
@@ -197,6 +208,78 @@ def fixed_curve(coefficients) -> dict:
         )
     degree, S = coefficients.shape[0] - 1, coefficients.shape[1]
     return {"S": int(S), "deg": int(degree), "coef": encode(coefficients.transpose(1, 0, 2))}
+
+
+def catmull_rom_curve(n: int, alpha, *, ends: str = "control", closed: bool = False) -> dict:
+    """A curve of the scene the page computes from the points: the core's
+    :class:`~splinelab.cardinal.CatmullRomSpline` through ``n`` points at the knot spacing
+    ``alpha`` (a number, or ``{"param": name}``: a page parameter), with ``ends`` or
+    ``closed`` as there.
+
+    Its knots come from the distances of the points (``|P_{i+1} - P_i|^alpha``), so it is
+    no linear map of them: the page computes Barry and Goldman's tangents itself
+    (``scene.js``: ``catmullRomCoefficients``, held to the core), the kernel asks the
+    core (:func:`coefficients`). Points the core refuses (consecutive ones that coincide
+    for ``alpha > 0``) are refused in the page with the core's message.
+    """
+    from ...cardinal import catmull_rom
+
+    segments = catmull_rom(np.eye(n), ends=ends, closed=closed).n_segments  # checks n, ends
+    spec = {"alpha": alpha, "ends": ends, "closed": bool(closed)}
+    return {"S": int(segments), "deg": 3, "catmull_rom": spec}
+
+
+def _catmull_rom_coefficients(curve: dict, points: np.ndarray, params: dict) -> np.ndarray:
+    """The coefficients ``(S, 4, 2)`` of a :func:`catmull_rom_curve` at ``points``: the core's."""
+    from ...cardinal import catmull_rom
+
+    spec = curve["catmull_rom"]
+    alpha = _param(spec["alpha"], params)
+    spline = catmull_rom(points, alpha=alpha, ends=spec["ends"], closed=spec["closed"])
+    return np.asarray(spline.coefficients, dtype=float).transpose(1, 0, 2)
+
+
+def arc_length_op(curve: str, table, part: str = "length", fraction=None) -> dict:
+    """An ``arc_length`` expression: the length ``L`` of the scene's curve ``curve``
+    (``part="length"``, 1 × 1), the parameter ``t`` where the length from ``t = 0``
+    reaches ``fraction · L`` (``"parameter"``, 1 × 1) or the point ``c(t)`` there
+    (``"point"``, 1 × 2): a cart at constant speed.
+
+    ``table`` is the core's :class:`~splinelab.geometry.ArcLengthTable` of the curve at
+    the scene's points: the page integrates ``|c'|`` with its Gauss–Legendre rule on its
+    intervals and inverts by Newton's method with bisection, as the table does
+    (``scene.js``: ``arcLength``); the kernel asks the core. Its intervals are kept in
+    ``scene["data"]["arc edges"]`` (one copy for every layer that uses them), so the
+    scene must have them there: ``{"arc edges": encode(table.edges)}``.
+    """
+    if part not in ("length", "parameter", "point"):
+        raise ValueError(f"part must be 'length', 'parameter' or 'point', got {part!r}")
+    nodes, weights = table.quadrature
+    expr = {
+        "op": "arc_length", "curve": curve, "part": part,
+        "edges": {"op": "data", "key": "arc edges"},
+        "rule": [nodes.tolist(), weights.tolist()],
+    }  # fmt: skip
+    if part != "length":
+        expr["fraction"] = fraction
+    return expr
+
+
+def _arc_length(expr: dict, ctx: "_Context") -> np.ndarray:
+    """The ``arc_length`` op, from the core's :class:`~splinelab.geometry.ArcLengthTable`."""
+    from ...curve import PiecewisePolynomial
+    from ...geometry import ArcLengthTable
+
+    spec, coef = ctx.curve(expr["curve"])
+    table = ArcLengthTable(PiecewisePolynomial(coef.transpose(1, 0, 2)))
+    if expr["part"] == "length":
+        return np.array([[table.length]])
+    fraction = min(max(_param(expr["fraction"], ctx.params), 0.0), 1.0)
+    t = float(table.parameter(fraction * table.length))
+    if expr["part"] == "parameter":
+        return np.array([[t]])
+    s, u = segment_at(spec["S"], t)
+    return _segment_value(coef, s, u, 0)
 
 
 def const(array) -> dict:
@@ -376,6 +459,8 @@ def coefficients(curve: dict, points: np.ndarray, params: dict) -> np.ndarray:
     S, d1 = curve["S"], curve["deg"] + 1
     if "coef" in curve:  # a curve the kernel computed (independent of the points)
         return decode(curve["coef"]).reshape(S, d1, 2)
+    if "catmull_rom" in curve:  # knots from the points' distances (not linear in them)
+        return _catmull_rom_coefficients(curve, points, params)
     w = curve["w"]
     idx = np.asarray(curve["idx"], dtype=int).reshape(S, w)
     gathered = points[idx]  # (S, w, 2)
@@ -649,6 +734,8 @@ def _evaluate(expr: dict, ctx: _Context) -> np.ndarray:
         return self_crossings(_evaluate(expr["of"], ctx), closed=bool(expr.get("closed")))
     if op == "moved":
         return _moved(expr, ctx)
+    if op == "arc_length":
+        return _arc_length(expr, ctx)
     if op == "heading":  # the direction of every row in degrees, unwrapped along the rows
         a = _evaluate(expr["of"], ctx)
         return np.degrees(np.unwrap(np.arctan2(a[:, 1], a[:, 0])))[:, None]

@@ -59,7 +59,7 @@ export function prepareCurve(curve) {
   // decode once: terms [{m: (S*(deg+1)) x w, p: powers}], idx (S x w) point indices
   if (curve._ready) return curve;
   if (curve.coef) curve.coef = decode(curve.coef);
-  else curve.terms = curve.terms.map((t) => ({ m: decode(t.m), p: t.p }));
+  else if (curve.terms) curve.terms = curve.terms.map((t) => ({ m: decode(t.m), p: t.p }));
   curve._ready = true;
   return curve;
 }
@@ -68,6 +68,7 @@ export function coefficients(curve, P, params) {
   // the monomial coefficients of every segment: Float64Array (S, deg+1, 2)
   prepareCurve(curve);
   if (curve.coef) return curve.coef.data; // a curve the kernel computed (not of the points)
+  if (curve.catmull_rom) return catmullRomCoefficients(curve, P, params); // knots from distances
   const S = curve.S, d1 = curve.deg + 1, w = curve.w, idx = curve.idx;
   const out = new Float64Array(S * d1 * 2);
   for (const term of curve.terms) {
@@ -549,6 +550,8 @@ function evaluateUncached(expr, ctx) {
       return crossings(evaluate(expr.of, ctx), Boolean(expr.closed));
     case "moved":
       return moved(expr, ctx);
+    case "arc_length":
+      return arcLength(expr, ctx);
     case "heading": {
       // the direction of every row in degrees, unwrapped along the rows (numpy.unwrap)
       const a = evaluate(expr.of, ctx);
@@ -876,4 +879,175 @@ export function labelTexts(spec, params) {
   // spec.segments equal ones) that holds it
   const [s] = segmentAt(spec.segments, param(spec.t, params));
   return spec.texts[s] || [];
+}
+
+// ------------------------------------------------------------------ knot spacing
+// The two steps of a scene that are not linear in the points, as small as they can be and
+// held to the core by the tests: the Catmull-Rom spline at knot spacing alpha (its knots
+// come from the points' distances) and the arc length on the core's intervals.
+
+function valueError(message) {
+  const error = new Error(message);
+  error.name = "ValueError"; // as the kernel names the core's refusal
+  return error;
+}
+
+function gNumber(x) {
+  // Python's f"{x:g}": 6 significant digits, no trailing zeros
+  return String(Number(x.toPrecision(6)));
+}
+
+export function catmullRomCoefficients(curve, P, params) {
+  // splinelab.cardinal.CatmullRomSpline: the phantom neighbours of the ends or of a closed
+  // curve (_through_points), the uniform tangents (P_{i+1} - P_{i-1}) / 2 for alpha = 0,
+  // else Barry and Goldman's with knot intervals |P_{i+1} - P_i|^alpha (_barry_goldman),
+  // each segment's tangents scaled to its local u; then the Hermite coefficients
+  // (hermite._hermite_coefficients), (S, 4, 2)
+  const spec = curve.catmull_rom;
+  const alpha = param(spec.alpha, params);
+  const n = P.rows, d = P.data;
+  const ex = [], ey = [];
+  const push = (x, y) => { ex.push(x); ey.push(y); };
+  const last = n - 1;
+  if (spec.closed) {
+    push(d[2 * last], d[2 * last + 1]);
+    for (let i = 0; i < n; i++) push(d[2 * i], d[2 * i + 1]);
+    push(d[0], d[1]);
+    push(d[2], d[3]);
+  } else {
+    if (spec.ends === "duplicate") push(d[0], d[1]);
+    else if (spec.ends === "reflect") push(2 * d[0] - d[2], 2 * d[1] - d[3]);
+    for (let i = 0; i < n; i++) push(d[2 * i], d[2 * i + 1]);
+    if (spec.ends === "duplicate") push(d[2 * last], d[2 * last + 1]);
+    else if (spec.ends === "reflect") push(2 * d[2 * last] - d[2 * last - 2], 2 * d[2 * last + 1] - d[2 * last - 1]);
+  }
+  const K = ex.length - 2; // the knots ex[1 .. K]
+  if (K - 1 !== curve.S) throw valueError(`the curve has ${curve.S} segments, but ${n} points make ${K - 1}`);
+  const tx = new Float64Array(K), ty = new Float64Array(K); // the tangent at every knot
+  const scale = new Float64Array(K - 1).fill(1.0); // d/du = scale d/ds in each segment
+  if (alpha === 0) {
+    for (let i = 0; i < K; i++) {
+      tx[i] = 0.5 * (ex[i + 2] - ex[i]);
+      ty[i] = 0.5 * (ey[i + 2] - ey[i]);
+    }
+  } else {
+    if (spec.ends === "duplicate" && !spec.closed) {
+      throw valueError(`ends='duplicate' repeats the end points, which gives a zero knot interval |P_1 - P_0|^alpha = 0 for alpha=${gNumber(alpha)}; use ends='reflect' or 'control'`);
+    }
+    const steps = K + 1;
+    const sx = new Float64Array(steps), sy = new Float64Array(steps), interval = new Float64Array(steps);
+    for (let j = 0; j < steps; j++) {
+      sx[j] = ex[j + 1] - ex[j];
+      sy[j] = ey[j + 1] - ey[j];
+      interval[j] = Math.pow(Math.hypot(sx[j], sy[j]), alpha);
+      if (!(interval[j] > 0)) {
+        // the given points of that step, as CatmullRomSpline._describe_pair names them
+        let first, second;
+        if (spec.closed) [first, second] = [(j - 1 + n) % n, j % n];
+        else {
+          const offset = spec.ends === "control" ? 0 : 1;
+          [first, second] = [j - offset, j + 1 - offset];
+          if (first < 0) [first, second] = [0, 1];
+          else if (second > n - 1) [first, second] = [n - 2, n - 1];
+        }
+        throw valueError(`consecutive points must be distinct for alpha=${gNumber(alpha)} (a zero distance gives a zero knot interval), but points P_${first} and P_${second} coincide`);
+      }
+    }
+    for (let i = 0; i < K; i++) {
+      const before = interval[i], after = interval[i + 1], total = before + after;
+      const a = after / total, b = before / total;
+      tx[i] = a * (sx[i] / before) + b * (sx[i + 1] / after);
+      ty[i] = a * (sy[i] / before) + b * (sy[i + 1] / after);
+    }
+    for (let s = 0; s < K - 1; s++) scale[s] = interval[s + 1];
+  }
+  const out = new Float64Array((K - 1) * 8);
+  for (let s = 0; s < K - 1; s++) {
+    const x0 = ex[s + 1], y0 = ey[s + 1];
+    const m0x = scale[s] * tx[s], m0y = scale[s] * ty[s];
+    const m1x = scale[s] * tx[s + 1], m1y = scale[s] * ty[s + 1];
+    const cx = ex[s + 2] - x0, cy = ey[s + 2] - y0;
+    const o = s * 8;
+    out[o] = x0; out[o + 1] = y0;
+    out[o + 2] = m0x; out[o + 3] = m0y;
+    out[o + 4] = cx * 3.0 - m0x - m0x - m1x; out[o + 5] = cy * 3.0 - m0y - m0y - m1y;
+    out[o + 6] = m0x + m1x - cx - cx; out[o + 7] = m0y + m1y - cy - cy;
+  }
+  for (let i = 0; i < out.length; i++) {
+    if (!Number.isFinite(out[i])) throw valueError("the curve's coefficients came out not finite; try other points");
+  }
+  return out;
+}
+
+function arcTable(expr, ctx) {
+  // splinelab.geometry.ArcLengthTable on the core's intervals (expr.edges): the
+  // Gauss-Legendre rule (expr.rule, on [-1, 1]) of |c'| on each, and their running sums
+  const key = "arc:" + expr.curve + ":" + JSON.stringify(expr.edges) + JSON.stringify(expr.rule);
+  if (ctx.cache.has(key)) return ctx.cache.get(key);
+  const curve = ctx.scene.curves[expr.curve];
+  const coef = curveCoefficients(expr.curve, ctx);
+  const [nodes, weights] = expr.rule;
+  const velocity = matrix(1, 2);
+  const speed = (t) => {
+    // |c'(t)| as the core evaluates it: the segment that holds t, d/dt = S d/du
+    const [s, u] = segmentAt(curve.S, t);
+    segmentValue(coef, curve, s, u, 1, velocity.data, 0);
+    return Math.hypot(velocity.data[0] * curve.S, velocity.data[1] * curve.S);
+  };
+  const gauss = (lo, hi) => {
+    const half = 0.5 * (hi - lo), mid = 0.5 * (hi + lo);
+    let sum = 0.0;
+    for (let k = 0; k < nodes.length; k++) sum += speed(mid + half * nodes[k]) * weights[k];
+    return half * sum;
+  };
+  const edges = evaluate(expr.edges, ctx).data;
+  const m = edges.length - 1;
+  const lengths = new Float64Array(m), cumulative = new Float64Array(m + 1);
+  for (let j = 0; j < m; j++) {
+    lengths[j] = gauss(edges[j], edges[j + 1]);
+    cumulative[j + 1] = cumulative[j] + lengths[j];
+  }
+  const table = { edges, lengths, cumulative, total: cumulative[m], gauss, speed };
+  ctx.cache.set(key, table);
+  return table;
+}
+
+function arcParameter(table, s) {
+  // ArcLengthTable.parameter: the table brackets s, Newton's method on the length from
+  // the interval's start finishes it (bisection where a step leaves the bracket)
+  const { edges, lengths, cumulative, total, gauss, speed } = table;
+  const m = lengths.length;
+  const target = Math.min(Math.max(s, 0.0), total);
+  let j = 0; // searchsorted(cumulative, target, "right") - 1, clipped to [0, m - 1]
+  while (j + 1 <= m && cumulative[j + 1] <= target) j++;
+  j = Math.min(Math.max(j, 0), m - 1);
+  let lo = edges[j], hi = edges[j + 1];
+  const base = edges[j], remaining = target - cumulative[j];
+  const share = lengths[j] > 0 ? remaining / lengths[j] : 0.0;
+  let t = lo + Math.min(Math.max(share, 0.0), 1.0) * (hi - lo);
+  for (let k = 0; k < 50; k++) {
+    const error = gauss(base, t) - remaining;
+    if (!(Math.abs(error) > 1e-13 * total)) break;
+    if (error > 0) hi = t;
+    if (error < 0) lo = t;
+    const v = speed(t);
+    const newton = v > 0 ? t - error / v : Infinity;
+    t = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
+  }
+  return t;
+}
+
+function arcLength(expr, ctx) {
+  // a curve's length L (1 x 1), the parameter where the length from t = 0 reaches
+  // fraction * L (1 x 1), or the point there (1 x 2): a cart at constant speed
+  const table = arcTable(expr, ctx);
+  if (expr.part === "length") return { rows: 1, cols: 1, data: new Float64Array([table.total]) };
+  const fraction = Math.min(Math.max(param(expr.fraction, ctx.params), 0.0), 1.0);
+  const t = arcParameter(table, fraction * table.total);
+  if (expr.part === "parameter") return { rows: 1, cols: 1, data: new Float64Array([t]) };
+  const curve = ctx.scene.curves[expr.curve];
+  const [s, u] = segmentAt(curve.S, t);
+  const out = matrix(1, 2);
+  segmentValue(curveCoefficients(expr.curve, ctx), curve, s, u, 0, out.data, 0);
+  return out;
 }
