@@ -177,14 +177,18 @@ def test_the_comb_is_the_cores_at_every_alpha():
         assert layers["comb tips"]["when"] == "comb"
 
 
-def test_play_drives_the_time_in_the_page_and_the_rest_from_the_kernel():
+def test_play_and_the_knot_spacing_drive_the_page_and_the_g2_breaks_come_from_the_kernel():
     coaster = explore_rollercoaster(TRACK)
-    assert coaster.page_parameters == ("time", "comb")
+    assert set(coaster.page_parameters) == {"time", "alpha", "comb"}
+    assert coaster.scene_parameters == ("alpha",)  # the kernel's layers follow α
     play = coaster.widget.controls[0]
     assert play["kind"] == "play"
     assert play["param"] == "time"
-    assert play["steps"] // play["stride"] == la.LAP_STEPS  # every Play frame is tabulated
     assert 1000 / play["interval"] >= 50  # 60 frames per second
+    alpha = next(c for c in coaster.widget.controls if c.get("name") == "alpha")
+    assert alpha["page"] and alpha["kernel_layers"]
+    kernel = {layer["name"] for layer in coaster.current_scene["layers"] if layer.get("kernel")}
+    assert kernel == {"G2 breaks"}
 
 
 def page_sends(figure, points=None, **params):

@@ -31,7 +31,9 @@ from ..linear import PiecewiseLinear
 from ._controls import Choice, Slider, Toggle
 from .live import (
     LiveFigure,
+    arc_length_op,
     arrows,
+    catmull_rom_curve,
     const,
     curve_map,
     encode,
@@ -213,7 +215,8 @@ class RollercoasterExplorer(_ClosedTrack, LiveFigure):
         Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
         Toggle("comb", False, "curvature comb"),
     )
-    page_parameters = ("time", "comb")
+    page_parameters = ("time", "alpha", "comb")
+    scene_parameters = ("alpha",)  # the G² breaks and the arc-length table, per α
     points_in_scene = True
     play_parameter = "time"
     min_points = 3
@@ -228,30 +231,24 @@ class RollercoasterExplorer(_ClosedTrack, LiveFigure):
 
     def scene_at(self, points, params):
         n = points.shape[0]
-        alpha = params["alpha"]
         curve = self.curve_at(points, params)
         table = _measured(curve)
-        lap = np.linspace(0.0, 1.0, LAP_STEPS + 1)
-        constant_t = table.parameter(lap * table.length)
-        naive_speed = _norms(curve.derivative(lap))
         speed_t = curve.sample_parameters(2 * PER_SEGMENT)
         speed = _norms(curve.sample(2 * PER_SEGMENT, order=1))
         left, right, defined = one_sided_curvatures(curve)
         breaks = g2_breaks(left, right, defined, _diagonal(points))
         top = max(float(speed.max()), table.length)
-        curves, layers = {}, []
-        if alpha == 0.0:  # linear in the points: drawn in the page
-            curves["c"] = curve_map(lambda p: catmull_rom(p, closed=True), n)
-            track = {"op": "sample", "curve": "c", "per": PER_SEGMENT}
-            naive = {"op": "at", "curve": "c", "t": {"param": "time"}}
-            layers += _comb_layers("c")
-        else:
-            track = const(curve.sample(PER_SEGMENT))
-            naive = _tabulated(curve(lap), 1)
-            layers += _comb_layers(None, curve)
+        # the track at the slider's knot spacing, computed in the page from the points; the
+        # constant-speed cart and L on the intervals of the core's arc-length table
+        curves = {"c": catmull_rom_curve(n, {"param": "alpha"}, closed=True)}
         time = {"param": "time"}
+        length = arc_length_op("c", table)
+        at_time = {"op": "add", "scale": [time], "of": [const([[1.0, 0.0]])]}  # (time, 0)
+        naive_speed = {"op": "norm", "of": {"op": "at", "curve": "c", "t": time, "order": 1}}
+        layers = _comb_layers("c")
         layers += [
-            line("track", track, color=C["curve"], width=3, z=3),
+            line("track", {"op": "sample", "curve": "c", "per": PER_SEGMENT}, color=C["curve"],
+                 width=3, z=3),
             markers(
                 "G2 breaks",
                 const(curve.knots[:-1][breaks].reshape(-1, 2)),
@@ -260,11 +257,14 @@ class RollercoasterExplorer(_ClosedTrack, LiveFigure):
                 color="#555555",
                 size=8,
                 z=2,
+                kernel=True,
+                label="the G² breaks",
             ),
-            markers("cart at t = time", naive, color=NAIVE_COLOR, size=9, edge="#000", z=7),
+            markers("cart at t = time", {"op": "at", "curve": "c", "t": time}, color=NAIVE_COLOR,
+                    size=9, edge="#000", z=7),
             markers(
                 "cart at constant speed",
-                _tabulated(curve(constant_t), 1),
+                arc_length_op("c", table, "point", time),
                 marker="s",
                 color=CONSTANT_COLOR,
                 size=9,
@@ -273,14 +273,17 @@ class RollercoasterExplorer(_ClosedTrack, LiveFigure):
             ),
             line(
                 "speed at t = time",
-                const(np.column_stack([speed_t, speed])),
+                {"op": "columns", "x": const(speed_t[:, None]), "y": {
+                    "op": "norm", "of": {"op": "sample", "curve": "c", "per": 2 * PER_SEGMENT,
+                                         "order": 1}}},
                 panel=1,
                 color=NAIVE_COLOR,
                 width=2,
             ),
             line(
                 "constant speed L",
-                const([[0.0, table.length], [1.0, table.length]]),
+                {"op": "columns", "x": const([[0.0], [1.0]]),
+                 "y": {"op": "repeat", "of": length, "times": 2}},
                 panel=1,
                 color=CONSTANT_COLOR,
                 width=2,
@@ -300,23 +303,14 @@ class RollercoasterExplorer(_ClosedTrack, LiveFigure):
             ),
             markers(
                 "speed dots",
-                {
-                    "op": "cat",
-                    "of": [
-                        _tabulated(np.column_stack([lap, naive_speed]), 1),
-                        {
-                            "op": "add",
-                            "scale": [time, 1.0],
-                            "of": [const([[1.0, 0.0]]), const([[0.0, table.length]])],
-                        },
-                    ],
-                },
+                {"op": "cat", "of": [{"op": "columns", "x": at_time, "y": naive_speed},
+                                     {"op": "columns", "x": at_time, "y": length}]},
                 panel=1,
                 color="#000",
                 size=5,
                 z=5,
             ),
-        ]
+        ]  # fmt: skip
         return {
             "panels": [
                 {"title": "rollercoaster: drag the points", "aria": "the rollercoaster track"},
@@ -332,6 +326,7 @@ class RollercoasterExplorer(_ClosedTrack, LiveFigure):
             "aspect": 0.8,
             "cols": 2,
             "curves": curves,
+            "data": {"arc edges": encode(table.edges)},
             "layers": layers,
             "legend": [
                 {"label": "track", "color": C["curve"]},
@@ -809,6 +804,8 @@ class ParametrizationExplorer(LiveFigure):
         Slider("alpha", 0.0, 1.0, 0.05, 0.0, "α"),
         Choice("ends", ("control", "reflect"), "control", "ends"),
     )
+    page_parameters = ("alpha",)
+    scene_parameters = ("alpha",)  # the slowest segment, its cusps and loops, per α
     points_in_scene = True
     min_points = 2
     max_points = 16
@@ -834,24 +831,38 @@ class ParametrizationExplorer(LiveFigure):
         return curve, others
 
     def scene_at(self, points, params):
+        n, ends = points.shape[0], params["ends"]
         curve, others = self.curves_at(points, params)
         found = _defects(curve)
         segment = _slowest_segment(found, curve.n_segments)
         inside = (segment + np.linspace(0.0, 1.0, DEFECT_SAMPLES + 1)) / curve.n_segments
         zoomed = [curve(inside)]
+        # the curves at the slider's α and at the named ones, computed in the page from the
+        # points; the kernel finds the slowest segment (zoomed) and the cusps and loops
+        curves = {"c": catmull_rom_curve(n, {"param": "alpha"}, ends=ends)}
+
+        def speed(name: str) -> dict:  # |c'(t)| at the defects' samples, against t
+            velocity = {"op": "sample", "curve": name, "per": DEFECT_SAMPLES, "order": 1}
+            return {"op": "columns", "x": {"op": "data", "key": "speed t"},
+                    "y": {"op": "norm", "of": velocity}}  # fmt: skip
+
+        def magnified(name: str) -> dict:  # the slowest segment, finely sampled
+            return {"op": "sample", "curve": name, "per": DEFECT_SAMPLES,
+                    "segments": [segment, segment + 1]}  # fmt: skip
+
         layers, legend = [], []
         for name, other in others.items():
             legend.append({"label": f"{name} α = {NAMED_ALPHAS[name]:g}",
                            "color": _OVERLAY_COLORS[name], "dash": True})  # fmt: skip
             if other is None:
                 continue
+            curves[name] = catmull_rom_curve(n, NAMED_ALPHAS[name], ends=ends)
             style = {"color": _OVERLAY_COLORS[name], "width": 1.5, "dash": [6, 4], "alpha": 0.7}
-            defects = found if other is curve else _defects(other)
             layers += [
-                line(name, const(other.sample(2 * PER_SEGMENT)), z=2, **style),
-                line(f"{name} speed", const(np.column_stack([defects.speed_t, defects.speed])),
-                     panel=2, **style),
-                line(f"{name} zoomed", const(other(inside)), panel=1, z=2, **style),
+                line(name, {"op": "sample", "curve": name, "per": 2 * PER_SEGMENT}, z=2,
+                     **style),
+                line(f"{name} speed", speed(name), panel=2, **style),
+                line(f"{name} zoomed", magnified(name), panel=1, z=2, **style),
             ]  # fmt: skip
             zoomed.append(other(inside))
         box = np.vstack(zoomed)
@@ -865,21 +876,24 @@ class ParametrizationExplorer(LiveFigure):
         first = segment + (params["ends"] == "control")
         bold = {"color": C["curve"], "width": 3.5}
         cusps, loops = found.cusps.reshape(-1, 2), found.loops.reshape(-1, 2)
-        cusp = {"marker": "v", "color": "#000", "size": 9, "z": 6}
-        ring = {"hollow": True, "color": plotting.PALETTE["reddish_purple"], "size": 12, "z": 6}
+        # the kernel's: faded in a page without one once the points or α have moved
+        cusp = {"marker": "v", "color": "#000", "size": 9, "z": 6, "kernel": True,
+                "label": "the cusps"}  # fmt: skip
+        ring = {"hollow": True, "color": plotting.PALETTE["reddish_purple"], "size": 12, "z": 6,
+                "kernel": True, "label": "the loops"}  # fmt: skip
         layers += [
-            line("curve", const(curve.sample(2 * PER_SEGMENT)), z=3, **bold),
+            line("curve", {"op": "sample", "curve": "c", "per": 2 * PER_SEGMENT}, z=3, **bold),
             line("polygon", {"op": "points"}, color=C["polygon"], width=1.2, dash=[5, 4], z=1),
-            line("zoom box", const(frame), closed=True, color="#000", width=1, z=1, extent=False),
+            line("zoom box", const(frame), closed=True, color="#000", width=1, z=1, extent=False,
+                 kernel=True, label="the zoom box"),
             markers("cusps", const(cusps), **cusp),
             markers("loops", const(loops), **ring),
-            line("zoomed", const(curve(inside)), panel=1, **bold),
+            line("zoomed", magnified("c"), panel=1, **bold),
             markers("zoomed points", {"op": "points"}, panel=1, color=C["points"], size=5,
                     extent=False, z=5),
             markers("zoomed cusps", const(cusps), panel=1, extent=False, **cusp),
             markers("zoomed loops", const(loops), panel=1, extent=False, **ring),
-            line("speed", const(np.column_stack([found.speed_t, found.speed])), panel=2,
-                 **bold),
+            line("speed", speed("c"), panel=2, **bold),
         ]  # fmt: skip
         legend += [
             {"label": "current α", "color": C["curve"]},
@@ -904,7 +918,8 @@ class ParametrizationExplorer(LiveFigure):
             ],
             "cols": 3,
             "aspect": 0.8,
-            "curves": {},
+            "curves": curves,
+            "data": {"speed t": encode(found.speed_t[:, None])},
             "layers": layers,
             "legend": legend,
         }

@@ -210,6 +210,13 @@ class LiveFigure:
     parameters: tuple = ()
     #: Parameters the page computes itself (t, k, a toggle of a page layer).
     page_parameters: tuple = ()
+    #: Page parameters that some layers the kernel computes also depend on (a knot spacing
+    #: and the arc-length table or the cusps at it): the page draws what it computes at
+    #: once, the kernel sends a new scene after (throttled, as for a drag), and a page
+    #: without a kernel is given those layers at every value (:meth:`offline_values`;
+    #: the layers marked ``"kernel": True`` are faded there once the state has left the
+    #: one they were computed for).
+    scene_parameters: tuple = ()
     #: Extra buttons (each sets parameters).
     buttons: tuple = ()
     min_points: int = 2
@@ -396,7 +403,9 @@ class LiveFigure:
         return None if matrix is None else np.asarray(matrix, dtype=float)
 
     def _kernel_key(self, n: int, params: dict, points=None) -> tuple:
-        key = (n, *((k, params[k]) for k in sorted(params) if k not in self.page_parameters))
+        kept = [k for k in sorted(params) if k not in self.page_parameters]
+        kept += [k for k in sorted(params) if k in self.scene_parameters and k not in kept]
+        key = (n, *((k, params[k]) for k in kept))
         if self.points_in_scene and points is not None:
             key += (np.asarray(points, dtype=float).tobytes(),)
         return key
@@ -443,7 +452,10 @@ class LiveFigure:
 
     def _control(self, parameter) -> dict:
         """The control of one parameter (a figure may add ``max_of``, ``disabled_by``)."""
-        return _control_spec(parameter, parameter.name in self.page_parameters)
+        spec = _control_spec(parameter, parameter.name in self.page_parameters)
+        if parameter.name in self.scene_parameters:
+            spec["kernel_layers"] = True  # the page draws it; the kernel's layers follow
+        return spec
 
     def _compute_readouts(self) -> None:
         start = time.perf_counter()
@@ -502,15 +514,17 @@ class LiveFigure:
     def offline_values(self, parameter) -> tuple:
         """The values of a parameter the kernel computes that a page without a kernel can
         be given in advance: a choice's options, a toggle's two states, a slider's steps
-        (at most :data:`OFFLINE_MAX_VALUES`); none for a parameter the page computes."""
-        if parameter.name in self.page_parameters:
+        (at most :data:`OFFLINE_MAX_VALUES`, every one of a parameter of
+        :attr:`scene_parameters`); none for a parameter the page computes alone."""
+        every = parameter.name in self.scene_parameters
+        if parameter.name in self.page_parameters and not every:
             return ()
         if isinstance(parameter, Choice):
             return tuple(parameter.options)
         if isinstance(parameter, Toggle):
             return (False, True)
         count = round((parameter.high - parameter.low) / parameter.step) + 1
-        if count > OFFLINE_MAX_VALUES:
+        if count > OFFLINE_MAX_VALUES and not every:
             return ()
         values = [parameter.low + i * parameter.step for i in range(count)]
         if parameter.integer:

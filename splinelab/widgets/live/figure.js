@@ -88,6 +88,7 @@ class Figure {
     this.P = { rows: points.length, cols: 2, data: new Float64Array(points.flat()) };
     this.params = { ...this.model.get("params") };
     this.scene = this.model.get("scene");
+    this.sceneState = { points, params: this.params }; // what its kernel layers are of
     this.epoch = this.model.get("epoch");
     if (this.drag && this.drag.index >= this.P.rows) this.drag = null;
     if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
@@ -543,8 +544,12 @@ class Figure {
     const keepX = this.scene.keep_x_when && this.params[this.scene.keep_x_when];
     P.data[2 * i] = keepX ? this.P.data[2 * i] : xy[0];
     P.data[2 * i + 1] = xy[1];
+    const before = this.P;
     this.P = applyConstraint(this.scene, P, this.params);
-    this.draw();
+    if (!this.draw()) {
+      this.P = before; // the status says why; the points stay where the figure is drawn
+      return;
+    }
     this.changed();
   }
 
@@ -615,7 +620,13 @@ class Figure {
       if (this.scene.constraint && this.scene.constraint.op === "lin") {
         this.P = applyConstraint(this.scene, this.P, this.params);
       }
-      this.draw();
+      // no kernel: the kernel's layers at this value, if the saved page holds them here
+      const saved = this.offline && control.kernel_layers && this.useVariant(control.name, value);
+      if (!saved && !this.draw()) {
+        this.params = { ...this.params, [control.name]: before }; // the status says why
+        this.syncInputs();
+        return;
+      }
       this.changed();
     } else if (this.offline) {
       // no kernel: the state the saved page holds for this value, if it holds one
@@ -645,7 +656,7 @@ class Figure {
     const controls = this.model.get("controls") || [];
     const same = (a, b) => (typeof a === "number" && typeof b === "number" ? Math.abs(a - b) < 1e-9 : a === b);
     for (const c of controls) {
-      if (!c.name || c.page || c.name === name) continue;
+      if (!c.name || (c.page && !c.kernel_layers) || c.name === name) continue;
       if (c.name in saved && !same(this.params[c.name], saved[c.name])) return false;
     }
     const atSaved = this.P.rows === savedPoints.length
@@ -664,6 +675,7 @@ class Figure {
     this.variant = state.readouts === null ? null : state;
     if (state.points) this.P = { rows: state.points.length, cols: 2, data: new Float64Array(state.points.flat()) };
     this.params = { ...state.params, ...pageParams };
+    this.sceneState = { points: state.points || savedPoints, params: state.params };
     this.memory = null;
     if (this.selected !== null && this.selected >= this.P.rows) this.selected = this.P.rows - 1;
     this.showScene(state.scene || this.variantScene(state));
@@ -709,6 +721,7 @@ class Figure {
 
   setStatus(text) {
     this.offlineNote = false;
+    this.staleNote = false;
     this.statusBox.textContent = text;
     this.statusBox.classList.remove(`${NS}-error`);
   }
@@ -909,9 +922,15 @@ class Figure {
     } catch (error) {
       this.statusBox.textContent = `${error.name}: ${error.message}. The figure shows the last valid state.`;
       this.statusBox.classList.add(`${NS}-error`);
-      return;
+      this.drawFailed = true;
+      return false;
+    }
+    if (this.drawFailed) {
+      this.drawFailed = false;
+      this.setStatus(""); // drawn again: what was refused is no longer asked
     }
     this.result = result;
+    this.noteStale();
     const scene = this.scene;
     const boxes = scene.panels.map(() => [Infinity, -Infinity, Infinity, -Infinity]);
     const grow = (box, a) => {
@@ -955,6 +974,32 @@ class Figure {
     this.frames += 1;
     this.root.dataset.frames = String(this.frames);
     this.renderReadoutsSoon();
+    return true;
+  }
+
+  noteStale() {
+    // with no kernel, once the points or a parameter the kernel's layers depend on have
+    // left the state those layers were computed for, they are drawn faded and the status
+    // line names them (the rest of the figure follows, computed here)
+    const kernelLayers = this.scene.layers.filter((l) => l.kernel);
+    let stale = false;
+    if (this.offline && kernelLayers.length && this.sceneState) {
+      const points = this.sceneState.points || [];
+      const same = (a, b) => (typeof a === "number" && typeof b === "number" ? Math.abs(a - b) < 1e-9 : a === b);
+      stale = this.P.rows !== points.length || points.some((p, i) => p[0] !== this.P.data[2 * i] || p[1] !== this.P.data[2 * i + 1]);
+      for (const c of this.model.get("controls") || []) {
+        if (c.kernel_layers && !same(this.params[c.name], (this.sceneState.params || {})[c.name])) stale = true;
+      }
+    }
+    this.stale = stale;
+    if (!stale) {
+      if (this.staleNote) this.setStatus("");
+      return;
+    }
+    if (this.staleNote || this.statusBox.textContent) return; // said, or another word first
+    const names = [...new Set(kernelLayers.map((l) => l.label || l.name))].join(", ");
+    this.setStatus(`Faded: ${names}, from the saved state (no Python here to compute them again: open the lesson in JupyterLab or on Binder).`);
+    this.staleNote = true;
   }
 
   visible(layer) {
@@ -1081,7 +1126,7 @@ class Figure {
     const a = value.at;
     if (!a || a.rows === 0) return;
     ctx.save();
-    ctx.globalAlpha = layer.alpha === undefined ? 1 : layer.alpha;
+    ctx.globalAlpha = (layer.alpha === undefined ? 1 : layer.alpha) * (layer.kernel && this.stale ? 0.3 : 1);
     ctx.strokeStyle = layer.color || "#000";
     ctx.fillStyle = layer.fill || layer.color || "#000";
     ctx.lineWidth = this.lineWidth(layer);
