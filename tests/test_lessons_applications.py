@@ -62,7 +62,7 @@ FACTORIES = {
     "rollercoaster": lambda p, rng: explore_rollercoaster(
         p,
         time=float(rng.uniform(0, 1)),
-        alpha=float(rng.choice([0.0, 0.5, 1.0])),
+        alpha=float(rng.choice([0.0, 0.05, 0.5, 1.0, round(rng.uniform(0, 1), 2)])),
         comb=bool(rng.random() < 0.5),
     ),
     "joins": lambda p, rng: explore_joins(
@@ -186,7 +186,8 @@ def test_play_and_the_knot_spacing_drive_the_page_and_the_g2_breaks_come_from_th
     assert play["param"] == "time"
     assert 1000 / play["interval"] >= 50  # 60 frames per second
     alpha = next(c for c in coaster.widget.controls if c.get("name") == "alpha")
-    assert alpha["page"] and alpha["kernel_layers"]
+    assert alpha["page"]
+    assert alpha["kernel_layers"]
     kernel = {layer["name"] for layer in coaster.current_scene["layers"] if layer.get("kernel")}
     assert kernel == {"G2 breaks"}
 
@@ -599,3 +600,203 @@ def test_a_state_the_figure_cannot_draw_is_refused_when_it_is_made():
         figure.move_point(i, points[i])
     assert "not finite" in figure.status
     assert np.isfinite(figure.points).all()
+
+
+# --------------------------------------------------------------------------- α in the page
+def knot_spacing_cases(rng, count=60):
+    """Random points (scales 1e-3, 1, 50), α in {0, 0.05, 0.5, 1, random}, every ends
+    convention the core takes and closed curves."""
+    from live_helpers import random_points
+
+    shapes = [("control", False), ("reflect", False), ("duplicate", False), ("control", True)]
+    for k in range(count):
+        ends, closed = shapes[k % len(shapes)]
+        alpha = [0.0, 0.05, 0.5, 1.0, float(rng.uniform(0, 1))][k % 5]
+        if ends == "duplicate":
+            alpha = 0.0  # the core refuses a repeated end point for α > 0
+        yield random_points(int(rng.integers(4, 10)), rng), alpha, ends, closed
+
+
+def test_the_pages_catmull_rom_at_any_knot_spacing_is_the_cores():
+    """The page's one step that is not linear in the points (knots from their distances,
+    Barry and Goldman's tangents) gives the core's coefficients, samples, derivatives and,
+    on the core's intervals, its arc length and constant-speed parameter, to 1e-12."""
+    from live_helpers import page_evaluate
+
+    from splinelab.widgets.live import arc_length_op, catmull_rom_curve, encode
+
+    rng = np.random.default_rng(5)
+    cases, cores = [], []
+    for points, alpha, ends, closed in knot_spacing_cases(rng):
+        spline = sl.catmull_rom(points, alpha=alpha, ends=ends, closed=closed)
+        table = sl.ArcLengthTable(spline)
+        fraction = float(rng.uniform(0, 1))
+        scene = {
+            "curves": {"c": catmull_rom_curve(len(points), {"param": "alpha"}, ends=ends,
+                                              closed=closed)},
+            "data": {"arc edges": encode(table.edges)},
+            "layers": [
+                {"name": "bezier", "at": {"op": "bezier", "curve": "c"}},
+                {"name": "points", "at": {"op": "sample", "curve": "c", "per": 7}},
+                {"name": "velocity", "at": {"op": "sample", "curve": "c", "per": 7, "order": 1}},
+                {"name": "L", "at": arc_length_op("c", table)},
+                {"name": "t", "at": arc_length_op("c", table, "parameter", {"param": "s"})},
+                {"name": "cart", "at": arc_length_op("c", table, "point", {"param": "s"})},
+            ],
+        }  # fmt: skip
+        cases.append((scene, points, {"alpha": alpha, "s": fraction}, None))
+        cores.append((spline, table, fraction))
+    for drawn, (spline, table, fraction) in zip(page_evaluate(cases), cores, strict=True):
+        layers = {name: layer["at"] for name, layer in drawn["layers"].items()}
+        assert close(layers["bezier"], spline.to_bezier().reshape(-1, 2))
+        assert close(layers["points"], spline.sample(7))
+        assert close(layers["velocity"], spline.sample(7, order=1))
+        assert layers["L"][0, 0] == pytest.approx(table.length, rel=1e-12)
+        t = table.parameter(fraction * table.length)
+        assert layers["t"][0, 0] == pytest.approx(t, rel=1e-12, abs=1e-12)
+        assert close(layers["cart"], spline(t)[None])
+
+
+@pytest.mark.parametrize(
+    ("ends", "closed", "same"),
+    [("control", False, 2), ("reflect", False, 1), ("reflect", False, 5), ("control", True, 0)],
+)
+def test_coincident_points_are_refused_in_the_page_as_the_core_refuses_them(ends, closed, same):
+    """For α > 0 a zero distance gives a zero knot interval: the page throws the core's
+    ValueError, word for word (figure.js keeps the last valid drawing and shows it); at
+    α = 0, and with points merely close, it draws the core's curve, never NaN."""
+    from live_helpers import page_evaluate
+
+    from splinelab.widgets.live import catmull_rom_curve
+
+    points = np.array([[0, 0], [1, 2], [2, 2.5], [3, 1], [4, 1.5], [5, 0]], float)
+    points[same] = points[same - 1]  # P_{same} on its neighbour (P_5 on P_4, P_0 on P_5)
+    scene = {
+        "curves": {"c": catmull_rom_curve(6, {"param": "alpha"}, ends=ends, closed=closed)},
+        "layers": [{"name": "curve", "at": {"op": "sample", "curve": "c", "per": 5}}],
+    }
+    with pytest.raises(ValueError, match="coincide") as refused:
+        sl.catmull_rom(points, alpha=0.5, ends=ends, closed=closed)
+    with pytest.raises(RuntimeError) as thrown:
+        page_evaluate([(scene, points, {"alpha": 0.5}, None)])
+    assert f"ValueError: {refused.value}" in str(thrown.value)
+    near = points.copy()
+    near[same] += 1e-9  # distinct again, barely
+    cases = [(scene, points, {"alpha": 0.0}, None), (scene, near, {"alpha": 0.5}, None)]
+    for drawn, (_, p, params, _) in zip(page_evaluate(cases), cases, strict=True):
+        core = sl.catmull_rom(p, alpha=params["alpha"], ends=ends, closed=closed).sample(5)
+        assert np.isfinite(drawn["layers"]["curve"]["at"]).all()
+        assert close(drawn["layers"]["curve"]["at"], core)
+
+
+#: The lesson's track and sharp turn (lessons/05_applications.ipynb).
+LESSON_ANGLE = np.array([0, 0.4, 1.0, 1.3, 2.1, 2.6, 3.0, 3.5, 4.3, 4.6, 5.2, 5.8])
+LESSON_RADIUS = np.array([4, 3.6, 4.2, 3.0, 3.8, 4.4, 3.5, 4.0, 3.2, 4.5, 3.9, 4.1])
+LESSON_TRACK = np.column_stack(
+    [LESSON_RADIUS * np.cos(LESSON_ANGLE), 0.7 * LESSON_RADIUS * np.sin(LESSON_ANGLE)]
+)
+KNOT_SPACING = {
+    "rollercoaster": (lambda p, **k: explore_rollercoaster(p, comb=True, **k), LESSON_TRACK),
+    "parametrization": (explore_parametrization, LESSON_SHARP),
+}
+#: What the page draws at once after an α step or a drag, from the points alone.
+FOLLOWS = {
+    "rollercoaster": {"track", "comb teeth", "comb tips", "cart at t = time",
+                      "speed at t = time"},
+    "parametrization": {"curve", "polygon", "uniform", "centripetal", "chordal", "speed",
+                        "uniform speed", "centripetal speed", "chordal speed", "zoomed points"},
+}  # fmt: skip
+#: ... and what it draws on the core's arc-length intervals of the scene it holds.
+ON_THE_TABLE = {"rollercoaster": {"cart at constant speed", "constant speed L", "speed dots"}}
+
+
+@pytest.mark.parametrize("name", sorted(KNOT_SPACING))
+def test_an_alpha_step_or_a_drag_is_drawn_in_the_page_before_the_kernel_answers(name):
+    """The scene the page holds, made at one α and at the points before, drawn at another
+    α and moved points: what the page computes is what the kernel draws there, the
+    curves to 1e-12, the constant-speed cart on the old table's intervals to 1e-9."""
+    from live_helpers import page_evaluate
+
+    make, points = KNOT_SPACING[name]
+    rng = np.random.default_rng(11)
+    cases, kernels = [], []
+    for alpha, new_alpha in [(0.0, 0.5), (0.5, 1.0), (1.0, 0.05), (0.35, 0.0), (0.0, 0.0)]:
+        figure = make(points, alpha=alpha)
+        moved = points + rng.normal(0, 0.05, points.shape) * np.ptp(points, axis=0)
+        fresh = make(moved, alpha=new_alpha)
+        assert fresh.status == ""
+        params = {**figure.params, "alpha": new_alpha}
+        cases.append((figure.current_scene, moved, params, None))
+        kernels.append(evaluate_scene(fresh.current_scene, moved, params)["layers"])
+    for drawn, kernel in zip(page_evaluate(cases), kernels, strict=True):
+        for layer in FOLLOWS[name]:
+            assert close(drawn["layers"][layer]["at"], kernel[layer]["at"]), layer
+        for layer in ON_THE_TABLE.get(name, ()):
+            assert close(drawn["layers"][layer]["at"], kernel[layer]["at"], 1e-9), layer
+
+
+@pytest.mark.parametrize("name", sorted(KNOT_SPACING))
+def test_the_kernel_answers_an_alpha_step_with_its_layers_at_that_alpha(name):
+    """Online, an α step from the page brings a new scene: the kernel's layers at that α,
+    and every layer the page draws then is the kernel's."""
+    make, points = KNOT_SPACING[name]
+    figure = make(points, alpha=0.0)
+    before = figure.widget.scene
+    page_sends(figure, alpha=0.5)
+    assert figure.params["alpha"] == 0.5
+    assert figure.widget.computed == figure.widget.revision
+    assert figure.widget.scene != before
+    fresh = make(points, alpha=0.5)
+    assert figure.widget.scene == fresh.current_scene
+    assert figure.all_readouts == fresh.all_readouts
+    assert_page_draws_the_kernels([(figure, None)])
+    if name == "rollercoaster":
+        curve = sl.catmull_rom(points, alpha=0.5, closed=True)
+        breaks = la.g2_breaks(*la.one_sided_curvatures(curve), la._diagonal(points))
+        assert close(figure.layer("G2 breaks"), curve.knots[:-1][breaks])
+    else:
+        found = sl.geometry.segment_defects(sl.catmull_rom(points, alpha=0.5), la.DEFECT_SAMPLES)
+        assert close(figure.layer("loops"), found.loops.reshape(-1, 2))
+        assert close(figure.layer("cusps"), found.cusps.reshape(-1, 2))
+
+
+@pytest.mark.parametrize("name", sorted(KNOT_SPACING))
+def test_every_alpha_is_saved_for_a_page_without_a_kernel_and_small(name):
+    """The offline edition: every α on the slider but the saved one has its kernel layers
+    saved, the variants of a figure well within the budget, and each drawn by the page
+    is what the kernel draws at that α."""
+    import json
+
+    from live_helpers import page_evaluate
+
+    from splinelab.widgets.live._figure import OFFLINE_BUDGET, LiveFigure
+
+    make, points = KNOT_SPACING[name]
+    figure = make(points, alpha=0.0)
+    variants = [v for v in figure.offline_variants() if v["param"] == "alpha"]
+    slider = next(p for p in figure.parameters if p.name == "alpha")
+    steps = round((slider.high - slider.low) / slider.step) + 1
+    assert steps > 12  # more than a slider the kernel computes alone may save
+    expected = [round(slider.low + i * slider.step, 12) for i in range(1, steps)]
+    assert [v["value"] for v in variants] == pytest.approx(expected, abs=1e-12)
+    size = len(json.dumps(figure.offline_variants()))
+    assert size <= 0.6 * OFFLINE_BUDGET, size  # with margin
+    cases, kernels = [], []
+    for variant in variants:
+        assert variant["at_points"]
+        scene = LiveFigure.variant_scene(figure.current_scene, variant)
+        cases.append((scene, variant["points"], variant["params"], None))
+        fresh = make(np.array(variant["points"]), alpha=variant["value"])
+        kernels.append(evaluate_scene(fresh.current_scene, fresh.points, fresh.params))
+        assert variant["readouts"] == [[k, la_format(v)] for k, v in fresh.readouts(
+            fresh.points, fresh.params).items()]  # fmt: skip
+    for drawn, kernel in zip(page_evaluate(cases), kernels, strict=True):
+        assert set(drawn["layers"]) == set(kernel["layers"])
+        for layer, arrays in kernel["layers"].items():
+            assert close(drawn["layers"][layer]["at"], arrays["at"]), layer
+
+
+def la_format(value):
+    from splinelab.widgets.live import format_readout
+
+    return format_readout(value)

@@ -265,7 +265,7 @@ def arc_length_op(curve: str, table, part: str = "length", fraction=None) -> dic
     return expr
 
 
-def _arc_length(expr: dict, ctx: "_Context") -> np.ndarray:
+def _arc_length(expr: dict, ctx: _Context) -> np.ndarray:
     """The ``arc_length`` op, from the core's :class:`~splinelab.geometry.ArcLengthTable`."""
     from ...curve import PiecewisePolynomial
     from ...geometry import ArcLengthTable

@@ -886,10 +886,11 @@ export function labelTexts(spec, params) {
 // held to the core by the tests: the Catmull-Rom spline at knot spacing alpha (its knots
 // come from the points' distances) and the arc length on the core's intervals.
 
+class ValueError extends Error {}
+ValueError.prototype.name = "ValueError"; // as the kernel names the core's refusal
+
 function valueError(message) {
-  const error = new Error(message);
-  error.name = "ValueError"; // as the kernel names the core's refusal
-  return error;
+  return new ValueError(message);
 }
 
 function gNumber(x) {
