@@ -192,6 +192,33 @@ def test_arc_length_table_inverts_to_1e_6_of_the_length_and_agrees_with_quad(alp
     assert table.length == pytest.approx(sl.arc_length(spline), rel=1e-12)
 
 
+def test_arc_length_table_shows_its_intervals_and_its_rule():
+    """What a page needs to integrate as the table does: intervals from 0 to 1 holding
+    every breakpoint and every zero of the speed (a cusp), on which the table's rule of
+    |c'| adds up to the length; read-only, and copies."""
+    cusp = sl.BezierCurve([[0, 0], [1, 1], [0, 1], [1, 0]])  # speed 0 at t = 1/2
+    for curve in (sl.catmull_rom(closed_track(), alpha=0.5, closed=True), cusp):
+        table = sl.ArcLengthTable(curve)
+        edges = table.edges
+        assert edges[0] == 0.0
+        assert edges[-1] == 1.0
+        assert np.all(np.diff(edges) > 0)
+        assert set(getattr(curve, "breakpoints", [0.0, 1.0])) <= set(edges)
+        nodes, weights = table.quadrature
+        assert weights.sum() == pytest.approx(2.0, rel=1e-15)
+        lo, hi = edges[:-1, None], edges[1:, None]
+        t = (0.5 * (lo + hi) + 0.5 * (hi - lo) * nodes).ravel()
+        speed = np.linalg.norm(curve.derivative(t), axis=1).reshape(-1, nodes.size)
+        assert (0.5 * (hi - lo)[:, 0] * (speed @ weights)).sum() == pytest.approx(
+            table.length, rel=1e-13
+        )
+        with pytest.raises(ValueError, match="read-only"):
+            edges[0] = 0.5
+        nodes[0] = 7.0
+        assert table.quadrature[0][0] != 7.0
+    assert np.abs(sl.ArcLengthTable(cusp).edges - 0.5).min() <= 1e-15  # split at the cusp
+
+
 def test_constant_speed_samples_are_evenly_spaced_along_the_track():
     spline = sl.catmull_rom(closed_track(), alpha=0.5, closed=True)
     table = sl.ArcLengthTable(spline)

@@ -3,11 +3,16 @@ and the parametrizations of Catmull-Rom.
 
 Each is a :class:`~splinelab.widgets.live.LiveFigure`. The uniform closed Catmull-Rom
 track is linear in its points, so the core hands the page its matrices and a drag, the
-time slider and Play are drawn in the page at once. What is not linear in the points
-(constant speed by the :class:`~splinelab.geometry.ArcLengthTable`, the knots of the
-centripetal and chordal curves, the camera's unit frame, cusps and loops, the
-continuity class of a join) the kernel computes from the core and sends as arrays
-(``points_in_scene``: a new scene whenever the points move). What moves with the time
+time slider and Play are drawn in the page at once. The knot spacing α of the
+rollercoaster and of the parametrizations is a page parameter too: the page computes the
+Catmull-Rom spline at any α from the points (:func:`~splinelab.widgets.live.catmull_rom_curve`,
+held to the core), so its curves, carts, speeds and combs follow a drag and the α slider
+at once, and the constant-speed cart is found on the intervals of the core's
+:class:`~splinelab.geometry.ArcLengthTable`. What else is not linear in the points (the
+camera's unit frame, cusps and loops, the slowest segment, G^2 breaks, the continuity
+class of a join) the kernel computes from the core and sends as arrays
+(``points_in_scene``: a new scene whenever the points move, or α, a ``scene_parameter``:
+the offline edition keeps those arrays at every α). What moves with the camera's time
 slider is tabulated on the Play's own steps, so Play stays in the page.
 """
 
@@ -370,7 +375,8 @@ def explore_rollercoaster(
 
     The orange cart sits at ``t = time`` (parameter speed: each segment takes the same
     time, however long), the green one at ``t = table.parameter(time · L)`` (constant
-    speed; drawn at the nearest of the lap's 500 Play steps). The lower panel shows both
+    speed, computed in the page on the intervals of the core's arc-length table). The
+    lower panel shows both
     speeds ``|dc/dtime|`` against time: ``|c'(t)|`` and ``L``. Diamonds mark the joins
     where the curvature jumps (G^2 breaks); ``comb=True`` draws the curvature comb.
     ``alpha`` is the knot spacing (0 uniform, the lesson's track; 0.5 centripetal; 1
