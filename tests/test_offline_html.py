@@ -486,7 +486,6 @@ SHOWS = """(i) => {
 #: the figure's points and too many to save within the budget): they say they need Python.
 NEED_PYTHON = {
     "02_polynomial": {"n"},  # Runge's n: 59 interpolants solved by the kernel
-    "05_applications": {"alpha"},  # knot spacing: curves and arc lengths from point distances
 }
 
 
@@ -529,6 +528,71 @@ def _every_slider_recomputes_or_says_it_needs_python(page, lesson: Path) -> None
             needing.add(name)
     assert computed, f"{lesson.stem}: no slider the page computes"
     assert needing == NEED_PYTHON.get(lesson.stem, set()), (lesson.stem, needing)
+
+
+# Lesson 05's parametrization figure: move a point by (dx, dy) and set α; what it shows
+KNOTS = """([alpha, move]) => {
+    const figure = [...document.querySelectorAll('.splinelab-live')]
+        .map((root) => root.__splinelab).find((f) => f.inputs.ends && f.inputs.alpha);
+    if (move) {
+        const [i, dx, dy] = move;
+        figure.movePoint(i, [figure.P.data[2 * i] + dx, figure.P.data[2 * i + 1] + dy]);
+    }
+    if (alpha !== null) {
+        const {input} = figure.inputs.alpha;
+        input.value = alpha;
+        input.dispatchEvent(new Event('input'));
+    }
+    const layer = (name) => Array.from(figure.result.layers[name].at.data);
+    return {params: figure.params, status: figure.statusBox.textContent, stale: figure.stale,
+            points: Array.from(figure.P.data), curve: layer('curve'), loops: layer('loops')};
+}"""
+
+
+@pytest.mark.browser
+def test_lesson_05s_knot_spacing_is_computed_in_the_page_offline(browser, edition):
+    """α moves in the page with no kernel: at the saved points the saved cusps and loops
+    of that α come with it; after a drag the curves still follow the points and α, and
+    the kernel's layers are faded and said to be from the saved state."""
+    output, *_ = edition
+    lesson = ROOT / "lessons" / "05_applications.ipynb"
+    with _offline_page(browser, output / "05_applications.html", _explorer_outputs(lesson)) as (
+        page,
+        seen,
+    ):
+
+        def kernel(shown, **params):
+            points = np.array(shown["points"]).reshape(-1, 2)
+            return sw.explore_parametrization(points, **{**shown["params"], **params})
+
+        def same(drawn, expected):
+            expected = np.asarray(expected).reshape(-1, 2)
+            np.testing.assert_allclose(
+                np.array(drawn).reshape(-1, 2), expected, rtol=0,
+                atol=1e-12 * max(1.0, np.abs(expected).max(initial=0.0)),
+            )  # fmt: skip
+
+        at_saved = page.evaluate(KNOTS, [0.5, None])
+        assert at_saved["params"]["alpha"] == 0.5
+        assert at_saved["status"] == "", at_saved["status"]
+        assert not at_saved["stale"]
+        figure = kernel(at_saved)
+        same(at_saved["curve"], figure.layer("curve"))
+        same(at_saved["loops"], figure.layer("loops"))  # the saved variant's
+
+        dragged = page.evaluate(KNOTS, [None, [1, 0.3, -0.2]])
+        assert dragged["stale"]
+        assert "Faded" in dragged["status"], dragged["status"]
+        assert "from the saved state" in dragged["status"]
+        same(dragged["curve"], kernel(dragged).layer("curve"))  # followed the drag
+        same(dragged["loops"], at_saved["loops"])  # the kernel's: as they were
+
+        chordal = page.evaluate(KNOTS, [1.0, None])
+        assert chordal["params"]["alpha"] == 1.0
+        assert "needs Python" not in chordal["status"]
+        assert "Faded" in chordal["status"]
+        same(chordal["curve"], kernel(chordal).layer("curve"))
+    _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 
 @pytest.mark.browser
