@@ -534,9 +534,10 @@ def _every_slider_recomputes_or_says_it_needs_python(page, lesson: Path) -> None
 KNOTS = """([alpha, move]) => {
     const figure = [...document.querySelectorAll('.splinelab-live')]
         .map((root) => root.__splinelab).find((f) => f.inputs.ends && f.inputs.alpha);
-    if (move) {
+    if (move) {  // [i, dx, dy], or [i, j]: onto point j
         const [i, dx, dy] = move;
-        figure.movePoint(i, [figure.P.data[2 * i] + dx, figure.P.data[2 * i + 1] + dy]);
+        const at = (k) => [figure.P.data[2 * k], figure.P.data[2 * k + 1]];
+        figure.movePoint(i, dy === undefined ? at(dx) : [at(i)[0] + dx, at(i)[1] + dy]);
     }
     if (alpha !== null) {
         const {input} = figure.inputs.alpha;
@@ -592,6 +593,16 @@ def test_lesson_05s_knot_spacing_is_computed_in_the_page_offline(browser, editio
         assert "needs Python" not in chordal["status"]
         assert "Faded" in chordal["status"]
         same(chordal["curve"], kernel(chordal).layer("curve"))
+
+        # onto its neighbour: no knot interval, as the core says; the figure stays as it was
+        onto = page.evaluate(KNOTS, [None, [2, 1]])
+        assert "ValueError: consecutive points must be distinct" in onto["status"]
+        assert "last valid state" in onto["status"]
+        assert onto["points"] == chordal["points"], "a point moved where nothing is drawn"
+        assert onto["curve"] == chordal["curve"]
+        again = page.evaluate(KNOTS, [None, [2, 0.1, 0.1]])
+        assert "ValueError" not in again["status"]
+        same(again["curve"], kernel(again).layer("curve"))
     _assert_nothing_left_the_machine(seen | {"formulas": 1, "math_errors": 0})
 
 
