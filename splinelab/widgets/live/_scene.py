@@ -339,7 +339,9 @@ def line(name: str, at: dict, **style) -> dict:
 
     Style keys: ``color``, ``width`` (px), ``dash`` (px list), ``alpha``, ``closed``, ``z``
     (drawing order), ``panel``, ``when`` (a toggle parameter that shows it), ``extent``
-    (False: the view need not hold it).
+    (False: the view need not hold it), ``kernel`` (True: arrays the kernel computed for
+    the scene's state, faded in a page without a kernel once the points or a
+    ``scene_parameter`` have left it; ``label`` names it there).
     """
     return {"name": name, "kind": "line", "at": at, **style}
 
