@@ -21,8 +21,10 @@ puts the points (the page without a kernel takes a saved state's points from it)
 
 from ._figure import Button, LiveFigure, LiveView, format_readout, save_offline_variants
 from ._scene import (
+    arc_length_op,
     arrows,
     bars,
+    catmull_rom_curve,
     const,
     curve_map,
     encode,
@@ -61,6 +63,8 @@ __all__ = [
     "polynomial_matrix",
     "evaluate_scene",
     "perspective",
+    "catmull_rom_curve",
+    "arc_length_op",
     "format_readout",
     "save_offline_variants",
 ]
