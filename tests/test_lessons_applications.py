@@ -785,8 +785,10 @@ def test_every_alpha_is_saved_for_a_page_without_a_kernel_and_small(name):
     for variant in variants:
         assert variant["at_points"]
         scene = LiveFigure.variant_scene(figure.current_scene, variant)
-        cases.append((scene, variant["points"], variant["params"], None))
-        fresh = make(np.array(variant["points"]), alpha=variant["value"])
+        at = LiveFigure.variant_points(figure.current_scene, variant)
+        at = figure.points if at is None else at
+        cases.append((scene, at, variant["params"], None))
+        fresh = make(np.array(at), alpha=variant["value"])
         kernels.append(evaluate_scene(fresh.current_scene, fresh.points, fresh.params))
         assert variant["readouts"] == [[k, la_format(v)] for k, v in fresh.readouts(
             fresh.points, fresh.params).items()]  # fmt: skip
