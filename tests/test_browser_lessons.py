@@ -78,6 +78,15 @@ FILLS = 0.9
 SLIDE_SHARE = 0.7
 #: projector style: the smallest text of the controls and readouts, in CSS pixels
 PROJECTOR_TEXT_PX = 16.0
+#: the text of a slide grows with it: a paragraph at least this share of the slide's width
+#: high (the lessons' slideshow style), never below JupyterLab's 14 px
+SLIDE_TEXT_VW = 0.0115
+#: the font size of the first paragraph the slide shows (None: it shows none)
+SLIDE_TEXT_PX = """() => {
+    const shown = [...document.querySelectorAll('.jp-Deck .jp-RenderedMarkdown p')]
+        .find(p => p.getBoundingClientRect().height > 0);
+    return shown ? parseFloat(getComputedStyle(shown).fontSize) : null;
+}"""
 #: a figure held below its panels' aspect leaves at most this much of its slide's height
 #: free (the figure keeps 40 px from the slide's bottom edge)
 SLIDE_MARGIN_PX = 80
@@ -414,6 +423,9 @@ def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson,
             (explorer,) = [e for e in _measure(page) if e["cell"] == index]
         where = _where(lesson, explorer)
         problems += _whole_on_screen(lesson, explorer)
+        text_px = page.evaluate(SLIDE_TEXT_PX)
+        if text_px is not None and text_px < max(14.0, SLIDE_TEXT_VW * size[0]) - 0.5:
+            problems.append(f"{where}: the slide's text {text_px:.1f} px high at {size[0]} px wide")
         text = explorer["text"]
         if text is not None and text["px"] < PROJECTOR_TEXT_PX - 0.01:
             problems.append(

@@ -289,3 +289,18 @@ def test_style_from_environment_applies_and_reports(monkeypatch):
     monkeypatch.setenv("SPLINELAB_STYLE", "")
     assert plotting.style_from_environment() is None
     assert plotting.current_style() == "projector"  # unset leaves the style alone
+
+
+def test_every_lesson_grows_its_slide_text_with_the_slide():
+    """The slideshow's text grows with the slide (the slideshow's own per-notebook style,
+    jupyterlab-fonts metadata, applied only while presenting); the notebook keeps
+    JupyterLab's size. The browser's slide-fit test measures what it gives."""
+    styles = {}
+    for path in NOTEBOOKS:
+        meta = json.loads(path.read_text())["metadata"].get("@deathbeds/jupyterlab-fonts")
+        assert meta is not None, f"{path.stem} has no slideshow text style"
+        ((selector, rules),) = meta["styles"][""].items()
+        assert selector == "body[data-jp-deck-mode='presenting'] &", (path.stem, selector)
+        assert "vw" in rules["--jp-content-font-size1"], (path.stem, rules)
+        styles[path.stem] = meta
+    assert len({json.dumps(m, sort_keys=True) for m in styles.values()}) == 1, styles
