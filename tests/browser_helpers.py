@@ -595,12 +595,14 @@ MEASURE_EXPLORERS = """() => {
             // most the figure gives them when the room is there)
             figure: root.__splinelab === undefined ? null : (() => {
                 const first = root.querySelector('canvas').getBoundingClientRect();
-                // where its slide begins: the first cell shown (the slideshow hides the others)
-                const start = cells_.map(c => c.getBoundingClientRect())
-                    .find(b => b.height > 0) ?? {top: 0};
+                // where its slide begins and ends: its first and last cells laid out (the
+                // slideshow hides the others; it lays out a fragment before it shows it)
+                const laid = cells_.map(c => c.getBoundingClientRect()).filter(b => b.height > 0);
+                const start = laid[0] ?? {top: 0};
+                const end = laid.length ? Math.max(...laid.map(b => b.bottom)) : 0;
                 return {bottom: root.getBoundingClientRect().bottom, height: first.height,
                         natural: first.width * (root.__splinelab.scene.aspect || 0.6),
-                        start: start.top};
+                        start: start.top, end};
             })(),
         };
     }).filter(e => e !== null);

@@ -78,6 +78,11 @@ FILLS = 0.9
 SLIDE_SHARE = 0.7
 #: projector style: the smallest text of the controls and readouts, in CSS pixels
 PROJECTOR_TEXT_PX = 16.0
+#: the least height of a figure's panels on a slide (splinelab/widgets/live/figure.js)
+LEAST_ON_SLIDE_PX = 160
+#: what a slide reveals under a figure, up to this share of its height, has its room on
+#: the slide (longer fragments scroll it as they come)
+SHORT_FRAGMENTS = 0.3
 #: the text of a slide grows with it: a paragraph at least this share of the slide's width
 #: high (the lessons' slideshow style), never below JupyterLab's 14 px
 SLIDE_TEXT_VW = 0.0115
@@ -434,15 +439,33 @@ def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson,
             )
         figure = explorer["figure"]
         if figure is not None and figure["height"] < min(figure["natural"], 0.9 * size[1]) - 4:
-            # held below its aspect: only where the slide, from its first cell to the
-            # figure's bottom, is full to its bottom margin (whatever follows the figure
-            # on the slide may scroll it)
+            # held below its aspect: only where the slide, from its first cell to its
+            # last (the fragments it keeps room for under the figure), is full to its
+            # bottom margin, or overflows
             slide = explorer["slide"]
-            room = (slide["bottom"] - slide["top"]) - (figure["bottom"] - figure["start"])
+            used = max(figure["bottom"], figure["end"]) - figure["start"]
+            room = (slide["bottom"] - slide["top"]) - used
             if room > SLIDE_MARGIN_PX:
                 problems.append(
                     f"{where}: panels {figure['height']:.0f} px high (at their aspect"
                     f" {figure['natural']:.0f} px) with {room:.0f} px of the slide free below"
+                )
+        if figure is not None:
+            # a short fragment under the figure (the slideshow lays it out before it
+            # shows it) appears with the figure whole: it has its room on the slide,
+            # unless the figure is as small as a slide lets a figure be already
+            slide = explorer["slide"]
+            height = slide["bottom"] - slide["top"]
+            after = figure["end"] - figure["bottom"]
+            overflows = figure["end"] - figure["start"] > height
+            if (
+                0 < after <= SHORT_FRAGMENTS * height - 4
+                and overflows
+                and figure["height"] > LEAST_ON_SLIDE_PX + 4
+            ):
+                problems.append(
+                    f"{where}: the {after:.0f} px revealed under it scroll the slide"
+                    f" ({figure['end'] - figure['start']:.0f} px of content on {height:.0f})"
                 )
         if size == (1920, 1080) and explorer["canvas"] is not None:
             canvas = explorer["canvas"]

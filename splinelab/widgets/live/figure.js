@@ -348,14 +348,22 @@ class Figure {
     });
     this.observer.observe(this.root);
     // the slideshow shows and hides cells by their classes, and the area a figure can
-    // be seen in changes with them: fit again then (once the page has laid it out)
-    this.cellWatch = new MutationObserver(() => requestAnimationFrame(() => {
-      this.watchArea();
-      if (this.resize()) this.draw();
-    }));
+    // be seen in changes with them (and with the fragments revealed below it on its
+    // slide): fit again then, once the page has laid it out, once a frame at most
+    this.cellWatch = new MutationObserver(() => {
+      if (this.refitFrame) return;
+      this.refitFrame = requestAnimationFrame(() => {
+        this.refitFrame = null;
+        this.watchArea();
+        if (this.resize()) this.draw();
+      });
+    });
     requestAnimationFrame(() => {
       const cell = this.root.closest(".jp-Cell");
-      if (cell) this.cellWatch.observe(cell, { attributes: true, attributeFilter: ["class"] });
+      const cells = cell && cell.parentElement ? cell.parentElement.children : [];
+      for (const c of cells) {
+        if (c.classList.contains("jp-Cell")) this.cellWatch.observe(c, { attributes: true, attributeFilter: ["class"] });
+      }
       this.watchArea();
       if (this.resize()) this.draw();
     });
@@ -806,6 +814,7 @@ class Figure {
     // the least a panel gets: on a slide the figure must fit; in the notebook, a panel too
     // flat to read is worse than a scroll
     const deck = this.root.closest(".jp-Deck");
+    if (deck && this.offSlide()) return false; // fitted when its slide comes
     const least = deck ? 160 : 240;
     let free = visible - 56;
     if (deck) {
@@ -816,8 +825,14 @@ class Figure {
       // fragment below)
       const slide = deck.getBoundingClientRect();
       const height = Math.min(slide.bottom, window.innerHeight) - Math.max(slide.top, 0);
-      const above = this.root.getBoundingClientRect().top - this.slideTop(slide.top);
-      const fits = height - above - 24 - 16;
+      const box = this.root.getBoundingClientRect();
+      const above = box.top - this.slideTop(slide.top);
+      // and with the fragments the slide reveals below it (the slideshow lays them out
+      // before it shows them) where they take three tenths of the slide at most: they
+      // then appear with the figure whole; longer ones scroll the slide as they come
+      const after = Math.max(0, this.slideBottom(box.bottom) - box.bottom);
+      const below = after <= 0.3 * height ? after : 0;
+      const fits = height - above - below - 24 - 16;
       if (fits > 0) free = Math.min(free, fits);
     }
     const room = Math.max(least * rows, free - others);
@@ -874,6 +889,12 @@ class Figure {
     return (output || this.root).parentElement;
   }
 
+  offSlide() {
+    // the slideshow hides the cells of the other slides (no height, not visible)
+    const cell = this.root.closest(".jp-Cell");
+    return cell !== null && (cell.getBoundingClientRect().height === 0 || getComputedStyle(cell).visibility === "hidden");
+  }
+
   slideTop(fallback) {
     // the top of the slide the figure is on: of the first of its notebook's cells the
     // slideshow shows (a cell it hides has no height and no place)
@@ -889,6 +910,18 @@ class Figure {
       }
     }
     return Number.isFinite(top) ? top : fallback;
+  }
+
+  slideBottom(fallback) {
+    // the bottom of what the slide lays out: of the last of the notebook's cells on it
+    const cell = this.root.closest(".jp-Cell");
+    let bottom = fallback;
+    for (let c = cell; c !== null; c = c.nextElementSibling) {
+      if (!c.classList.contains("jp-Cell")) continue;
+      const b = c.getBoundingClientRect();
+      if (b.height > 0 && getComputedStyle(c).visibility !== "hidden") bottom = Math.max(bottom, b.bottom);
+    }
+    return bottom;
   }
 
   visibleHeight() {
