@@ -170,6 +170,52 @@ def drag_step(page, kernel, selector: str, step: int) -> float:
     return ms
 
 
+#: the browser's own floor for a drag step: a bare canvas in the same page that draws a
+#: square where the pointer is, at the pointer event itself (no figure, no kernel)
+FLOOR_CANVAS = """() => {
+    const box = document.createElement('div');
+    box.className = 'bench-floor';
+    box.style.cssText = 'position: fixed; right: 8px; bottom: 8px; z-index: 10000;';
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = 160;
+    canvas.style.cssText = 'width: 160px; height: 160px; background: #fff; touch-action: none;';
+    box.append(canvas);
+    document.body.append(box);
+    const context = canvas.getContext('2d');
+    let down = null;
+    const draw = (e) => {
+        context.fillStyle = '#fff'; context.fillRect(0, 0, 160, 160);
+        context.fillStyle = '#d55e00'; context.fillRect(e.offsetX - 6, e.offsetY - 6, 12, 12);
+    };
+    canvas.addEventListener('pointerdown', (e) => {
+        down = e.pointerId; canvas.setPointerCapture(e.pointerId); e.preventDefault(); draw(e);
+    });
+    canvas.addEventListener('pointerup', () => { down = null; });
+    const move = (e) => { if (down === e.pointerId) draw(e); };
+    const raw = 'onpointerrawupdate' in window ? 'pointerrawupdate' : 'pointermove';
+    canvas.addEventListener(raw, move);
+}"""
+
+
+def floor_step(page, step: int) -> float:
+    """A drag step of the bare canvas (:data:`FLOOR_CANVAS`): the first animation frame
+    after a mouse step, as the browser schedules it."""
+    box = page.locator(".bench-floor canvas").bounding_box()
+    start = (box["x"] + 80, box["y"] + 80)
+    page.mouse.move(*start)
+    page.mouse.down()
+    page.mouse.move(start[0] + step / 2, start[1] - step / 2)
+    _settle(page, ".bench-floor")
+    ms = _measure(
+        page,
+        ".bench-floor",
+        ["pointermove", "mousemove"],
+        lambda: page.mouse.move(start[0] + step, start[1] - step),
+    )
+    page.mouse.up()
+    return ms
+
+
 def slider_press(page, selector: str, key: str) -> float:
     if _is_live(selector):  # a slider the page computes (t, k, …)
         slider = page.evaluate(
@@ -249,6 +295,7 @@ def every_lesson(rounds: int) -> None:
         wait_idle(page)
         page.wait_for_timeout(1500)
         page.evaluate(PAGE_SCRIPT)
+        page.evaluate(FLOOR_CANVAS)
         front(page)
         kernel = lab.kernel(path)
         times: dict[str, dict[str, list]] = {name: {} for name in [*subjects, "bare"]}
@@ -256,6 +303,7 @@ def every_lesson(rounds: int) -> None:
             key = "ArrowRight" if r % 2 == 0 else "ArrowLeft"
             page.evaluate("() => document.querySelector('.bench-bare').scrollIntoView()")
             times["bare"].setdefault("slider", []).append(slider_press(page, ".bench-bare", key))
+            times["bare"].setdefault("floor", []).append(floor_step(page, 8 if r % 2 == 0 else -8))
             for name, selector in subjects.items():
                 page.evaluate("(s) => document.querySelector(s).scrollIntoView()", selector)
                 row = times[name]
@@ -268,7 +316,12 @@ def every_lesson(rounds: int) -> None:
     finally:
         SHARED.close()
     baseline = statistics.median(times["bare"]["slider"])
+    floor = statistics.median(times["bare"]["floor"])
     print(f"bare ipympl figure, slider press: {baseline:.1f} ms (median of {rounds})")
+    print(
+        f"the browser's floor, a bare canvas drawn at the pointer event: {floor:.1f} ms"
+        f" ({floor / baseline:.3f}×; a drag step cannot show sooner)"
+    )
     print(f"{'figure':32} {'drag step':>16} {'key moves a point':>20} {'slider step':>16}")
     for name in subjects:
         shown = []
