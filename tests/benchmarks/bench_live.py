@@ -2,7 +2,7 @@
 
     python -m pip install -e ".[bench]"  # ipympl, for the bare baseline
     python tests/benchmarks/bench_live.py [--rounds 15] [--drag-seconds 5]
-    python tests/benchmarks/bench_live.py --every-lesson [--rounds 15]
+    python tests/benchmarks/bench_live.py --every-lesson [--rounds 15] [--drag-seconds 5]
 
 One JupyterLab server and one headless Chromium (Debian's, as in the browser tests) run,
 in one page, in one session:
@@ -24,7 +24,10 @@ and the CPU time the kernel spent meanwhile (its share of one core).
 
 ``--every-lesson`` measures instead the heaviest figure of each lesson (``LESSONS``, as the
 lesson makes it) beside the bare figure, in the same way: a drag step, a key that moves a
-point and a step of a slider the page computes, each against the bare figure's press.
+point and a step of a slider the page computes, each against the bare figure's press,
+and, with ``--drag-seconds``, a continuous drag of each (frames drawn, the kernel's share).
+Beside them, the browser's own floor for a drag step: a bare canvas in the same page that
+draws at the pointer event, with no figure and no kernel (a drag step cannot show sooner).
 
 Targets (issue 20): drag step, key press and slider step of the live figure at most 0.1×
 the bare figure's slider press; every pointer event of a drag drawn; the kernel at most
@@ -250,8 +253,8 @@ def continuous_drag(page, kernel, selector: str, seconds: float) -> dict:
     """Drag for ``seconds`` with a step every 16 ms: steps, frames, the kernel's CPU."""
     start = _point_on_screen(page, kernel, selector, 2)
     frames = (
-        "() => Number(document.querySelector('.bench-live').dataset.frames)"
-        if selector == ".bench-live" else None
+        f"() => Number(document.querySelector('{selector}').dataset.frames)"
+        if _is_live(selector) else None
     )  # fmt: skip
     before = page.evaluate(frames) if frames else None
     cpu = kernel.value("sum(os.times()[:2])")
@@ -272,7 +275,7 @@ def continuous_drag(page, kernel, selector: str, seconds: float) -> dict:
     return {"steps": steps, "frames": drawn, "kernel_share": used / elapsed}
 
 
-def every_lesson(rounds: int) -> None:
+def every_lesson(rounds: int, drag_seconds: float = 0.0) -> None:
     """The heaviest figure of every lesson beside the bare figure, round after round."""
     lab = SHARED.lab()
     cells = [SETUP]
@@ -312,6 +315,12 @@ def every_lesson(rounds: int) -> None:
                 )
                 row.setdefault("key", []).append(key_move(page, key, selector))
                 row.setdefault("slider", []).append(slider_press(page, selector, key))
+        drags = {}
+        for name, selector in subjects.items():  # then a continuous drag of each
+            if drag_seconds > 0:
+                page.evaluate("(s) => document.querySelector(s).scrollIntoView()", selector)
+                _settle(page, selector)
+                drags[name] = continuous_drag(page, kernel, selector, drag_seconds)
         kernel.close()
     finally:
         SHARED.close()
@@ -333,6 +342,12 @@ def every_lesson(rounds: int) -> None:
             median = statistics.median(values)
             shown.append(f"{median:7.1f} ({median / baseline:5.3f}×)")
         print(f"{name:32} {shown[0]:>16} {shown[1]:>20} {shown[2]:>16}")
+    for name, drag in drags.items():
+        print(
+            f"{name}: a {drag_seconds:.0f} s drag of {drag['steps']} pointer steps,"
+            f" {drag['frames']} frames drawn; the kernel busy"
+            f" {100 * drag['kernel_share']:.1f} % of a core"
+        )
 
 
 def main(argv=None) -> int:
@@ -342,7 +357,7 @@ def main(argv=None) -> int:
     parser.add_argument("--every-lesson", action="store_true")
     args = parser.parse_args(argv)
     if args.every_lesson:
-        every_lesson(args.rounds)
+        every_lesson(args.rounds, args.drag_seconds)
         return 0
     lab = SHARED.lab()
     path = notebook(lab.folder_for("bench-live") / "bench.ipynb", [SETUP, LIVE, BARE])
