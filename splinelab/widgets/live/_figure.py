@@ -255,6 +255,8 @@ class LiveFigure:
     #: their distances, an arc-length table): the kernel rebuilds it, from
     #: :meth:`scene_at`, whenever they move; the page draws its last scene until then.
     points_in_scene: bool = False
+    #: what sending the last answer to the page took (ms), counted in the next one's cost
+    _sending_ms: float = 0.0
     #: Sliders the kernel computes whose states are saved for a page without a kernel at
     #: every value, however many (:data:`OFFLINE_MAX_VALUES` does not apply; the budget
     #: does): for a figure whose states at each value are small (a few numbers each).
@@ -705,10 +707,13 @@ class LiveFigure:
                 view.scene = self.current_scene
             view.kernel_readouts = _readout_rows(self._readouts)
             view.side_html = self._side
-            # the whole answer, checks and messages included: the page spaces its updates
-            # by it, so that a dragging student keeps the kernel busy 5 % of the time
-            view.cost = 1000.0 * (time.perf_counter() - start)
+            # the whole answer, checks and messages included (sending them, when the
+            # block ends, as the last answer took): the page spaces its updates by it, so
+            # that a dragging student keeps the kernel busy 5 % of the time
+            view.cost = 1000.0 * (time.perf_counter() - start) + self._sending_ms
             view.computed = change.new
+            sending = time.perf_counter()
+        self._sending_ms = 1000.0 * (time.perf_counter() - sending)
 
     def _on_message(self, _widget, content, _buffers) -> None:
         kind = content.get("type") if isinstance(content, dict) else None

@@ -10,7 +10,11 @@
 
 const NS = "splinelab-live";
 const SYNC_MIN_MS = 150; // the shortest interval between two updates for the kernel
-const KERNEL_SHARE = 0.05; // the kernel's busy share at most, while a student drags
+// the kernel's busy share at most, while a student drags, is 5 %: the page spaces its
+// updates for 4 % of what the kernel times itself, the rest for what it cannot time
+// (taking the message in, the comm's own work; lesson 05's rollercoaster measured
+// 5.2 % at a 5 % aim, 4.2 % at 4 %: tests/benchmarks/bench_live.py --every-lesson)
+const KERNEL_SHARE = 0.04;
 const OFFLINE_AFTER_MS = 2500; // no answer by then: this page has no kernel
 const CONTROL_KEYS = new Set(["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "Home", "End", "PageUp", "PageDown"]);
 
