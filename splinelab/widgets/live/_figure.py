@@ -434,8 +434,9 @@ class LiveFigure:
         return None if matrix is None else np.asarray(matrix, dtype=float)
 
     def _kernel_key(self, n: int, params: dict, points=None) -> tuple:
-        kept = [k for k in sorted(params) if k not in self.page_parameters]
-        kept += [k for k in sorted(params) if k in self.scene_parameters and k not in kept]
+        kept = [
+            k for k in sorted(params) if k not in self.page_parameters or k in self.scene_parameters
+        ]
         key = (n, *((k, params[k]) for k in kept))
         if self.points_in_scene and points is not None:
             key += (np.asarray(points, dtype=float).tobytes(),)

@@ -18,6 +18,11 @@ const KERNEL_SHARE = 0.04;
 const OFFLINE_AFTER_MS = 2500; // no answer by then: this page has no kernel
 const CONTROL_KEYS = new Set(["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "Home", "End", "PageUp", "PageDown"]);
 
+function sameValue(a, b) {
+  // a parameter's value as the kernel saved it (numbers to rounding)
+  return typeof a === "number" && typeof b === "number" ? Math.abs(a - b) < 1e-9 : a === b;
+}
+
 function el(tag, attrs = {}, children = []) {
   const node = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
@@ -613,7 +618,7 @@ class Figure {
     const names = this.scene.point_names || [];
     const items = [];
     for (let i = 0; i < this.P.rows; i++) {
-      // without a name, point i is P and i in subscript digits (as the kernel names it)
+      // without a name, point i is P and i in subscript digits (as the lessons name points)
       const name = names[i] || `P${String(i).replace(/[0-9]/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d])}`;
       const text = `${name} at (${formatNumber(this.P.data[2 * i])}, ${formatNumber(this.P.data[2 * i + 1])})`;
       const item = el("li", { role: "option", id: `${this.list.id}-${i}`, "aria-selected": String(i === this.selected), text });
@@ -669,20 +674,19 @@ class Figure {
     const savedPoints = this.model.get("points") || [];
     const variants = this.model.get("variants") || [];
     const controls = this.model.get("controls") || [];
-    const same = (a, b) => (typeof a === "number" && typeof b === "number" ? Math.abs(a - b) < 1e-9 : a === b);
     for (const c of controls) {
       if (!c.name || (c.page && !c.kernel_layers) || c.name === name) continue;
-      if (c.name in saved && !same(this.params[c.name], saved[c.name])) return false;
+      if (c.name in saved && !sameValue(this.params[c.name], saved[c.name])) return false;
     }
     const atSaved = this.P.rows === savedPoints.length
       && savedPoints.every((p, i) => p[0] === this.P.data[2 * i] && p[1] === this.P.data[2 * i + 1]);
     if (variants.some((v) => v.at_points) && !atSaved) return false;
     let state;
-    if (same(value, saved[name])) {
+    if (sameValue(value, saved[name])) {
       const moved = this.variant && this.variant.points !== null;
       state = { scene: this.model.get("scene"), params: saved, points: moved ? savedPoints : null, readouts: null };
     } else {
-      state = variants.find((v) => v.param === name && same(v.value, value));
+      state = variants.find((v) => v.param === name && sameValue(v.value, value));
       if (!state) return false;
     }
     const pageParams = {};
@@ -902,18 +906,13 @@ class Figure {
   slideTop(fallback) {
     // the top of the slide the figure is on: of the first of its notebook's cells the
     // slideshow shows (a cell it hides has no height and no place)
-    const notebook = this.root.closest(".jp-Notebook");
-    let top = Infinity;
-    if (notebook) {
-      for (const cell of notebook.querySelectorAll(":scope > .jp-Cell, .jp-WindowedPanel-viewport > .jp-Cell")) {
-        const box = cell.getBoundingClientRect();
-        if (box.height > 0 && getComputedStyle(cell).visibility !== "hidden") {
-          top = box.top;
-          break;
-        }
-      }
+    const cell = this.root.closest(".jp-Cell");
+    for (const c of cell && cell.parentElement ? cell.parentElement.children : []) {
+      if (!c.classList.contains("jp-Cell")) continue;
+      const box = c.getBoundingClientRect();
+      if (box.height > 0 && getComputedStyle(c).visibility !== "hidden") return box.top;
     }
-    return Number.isFinite(top) ? top : fallback;
+    return fallback;
   }
 
   slideBottom(fallback) {
@@ -1057,10 +1056,9 @@ class Figure {
     let stale = false;
     if (this.offline && kernelLayers.length && this.sceneState) {
       const points = this.sceneState.points || [];
-      const same = (a, b) => (typeof a === "number" && typeof b === "number" ? Math.abs(a - b) < 1e-9 : a === b);
       stale = this.P.rows !== points.length || points.some((p, i) => p[0] !== this.P.data[2 * i] || p[1] !== this.P.data[2 * i + 1]);
       for (const c of this.model.get("controls") || []) {
-        if (c.kernel_layers && !same(this.params[c.name], (this.sceneState.params || {})[c.name])) stale = true;
+        if (c.kernel_layers && !sameValue(this.params[c.name], (this.sceneState.params || {})[c.name])) stale = true;
       }
     }
     this.stale = stale;
