@@ -523,3 +523,48 @@ def test_leaving_the_slideshow_returns_to_the_notebook_as_it_was(workbench, less
     page.wait_for_timeout(3000)
     tab = "document.querySelector('.jp-SideBar.jp-mod-left .lm-mod-current')?.dataset.id ?? null"
     assert page.evaluate(f"() => {tab}") == "filebrowser"
+
+
+@pytest.mark.parametrize("lesson", LESSONS[4:5], ids=[p.stem for p in LESSONS[4:5]])
+def test_a_slideshow_slow_to_start_gives_the_sidebar_back_too(workbench, lesson):
+    """The slideshow collapses the sidebars once its first slide is up and again a second
+    later. On a busy machine the first slide takes seconds: here its collapses come 3 s
+    late, the slideshow ends between the two, and the second one, after the end, must not keep."""
+    page = workbench.deck(lesson, (1366, 768))
+    workbench._stop_presenting()
+    set_sidebar(page, True)
+    wait_settled(page)
+    page.evaluate(
+        """() => {
+            const shell = window.jupyterapp.shell, late = (window.splinelabLate = []);
+            for (const name of ['collapseLeft', 'collapseRight']) {
+                const own = shell[name].bind(shell);
+                shell[name] = () => setTimeout(() => {
+                    late.push({name, presenting: document.querySelector('.jp-Deck') !== null});
+                    own();
+                }, 3000);
+            }
+        }"""
+    )
+    try:
+        page.evaluate("window.jupyterapp.commands.execute('deck:start')")
+        page.wait_for_selector(".jp-Deck")
+        workbench.presenting = True
+        page.wait_for_function("() => window.jupyterapp.shell.leftCollapsed", timeout=20_000)
+        page.evaluate("window.jupyterapp.commands.execute('deck:stop')")
+        page.wait_for_function("() => document.querySelector('.jp-Deck') === null")
+        workbench.presenting = False
+        # the second collapse, after the end: the state this test is about
+        page.wait_for_function(
+            "() => window.splinelabLate.some((c) => c.name === 'collapseLeft' && !c.presenting)",
+            timeout=20_000,
+        )
+    finally:
+        page.evaluate(
+            """() => { delete window.jupyterapp.shell.collapseLeft;
+                       delete window.jupyterapp.shell.collapseRight; }"""
+        )
+    page.wait_for_function("() => !window.jupyterapp.shell.leftCollapsed", timeout=10_000)
+    page.wait_for_timeout(3000)  # and it stays open
+    tab = "document.querySelector('.jp-SideBar.jp-mod-left .lm-mod-current')?.dataset.id ?? null"
+    assert page.evaluate(f"() => {tab}") == "filebrowser"

@@ -1431,7 +1431,7 @@ class Figure {
 // until the lecturer scrolls, clicks or types. Each figure notes its notebook panel.
 function watchDeck() {
   if (window.splinelabDeck || typeof MutationObserver === "undefined") return window.splinelabDeck;
-  const watch = (window.splinelabDeck = { open: [], panel: null });
+  const watch = (window.splinelabDeck = { open: [], panel: null, collapsed: null });
   watch.note = (target) => {
     if (!target || target.splinelabDeckNoted) return;
     target.splinelabDeckNoted = true;
@@ -1463,6 +1463,15 @@ function watchDeck() {
     align();
     setTimeout(end, 5000);
   };
+  // when the slideshow first collapsed the sidebars (none of their tabs current)
+  const bars = new MutationObserver(() => {
+    if (watch.presenting && watch.collapsed === null && !document.querySelector(".jp-SideBar .lm-TabBar-tab.lm-mod-current")) {
+      watch.collapsed = performance.now();
+    }
+  });
+  for (const bar of document.querySelectorAll(".jp-SideBar")) {
+    bars.observe(bar, { attributes: true, attributeFilter: ["class"], subtree: true });
+  }
   new MutationObserver(() => {
     const presenting = document.body.dataset.jpDeckMode === "presenting";
     if (presenting && !watch.presenting) {
@@ -1470,7 +1479,7 @@ function watchDeck() {
       watch.open = [...document.querySelectorAll(".jp-SideBar .lm-TabBar-tab.lm-mod-current")]
         .map((tab) => tab.dataset.id)
         .filter(Boolean);
-      watch.started = performance.now();
+      watch.collapsed = null;
     } else if (!presenting && watch.presenting) {
       const shown = watch.panel, open = watch.open; // as they were before the slideshow
       const reopen = () => {
@@ -1483,16 +1492,19 @@ function watchDeck() {
         reopen();
         back(shown);
       }, 150);
-      // the slideshow collapses the sidebars once more a second after it started: when
-      // that comes after the end, they open again at once (until the lecturer does
-      // something, or three seconds after the start)
-      const late = (watch.started || 0) + 3000 - performance.now();
-      if (late > 0 && open.length) {
+      // the slideshow collapses the sidebars once its first slide is up (which takes
+      // seconds on a busy machine) and once more a second later: when that comes after
+      // the end, they open again at once, until the lecturer does something, or 2.5 s
+      // after the first collapse (10 s after the end if it has not come yet)
+      const left = watch.collapsed === null ? 10000 : watch.collapsed + 2500 - performance.now();
+      if (left > 0 && open.length) {
         const guard = new MutationObserver(() => {
           if (!watch.presenting) reopen();
         });
         const touched = (e) => e.isTrusted && stop(); // the lecturer's, not our presses
+        let timer = null;
         const stop = () => {
+          clearTimeout(timer);
           guard.disconnect();
           ["pointerdown", "keydown"].forEach((n) => window.removeEventListener(n, touched, true));
         };
@@ -1501,8 +1513,9 @@ function watchDeck() {
             guard.observe(bar, { attributes: true, attributeFilter: ["class"], subtree: true });
           }
           ["pointerdown", "keydown"].forEach((n) => window.addEventListener(n, touched, true));
+          reopen(); // a collapse between the first reopening and now
+          timer = setTimeout(stop, Math.max(left - 200, 200));
         }, 200);
-        setTimeout(stop, Math.max(late, 200));
       }
     }
     watch.presenting = presenting;
