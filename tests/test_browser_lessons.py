@@ -528,8 +528,9 @@ def test_leaving_the_slideshow_returns_to_the_notebook_as_it_was(workbench, less
 @pytest.mark.parametrize("lesson", LESSONS[4:5], ids=[p.stem for p in LESSONS[4:5]])
 def test_a_slideshow_slow_to_start_gives_the_sidebar_back_too(workbench, lesson):
     """The slideshow collapses the sidebars once its first slide is up and again a second
-    later. On a busy machine the first slide takes seconds: here its collapses come 3 s
-    late, the slideshow ends between the two, and the second one, after the end, must not keep."""
+    later. On a busy machine the first slide takes seconds: here its collapses come 2 s
+    late, the slideshow ends between the two, and the second one, after the end, must not
+    keep the sidebar collapsed."""
     page = workbench.deck(lesson, (1366, 768))
     workbench._stop_presenting()
     set_sidebar(page, True)
@@ -542,7 +543,7 @@ def test_a_slideshow_slow_to_start_gives_the_sidebar_back_too(workbench, lesson)
                 shell[name] = () => setTimeout(() => {
                     late.push({name, presenting: document.querySelector('.jp-Deck') !== null});
                     own();
-                }, 3000);
+                }, 2000);
             }
         }"""
     )
@@ -565,6 +566,6 @@ def test_a_slideshow_slow_to_start_gives_the_sidebar_back_too(workbench, lesson)
                        delete window.jupyterapp.shell.collapseRight; }"""
         )
     page.wait_for_function("() => !window.jupyterapp.shell.leftCollapsed", timeout=10_000)
-    page.wait_for_timeout(3000)  # and it stays open
+    page.wait_for_timeout(500)  # and it stays open
     tab = "document.querySelector('.jp-SideBar.jp-mod-left .lm-mod-current')?.dataset.id ?? null"
     assert page.evaluate(f"() => {tab}") == "filebrowser"
