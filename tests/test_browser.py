@@ -10,6 +10,8 @@ Screenshots and the server log of a failure are kept under test-artifacts/.
 
 from __future__ import annotations
 
+import time
+
 import nbformat
 import pytest
 from browser_helpers import (  # noqa: F401  (ROOT … launch_chromium: imported from here)
@@ -100,8 +102,10 @@ def test_a_lesson_as_slides_keeps_its_figures_live(lab, page):
         page.keyboard.press("ArrowRight")
         _wait_for_readout(page, "k", "0.55")
         explorer = "[v for v in Out.values() if hasattr(v, 'params')][-1]"
-        page.wait_for_timeout(800)
-        assert kernel.value(f"float({explorer}.params['k'])") == pytest.approx(0.55)
+        deadline = time.monotonic() + 10  # the page tells the kernel after it has drawn
+        while (k := kernel.value(f"float({explorer}.params['k'])")) != pytest.approx(0.55):
+            assert time.monotonic() < deadline, f"the kernel's k is {k}, the slide's 0.55"
+            time.sleep(0.1)
         after = _pixels(canvas)
         assert (after != before).any(axis=2).sum() > 100, "the figure did not change"
         assert page.locator(".jp-Deck").count() >= 1, "the slideshow ended"
