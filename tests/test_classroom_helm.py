@@ -7,8 +7,11 @@ test itself (run by CI) also fails if its fresh figures exceed these values.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -403,12 +406,37 @@ def test_the_hub_the_students_and_ngshare_agree_on_its_address():
     assert f'configureExchange(c, "{service["url"]}/services/ngshare")' in nbgrader["stringData"]
 
 
+#: the students' image installs it so (classroom/README.md): its last release pins
+#: jupyter-core below what JupyterLab 4 needs, so it cannot be one of the test extras
+NGSHARE_EXCHANGE = ["ngshare-exchange==0.5.3", "rapidfuzz>=3"]
+
+
+@pytest.fixture(scope="session")
+def ngshare_exchange_path(tmp_path_factory):
+    """A folder that holds ngshare-exchange, without its dependencies, as the students'
+    image has it: the environment's own if it has one, else installed for this run."""
+    if importlib.util.find_spec("ngshare_exchange") is not None:
+        return None
+    target = tmp_path_factory.mktemp("ngshare-exchange")
+    command = [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps"]
+    done = subprocess.run(
+        [*command, "--target", str(target), *NGSHARE_EXCHANGE],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert done.returncode == 0, f"pip could not install {NGSHARE_EXCHANGE}:\n{done.stderr}"
+    return target
+
+
 def test_the_students_nbgrader_config_selects_ngshares_exchange_for_the_course(
-    tmp_path, monkeypatch
+    tmp_path, monkeypatch, ngshare_exchange_path
 ):
+    if ngshare_exchange_path is not None:
+        monkeypatch.syspath_prepend(str(ngshare_exchange_path))
     # ngshare_exchange reads the student's name when it is imported, as in their server
     monkeypatch.setenv("JUPYTERHUB_USER", "ada")
-    pytest.importorskip("ngshare_exchange", reason="ngshare-exchange is not installed")
     from traitlets.config import PyFileConfigLoader
 
     (tmp_path / "nbgrader_config.py").write_text(
