@@ -80,8 +80,8 @@ SLIDE_SHARE = 0.7
 PROJECTOR_TEXT_PX = 16.0
 #: the least height of a figure's panels on a slide (splinelab/widgets/live/figure.js)
 LEAST_ON_SLIDE_PX = 160
-#: what a slide reveals under a figure, up to this share of its height, has its room on
-#: the slide (longer fragments scroll it as they come)
+#: what a figure's subslide reveals under it, at most this share of the slide's height,
+#: has its room on the slide (longer fragments start a subslide of their own)
 SHORT_FRAGMENTS = 0.3
 #: the text of a slide grows with it: a paragraph at least this share of the slide's width
 #: high (the lessons' slideshow style), never below JupyterLab's 14 px
@@ -451,18 +451,21 @@ def test_every_explorer_fits_its_slide_in_the_projector_style(workbench, lesson,
                     f" {figure['natural']:.0f} px) with {room:.0f} px of the slide free below"
                 )
         if figure is not None:
-            # a short fragment under the figure (the slideshow lays it out before it
-            # shows it) appears with the figure whole: it has its room on the slide,
-            # unless the figure is as small as a slide lets a figure be already
+            # what the figure's subslide reveals under it (the slideshow lays it out
+            # before it shows it) appears with the figure whole: it is short, and it has
+            # its room on the slide, unless the figure is as small as a slide lets a
+            # figure be already; what is longer comes on a subslide of its own
             slide = explorer["slide"]
             height = slide["bottom"] - slide["top"]
             after = figure["end"] - figure["bottom"]
             overflows = figure["end"] - figure["start"] > height
-            if (
-                0 < after <= SHORT_FRAGMENTS * height - 4
-                and overflows
-                and figure["height"] > LEAST_ON_SLIDE_PX + 4
-            ):
+            if after > SHORT_FRAGMENTS * height - 4:
+                problems.append(
+                    f"{where}: its subslide reveals {after:.0f} px under it,"
+                    f" {after / height:.0%} of the slide (at most {SHORT_FRAGMENTS:.0%}):"
+                    " the rest belongs on a subslide of its own"
+                )
+            elif after > 0 and overflows and figure["height"] > LEAST_ON_SLIDE_PX + 4:
                 problems.append(
                     f"{where}: the {after:.0f} px revealed under it scroll the slide"
                     f" ({figure['end'] - figure['start']:.0f} px of content on {height:.0f})"
