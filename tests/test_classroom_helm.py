@@ -418,9 +418,9 @@ def ngshare_exchange_path(tmp_path_factory):
     if importlib.util.find_spec("ngshare_exchange") is not None:
         return None
     target = tmp_path_factory.mktemp("ngshare-exchange")
-    command = [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps"]
     done = subprocess.run(
-        [*command, "--target", str(target), *NGSHARE_EXCHANGE],
+        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(target)]
+        + NGSHARE_EXCHANGE,
         capture_output=True,
         text=True,
         timeout=600,

@@ -1431,7 +1431,7 @@ class Figure {
 // until the lecturer scrolls, clicks or types. Each figure notes its notebook panel.
 function watchDeck() {
   if (window.splinelabDeck || typeof MutationObserver === "undefined") return window.splinelabDeck;
-  const watch = (window.splinelabDeck = { open: [], panel: null, collapsed: null });
+  const watch = (window.splinelabDeck = { open: [], panel: null, collapsed: null, guard: null });
   watch.note = (target) => {
     if (!target || target.splinelabDeckNoted) return;
     target.splinelabDeckNoted = true;
@@ -1463,9 +1463,12 @@ function watchDeck() {
     align();
     setTimeout(end, 5000);
   };
-  // when the slideshow first collapsed the sidebars (none of their tabs current)
+  // the sidebars, watched once: while presenting, for when the slideshow first collapses
+  // them (none of their tabs current); after it, for a late collapse to undo (watch.guard)
   const bars = new MutationObserver(() => {
-    if (watch.presenting && watch.collapsed === null && !document.querySelector(".jp-SideBar .lm-TabBar-tab.lm-mod-current")) {
+    if (!watch.presenting) {
+      if (watch.guard) watch.guard();
+    } else if (watch.collapsed === null && !document.querySelector(".jp-SideBar .lm-TabBar-tab.lm-mod-current")) {
       watch.collapsed = performance.now();
     }
   });
@@ -1498,20 +1501,15 @@ function watchDeck() {
       // after the first collapse (10 s after the end if it has not come yet)
       const left = watch.collapsed === null ? 10000 : watch.collapsed + 2500 - performance.now();
       if (left > 0 && open.length) {
-        const guard = new MutationObserver(() => {
-          if (!watch.presenting) reopen();
-        });
         const touched = (e) => e.isTrusted && stop(); // the lecturer's, not our presses
         let timer = null;
         const stop = () => {
           clearTimeout(timer);
-          guard.disconnect();
+          watch.guard = null;
           ["pointerdown", "keydown"].forEach((n) => window.removeEventListener(n, touched, true));
         };
         setTimeout(() => {
-          for (const bar of document.querySelectorAll(".jp-SideBar")) {
-            guard.observe(bar, { attributes: true, attributeFilter: ["class"], subtree: true });
-          }
+          watch.guard = reopen;
           ["pointerdown", "keydown"].forEach((n) => window.addEventListener(n, touched, true));
           reopen(); // a collapse between the first reopening and now
           timer = setTimeout(stop, Math.max(left - 200, 200));
